@@ -1,0 +1,17 @@
+# app: the furlab executable: command line now; the editor window comes with GLFW.
+find_package(nlohmann_json REQUIRED)
+add_library(furlab_cli STATIC
+  cli_args.cpp
+  headless.cpp
+  cmd_render.cpp
+  cmd_bench.cpp
+  cmd_params.cpp
+  dispatch.cpp
+)
+target_link_libraries(furlab_cli PUBLIC furlab_renderer nlohmann_json::nlohmann_json)
+
+add_executable(furlab main.cpp)
+target_link_libraries(furlab PRIVATE furlab_cli)
+# Put the executable at build/furlab, where the Makefile and README say it is.
+set_target_properties(furlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS furlab)

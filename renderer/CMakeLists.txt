@@ -1,0 +1,22 @@
+# renderer: GL only. No GLFW, no ImGui, no JSON (see renderer/README.md).
+add_library(furlab_renderer STATIC
+  fur_params.cpp
+  param_parse.cpp
+  mesh.cpp
+  sphere.cpp
+  teapot.cpp
+  teapot_data.cpp
+  camera.cpp
+  egl_context.cpp
+  shader_program.cpp
+  shader_files.cpp
+  render_target.cpp
+  image_io.cpp
+  gpu_mesh.cpp
+  renderer.cpp
+)
+target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(furlab_renderer PUBLIC PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB)
+target_compile_definitions(furlab_renderer PRIVATE
+  FURLAB_SOURCE_SHADER_DIR="${FURLAB_SOURCE_SHADER_DIR}"
+  FURLAB_INSTALL_SHADER_DIR="${FURLAB_INSTALL_SHADER_DIR}")

@@ -1,0 +1,141 @@
+// fur_params.cpp: the field table (one row per FurParams member) and the small
+// helpers every consumer of the table shares: defaults, formatting, key lookup.
+#include "renderer/fur_params.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace furlab {
+namespace {
+
+using P = FurParams;
+
+// Keep rows in panel order; groups appear in the order of their first row.
+const std::vector<FieldInfo> kFields = {
+    {"shells", "Shells", "shells", FieldType::Int, &P::shells, 1, 256,
+     "Number of transparent shell layers drawn above the base surface."},
+    {"length", "Fur length", "shells", FieldType::Float, &P::length, 0.0, 0.5,
+     "Height of the outermost shell above the surface, in model units (model radius 1)."},
+
+    {"frequency", "Frequency", "strands", FieldType::Float, &P::frequency, 10, 2000,
+     "f in the fur function abs(sin(f*2*s) + sin(f*t)): strands per unit of texture space."},
+    {"sharpness", "Sharpness", "strands", FieldType::Float, &P::sharpness, 1.01, 4.0,
+     "Upper smoothstep edge as a multiple of the threshold (seed: 1.4); lower is sharper."},
+    {"density", "Density", "strands", FieldType::Float, &P::density, 0.05, 1.0,
+     "How much of each shell is strand: 1 is the seed's coverage, lower gives sparser, thinner strands."},
+
+    {"root_color", "Root colour", "colour", FieldType::Color, &P::root_color, 0, 1,
+     "Colour at the base of the strands."},
+    {"tip_color", "Tip colour", "colour", FieldType::Color, &P::tip_color, 0, 1,
+     "Colour at the tips; shells blend from root to tip along their height."},
+
+    {"ambient", "Ambient", "lighting", FieldType::Float, &P::ambient, 0, 2,
+     "Ambient light strength (falls off towards the inner shells)."},
+    {"diffuse", "Diffuse", "lighting", FieldType::Float, &P::diffuse, 0, 2,
+     "Diffuse (Lambert) strength (falls off towards the inner shells)."},
+    {"specular", "Specular", "lighting", FieldType::Float, &P::specular, 0, 2,
+     "Blinn-Phong specular strength (falls off towards the inner shells)."},
+    {"shininess", "Shininess", "lighting", FieldType::Float, &P::shininess, 1, 256,
+     "Blinn-Phong exponent: higher gives a tighter highlight."},
+    {"inner_shadow", "Inner shadow", "lighting", FieldType::Float, &P::inner_shadow, 0, 1,
+     "How much the lighting is attenuated at the innermost shell (0: none, 1: black at the root)."},
+    {"normal_tilt", "Normal tilt", "lighting", FieldType::Float, &P::normal_tilt, 0, 4,
+     "How far strand normals lean along the gradient of the fur function."},
+    {"normal_tilt_mode", "Tilt mode", "lighting", FieldType::Enum, &P::normal_tilt_mode, 0, 1,
+     "analytic: texture-space gradient (same look at any resolution); screen: the seed's dFdx/dFdy.",
+     {"analytic", "screen"}},
+    {"light_dir", "Light direction", "lighting", FieldType::Vec3, &P::light_dir, -1, 1,
+     "Direction towards the light in world space (normalised when used)."},
+
+    {"background", "Background", "scene", FieldType::Color, &P::background, 0, 1,
+     "Clear colour behind the model.", {}, false},
+    {"model", "Model", "scene", FieldType::Enum, &P::model, 0, 1,
+     "Which surface grows the fur.", {"sphere", "teapot"}, false},
+};
+
+size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string format_float(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+}  // namespace
+
+std::span<const FieldInfo> fields() { return kFields; }
+
+const FieldInfo* find_field(std::string_view key) {
+    for (const FieldInfo& f : kFields)
+        if (f.key == key) return &f;
+    return nullptr;
+}
+
+const FurParams& default_params() {
+    static const FurParams defaults{};
+    return defaults;
+}
+
+std::string format_value(const FieldInfo& field, const FurParams& p) {
+    switch (field.type) {
+    case FieldType::Int: return std::to_string(p.*std::get<int P::*>(field.member));
+    case FieldType::Float: return format_float(p.*std::get<float P::*>(field.member));
+    case FieldType::Bool: return (p.*std::get<bool P::*>(field.member)) ? "true" : "false";
+    case FieldType::Enum: {
+        int v = p.*std::get<int P::*>(field.member);
+        if (v >= 0 && v < static_cast<int>(field.options.size()))
+            return std::string(field.options[static_cast<size_t>(v)]);
+        return std::to_string(v);
+    }
+    case FieldType::Color:
+    case FieldType::Vec3: {
+        const glm::vec3& v = p.*std::get<glm::vec3 P::*>(field.member);
+        return format_float(v.x) + "," + format_float(v.y) + "," + format_float(v.z);
+    }
+    }
+    return {};
+}
+
+std::string_view nearest_key(std::string_view unknown) {
+    std::string_view best;
+    size_t best_d = SIZE_MAX;
+    for (const FieldInfo& f : kFields) {
+        size_t d = edit_distance(unknown, f.key);
+        // A key that contains the typed word ("tilt" -> "normal_tilt") is a good hint too.
+        if (unknown.size() >= 3 && f.key.find(unknown) != std::string_view::npos) d = std::min(d, size_t{2});
+        if (d < best_d) {
+            best_d = d;
+            best = f.key;
+        }
+    }
+    // Beyond about half the word, a suggestion is noise rather than help.
+    if (best_d > std::max<size_t>(2, unknown.size() / 2)) return {};
+    return best;
+}
+
+const char* field_type_name(FieldType type) {
+    switch (type) {
+    case FieldType::Int: return "integer";
+    case FieldType::Float: return "number";
+    case FieldType::Bool: return "boolean";
+    case FieldType::Enum: return "enum";
+    case FieldType::Color: return "colour";
+    case FieldType::Vec3: return "vec3";
+    }
+    return "?";
+}
+
+}  // namespace furlab

@@ -1,0 +1,87 @@
+// fur_params.hpp: the spine of furlab. Every fur parameter exists once, here: as a
+// member of FurParams with its default in-class, and as a row of the field table that
+// the shader uniforms, the `--set` command line, the `params` listing (and later the
+// editor panel and the presets) iterate. Adding a parameter means: a member here, a
+// row in fur_params.cpp, and (if it shades) a `u_<key>` uniform in the shaders.
+// This header knows nothing of GL, windows, UI or JSON.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace furlab {
+
+// Enumerations are stored as ints so the table can treat them uniformly; their
+// spelling lives in the field's `options`.
+enum class Model : int { sphere = 0, teapot = 1 };
+enum class NormalTiltMode : int { analytic = 0, screen = 1 };
+
+struct FurParams {
+    // shells
+    int shells = 30;            // number of shell layers above the base
+    float length = 0.12f;       // fur length, in model units (model radius is 1)
+    // strands
+    float frequency = 250.0f;   // f in the seed's fur function
+    float sharpness = 1.4f;     // the seed's smoothstep factor
+    float density = 1.0f;       // 1 = the seed's coverage; lower = fewer, thinner strands
+    // colour
+    glm::vec3 root_color{0.36f, 0.27f, 0.20f};
+    glm::vec3 tip_color{0.86f, 0.76f, 0.62f};
+    // lighting
+    float ambient = 0.25f;
+    float diffuse = 0.75f;
+    float specular = 0.35f;
+    float shininess = 24.0f;
+    float inner_shadow = 0.7f;  // how much darker the innermost shell is than the tips
+    float normal_tilt = 0.6f;   // strength of the strand normal tilt
+    int normal_tilt_mode = static_cast<int>(NormalTiltMode::analytic);
+    glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the light, world space
+    // scene
+    glm::vec3 background{0.10f, 0.10f, 0.12f};
+    int model = static_cast<int>(Model::sphere);
+};
+
+enum class FieldType { Int, Float, Bool, Enum, Color, Vec3 };
+
+// Pointer to the member the field describes; the alternative matches FieldType
+// (Int and Enum use int, Color and Vec3 use glm::vec3).
+using MemberPtr = std::variant<int FurParams::*, float FurParams::*, bool FurParams::*,
+                               glm::vec3 FurParams::*>;
+
+struct FieldInfo {
+    std::string_view key;        // stable name: presets, --set, uniform u_<key>
+    std::string_view label;      // human label for the panel
+    std::string_view group;      // panel group
+    FieldType type;
+    MemberPtr member;
+    double min;                  // range; for Enum: 0 .. options-1; Color: 0..1 per channel
+    double max;
+    std::string_view description;
+    std::vector<std::string_view> options = {};  // Enum spellings, index = stored value
+    bool shades = true;          // uploaded to the shaders as u_<key>
+};
+
+// The table, in display (and preset) order.
+std::span<const FieldInfo> fields();
+const FieldInfo* find_field(std::string_view key);
+
+// The default value of a field, from a default-constructed FurParams: the in-class
+// defaults are the only place defaults are written.
+const FurParams& default_params();
+
+// A field's value in `p`, as text the command line accepts back ("30", "1.4", "true",
+// "teapot", "0.5,0.5,0.5").
+std::string format_value(const FieldInfo& field, const FurParams& p);
+
+// Nearest known key by edit distance, for "did you mean" messages; empty if nothing
+// is reasonably close.
+std::string_view nearest_key(std::string_view unknown);
+
+const char* field_type_name(FieldType type);
+
+}  // namespace furlab

@@ -1,0 +1,53 @@
+// mesh.hpp: a CPU triangle mesh with everything the fur shaders need per vertex
+// (position, unit normal, tangent with handedness, texture coordinates), plus the
+// generators for the built-in models. No GL here; gpu_mesh uploads a Mesh.
+#pragma once
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace furlab {
+
+struct Vertex {
+    glm::vec3 position;
+    glm::vec3 normal;   // unit length
+    glm::vec4 tangent;  // xyz: unit, orthogonal to normal, along +s; w: +-1 so that
+                        // w * cross(normal, tangent) points along +t
+    glm::vec2 uv;       // (s, t) fed to the fur function
+};
+
+struct Bounds {
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
+    glm::vec3 center() const { return (min + max) * 0.5f; }
+};
+
+struct Mesh {
+    std::string name;
+    std::vector<Vertex> vertices;
+    std::vector<uint32_t> indices;  // triangles, counter-clockwise seen from outside
+
+    size_t triangle_count() const { return indices.size() / 3; }
+    Bounds bounds() const;
+    // Radius of the smallest sphere about bounds().center() holding every vertex.
+    float bounding_radius() const;
+};
+
+// The seed's "hair ball": a unit UV sphere, s around the equator and t from pole to
+// pole, both in [0, 1], so the seed's sin(2 f s) and sin(f t) make square cells.
+Mesh make_sphere(int segments = 64, int rings = 32);
+
+// Newell's Utah teapot, tessellated from its 32 bicubic Bezier patches with
+// `subdivisions` quads per patch side; y up, centred, height about 1.05.
+Mesh make_teapot(int subdivisions = 10);
+
+// Makes `tangent` orthogonal to `normal` and unit length (Gram-Schmidt), choosing any
+// perpendicular when the two are parallel, so no tangent is ever NaN.
+glm::vec3 orthogonal_tangent(glm::vec3 normal, glm::vec3 tangent);
+
+}  // namespace furlab

@@ -1,0 +1,42 @@
+// render_target.hpp: an offscreen framebuffer (RGBA8 colour texture + 24-bit depth)
+// that the renderer draws into, and its readback to CPU pixels. The same target
+// serves headless rendering, the tests, and later the editor's preview.
+#pragma once
+
+#include "renderer/gl_handles.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace furlab {
+
+// 8-bit RGBA pixels, top row first (as image files store them).
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<uint8_t> rgba;
+    uint8_t* at(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+    const uint8_t* at(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
+};
+
+class RenderTarget {
+public:
+    RenderTarget() = default;
+    // Allocates the attachments; false with `error` if the framebuffer is incomplete.
+    bool create(int width, int height, std::string& error);
+    int width() const { return width_; }
+    int height() const { return height_; }
+    GLuint framebuffer() const { return fbo_.get(); }
+    GLuint color_texture() const { return color_.get(); }
+    void bind() const;
+    Image read_pixels() const;
+
+private:
+    int width_ = 0, height_ = 0;
+    gl::Framebuffer fbo_;
+    gl::Texture color_;
+    gl::Renderbuffer depth_;
+};
+
+}  // namespace furlab

@@ -1,0 +1,55 @@
+// shader_files.cpp: shader folder lookup and file reading (see header).
+#include "renderer/shader_files.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace furlab {
+
+std::optional<std::filesystem::path> find_shader_dir(const std::string& override_dir, std::string& error) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (!override_dir.empty()) {
+        fs::path p(override_dir);
+        if (!fs::is_directory(p, ec)) {
+            error = override_dir + ": shader folder not found";
+            return std::nullopt;
+        }
+        return p;
+    }
+    if (const char* env = std::getenv("FURLAB_SHADERS"); env && *env) {
+        fs::path p(env);
+        if (!fs::is_directory(p, ec)) {
+            error = std::string(env) + " (from FURLAB_SHADERS): shader folder not found";
+            return std::nullopt;
+        }
+        return p;
+    }
+    for (const char* candidate : {FURLAB_SOURCE_SHADER_DIR, FURLAB_INSTALL_SHADER_DIR}) {
+        fs::path p(candidate);
+        if (fs::exists(p / "shell.vert", ec)) return p;
+    }
+    error = std::string("no shader folder found (looked in ") + FURLAB_SOURCE_SHADER_DIR + " and " +
+            FURLAB_INSTALL_SHADER_DIR + "); pass --shaders DIR";
+    return std::nullopt;
+}
+
+std::optional<std::string> read_text_file(const std::filesystem::path& path, std::string& error) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        error = path.string() + ": cannot open (" + std::strerror(errno) + ")";
+        return std::nullopt;
+    }
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) {
+        error = path.string() + ": read error";
+        return std::nullopt;
+    }
+    return ss.str();
+}
+
+}  // namespace furlab

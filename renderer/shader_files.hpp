@@ -1,0 +1,20 @@
+// shader_files.hpp: where the GLSL files live and how they are read. Shaders are data
+// read at run time (so artists can edit them); this finds the folder and reads files
+// with errors that name the path.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace furlab {
+
+// The shader folder: `override_dir` if not empty, else $FURLAB_SHADERS, else the
+// source tree's shaders/ (a developer build), else the installed data folder. Returns
+// nullopt and sets `error` when the folder (or its shell.vert) is missing.
+std::optional<std::filesystem::path> find_shader_dir(const std::string& override_dir, std::string& error);
+
+// Reads a whole file; nullopt with `error` ("path: reason") on failure.
+std::optional<std::string> read_text_file(const std::filesystem::path& path, std::string& error);
+
+}  // namespace furlab

@@ -1,0 +1,144 @@
+// shader_program.cpp: GL shader compile/link and info-log parsing (see header).
+#include "renderer/shader_program.hpp"
+
+#include "renderer/shader_files.hpp"
+
+#include <cctype>
+#include <cstdlib>
+
+namespace furlab {
+namespace {
+
+std::string info_log(GLuint obj, bool is_program) {
+    GLint len = 0;
+    if (is_program) glGetProgramiv(obj, GL_INFO_LOG_LENGTH, &len);
+    else glGetShaderiv(obj, GL_INFO_LOG_LENGTH, &len);
+    if (len <= 1) return {};
+    std::string log(static_cast<size_t>(len), '\0');
+    if (is_program) glGetProgramInfoLog(obj, len, nullptr, log.data());
+    else glGetShaderInfoLog(obj, len, nullptr, log.data());
+    log.resize(log.find('\0') == std::string::npos ? log.size() : log.find('\0'));
+    return log;
+}
+
+gl::Shader compile(GLenum stage, const std::string& src, const std::string& name,
+                   std::vector<ShaderDiagnostic>& diags) {
+    gl::Shader sh(glCreateShader(stage));
+    const char* text = src.c_str();
+    glShaderSource(sh.get(), 1, &text, nullptr);
+    glCompileShader(sh.get());
+    GLint ok = GL_FALSE;
+    glGetShaderiv(sh.get(), GL_COMPILE_STATUS, &ok);
+    std::vector<ShaderDiagnostic> found = parse_info_log(info_log(sh.get(), false), name);
+    if (!ok) {
+        bool any_error = false;
+        for (const auto& d : found) any_error |= d.severity == "error";
+        if (!any_error) found.push_back({name, 0, "error", "compilation failed"});
+        diags.insert(diags.end(), found.begin(), found.end());
+        return {};
+    }
+    diags.insert(diags.end(), found.begin(), found.end());  // warnings
+    return sh;
+}
+
+}  // namespace
+
+std::string ShaderDiagnostic::to_string() const {
+    std::string s = file;
+    if (line > 0) s += ":" + std::to_string(line);
+    return s + ": " + severity + ": " + message;
+}
+
+std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const std::string& file) {
+    std::vector<ShaderDiagnostic> out;
+    size_t pos = 0;
+    while (pos < log.size()) {
+        size_t end = log.find('\n', pos);
+        if (end == std::string_view::npos) end = log.size();
+        std::string_view ln = log.substr(pos, end - pos);
+        pos = end + 1;
+        while (!ln.empty() && std::isspace(static_cast<unsigned char>(ln.back()))) ln.remove_suffix(1);
+        if (ln.empty()) continue;
+
+        ShaderDiagnostic d{file, 0, "error", std::string(ln)};
+        // Mesa: "0:12(5): error: msg"; NVIDIA: "0(12) : error C1008: msg".
+        size_t i = 0;
+        while (i < ln.size() && std::isdigit(static_cast<unsigned char>(ln[i]))) ++i;
+        if (i > 0 && i < ln.size() && (ln[i] == ':' || ln[i] == '(')) {
+            size_t j = i + 1, k = j;
+            while (k < ln.size() && std::isdigit(static_cast<unsigned char>(ln[k]))) ++k;
+            if (k > j) {
+                d.line = std::atoi(std::string(ln.substr(j, k - j)).c_str());
+                size_t colon = ln.find(':', k);
+                std::string_view rest = colon == std::string_view::npos ? ln.substr(k) : ln.substr(colon + 1);
+                while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
+                for (const char* sev : {"error", "warning"}) {
+                    std::string_view s(sev);
+                    if (rest.substr(0, s.size()) == s) {
+                        d.severity = sev;
+                        rest.remove_prefix(s.size());
+                        // NVIDIA adds a code ("C0000"); drop it and the colon.
+                        size_t c = rest.find(':');
+                        if (c != std::string_view::npos && c < 8) rest.remove_prefix(c + 1);
+                        while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
+                        break;
+                    }
+                }
+                d.message = std::string(rest);
+            }
+        }
+        out.push_back(std::move(d));
+    }
+    return out;
+}
+
+GLint ShaderProgram::uniform(std::string_view name) const {
+    auto it = locations_.find(std::string(name));
+    if (it != locations_.end()) return it->second;
+    GLint loc = glGetUniformLocation(program_.get(), std::string(name).c_str());
+    locations_.emplace(std::string(name), loc);
+    return loc;
+}
+
+ShaderProgram ShaderProgram::from_sources(const std::string& vert_src, const std::string& vert_name,
+                                          const std::string& frag_src, const std::string& frag_name,
+                                          std::vector<ShaderDiagnostic>& diags) {
+    ShaderProgram result;
+    gl::Shader vs = compile(GL_VERTEX_SHADER, vert_src, vert_name, diags);
+    gl::Shader fs = compile(GL_FRAGMENT_SHADER, frag_src, frag_name, diags);
+    if (!vs || !fs) return result;
+    gl::Program prog(glCreateProgram());
+    glAttachShader(prog.get(), vs.get());
+    glAttachShader(prog.get(), fs.get());
+    glLinkProgram(prog.get());
+    GLint ok = GL_FALSE;
+    glGetProgramiv(prog.get(), GL_LINK_STATUS, &ok);
+    // Shaders are flagged for deletion with the program once detached.
+    glDetachShader(prog.get(), vs.get());
+    glDetachShader(prog.get(), fs.get());
+    if (!ok) {
+        std::string log = info_log(prog.get(), true);
+        diags.push_back({vert_name + " + " + frag_name, 0, "error", "link failed: " + log});
+        return result;
+    }
+    result.program_ = std::move(prog);
+    return result;
+}
+
+ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vert, const std::filesystem::path& frag,
+                                        std::vector<ShaderDiagnostic>& diags) {
+    std::string err;
+    auto vs = read_text_file(vert, err);
+    if (!vs) {
+        diags.push_back({vert.string(), 0, "error", err});
+        return {};
+    }
+    auto fs = read_text_file(frag, err);
+    if (!fs) {
+        diags.push_back({frag.string(), 0, "error", err});
+        return {};
+    }
+    return from_sources(*vs, vert.string(), *fs, frag.string(), diags);
+}
+
+}  // namespace furlab

@@ -1,0 +1,50 @@
+// shader_program.hpp: compiles and links a GL program from shader files and turns
+// the driver's info log into `file:line: message` diagnostics that point at the file
+// the artist edits. A failed build returns no program; the caller keeps its old one.
+#pragma once
+
+#include "renderer/gl_handles.hpp"
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace furlab {
+
+struct ShaderDiagnostic {
+    std::string file;  // file name as given (e.g. "shaders/shell.frag")
+    int line = 0;      // 1-based; 0 when the driver gave none (link errors)
+    std::string severity;  // "error" or "warning"
+    std::string message;
+    std::string to_string() const;  // "file:line: error: message"
+};
+
+class ShaderProgram {
+public:
+    ShaderProgram() = default;
+    GLuint id() const { return program_.get(); }
+    explicit operator bool() const { return static_cast<bool>(program_); }
+    // Uniform location by name, cached; -1 when the program has no such active uniform.
+    GLint uniform(std::string_view name) const;
+
+    // Builds from a vertex and a fragment shader file. On failure the returned
+    // program is empty and `diagnostics` holds at least one error.
+    static ShaderProgram from_files(const std::filesystem::path& vert, const std::filesystem::path& frag,
+                                    std::vector<ShaderDiagnostic>& diagnostics);
+    // Same, from sources already in memory; `vert_name`/`frag_name` label diagnostics.
+    static ShaderProgram from_sources(const std::string& vert_src, const std::string& vert_name,
+                                      const std::string& frag_src, const std::string& frag_name,
+                                      std::vector<ShaderDiagnostic>& diagnostics);
+
+private:
+    gl::Program program_;
+    mutable std::unordered_map<std::string, GLint> locations_;
+};
+
+// Parses a GL info log (Mesa "0:12(5): error: ..." or NVIDIA "0(12) : error C0000: ...")
+// into diagnostics against `file`. Lines it cannot parse are kept whole, line 0.
+std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const std::string& file);
+
+}  // namespace furlab
