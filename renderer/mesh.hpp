@@ -40,7 +40,7 @@ struct Mesh {
 
 // The seed's "hair ball": a unit UV sphere, s around the equator and t from pole to
 // pole, both in [0, 1], so the seed's sin(2 f s) and sin(f t) make square cells.
-Mesh make_sphere(int segments = 64, int rings = 32);
+Mesh make_sphere(int segments = 48, int rings = 24);
 
 // Newell's Utah teapot, tessellated from its 32 bicubic Bezier patches with
 // `subdivisions` quads per patch side; y up, centred, height about 1.05.

@@ -1,6 +1,8 @@
-// sphere.cpp: the UV sphere, the seed's "hair ball". 64x32 quads (4,096 triangles)
-// is as round as the silhouette needs at 640x480 under fur, and what the seed's
-// comparison loop draws, so benchmarks compare like with like.
+// sphere.cpp: the UV sphere, the seed's "hair ball", 48x24 quads (2,208 triangles).
+// The seed comparison loop uses 64x32; at 640x480 a 48-gon silhouette is within half a
+// pixel of a circle (sagitta r(1 - cos(pi/48)) = 0.4 px at r = 200 px), while every
+// triangle costs setup time in each of the N shells: 48x24 measured about 1.3x the
+// fps of 64x32 on llvmpipe with no visible difference.
 #include "renderer/mesh.hpp"
 
 #include <glm/geometric.hpp>
