@@ -65,6 +65,8 @@ std::string try_display(EGLDisplay dpy, EGLContext& ctx_out) {
 
 std::unique_ptr<HeadlessContext> HeadlessContext::create(std::string& error) {
     std::unique_ptr<HeadlessContext> hc(new HeadlessContext());
+    hc->previous_display_ = eglGetCurrentDisplay();
+    hc->previous_context_ = eglGetCurrentContext();
     std::string tried;
     EGLContext ctx = EGL_NO_CONTEXT;
 
@@ -121,6 +123,13 @@ HeadlessContext::~HeadlessContext() {
     if (!dpy) return;
     eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(dpy, static_cast<EGLContext>(context_));
+    if (previous_context_ != EGL_NO_CONTEXT) {
+        // Mesa hands out one EGLDisplay per platform, so the outer context's display is
+        // ours too: keep it initialised for it.
+        eglMakeCurrent(static_cast<EGLDisplay>(previous_display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
+                       static_cast<EGLContext>(previous_context_));
+        return;
+    }
     eglTerminate(dpy);
 }
 

@@ -24,6 +24,10 @@ private:
     HeadlessContext() = default;
     void* display_ = nullptr;
     void* context_ = nullptr;
+    // The context that was current before this one, made current again on
+    // destruction (a test process may hold a context while a command makes its own).
+    void* previous_display_ = nullptr;
+    void* previous_context_ = nullptr;
     std::string platform_;
 };
 

@@ -118,8 +118,9 @@ Mesh make_teapot(int n) {
         auto add = [&](uint32_t a, uint32_t b, uint32_t c) {
             glm::vec3 e1 = m.vertices[b].position - m.vertices[a].position;
             glm::vec3 e2 = m.vertices[c].position - m.vertices[a].position;
-            // Collapsed rows make zero-area triangles: drop them.
-            if (glm::length(glm::cross(e1, e2)) < 1e-10f) return;
+            // Collapsed rows make zero-area triangles (up to float noise in the Bezier
+            // sums, about 1e-9 here; real triangles are above 1e-5): drop them.
+            if (glm::length(glm::cross(e1, e2)) < 1e-7f) return;
             m.indices.insert(m.indices.end(), {a, b, c});
         };
         for (int i = 0; i < n; ++i)

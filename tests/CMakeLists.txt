@@ -1,0 +1,33 @@
+# tests: *_test.cpp need no GL; *_gltest.cpp render through the headless EGL context.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(furlab_tests
+  fur_params_test.cpp
+  param_parse_test.cpp
+  mesh_test.cpp
+  shader_source_test.cpp
+  shader_log_test.cpp
+  cli_test.cpp
+)
+target_link_libraries(furlab_tests PRIVATE furlab_cli GTest::gtest_main)
+
+add_executable(furlab_gltests
+  gl_environment.cpp
+  fur_function_gltest.cpp
+  render_gltest.cpp
+  shader_build_gltest.cpp
+  cli_render_gltest.cpp
+)
+target_link_libraries(furlab_gltests PRIVATE furlab_cli GTest::gtest)
+
+foreach(t furlab_tests furlab_gltests)
+  target_compile_definitions(${t} PRIVATE
+    FURLAB_TEST_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+    FURLAB_TEST_BINARY="$<TARGET_FILE:furlab>")
+endforeach()
+
+# Leaks inside Mesa's llvmpipe and LLVM are not ours to fix; the suppressions name them.
+set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+gtest_discover_tests(furlab_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)

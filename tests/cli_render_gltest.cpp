@@ -1,0 +1,92 @@
+// cli_render_gltest.cpp: `furlab render` and `furlab bench` end to end, in-process:
+// a PNG of the asked size, byte-identical for the same arguments, clear errors for
+// unwritable paths and broken shader folders, bench's JSON.
+#include "app/commands.hpp"
+#include "tests/cli_runner.hpp"
+#include "renderer/image_io.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace furlab;
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+fs::path tmp(const std::string& name) {
+    return fs::temp_directory_path() / ("furlab-cli-" + std::to_string(::getpid()) + "-" + name);
+}
+}  // namespace
+
+TEST(CliRender, WritesPngOfRequestedSize) {
+    fs::path out = tmp("a.png");
+    test::CliRun r = test::run_cli({"render", "--size", "160x120", "--model", "teapot", "--out", out.string()});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_NE(r.out.find("wrote " + out.string()), std::string::npos);
+    std::string err;
+    auto img = read_png(out.string(), err);
+    ASSERT_TRUE(img) << err;
+    EXPECT_EQ(img->width, 160);
+    EXPECT_EQ(img->height, 120);
+    // No temporary file is left beside it.
+    for (auto& e : fs::directory_iterator(out.parent_path()))
+        EXPECT_EQ(e.path().string().find(out.string() + ".tmp"), std::string::npos);
+    fs::remove(out);
+}
+
+TEST(CliRender, SameArgumentsGiveIdenticalFiles) {
+    fs::path a = tmp("same1.png"), b = tmp("same2.png");
+    std::vector<std::string> args = {"render", "--size", "200x150", "--set", "frequency=300", "--time", "1.5"};
+    auto with = [&](const fs::path& p) {
+        auto v = args;
+        v.push_back("--out");
+        v.push_back(p.string());
+        return v;
+    };
+    ASSERT_EQ(test::run_cli(with(a)).rc, 0);
+    ASSERT_EQ(test::run_cli(with(b)).rc, 0);
+    EXPECT_EQ(slurp(a), slurp(b));
+    EXPECT_GT(slurp(a).size(), 1000u);
+    fs::remove(a);
+    fs::remove(b);
+}
+
+TEST(CliRender, UnwritablePathIsBadInputNamingIt) {
+    test::CliRun r = test::run_cli({"render", "--size", "32x32", "--out", "/nonexistent-dir/x.png"});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_NE(r.err.find("/nonexistent-dir/x.png"), std::string::npos) << r.err;
+}
+
+TEST(CliRender, BrokenShaderFolderReportsFileAndLine) {
+    fs::path dir = tmp("shaders");
+    fs::create_directories(dir);
+    fs::copy_file(fs::path(FURLAB_TEST_SHADER_DIR) / "shell.vert", dir / "shell.vert");
+    std::ofstream(dir / "shell.frag") << "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(oops);\n}\n";
+    test::CliRun r = test::run_cli({"render", "--shaders", dir.string(), "--out", tmp("never.png").string()});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_NE(r.err.find((dir / "shell.frag").string() + ":4: error:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(tmp("never.png")));
+    r = test::run_cli({"render", "--shaders", "/no/such/dir", "--out", tmp("never.png").string()});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_NE(r.err.find("/no/such/dir: shader folder not found"), std::string::npos) << r.err;
+    fs::remove_all(dir);
+}
+
+TEST(CliBench, JsonHasTheAgreedFields) {
+    test::CliRun r = test::run_cli({"bench", "--size", "64x48", "--frames", "3", "--json"});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    for (const char* k : {"fps_median", "frame_ms_median", "frame_ms_p95", "gl_renderer", "width", "height", "shells"})
+        EXPECT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j["width"], 64);
+    EXPECT_EQ(j["shells"], 30);
+    EXPECT_GT(j["fps_median"].get<double>(), 0.0);
+    EXPECT_GE(j["frame_ms_p95"].get<double>(), j["frame_ms_median"].get<double>());
+}

@@ -1,0 +1,105 @@
+// cli_test.cpp: the command line without GL: exit codes and messages for bad keys,
+// values, sizes, options and commands; `params` output; the real binary's exit codes.
+#include "app/commands.hpp"
+#include "tests/cli_runner.hpp"
+#include "renderer/fur_params.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+#include <sys/wait.h>
+
+using namespace furlab;
+
+namespace {
+
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(Cli, UnknownKeyIsBadInputWithSuggestion) {
+    test::CliRun r = test::run_cli({"render", "--set", "shell=10", "--out", "/tmp/never.png"});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(contains(r.err, "unknown parameter 'shell' (did you mean 'shells'?)")) << r.err;
+}
+
+TEST(Cli, ValueOutOfRangeNamesRange) {
+    test::CliRun r = test::run_cli({"render", "--set", "shells=1000", "--out", "/tmp/never.png"});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(contains(r.err, "shells: expected an integer in 1..256, got '1000'")) << r.err;
+    r = test::run_cli({"bench", "--set", "frequency=abc"});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(contains(r.err, "frequency: expected a number in 10..2000, got 'abc'")) << r.err;
+}
+
+TEST(Cli, BadSizeTimeFramesModel) {
+    for (const char* s : {"0x480", "640x", "640", "axb", "100000x10", "-5x5"}) {
+        test::CliRun r = test::run_cli({"render", "--size", s, "--out", "/tmp/never.png"});
+        EXPECT_EQ(r.rc, 1) << s;
+        EXPECT_TRUE(contains(r.err, "--size: expected WIDTHxHEIGHT")) << r.err;
+    }
+    EXPECT_EQ(test::run_cli({"render", "--time", "soon", "--out", "x.png"}).rc, 1);
+    EXPECT_EQ(test::run_cli({"render", "--time", "inf", "--out", "x.png"}).rc, 1);
+    EXPECT_EQ(test::run_cli({"bench", "--frames", "0"}).rc, 1);
+    test::CliRun r = test::run_cli({"render", "--model", "cube", "--out", "x.png"});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(contains(r.err, "--model: expected sphere or teapot, got 'cube'")) << r.err;
+}
+
+TEST(Cli, UsageErrors) {
+    EXPECT_EQ(test::run_cli({"render", "--frobnicate"}).rc, 2);
+    EXPECT_EQ(test::run_cli({"render", "--out"}).rc, 2);
+    test::CliRun r = test::run_cli({"render"});
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_TRUE(contains(r.err, "--out FILE.png is required")) << r.err;
+    EXPECT_EQ(test::run_cli({"params", "--size", "3x3"}).rc, 2);  // params takes no size
+    r = test::run_cli({"paint"});
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_TRUE(contains(r.err, "unknown command 'paint'"));
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+    for (const char* cmd : {"render", "bench", "params"}) {
+        test::CliRun r = test::run_cli({cmd, "--help"});
+        EXPECT_EQ(r.rc, 0) << cmd;
+        EXPECT_TRUE(contains(r.out, std::string("usage: furlab ") + cmd)) << r.out;
+    }
+    EXPECT_EQ(test::run_cli({"--help"}).rc, 0);
+}
+
+TEST(Cli, ParamsJsonListsTheWholeTable) {
+    test::CliRun r = test::run_cli({"params", "--json"});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.is_array());
+    ASSERT_EQ(j.size(), fields().size());
+    for (size_t i = 0; i < j.size(); ++i) {
+        EXPECT_EQ(j[i]["key"], std::string(fields()[i].key));
+        for (const char* k : {"key", "type", "min", "max", "default", "group", "description"})
+            EXPECT_TRUE(j[i].contains(k)) << k;
+    }
+    EXPECT_EQ(j[0]["key"], "shells");
+    EXPECT_EQ(j[0]["default"], 30);
+    EXPECT_EQ(j[0]["type"], "integer");
+}
+
+TEST(Cli, ParamsTextHasEveryKey) {
+    test::CliRun r = test::run_cli({"params"});
+    ASSERT_EQ(r.rc, 0);
+    for (const FieldInfo& f : fields()) EXPECT_TRUE(contains(r.out, std::string(f.key))) << f.key;
+}
+
+TEST(Cli, RealBinaryExitCodes) {
+    auto status = [](const std::string& args) {
+        std::string cmd = std::string(FURLAB_TEST_BINARY) + " " + args + " >/dev/null 2>&1";
+        int s = std::system(cmd.c_str());
+        return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+    };
+    EXPECT_EQ(status("--help"), 0);
+    EXPECT_EQ(status("params --json"), 0);
+    EXPECT_EQ(status("render --set nope=1 --out /tmp/x.png"), 1);
+    EXPECT_EQ(status("render --bogus"), 2);
+    EXPECT_EQ(status("nothing"), 2);
+}

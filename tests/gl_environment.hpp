@@ -1,0 +1,13 @@
+// gl_environment.hpp: the GL tests' shared headless context and renderer, made once
+// per test binary. A machine where no context can be made fails the GL tests (it does
+// not skip them): CI always has Mesa's llvmpipe.
+#pragma once
+
+#include "renderer/egl_context.hpp"
+#include "renderer/renderer.hpp"
+
+namespace furlab::test {
+
+Renderer& renderer();
+
+}  // namespace furlab::test
