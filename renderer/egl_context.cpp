@@ -124,13 +124,12 @@ HeadlessContext::~HeadlessContext() {
     eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(dpy, static_cast<EGLContext>(context_));
     if (previous_context_ != EGL_NO_CONTEXT) {
-        // Mesa hands out one EGLDisplay per platform, so the outer context's display is
-        // ours too: keep it initialised for it.
         eglMakeCurrent(static_cast<EGLDisplay>(previous_display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
                        static_cast<EGLContext>(previous_context_));
-        return;
     }
-    eglTerminate(dpy);
+    // No eglTerminate: EGL hands out one display per platform and process, shared with
+    // any other context on it, and terminating it unloads the driver, after which leak
+    // checkers can no longer name the driver's own one-time allocations.
 }
 
 }  // namespace furlab
