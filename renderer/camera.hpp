@@ -5,6 +5,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <span>
+
 namespace furlab {
 
 struct Camera {
@@ -21,8 +23,10 @@ struct Camera {
     glm::mat4 projection(float aspect) const;
 };
 
-// A camera that frames a model of bounding radius `radius` about `center` (fur
-// included by the caller), filling most of the shorter image side.
-Camera frame_model(glm::vec3 center, float radius, float aspect);
+// A camera at the default yaw and pitch, aimed at the centre of the points' box,
+// just far enough that every point (the model's vertices pushed out by the fur
+// length) lies inside both the vertical and the horizontal field of view, plus a
+// small margin. Exact for the points, so round and flat models both fill the frame.
+Camera frame_points(std::span<const glm::vec3> points, float aspect);
 
 }  // namespace furlab

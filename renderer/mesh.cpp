@@ -19,13 +19,6 @@ Bounds Mesh::bounds() const {
     return b;
 }
 
-float Mesh::bounding_radius() const {
-    glm::vec3 c = bounds().center();
-    float r = 0.0f;
-    for (const Vertex& v : vertices) r = std::max(r, glm::length(v.position - c));
-    return r;
-}
-
 glm::vec3 orthogonal_tangent(glm::vec3 n, glm::vec3 t) {
     glm::vec3 o = t - n * glm::dot(n, t);
     float len = glm::length(o);

@@ -34,8 +34,6 @@ struct Mesh {
 
     size_t triangle_count() const { return indices.size() / 3; }
     Bounds bounds() const;
-    // Radius of the smallest sphere about bounds().center() holding every vertex.
-    float bounding_radius() const;
 };
 
 // The seed's "hair ball": a unit UV sphere, s around the equator and t from pole to
@@ -43,7 +41,7 @@ struct Mesh {
 Mesh make_sphere(int segments = 48, int rings = 24);
 
 // Newell's Utah teapot, tessellated from its 32 bicubic Bezier patches with
-// `subdivisions` quads per patch side; y up, centred, height about 1.05.
+// `subdivisions` quads per patch side; y up, centred, body radius 1 (height 1.575).
 Mesh make_teapot(int subdivisions = 10);
 
 // Makes `tangent` orthogonal to `normal` and unit length (Gram-Schmidt), choosing any

@@ -35,7 +35,10 @@ GpuMesh& Renderer::mesh_for(const FurParams& params) {
 
 Camera Renderer::default_camera(const FurParams& params, float aspect) {
     const Mesh& m = mesh_for(params).mesh();
-    return frame_model(m.bounds().center(), m.bounding_radius() + params.length, aspect);
+    std::vector<glm::vec3> tips;
+    tips.reserve(m.vertices.size());
+    for (const Vertex& v : m.vertices) tips.push_back(v.position + v.normal * params.length);
+    return frame_points(tips, aspect);
 }
 
 void Renderer::upload_params(const ShaderProgram& prog, const FurParams& p) {
@@ -104,6 +107,11 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double /*time
     glUniform1i(shell_.uniform("u_first_layer"), 0);
     mesh.bind_full();
     glDrawElements(GL_TRIANGLES, mesh.full_index_count(), GL_UNSIGNED_INT, nullptr);
+    // Hand the base to the rasteriser now: on llvmpipe the shells' vertex and binning
+    // work (one CPU thread) then overlaps the base's shading (the raster threads)
+    // instead of waiting for the end of the frame; measured 14 -> 19 fps at 640x480.
+    // On a GPU it only starts the work a little earlier.
+    glFlush();
 
     // 2. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
     //    first (GL keeps instance order, so blending composites outwards correctly).

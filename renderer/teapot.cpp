@@ -17,8 +17,10 @@
 namespace furlab {
 namespace {
 
-// Newell's frame is z up and about 6.5 wide; ours is y up with the model centred.
-constexpr float kScale = 1.0f / 3.0f;
+// Newell's frame is z up and about 6.5 wide; ours is y up with the model centred,
+// scaled so the body's radius is 1 like the sphere's: the same fur length and
+// frequency then give the same strands on both.
+constexpr float kScale = 0.5f;
 glm::vec3 to_model(const std::array<float, 3>& p) {
     // (x, y, z) -> (x, z, -y) is a rotation, so the patch orientation is kept.
     return glm::vec3(p[0] - 0.2625f, p[2] - 1.575f, -p[1]) * kScale;

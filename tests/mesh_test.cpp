@@ -105,7 +105,7 @@ TEST(Teapot, WellFormedWithoutNaNAtCollapsedCorners) {
     Bounds b = m.bounds();
     int top = 0, bottom = 0;
     for (const Vertex& v : m.vertices) {
-        if (std::abs(v.position.x + 0.2625f / 3) < 1e-4f && std::abs(v.position.z) < 1e-4f) {
+        if (std::abs(v.position.x + 0.2625f / 2) < 1e-4f && std::abs(v.position.z) < 1e-4f) {
             if (std::abs(v.position.y - b.max.y) < 1e-5f) {
                 EXPECT_GT(v.normal.y, 0.999f);
                 ++top;
@@ -124,7 +124,7 @@ TEST(Teapot, ExtentMatchesNewellData) {
     // A Bezier patch lies inside the hull of its control points and passes through its
     // four corners, so the mesh's box lies between those two boxes.
     auto to_model = [](const std::array<float, 3>& p) {
-        return glm::vec3(p[0] - 0.2625f, p[2] - 1.575f, -p[1]) / 3.0f;
+        return glm::vec3(p[0] - 0.2625f, p[2] - 1.575f, -p[1]) / 2.0f;
     };
     glm::vec3 hull_min(1e9f), hull_max(-1e9f), corner_min(1e9f), corner_max(-1e9f);
     for (const auto& patch : teapot_data::kPatches) {
@@ -146,9 +146,9 @@ TEST(Teapot, ExtentMatchesNewellData) {
         EXPECT_GE(b.max[i], corner_max[i] - 1e-5f) << i;
     }
     // Newell's teapot: base at z = 0 and lid knob at z = 3.15, body 4 wide (y +-2).
-    EXPECT_NEAR(b.min.y, -1.575f / 3, 1e-4f);
-    EXPECT_NEAR(b.max.y, 1.575f / 3, 1e-4f);
-    EXPECT_NEAR(b.max.z - b.min.z, 4.0f / 3, 1e-3f);
+    EXPECT_NEAR(b.min.y, -1.575f / 2, 1e-4f);
+    EXPECT_NEAR(b.max.y, 1.575f / 2, 1e-4f);
+    EXPECT_NEAR(b.max.z - b.min.z, 4.0f / 2, 1e-3f);
 }
 
 TEST(Teapot, FrameFollowsTextureAndWindingIsOutward) {
