@@ -13,10 +13,11 @@ namespace furlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: furlab params [--json]\n"
+    "usage: furlab params [--json | --markdown]\n"
     "Lists every parameter: key, group, type, range, default and description.\n"
-    "  --json   one JSON array of objects with key, label, group, type, min, max,\n"
-    "           default, options (enums) and description\n";
+    "  --json       one JSON array of objects with key, label, group, type, min, max,\n"
+    "               default, options (enums) and description\n"
+    "  --markdown   the table README.md shows (a test keeps the two equal)\n";
 
 nlohmann::json default_json(const FieldInfo& f) {
     const FurParams& d = default_params();
@@ -37,7 +38,14 @@ nlohmann::json default_json(const FieldInfo& f) {
 
 int cmd_params(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
-    int rc = parse_options(args, {"--json"}, "params", opts, err);
+    // --markdown is this command's own flag; the shared parser knows the rest.
+    bool markdown = false;
+    std::vector<std::string> rest;
+    for (const std::string& a : args) {
+        if (a == "--markdown") markdown = true;
+        else rest.push_back(a);
+    }
+    int rc = parse_options(rest, {"--json"}, "params", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;
@@ -53,6 +61,20 @@ int cmd_params(const std::vector<std::string>& args, std::ostream& out, std::ost
             list.push_back(o);
         }
         out << list.dump(2) << "\n";
+        return kOk;
+    }
+    if (markdown) {
+        // A '|' inside a cell would end it.
+        auto cell = [](std::string s) {
+            for (size_t i = s.find('|'); i != std::string::npos; i = s.find('|', i + 2)) s.replace(i, 1, "\\|");
+            return s;
+        };
+        out << "| key | group | type | default | accepts | description |\n";
+        out << "| --- | --- | --- | --- | --- | --- |\n";
+        for (const FieldInfo& f : fields())
+            out << "| `" << f.key << "` | " << f.group << " | " << field_type_name(f.type) << " | `"
+                << format_value(f, default_params()) << "` | " << cell(expected_text(f)) << " | " << cell(std::string(f.description))
+                << " |\n";
         return kOk;
     }
     char line[512];

@@ -9,6 +9,7 @@ add_executable(furlab_tests
   shader_source_test.cpp
   shader_log_test.cpp
   cli_test.cpp
+  readme_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_cli GTest::gtest_main)
 
@@ -24,6 +25,7 @@ target_link_libraries(furlab_gltests PRIVATE furlab_cli GTest::gtest)
 foreach(t furlab_tests furlab_gltests)
   target_compile_definitions(${t} PRIVATE
     FURLAB_TEST_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
+    FURLAB_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FURLAB_TEST_BINARY="$<TARGET_FILE:furlab>")
 endforeach()
 
