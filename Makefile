@@ -13,7 +13,7 @@ deps:
 
 build: deps
 	@cmake -S . -B build -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DBUILD_TESTING=ON > build.cmake.log 2>&1 || (cat build.cmake.log; exit 1)
-	@cmake --build build -j$(JOBS)
+	@MAKEFLAGS= cmake --build build -j$(JOBS)
 
 test: build
 	cd build && ctest --output-on-failure -j$(JOBS)
@@ -25,7 +25,7 @@ run: build
 
 test-sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DBUILD_TESTING=ON -DFURLAB_SANITIZE=ON > build-sanitize.cmake.log 2>&1 || (cat build-sanitize.cmake.log; exit 1)
-	@cmake --build build-sanitize -j$(JOBS)
+	@MAKEFLAGS= cmake --build build-sanitize -j$(JOBS)
 	cd build-sanitize && ctest --output-on-failure -j$(JOBS)
 
 bench: build

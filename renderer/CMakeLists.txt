@@ -12,6 +12,7 @@ add_library(furlab_renderer STATIC
   shader_files.cpp
   render_target.cpp
   image_io.cpp
+  front_faces.cpp
   gpu_mesh.cpp
   renderer.cpp
 )

@@ -5,6 +5,7 @@
 // choosing the front half once on the CPU halves the geometry work of every shell.
 #pragma once
 
+#include "renderer/front_faces.hpp"
 #include "renderer/gl_handles.hpp"
 #include "renderer/mesh.hpp"
 
@@ -17,8 +18,8 @@ namespace furlab {
 class GpuMesh {
 public:
     explicit GpuMesh(const Mesh& mesh);
-    GpuMesh(GpuMesh&&) = default;
-    GpuMesh& operator=(GpuMesh&&) = default;
+    // Not movable: front_ refers to mesh_.
+    GpuMesh(GpuMesh&&) = delete;
 
     const Mesh& mesh() const { return mesh_; }
     GLuint vertex_array() const { return vao_.get(); }
@@ -34,7 +35,7 @@ public:
 
 private:
     Mesh mesh_;
-    std::vector<glm::vec3> face_normal_, face_center_;
+    FrontFaces front_;
     std::vector<uint32_t> scratch_;
     gl::VertexArray vao_;
     gl::Buffer vbo_, ebo_full_, ebo_front_;

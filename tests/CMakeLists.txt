@@ -10,6 +10,7 @@ add_executable(furlab_tests
   shader_log_test.cpp
   cli_test.cpp
   readme_test.cpp
+  front_faces_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_cli GTest::gtest_main)
 
@@ -33,3 +34,11 @@ endforeach()
 set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 gtest_discover_tests(furlab_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
+
+# CPU benchmarks (Google Benchmark). ctest runs them once, briefly, so they keep
+# building and running; their figures come from running the binary by hand.
+find_package(benchmark REQUIRED)
+add_executable(furlab_cpu_bench cpu_bench.cpp)
+target_link_libraries(furlab_cpu_bench PRIVATE furlab_renderer benchmark::benchmark)
+add_test(NAME cpu_bench_runs COMMAND furlab_cpu_bench --benchmark_min_time=0.01)
+set_tests_properties(cpu_bench_runs PROPERTIES ENVIRONMENT "${test_env}")
