@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -102,4 +103,19 @@ TEST(Cli, RealBinaryExitCodes) {
     EXPECT_EQ(status("render --set nope=1 --out /tmp/x.png"), 1);
     EXPECT_EQ(status("render --bogus"), 2);
     EXPECT_EQ(status("nothing"), 2);
+}
+
+TEST(Cli, NoGlContextIsOneClearLine) {
+    // Pointing glvnd at no EGL vendor makes every platform fail, as on a machine with
+    // no EGL driver installed.
+    std::string log = ::testing::TempDir() + "furlab-noegl.txt";
+    std::string cmd = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json " + std::string(FURLAB_TEST_BINARY) +
+                      " render --size 8x8 --out /tmp/furlab-noegl.png 2>" + log;
+    int s = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(s));
+    EXPECT_EQ(WEXITSTATUS(s), 1);
+    std::ifstream in(log);
+    std::string all((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(all.find("no headless OpenGL 3.3 core context (tried EGL device platform"), std::string::npos) << all;
+    EXPECT_NE(all.find("EGL surfaceless platform"), std::string::npos) << all;
 }
