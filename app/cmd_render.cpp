@@ -37,6 +37,7 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
     const float aspect = static_cast<float>(opts.width) / static_cast<float>(opts.height);
     Camera camera = h.renderer->default_camera(opts.params, aspect);
     h.renderer->draw(opts.params, camera, opts.time, h.target);
+    for (const std::string& note : h.renderer->notes()) err << "furlab render: warning: " << note << "\n";
     Image img = h.target.read_pixels();
     std::string error;
     if (!write_png(opts.out, img, error)) {

@@ -3,16 +3,20 @@ add_library(furlab_renderer STATIC
   fur_params.cpp
   param_parse.cpp
   mesh.cpp
+  noise.cpp
   sphere.cpp
   teapot.cpp
   teapot_data.cpp
   camera.cpp
   egl_context.cpp
+  shader_source.cpp
   shader_program.cpp
   shader_files.cpp
   render_target.cpp
   image_io.cpp
   front_faces.cpp
+  silhouette_edges.cpp
+  coverage.cpp
   gpu_mesh.cpp
   renderer.cpp
 )

@@ -23,6 +23,9 @@ const std::vector<FieldInfo> kFields = {
      "Upper smoothstep edge as a multiple of the threshold (seed: 1.4); lower is sharper."},
     {"density", "Density", "strands", FieldType::Float, &P::density, 0.05, 1.0,
      "How much of each shell is strand: 1 is the seed's coverage, lower gives sparser, thinner strands."},
+    {"antialias", "Anti-aliasing", "strands", FieldType::Bool, &P::antialias, 0, 1,
+     "Band-limit the fur function by each pixel's footprint (sub-pixel strands fade to their mean "
+     "coverage) and smooth the contour."},
 
     {"root_color", "Root colour", "colour", FieldType::Color, &P::root_color, 0, 1,
      "Colour at the base of the strands."},
@@ -46,6 +49,42 @@ const std::vector<FieldInfo> kFields = {
      {"analytic", "screen"}},
     {"light_dir", "Light direction", "lighting", FieldType::Vec3, &P::light_dir, -1, 1,
      "Direction towards the light in world space (normalised when used)."},
+
+    {"noise_seed", "Seed", "noise", FieldType::Int, &P::noise_seed, 0, 1000000,
+     "Seed of the Perlin noise: the same seed gives the same irregularity."},
+    {"noise_distortion", "Distortion", "noise", FieldType::Float, &P::noise_distortion, 0, 2,
+     "How far the noise displaces the texture coordinates of the fur function, in strand periods."},
+    {"noise_frequency_variation", "Frequency variation", "noise", FieldType::Float,
+     &P::noise_frequency_variation, 0, 0.9, "How much the noise varies the frequency across the surface (0.25: +-25%)."},
+    {"noise_size", "Texture size", "noise", FieldType::Int, &P::noise_size, 0, 2048,
+     "Side of the noise texture in texels; 0 chooses it from the frequency as the seed did "
+     "(larger for higher frequencies); 1..15 count as 16.", {}, false},
+    {"noise_in_shader", "Noise in shader", "noise", FieldType::Bool, &P::noise_in_shader, 0, 1,
+     "Compute Perlin noise per fragment instead of reading the precomputed texture (the seed's future work)."},
+
+    {"wind_strength", "Wind strength", "wind and gravity", FieldType::Float, &P::wind_strength, 0, 1,
+     "How far the wind bends the strands (1: the tips turn by up to 90 degrees). Strands bend, never stretch."},
+    {"wind_direction", "Wind direction", "wind and gravity", FieldType::Vec3, &P::wind_direction, -1, 1,
+     "Direction the wind blows towards, in world space."},
+    {"wind_speed", "Wind speed", "wind and gravity", FieldType::Float, &P::wind_speed, 0, 10,
+     "How fast the strands sway, in cycles per second."},
+    {"wind_turbulence", "Turbulence", "wind and gravity", FieldType::Float, &P::wind_turbulence, 0, 1,
+     "Gusts that vary over the surface and in time (0: the whole coat sways as one)."},
+    {"gravity", "Gravity", "wind and gravity", FieldType::Float, &P::gravity, 0, 1,
+     "Droop of the strands towards -y, growing towards the tips (the seed's future work)."},
+
+    {"silhouette", "Silhouette fix", "silhouette", FieldType::Enum, &P::silhouette, 0, 2,
+     "none; fins: strand-textured fins on the silhouette edges of any mesh; background_polygon: the seed's "
+     "camera-facing polygon behind the sphere (sphere only).",
+     {"none", "fins", "background_polygon"}, false},
+    {"fin_opacity", "Fin opacity", "silhouette", FieldType::Float, &P::fin_opacity, 0, 1,
+     "Opacity of the silhouette fins (or the background polygon)."},
+
+    {"blur", "Blur", "post", FieldType::Enum, &P::blur, 0, 2,
+     "none; full: the seed's Gaussian blur of the whole frame; edges: blur only along the contour.",
+     {"none", "full", "edges"}, false},
+    {"blur_radius", "Blur radius", "post", FieldType::Float, &P::blur_radius, 0.3, 8,
+     "Gaussian standard deviation of the blur, in pixels."},
 
     {"background", "Background", "scene", FieldType::Color, &P::background, 0, 1,
      "Clear colour behind the model.", {}, false},

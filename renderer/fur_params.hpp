@@ -20,6 +20,8 @@ namespace furlab {
 // spelling lives in the field's `options`.
 enum class Model : int { sphere = 0, teapot = 1 };
 enum class NormalTiltMode : int { analytic = 0, screen = 1 };
+enum class Silhouette : int { none = 0, fins = 1, background_polygon = 2 };
+enum class Blur : int { none = 0, full = 1, edges = 2 };
 
 struct FurParams {
     // shells
@@ -29,6 +31,7 @@ struct FurParams {
     float frequency = 250.0f;   // f in the seed's fur function
     float sharpness = 1.4f;     // the seed's smoothstep factor
     float density = 1.0f;       // 1 = the seed's coverage; lower = fewer, thinner strands
+    bool antialias = true;      // band-limit the fur function and smooth the contour
     // colour
     glm::vec3 root_color{0.36f, 0.27f, 0.20f};
     glm::vec3 tip_color{0.86f, 0.76f, 0.62f};
@@ -41,6 +44,24 @@ struct FurParams {
     float normal_tilt = 0.6f;   // strength of the strand normal tilt
     int normal_tilt_mode = static_cast<int>(NormalTiltMode::analytic);
     glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the light, world space
+    // noise
+    int noise_seed = 1;
+    float noise_distortion = 0.35f;          // texture-coordinate displacement, in strand periods
+    float noise_frequency_variation = 0.25f; // relative change of f across the surface
+    int noise_size = 0;                      // texture side in texels; 0 = from the frequency
+    bool noise_in_shader = false;            // evaluate Perlin noise per fragment instead
+    // wind and gravity
+    float wind_strength = 0.6f;              // bend of the strands at full gust, 0..1
+    glm::vec3 wind_direction{1.0f, 0.0f, 0.3f};
+    float wind_speed = 1.2f;                 // sway frequency, Hz
+    float wind_turbulence = 0.5f;            // gusts varying over the surface and in time
+    float gravity = 0.25f;                   // droop towards -y, growing towards the tips
+    // silhouette
+    int silhouette = static_cast<int>(Silhouette::fins);
+    float fin_opacity = 0.8f;
+    // post
+    int blur = static_cast<int>(Blur::edges);
+    float blur_radius = 1.5f;                // Gaussian sigma in pixels
     // scene
     glm::vec3 background{0.10f, 0.10f, 0.12f};
     int model = static_cast<int>(Model::sphere);

@@ -1,10 +1,14 @@
-// renderer.cpp: the shell passes (see header).
+// renderer.cpp: the passes of a frame (see header).
 #include "renderer/renderer.hpp"
+
+#include "renderer/coverage.hpp"
+#include "renderer/noise.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include <string>
+#include <cmath>
+#include <cstddef>
 
 namespace furlab {
 namespace {
@@ -12,26 +16,76 @@ namespace {
 // Triangles this far (cosine) past edge-on are still submitted for the shells: the
 // shell offset can turn a silhouette triangle towards the camera.
 constexpr float kFrontMargin = 0.3f;
+// Texture units.
+constexpr GLint kNoiseUnit = 1;
+// The contour filter of `antialias` when no blur is asked for: a Gaussian of this
+// sigma along the contour only (the shells' polygon edges alias there).
+constexpr float kContourSigma = 0.7f;
 
 }  // namespace
 
-std::unique_ptr<Renderer> Renderer::create(const std::filesystem::path& shader_dir,
+struct Renderer::Model {
+    explicit Model(const Mesh& mesh) : gpu(mesh), edges(gpu.mesh()) {
+        vao = gl::make_vertex_array();
+        vbo = gl::make_buffer();
+        glBindVertexArray(vao.get());
+        glBindBuffer(GL_ARRAY_BUFFER, vbo.get());
+        const auto stride = static_cast<GLsizei>(sizeof(FinVertex));
+        auto attr = [&](GLuint loc, GLint n, size_t offset) {
+            glEnableVertexAttribArray(loc);
+            glVertexAttribPointer(loc, n, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offset));
+        };
+        attr(0, 3, offsetof(FinVertex, vertex) + offsetof(Vertex, position));
+        attr(1, 3, offsetof(FinVertex, vertex) + offsetof(Vertex, normal));
+        attr(2, 4, offsetof(FinVertex, vertex) + offsetof(Vertex, tangent));
+        attr(3, 2, offsetof(FinVertex, vertex) + offsetof(Vertex, uv));
+        attr(4, 1, offsetof(FinVertex, height));
+        glBindVertexArray(0);
+    }
+    GpuMesh gpu;
+    SilhouetteEdges edges;
+    gl::VertexArray vao;  // fins
+    gl::Buffer vbo;
+    std::vector<FinVertex> fins;
+};
+
+Renderer::~Renderer() = default;
+
+std::unique_ptr<Renderer> Renderer::create(const std::filesystem::path& dir,
                                            std::vector<ShaderDiagnostic>& diagnostics) {
     std::unique_ptr<Renderer> r(new Renderer());
-    r->shell_ = ShaderProgram::from_files(shader_dir / "shell.vert", shader_dir / "shell.frag", diagnostics);
-    if (!r->shell_) return nullptr;
+    r->shader_dir_ = dir;
+    r->shell_ = ShaderProgram::from_files(dir / "shell.vert", dir / "shell.frag", diagnostics);
+    r->fin_ = ShaderProgram::from_files(dir / "fin.vert", dir / "fin.frag", diagnostics);
+    r->polygon_ = ShaderProgram::from_files(dir / "background_polygon.vert", dir / "background_polygon.frag",
+                                            diagnostics);
+    r->blur_ = ShaderProgram::from_files(dir / "post.vert", dir / "blur.frag", diagnostics);
+    if (!r->shell_ || !r->fin_ || !r->polygon_ || !r->blur_) return nullptr;
+
+    r->empty_vao_ = gl::make_vertex_array();
+    r->polygon_vao_ = gl::make_vertex_array();
+    r->polygon_vbo_ = gl::make_buffer();
+    glBindVertexArray(r->polygon_vao_.get());
+    glBindBuffer(GL_ARRAY_BUFFER, r->polygon_vbo_.get());
+    const float corners[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+    glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindVertexArray(0);
     return r;
 }
 
-GpuMesh& Renderer::mesh_for(const FurParams& params) {
+Renderer::Model& Renderer::model_for(const FurParams& params) {
     // Meshes are built on first use: a render of the sphere never pays for the teapot.
-    if (params.model == static_cast<int>(Model::teapot)) {
-        if (!teapot_) teapot_.emplace(make_teapot());
+    if (params.model == static_cast<int>(furlab::Model::teapot)) {
+        if (!teapot_) teapot_ = std::make_unique<Model>(make_teapot());
         return *teapot_;
     }
-    if (!sphere_) sphere_.emplace(make_sphere());
+    if (!sphere_) sphere_ = std::make_unique<Model>(make_sphere());
     return *sphere_;
 }
+
+GpuMesh& Renderer::mesh_for(const FurParams& params) { return model_for(params).gpu; }
 
 Camera Renderer::default_camera(const FurParams& params, float aspect) {
     const Mesh& m = mesh_for(params).mesh();
@@ -41,11 +95,33 @@ Camera Renderer::default_camera(const FurParams& params, float aspect) {
     return frame_points(tips, aspect);
 }
 
-void Renderer::upload_params(const ShaderProgram& prog, const FurParams& p) {
+void Renderer::update_noise(const FurParams& params) {
+    // The texture depends on its size and the seed only; the frequency enters through
+    // the size rule, so a frequency drag regenerates it only when the size changes.
+    int size = params.noise_size == 0 ? auto_noise_size(params.frequency) : std::max(16, params.noise_size);
+    if (noise_ && size == noise_size_ && params.noise_seed == noise_seed_) return;
+    NoiseImage img = make_noise(size, static_cast<uint32_t>(params.noise_seed));
+    if (!noise_) noise_ = gl::make_texture();
+    glActiveTexture(GL_TEXTURE0 + kNoiseUnit);
+    glBindTexture(GL_TEXTURE_2D, noise_.get());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB16F, img.size, img.size, 0, GL_RGB, GL_FLOAT, img.rgb.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glActiveTexture(GL_TEXTURE0);
+    noise_size_ = img.size;
+    noise_seed_ = params.noise_seed;
+}
+
+void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat4& view_proj, const glm::vec3& eye,
+                   const glm::mat4& model_matrix, double time) {
+    glUseProgram(prog.id());
     for (const FieldInfo& f : fields()) {
         if (!f.shades) continue;
         GLint loc = prog.uniform("u_" + std::string(f.key));
-        if (loc < 0) continue;  // declared but optimised out, or not used by this shader
+        if (loc < 0) continue;  // not used by this program
         switch (f.type) {
         case FieldType::Int:
         case FieldType::Enum: glUniform1i(loc, p.*std::get<int FurParams::*>(f.member)); break;
@@ -55,16 +131,20 @@ void Renderer::upload_params(const ShaderProgram& prog, const FurParams& p) {
         case FieldType::Vec3: glUniform3fv(loc, 1, glm::value_ptr(p.*std::get<glm::vec3 FurParams::*>(f.member))); break;
         }
     }
+    glUniformMatrix4fv(prog.uniform("u_model_matrix"), 1, GL_FALSE, glm::value_ptr(model_matrix));
+    glUniformMatrix4fv(prog.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
+    glUniform3fv(prog.uniform("u_eye_pos"), 1, glm::value_ptr(eye));
+    // Seconds wrap every hour: float time loses the wind's sub-frame precision past that.
+    glUniform1f(prog.uniform("u_time"), static_cast<float>(std::fmod(time, 3600.0)));
+    glUniform1i(prog.uniform("u_noise_texture"), kNoiseUnit);
+    glUniform1i(prog.uniform("u_noise_cells"), noise_cells(noise_size_ > 0 ? noise_size_ : 16));
+    glUniform1fv(prog.uniform("u_coverage_table"), 33, mean_coverage_table().data());
 }
 
 void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::mat4& view_proj, const glm::vec3& eye,
                            int first_layer, int layer_count, bool blend) {
-    glUseProgram(shell_.id());
-    upload_params(shell_, params);
-    glm::mat4 identity(1.0f);
-    glUniformMatrix4fv(shell_.uniform("u_model_matrix"), 1, GL_FALSE, glm::value_ptr(identity));
-    glUniformMatrix4fv(shell_.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
-    glUniform3fv(shell_.uniform("u_eye_pos"), 1, glm::value_ptr(eye));
+    update_noise(params);
+    use(shell_, params, view_proj, eye, glm::mat4(1.0f), 0.0);
     glUniform1i(shell_.uniform("u_pass"), first_layer == 0 ? 0 : 1);
     glUniform1i(shell_.uniform("u_first_layer"), first_layer);
     glDisable(GL_CULL_FACE);
@@ -76,11 +156,96 @@ void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::ma
     glBindVertexArray(0);
 }
 
-void Renderer::draw(const FurParams& params, const Camera& camera, double /*time*/, const RenderTarget& target,
+void Renderer::draw_fins(Model& m, const FurParams& params, const glm::vec3& eye_model) {
+    m.edges.build_fins(eye_model, m.fins);
+    if (m.fins.empty()) return;
+    glBindVertexArray(m.vao.get());
+    glBindBuffer(GL_ARRAY_BUFFER, m.vbo.get());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.fins.size() * sizeof(FinVertex)), m.fins.data(),
+                 GL_STREAM_DRAW);
+    glUniform1i(fin_.uniform("u_shells"), params.shells);
+    // Fins are seen from both sides.
+    glDisable(GL_CULL_FACE);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.fins.size()));
+    glEnable(GL_CULL_FACE);
+}
+
+void Renderer::draw_background_polygon(const FurParams& params, const Camera& camera, const glm::mat4& model_matrix,
+                                       const glm::mat4& view_proj) {
+    const glm::mat4 view = camera.view();
+    const glm::vec3 right(view[0][0], view[1][0], view[2][0]);
+    const glm::vec3 up(view[0][1], view[1][1], view[2][1]);
+    const glm::vec3 center = glm::vec3(model_matrix * glm::vec4(0, 0, 0, 1));
+    const float half = (1.0f + params.length) * 1.02f;  // the unit sphere plus its fur
+    glUniform3fv(polygon_.uniform("u_polygon_center"), 1, glm::value_ptr(center));
+    glUniform3fv(polygon_.uniform("u_polygon_right"), 1, glm::value_ptr(right * half));
+    glUniform3fv(polygon_.uniform("u_polygon_up"), 1, glm::value_ptr(up * half));
+    glUniform1f(polygon_.uniform("u_polygon_radius"), 1.0f);
+    // The model's turn about the view axis and about the vertical: the fringe's sine
+    // follows both, as the seed's two rotation variables did.
+    glm::vec3 model_x = glm::vec3(model_matrix[0]);
+    float phase = std::atan2(glm::dot(model_x, up), glm::dot(model_x, right)) + std::atan2(model_x.z, model_x.x);
+    glUniform1f(polygon_.uniform("u_polygon_phase"), phase);
+    glm::vec3 view_light = glm::mat3(view) * glm::normalize(params.light_dir);
+    glUniform3fv(polygon_.uniform("u_view_light"), 1, glm::value_ptr(view_light));
+    (void)view_proj;
+    glDisable(GL_CULL_FACE);
+    glBindVertexArray(polygon_vao_.get());
+    glDrawArrays(GL_TRIANGLES, 0, 6);
+    glEnable(GL_CULL_FACE);
+}
+
+void Renderer::post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out) {
+    std::string err;
+    if (half_blurred_.width() != out.width() || half_blurred_.height() != out.height())
+        half_blurred_.create(out.width(), out.height(), err);
+    const bool full = params.blur == static_cast<int>(Blur::full);
+    const float sigma = params.blur == static_cast<int>(Blur::none) ? kContourSigma : params.blur_radius;
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glUseProgram(blur_.id());
+    glUniform1f(blur_.uniform("u_blur_radius"), sigma);
+    glUniform1i(blur_.uniform("u_edges_only"), full ? 0 : 1);
+    glUniform1i(blur_.uniform("u_source"), 0);
+    glUniform1i(blur_.uniform("u_sharp"), 2);
+    glBindVertexArray(empty_vao_.get());
+    // Horizontal pass into the intermediate target.
+    half_blurred_.bind();
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, scene.color_texture());
+    glUniform2f(blur_.uniform("u_direction"), 1.0f / static_cast<float>(out.width()), 0.0f);
+    glUniform1i(blur_.uniform("u_final"), 0);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    // Vertical pass, mixed with the sharp frame by the mask, into the output.
+    out.bind();
+    glBindTexture(GL_TEXTURE_2D, half_blurred_.color_texture());
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, scene.color_texture());
+    glActiveTexture(GL_TEXTURE0);
+    glUniform2f(blur_.uniform("u_direction"), 0.0f, 1.0f / static_cast<float>(out.height()));
+    glUniform1i(blur_.uniform("u_final"), 1);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+}
+
+void Renderer::draw(const FurParams& params, const Camera& camera, double time, const RenderTarget& target,
                     const glm::mat4& model_matrix) {
-    GpuMesh& mesh = mesh_for(params);
-    target.bind();
-    glClearColor(params.background.r, params.background.g, params.background.b, 1.0f);
+    notes_.clear();
+    Model& model = model_for(params);
+    GpuMesh& mesh = model.gpu;
+    update_noise(params);
+
+    // With post-processing the scene goes to an offscreen target whose alpha keeps the
+    // model's coverage (cleared to 0) for the contour mask; without, straight to the
+    // target, kept opaque.
+    const bool post = params.blur != static_cast<int>(Blur::none) || params.antialias;
+    std::string err;
+    if (post && (scene_.width() != target.width() || scene_.height() != target.height()))
+        scene_.create(target.width(), target.height(), err);
+    const RenderTarget& scene = post ? scene_ : target;
+    scene.bind();
+    glClearColor(params.background.r, params.background.g, params.background.b, post ? 0.0f : 1.0f);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -88,12 +253,9 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double /*time
     const float aspect = static_cast<float>(target.width()) / static_cast<float>(target.height());
     const glm::mat4 view_proj = camera.projection(aspect) * camera.view();
     const glm::vec3 eye = camera.eye();
+    const glm::vec3 eye_model = glm::vec3(glm::inverse(model_matrix) * glm::vec4(eye, 1.0f));
 
-    glUseProgram(shell_.id());
-    upload_params(shell_, params);
-    glUniformMatrix4fv(shell_.uniform("u_model_matrix"), 1, GL_FALSE, glm::value_ptr(model_matrix));
-    glUniformMatrix4fv(shell_.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
-    glUniform3fv(shell_.uniform("u_eye_pos"), 1, glm::value_ptr(eye));
+    use(shell_, params, view_proj, eye, model_matrix, time);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glEnable(GL_CULL_FACE);
@@ -113,23 +275,45 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double /*time
     // On a GPU it only starts the work a little earlier.
     glFlush();
 
-    // 2. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
+    glEnable(GL_BLEND);
+    // Colour blends over; alpha accumulates coverage (1 - product of transparencies).
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+
+    Silhouette silhouette = static_cast<Silhouette>(params.silhouette);
+    if (silhouette == Silhouette::background_polygon && params.model != static_cast<int>(furlab::Model::sphere)) {
+        notes_.push_back("silhouette=background_polygon works on the sphere only (as in the report); "
+                         "drawing fins for the " + format_value(*find_field("model"), params));
+        silhouette = Silhouette::fins;
+    }
+    // 2. The seed's background polygon, behind the shells.
+    if (silhouette == Silhouette::background_polygon) {
+        use(polygon_, params, view_proj, eye, model_matrix, time);
+        draw_background_polygon(params, camera, model_matrix, view_proj);
+        glUseProgram(shell_.id());
+    }
+
+    // 3. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
     //    first (GL keeps instance order, so blending composites outwards correctly).
     if (params.shells > 0) {
-        glm::vec3 eye_model = glm::vec3(glm::inverse(model_matrix) * glm::vec4(eye, 1.0f));
         mesh.bind_front();
         GLsizei count = mesh.select_front(eye_model, kFrontMargin);
-        glEnable(GL_BLEND);
-        // Colour blends over; alpha accumulates coverage so the target stays opaque.
-        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-        glDepthMask(GL_FALSE);
         glUniform1i(shell_.uniform("u_pass"), 1);
         glUniform1i(shell_.uniform("u_first_layer"), 1);
         glDrawElementsInstanced(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr, params.shells);
-        glDepthMask(GL_TRUE);
     }
-    glBindVertexArray(0);
+
+    // 4. Fins on the silhouette edges, over the shells' ragged contour.
+    if (silhouette == Silhouette::fins) {
+        use(fin_, params, view_proj, eye, model_matrix, time);
+        draw_fins(model, params, eye_model);
+    }
+    glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+    glBindVertexArray(0);
+
+    // 5. Post.
+    if (post) post_process(params, scene, target);
 }
 
 }  // namespace furlab

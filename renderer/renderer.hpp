@@ -1,8 +1,13 @@
-// renderer.hpp: draws one frame of shell fur into a RenderTarget: the opaque base
-// surface (writes depth), then the shells 1..N in one instanced draw (blended,
-// depth-tested, no depth writes, back faces culled). Every shading field of the table
-// is uploaded as u_<key> by a loop over the table, so a new parameter needs no code
-// here. Knows GL only: no window, no UI, no JSON.
+// renderer.hpp: draws one frame of shell fur into a RenderTarget:
+//   1. the opaque base surface (writes depth),
+//   2. the seed's background polygon (sphere only) when that silhouette mode is on,
+//   3. the shells 1..N in one instanced draw (blended, depth-tested, no depth
+//      writes, back faces culled), bent by wind and gravity,
+//   4. fins on the mesh's silhouette edges,
+//   5. post: the Gaussian blur of the whole frame or of its contour only, and the
+//      contour filter of `antialias`.
+// Every shading field of the table is uploaded as u_<key> by a loop over the table,
+// so a new parameter needs no code here. Knows GL only: no window, no UI, no JSON.
 #pragma once
 
 #include "renderer/camera.hpp"
@@ -10,45 +15,71 @@
 #include "renderer/gpu_mesh.hpp"
 #include "renderer/render_target.hpp"
 #include "renderer/shader_program.hpp"
+#include "renderer/silhouette_edges.hpp"
 
 #include <glm/mat4x4.hpp>
 
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace furlab {
 
 class Renderer {
 public:
-    // Loads shell.vert/shell.frag from `shader_dir`. nullptr on failure, with the
-    // file:line diagnostics in `diagnostics`.
+    // Loads every program from `shader_dir`. nullptr on failure, with the file:line
+    // diagnostics in `diagnostics`.
     static std::unique_ptr<Renderer> create(const std::filesystem::path& shader_dir,
                                             std::vector<ShaderDiagnostic>& diagnostics);
+    ~Renderer();
 
     // The camera that frames `model` with its fur at `aspect`.
     Camera default_camera(const FurParams& params, float aspect);
 
-    // One frame. `model_matrix` turns the model (the editor's Shift-drag).
+    // One frame at `time` seconds (the wind's clock). `model_matrix` turns the model
+    // (a rotation: the editor's Shift-drag).
     void draw(const FurParams& params, const Camera& camera, double time, const RenderTarget& target,
               const glm::mat4& model_matrix = glm::mat4(1.0f));
 
-    // Draws `layer_count` shells starting at `first_layer` of an arbitrary mesh with
-    // the given matrices, blending off, into the bound framebuffer: what the GL tests
-    // use to compare the shader's fur function with the CPU reference.
+    // Draws `layer_count` shells from `first_layer` of an arbitrary mesh with the given
+    // matrices, blending off, into the bound framebuffer: what the GL tests use to
+    // compare the shader's fur function with the CPU reference.
     void draw_layers(GpuMesh& mesh, const FurParams& params, const glm::mat4& view_proj, const glm::vec3& eye,
                      int first_layer, int layer_count, bool blend);
 
+    // Things the last draw() could not do as asked (e.g. the background polygon on a
+    // model other than the sphere), one line each, for the caller to show.
+    const std::vector<std::string>& notes() const { return notes_; }
+
     GpuMesh& mesh_for(const FurParams& params);
-    const ShaderProgram& shell_program() const { return shell_; }
+    const std::filesystem::path& shader_dir() const { return shader_dir_; }
+
+    // Side of the noise texture in use (after the auto rule), for tests and stats.
+    int noise_texture_size() const { return noise_size_; }
 
 private:
+    struct Model;
     Renderer() = default;
-    void upload_params(const ShaderProgram& prog, const FurParams& params);
+    Model& model_for(const FurParams& params);
+    void use(const ShaderProgram& prog, const FurParams& params, const glm::mat4& view_proj,
+             const glm::vec3& eye, const glm::mat4& model_matrix, double time);
+    void update_noise(const FurParams& params);
+    void draw_fins(Model& m, const FurParams& params, const glm::vec3& eye_model);
+    void draw_background_polygon(const FurParams& params, const Camera& camera, const glm::mat4& model_matrix,
+                                 const glm::mat4& view_proj);
+    void post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out);
 
-    ShaderProgram shell_;
-    std::optional<GpuMesh> sphere_, teapot_;
+    std::filesystem::path shader_dir_;
+    ShaderProgram shell_, fin_, polygon_, blur_;
+    std::unique_ptr<Model> sphere_, teapot_;
+    gl::Texture noise_;
+    int noise_size_ = 0, noise_seed_ = -1;
+    gl::VertexArray empty_vao_, polygon_vao_;
+    gl::Buffer polygon_vbo_;
+    RenderTarget scene_, half_blurred_;
+    std::vector<std::string> notes_;
 };
 
 }  // namespace furlab

@@ -1,7 +1,7 @@
 // shader_program.cpp: GL shader compile/link and info-log parsing (see header).
 #include "renderer/shader_program.hpp"
 
-#include "renderer/shader_files.hpp"
+#include "renderer/shader_source.hpp"
 
 #include <cctype>
 #include <cstdlib>
@@ -21,15 +21,15 @@ std::string info_log(GLuint obj, bool is_program) {
     return log;
 }
 
-gl::Shader compile(GLenum stage, const std::string& src, const std::string& name,
-                   std::vector<ShaderDiagnostic>& diags) {
+gl::Shader compile(GLenum stage, const ShaderSource& src, std::vector<ShaderDiagnostic>& diags) {
+    const std::string& name = src.files.front();
     gl::Shader sh(glCreateShader(stage));
-    const char* text = src.c_str();
+    const char* text = src.text.c_str();
     glShaderSource(sh.get(), 1, &text, nullptr);
     glCompileShader(sh.get());
     GLint ok = GL_FALSE;
     glGetShaderiv(sh.get(), GL_COMPILE_STATUS, &ok);
-    std::vector<ShaderDiagnostic> found = parse_info_log(info_log(sh.get(), false), name);
+    std::vector<ShaderDiagnostic> found = parse_info_log(info_log(sh.get(), false), src.files);
     if (!ok) {
         bool any_error = false;
         for (const auto& d : found) any_error |= d.severity == "error";
@@ -49,7 +49,9 @@ std::string ShaderDiagnostic::to_string() const {
     return s + ": " + severity + ": " + message;
 }
 
-std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const std::string& file) {
+std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const std::vector<std::string>& files) {
+    const std::string unknown = "?";
+    const std::string& file = files.empty() ? unknown : files.front();
     std::vector<ShaderDiagnostic> out;
     size_t pos = 0;
     while (pos < log.size()) {
@@ -65,6 +67,8 @@ std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const std::st
         size_t i = 0;
         while (i < ln.size() && std::isdigit(static_cast<unsigned char>(ln[i]))) ++i;
         if (i > 0 && i < ln.size() && (ln[i] == ':' || ln[i] == '(')) {
+            size_t source = static_cast<size_t>(std::atoi(std::string(ln.substr(0, i)).c_str()));
+            if (source < files.size()) d.file = files[source];
             size_t j = i + 1, k = j;
             while (k < ln.size() && std::isdigit(static_cast<unsigned char>(ln[k]))) ++k;
             if (k > j) {
@@ -100,16 +104,33 @@ GLint ShaderProgram::uniform(std::string_view name) const {
     return loc;
 }
 
-ShaderProgram ShaderProgram::from_sources(const std::string& vert_src, const std::string& vert_name,
-                                          const std::string& frag_src, const std::string& frag_name,
-                                          std::vector<ShaderDiagnostic>& diags) {
+ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vert, const std::filesystem::path& frag,
+                                        std::vector<ShaderDiagnostic>& diags,
+                                        const std::vector<std::string>& feedback) {
     ShaderProgram result;
-    gl::Shader vs = compile(GL_VERTEX_SHADER, vert_src, vert_name, diags);
-    gl::Shader fs = compile(GL_FRAGMENT_SHADER, frag_src, frag_name, diags);
+    std::string err;
+    auto vs_src = load_shader_source(vert, err);
+    if (!vs_src) {
+        diags.push_back({vert.string(), 0, "error", err});
+        return result;
+    }
+    auto fs_src = load_shader_source(frag, err);
+    if (!fs_src) {
+        diags.push_back({frag.string(), 0, "error", err});
+        return result;
+    }
+    gl::Shader vs = compile(GL_VERTEX_SHADER, *vs_src, diags);
+    gl::Shader fs = compile(GL_FRAGMENT_SHADER, *fs_src, diags);
     if (!vs || !fs) return result;
     gl::Program prog(glCreateProgram());
     glAttachShader(prog.get(), vs.get());
     glAttachShader(prog.get(), fs.get());
+    if (!feedback.empty()) {
+        std::vector<const char*> names;
+        for (const std::string& n : feedback) names.push_back(n.c_str());
+        glTransformFeedbackVaryings(prog.get(), static_cast<GLsizei>(names.size()), names.data(),
+                                    GL_INTERLEAVED_ATTRIBS);
+    }
     glLinkProgram(prog.get());
     GLint ok = GL_FALSE;
     glGetProgramiv(prog.get(), GL_LINK_STATUS, &ok);
@@ -118,27 +139,11 @@ ShaderProgram ShaderProgram::from_sources(const std::string& vert_src, const std
     glDetachShader(prog.get(), fs.get());
     if (!ok) {
         std::string log = info_log(prog.get(), true);
-        diags.push_back({vert_name + " + " + frag_name, 0, "error", "link failed: " + log});
+        diags.push_back({vert.string() + " + " + frag.string(), 0, "error", "link failed: " + log});
         return result;
     }
     result.program_ = std::move(prog);
     return result;
-}
-
-ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vert, const std::filesystem::path& frag,
-                                        std::vector<ShaderDiagnostic>& diags) {
-    std::string err;
-    auto vs = read_text_file(vert, err);
-    if (!vs) {
-        diags.push_back({vert.string(), 0, "error", err});
-        return {};
-    }
-    auto fs = read_text_file(frag, err);
-    if (!fs) {
-        diags.push_back({frag.string(), 0, "error", err});
-        return {};
-    }
-    return from_sources(*vs, vert.string(), *fs, frag.string(), diags);
 }
 
 }  // namespace furlab

@@ -29,14 +29,13 @@ public:
     // Uniform location by name, cached; -1 when the program has no such active uniform.
     GLint uniform(std::string_view name) const;
 
-    // Builds from a vertex and a fragment shader file. On failure the returned
-    // program is empty and `diagnostics` holds at least one error.
+    // Builds from a vertex and a fragment shader file (with their #includes). On
+    // failure the returned program is empty and `diagnostics` holds at least one
+    // error. `feedback` names vertex outputs to capture with transform feedback
+    // (the tests read shell positions back this way).
     static ShaderProgram from_files(const std::filesystem::path& vert, const std::filesystem::path& frag,
-                                    std::vector<ShaderDiagnostic>& diagnostics);
-    // Same, from sources already in memory; `vert_name`/`frag_name` label diagnostics.
-    static ShaderProgram from_sources(const std::string& vert_src, const std::string& vert_name,
-                                      const std::string& frag_src, const std::string& frag_name,
-                                      std::vector<ShaderDiagnostic>& diagnostics);
+                                    std::vector<ShaderDiagnostic>& diagnostics,
+                                    const std::vector<std::string>& feedback = {});
 
 private:
     gl::Program program_;
@@ -44,7 +43,9 @@ private:
 };
 
 // Parses a GL info log (Mesa "0:12(5): error: ..." or NVIDIA "0(12) : error C0000: ...")
-// into diagnostics against `file`. Lines it cannot parse are kept whole, line 0.
-std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const std::string& file);
+// into diagnostics; the leading number is the source string, `files[number]` the file
+// it came from (see shader_source.hpp). Lines it cannot parse are kept whole, line 0,
+// against files[0].
+std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const std::vector<std::string>& files);
 
 }  // namespace furlab

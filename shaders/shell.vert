@@ -1,14 +1,11 @@
 #version 330 core
-// shell.vert: places one vertex of the base surface (pass 0) or of shell layer
-// `u_first_layer + gl_InstanceID` (pass 1). A shell is the surface pushed out along
-// its normal by length * layer / shells. The layer goes to the fragment shader as a
-// flat varying rather than a uniform: all shells are one instanced draw.
-//
-// Lighting is prepared here as dot products of the light and half vectors with the
-// surface frame (normal, tangent, binormal). The fragment shader tilts the normal
-// within that frame per pixel, so per-pixel lighting needs only those six numbers:
-// dot(frame, L) is linear, so interpolating it is exact for a directional light, and
-// it replaces three vec3 normalisations per fragment (the main cost on llvmpipe).
+// shell.vert: one vertex of the base surface (pass 0) or of shell layer
+// `u_first_layer + gl_InstanceID` (pass 1). A shell vertex sits at height
+// layer/shells along its strand, which the wind and gravity bend (wind.glsl). The
+// layer goes to the fragment shader as a flat varying: all shells are one instanced
+// draw. Lighting is prepared as frame dot products (lighting.glsl).
+
+#include "wind.glsl"
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -31,20 +28,26 @@ flat out float v_layer;
 
 void main() {
     float layer = u_pass == 0 ? 0.0 : float(u_first_layer + gl_InstanceID);
-    float height = u_length * layer / float(max(u_shells, 1));
-    vec3 p = a_position + a_normal * height;
+    float h = layer / float(max(u_shells, 1));
 
     mat3 rot = mat3(u_model_matrix);  // rotations only: no inverse-transpose needed
-    vec4 world = u_model_matrix * vec4(p, 1.0);
+    vec3 root = (u_model_matrix * vec4(a_position, 1.0)).xyz;
     vec3 n = normalize(rot * a_normal);
     vec3 t = normalize(rot * a_tangent.xyz);
-    vec3 b = a_tangent.w * cross(n, t);  // along +t
+
+    vec3 bend_dir, dir;
+    float angle;
+    fur_bend(root, n, t, bend_dir, angle);
+    vec3 world = root + fur_arc(n, bend_dir, angle, h, u_length, dir);
+    // Shade with the frame turned with the strand.
+    t = normalize(t - dir * dot(t, dir));
+    vec3 b = a_tangent.w * cross(dir, t);  // along +t
 
     vec3 l = normalize(u_light_dir);
-    vec3 h = normalize(l + normalize(u_eye_pos - world.xyz));
-    v_light = vec3(dot(n, l), dot(t, l), dot(b, l));
-    v_half = vec3(dot(n, h), dot(t, h), dot(b, h));
+    vec3 hv = normalize(l + normalize(u_eye_pos - world));
+    v_light = vec3(dot(dir, l), dot(t, l), dot(b, l));
+    v_half = vec3(dot(dir, hv), dot(t, hv), dot(b, hv));
     v_uv = a_uv;
     v_layer = layer;
-    gl_Position = u_view_proj * world;
+    gl_Position = u_view_proj * vec4(world, 1.0);
 }

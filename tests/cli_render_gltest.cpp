@@ -66,8 +66,8 @@ TEST(CliRender, UnwritablePathIsBadInputNamingIt) {
 
 TEST(CliRender, BrokenShaderFolderReportsFileAndLine) {
     fs::path dir = tmp("shaders");
-    fs::create_directories(dir);
-    fs::copy_file(fs::path(FURLAB_TEST_SHADER_DIR) / "shell.vert", dir / "shell.vert");
+    fs::remove_all(dir);
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir);
     std::ofstream(dir / "shell.frag") << "#version 330 core\nout vec4 c;\nvoid main() {\n  c = vec4(oops);\n}\n";
     test::CliRun r = test::run_cli({"render", "--shaders", dir.string(), "--out", tmp("never.png").string()});
     EXPECT_EQ(r.rc, 1);

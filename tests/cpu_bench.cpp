@@ -1,8 +1,10 @@
 // cpu_bench.cpp: Google Benchmark for furlab's CPU work: building the meshes (done
 // when the model changes) and choosing the shells' front-facing triangles (done every
-// frame). Run: build/tests/furlab_cpu_bench. Speed is measured here, never asserted.
+// frame) and the noise texture (done when frequency or size change).
+// Run: build/tests/furlab_cpu_bench. Speed is measured here, never asserted.
 #include "renderer/front_faces.hpp"
 #include "renderer/mesh.hpp"
+#include "renderer/noise.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -33,5 +35,14 @@ static void BM_SelectFrontFaces(benchmark::State& state) {
     state.SetLabel(m.name);
 }
 BENCHMARK(BM_SelectFrontFaces)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// Regenerated whenever the artist changes the frequency: the budget is 5 ms
+// for 512x512, so a drag never stalls the editor.
+static void BM_MakeNoise(benchmark::State& state) {
+    const int size = static_cast<int>(state.range(0));
+    uint32_t seed = 1;
+    for (auto _ : state) benchmark::DoNotOptimize(make_noise(size, seed++));
+}
+BENCHMARK(BM_MakeNoise)->Arg(256)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

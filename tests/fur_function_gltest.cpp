@@ -36,6 +36,19 @@ struct AlphaError {
     int mean_alpha_255 = 0;
 };
 
+// The seed's function alone: no noise, no band-limiting, no bending (the quad must
+// stay where its texture coordinates say).
+FurParams seed_only() {
+    FurParams p;
+    p.wind_strength = 0.0f;
+    p.gravity = 0.0f;
+    p.length = 0.0f;
+    p.noise_distortion = 0.0f;
+    p.noise_frequency_variation = 0.0f;
+    p.antialias = false;
+    return p;
+}
+
 AlphaError compare(const FurParams& params, int layer, float s0, float t0, float span) {
     RenderTarget target;
     std::string err;
@@ -69,7 +82,7 @@ AlphaError compare(const FurParams& params, int layer, float s0, float t0, float
 }  // namespace
 
 TEST(FurFunction, MatchesCpuReferenceOverSweep) {
-    FurParams p;
+    FurParams p = seed_only();
     p.shells = 30;
     for (float f : {10.0f, 40.0f, 250.0f, 1000.0f})
         for (float sharpness : {1.05f, 1.4f, 2.5f})
@@ -85,7 +98,7 @@ TEST(FurFunction, MatchesCpuReferenceOverSweep) {
 }
 
 TEST(FurFunction, DensityMatchesReferenceAndThinsStrands) {
-    FurParams p;
+    FurParams p = seed_only();
     p.frequency = 100.0f;
     int previous = 256;
     for (float density : {1.0f, 0.7f, 0.4f, 0.1f}) {
@@ -100,7 +113,7 @@ TEST(FurFunction, DensityMatchesReferenceAndThinsStrands) {
 TEST(FurFunction, FirstShellIsFullyCoveredAtSeedDensity) {
     // threshold 0 at layer 1: smoothstep(0, 0, x) is undefined in GLSL; the shader must
     // give 1 everywhere, as the seed's image shows a closed base layer.
-    FurParams p;
+    FurParams p = seed_only();
     AlphaError e = compare(p, 1, 0.1f, 0.2f, 0.05f);
     EXPECT_EQ(e.mean_alpha_255, 255);
 }

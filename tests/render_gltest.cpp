@@ -72,6 +72,8 @@ TEST(Render, SphereIsCoveredWithStrands) {
     FurParams bald = p;
     bald.shells = 1;
     bald.normal_tilt = 0;
+    bald.silhouette = static_cast<int>(Silhouette::none);
+    bald.blur = static_cast<int>(Blur::none);
     Stats smooth = stats(render(bald, 640, 480), bald);
     EXPECT_GT(s.detail, 4.0);
     EXPECT_GT(s.detail, 3.0 * smooth.detail) << "fur " << s.detail << " vs smooth " << smooth.detail;
@@ -123,8 +125,13 @@ TEST(Render, AnalyticTiltLookIsIndependentOfResolution) {
                 }
         return stats(small, p).mean_luma;
     };
+    // Only the tilt may differ: no band-limiting (it adapts to the pixel size by
+    // design), no post, no fins.
     FurParams p;
     p.normal_tilt = 1.5f;
+    p.antialias = false;
+    p.blur = static_cast<int>(Blur::none);
+    p.silhouette = static_cast<int>(Silhouette::none);
     double a1 = mean_luma_at(p, 1), a3 = mean_luma_at(p, 3);
     p.normal_tilt_mode = static_cast<int>(NormalTiltMode::screen);
     double s1 = mean_luma_at(p, 1), s3 = mean_luma_at(p, 3);

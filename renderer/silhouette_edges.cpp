@@ -1,0 +1,62 @@
+// silhouette_edges.cpp: edge adjacency and per-frame fin generation (see header).
+#include "renderer/silhouette_edges.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <map>
+#include <tuple>
+#include <unordered_map>
+
+namespace furlab {
+
+SilhouetteEdges::SilhouetteEdges(const Mesh& mesh) : mesh_(mesh) {
+    // Weld: vertices at one position (to 1e-5) share an id.
+    std::map<std::tuple<long, long, long>, uint32_t> ids;
+    std::vector<uint32_t> weld(mesh.vertices.size());
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        glm::vec3 p = mesh.vertices[i].position * 1e5f;
+        auto key = std::make_tuple(std::lround(p.x), std::lround(p.y), std::lround(p.z));
+        weld[i] = ids.emplace(key, static_cast<uint32_t>(ids.size())).first->second;
+    }
+    std::unordered_map<uint64_t, size_t> edge_of;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+        const glm::vec3& p0 = mesh.vertices[mesh.indices[3 * t]].position;
+        const glm::vec3& p1 = mesh.vertices[mesh.indices[3 * t + 1]].position;
+        const glm::vec3& p2 = mesh.vertices[mesh.indices[3 * t + 2]].position;
+        glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
+        float len = glm::length(n);
+        face_normal_.push_back(len > 0 ? n / len : glm::vec3(0));
+        face_center_.push_back((p0 + p1 + p2) / 3.0f);
+        for (int k = 0; k < 3; ++k) {
+            uint32_t a = mesh.indices[3 * t + k], b = mesh.indices[3 * t + (k + 1) % 3];
+            uint32_t wa = weld[a], wb = weld[b];
+            if (wa == wb) continue;
+            uint64_t key = wa < wb ? (uint64_t{wa} << 32 | wb) : (uint64_t{wb} << 32 | wa);
+            auto [it, inserted] = edge_of.emplace(key, edges_.size());
+            if (inserted) edges_.push_back({a, b, static_cast<int32_t>(t), -1});
+            else if (edges_[it->second].face1 < 0) edges_[it->second].face1 = static_cast<int32_t>(t);
+        }
+    }
+}
+
+size_t SilhouetteEdges::build_fins(const glm::vec3& eye, std::vector<FinVertex>& out) const {
+    out.clear();
+    auto faces_eye = [&](int32_t f) {
+        return glm::dot(face_normal_[static_cast<size_t>(f)], eye - face_center_[static_cast<size_t>(f)]) > 0.0f;
+    };
+    size_t used = 0;
+    for (const Edge& e : edges_) {
+        bool f0 = faces_eye(e.face0);
+        bool silhouette = e.face1 < 0 ? f0 : f0 != faces_eye(e.face1);
+        if (!silhouette) continue;
+        ++used;
+        const Vertex& a = mesh_.vertices[e.a];
+        const Vertex& b = mesh_.vertices[e.b];
+        FinVertex ra{a, 0.0f}, rb{b, 0.0f}, ta{a, 1.0f}, tb{b, 1.0f};
+        out.insert(out.end(), {ra, rb, tb, ra, tb, ta});
+    }
+    return used;
+}
+
+}  // namespace furlab

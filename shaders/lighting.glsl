@@ -1,0 +1,34 @@
+// lighting.glsl: the seed's per-pixel ambient + diffuse + Blinn-Phong specular,
+// attenuated towards the inner shells. The vertex stage passes the light and half
+// vectors as dot products with the surface frame (normal, tangent, binormal); the
+// fragment stage tilts the normal within that frame per pixel, so it needs no vector
+// normalisation (dot(frame, L) is linear, so interpolating it is exact for a
+// directional light).
+
+uniform vec3 u_root_color;
+uniform vec3 u_tip_color;
+uniform float u_ambient;
+uniform float u_diffuse;
+uniform float u_specular;
+uniform float u_shininess;
+uniform float u_inner_shadow;
+uniform float u_normal_tilt;
+uniform int u_normal_tilt_mode;   // 0: analytic, 1: screen-space (seed)
+
+// `h`: height in the coat (0 root, 1 tip); `lean`: normal tilt along (T, B);
+// `frame_light`/`frame_half`: (N.L, T.L, B.L) and (N.H, T.H, B.H).
+vec3 fur_shade(float h, vec2 lean, vec3 frame_light, vec3 frame_half) {
+    // Tilted normal n' = N - k (lean.x T + lean.y B), |n'|^2 = 1 + k^2 |lean|^2.
+    vec2 k_lean = u_normal_tilt * lean;
+    float inv_len = inversesqrt(1.0 + dot(k_lean, k_lean));
+    float n_dot_l = (frame_light.x - dot(k_lean, frame_light.yz)) * inv_len;
+    float n_dot_h = (frame_half.x - dot(k_lean, frame_half.yz)) * inv_len;
+
+    vec3 base_color = mix(u_root_color, u_tip_color, h);
+    float attenuation = mix(1.0 - u_inner_shadow, 1.0, h);
+    float diffuse = max(n_dot_l, 0.0);
+    // No highlight on the side of the surface turned away from the light.
+    float lit_side = step(0.0, frame_light.x);
+    float specular = lit_side * pow(max(n_dot_h, 0.0), u_shininess);
+    return attenuation * (base_color * (u_ambient + u_diffuse * diffuse) + u_specular * specular * vec3(1.0));
+}

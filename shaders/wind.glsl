@@ -1,0 +1,48 @@
+// wind.glsl: bends a strand with the wind and gravity without stretching it (seed:
+// "Vindfunktionen"; gravity is its future work). A strand of length L leaves the
+// surface along the normal n and curves with constant curvature towards `bend_dir`,
+// turning by `angle` over its length: a circular arc, so the point at height h lies
+// at arc length h*L from the root, and consecutive shells stay L/N apart.
+
+uniform float u_time;
+uniform float u_wind_strength;
+uniform vec3 u_wind_direction;
+uniform float u_wind_speed;
+uniform float u_wind_turbulence;
+uniform float u_gravity;
+
+const float kHalfPi = 1.57079633;
+
+// The bend of the strand rooted at `root` (world space) with normal `n`: a unit
+// direction perpendicular to n, and the total turn angle at the tip.
+void fur_bend(vec3 root, vec3 n, vec3 fallback_dir, out vec3 bend_dir, out float angle) {
+    float t = u_time * u_wind_speed * 6.2831853;
+    // The coat sways as a whole ...
+    float sway = 0.7 + 0.3 * sin(t + dot(root, vec3(0.9, 0.4, 0.7)));
+    // ... and gusts move across it: travelling waves that vary over the surface.
+    float gust = sin(dot(root, vec3(3.1, 1.7, 2.3)) + 1.9 * t) * sin(dot(root, vec3(-1.3, 2.9, 0.7)) + 1.3 * t + 1.0);
+    vec3 wind_dir = length(u_wind_direction) > 0.0 ? normalize(u_wind_direction) : vec3(0.0);
+    vec3 force = wind_dir * u_wind_strength * sway * (1.0 + u_wind_turbulence * gust) +
+                 vec3(0.0, -1.0, 0.0) * u_gravity;
+    vec3 across = force - n * dot(force, n);  // only the part across the strand bends it
+    float m = length(across);
+    bend_dir = m > 1e-6 ? across / m : fallback_dir;
+    angle = kHalfPi * min(m, 1.0);
+}
+
+// Offset from the root of the point at height fraction h (0..1) of a strand of
+// length `len`, and the strand's direction there.
+vec3 fur_arc(vec3 n, vec3 bend_dir, float angle, float h, float len, out vec3 direction) {
+    float a = angle * h;
+    direction = cos(a) * n + sin(a) * bend_dir;
+    // sin(a)/angle and (1 - cos(a))/angle, with their limits for a straight strand.
+    float along, across;
+    if (angle < 1e-3) {
+        along = h;
+        across = 0.5 * angle * h * h;
+    } else {
+        along = sin(a) / angle;
+        across = (1.0 - cos(a)) / angle;
+    }
+    return len * (along * n + across * bend_dir);
+}
