@@ -3,6 +3,7 @@
 #include "renderer/fur_params.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 
 namespace furlab {
@@ -25,7 +26,7 @@ const std::vector<FieldInfo> kFields = {
      "How much of each shell is strand: 1 is the seed's coverage, lower gives sparser, thinner strands."},
     {"antialias", "Anti-aliasing", "strands", FieldType::Bool, &P::antialias, 0, 1,
      "Band-limit the fur function by each pixel's footprint (sub-pixel strands fade to their mean "
-     "coverage) and smooth the contour."},
+     "coverage) and smooth the contour.", {}, false, true},
 
     {"root_color", "Root colour", "colour", FieldType::Color, &P::root_color, 0, 1,
      "Colour at the base of the strands."},
@@ -60,7 +61,8 @@ const std::vector<FieldInfo> kFields = {
      "Side of the noise texture in texels; 0 chooses it from the frequency as the seed did "
      "(larger for higher frequencies); 1..15 count as 16.", {}, false},
     {"noise_in_shader", "Noise in shader", "noise", FieldType::Bool, &P::noise_in_shader, 0, 1,
-     "Compute Perlin noise per fragment instead of reading the precomputed texture (the seed's future work)."},
+     "Compute Perlin noise per fragment instead of reading the precomputed texture (the seed's future work).",
+     {}, false, true},
 
     {"wind_strength", "Wind strength", "wind and gravity", FieldType::Float, &P::wind_strength, 0, 1,
      "How far the wind bends the strands (1: the tips turn by up to 90 degrees). Strands bend, never stretch."},
@@ -163,6 +165,27 @@ std::string_view nearest_key(std::string_view unknown) {
     // Beyond about half the word, a suggestion is noise rather than help.
     if (best_d > std::max<size_t>(2, unknown.size() / 2)) return {};
     return best;
+}
+
+std::string variant_defines(const FurParams& p) {
+    std::string out;
+    for (const FieldInfo& f : kFields) {
+        if (!f.variant) continue;
+        std::string name(f.key);
+        for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        out += "#define FURLAB_" + name + ((p.*std::get<bool P::*>(f.member)) ? " 1\n" : " 0\n");
+    }
+    return out;
+}
+
+unsigned variant_key(const FurParams& p) {
+    unsigned key = 0, bit = 1;
+    for (const FieldInfo& f : kFields) {
+        if (!f.variant) continue;
+        if (p.*std::get<bool P::*>(f.member)) key |= bit;
+        bit <<= 1;
+    }
+    return key;
 }
 
 const char* field_type_name(FieldType type) {

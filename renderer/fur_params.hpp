@@ -85,7 +85,16 @@ struct FieldInfo {
     std::string_view description;
     std::vector<std::string_view> options = {};  // Enum spellings, index = stored value
     bool shades = true;          // uploaded to the shaders as u_<key>
+    // A switch that selects a shader variant instead: compiled in as
+    // `#define FURLAB_<KEY> 0|1`, so a disabled feature costs nothing per fragment
+    // (a software rasteriser pays for both sides of a branch it cannot skip).
+    bool variant = false;
 };
+
+// The `#define` lines of the variant switches for `p`, and a key that tells variants
+// apart (one bit per switch, in table order).
+std::string variant_defines(const FurParams& p);
+unsigned variant_key(const FurParams& p);
 
 // The table, in display (and preset) order.
 std::span<const FieldInfo> fields();

@@ -55,12 +55,12 @@ std::unique_ptr<Renderer> Renderer::create(const std::filesystem::path& dir,
                                            std::vector<ShaderDiagnostic>& diagnostics) {
     std::unique_ptr<Renderer> r(new Renderer());
     r->shader_dir_ = dir;
-    r->shell_ = ShaderProgram::from_files(dir / "shell.vert", dir / "shell.frag", diagnostics);
-    r->fin_ = ShaderProgram::from_files(dir / "fin.vert", dir / "fin.frag", diagnostics);
+    // Build the default variant now, so a broken shader is reported at once.
+    bool ok = r->programs_for(FurParams{}, diagnostics) != nullptr;
     r->polygon_ = ShaderProgram::from_files(dir / "background_polygon.vert", dir / "background_polygon.frag",
                                             diagnostics);
     r->blur_ = ShaderProgram::from_files(dir / "post.vert", dir / "blur.frag", diagnostics);
-    if (!r->shell_ || !r->fin_ || !r->polygon_ || !r->blur_) return nullptr;
+    if (!ok || !r->polygon_ || !r->blur_) return nullptr;
 
     r->empty_vao_ = gl::make_vertex_array();
     r->polygon_vao_ = gl::make_vertex_array();
@@ -73,6 +73,18 @@ std::unique_ptr<Renderer> Renderer::create(const std::filesystem::path& dir,
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     glBindVertexArray(0);
     return r;
+}
+
+const Renderer::Programs* Renderer::programs_for(const FurParams& params,
+                                                 std::vector<ShaderDiagnostic>& diagnostics) {
+    const unsigned key = variant_key(params);
+    if (auto it = variants_.find(key); it != variants_.end()) return &it->second;
+    const std::string defines = variant_defines(params);
+    Programs p;
+    p.shell = ShaderProgram::from_files(shader_dir_ / "shell.vert", shader_dir_ / "shell.frag", diagnostics, {}, defines);
+    p.fin = ShaderProgram::from_files(shader_dir_ / "fin.vert", shader_dir_ / "fin.frag", diagnostics, {}, defines);
+    if (!p.shell || !p.fin) return nullptr;
+    return &variants_.emplace(key, std::move(p)).first->second;
 }
 
 Renderer::Model& Renderer::model_for(const FurParams& params) {
@@ -138,15 +150,22 @@ void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat
     glUniform1f(prog.uniform("u_time"), static_cast<float>(std::fmod(time, 3600.0)));
     glUniform1i(prog.uniform("u_noise_texture"), kNoiseUnit);
     glUniform1i(prog.uniform("u_noise_cells"), noise_cells(noise_size_ > 0 ? noise_size_ : 16));
-    glUniform1fv(prog.uniform("u_coverage_table"), 33, mean_coverage_table().data());
+    SubpixelTables sub = subpixel_tables(p);
+    glUniform1fv(prog.uniform("u_subpixel_alpha"), static_cast<GLsizei>(sub.layer_alpha.size()), sub.layer_alpha.data());
+    glUniform1fv(prog.uniform("u_subpixel_mean"), static_cast<GLsizei>(sub.layer_mean.size()), sub.layer_mean.data());
+    glUniform1f(prog.uniform("u_tilt_spread"), sub.tilt_spread);
 }
 
 void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::mat4& view_proj, const glm::vec3& eye,
                            int first_layer, int layer_count, bool blend) {
     update_noise(params);
-    use(shell_, params, view_proj, eye, glm::mat4(1.0f), 0.0);
-    glUniform1i(shell_.uniform("u_pass"), first_layer == 0 ? 0 : 1);
-    glUniform1i(shell_.uniform("u_first_layer"), first_layer);
+    std::vector<ShaderDiagnostic> diags;
+    const Programs* progs = programs_for(params, diags);
+    if (!progs) return;
+    const ShaderProgram& shell = progs->shell;
+    use(shell, params, view_proj, eye, glm::mat4(1.0f), 0.0);
+    glUniform1i(shell.uniform("u_pass"), first_layer == 0 ? 0 : 1);
+    glUniform1i(shell.uniform("u_first_layer"), first_layer);
     glDisable(GL_CULL_FACE);
     glDisable(GL_DEPTH_TEST);
     if (blend) glEnable(GL_BLEND);
@@ -156,14 +175,14 @@ void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::ma
     glBindVertexArray(0);
 }
 
-void Renderer::draw_fins(Model& m, const FurParams& params, const glm::vec3& eye_model) {
+void Renderer::draw_fins(Model& m, const ShaderProgram& fin, const FurParams& params, const glm::vec3& eye_model) {
     m.edges.build_fins(eye_model, m.fins);
     if (m.fins.empty()) return;
     glBindVertexArray(m.vao.get());
     glBindBuffer(GL_ARRAY_BUFFER, m.vbo.get());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.fins.size() * sizeof(FinVertex)), m.fins.data(),
                  GL_STREAM_DRAW);
-    glUniform1i(fin_.uniform("u_shells"), params.shells);
+    (void)fin;
     // Fins are seen from both sides.
     glDisable(GL_CULL_FACE);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.fins.size()));
@@ -232,6 +251,16 @@ void Renderer::post_process(const FurParams& params, const RenderTarget& scene, 
 void Renderer::draw(const FurParams& params, const Camera& camera, double time, const RenderTarget& target,
                     const glm::mat4& model_matrix) {
     notes_.clear();
+    std::vector<ShaderDiagnostic> diags;
+    const Programs* progs = programs_for(params, diags);
+    if (!progs) {
+        for (const ShaderDiagnostic& d : diags) notes_.push_back(d.to_string());
+        target.bind();
+        glClearColor(params.background.r, params.background.g, params.background.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        return;
+    }
+    const ShaderProgram& shell = progs->shell;
     Model& model = model_for(params);
     GpuMesh& mesh = model.gpu;
     update_noise(params);
@@ -255,7 +284,7 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     const glm::vec3 eye = camera.eye();
     const glm::vec3 eye_model = glm::vec3(glm::inverse(model_matrix) * glm::vec4(eye, 1.0f));
 
-    use(shell_, params, view_proj, eye, model_matrix, time);
+    use(shell, params, view_proj, eye, model_matrix, time);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glEnable(GL_CULL_FACE);
@@ -265,8 +294,8 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     // 1. Base surface: opaque, writes the depth that rejects every shell fragment
     //    hidden behind the model before it is shaded.
     glDisable(GL_BLEND);
-    glUniform1i(shell_.uniform("u_pass"), 0);
-    glUniform1i(shell_.uniform("u_first_layer"), 0);
+    glUniform1i(shell.uniform("u_pass"), 0);
+    glUniform1i(shell.uniform("u_first_layer"), 0);
     mesh.bind_full();
     glDrawElements(GL_TRIANGLES, mesh.full_index_count(), GL_UNSIGNED_INT, nullptr);
     // Hand the base to the rasteriser now: on llvmpipe the shells' vertex and binning
@@ -290,7 +319,7 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     if (silhouette == Silhouette::background_polygon) {
         use(polygon_, params, view_proj, eye, model_matrix, time);
         draw_background_polygon(params, camera, model_matrix, view_proj);
-        glUseProgram(shell_.id());
+        glUseProgram(shell.id());
     }
 
     // 3. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
@@ -298,15 +327,15 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     if (params.shells > 0) {
         mesh.bind_front();
         GLsizei count = mesh.select_front(eye_model, kFrontMargin);
-        glUniform1i(shell_.uniform("u_pass"), 1);
-        glUniform1i(shell_.uniform("u_first_layer"), 1);
+        glUniform1i(shell.uniform("u_pass"), 1);
+        glUniform1i(shell.uniform("u_first_layer"), 1);
         glDrawElementsInstanced(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr, params.shells);
     }
 
     // 4. Fins on the silhouette edges, over the shells' ragged contour.
     if (silhouette == Silhouette::fins) {
-        use(fin_, params, view_proj, eye, model_matrix, time);
-        draw_fins(model, params, eye_model);
+        use(progs->fin, params, view_proj, eye, model_matrix, time);
+        draw_fins(model, progs->fin, params, eye_model);
     }
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);

@@ -20,6 +20,7 @@
 #include <glm/mat4x4.hpp>
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -61,18 +62,25 @@ public:
 
 private:
     struct Model;
+    struct Programs {
+        ShaderProgram shell, fin;
+    };
     Renderer() = default;
+    // The shell and fin programs of the variant `params` selects, compiled on first
+    // use; nullptr (with the diagnostics in `diagnostics`) if that variant fails.
+    const Programs* programs_for(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics);
     Model& model_for(const FurParams& params);
     void use(const ShaderProgram& prog, const FurParams& params, const glm::mat4& view_proj,
              const glm::vec3& eye, const glm::mat4& model_matrix, double time);
     void update_noise(const FurParams& params);
-    void draw_fins(Model& m, const FurParams& params, const glm::vec3& eye_model);
+    void draw_fins(Model& m, const ShaderProgram& fin, const FurParams& params, const glm::vec3& eye_model);
     void draw_background_polygon(const FurParams& params, const Camera& camera, const glm::mat4& model_matrix,
                                  const glm::mat4& view_proj);
     void post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out);
 
     std::filesystem::path shader_dir_;
-    ShaderProgram shell_, fin_, polygon_, blur_;
+    std::map<unsigned, Programs> variants_;
+    ShaderProgram polygon_, blur_;
     std::unique_ptr<Model> sphere_, teapot_;
     gl::Texture noise_;
     int noise_size_ = 0, noise_seed_ = -1;

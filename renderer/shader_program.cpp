@@ -106,7 +106,7 @@ GLint ShaderProgram::uniform(std::string_view name) const {
 
 ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vert, const std::filesystem::path& frag,
                                         std::vector<ShaderDiagnostic>& diags,
-                                        const std::vector<std::string>& feedback) {
+                                        const std::vector<std::string>& feedback, const std::string& defines) {
     ShaderProgram result;
     std::string err;
     auto vs_src = load_shader_source(vert, err);
@@ -118,6 +118,13 @@ ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vert, const
     if (!fs_src) {
         diags.push_back({frag.string(), 0, "error", err});
         return result;
+    }
+    // After the #version line (which must come first); #line puts the numbering back.
+    for (ShaderSource* src : {&*vs_src, &*fs_src}) {
+        if (defines.empty()) break;
+        size_t eol = src->text.find('\n');
+        if (eol == std::string::npos) break;
+        src->text.insert(eol + 1, defines + "#line 2 0\n");
     }
     gl::Shader vs = compile(GL_VERTEX_SHADER, *vs_src, diags);
     gl::Shader fs = compile(GL_FRAGMENT_SHADER, *fs_src, diags);

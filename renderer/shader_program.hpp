@@ -32,10 +32,12 @@ public:
     // Builds from a vertex and a fragment shader file (with their #includes). On
     // failure the returned program is empty and `diagnostics` holds at least one
     // error. `feedback` names vertex outputs to capture with transform feedback
-    // (the tests read shell positions back this way).
+    // (the tests read shell positions back this way). `defines` ("#define X 1\n"
+    // lines) go after each stage's #version line, line numbers kept.
     static ShaderProgram from_files(const std::filesystem::path& vert, const std::filesystem::path& frag,
                                     std::vector<ShaderDiagnostic>& diagnostics,
-                                    const std::vector<std::string>& feedback = {});
+                                    const std::vector<std::string>& feedback = {},
+                                    const std::string& defines = {});
 
 private:
     gl::Program program_;

@@ -5,22 +5,28 @@
 //   alpha     = smoothstep(threshold, sharpness*threshold, value/sqrt(f))
 // Noise (seed: Perlin noise) displaces (s, t) by up to `noise_distortion` strand
 // periods and varies the frequency by `noise_frequency_variation`.
+// FURLAB_ANTIALIAS and FURLAB_NOISE_IN_SHADER are defined (0 or 1) by the renderer
+// from the parameters of the same names: each combination is its own program.
 
+#if FURLAB_NOISE_IN_SHADER
 #include "noise.glsl"
+#endif
 
 uniform float u_frequency;
 uniform float u_sharpness;
 uniform float u_density;
-uniform bool u_antialias;
 uniform float u_noise_distortion;
 uniform float u_noise_frequency_variation;
-uniform bool u_noise_in_shader;
 uniform int u_noise_seed;
 uniform sampler2D u_noise_texture;  // RGB: two displacement channels, one frequency potential
 uniform int u_noise_cells;          // lattice cells per texture tile
-// Mean coverage of a shell whose normalised threshold midpoint is i/32, i = 0..32:
-// what a pixel holding many sub-pixel strands shows (renderer/coverage.cpp).
-uniform float u_coverage_table[33];
+// Alpha of shell k (index k-1) for a pixel holding many sub-pixel strands, such that
+// the blended stack shows the pattern's average (renderer/coverage.cpp).
+uniform float u_subpixel_alpha[256];
+// ... and each layer's mean coverage alone, for oblique views (see fur_alpha).
+uniform float u_subpixel_mean[256];
+uniform float u_length;
+uniform int u_shells;
 
 const float kPi = 3.14159265;
 
@@ -30,8 +36,11 @@ struct FurSample {
 };
 
 vec3 fur_noise(vec2 uv) {
-    if (u_noise_in_shader) return noise_fbm(uv, u_noise_cells, uint(u_noise_seed));
+#if FURLAB_NOISE_IN_SHADER
+    return noise_fbm(uv, u_noise_cells, uint(u_noise_seed));
+#else
     return texture(u_noise_texture, uv).rgb;
+#endif
 }
 
 FurSample fur_sample(vec2 uv) {
@@ -62,33 +71,61 @@ float fur_threshold(float layer, float shells) {
     return 1.0 - u_density * (1.0 - h);
 }
 
-float fur_mean_coverage(float tau) {
-    float m = clamp(tau * (1.0 + u_sharpness) * 0.5, 0.0, 1.0) * 32.0;
-    int i = int(min(floor(m), 31.0));
-    return mix(u_coverage_table[i], u_coverage_table[i + 1], m - float(i));
-}
-
-// How much of the pixel's footprint the strands' detail fills: 0 when a strand spans
-// many pixels, 1 when many strands share a pixel (phase change of half a period or
-// more per pixel).
-float fur_subpixel(FurSample s) {
+// Phase change of the pattern across one pixel (radians; 2 pi = one strand period).
+float fur_footprint(FurSample s) {
     vec2 w = fwidth(s.phase);
-    return smoothstep(0.6, 2.4, max(w.x, w.y));
+    return max(w.x, w.y);
 }
 
-float fur_alpha(FurSample s, float layer, float shells) {
+// 0 while strands span several pixels, 1 when so many share a pixel that even four
+// samples of it alias: then only the pattern's mean is right.
+float fur_subpixel(FurSample s) {
+    return smoothstep(3.0, 12.0, fur_footprint(s));
+}
+
+float fur_layer_alpha(float sum, float threshold) {
     float f = u_frequency;
-    float tau = fur_threshold(layer, shells);
-    float threshold = (2.0 / sqrt(f)) * tau;
-    float x = abs(s.sum) / sqrt(f);
-    if (!u_antialias || threshold <= 0.0) return fur_step(threshold, u_sharpness * threshold, x);
-    // Band-limited: widen the edge by the pixel footprint of x (a strand wider than a
-    // pixel gets a smooth one-pixel rim), and where strands are smaller than the
-    // pixel, fade to the mean coverage a pixel full of them would show. (At threshold
-    // 0 there is no edge to widen: x = |...| / sqrt(f) >= 0 passes everywhere.)
-    float w = fwidth(x);
-    float alpha = fur_step(threshold - 0.5 * w, u_sharpness * threshold + 0.5 * w, x);
-    return mix(alpha, fur_mean_coverage(tau), fur_subpixel(s));
+    return fur_step(threshold, u_sharpness * threshold, abs(sum) / sqrt(f));
+}
+
+// Alpha of a shell fragment. Plain: the seed's smoothstep at the pixel centre.
+// Band-limited, by how many strands the pixel holds: one sample while a strand spans
+// more than about eight pixels; the mean of four samples over the pixel (a rotated
+// grid, placed with the phase's screen derivatives) when strands are a few pixels
+// wide; and, when many strands share the pixel, the alpha that makes the stack of
+// shells show the pattern's mean (a pixel's true average, see renderer/coverage.cpp).
+// Widening the smoothstep by the footprint instead was measured to raise the error:
+// the widened rims compound over the layers.
+// `facing`: N.V. Seen obliquely, the view ray crosses each layer at another place of
+// the pattern, so the layers' coverages are independent and each layer's own mean is
+// the right alpha; seen along the normal they are nested (see renderer/coverage.cpp).
+float fur_alpha(FurSample s, float layer, float shells, float facing) {
+    float f = u_frequency;
+    float threshold = (2.0 / sqrt(f)) * fur_threshold(layer, shells);
+    float alpha = fur_layer_alpha(s.sum, threshold);
+#if !FURLAB_ANTIALIAS
+    return alpha;
+#else
+    if (threshold <= 0.0) return alpha;
+    vec2 dx = dFdx(s.phase), dy = dFdy(s.phase);
+    float footprint = max(abs(dx.x) + abs(dy.x), abs(dx.y) + abs(dy.y));
+    if (footprint > 0.5) {
+        const vec2 taps[4] = vec2[4](vec2(0.125, 0.375), vec2(0.375, -0.125), vec2(-0.125, -0.375), vec2(-0.375, 0.125));
+        float sum = 0.0;
+        for (int i = 0; i < 4; ++i) {
+            vec2 p = s.phase + taps[i].x * dx + taps[i].y * dy;
+            sum += fur_layer_alpha(sin(p.x) + sin(p.y), threshold);
+        }
+        alpha = mix(alpha, 0.25 * sum, smoothstep(0.5, 1.0, footprint));
+    }
+    int k = clamp(int(layer) - 1, 0, 255);
+    // Phase shift between consecutive layers along the view ray: the layer spacing
+    // times tan(view angle), in texture units (1 / pi per model unit) times f.
+    float c = clamp(abs(facing), 0.05, 1.0);
+    float shift = (u_length / shells) * sqrt(1.0 - c * c) / c * f / kPi;
+    float mean = mix(u_subpixel_alpha[k], u_subpixel_mean[k], smoothstep(0.1 * kPi, 0.5 * kPi, shift));
+    return mix(alpha, mean, smoothstep(6.0, 24.0, footprint));
+#endif
 }
 
 // d(value)/d(s,t), exact because the function is analytic (unlike a pixel-footprint

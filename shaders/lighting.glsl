@@ -14,10 +14,19 @@ uniform float u_shininess;
 uniform float u_inner_shadow;
 uniform float u_normal_tilt;
 uniform int u_normal_tilt_mode;   // 0: analytic, 1: screen-space (seed)
+uniform float u_tilt_spread;      // mean length of the tilted normals over the pattern
 
 // `h`: height in the coat (0 root, 1 tip); `lean`: normal tilt along (T, B);
-// `frame_light`/`frame_half`: (N.L, T.L, B.L) and (N.H, T.H, B.H).
-vec3 fur_shade(float h, vec2 lean, vec3 frame_light, vec3 frame_half) {
+// `frame_light`/`frame_half`: (N.L, T.L, B.L) and (N.H, T.H, B.H); `subpixel`: 0
+// when strands are resolved, 1 when many share the pixel. Then the tilts average out
+// (lean 0) and the lighting is filtered as Toksvig filters normal maps: the averaged
+// normal is shorter (u_tilt_spread), which dims the diffuse term and widens and
+// lowers the highlight.
+vec3 fur_shade(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subpixel) {
+    lean *= 1.0 - subpixel;
+    float spread = mix(1.0, u_tilt_spread, subpixel);
+    float shininess = spread * u_shininess / (spread + u_shininess * (1.0 - spread));
+    float energy = (1.0 + shininess) / (1.0 + u_shininess);
     // Tilted normal n' = N - k (lean.x T + lean.y B), |n'|^2 = 1 + k^2 |lean|^2.
     vec2 k_lean = u_normal_tilt * lean;
     float inv_len = inversesqrt(1.0 + dot(k_lean, k_lean));
@@ -26,9 +35,9 @@ vec3 fur_shade(float h, vec2 lean, vec3 frame_light, vec3 frame_half) {
 
     vec3 base_color = mix(u_root_color, u_tip_color, h);
     float attenuation = mix(1.0 - u_inner_shadow, 1.0, h);
-    float diffuse = max(n_dot_l, 0.0);
+    float diffuse = spread * max(n_dot_l, 0.0);
     // No highlight on the side of the surface turned away from the light.
     float lit_side = step(0.0, frame_light.x);
-    float specular = lit_side * pow(max(n_dot_h, 0.0), u_shininess);
+    float specular = lit_side * energy * pow(max(n_dot_h, 0.0), shininess);
     return attenuation * (base_color * (u_ambient + u_diffuse * diffuse) + u_specular * specular * vec3(1.0));
 }

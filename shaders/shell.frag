@@ -10,9 +10,9 @@ in vec2 v_uv;
 in vec3 v_light;
 in vec3 v_half;
 flat in float v_layer;
+in float v_facing;   // N.V
 
 uniform int u_pass;
-uniform int u_shells;
 
 out vec4 frag_color;
 
@@ -22,7 +22,7 @@ void main() {
 
     float alpha = 1.0;
     if (u_pass != 0) {
-        alpha = fur_alpha(s, v_layer, shells);
+        alpha = fur_alpha(s, v_layer, shells, v_facing);
         // Transparent fragments cost blending for nothing.
         if (alpha < 1.0 / 255.0) discard;
     }
@@ -35,9 +35,11 @@ void main() {
     } else {
         lean = fur_lean(s);
     }
-    // Strands smaller than a pixel: their tilts average out.
-    if (u_antialias) lean *= 1.0 - fur_subpixel(s);
-
-    vec3 color = fur_shade(v_layer / shells, lean, v_light, v_half);
+#if FURLAB_ANTIALIAS
+    float subpixel = fur_subpixel(s);
+#else
+    float subpixel = 0.0;
+#endif
+    vec3 color = fur_shade(v_layer / shells, lean, v_light, v_half, subpixel);
     frag_color = vec4(color, alpha);
 }

@@ -7,6 +7,9 @@
 
 #include "wind.glsl"
 
+uniform int u_shells;        // total number of shells N
+uniform float u_length;      // fur length
+
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_tangent;   // xyz tangent along +s, w handedness
@@ -17,14 +20,13 @@ uniform mat4 u_view_proj;
 uniform vec3 u_eye_pos;
 uniform int u_pass;          // 0: base surface, 1: shells
 uniform int u_first_layer;   // layer of instance 0
-uniform int u_shells;        // total number of shells N
-uniform float u_length;      // fur length
 uniform vec3 u_light_dir;    // towards the light, world space
 
 out vec2 v_uv;
 out vec3 v_light;   // (N.L, T.L, B.L)
 out vec3 v_half;    // (N.H, T.H, B.H)
 flat out float v_layer;
+out float v_facing;   // N.V, for the band-limited fur function
 
 void main() {
     float layer = u_pass == 0 ? 0.0 : float(u_first_layer + gl_InstanceID);
@@ -47,6 +49,7 @@ void main() {
     vec3 hv = normalize(l + normalize(u_eye_pos - world));
     v_light = vec3(dot(dir, l), dot(t, l), dot(b, l));
     v_half = vec3(dot(dir, hv), dot(t, hv), dot(b, hv));
+    v_facing = dot(dir, normalize(u_eye_pos - world));
     v_uv = a_uv;
     v_layer = layer;
     gl_Position = u_view_proj * vec4(world, 1.0);

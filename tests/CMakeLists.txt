@@ -20,6 +20,7 @@ add_executable(furlab_gltests
   render_gltest.cpp
   shader_build_gltest.cpp
   cli_render_gltest.cpp
+  antialias_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_cli GTest::gtest)
 

@@ -28,7 +28,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::vector<furlab::ShaderDiagnostic> diags;
-    furlab::test::g_renderer = furlab::Renderer::create(FURLAB_TEST_SHADER_DIR, diags);
+    // FURLAB_TEST_SHADERS runs the GL tests against another shader folder (an
+    // artist's edited copy, or an experiment).
+    const char* dir = std::getenv("FURLAB_TEST_SHADERS");
+    furlab::test::g_renderer = furlab::Renderer::create(dir && *dir ? dir : FURLAB_TEST_SHADER_DIR, diags);
     if (!furlab::test::g_renderer) {
         for (auto& d : diags) std::fprintf(stderr, "%s\n", d.to_string().c_str());
         return 1;
