@@ -168,7 +168,10 @@ std::string_view nearest_key(std::string_view unknown) {
 }
 
 std::string variant_defines(const FurParams& p) {
-    std::string out;
+    // Features that are off when their strengths are zero compile out too.
+    std::string out = std::string("#define FURLAB_NOISE ") +
+                      (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? "1\n" : "0\n") +
+                      "#define FURLAB_WIND " + (p.wind_strength > 0 || p.gravity > 0 ? "1\n" : "0\n");
     for (const FieldInfo& f : kFields) {
         if (!f.variant) continue;
         std::string name(f.key);
@@ -179,7 +182,9 @@ std::string variant_defines(const FurParams& p) {
 }
 
 unsigned variant_key(const FurParams& p) {
-    unsigned key = 0, bit = 1;
+    unsigned key = (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? 1u : 0u) |
+                   (p.wind_strength > 0 || p.gravity > 0 ? 2u : 0u);
+    unsigned bit = 4;
     for (const FieldInfo& f : kFields) {
         if (!f.variant) continue;
         if (p.*std::get<bool P::*>(f.member)) key |= bit;

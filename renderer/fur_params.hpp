@@ -91,8 +91,9 @@ struct FieldInfo {
     bool variant = false;
 };
 
-// The `#define` lines of the variant switches for `p`, and a key that tells variants
-// apart (one bit per switch, in table order).
+// The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and
+// FURLAB_WIND, 0 when those features' strengths are all zero), and a key that tells
+// variants apart (one bit per define).
 std::string variant_defines(const FurParams& p);
 unsigned variant_key(const FurParams& p);
 

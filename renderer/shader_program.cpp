@@ -29,7 +29,7 @@ gl::Shader compile(GLenum stage, const ShaderSource& src, std::vector<ShaderDiag
     glCompileShader(sh.get());
     GLint ok = GL_FALSE;
     glGetShaderiv(sh.get(), GL_COMPILE_STATUS, &ok);
-    std::vector<ShaderDiagnostic> found = parse_info_log(info_log(sh.get(), false), src.files);
+    std::vector<ShaderDiagnostic> found = parse_info_log(info_log(sh.get(), false), src);
     if (!ok) {
         bool any_error = false;
         for (const auto& d : found) any_error |= d.severity == "error";
@@ -49,9 +49,9 @@ std::string ShaderDiagnostic::to_string() const {
     return s + ": " + severity + ": " + message;
 }
 
-std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const std::vector<std::string>& files) {
+std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const ShaderSource& source) {
     const std::string unknown = "?";
-    const std::string& file = files.empty() ? unknown : files.front();
+    const std::string& file = source.files.empty() ? unknown : source.files.front();
     std::vector<ShaderDiagnostic> out;
     size_t pos = 0;
     while (pos < log.size()) {
@@ -67,12 +67,16 @@ std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const std::ve
         size_t i = 0;
         while (i < ln.size() && std::isdigit(static_cast<unsigned char>(ln[i]))) ++i;
         if (i > 0 && i < ln.size() && (ln[i] == ':' || ln[i] == '(')) {
-            size_t source = static_cast<size_t>(std::atoi(std::string(ln.substr(0, i)).c_str()));
-            if (source < files.size()) d.file = files[source];
             size_t j = i + 1, k = j;
             while (k < ln.size() && std::isdigit(static_cast<unsigned char>(ln[k]))) ++k;
             if (k > j) {
                 d.line = std::atoi(std::string(ln.substr(j, k - j)).c_str());
+                // Back to the file and line the artist wrote.
+                if (d.line >= 1 && static_cast<size_t>(d.line) <= source.lines.size()) {
+                    const SourceLine& origin = source.lines[static_cast<size_t>(d.line - 1)];
+                    d.file = source.files[static_cast<size_t>(origin.file)];
+                    d.line = origin.line;
+                }
                 size_t colon = ln.find(':', k);
                 std::string_view rest = colon == std::string_view::npos ? ln.substr(k) : ln.substr(colon + 1);
                 while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
@@ -119,13 +123,9 @@ ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vert, const
         diags.push_back({frag.string(), 0, "error", err});
         return result;
     }
-    // After the #version line (which must come first); #line puts the numbering back.
-    for (ShaderSource* src : {&*vs_src, &*fs_src}) {
-        if (defines.empty()) break;
-        size_t eol = src->text.find('\n');
-        if (eol == std::string::npos) break;
-        src->text.insert(eol + 1, defines + "#line 2 0\n");
-    }
+    // After the #version line, which must come first.
+    vs_src->insert_after_first_line(defines);
+    fs_src->insert_after_first_line(defines);
     gl::Shader vs = compile(GL_VERTEX_SHADER, *vs_src, diags);
     gl::Shader fs = compile(GL_FRAGMENT_SHADER, *fs_src, diags);
     if (!vs || !fs) return result;

@@ -44,10 +44,12 @@ private:
     mutable std::unordered_map<std::string, GLint> locations_;
 };
 
+struct ShaderSource;
+
 // Parses a GL info log (Mesa "0:12(5): error: ..." or NVIDIA "0(12) : error C0000: ...")
-// into diagnostics; the leading number is the source string, `files[number]` the file
-// it came from (see shader_source.hpp). Lines it cannot parse are kept whole, line 0,
-// against files[0].
-std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const std::vector<std::string>& files);
+// into diagnostics, mapping each line number of the compiled text back to the file
+// and line it came from (see shader_source.hpp). Lines it cannot parse are kept
+// whole, line 0, against the main file.
+std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const ShaderSource& source);
 
 }  // namespace furlab

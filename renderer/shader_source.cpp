@@ -3,6 +3,8 @@
 
 #include "renderer/shader_files.hpp"
 
+#include <algorithm>
+
 namespace furlab {
 namespace {
 
@@ -35,22 +37,29 @@ bool expand(const std::filesystem::path& path, int depth, ShaderSource& out, std
                 return false;
             }
             std::filesystem::path inc = path.parent_path() / line.substr(open + 1, close - open - 1);
-            out.text += "#line 1 " + std::to_string(out.files.size()) + "\n";
             if (!expand(inc, depth + 1, out, error)) {
                 error = path.string() + ":" + std::to_string(line_no) + ": in this include: " + error;
                 return false;
             }
-            // Back to the including file, at the line after the #include.
-            out.text += "#line " + std::to_string(line_no + 1) + " " + std::to_string(number) + "\n";
             continue;
         }
         out.text += line;
         out.text += '\n';
+        out.lines.push_back({number, line_no});
     }
     return true;
 }
 
 }  // namespace
+
+void ShaderSource::insert_after_first_line(const std::string& block) {
+    size_t eol = text.find('\n');
+    if (eol == std::string::npos || block.empty()) return;
+    text.insert(eol + 1, block);
+    size_t count = static_cast<size_t>(std::count(block.begin(), block.end(), '\n'));
+    SourceLine first = lines.empty() ? SourceLine{0, 1} : lines.front();
+    lines.insert(lines.begin() + (lines.empty() ? 0 : 1), count, first);
+}
 
 std::optional<ShaderSource> load_shader_source(const std::filesystem::path& path, std::string& error) {
     ShaderSource src;

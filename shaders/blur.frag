@@ -18,7 +18,19 @@ out vec4 frag_color;
 void main() {
     float sigma = max(u_blur_radius, 0.3);
     int taps = int(ceil(2.5 * sigma));
-    vec4 sum = texture(u_source, v_texcoord);
+    vec4 center = texture(u_source, v_texcoord);
+    if (u_edges_only != 0) {
+        // Far from the contour (coverage 0 or 1 at both ends of the kernel as at its
+        // centre) the mask is 0: skip the kernel, which is most of the frame.
+        float a0 = texture(u_source, v_texcoord - float(taps) * u_direction).a;
+        float a1 = texture(u_source, v_texcoord + float(taps) * u_direction).a;
+        bool flat_alpha = (center.a < 0.001 || center.a > 0.999) && abs(a0 - center.a) < 0.001 && abs(a1 - center.a) < 0.001;
+        if (flat_alpha) {
+            frag_color = u_final == 0 ? center : vec4(texture(u_sharp, v_texcoord).rgb, 1.0);
+            return;
+        }
+    }
+    vec4 sum = center;
     float weight = 1.0;
     for (int i = 1; i <= taps; ++i) {
         float w = exp(-0.5 * float(i * i) / (sigma * sigma));

@@ -12,23 +12,23 @@ in float v_height;
 in vec3 v_light;
 in vec3 v_half;
 in float v_facing;
+in float v_threshold;
+in float v_subpixel_alpha;
 
 uniform float u_fin_opacity;
 
 out vec4 frag_color;
 
 void main() {
-    float shells = float(max(u_shells, 1));
     FurSample s = fur_sample(v_uv);
-    float layer = 1.0 + v_height * (shells - 1.0);
-    // (A fin faces the viewer: its pattern is not seen obliquely, hence facing 1.)
     // Fins fade out where the edge turns towards the viewer: there the shells show
     // the fur well and a fin would be seen at a slant.
     float fade = 1.0 - smoothstep(0.15, 0.5, v_facing);
     // Near the root the shells already cover the contour; an opaque fin root there
     // would draw a dark line along the base's silhouette.
+    float footprint;
     float root_fade = smoothstep(0.0, 0.35, v_height);
-    float alpha = u_fin_opacity * fade * root_fade * fur_alpha(s, layer, shells, 1.0);
+    float alpha = u_fin_opacity * fade * root_fade * fur_alpha(s, v_threshold, v_subpixel_alpha, footprint);
     if (alpha < 1.0 / 255.0) discard;
     vec3 color = fur_shade(v_height, vec2(0.0), v_light, v_half, 0.0);
     frag_color = vec4(color, alpha);

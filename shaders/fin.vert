@@ -4,6 +4,7 @@
 // wind as the shells so the two stay together.
 
 #include "wind.glsl"
+#include "layers.glsl"
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -14,7 +15,6 @@ layout(location = 4) in float a_height;
 uniform mat4 u_model_matrix;
 uniform mat4 u_view_proj;
 uniform vec3 u_eye_pos;
-uniform float u_length;
 uniform vec3 u_light_dir;
 
 out vec2 v_uv;
@@ -22,6 +22,8 @@ out float v_height;
 out vec3 v_light;
 out vec3 v_half;
 out float v_facing;   // |N.V|: 0 when the edge is exactly on the silhouette
+out float v_threshold;
+out float v_subpixel_alpha;
 
 void main() {
     mat3 rot = mat3(u_model_matrix);
@@ -41,6 +43,12 @@ void main() {
     v_light = vec3(dot(dir, l), dot(t, l), dot(b, l));
     v_half = vec3(dot(dir, hv), dot(t, hv), dot(b, hv));
     v_facing = abs(dot(n, normalize(u_eye_pos - root)));
+    // The fin at height h shows the layer at that height; a fin faces the viewer, so
+    // its pattern is never seen obliquely (facing 1).
+    float shells = float(max(u_shells, 1));
+    float layer = 1.0 + a_height * (shells - 1.0);
+    v_threshold = fur_threshold(layer, shells);
+    v_subpixel_alpha = fur_subpixel_alpha(layer, shells, 1.0);
     v_uv = a_uv;
     v_height = a_height;
     gl_Position = u_view_proj * vec4(world, 1.0);

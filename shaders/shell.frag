@@ -10,7 +10,8 @@ in vec2 v_uv;
 in vec3 v_light;
 in vec3 v_half;
 flat in float v_layer;
-in float v_facing;   // N.V
+flat in float v_threshold;
+in float v_subpixel_alpha;
 
 uniform int u_pass;
 
@@ -20,9 +21,9 @@ void main() {
     float shells = float(max(u_shells, 1));
     FurSample s = fur_sample(v_uv);
 
-    float alpha = 1.0;
+    float alpha = 1.0, footprint = 0.0;
     if (u_pass != 0) {
-        alpha = fur_alpha(s, v_layer, shells, v_facing);
+        alpha = fur_alpha(s, v_threshold, v_subpixel_alpha, footprint);
         // Transparent fragments cost blending for nothing.
         if (alpha < 1.0 / 255.0) discard;
     }
@@ -35,11 +36,7 @@ void main() {
     } else {
         lean = fur_lean(s);
     }
-#if FURLAB_ANTIALIAS
-    float subpixel = fur_subpixel(s);
-#else
-    float subpixel = 0.0;
-#endif
+    float subpixel = fur_subpixel(footprint);
     vec3 color = fur_shade(v_layer / shells, lean, v_light, v_half, subpixel);
     frag_color = vec4(color, alpha);
 }

@@ -6,9 +6,8 @@
 // draw. Lighting is prepared as frame dot products (lighting.glsl).
 
 #include "wind.glsl"
+#include "layers.glsl"
 
-uniform int u_shells;        // total number of shells N
-uniform float u_length;      // fur length
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
@@ -26,7 +25,8 @@ out vec2 v_uv;
 out vec3 v_light;   // (N.L, T.L, B.L)
 out vec3 v_half;    // (N.H, T.H, B.H)
 flat out float v_layer;
-out float v_facing;   // N.V, for the band-limited fur function
+flat out float v_threshold;     // of this layer, see fur_threshold()
+out float v_subpixel_alpha;     // see fur_subpixel_alpha()
 
 void main() {
     float layer = u_pass == 0 ? 0.0 : float(u_first_layer + gl_InstanceID);
@@ -49,7 +49,8 @@ void main() {
     vec3 hv = normalize(l + normalize(u_eye_pos - world));
     v_light = vec3(dot(dir, l), dot(t, l), dot(b, l));
     v_half = vec3(dot(dir, hv), dot(t, hv), dot(b, hv));
-    v_facing = dot(dir, normalize(u_eye_pos - world));
+    v_threshold = fur_threshold(layer, float(max(u_shells, 1)));
+    v_subpixel_alpha = fur_subpixel_alpha(layer, float(max(u_shells, 1)), dot(dir, normalize(u_eye_pos - world)));
     v_uv = a_uv;
     v_layer = layer;
     gl_Position = u_view_proj * vec4(world, 1.0);

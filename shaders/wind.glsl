@@ -16,6 +16,11 @@ const float kHalfPi = 1.57079633;
 // The bend of the strand rooted at `root` (world space) with normal `n`: a unit
 // direction perpendicular to n, and the total turn angle at the tip.
 void fur_bend(vec3 root, vec3 n, vec3 fallback_dir, out vec3 bend_dir, out float angle) {
+#if !FURLAB_WIND
+    bend_dir = fallback_dir;
+    angle = 0.0;
+    return;
+#endif
     float t = u_time * u_wind_speed * 6.2831853;
     // The coat sways as a whole ...
     float sway = 0.7 + 0.3 * sin(t + dot(root, vec3(0.9, 0.4, 0.7)));

@@ -1,0 +1,40 @@
+// layers.glsl: what the fur function needs per shell layer rather than per pixel:
+// its threshold and the alpha a pixel full of sub-pixel strands needs. Included by
+// the vertex stages (computed once per vertex, passed on) and by fur.glsl.
+#ifndef FURLAB_LAYERS_GLSL
+#define FURLAB_LAYERS_GLSL
+
+uniform float u_frequency;
+uniform float u_density;
+uniform float u_length;
+uniform int u_shells;
+// Alpha of shell k (index k-1) for a pixel holding many sub-pixel strands, such that
+// the blended stack shows the pattern's average, and each layer's mean coverage
+// alone, for oblique views (renderer/coverage.cpp).
+uniform float u_subpixel_alpha[256];
+uniform float u_subpixel_mean[256];
+
+const float kPi = 3.14159265;
+
+// Threshold of a layer, as compared with value / sqrt(f): the seed's
+// (2/sqrt(f)) * ((layer-1)/N) at density 1. Per layer, so the vertex stage computes
+// it once per vertex instead of every fragment doing it.
+float fur_threshold(float layer, float shells) {
+    float h = (layer - 1.0) / shells;
+    return (2.0 / sqrt(u_frequency)) * (1.0 - u_density * (1.0 - h));
+}
+
+// The alpha a pixel full of sub-pixel strands needs at `layer` (see fur_alpha), from
+// the CPU's tables: nested when the layer is seen along its normal, independent when
+// seen so obliquely (N.V = `facing`) that the view ray crosses each layer at another
+// place of the pattern. The phase shift between consecutive layers along the ray is
+// the layer spacing times tan(view angle), in texture units (1/pi per model unit),
+// times f. Per vertex too.
+float fur_subpixel_alpha(float layer, float shells, float facing) {
+    int k = clamp(int(layer + 0.5) - 1, 0, 255);
+    float c = clamp(abs(facing), 0.05, 1.0);
+    float shift = (u_length / shells) * sqrt(1.0 - c * c) / c * u_frequency / kPi;
+    return mix(u_subpixel_alpha[k], u_subpixel_mean[k], smoothstep(0.1 * kPi, 0.5 * kPi, shift));
+}
+
+#endif
