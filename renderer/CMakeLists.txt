@@ -18,6 +18,7 @@ add_library(furlab_renderer STATIC
   silhouette_edges.cpp
   coverage.cpp
   gpu_mesh.cpp
+  param_uniforms.cpp
   renderer.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})

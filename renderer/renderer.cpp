@@ -3,10 +3,12 @@
 
 #include "renderer/coverage.hpp"
 #include "renderer/noise.hpp"
+#include "renderer/param_uniforms.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 
@@ -116,8 +118,15 @@ void Renderer::update_noise(const FurParams& params) {
     if (!noise_) noise_ = gl::make_texture();
     glActiveTexture(GL_TEXTURE0 + kNoiseUnit);
     glBindTexture(GL_TEXTURE_2D, noise_.get());
+    // 8 bits a channel, stored as (n + 1) / 2: llvmpipe filters unorm8 textures several
+    // times faster than float ones, and the noise only needs to be smooth (filtering
+    // interpolates between texels in more than 8 bits).
+    std::vector<uint8_t> texels(static_cast<size_t>(img.size) * img.size * 4, 255);
+    for (size_t i = 0, n = static_cast<size_t>(img.size) * img.size; i < n; ++i)
+        for (size_t c = 0; c < 3; ++c)
+            texels[4 * i + c] = static_cast<uint8_t>(std::lround(std::clamp(img.rgb[3 * i + c] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f));
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB16F, img.size, img.size, 0, GL_RGB, GL_FLOAT, img.rgb.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.size, img.size, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
@@ -130,19 +139,7 @@ void Renderer::update_noise(const FurParams& params) {
 void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat4& view_proj, const glm::vec3& eye,
                    const glm::mat4& model_matrix, double time) {
     glUseProgram(prog.id());
-    for (const FieldInfo& f : fields()) {
-        if (!f.shades) continue;
-        GLint loc = prog.uniform("u_" + std::string(f.key));
-        if (loc < 0) continue;  // not used by this program
-        switch (f.type) {
-        case FieldType::Int:
-        case FieldType::Enum: glUniform1i(loc, p.*std::get<int FurParams::*>(f.member)); break;
-        case FieldType::Float: glUniform1f(loc, p.*std::get<float FurParams::*>(f.member)); break;
-        case FieldType::Bool: glUniform1i(loc, p.*std::get<bool FurParams::*>(f.member) ? 1 : 0); break;
-        case FieldType::Color:
-        case FieldType::Vec3: glUniform3fv(loc, 1, glm::value_ptr(p.*std::get<glm::vec3 FurParams::*>(f.member))); break;
-        }
-    }
+    upload_field_uniforms(prog, p);
     glUniformMatrix4fv(prog.uniform("u_model_matrix"), 1, GL_FALSE, glm::value_ptr(model_matrix));
     glUniformMatrix4fv(prog.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
     glUniform3fv(prog.uniform("u_eye_pos"), 1, glm::value_ptr(eye));
@@ -195,7 +192,9 @@ void Renderer::draw_background_polygon(const FurParams& params, const Camera& ca
     const glm::vec3 right(view[0][0], view[1][0], view[2][0]);
     const glm::vec3 up(view[0][1], view[1][1], view[2][1]);
     const glm::vec3 center = glm::vec3(model_matrix * glm::vec4(0, 0, 0, 1));
-    const float half = (1.0f + params.length) * 1.02f;  // the unit sphere plus its fur
+    // The unit sphere plus its fur; seen in perspective its contour lies a little
+    // outside that radius in the centre plane.
+    const float half = (1.0f + params.length) * 1.1f;
     glUniform3fv(polygon_.uniform("u_polygon_center"), 1, glm::value_ptr(center));
     glUniform3fv(polygon_.uniform("u_polygon_right"), 1, glm::value_ptr(right * half));
     glUniform3fv(polygon_.uniform("u_polygon_up"), 1, glm::value_ptr(up * half));
@@ -315,14 +314,7 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
                          "drawing fins for the " + format_value(*find_field("model"), params));
         silhouette = Silhouette::fins;
     }
-    // 2. The seed's background polygon, behind the shells.
-    if (silhouette == Silhouette::background_polygon) {
-        use(polygon_, params, view_proj, eye, model_matrix, time);
-        draw_background_polygon(params, camera, model_matrix, view_proj);
-        glUseProgram(shell.id());
-    }
-
-    // 3. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
+    // 2. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
     //    first (GL keeps instance order, so blending composites outwards correctly).
     if (params.shells > 0) {
         mesh.bind_front();
@@ -332,7 +324,13 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
         glDrawElementsInstanced(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr, params.shells);
     }
 
-    // 4. Fins on the silhouette edges, over the shells' ragged contour.
+    // 3. The seed's background polygon (its depth is the sphere's centre plane, so the
+    //    base hides it except around the contour, where it blends into the shells'
+    //    fringe as the fins do), or fins on the silhouette edges.
+    if (silhouette == Silhouette::background_polygon) {
+        use(polygon_, params, view_proj, eye, model_matrix, time);
+        draw_background_polygon(params, camera, model_matrix, view_proj);
+    }
     if (silhouette == Silhouette::fins) {
         use(progs->fin, params, view_proj, eye, model_matrix, time);
         draw_fins(model, progs->fin, params, eye_model);
@@ -341,7 +339,7 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     glDisable(GL_BLEND);
     glBindVertexArray(0);
 
-    // 5. Post.
+    // 4. Post.
     if (post) post_process(params, scene, target);
 }
 

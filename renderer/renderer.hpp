@@ -1,10 +1,10 @@
 // renderer.hpp: draws one frame of shell fur into a RenderTarget:
 //   1. the opaque base surface (writes depth),
-//   2. the seed's background polygon (sphere only) when that silhouette mode is on,
-//   3. the shells 1..N in one instanced draw (blended, depth-tested, no depth
+//   2. the shells 1..N in one instanced draw (blended, depth-tested, no depth
 //      writes, back faces culled), bent by wind and gravity,
-//   4. fins on the mesh's silhouette edges,
-//   5. post: the Gaussian blur of the whole frame or of its contour only, and the
+//   3. fins on the mesh's silhouette edges, or the seed's background polygon
+//      (sphere only),
+//   4. post: the Gaussian blur of the whole frame or of its contour only, and the
 //      contour filter of `antialias`.
 // Every shading field of the table is uploaded as u_<key> by a loop over the table,
 // so a new parameter needs no code here. Knows GL only: no window, no UI, no JSON.

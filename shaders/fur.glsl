@@ -30,7 +30,7 @@ vec3 fur_noise(vec2 uv) {
 #if FURLAB_NOISE_IN_SHADER
     return noise_fbm(uv, u_noise_cells, uint(u_noise_seed));
 #else
-    return texture(u_noise_texture, uv).rgb;
+    return texture(u_noise_texture, uv).rgb * 2.0 - 1.0;  // stored as (n + 1) / 2
 #endif
 }
 

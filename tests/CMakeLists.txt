@@ -11,6 +11,7 @@ add_executable(furlab_tests
   cli_test.cpp
   readme_test.cpp
   front_faces_test.cpp
+  noise_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_cli GTest::gtest_main)
 
@@ -21,6 +22,7 @@ add_executable(furlab_gltests
   shader_build_gltest.cpp
   cli_render_gltest.cpp
   antialias_gltest.cpp
+  look_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_cli GTest::gtest)
 
