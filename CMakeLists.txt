@@ -30,6 +30,7 @@ set(FURLAB_SOURCE_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(FURLAB_INSTALL_SHADER_DIR "${CMAKE_INSTALL_FULL_DATADIR}/furlab/shaders")
 
 add_subdirectory(renderer)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 include(CTest)

@@ -1,4 +1,4 @@
-# app: the furlab executable: command line now; the editor window comes with GLFW.
+# app: the furlab executable: the editor window (GLFW) and the headless commands.
 find_package(nlohmann_json REQUIRED)
 add_library(furlab_cli STATIC
   cli_args.cpp
@@ -7,8 +7,11 @@ add_library(furlab_cli STATIC
   cmd_bench.cpp
   cmd_params.cpp
   dispatch.cpp
+  config_dir.cpp
+  editor.cpp
 )
-target_link_libraries(furlab_cli PUBLIC furlab_renderer nlohmann_json::nlohmann_json)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+target_link_libraries(furlab_cli PUBLIC furlab_renderer furlab_ui nlohmann_json::nlohmann_json PkgConfig::GLFW)
 
 add_executable(furlab main.cpp)
 target_link_libraries(furlab PRIVATE furlab_cli)

@@ -1,12 +1,14 @@
 // dispatch.cpp: picks the sub-command and prints the top-level help.
 #include "app/cli_args.hpp"
 #include "app/commands.hpp"
+#include "app/editor.hpp"
 
 namespace furlab::cli {
 
 namespace {
 const char* kUsageText =
-    "usage: furlab <command> [options]\n"
+    "usage: furlab [editor options]       open the editor ('furlab --help-editor')\n"
+    "       furlab <command> [options]\n"
     "commands:\n"
     "  render   render one frame headless to a PNG file\n"
     "  bench    time frames of the renderer headless\n"
@@ -15,18 +17,14 @@ const char* kUsageText =
 }
 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-    if (args.empty()) {
-        // The editor window is not built yet; until it is, say how to get a picture.
-        err << "furlab: the interactive editor is not available in this build; "
-               "'furlab render --out furlab.png' renders headless\n"
-            << kUsageText;
-        return kUsage;
-    }
+    // No command, or options only: the editor.
+    if (args.empty() || (args[0].rfind("--", 0) == 0 && args[0] != "--help")) return cmd_editor(args, out, err);
     const std::string& cmd = args[0];
     std::vector<std::string> rest(args.begin() + 1, args.end());
     if (cmd == "render") return cmd_render(rest, out, err);
     if (cmd == "bench") return cmd_bench(rest, out, err);
     if (cmd == "params") return cmd_params(rest, out, err);
+    if (cmd == "--help-editor") return cmd_editor({"--help"}, out, err);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
         out << kUsageText;
         return kOk;

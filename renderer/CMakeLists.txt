@@ -1,7 +1,13 @@
 # renderer: GL only. No GLFW, no ImGui, no JSON (see renderer/README.md).
-add_library(furlab_renderer STATIC
+# The field table and its text parsing: no GL, shared by ui/ and the renderer.
+add_library(furlab_params STATIC
   fur_params.cpp
   param_parse.cpp
+)
+target_include_directories(furlab_params PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(furlab_params PUBLIC glm::glm)
+
+add_library(furlab_renderer STATIC
   mesh.cpp
   noise.cpp
   sphere.cpp
@@ -22,7 +28,7 @@ add_library(furlab_renderer STATIC
   renderer.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(furlab_renderer PUBLIC PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB)
+target_link_libraries(furlab_renderer PUBLIC furlab_params PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB)
 target_compile_definitions(furlab_renderer PRIVATE
   FURLAB_SOURCE_SHADER_DIR="${FURLAB_SOURCE_SHADER_DIR}"
   FURLAB_INSTALL_SHADER_DIR="${FURLAB_INSTALL_SHADER_DIR}")

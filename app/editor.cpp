@@ -1,0 +1,304 @@
+// editor.cpp: the editor window and its frame loop (see header).
+#include "app/editor.hpp"
+
+#include "app/cli_args.hpp"
+#include "app/config_dir.hpp"
+#include "renderer/image_io.hpp"
+#include "renderer/renderer.hpp"
+#include "renderer/shader_files.hpp"
+#include "ui/edit_history.hpp"
+#include "ui/param_panel.hpp"
+#include "ui/stats_panel.hpp"
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <nlohmann/json.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+
+namespace furlab::cli {
+namespace {
+
+const char* kHelp =
+    "usage: furlab [--model sphere|teapot] [--set key=value ...] [--shaders DIR] [--size WxH]\n"
+    "              [--screenshot FILE.png [--frames N]]\n"
+    "Opens the editor: the fur preview with a panel of every parameter.\n"
+    "  mouse: left-drag orbits, Shift+left-drag turns the model, middle/right-drag pans,\n"
+    "         wheel zooms;  F frames the model;  F2 shows stats;  Ctrl+Z / Ctrl+Shift+Z /\n"
+    "         Ctrl+Y undo and redo;  F12 saves a screenshot of the preview (Shift+F12:\n"
+    "         with the panel) in the working directory.\n"
+    "  --screenshot FILE  draw N frames (default 10), save the window with the panel, exit\n";
+
+struct WindowConfig {
+    int width = 1280, height = 800;
+};
+
+WindowConfig load_window_config(const std::filesystem::path& file) {
+    WindowConfig c;
+    std::ifstream in(file);
+    if (!in) return c;
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_object()) {
+        c.width = std::clamp(j.value("width", c.width), 320, 8192);
+        c.height = std::clamp(j.value("height", c.height), 240, 8192);
+    }
+    return c;
+}
+
+void save_window_config(const std::filesystem::path& file, int w, int h) {
+    // Written beside and renamed over, so a crash never leaves half a file.
+    std::filesystem::path tmp = file;
+    tmp += ".tmp";
+    {
+        std::ofstream out(tmp);
+        out << nlohmann::json{{"width", w}, {"height", h}}.dump(2) << "\n";
+        if (!out) return;
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, file, ec);
+}
+
+// The window's back buffer (what is about to be shown, panel included).
+Image read_window(int width, int height) {
+    Image img;
+    img.width = width;
+    img.height = height;
+    img.rgba.resize(static_cast<size_t>(width) * height * 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    const size_t stride = static_cast<size_t>(width) * 4;
+    for (int y = 0; y < height / 2; ++y)
+        std::swap_ranges(img.rgba.begin() + y * stride, img.rgba.begin() + (y + 1) * stride,
+                         img.rgba.begin() + (height - 1 - y) * stride);
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+    return img;
+}
+
+std::string timestamped_name() {
+    std::time_t now = std::time(nullptr);
+    char buf[64];
+    std::strftime(buf, sizeof buf, "furlab-%Y%m%d-%H%M%S.png", std::localtime(&now));
+    return buf;
+}
+
+struct Orbit {
+    Camera camera;
+    glm::mat4 model{1.0f};
+};
+
+}  // namespace
+
+int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    // --screenshot is the editor's own flag; the shared parser knows the rest.
+    std::string screenshot;
+    std::vector<std::string> rest;
+    for (size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "--screenshot") {
+            if (i + 1 >= args.size()) {
+                err << "furlab: option '--screenshot' needs a file name\n";
+                return kUsage;
+            }
+            screenshot = args[++i];
+        } else {
+            rest.push_back(args[i]);
+        }
+    }
+    Options opts;
+    opts.frames = 10;
+    opts.width = 0;
+    int rc = parse_options(rest, {"--model", "--set", "--shaders", "--size", "--frames"}, "editor", opts, err);
+    if (rc != kOk) return rc;
+    if (opts.help) {
+        out << kHelp;
+        return kOk;
+    }
+    std::string error;
+    auto shader_dir = find_shader_dir(opts.shader_dir, error);
+    if (!shader_dir) {
+        err << "furlab: " << error << "\n";
+        return kBadInput;
+    }
+
+    if (!glfwInit()) {
+        err << "furlab: no display to open the editor on (is DISPLAY set?); "
+               "'furlab render --out FILE.png' renders headless\n";
+        return kBadInput;
+    }
+    const std::filesystem::path config = config_dir();
+    WindowConfig wc = config.empty() ? WindowConfig{} : load_window_config(config / "window.json");
+    if (opts.width > 0) {
+        wc.width = opts.width;
+        wc.height = opts.height;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(wc.width, wc.height, "furlab", nullptr, nullptr);
+    if (!window) {
+        err << "furlab: cannot open an OpenGL 3.3 core window\n";
+        glfwTerminate();
+        return kBadInput;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    const std::string ini = config.empty() ? std::string() : (config / "imgui.ini").string();
+    io.IniFilename = ini.empty() ? nullptr : ini.c_str();
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+
+    std::vector<ShaderDiagnostic> diags;
+    std::unique_ptr<Renderer> renderer = Renderer::create(*shader_dir, diags);
+    for (const ShaderDiagnostic& d : diags) err << d.to_string() << "\n";
+    int exit_code = kOk;
+    if (!renderer) {
+        err << "furlab: the shaders in " << shader_dir->string() << " do not build (see above)\n";
+        exit_code = kBadInput;
+    }
+
+    FurParams params = opts.params;
+    EditHistory history;
+    PanelState panel;
+    FrameStats stats;
+    bool show_stats = true;
+    const std::string gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    RenderTarget preview;
+    Orbit view;
+    int framed_model = -1;
+    std::string message;
+    double message_until = 0;
+    int frame = 0;
+    auto t_prev = std::chrono::steady_clock::now();
+    const double t_start = glfwGetTime();
+
+    while (renderer && !glfwWindowShouldClose(window)) {
+        glfwPollEvents();
+        int fb_w = 0, fb_h = 0;
+        glfwGetFramebufferSize(window, &fb_w, &fb_h);
+        if (fb_w <= 0 || fb_h <= 0) {  // minimised
+            glfwWaitEvents();
+            continue;
+        }
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ImGui::NewFrame();
+        const float aspect = static_cast<float>(fb_w) / static_cast<float>(fb_h);
+
+        // The camera frames the model when it changes (and on F).
+        if (params.model != framed_model) {
+            view.camera = renderer->default_camera(params, aspect);
+            framed_model = params.model;
+        }
+        if (!io.WantCaptureMouse) {
+            ImVec2 d = io.MouseDelta;
+            if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift) {
+                // Turn the model itself, so motion-driven effects have something to follow.
+                glm::mat4 turn = glm::rotate(glm::mat4(1.0f), d.x * 0.01f, glm::vec3(0, 1, 0));
+                turn = glm::rotate(turn, d.y * 0.01f, glm::vec3(1, 0, 0));
+                view.model = turn * view.model;
+            } else if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+                view.camera.yaw -= d.x * 0.008f;
+                view.camera.pitch = std::clamp(view.camera.pitch + d.y * 0.008f, -1.5f, 1.5f);
+            } else if (ImGui::IsMouseDown(ImGuiMouseButton_Middle) || ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+                glm::mat4 v = view.camera.view();
+                glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
+                float scale = view.camera.distance * 0.0015f;
+                view.camera.target += (-d.x * right + d.y * up) * scale;
+            }
+            if (io.MouseWheel != 0.0f)
+                view.camera.distance = std::clamp(view.camera.distance * std::pow(0.9f, io.MouseWheel), 0.3f, 50.0f);
+        }
+        bool screenshot_preview = false, screenshot_ui = false;
+        if (!io.WantCaptureKeyboard) {
+            if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) view.camera = renderer->default_camera(params, aspect);
+            if (ImGui::IsKeyPressed(GLFW_KEY_F2, false)) show_stats = !show_stats;
+        }
+        if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) (io.KeyShift ? screenshot_ui : screenshot_preview) = true;
+        handle_undo_keys(params, panel, history);
+
+        // The panel.
+        ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fb_w) - 420.0f, 10.0f), ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSize(ImVec2(410.0f, static_cast<float>(fb_h) - 20.0f), ImGuiCond_FirstUseEver);
+        ImGui::Begin("furlab");
+        ImGui::TextDisabled("undo %zu / %zu   (Ctrl+Z, Ctrl+Shift+Z)", history.position(), history.size());
+        draw_param_widgets(params, panel);
+        ImGui::End();
+        commit_edits(params, panel, history);
+        if (show_stats) draw_stats_window(stats, gl_renderer, params.shells, &show_stats);
+        const double now = glfwGetTime();
+        if (now < message_until) {
+            ImGui::SetNextWindowPos(ImVec2(10.0f, static_cast<float>(fb_h) - 40.0f));
+            ImGui::Begin("##message", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                                   ImGuiWindowFlags_NoInputs);
+            ImGui::TextUnformatted(message.c_str());
+            ImGui::End();
+        }
+        ImGui::Render();
+
+        // The preview: the renderer draws into an offscreen target, copied to the window.
+        if (preview.width() != fb_w || preview.height() != fb_h) preview.create(fb_w, fb_h, error);
+        renderer->draw(params, view.camera, now - t_start, preview, view.model);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, preview.framebuffer());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        glBlitFramebuffer(0, 0, fb_w, fb_h, 0, 0, fb_w, fb_h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        glViewport(0, 0, fb_w, fb_h);
+        if (screenshot_preview) {
+            std::string name = timestamped_name(), e;
+            bool ok = write_png(name, preview.read_pixels(), e);
+            message = ok ? "saved " + name + " (preview)" : "screenshot failed: " + e;
+            message_until = now + 3.0;
+        }
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        ++frame;
+        if (screenshot_ui || (!screenshot.empty() && frame >= opts.frames)) {
+            std::string name = screenshot.empty() ? timestamped_name() : screenshot, e;
+            bool ok = write_png(name, read_window(fb_w, fb_h), e);
+            if (!screenshot.empty()) {
+                if (ok) out << "wrote " << name << " (" << fb_w << "x" << fb_h << ", " << frame << " frames)\n";
+                else err << "furlab: " << e << "\n";
+                exit_code = ok ? kOk : kBadInput;
+                glfwSetWindowShouldClose(window, GLFW_TRUE);
+            } else {
+                message = ok ? "saved " + name + " (with panel)" : "screenshot failed: " + e;
+                message_until = now + 3.0;
+            }
+        }
+        glfwSwapBuffers(window);
+        auto t_now = std::chrono::steady_clock::now();
+        stats.add(std::chrono::duration<float, std::milli>(t_now - t_prev).count());
+        t_prev = t_now;
+    }
+
+    if (!config.empty() && screenshot.empty()) {
+        int w = 0, h = 0;
+        glfwGetWindowSize(window, &w, &h);
+        save_window_config(config / "window.json", w, h);
+    }
+    renderer.reset();
+    preview = RenderTarget();
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return exit_code;
+}
+
+}  // namespace furlab::cli

@@ -1,0 +1,8 @@
+# ui: Dear ImGui panels. No GL calls, no GLFW (see each file's header).
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(furlab_ui STATIC
+  edit_history.cpp
+  param_panel.cpp
+  stats_panel.cpp
+)
+target_link_libraries(furlab_ui PUBLIC furlab_params PkgConfig::IMGUI PkgConfig::STB)

@@ -1,0 +1,33 @@
+// edit_history.cpp: the undo/redo list (see header).
+#include "ui/edit_history.hpp"
+
+namespace furlab {
+
+bool same_params(const FurParams& a, const FurParams& b) {
+    for (const FieldInfo& f : fields()) {
+        if (format_value(f, a) != format_value(f, b)) return false;
+    }
+    return true;
+}
+
+void EditHistory::record(const FurParams& before, const FurParams& after) {
+    if (same_params(before, after)) return;
+    entries_.resize(position_);
+    entries_.push_back({before, after});
+    if (entries_.size() > limit_) entries_.erase(entries_.begin());
+    position_ = entries_.size();
+}
+
+bool EditHistory::undo(FurParams& p) {
+    if (!can_undo()) return false;
+    p = entries_[--position_].before;
+    return true;
+}
+
+bool EditHistory::redo(FurParams& p) {
+    if (!can_redo()) return false;
+    p = entries_[position_++].after;
+    return true;
+}
+
+}  // namespace furlab

@@ -1,0 +1,147 @@
+// param_panel.cpp: the table-generated parameter widgets (see header).
+#include "ui/param_panel.hpp"
+
+#include "renderer/param_parse.hpp"
+
+#include <cstdio>
+
+namespace furlab {
+namespace {
+
+using P = FurParams;
+
+std::string tooltip_text(const FieldInfo& f) {
+    return std::string(f.description) + "\n\nexpects " + expected_text(f) + "\ndefault: " +
+           format_value(f, default_params()) + "\nright-click: reset to default";
+}
+
+// The widget for one field; returns true if it changed the value.
+bool field_widget(P& p, const FieldInfo& f) {
+    const std::string label = std::string(f.label) + "##" + std::string(f.key);
+    // AlwaysClamp: a value typed with Ctrl+click is clamped to the range too.
+    const ImGuiSliderFlags clamp = ImGuiSliderFlags_AlwaysClamp;
+    switch (f.type) {
+    case FieldType::Int: {
+        int& v = p.*std::get<int P::*>(f.member);
+        return ImGui::SliderInt(label.c_str(), &v, static_cast<int>(f.min), static_cast<int>(f.max), "%d", clamp);
+    }
+    case FieldType::Float: {
+        float& v = p.*std::get<float P::*>(f.member);
+        // Ranges over two decades feel even on a logarithmic slider.
+        ImGuiSliderFlags flags = clamp;
+        if (f.min > 0 && f.max / f.min >= 100) flags |= ImGuiSliderFlags_Logarithmic;
+        return ImGui::SliderFloat(label.c_str(), &v, static_cast<float>(f.min), static_cast<float>(f.max), "%.3f", flags);
+    }
+    case FieldType::Bool: return ImGui::Checkbox(label.c_str(), &(p.*std::get<bool P::*>(f.member)));
+    case FieldType::Enum: {
+        int& v = p.*std::get<int P::*>(f.member);
+        bool changed = false;
+        const char* preview = v >= 0 && v < static_cast<int>(f.options.size())
+                                  ? f.options[static_cast<size_t>(v)].data() : "?";
+        if (ImGui::BeginCombo(label.c_str(), preview)) {
+            for (size_t i = 0; i < f.options.size(); ++i) {
+                bool selected = static_cast<int>(i) == v;
+                if (ImGui::Selectable(std::string(f.options[i]).c_str(), selected)) {
+                    changed = v != static_cast<int>(i);
+                    v = static_cast<int>(i);
+                }
+            }
+            ImGui::EndCombo();
+        }
+        return changed;
+    }
+    case FieldType::Color: {
+        glm::vec3& c = p.*std::get<glm::vec3 P::*>(f.member);
+        return ImGui::ColorEdit3(label.c_str(), &c.x, ImGuiColorEditFlags_Float);
+    }
+    case FieldType::Vec3: {
+        // A direction: three components in the range; a zero vector has no direction,
+        // so an edit that reaches it is undone.
+        glm::vec3& d = p.*std::get<glm::vec3 P::*>(f.member);
+        glm::vec3 before = d;
+        bool changed = ImGui::SliderFloat3(label.c_str(), &d.x, static_cast<float>(f.min),
+                                           static_cast<float>(f.max), "%.2f", clamp);
+        if (d.x == 0 && d.y == 0 && d.z == 0) d = before;
+        return changed;
+    }
+    }
+    return false;
+}
+
+}  // namespace
+
+void reset_field(P& p, const FieldInfo& f) {
+    std::string text = format_value(f, default_params());
+    apply_value(p, f, text);
+}
+
+void reset_group(P& p, std::string_view group) {
+    for (const FieldInfo& f : fields())
+        if (f.group == group) reset_field(p, f);
+}
+
+bool draw_param_widgets(P& p, PanelState& s) {
+    if (!s.initialised) {
+        s.committed = p;
+        s.initialised = true;
+    }
+    s.drawn.clear();
+    s.rects.clear();
+    s.group_rects.clear();
+    bool changed = false;
+    std::string_view group;
+    bool open = false;
+    for (const FieldInfo& f : fields()) {
+        if (f.group != group) {
+            group = f.group;
+            std::string header(group);
+            ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
+            open = ImGui::CollapsingHeader(header.c_str());
+            s.group_rects[header] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+            if (ImGui::BeginPopupContextItem(("group-menu-" + header).c_str())) {
+                if (ImGui::MenuItem(("Reset group \"" + header + "\"").c_str())) {
+                    reset_group(p, group);
+                    changed = true;
+                }
+                ImGui::EndPopup();
+            }
+        }
+        if (!open) continue;
+        changed |= field_widget(p, f);
+        const std::string key(f.key);
+        s.drawn.push_back(key);
+        s.rects[key] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s", tooltip_text(f).c_str());
+        if (ImGui::BeginPopupContextItem(("field-menu-" + key).c_str())) {
+            if (ImGui::MenuItem("Reset to default")) {
+                reset_field(p, f);
+                changed = true;
+            }
+            ImGui::EndPopup();
+        }
+    }
+    return changed;
+}
+
+void commit_edits(const P& p, PanelState& s, EditHistory& history) {
+    // A drag in progress is not a step yet; its end is.
+    if (ImGui::IsAnyItemActive()) return;
+    if (same_params(s.committed, p)) return;
+    history.record(s.committed, p);
+    s.committed = p;
+}
+
+bool handle_undo_keys(P& p, PanelState& s, EditHistory& history) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || !io.KeyCtrl) return false;
+    bool changed = false;
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))
+        changed = io.KeyShift ? history.redo(p) : history.undo(p);
+    else if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y), false))
+        changed = history.redo(p);
+    if (changed) s.committed = p;
+    return changed;
+}
+
+}  // namespace furlab

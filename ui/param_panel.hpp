@@ -1,0 +1,49 @@
+// param_panel.hpp: the parameter panel, generated from the field table: one widget
+// per field (slider, colour editor, checkbox, combo or direction by its type) in a
+// collapsing header per group, with a tooltip (description, range, default), a
+// right-click "Reset to default" per widget and "Reset group" per header. A field
+// added to the table appears here with no UI code. Edits go to FurParams in place;
+// undo steps are recorded per completed edit. ImGui only: no GL, no GLFW.
+#pragma once
+
+#include "renderer/fur_params.hpp"
+#include "ui/edit_history.hpp"
+
+#include <imgui.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace furlab {
+
+struct WidgetRect {
+    ImVec2 min, max;
+    ImVec2 center() const { return ImVec2((min.x + max.x) * 0.5f, (min.y + max.y) * 0.5f); }
+};
+
+struct PanelState {
+    FurParams committed;                  // the look as of the last recorded undo step
+    bool initialised = false;
+    // Filled each frame, for tests and tools: which fields got a widget and where.
+    std::vector<std::string> drawn;
+    std::map<std::string, WidgetRect> rects;  // main widget of each field, screen space
+    std::map<std::string, WidgetRect> group_rects;
+};
+
+// Draws the fields' widgets into the current window. Returns true if a value changed.
+bool draw_param_widgets(FurParams& params, PanelState& state);
+
+// After the widgets: turns a finished edit (no widget active any more, values differ
+// from the last step) into one undo step. Call once per frame.
+void commit_edits(const FurParams& params, PanelState& state, EditHistory& history);
+
+// Ctrl+Z, Ctrl+Shift+Z and Ctrl+Y, unless a text field has the keyboard. Returns true
+// if the look changed.
+bool handle_undo_keys(FurParams& params, PanelState& state, EditHistory& history);
+
+// Sets one field, or every field of a group, back to its default.
+void reset_field(FurParams& params, const FieldInfo& field);
+void reset_group(FurParams& params, std::string_view group);
+
+}  // namespace furlab

@@ -1,0 +1,37 @@
+// stats_panel.cpp: frame statistics window (see header).
+#include "ui/stats_panel.hpp"
+
+#include <imgui.h>
+
+namespace furlab {
+
+void FrameStats::add(float ms) {
+    history_[next_] = ms;
+    next_ = (next_ + 1) % kSize;
+    if (count_ < kSize) ++count_;
+}
+
+float FrameStats::mean_ms() const {
+    if (count_ == 0) return 0.0f;
+    float sum = 0;
+    for (size_t i = 0; i < count_; ++i) sum += history_[(next_ + kSize - 1 - i) % kSize];
+    return sum / static_cast<float>(count_);
+}
+
+void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, int shells, bool* open) {
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowBgAlpha(0.6f);
+    if (!ImGui::Begin("Stats (F2)", open, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::End();
+        return;
+    }
+    float mean = stats.mean_ms();
+    ImGui::Text("%.1f fps   %.1f ms / frame", mean > 0 ? 1000.0f / mean : 0.0f, mean);
+    ImGui::PlotLines("##frame-ms", stats.history(), FrameStats::size(), stats.offset(), "frame ms", 0.0f,
+                     mean * 2.5f + 1.0f, ImVec2(240, 48));
+    ImGui::Text("%s", gl_renderer.c_str());
+    ImGui::Text("%d shells", shells);
+    ImGui::End();
+}
+
+}  // namespace furlab

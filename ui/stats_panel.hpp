@@ -1,0 +1,29 @@
+// stats_panel.hpp: frame statistics for the editor: fps, frame time in ms with a
+// small history plot, the GL renderer's name and the shell count. The caller measures
+// and passes the numbers in: ui/ makes no GL calls.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace furlab {
+
+class FrameStats {
+public:
+    void add(float frame_ms);
+    float last_ms() const { return history_[(next_ + kSize - 1) % kSize]; }
+    float mean_ms() const;
+    const float* history() const { return history_.data(); }
+    int offset() const { return static_cast<int>(next_); }
+    static constexpr int size() { return static_cast<int>(kSize); }
+
+private:
+    static constexpr size_t kSize = 120;
+    std::array<float, kSize> history_{};
+    size_t next_ = 0, count_ = 0;
+};
+
+// Draws the stats window; `gl_renderer` is the GL_RENDERER string the app read.
+void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, int shells, bool* open);
+
+}  // namespace furlab
