@@ -18,8 +18,8 @@ build: deps
 test: build
 	cd build && ctest --output-on-failure -j$(JOBS)
 
-# Until the editor window exists, and on any machine without a display, this renders
-# the default look headless and says where the picture is.
+# The editor; on a machine without a display, the default look rendered headless to
+# furlab.png (scripts/run says which it did).
 run: build
 	@scripts/run
 

@@ -92,6 +92,19 @@ std::string timestamped_name() {
     return buf;
 }
 
+// Key presses queued by a GLFW callback: ImGui 1.86 reads the keyboard as a state
+// per frame, so a tap shorter than a frame (easy at a few fps on a software
+// rasteriser) would be lost; the editor's own shortcuts come from this queue.
+struct KeyPress {
+    int key;
+    int mods;
+};
+std::vector<KeyPress> g_key_presses;
+
+void on_key(GLFWwindow*, int key, int, int action, int mods) {
+    if (action == GLFW_PRESS) g_key_presses.push_back({key, mods});
+}
+
 struct Orbit {
     Camera camera;
     glm::mat4 model{1.0f};
@@ -153,6 +166,8 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     }
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
+    // Installed before ImGui's backend, which chains to it.
+    glfwSetKeyCallback(window, on_key);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -225,12 +240,16 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
                 view.camera.distance = std::clamp(view.camera.distance * std::pow(0.9f, io.MouseWheel), 0.3f, 50.0f);
         }
         bool screenshot_preview = false, screenshot_ui = false;
-        if (!io.WantCaptureKeyboard) {
-            if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) view.camera = renderer->default_camera(params, aspect);
-            if (ImGui::IsKeyPressed(GLFW_KEY_F2, false)) show_stats = !show_stats;
+        for (const KeyPress& k : g_key_presses) {
+            const bool ctrl = k.mods & GLFW_MOD_CONTROL, shift = k.mods & GLFW_MOD_SHIFT;
+            if (k.key == GLFW_KEY_F12) (shift ? screenshot_ui : screenshot_preview) = true;
+            if (k.key == GLFW_KEY_Z || k.key == GLFW_KEY_Y)
+                apply_undo_shortcut(k.key == GLFW_KEY_Z ? 'Z' : 'Y', ctrl, shift, params, panel, history);
+            if (io.WantTextInput || ctrl) continue;
+            if (k.key == GLFW_KEY_F) view.camera = renderer->default_camera(params, aspect);
+            if (k.key == GLFW_KEY_F2) show_stats = !show_stats;
         }
-        if (ImGui::IsKeyPressed(GLFW_KEY_F12, false)) (io.KeyShift ? screenshot_ui : screenshot_preview) = true;
-        handle_undo_keys(params, panel, history);
+        g_key_presses.clear();
 
         // The panel.
         ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fb_w) - 420.0f, 10.0f), ImGuiCond_FirstUseEver);

@@ -172,14 +172,13 @@ void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::ma
     glBindVertexArray(0);
 }
 
-void Renderer::draw_fins(Model& m, const ShaderProgram& fin, const FurParams& params, const glm::vec3& eye_model) {
+void Renderer::draw_fins(Model& m, const glm::vec3& eye_model) {
     m.edges.build_fins(eye_model, m.fins);
     if (m.fins.empty()) return;
     glBindVertexArray(m.vao.get());
     glBindBuffer(GL_ARRAY_BUFFER, m.vbo.get());
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.fins.size() * sizeof(FinVertex)), m.fins.data(),
                  GL_STREAM_DRAW);
-    (void)fin;
     // Fins are seen from both sides.
     glDisable(GL_CULL_FACE);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.fins.size()));
@@ -333,7 +332,7 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     }
     if (silhouette == Silhouette::fins) {
         use(progs->fin, params, view_proj, eye, model_matrix, time);
-        draw_fins(model, progs->fin, params, eye_model);
+        draw_fins(model, eye_model);
     }
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);

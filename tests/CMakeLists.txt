@@ -12,6 +12,7 @@ add_executable(furlab_tests
   readme_test.cpp
   front_faces_test.cpp
   noise_test.cpp
+  ui_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_cli GTest::gtest_main)
 
@@ -26,7 +27,12 @@ add_executable(furlab_gltests
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_cli GTest::gtest)
 
-foreach(t furlab_tests furlab_gltests)
+# The editor in a real window under Xvfb (installed by scripts/install-deps).
+add_executable(furlab_editor_tests editor_smoke_test.cpp)
+target_link_libraries(furlab_editor_tests PRIVATE furlab_renderer GTest::gtest_main)
+add_dependencies(furlab_editor_tests furlab)
+
+foreach(t furlab_tests furlab_gltests furlab_editor_tests)
   target_compile_definitions(${t} PRIVATE
     FURLAB_TEST_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
     FURLAB_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -37,6 +43,7 @@ endforeach()
 set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 gtest_discover_tests(furlab_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(furlab_editor_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 
 # CPU benchmarks (Google Benchmark). ctest runs them once, briefly, so they keep
 # building and running; their figures come from running the binary by hand.

@@ -132,16 +132,22 @@ void commit_edits(const P& p, PanelState& s, EditHistory& history) {
     s.committed = p;
 }
 
-bool handle_undo_keys(P& p, PanelState& s, EditHistory& history) {
-    ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput || !io.KeyCtrl) return false;
+bool apply_undo_shortcut(char key, bool ctrl, bool shift, P& p, PanelState& s, EditHistory& history) {
+    if (!ctrl || ImGui::GetIO().WantTextInput) return false;
     bool changed = false;
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))
-        changed = io.KeyShift ? history.redo(p) : history.undo(p);
-    else if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y), false))
-        changed = history.redo(p);
+    if (key == 'Z') changed = shift ? history.redo(p) : history.undo(p);
+    else if (key == 'Y') changed = history.redo(p);
     if (changed) s.committed = p;
     return changed;
+}
+
+bool handle_undo_keys(P& p, PanelState& s, EditHistory& history) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z), false))
+        return apply_undo_shortcut('Z', io.KeyCtrl, io.KeyShift, p, s, history);
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y), false))
+        return apply_undo_shortcut('Y', io.KeyCtrl, io.KeyShift, p, s, history);
+    return false;
 }
 
 }  // namespace furlab

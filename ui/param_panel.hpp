@@ -38,9 +38,13 @@ bool draw_param_widgets(FurParams& params, PanelState& state);
 // from the last step) into one undo step. Call once per frame.
 void commit_edits(const FurParams& params, PanelState& state, EditHistory& history);
 
-// Ctrl+Z, Ctrl+Shift+Z and Ctrl+Y, unless a text field has the keyboard. Returns true
-// if the look changed.
+// Ctrl+Z, Ctrl+Shift+Z and Ctrl+Y, read from ImGui's keyboard state, unless a text
+// field has the keyboard. Returns true if the look changed.
 bool handle_undo_keys(FurParams& params, PanelState& state, EditHistory& history);
+// The same for one key press the caller saw itself ('Z' or 'Y'), e.g. from a queue of
+// window events, so that a tap shorter than a frame is not lost.
+bool apply_undo_shortcut(char key, bool ctrl, bool shift, FurParams& params, PanelState& state,
+                         EditHistory& history);
 
 // Sets one field, or every field of a group, back to its default.
 void reset_field(FurParams& params, const FieldInfo& field);

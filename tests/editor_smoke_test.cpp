@@ -1,0 +1,83 @@
+// editor_smoke_test.cpp: the real editor in a real window under Xvfb: `furlab
+// --screenshot` draws a few frames and saves the window, and the picture must hold
+// both the panel and fur. Also: with no display the editor says so and exits 1.
+#include "renderer/image_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+using namespace furlab;
+namespace fs = std::filesystem;
+
+namespace {
+
+int run(const std::string& cmd) {
+    int s = std::system(cmd.c_str());
+    return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+}
+
+float luma(const uint8_t* p) { return 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]; }
+
+}  // namespace
+
+TEST(EditorSmoke, ScreenshotShowsPanelAndFur) {
+    fs::path dir = fs::temp_directory_path() / ("furlab-editor-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    fs::path shot = dir / "editor.png";
+    // Leak checking is off for the editor process only: glfwTerminate unloads Mesa's
+    // GLX driver, after which LeakSanitizer reports two 56-byte blocks of the driver's
+    // with no stack to name or suppress them by. Address and UB checks stay on.
+    std::string cmd = "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + dir.string() + " xvfb-run -a -s '-screen 0 1280x800x24' " +
+                      FURLAB_TEST_BINARY + " --screenshot " + shot.string() + " --frames 4 > " +
+                      (dir / "log.txt").string() + " 2>&1";
+    ASSERT_EQ(run(cmd), 0) << std::ifstream(dir / "log.txt").rdbuf();
+    std::string err;
+    auto img = read_png(shot.string(), err);
+    ASSERT_TRUE(img) << err;
+    EXPECT_EQ(img->width, 1280);
+    EXPECT_EQ(img->height, 800);
+
+    // The panel (right side): ImGui's blue headers and light text on a dark window.
+    int header = 0, text = 0;
+    for (int y = 0; y < img->height; ++y)
+        for (int x = img->width - 420; x < img->width; ++x) {
+            const uint8_t* p = img->at(x, y);
+            if (p[2] > 100 && p[2] > p[0] + 40) ++header;
+            if (luma(p) > 200) ++text;
+        }
+    EXPECT_GT(header, 2000) << "no panel headers";
+    EXPECT_GT(text, 2000) << "no panel text";
+
+    // The fur (left and middle): warm colours with strand-scale detail.
+    int fur = 0;
+    double detail = 0;
+    for (int y = 200; y < 600; ++y)
+        for (int x = 300; x < 800; ++x) {
+            const uint8_t* p = img->at(x, y);
+            if (p[0] > p[2] + 10 && luma(p) > 40) {
+                ++fur;
+                detail += std::abs(luma(p) - luma(img->at(x + 1, y)));
+            }
+        }
+    EXPECT_GT(fur, 50000) << "no fur in the preview";
+    EXPECT_GT(detail / std::max(fur, 1), 3.0) << "the fur has no strands";
+    // The editor kept its settings in the config folder, not the working directory.
+    EXPECT_TRUE(fs::exists(dir / "furlab" / "imgui.ini"));
+    fs::remove_all(dir);
+}
+
+TEST(EditorSmoke, NoDisplayIsOneClearLine) {
+    std::string log = (fs::temp_directory_path() / ("furlab-nodisplay-" + std::to_string(::getpid()))).string();
+    int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(FURLAB_TEST_BINARY) + " 2> " + log);
+    EXPECT_EQ(rc, 1);
+    std::ifstream in(log);
+    std::string all((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(all.find("no display"), std::string::npos) << all;
+    EXPECT_NE(all.find("furlab render"), std::string::npos) << all;
+    fs::remove(log);
+}

@@ -1,0 +1,183 @@
+// ui_test.cpp: the parameter panel without a window: an ImGui context with a display
+// size and a built font atlas, driven by synthetic mouse and keyboard input. Every
+// field of the table has its widget; a drag changes a value and stays in its range;
+// reset restores the default; undo and redo walk the history one edit at a time.
+#include "ui/edit_history.hpp"
+#include "ui/param_panel.hpp"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+#include <set>
+
+using namespace furlab;
+
+namespace {
+
+class PanelTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = ImVec2(1200, 3000);
+        io.DeltaTime = 1.0f / 60.0f;
+        io.IniFilename = nullptr;
+        unsigned char* pixels = nullptr;
+        int w = 0, h = 0;
+        io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+        io.KeyMap[ImGuiKey_Z] = 'Z';
+        io.KeyMap[ImGuiKey_Y] = 'Y';
+        frame();
+    }
+    void TearDown() override { ImGui::DestroyContext(); }
+
+    // One frame of the panel, as the editor draws it.
+    void frame() {
+        ImGui::NewFrame();
+        handle_undo_keys(params, state, history);
+        ImGui::SetNextWindowPos(ImVec2(0, 0));
+        ImGui::SetNextWindowSize(ImVec2(1100, 2950));
+        ImGui::Begin("panel");
+        draw_param_widgets(params, state);
+        ImGui::End();
+        commit_edits(params, state, history);
+        ImGui::Render();
+    }
+    void mouse(ImVec2 pos, int button = -1, bool down = false) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = pos;
+        if (button >= 0) io.MouseDown[button] = down;
+        frame();
+    }
+    // Press on `from`, move in steps to `to`, release.
+    void drag(ImVec2 from, ImVec2 to) {
+        mouse(from);
+        mouse(from, 0, true);
+        for (int i = 1; i <= 8; ++i)
+            mouse(ImVec2(from.x + (to.x - from.x) * i / 8, from.y + (to.y - from.y) * i / 8), 0, true);
+        mouse(to, 0, false);
+        frame();
+    }
+    void key(int k, bool ctrl, bool shift) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.KeyCtrl = ctrl;
+        io.KeyShift = shift;
+        io.KeysDown[k] = true;
+        frame();
+        io.KeysDown[k] = false;
+        io.KeyCtrl = io.KeyShift = false;
+        frame();
+    }
+
+    FurParams params;
+    PanelState state;
+    EditHistory history;
+};
+
+}  // namespace
+
+TEST_F(PanelTest, EveryFieldHasItsWidget) {
+    std::set<std::string> drawn(state.drawn.begin(), state.drawn.end());
+    for (const FieldInfo& f : fields()) {
+        EXPECT_TRUE(drawn.count(std::string(f.key))) << f.key << " has no widget";
+        ASSERT_TRUE(state.rects.count(std::string(f.key)));
+        const WidgetRect& r = state.rects[std::string(f.key)];
+        EXPECT_GT(r.max.x - r.min.x, 10.0f) << f.key;
+    }
+    EXPECT_EQ(drawn.size(), fields().size());
+    std::set<std::string> groups;
+    for (const FieldInfo& f : fields()) groups.insert(std::string(f.group));
+    EXPECT_EQ(state.group_rects.size(), groups.size());
+}
+
+TEST_F(PanelTest, DragChangesValueWithinRangeAsOneUndoStep) {
+    const WidgetRect r = state.rects["shells"];
+    ImVec2 c = r.center();
+    drag(c, ImVec2(c.x + 120, c.y));
+    EXPECT_GT(params.shells, 30);
+    EXPECT_LE(params.shells, 256);
+    EXPECT_EQ(history.size(), 1u) << "a whole drag is one step";
+    const int dragged = params.shells;
+
+    // Far past the end of the slider: clamped to the range.
+    drag(ImVec2(c.x, c.y), ImVec2(c.x + 5000, c.y));
+    EXPECT_EQ(params.shells, 256);
+    EXPECT_EQ(history.size(), 2u);
+
+    key('Z', true, false);  // undo
+    EXPECT_EQ(params.shells, dragged);
+    key('Z', true, false);
+    EXPECT_EQ(params.shells, 30);
+    key('Z', true, false);  // nothing more to undo
+    EXPECT_EQ(params.shells, 30);
+    key('Z', true, true);   // Ctrl+Shift+Z: redo
+    EXPECT_EQ(params.shells, dragged);
+    key('Y', true, false);  // Ctrl+Y: redo
+    EXPECT_EQ(params.shells, 256);
+    EXPECT_EQ(history.size(), 2u);
+}
+
+TEST_F(PanelTest, FloatSliderDragStaysInRange) {
+    const WidgetRect r = state.rects["sharpness"];
+    drag(r.center(), ImVec2(r.min.x - 3000, r.center().y));
+    EXPECT_FLOAT_EQ(params.sharpness, static_cast<float>(find_field("sharpness")->min));
+}
+
+TEST_F(PanelTest, RightClickResetsToDefault) {
+    params.frequency = 900.0f;
+    frame();
+    frame();
+    EXPECT_EQ(history.size(), 1u);
+    ImVec2 c = state.rects["frequency"].center();
+    mouse(c);
+    mouse(c, 1, true);
+    mouse(c, 1, false);
+    frame();
+    // The context menu opens at the mouse; its only item is the first row.
+    ImVec2 item(c.x + 30, c.y + 15);
+    mouse(item);
+    mouse(item, 0, true);
+    mouse(item, 0, false);
+    frame();
+    EXPECT_FLOAT_EQ(params.frequency, default_params().frequency);
+    EXPECT_EQ(history.size(), 2u) << "a reset is an undo step";
+    key('Z', true, false);
+    EXPECT_FLOAT_EQ(params.frequency, 900.0f);
+}
+
+TEST_F(PanelTest, ResetGroupRestoresOnlyThatGroup) {
+    params.ambient = 1.9f;
+    params.specular = 0.0f;
+    params.shells = 12;
+    reset_group(params, "lighting");
+    EXPECT_FLOAT_EQ(params.ambient, default_params().ambient);
+    EXPECT_FLOAT_EQ(params.specular, default_params().specular);
+    EXPECT_EQ(params.shells, 12);
+}
+
+TEST(EditHistory, BranchesAndLimits) {
+    EditHistory h(3);
+    FurParams a, b = a, c = a;
+    b.shells = 5;
+    c.shells = 7;
+    h.record(a, a);  // no change, no step
+    EXPECT_EQ(h.size(), 0u);
+    h.record(a, b);
+    h.record(b, c);
+    FurParams p = c;
+    EXPECT_TRUE(h.undo(p));
+    EXPECT_EQ(p.shells, 5);
+    // A new edit after an undo drops the redo branch.
+    FurParams d = p;
+    d.shells = 9;
+    h.record(p, d);
+    EXPECT_FALSE(h.can_redo());
+    EXPECT_EQ(h.size(), 2u);
+    for (int i = 0; i < 5; ++i) {
+        FurParams e = d;
+        e.shells = 20 + i;
+        h.record(d, e);
+        d = e;
+    }
+    EXPECT_EQ(h.size(), 3u);  // the limit
+}
