@@ -31,6 +31,7 @@ set(FURLAB_INSTALL_SHADER_DIR "${CMAKE_INSTALL_FULL_DATADIR}/furlab/shaders")
 
 add_subdirectory(renderer)
 add_subdirectory(ui)
+add_subdirectory(presets)
 add_subdirectory(app)
 
 include(CTest)

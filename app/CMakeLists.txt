@@ -6,12 +6,13 @@ add_library(furlab_cli STATIC
   cmd_render.cpp
   cmd_bench.cpp
   cmd_params.cpp
+  cmd_preset.cpp
   dispatch.cpp
   config_dir.cpp
   editor.cpp
 )
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
-target_link_libraries(furlab_cli PUBLIC furlab_renderer furlab_ui nlohmann_json::nlohmann_json PkgConfig::GLFW)
+target_link_libraries(furlab_cli PUBLIC furlab_renderer furlab_ui furlab_presets nlohmann_json::nlohmann_json PkgConfig::GLFW)
 
 add_executable(furlab main.cpp)
 target_link_libraries(furlab PRIVATE furlab_cli)

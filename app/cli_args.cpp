@@ -1,6 +1,7 @@
 // cli_args.cpp: option parsing shared by the commands (see header).
 #include "app/cli_args.hpp"
 
+#include "presets/preset.hpp"
 #include "renderer/param_parse.hpp"
 
 #include <charconv>
@@ -25,6 +26,15 @@ bool parse_size(const std::string& s, int& w, int& h) {
 int parse_options(const std::vector<std::string>& args, const std::set<std::string>& allowed,
                   const std::string& command, Options& o, std::ostream& err) {
     const std::string prefix = "furlab " + command + ": ";
+    for (size_t i = 0; i + 1 < args.size(); ++i) {
+        if (args[i] != "--preset" || !allowed.count("--preset")) continue;
+        o.preset = args[i + 1];
+        PresetLoad load = load_preset_file(o.preset, o.params);
+        for (const std::string& w : load.warnings) err << prefix << "warning: " << w << "\n";
+        for (const std::string& e : load.errors) err << prefix << e << "\n";
+        if (!load.ok) return kBadInput;
+        o.params = load.preset.params;
+    }
     for (size_t i = 0; i < args.size(); ++i) {
         std::string a = args[i];
         std::string value;
@@ -54,7 +64,9 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
             }
             value = args[++i];
         }
-        if (a == "--set") {
+        if (a == "--preset") {
+            // Applied above.
+        } else if (a == "--set") {
             ParseResult r = apply_assignment(o.params, value);
             if (!r.ok) {
                 err << prefix << r.error << "\n";

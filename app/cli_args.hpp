@@ -28,10 +28,13 @@ struct Options {
     int frames = 30;
     bool json = false;
     bool help = false;
+    std::string preset;  // --preset FILE, loaded into params before any --set
 };
 
 // Parses `args` (after the command name). Returns kOk, or kUsage / kBadInput after
 // writing one line to `err` that names the option or value and what was expected.
+// `--preset FILE` (where allowed) is applied first, whatever its position, so that
+// `--set` always refines the preset; its warnings go to `err` too.
 int parse_options(const std::vector<std::string>& args, const std::set<std::string>& allowed,
                   const std::string& command, Options& opts, std::ostream& err);
 

@@ -15,7 +15,7 @@ namespace furlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: furlab bench [--model M] [--size WxH] [--frames N] [--set key=value ...]\n"
+    "usage: furlab bench [--model M] [--size WxH] [--frames N] [--preset FILE] [--set key=value ...]\n"
     "                    [--shaders DIR] [--json]\n"
     "Renders N frames headless (after a warm-up), each ended with glFinish, and prints\n"
     "the median and 95th-percentile frame time and the fps.\n"
@@ -42,7 +42,7 @@ std::string json_escape(const std::string& s) {
 
 int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
-    int rc = parse_options(args, {"--model", "--size", "--frames", "--set", "--shaders", "--json"}, "bench", opts, err);
+    int rc = parse_options(args, {"--model", "--size", "--frames", "--set", "--preset", "--shaders", "--json"}, "bench", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;

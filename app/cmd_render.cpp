@@ -10,19 +10,20 @@ namespace furlab::cli {
 namespace {
 const char* kHelp =
     "usage: furlab render [--model sphere|teapot] [--size WxH] [--time SECONDS]\n"
-    "                     [--set key=value ...] [--shaders DIR] --out FILE.png\n"
+    "                     [--preset FILE] [--set key=value ...] [--shaders DIR] --out FILE.png\n"
     "Renders one frame of fur headless (EGL, no window) and writes it as PNG.\n"
     "  --model M        sphere (default) or teapot; same as --set model=M\n"
     "  --size WxH       image size in pixels (default 640x480)\n"
     "  --time SECONDS   the moment of the animation to render (default 0)\n"
-    "  --set key=value  set a parameter; 'furlab params' lists them (repeatable)\n"
+    "  --preset FILE    start from a preset (presets/library/*.json)\n"
+    "  --set key=value  set a parameter, on top of the preset; 'furlab params' lists them\n"
     "  --shaders DIR    read shell.vert/shell.frag from DIR instead of the built-in folder\n"
     "  --out FILE.png   where to write the image (required)\n";
 }
 
 int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
-    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--shaders", "--out"}, "render", opts, err);
+    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--preset", "--shaders", "--out"}, "render", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;

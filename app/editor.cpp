@@ -29,7 +29,7 @@ namespace furlab::cli {
 namespace {
 
 const char* kHelp =
-    "usage: furlab [--model sphere|teapot] [--set key=value ...] [--shaders DIR] [--size WxH]\n"
+    "usage: furlab [--model sphere|teapot] [--preset FILE] [--set key=value ...] [--shaders DIR] [--size WxH]\n"
     "              [--screenshot FILE.png [--frames N]]\n"
     "Opens the editor: the fur preview with a panel of every parameter.\n"
     "  mouse: left-drag orbits, Shift+left-drag turns the model, middle/right-drag pans,\n"
@@ -130,7 +130,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     Options opts;
     opts.frames = 10;
     opts.width = 0;
-    int rc = parse_options(rest, {"--model", "--set", "--shaders", "--size", "--frames"}, "editor", opts, err);
+    int rc = parse_options(rest, {"--model", "--set", "--preset", "--shaders", "--size", "--frames"}, "editor", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;

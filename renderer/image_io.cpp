@@ -11,12 +11,9 @@
 #include <stb_image_write.h>
 #pragma GCC diagnostic pop
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
+#include "renderer/atomic_file.hpp"
+
+#include <vector>
 
 namespace furlab {
 namespace {
@@ -24,10 +21,6 @@ namespace {
 void append_bytes(void* ctx, void* data, int size) {
     auto* out = static_cast<std::vector<uint8_t>*>(ctx);
     out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
-}
-
-std::string sys_error(const std::string& path, const char* what) {
-    return path + ": " + what + " (" + std::strerror(errno) + ")";
 }
 
 }  // namespace
@@ -39,37 +32,8 @@ bool write_png(const std::string& path, const Image& img, std::string& error) {
         error = path + ": PNG encoding failed";
         return false;
     }
-    std::string tmp = path + ".tmp-XXXXXX";
-    int fd = mkstemp(tmp.data());
-    if (fd < 0) {
-        error = sys_error(path, "cannot create a temporary file beside it");
-        return false;
-    }
-    size_t done = 0;
-    while (done < bytes.size()) {
-        ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            error = sys_error(path, "write failed");
-            ::close(fd);
-            ::unlink(tmp.c_str());
-            return false;
-        }
-        done += static_cast<size_t>(n);
-    }
-    // mkstemp makes the file 0600; an image is for sharing.
-    fchmod(fd, 0644);
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        error = sys_error(path, "sync failed");
-        ::unlink(tmp.c_str());
-        return false;
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        error = sys_error(path, "rename failed");
-        ::unlink(tmp.c_str());
-        return false;
-    }
-    return true;
+    return write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                                 error);
 }
 
 std::optional<Image> read_png(const std::string& path, std::string& error) {

@@ -13,6 +13,7 @@ add_executable(furlab_tests
   front_faces_test.cpp
   noise_test.cpp
   ui_test.cpp
+  preset_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_cli GTest::gtest_main)
 
@@ -24,6 +25,7 @@ add_executable(furlab_gltests
   cli_render_gltest.cpp
   antialias_gltest.cpp
   look_gltest.cpp
+  library_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_cli GTest::gtest)
 

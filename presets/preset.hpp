@@ -1,0 +1,53 @@
+// preset.hpp: the furlab preset format (versioned JSON, see presets/README.md):
+// loading that is forgiving where it can be (missing keys keep their defaults,
+// unknown keys and out-of-range values are warnings) and strict where it must be
+// (wrong types, wrong format or version, invalid JSON are errors naming the JSON path
+// or line and column), and saving that never loses a file (atomic rename). A failed
+// load changes nothing. No GL, no ImGui.
+#pragma once
+
+#include "renderer/fur_params.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace furlab {
+
+constexpr int kPresetVersion = 1;
+constexpr size_t kPresetMaxBytes = 1024 * 1024;
+
+struct Preset {
+    std::string name;
+    std::string description;
+    FurParams params;
+};
+
+struct PresetLoad {
+    bool ok = false;
+    Preset preset;                      // valid only when ok
+    std::vector<std::string> warnings;  // "/params/shells: 300 is outside 1..256; clamped to 256"
+    std::vector<std::string> errors;    // "/params/shells: expected an integer, got the string \"thirty\""
+};
+
+// Parses preset JSON. `base` gives the values of keys the preset leaves out.
+PresetLoad parse_preset(const std::string& text, const FurParams& base = default_params());
+
+// Reads and parses a file; messages are prefixed with "path: ".
+PresetLoad load_preset_file(const std::string& path, const FurParams& base = default_params());
+
+// The preset as JSON: keys in field-table order, two-space indentation, one key per
+// line (colours and vectors on one line), so one changed parameter is a one-line diff.
+std::string preset_to_json(const Preset& preset);
+
+// Writes atomically: a temporary file in the same folder, flushed and synced, renamed
+// over `path`. On failure the previous file is untouched and `error` says why.
+// `fail_after_bytes` (tests only) makes the write fail after that many bytes.
+bool save_preset_file(const std::string& path, const Preset& preset, std::string& error,
+                      size_t fail_after_bytes = static_cast<size_t>(-1));
+
+// JSON Schema (2020-12) of the format, generated from the field table: what
+// presets/preset.schema.json holds (a test keeps the two equal).
+std::string preset_schema_json();
+
+}  // namespace furlab
