@@ -40,3 +40,4 @@ if(BUILD_TESTING)
 endif()
 
 install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/furlab/shaders)
+install(DIRECTORY presets/library/ DESTINATION ${CMAKE_INSTALL_DATADIR}/furlab/presets)

@@ -12,6 +12,9 @@ add_library(furlab_cli STATIC
   editor.cpp
 )
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+target_compile_definitions(furlab_cli PRIVATE
+  FURLAB_SOURCE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets/library"
+  FURLAB_INSTALL_PRESET_DIR="${CMAKE_INSTALL_FULL_DATADIR}/furlab/presets")
 target_link_libraries(furlab_cli PUBLIC furlab_renderer furlab_ui furlab_presets nlohmann_json::nlohmann_json PkgConfig::GLFW)
 
 add_executable(furlab main.cpp)

@@ -7,7 +7,9 @@
 #include "renderer/renderer.hpp"
 #include "renderer/shader_files.hpp"
 #include "ui/edit_history.hpp"
+#include "presets/preset.hpp"
 #include "ui/param_panel.hpp"
+#include "ui/preset_panel.hpp"
 #include "ui/stats_panel.hpp"
 
 #include <epoxy/gl.h>
@@ -20,6 +22,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -105,6 +109,56 @@ void on_key(GLFWwindow*, int key, int, int action, int mods) {
     if (action == GLFW_PRESS) g_key_presses.push_back({key, mods});
 }
 
+// Files dropped on the window, loaded as presets by the frame loop.
+std::vector<std::string> g_dropped;
+
+void on_drop(GLFWwindow*, int count, const char** paths) {
+    for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+}
+
+// The user's presets: $XDG_DATA_HOME/furlab/presets (default ~/.local/share/...).
+std::filesystem::path user_preset_dir() {
+    std::filesystem::path base;
+    if (const char* xdg = std::getenv("XDG_DATA_HOME"); xdg && *xdg) base = xdg;
+    else if (const char* home = std::getenv("HOME"); home && *home) base = std::filesystem::path(home) / ".local/share";
+    else return {};
+    return base / "furlab" / "presets";
+}
+
+std::filesystem::path library_dir() {
+    for (const char* d : {FURLAB_SOURCE_PRESET_DIR, FURLAB_INSTALL_PRESET_DIR})
+        if (std::filesystem::is_directory(d)) return d;
+    return {};
+}
+
+std::vector<PresetEntry> scan_presets() {
+    std::vector<PresetEntry> out;
+    for (auto [dir, library] : {std::pair{library_dir(), true}, std::pair{user_preset_dir(), false}}) {
+        std::error_code ec;
+        if (dir.empty() || !std::filesystem::is_directory(dir, ec)) continue;
+        std::vector<std::filesystem::path> files;
+        for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+            if (e.path().extension() == ".json") files.push_back(e.path());
+        std::sort(files.begin(), files.end());
+        for (const auto& f : files) {
+            PresetLoad l = load_preset_file(f.string());
+            out.push_back({l.ok && !l.preset.name.empty() ? l.preset.name : f.stem().string(), f.string(), library});
+        }
+    }
+    return out;
+}
+
+// A file name for a preset name: letters, digits and dashes.
+std::string slug(const std::string& name) {
+    std::string s;
+    for (char c : name) {
+        if (std::isalnum(static_cast<unsigned char>(c))) s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        else if (!s.empty() && s.back() != '-') s += '-';
+    }
+    while (!s.empty() && s.back() == '-') s.pop_back();
+    return s.empty() ? "preset" : s;
+}
+
 struct Orbit {
     Camera camera;
     glm::mat4 model{1.0f};
@@ -168,6 +222,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     glfwSwapInterval(1);
     // Installed before ImGui's backend, which chains to it.
     glfwSetKeyCallback(window, on_key);
+    glfwSetDropCallback(window, on_drop);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
@@ -190,6 +245,20 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     FurParams params = opts.params;
     EditHistory history;
     PanelState panel;
+    PresetPanelState presets;
+    presets.entries = scan_presets();
+    FurParams saved_params = params;  // what the unsaved marker compares with
+    if (!opts.preset.empty()) {
+        // The marker then shows the --set changes on top of the preset; a library
+        // preset is never saved over (Save becomes Save As).
+        PresetLoad l = load_preset_file(opts.preset);
+        presets.current_name = l.preset.name.empty() ? "untitled" : l.preset.name;
+        const std::string lib = library_dir().string();
+        const bool library = !lib.empty() && std::filesystem::absolute(opts.preset).string().rfind(
+                                                 std::filesystem::absolute(lib).string(), 0) == 0;
+        presets.current_path = library ? "" : opts.preset;
+        if (l.ok) saved_params = l.preset.params;
+    }
     FrameStats stats;
     bool show_stats = true;
     const std::string gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -256,9 +325,70 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         ImGui::SetNextWindowSize(ImVec2(410.0f, static_cast<float>(fb_h) - 20.0f), ImGuiCond_FirstUseEver);
         ImGui::Begin("furlab");
         ImGui::TextDisabled("undo %zu / %zu   (Ctrl+Z, Ctrl+Shift+Z)", history.position(), history.size());
+        presets.unsaved = !same_params(params, saved_params);
+        PresetAction action;
+        if (ImGui::CollapsingHeader("presets", ImGuiTreeNodeFlags_DefaultOpen)) action = draw_preset_panel(presets);
+        for (const std::string& path : g_dropped)
+            if (action.kind == PresetAction::none) action = request_load(presets, path);
+        g_dropped.clear();
         draw_param_widgets(params, panel);
         ImGui::End();
         commit_edits(params, panel, history);
+
+        // Preset actions: loading is one undo step; failures change nothing and say why.
+        auto take = [&](const PresetLoad& l, const std::string& path, bool user_file) {
+            presets.messages = l.warnings;
+            presets.messages.insert(presets.messages.end(), l.errors.begin(), l.errors.end());
+            if (!l.ok) return;
+            history.record(params, l.preset.params);
+            params = l.preset.params;
+            panel.committed = params;
+            saved_params = params;
+            presets.current_name = l.preset.name.empty() ? "untitled" : l.preset.name;
+            presets.current_path = user_file ? path : "";
+            if (presets.messages.empty()) presets.messages.push_back("loaded " + path);
+        };
+        auto save_to = [&](const std::string& path, const std::string& name) {
+            std::string e;
+            Preset p{name, "", params};
+            if (save_preset_file(path, p, e)) {
+                saved_params = params;
+                presets.current_name = name;
+                presets.current_path = path;
+                presets.messages = {"saved " + path};
+                presets.entries = scan_presets();
+            } else {
+                presets.messages = {"not saved: " + e};
+            }
+        };
+        switch (action.kind) {
+        case PresetAction::load: {
+            const bool library = action.path.rfind(library_dir().string(), 0) == 0 && !library_dir().empty();
+            take(load_preset_file(action.path, params), action.path, !library);
+            break;
+        }
+        case PresetAction::paste: {
+            const char* text = ImGui::GetClipboardText();
+            take(parse_preset(text ? text : "", params), "the clipboard", false);
+            break;
+        }
+        case PresetAction::copy:
+            ImGui::SetClipboardText(preset_to_json(Preset{presets.current_name, "", params}).c_str());
+            presets.messages = {"copied the look to the clipboard"};
+            break;
+        case PresetAction::save: save_to(presets.current_path, presets.current_name); break;
+        case PresetAction::save_as: {
+            std::filesystem::path dir = user_preset_dir();
+            std::error_code ec;
+            if (dir.empty() || (std::filesystem::create_directories(dir, ec), ec)) {
+                presets.messages = {"not saved: no folder for your presets (" + dir.string() + ")"};
+                break;
+            }
+            save_to((dir / (slug(action.name) + ".json")).string(), action.name);
+            break;
+        }
+        case PresetAction::none: break;
+        }
         if (show_stats) draw_stats_window(stats, gl_renderer, params.shells, &show_stats);
         const double now = glfwGetTime();
         if (now < message_until) {

@@ -4,6 +4,7 @@
 #include "app/commands.hpp"
 #include "tests/cli_runner.hpp"
 #include "renderer/image_io.hpp"
+#include "tests/cli_runner.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -89,4 +90,39 @@ TEST(CliBench, JsonHasTheAgreedFields) {
     EXPECT_EQ(j["shells"], 30);
     EXPECT_GT(j["fps_median"].get<double>(), 0.0);
     EXPECT_GE(j["frame_ms_p95"].get<double>(), j["frame_ms_median"].get<double>());
+}
+
+TEST(CliPreset, RenderWithPresetAndSetOnTop) {
+    const std::string lib = std::string(FURLAB_TEST_SOURCE_DIR) + "/presets/library/";
+    fs::path out = tmp("preset.png");
+    test::CliRun r = test::run_cli({"render", "--size", "64x48", "--set", "shells=8", "--preset",
+                                    lib + "two-tone-fox.json", "--out", out.string()});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_NE(r.out.find("8 shells"), std::string::npos) << "--set applies on top of the preset: " << r.out;
+    fs::remove(out);
+    // A broken preset: exit 1, the message names the file and the JSON path.
+    fs::path bad = tmp("bad.json");
+    std::ofstream(bad) << R"({"format": "furlab-preset", "version": 1, "params": {"shells": "thirty"}})";
+    r = test::run_cli({"render", "--preset", bad.string(), "--out", out.string()});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_NE(r.err.find(bad.string() + ": /params/shells: expected an integer, got the string \"thirty\""),
+              std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove(bad);
+}
+
+TEST(CliPreset, CheckExitCodesAndStrict) {
+    const std::string lib = std::string(FURLAB_TEST_SOURCE_DIR) + "/presets/library/";
+    test::CliRun r = test::run_cli({"preset", "check", lib + "seed-hairball.json", lib + "windswept.json"});
+    EXPECT_EQ(r.rc, 0) << r.out;
+    fs::path warn = tmp("warn.json");
+    std::ofstream(warn) << R"({"format": "furlab-preset", "version": 1, "params": {"shell": 3}})";
+    r = test::run_cli({"preset", "check", warn.string()});
+    EXPECT_EQ(r.rc, 0);
+    EXPECT_NE(r.out.find(warn.string() + ": /params/shell: unknown parameter (did you mean \"shells\"?); ignored"),
+              std::string::npos) << r.out;
+    EXPECT_EQ(test::run_cli({"preset", "check", "--strict", warn.string()}).rc, 1);
+    EXPECT_EQ(test::run_cli({"preset", "check", "/no/such.json"}).rc, 1);
+    EXPECT_EQ(test::run_cli({"preset", "check"}).rc, 2);
+    fs::remove(warn);
 }

@@ -4,5 +4,6 @@ add_library(furlab_ui STATIC
   edit_history.cpp
   param_panel.cpp
   stats_panel.cpp
+  preset_panel.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params PkgConfig::IMGUI PkgConfig::STB)
