@@ -81,10 +81,7 @@ Image read_window(int width, int height) {
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-    const size_t stride = static_cast<size_t>(width) * 4;
-    for (int y = 0; y < height / 2; ++y)
-        std::swap_ranges(img.rgba.begin() + y * stride, img.rgba.begin() + (y + 1) * stride,
-                         img.rgba.begin() + (height - 1 - y) * stride);
+    flip_rows(img);
     for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
     return img;
 }

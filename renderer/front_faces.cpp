@@ -6,17 +6,9 @@
 namespace furlab {
 
 FrontFaces::FrontFaces(const Mesh& mesh) : indices_(mesh.indices) {
-    normal_.reserve(mesh.triangle_count());
-    center_.reserve(mesh.triangle_count());
-    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-        const glm::vec3& a = mesh.vertices[mesh.indices[3 * t]].position;
-        const glm::vec3& b = mesh.vertices[mesh.indices[3 * t + 1]].position;
-        const glm::vec3& c = mesh.vertices[mesh.indices[3 * t + 2]].position;
-        glm::vec3 n = glm::cross(b - a, c - a);
-        float len = glm::length(n);
-        normal_.push_back(len > 0 ? n / len : glm::vec3(0));
-        center_.push_back((a + b + c) / 3.0f);
-    }
+    FaceFrames f = face_frames(mesh);
+    normal_ = std::move(f.normal);
+    center_ = std::move(f.center);
 }
 
 void FrontFaces::select(const glm::vec3& eye, float margin, std::vector<uint32_t>& out) const {

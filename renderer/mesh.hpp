@@ -44,6 +44,13 @@ Mesh make_sphere(int segments = 48, int rings = 24);
 // `subdivisions` quads per patch side; y up, centred, body radius 1 (height 1.575).
 Mesh make_teapot(int subdivisions = 10);
 
+// Unit normal (zero for a degenerate triangle) and centroid of every triangle, for
+// the per-frame facing tests of the shells and the fins.
+struct FaceFrames {
+    std::vector<glm::vec3> normal, center;
+};
+FaceFrames face_frames(const Mesh& mesh);
+
 // Makes `tangent` orthogonal to `normal` and unit length (Gram-Schmidt), choosing any
 // perpendicular when the two are parallel, so no tangent is ever NaN.
 glm::vec3 orthogonal_tangent(glm::vec3 normal, glm::vec3 tangent);

@@ -42,6 +42,13 @@ void RenderTarget::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
+void flip_rows(Image& img) {
+    const size_t stride = static_cast<size_t>(img.width) * 4;
+    for (int y = 0; y < img.height / 2; ++y)
+        std::swap_ranges(img.rgba.begin() + y * stride, img.rgba.begin() + (y + 1) * stride,
+                         img.rgba.begin() + (img.height - 1 - y) * stride);
+}
+
 Image RenderTarget::read_pixels() const {
     Image img;
     img.width = width_;
@@ -50,11 +57,7 @@ Image RenderTarget::read_pixels() const {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
-    // GL's first row is the bottom one; files want the top first.
-    const size_t stride = static_cast<size_t>(width_) * 4;
-    for (int y = 0; y < height_ / 2; ++y)
-        std::swap_ranges(img.rgba.begin() + y * stride, img.rgba.begin() + (y + 1) * stride,
-                         img.rgba.begin() + (height_ - 1 - y) * stride);
+    flip_rows(img);
     return img;
 }
 

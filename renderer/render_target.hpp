@@ -20,6 +20,9 @@ struct Image {
     const uint8_t* at(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
 };
 
+// Reverses the row order in place (GL's first row is the bottom one; files want the top).
+void flip_rows(Image& img);
+
 class RenderTarget {
 public:
     RenderTarget() = default;

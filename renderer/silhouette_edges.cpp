@@ -19,15 +19,11 @@ SilhouetteEdges::SilhouetteEdges(const Mesh& mesh) : mesh_(mesh) {
         auto key = std::make_tuple(std::lround(p.x), std::lround(p.y), std::lround(p.z));
         weld[i] = ids.emplace(key, static_cast<uint32_t>(ids.size())).first->second;
     }
+    FaceFrames frames = face_frames(mesh);
+    face_normal_ = std::move(frames.normal);
+    face_center_ = std::move(frames.center);
     std::unordered_map<uint64_t, size_t> edge_of;
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-        const glm::vec3& p0 = mesh.vertices[mesh.indices[3 * t]].position;
-        const glm::vec3& p1 = mesh.vertices[mesh.indices[3 * t + 1]].position;
-        const glm::vec3& p2 = mesh.vertices[mesh.indices[3 * t + 2]].position;
-        glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
-        float len = glm::length(n);
-        face_normal_.push_back(len > 0 ? n / len : glm::vec3(0));
-        face_center_.push_back((p0 + p1 + p2) / 3.0f);
         for (int k = 0; k < 3; ++k) {
             uint32_t a = mesh.indices[3 * t + k], b = mesh.indices[3 * t + (k + 1) % 3];
             uint32_t wa = weld[a], wb = weld[b];
