@@ -9,7 +9,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <functional>
 #include <sstream>
 
 namespace furlab {
@@ -61,9 +60,9 @@ std::string pointer_key(const std::string& k) {
 }
 
 // Migrations: entry v turns a version-v document into version v+1. Version 1 is the
-// first format, so the list is empty; the loop below is what a v2 will extend.
-const std::vector<std::function<void(json&)>>& migrations() {
-    static const std::vector<std::function<void(json&)>> list = {};
+// first format, so the list is empty; a v2 adds its step here.
+const std::vector<PresetMigration>& migrations() {
+    static const std::vector<PresetMigration> list = {};
     return list;
 }
 
@@ -152,12 +151,18 @@ void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p
 
 }  // namespace
 
-static PresetLoad parse_document(const std::string& text, const FurParams& base);
+static PresetLoad parse_document(const std::string& text, const FurParams& base, int current_version,
+                                 const std::vector<PresetMigration>& steps);
 
 PresetLoad parse_preset(const std::string& text, const FurParams& base) {
+    return parse_preset_versioned(text, base, kPresetVersion, migrations());
+}
+
+PresetLoad parse_preset_versioned(const std::string& text, const FurParams& base, int current_version,
+                                  const std::vector<PresetMigration>& steps) {
     // Whatever the input, a message and never an exception out of the loader.
     try {
-        return parse_document(text, base);
+        return parse_document(text, base, current_version, steps);
     } catch (const std::exception& e) {
         PresetLoad r;
         r.preset.params = base;
@@ -166,7 +171,8 @@ PresetLoad parse_preset(const std::string& text, const FurParams& base) {
     }
 }
 
-static PresetLoad parse_document(const std::string& text, const FurParams& base) {
+static PresetLoad parse_document(const std::string& text, const FurParams& base, int current_version,
+                                 const std::vector<PresetMigration>& steps) {
     PresetLoad r;
     r.preset.params = base;
     auto fail = [&](std::string msg) {
@@ -217,11 +223,15 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base)
     if (!doc["version"].is_number_integer() && !doc["version"].is_number_unsigned())
         return fail("/version: expected an integer, got " + describe(doc["version"]));
     const long long version = doc["version"].get<long long>();
-    if (version > kPresetVersion)
+    if (version > current_version)
         return fail("/version: " + std::to_string(version) + " is newer than this furlab reads (up to " +
-                    std::to_string(kPresetVersion) + "); update furlab");
+                    std::to_string(current_version) + "); update furlab");
     if (version < 1) return fail("/version: expected 1 or later, got " + std::to_string(version));
-    for (long long v = version; v < kPresetVersion; ++v) migrations()[static_cast<size_t>(v - 1)](doc);
+    for (long long v = version; v < current_version; ++v) {
+        if (static_cast<size_t>(v - 1) >= steps.size())
+            return fail("/version: no migration from version " + std::to_string(v));
+        steps[static_cast<size_t>(v - 1)](doc);
+    }
 
     for (const char* key : {"name", "description"}) {
         if (!doc.contains(key)) continue;

@@ -8,6 +8,8 @@
 
 #include "renderer/fur_params.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -15,6 +17,8 @@
 namespace furlab {
 
 constexpr int kPresetVersion = 1;
+// The document type migrations edit (key order kept as in the file).
+using nlohmann_json_document = nlohmann::ordered_json;
 constexpr size_t kPresetMaxBytes = 1024 * 1024;
 
 struct Preset {
@@ -32,6 +36,14 @@ struct PresetLoad {
 
 // Parses preset JSON. `base` gives the values of keys the preset leaves out.
 PresetLoad parse_preset(const std::string& text, const FurParams& base = default_params());
+
+// The loader with its version machinery exposed, for testing migrations: reads
+// documents up to `current_version`, turning version v into v+1 with
+// `migrations[v - 1]` until current. parse_preset() is this with this build's version
+// and migrations.
+using PresetMigration = void (*)(nlohmann_json_document& doc);
+PresetLoad parse_preset_versioned(const std::string& text, const FurParams& base, int current_version,
+                                  const std::vector<PresetMigration>& migrations);
 
 // Reads and parses a file; messages are prefixed with "path: ".
 PresetLoad load_preset_file(const std::string& path, const FurParams& base = default_params());

@@ -212,3 +212,27 @@ TEST(Preset, JsonTestSuiteNeverCrashesAndRejectsInvalidJson) {
     EXPECT_GT(n, 150);
     EXPECT_GT(y, 80);
 }
+
+TEST(Preset, OlderVersionsAreMigrated) {
+    // A pretend version 2 that renamed "length" to "fur_length": a v1 file is migrated
+    // on load, a v2 file is read as it is, a v3 file is refused.
+    PresetMigration v1_to_v2 = [](nlohmann_json_document& doc) {
+        auto& params = doc["params"];
+        if (params.contains("length")) {
+            params["fur_length_v2"] = params["length"];
+            params.erase("length");
+        }
+        doc["version"] = 2;
+    };
+    const std::string v1 = R"({"format": "furlab-preset", "version": 1, "params": {"length": 0.3}})";
+    PresetLoad r = parse_preset_versioned(v1, default_params(), 2, {v1_to_v2});
+    ASSERT_TRUE(r.ok);
+    // The migrated key is unknown to this build's table: the migration really ran.
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0].rfind("/params/fur_length_v2: unknown parameter", 0), 0u) << r.warnings[0];
+    EXPECT_FALSE(parse_preset_versioned(R"({"format": "furlab-preset", "version": 3})", default_params(), 2,
+                                        {v1_to_v2}).ok);
+    // This build: version 1 is current and loads without any migration.
+    EXPECT_TRUE(parse_preset(v1).ok);
+    EXPECT_FLOAT_EQ(parse_preset(v1).preset.params.length, 0.3f);
+}
