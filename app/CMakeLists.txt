@@ -10,6 +10,7 @@ add_library(furlab_cli STATIC
   dispatch.cpp
   config_dir.cpp
   editor.cpp
+  shader_watch.cpp
 )
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 target_compile_definitions(furlab_cli PRIVATE

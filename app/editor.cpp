@@ -3,6 +3,7 @@
 
 #include "app/cli_args.hpp"
 #include "app/config_dir.hpp"
+#include "app/shader_watch.hpp"
 #include "renderer/image_io.hpp"
 #include "renderer/renderer.hpp"
 #include "renderer/shader_files.hpp"
@@ -27,6 +28,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <cstdio>
 #include <fstream>
 
 namespace furlab::cli {
@@ -239,6 +241,8 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         exit_code = kBadInput;
     }
 
+    ShaderWatch watch(*shader_dir);
+    std::vector<std::string> shader_errors;  // of the last failed reload, shown until fixed
     FurParams params = opts.params;
     EditHistory history;
     PanelState panel;
@@ -388,6 +392,34 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         }
         if (show_stats) draw_stats_window(stats, gl_renderer, params.shells, &show_stats);
         const double now = glfwGetTime();
+        // A saved shader file: rebuild; a file that does not compile keeps the last good
+        // programs and shows its file:line messages until it is fixed.
+        if (watch.changed(now)) {
+            auto t0 = std::chrono::steady_clock::now();
+            std::vector<ShaderDiagnostic> d;
+            bool ok = renderer->reload_shaders(params, d);
+            double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            shader_errors.clear();
+            for (const ShaderDiagnostic& x : d) {
+                // Programs that include the same file report its error once each.
+                const std::string line = x.to_string();
+                if (std::find(shader_errors.begin(), shader_errors.end(), line) != shader_errors.end()) continue;
+                err << line << "\n";
+                shader_errors.push_back(line);
+            }
+            if (ok) shader_errors.clear();
+            char buf[96];
+            std::snprintf(buf, sizeof buf, ok ? "shaders reloaded (%.0f ms)" : "shaders not reloaded: see the errors", ms);
+            message = buf;
+            message_until = now + 3.0;
+        }
+        if (!shader_errors.empty()) {
+            ImGui::SetNextWindowPos(ImVec2(10.0f, 160.0f), ImGuiCond_FirstUseEver);
+            ImGui::Begin("Shader errors");
+            ImGui::TextDisabled("The last good shaders keep drawing until these are fixed.");
+            for (const std::string& e : shader_errors) ImGui::TextWrapped("%s", e.c_str());
+            ImGui::End();
+        }
         if (now < message_until) {
             ImGui::SetNextWindowPos(ImVec2(10.0f, static_cast<float>(fb_h) - 40.0f));
             ImGui::Begin("##message", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |

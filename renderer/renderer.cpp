@@ -81,12 +81,36 @@ const Renderer::Programs* Renderer::programs_for(const FurParams& params,
                                                  std::vector<ShaderDiagnostic>& diagnostics) {
     const unsigned key = variant_key(params);
     if (auto it = variants_.find(key); it != variants_.end()) return &it->second;
+    Programs p = build_programs(params, diagnostics);
+    if (!p.shell || !p.fin) return nullptr;
+    return &variants_.emplace(key, std::move(p)).first->second;
+}
+
+Renderer::Programs Renderer::build_programs(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics) const {
     const std::string defines = variant_defines(params);
     Programs p;
     p.shell = ShaderProgram::from_files(shader_dir_ / "shell.vert", shader_dir_ / "shell.frag", diagnostics, {}, defines);
     p.fin = ShaderProgram::from_files(shader_dir_ / "fin.vert", shader_dir_ / "fin.frag", diagnostics, {}, defines);
-    if (!p.shell || !p.fin) return nullptr;
-    return &variants_.emplace(key, std::move(p)).first->second;
+    return p;
+}
+
+bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics) {
+    const FurParams defaults{};
+    Programs fresh = build_programs(defaults, diagnostics);
+    Programs in_use;
+    const bool other = variant_key(current) != variant_key(defaults);
+    if (other) in_use = build_programs(current, diagnostics);
+    ShaderProgram polygon = ShaderProgram::from_files(shader_dir_ / "background_polygon.vert",
+                                                      shader_dir_ / "background_polygon.frag", diagnostics);
+    ShaderProgram blur = ShaderProgram::from_files(shader_dir_ / "post.vert", shader_dir_ / "blur.frag", diagnostics);
+    if (!fresh.shell || !fresh.fin || !polygon || !blur || (other && (!in_use.shell || !in_use.fin))) return false;
+    // Other variants are rebuilt from the new files when next asked for.
+    variants_.clear();
+    variants_.emplace(variant_key(defaults), std::move(fresh));
+    if (other) variants_.emplace(variant_key(current), std::move(in_use));
+    polygon_ = std::move(polygon);
+    blur_ = std::move(blur);
+    return true;
 }
 
 Renderer::Model& Renderer::model_for(const FurParams& params) {

@@ -36,6 +36,12 @@ public:
                                             std::vector<ShaderDiagnostic>& diagnostics);
     ~Renderer();
 
+    // Rebuilds every program from the shader folder (after the artist saved a file).
+    // On success the new programs replace the old ones; on failure nothing changes
+    // (the last good programs keep drawing) and `diagnostics` says file:line why.
+    // The variant `current` selects is rebuilt too, so it cannot fail later.
+    bool reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics);
+
     // The camera that frames `model` with its fur at `aspect`.
     Camera default_camera(const FurParams& params, float aspect);
 
@@ -69,6 +75,7 @@ private:
     // The shell and fin programs of the variant `params` selects, compiled on first
     // use; nullptr (with the diagnostics in `diagnostics`) if that variant fails.
     const Programs* programs_for(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics);
+    Programs build_programs(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics) const;
     Model& model_for(const FurParams& params);
     void use(const ShaderProgram& prog, const FurParams& params, const glm::mat4& view_proj,
              const glm::vec3& eye, const glm::mat4& model_matrix, double time);

@@ -26,6 +26,7 @@ add_executable(furlab_gltests
   antialias_gltest.cpp
   look_gltest.cpp
   library_gltest.cpp
+  reload_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_cli GTest::gtest)
 
