@@ -7,16 +7,21 @@ add_library(furlab_cli STATIC
   cmd_bench.cpp
   cmd_params.cpp
   cmd_preset.cpp
+  cmd_shaders.cpp
   dispatch.cpp
   config_dir.cpp
   editor.cpp
   shader_watch.cpp
 )
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+# glslang needs Threads::Threads defined before it is found (Debian 12's package).
+find_package(Threads REQUIRED)
+find_package(glslang REQUIRED)
 target_compile_definitions(furlab_cli PRIVATE
   FURLAB_SOURCE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets/library"
   FURLAB_INSTALL_PRESET_DIR="${CMAKE_INSTALL_FULL_DATADIR}/furlab/presets")
-target_link_libraries(furlab_cli PUBLIC furlab_renderer furlab_ui furlab_presets nlohmann_json::nlohmann_json PkgConfig::GLFW)
+target_link_libraries(furlab_cli PUBLIC furlab_renderer furlab_ui furlab_presets nlohmann_json::nlohmann_json PkgConfig::GLFW
+  glslang::glslang glslang::glslang-default-resource-limits)
 
 add_executable(furlab main.cpp)
 target_link_libraries(furlab PRIVATE furlab_cli)

@@ -14,6 +14,7 @@ const char* kUsageText =
     "  bench    time frames of the renderer headless\n"
     "  params   list every fur parameter (key, type, range, default)\n"
     "  preset   check presets, render their thumbnails\n"
+    "  shaders  check the shader files with glslang\n"
     "'furlab <command> --help' describes each command's options.\n";
 }
 
@@ -26,6 +27,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (cmd == "bench") return cmd_bench(rest, out, err);
     if (cmd == "params") return cmd_params(rest, out, err);
     if (cmd == "preset") return cmd_preset(rest, out, err);
+    if (cmd == "shaders") return cmd_shaders(rest, out, err);
     if (cmd == "--help-editor") return cmd_editor({"--help"}, out, err);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
         out << kUsageText;

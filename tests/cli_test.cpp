@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
@@ -118,4 +119,23 @@ TEST(Cli, NoGlContextIsOneClearLine) {
     std::string all((std::istreambuf_iterator<char>(in)), {});
     EXPECT_NE(all.find("no headless OpenGL 3.3 core context (tried EGL device platform"), std::string::npos) << all;
     EXPECT_NE(all.find("EGL surfaceless platform"), std::string::npos) << all;
+}
+
+TEST(Cli, ShadersCheckWithGlslang) {
+    test::CliRun r = test::run_cli({"shaders", "check", FURLAB_TEST_SHADER_DIR});
+    EXPECT_EQ(r.rc, 0) << r.out;
+    EXPECT_NE(r.out.find("all shaders compile"), std::string::npos) << r.out;
+    // A broken include is reported at its own file and line, once.
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / ("furlab-check-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir);
+    std::ofstream(dir / "lighting.glsl", std::ios::app) << "\nvoid broken() { undeclared_thing = 1.0; }\n";
+    r = test::run_cli({"shaders", "check", dir.string()});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_NE(r.out.find((dir / "lighting.glsl").string() + ":"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("undeclared_thing"), std::string::npos) << r.out;
+    EXPECT_EQ(test::run_cli({"shaders", "check", "/no/such/dir"}).rc, 1);
+    EXPECT_EQ(test::run_cli({"shaders"}).rc, 2);
+    fs::remove_all(dir);
 }
