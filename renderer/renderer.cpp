@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 
@@ -171,7 +172,14 @@ void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat
     glUniform1f(prog.uniform("u_time"), static_cast<float>(std::fmod(time, 3600.0)));
     glUniform1i(prog.uniform("u_noise_texture"), kNoiseUnit);
     glUniform1i(prog.uniform("u_noise_cells"), noise_cells(noise_size_ > 0 ? noise_size_ : 16));
-    SubpixelTables sub = subpixel_tables(p);
+    // The tables depend on four parameters only: rebuilt when one of them changes, not
+    // for every program every frame.
+    const std::array<float, 4> key{static_cast<float>(p.shells), p.sharpness, p.density, p.normal_tilt};
+    if (key != subpixel_key_) {
+        subpixel_ = subpixel_tables(p);
+        subpixel_key_ = key;
+    }
+    const SubpixelTables& sub = subpixel_;
     glUniform1fv(prog.uniform("u_subpixel_alpha"), static_cast<GLsizei>(sub.layer_alpha.size()), sub.layer_alpha.data());
     glUniform1fv(prog.uniform("u_subpixel_mean"), static_cast<GLsizei>(sub.layer_mean.size()), sub.layer_mean.data());
     glUniform1f(prog.uniform("u_tilt_spread"), sub.tilt_spread);

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "renderer/camera.hpp"
+#include "renderer/coverage.hpp"
 #include "renderer/fur_params.hpp"
 #include "renderer/gpu_mesh.hpp"
 #include "renderer/render_target.hpp"
@@ -19,6 +20,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -95,6 +97,8 @@ private:
     gl::Buffer polygon_vbo_;
     RenderTarget scene_, half_blurred_;
     std::vector<std::string> notes_;
+    SubpixelTables subpixel_;
+    std::array<float, 4> subpixel_key_{-1, -1, -1, -1};
 };
 
 }  // namespace furlab
