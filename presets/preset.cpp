@@ -28,9 +28,7 @@ std::string num(double v) {
 std::string float_text(float v) {
     char buf[32];
     auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    std::string s = ec == std::errc() ? std::string(buf, end) : std::to_string(v);
-    // JSON has no "1e+01"-free guarantee issue, but keep integers-as-floats readable.
-    return s;
+    return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
 }
 
 std::string describe(const json& v) {

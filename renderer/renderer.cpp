@@ -217,8 +217,7 @@ void Renderer::draw_fins(Model& m, const glm::vec3& eye_model) {
     glEnable(GL_CULL_FACE);
 }
 
-void Renderer::draw_background_polygon(const FurParams& params, const Camera& camera, const glm::mat4& model_matrix,
-                                       const glm::mat4& view_proj) {
+void Renderer::draw_background_polygon(const FurParams& params, const Camera& camera, const glm::mat4& model_matrix) {
     const glm::mat4 view = camera.view();
     const glm::vec3 right(view[0][0], view[1][0], view[2][0]);
     const glm::vec3 up(view[0][1], view[1][1], view[2][1]);
@@ -237,7 +236,6 @@ void Renderer::draw_background_polygon(const FurParams& params, const Camera& ca
     glUniform1f(polygon_.uniform("u_polygon_phase"), phase);
     glm::vec3 view_light = glm::mat3(view) * glm::normalize(params.light_dir);
     glUniform3fv(polygon_.uniform("u_view_light"), 1, glm::value_ptr(view_light));
-    (void)view_proj;
     glDisable(GL_CULL_FACE);
     glBindVertexArray(polygon_vao_.get());
     glDrawArrays(GL_TRIANGLES, 0, 6);
@@ -360,7 +358,7 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     //    fringe as the fins do), or fins on the silhouette edges.
     if (silhouette == Silhouette::background_polygon) {
         use(polygon_, params, view_proj, eye, model_matrix, time);
-        draw_background_polygon(params, camera, model_matrix, view_proj);
+        draw_background_polygon(params, camera, model_matrix);
     }
     if (silhouette == Silhouette::fins) {
         use(progs->fin, params, view_proj, eye, model_matrix, time);

@@ -83,8 +83,7 @@ private:
              const glm::vec3& eye, const glm::mat4& model_matrix, double time);
     void update_noise(const FurParams& params);
     void draw_fins(Model& m, const glm::vec3& eye_model);
-    void draw_background_polygon(const FurParams& params, const Camera& camera, const glm::mat4& model_matrix,
-                                 const glm::mat4& view_proj);
+    void draw_background_polygon(const FurParams& params, const Camera& camera, const glm::mat4& model_matrix);
     void post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out);
 
     std::filesystem::path shader_dir_;
