@@ -32,7 +32,7 @@ struct FurParams {
     float sharpness = 1.4f;     // the seed's smoothstep factor
     float density = 1.0f;       // 1 = the seed's coverage; lower = fewer, thinner strands
     // Off by default for now: on llvmpipe it costs about 30% of the frame (see README).
-    bool antialias = false;     // band-limit the fur function and smooth the contour
+    bool antialias = true;      // band-limit the fur function and smooth the contour
     // colour
     glm::vec3 root_color{0.36f, 0.27f, 0.20f};
     glm::vec3 tip_color{0.86f, 0.76f, 0.62f};
@@ -61,7 +61,7 @@ struct FurParams {
     int silhouette = static_cast<int>(Silhouette::fins);
     float fin_opacity = 0.8f;
     // post
-    int blur = static_cast<int>(Blur::none);  // off by default: a full-frame pass costs ~15%
+    int blur = static_cast<int>(Blur::edges);  // the seed blurred its final look; edges keeps the interior
     float blur_radius = 1.5f;                // Gaussian sigma in pixels
     // scene
     glm::vec3 background{0.10f, 0.10f, 0.12f};

@@ -5,7 +5,7 @@
 
 namespace furlab {
 
-bool RenderTarget::create(int width, int height, std::string& error) {
+bool RenderTarget::create(int width, int height, std::string& error, ColorDepth depth) {
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
     if (width < 1 || height < 1 || width > max_size || height > max_size) {
@@ -15,9 +15,10 @@ bool RenderTarget::create(int width, int height, std::string& error) {
     }
     width_ = width;
     height_ = height;
+    depth_bits_ = depth;
     color_ = gl::make_texture();
     glBindTexture(GL_TEXTURE_2D, color_.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, depth == ColorDepth::bits16 ? GL_RGBA16 : GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

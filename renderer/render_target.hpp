@@ -1,4 +1,4 @@
-// render_target.hpp: an offscreen framebuffer (RGBA8 colour texture + 24-bit depth)
+// render_target.hpp: an offscreen framebuffer (RGBA colour texture + 24-bit depth)
 // that the renderer draws into, and its readback to CPU pixels. The same target
 // serves headless rendering, the tests, and later the editor's preview.
 #pragma once
@@ -23,12 +23,19 @@ struct Image {
 // Reverses the row order in place (GL's first row is the bottom one; files want the top).
 void flip_rows(Image& img);
 
+// Bits per colour channel. 16 keeps the rounding of many blended layers out of the
+// image (the anti-aliased scene: 30 shells rounded to 8 bits each add a noise that
+// the 16-sample reference averages away); unorm, not half float, because 16F shifts
+// colours such as 0.1 by half a step of the 8-bit output.
+enum class ColorDepth { bits8, bits16 };
+
 class RenderTarget {
 public:
     RenderTarget() = default;
     // Allocates the attachments; false with `error` if the framebuffer is incomplete.
-    bool create(int width, int height, std::string& error);
+    bool create(int width, int height, std::string& error, ColorDepth depth = ColorDepth::bits8);
     int width() const { return width_; }
+    ColorDepth color_depth() const { return depth_bits_; }
     int height() const { return height_; }
     GLuint framebuffer() const { return fbo_.get(); }
     GLuint color_texture() const { return color_.get(); }
@@ -37,6 +44,7 @@ public:
 
 private:
     int width_ = 0, height_ = 0;
+    ColorDepth depth_bits_ = ColorDepth::bits8;
     gl::Framebuffer fbo_;
     gl::Texture color_;
     gl::Renderbuffer depth_;

@@ -298,8 +298,10 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     // target, kept opaque.
     const bool post = params.blur != static_cast<int>(Blur::none) || params.antialias;
     std::string err;
-    if (post && (scene_.width() != target.width() || scene_.height() != target.height()))
-        scene_.create(target.width(), target.height(), err);
+    // Anti-aliasing blends the shells in 16 bits a channel (see ColorDepth).
+    const ColorDepth depth = params.antialias ? ColorDepth::bits16 : ColorDepth::bits8;
+    if (post && (scene_.width() != target.width() || scene_.height() != target.height() || scene_.color_depth() != depth))
+        scene_.create(target.width(), target.height(), err, depth);
     const RenderTarget& scene = post ? scene_ : target;
     scene.bind();
     glClearColor(params.background.r, params.background.g, params.background.b, post ? 0.0f : 1.0f);

@@ -65,26 +65,34 @@ float fur_layer_alpha(float sum, float threshold) {
 // Alpha of a shell fragment; `threshold` and `subpixel_alpha` come from the vertex
 // stage. Plain: the seed's smoothstep at the pixel centre. Band-limited, by how many
 // strands the pixel holds (`footprint`, the phase change across the pixel, is
-// returned for the lighting): one sample while a strand spans more than about a dozen
-// pixels; the mean of four samples over the pixel (a rotated grid placed with the
-// phase's screen derivatives) when strands are a few pixels wide; and when many
+// returned for the lighting): one sample while a strand spans more than about two
+// dozen pixels (a quarter radian of phase a pixel); the mean of four samples over the pixel (a rotated grid placed with
+// the phase's screen derivatives) when strands are a few pixels wide; and when many
 // strands share the pixel, the alpha that makes the stack of shells show the
-// pattern's mean (renderer/coverage.cpp). Widening the smoothstep by the footprint
-// instead was measured to raise the error: the widened rims compound over the layers.
+// pattern's mean (renderer/coverage.cpp).
+// Measured at the default look and rejected (each raised the error): widening the
+// smoothstep by the footprint (the widened rims compound over the layers); weighting
+// each sample by the transparency of the layers above it (parallax makes the layers
+// see other places of the pattern); averaging the samples' strand normals.
 float fur_alpha(FurSample s, float threshold, float subpixel_alpha, out float footprint) {
     float alpha = fur_layer_alpha(s.sum, threshold);
     footprint = 0.0;
 #if FURLAB_ANTIALIAS
     vec2 dx = dFdx(s.phase), dy = dFdy(s.phase);
     footprint = max(abs(dx.x) + abs(dy.x), abs(dx.y) + abs(dy.y));
-    if (footprint > 0.5 && threshold > 0.0) {
+    // The taps lie within 0.375 of a pixel of the centre, so the sum moves by at most
+    // 0.75 footprint across them: far below the rim (most fragments of the upper
+    // layers) they would all give 0, far above it all 1, and they are skipped.
+    float scaled = abs(s.sum) / sqrt(u_frequency), reach = 0.75 * footprint / sqrt(u_frequency);
+    bool rim = scaled + reach > threshold && scaled - reach < u_sharpness * threshold;
+    if (footprint > 0.25 && threshold > 0.0 && (rim || footprint > 6.0)) {
         const vec2 taps[4] = vec2[4](vec2(0.125, 0.375), vec2(0.375, -0.125), vec2(-0.125, -0.375), vec2(-0.375, 0.125));
         float sum = 0.0;
         for (int i = 0; i < 4; ++i) {
             vec2 p = s.phase + taps[i].x * dx + taps[i].y * dy;
             sum += fur_layer_alpha(sin(p.x) + sin(p.y), threshold);
         }
-        alpha = mix(alpha, 0.25 * sum, smoothstep(0.5, 1.0, footprint));
+        alpha = mix(alpha, 0.25 * sum, smoothstep(0.25, 0.75, footprint));
         alpha = mix(alpha, subpixel_alpha, smoothstep(6.0, 24.0, footprint));
     }
 #endif

@@ -30,11 +30,20 @@ float fur_threshold(float layer, float shells) {
 // place of the pattern. The phase shift between consecutive layers along the ray is
 // the layer spacing times tan(view angle), in texture units (1/pi per model unit),
 // times f. Per vertex too.
+float fur_layer_shift(float shells, float facing) {
+    float c = clamp(abs(facing), 0.05, 1.0);
+    return (u_length / shells) * sqrt(1.0 - c * c) / c * u_frequency / kPi;
+}
+
+// 1 while consecutive layers show the same place of the pattern along the view ray
+// (their strands nest), 0 when they show unrelated places.
+float fur_nested(float shells, float facing) {
+    return 1.0 - smoothstep(0.1 * kPi, 0.5 * kPi, fur_layer_shift(shells, facing));
+}
+
 float fur_subpixel_alpha(float layer, float shells, float facing) {
     int k = clamp(int(layer + 0.5) - 1, 0, 255);
-    float c = clamp(abs(facing), 0.05, 1.0);
-    float shift = (u_length / shells) * sqrt(1.0 - c * c) / c * u_frequency / kPi;
-    return mix(u_subpixel_alpha[k], u_subpixel_mean[k], smoothstep(0.1 * kPi, 0.5 * kPi, shift));
+    return mix(u_subpixel_mean[k], u_subpixel_alpha[k], fur_nested(shells, facing));
 }
 
 #endif

@@ -50,7 +50,8 @@ void main() {
     v_light = vec3(dot(dir, l), dot(t, l), dot(b, l));
     v_half = vec3(dot(dir, hv), dot(t, hv), dot(b, hv));
     v_threshold = fur_threshold(layer, float(max(u_shells, 1)));
-    v_subpixel_alpha = fur_subpixel_alpha(layer, float(max(u_shells, 1)), dot(dir, normalize(u_eye_pos - world)));
+    float facing = dot(dir, normalize(u_eye_pos - world));
+    v_subpixel_alpha = fur_subpixel_alpha(layer, float(max(u_shells, 1)), facing);
     v_uv = a_uv;
     v_layer = layer;
     gl_Position = u_view_proj * vec4(world, 1.0);

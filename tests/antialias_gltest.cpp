@@ -81,13 +81,10 @@ AaFigures measure(FurParams p) {
 
 }  // namespace
 
-TEST(Antialias, ReducesTheErrorAtTheDefaultLook) {
-    // The goal is half the plain error; measured so far: 0.59 of it (the rest is at
-    // strand rims inside, where 8-bit blending of 30 layers adds noise the 16-sample
-    // reference averages away, and at the contour). This bound records what is
-    // reached, so that a change that loses it fails.
+TEST(Antialias, HalvesTheErrorAtTheDefaultLook) {
+    // Measured: 0.48 (the 16-bit scene target took it from 0.55).
     AaFigures f = measure(FurParams{});
-    EXPECT_LE(f.antialiased, 0.62 * f.plain);
+    EXPECT_LE(f.antialiased, 0.5 * f.plain);
 }
 
 TEST(Antialias, HalvesTheErrorWithSubPixelStrands) {
