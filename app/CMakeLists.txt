@@ -12,6 +12,8 @@ add_library(furlab_cli STATIC
   config_dir.cpp
   editor.cpp
   shader_watch.cpp
+  shader_validate.cpp
+  shader_reload.cpp
 )
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 # glslang needs Threads::Threads defined before it is found (Debian 12's package).
@@ -19,7 +21,7 @@ find_package(Threads REQUIRED)
 find_package(glslang REQUIRED)
 # Debian builds glslang without RTTI, so UBSan's vptr check (which needs its typeinfo)
 # cannot be used on the file that calls it.
-set_source_files_properties(cmd_shaders.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
+set_source_files_properties(shader_validate.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
 target_compile_definitions(furlab_cli PRIVATE
   FURLAB_SOURCE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets/library"
   FURLAB_INSTALL_PRESET_DIR="${CMAKE_INSTALL_FULL_DATADIR}/furlab/presets")

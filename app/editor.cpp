@@ -3,6 +3,7 @@
 
 #include "app/cli_args.hpp"
 #include "app/config_dir.hpp"
+#include "app/shader_reload.hpp"
 #include "app/shader_watch.hpp"
 #include "renderer/image_io.hpp"
 #include "renderer/renderer.hpp"
@@ -243,6 +244,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
 
     ShaderWatch watch(*shader_dir);
     std::vector<std::string> shader_errors;  // of the last failed reload, shown until fixed
+    double reload_event = -1;                // file event time of a reload not yet on screen
     FurParams params = opts.params;
     EditHistory history;
     PanelState panel;
@@ -394,22 +396,13 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         const double now = glfwGetTime();
         // A saved shader file: rebuild; a file that does not compile keeps the last good
         // programs and shows its file:line messages until it is fixed.
-        if (watch.changed(now)) {
-            auto t0 = std::chrono::steady_clock::now();
-            std::vector<ShaderDiagnostic> d;
-            bool ok = renderer->reload_shaders(params, d);
-            double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-            shader_errors.clear();
-            for (const ShaderDiagnostic& x : d) {
-                // Programs that include the same file report its error once each.
-                const std::string line = x.to_string();
-                if (std::find(shader_errors.begin(), shader_errors.end(), line) != shader_errors.end()) continue;
-                err << line << "\n";
-                shader_errors.push_back(line);
-            }
-            if (ok) shader_errors.clear();
+        if (!watch.poll(now).empty()) {
+            ReloadResult r = reload_shader_dir(*renderer, params, *shader_dir);
+            shader_errors = r.errors;
+            for (const std::string& e : r.errors) err << e << "\n";
+            if (r.ok) reload_event = watch.last_event_time();  // latency reported after the frame
             char buf[96];
-            std::snprintf(buf, sizeof buf, ok ? "shaders reloaded (%.0f ms)" : "shaders not reloaded: see the errors", ms);
+            std::snprintf(buf, sizeof buf, r.ok ? "shaders reloaded" : "shaders not reloaded: see the errors");
             message = buf;
             message_until = now + 3.0;
         }
@@ -459,6 +452,16 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             }
         }
         glfwSwapBuffers(window);
+        if (reload_event >= 0) {
+            // From the file event to this frame, drawn with the new programs, on screen.
+            glFinish();
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "shaders reloaded: %.0f ms from the save to the first frame",
+                          (glfwGetTime() - reload_event) * 1000.0);
+            message = buf;
+            err << buf << "\n";
+            reload_event = -1;
+        }
         auto t_now = std::chrono::steady_clock::now();
         stats.add(std::chrono::duration<float, std::milli>(t_now - t_prev).count());
         t_prev = t_now;

@@ -96,19 +96,16 @@ Renderer::Programs Renderer::build_programs(const FurParams& params, std::vector
 }
 
 bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics) {
-    const FurParams defaults{};
-    Programs fresh = build_programs(defaults, diagnostics);
-    Programs in_use;
-    const bool other = variant_key(current) != variant_key(defaults);
-    if (other) in_use = build_programs(current, diagnostics);
+    // Only the variant in use is built now (the next frame needs it, and the reload's
+    // latency is the artist's wait); the others are rebuilt from the new files when
+    // next asked for.
+    Programs fresh = build_programs(current, diagnostics);
     ShaderProgram polygon = ShaderProgram::from_files(shader_dir_ / "background_polygon.vert",
                                                       shader_dir_ / "background_polygon.frag", diagnostics);
     ShaderProgram blur = ShaderProgram::from_files(shader_dir_ / "post.vert", shader_dir_ / "blur.frag", diagnostics);
-    if (!fresh.shell || !fresh.fin || !polygon || !blur || (other && (!in_use.shell || !in_use.fin))) return false;
-    // Other variants are rebuilt from the new files when next asked for.
+    if (!fresh.shell || !fresh.fin || !polygon || !blur) return false;
     variants_.clear();
-    variants_.emplace(variant_key(defaults), std::move(fresh));
-    if (other) variants_.emplace(variant_key(current), std::move(in_use));
+    variants_.emplace(variant_key(current), std::move(fresh));
     polygon_ = std::move(polygon);
     blur_ = std::move(blur);
     return true;

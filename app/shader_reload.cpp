@@ -1,0 +1,37 @@
+// shader_reload.cpp: glslang, then GL (see header).
+#include "app/shader_reload.hpp"
+
+#include "app/shader_validate.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace furlab {
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+ReloadResult reload_shader_dir(Renderer& renderer, const FurParams& params, const std::filesystem::path& dir) {
+    ReloadResult r;
+    std::vector<ShaderDiagnostic> diags;
+    auto t0 = std::chrono::steady_clock::now();
+    bool valid = validate_shader_dir(dir, {variant_defines(params)}, diags);
+    r.validate_ms = ms_since(t0);
+    if (valid) {
+        t0 = std::chrono::steady_clock::now();
+        r.ok = renderer.reload_shaders(params, diags);
+        r.build_ms = ms_since(t0);
+    }
+    for (const ShaderDiagnostic& d : diags) {
+        if (d.severity != "error" && r.ok) continue;  // warnings of a good build stay quiet
+        const std::string line = d.to_string();
+        if (std::find(r.errors.begin(), r.errors.end(), line) == r.errors.end()) r.errors.push_back(line);
+    }
+    if (r.ok) r.errors.clear();
+    return r;
+}
+
+}  // namespace furlab

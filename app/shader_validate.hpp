@@ -1,0 +1,24 @@
+// shader_validate.hpp: glslang validation of a shader folder, before GL sees it:
+// `furlab shaders check` runs it over every feature variant, the editor over the
+// variant in use before a hot reload. Diagnostics are file:line against the files
+// the artist edits (through the include line map). No GL needed.
+#pragma once
+
+#include "renderer/shader_program.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace furlab {
+
+// The #define blocks of every combination of the feature switches the renderer compiles.
+std::vector<std::string> all_variant_defines();
+
+// Validates every program of `dir` (shell, fin, background polygon, blur) with each of
+// `variants` (for the programs that take the feature defines). True when all compile;
+// each problem is appended to `diagnostics` once.
+bool validate_shader_dir(const std::filesystem::path& dir, const std::vector<std::string>& variants,
+                         std::vector<ShaderDiagnostic>& diagnostics);
+
+}  // namespace furlab
