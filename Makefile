@@ -26,7 +26,7 @@ run: build
 test-sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DBUILD_TESTING=ON -DFURLAB_SANITIZE=ON > build-sanitize.cmake.log 2>&1 || (cat build-sanitize.cmake.log; exit 1)
 	@MAKEFLAGS= cmake --build build-sanitize -j$(JOBS)
-	cd build-sanitize && ctest --output-on-failure -j$(JOBS)
+	cd build-sanitize && FURLAB_RELOAD_CYCLES=200 ctest --output-on-failure -j$(JOBS)
 
 bench: build
 	build/furlab bench --size 640x480 --set shells=30

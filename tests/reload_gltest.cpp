@@ -7,7 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
+
+#include <unistd.h>
 
 using namespace furlab;
 namespace fs = std::filesystem;
@@ -70,5 +74,76 @@ TEST(ShaderReload, SwapsProgramsKeepsTheLastGoodOneAndReportsErrors) {
     replace_in(dir / "lighting.glsl", " oops;", ";");
     diags.clear();
     EXPECT_TRUE(r->reload_shaders(p, diags));
+    fs::remove_all(dir);
+}
+
+namespace {
+
+// Live GL program and shader objects: names are small integers in Mesa, so asking
+// about each name up to well past the largest handed out counts them all.
+std::pair<int, int> live_program_and_shader_objects() {
+    int programs = 0, shaders = 0;
+    for (GLuint id = 1; id < 20000; ++id) {
+        programs += glIsProgram(id) == GL_TRUE;
+        shaders += glIsShader(id) == GL_TRUE;
+    }
+    return {programs, shaders};
+}
+
+long resident_kib() {
+    std::ifstream statm("/proc/self/statm");
+    long size = 0, resident = 0;
+    statm >> size >> resident;
+    return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+}  // namespace
+
+TEST(ShaderReload, ThousandEditReloadCyclesLeaveObjectsAndMemoryFlat) {
+    // Under the sanitizers a cycle costs ten times as much: fewer cycles there
+    // (FURLAB_RELOAD_CYCLES), the same checks.
+    const char* env = std::getenv("FURLAB_RELOAD_CYCLES");
+    const int cycles = env ? std::atoi(env) : 1000;
+    fs::path dir = fs::temp_directory_path() / ("furlab-reload-cycles-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir);
+    std::vector<ShaderDiagnostic> diags;
+    auto r = Renderer::create(dir, diags);
+    ASSERT_NE(r, nullptr);
+    FurParams p;
+    const std::string line = "    frag_color = vec4(color, alpha);";
+    std::string err;
+    const std::string original = *read_text_file(dir / "shell.frag", err);
+    auto edit = [&](int i) {
+        // Alternate a good edit (another red each time) and, every tenth, a broken one.
+        std::string text = original;
+        std::string to = i % 10 == 9 ? "    frag_color = vec4(color, alpha) broken;"
+                                     : "    frag_color = vec4(" + std::to_string((i % 200) / 200.0) + ", color.gb, alpha);";
+        text.replace(text.find(line), line.size(), to);
+        std::ofstream(dir / "shell.frag", std::ios::trunc) << text;
+        diags.clear();
+        bool ok = r->reload_shaders(p, diags);
+        EXPECT_EQ(ok, i % 10 != 9) << i;
+    };
+    const int warmup = std::min(50, cycles / 4);
+    for (int i = 0; i < warmup; ++i) edit(i);
+    draw(*r, p);
+    auto objects_before = live_program_and_shader_objects();
+    long kib_before = resident_kib();
+    for (int i = warmup; i < cycles; ++i) {
+        edit(i);
+        if (i % 100 == 0) draw(*r, p);  // the JIT'd variants of drawn programs count too
+    }
+    edit(cycles);  // end on a good build
+    draw(*r, p);
+    auto objects_after = live_program_and_shader_objects();
+    long kib_after = resident_kib();
+    std::printf("[ figures  ] %d cycles: programs %d -> %d, shaders %d -> %d, resident %ld -> %ld KiB\n", cycles,
+                objects_before.first, objects_after.first, objects_before.second, objects_after.second, kib_before,
+                kib_after);
+    EXPECT_EQ(objects_after, objects_before);
+    // Flat: allocator noise and caches warm up by a few MiB at most; a leaked program
+    // per cycle would be tens of MiB over a thousand.
+    EXPECT_LT(kib_after - kib_before, 16 * 1024);
     fs::remove_all(dir);
 }
