@@ -335,6 +335,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             if (action.kind == PresetAction::none) action = request_load(presets, path);
         g_dropped.clear();
         draw_param_widgets(params, panel);
+        draw_shader_param_widgets(params, renderer->shader_params(), renderer->shader_param_issues(), panel);
         ImGui::End();
         commit_edits(params, panel, history);
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <charconv>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -237,7 +238,7 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         (key[0] == 'n' ? r.preset.name : r.preset.description) = doc[key].get<std::string>();
     }
     for (auto it = doc.begin(); it != doc.end(); ++it) {
-        static const char* known[] = {"format", "version", "name", "description", "params"};
+        static const char* known[] = {"format", "version", "name", "description", "params", "shader_params"};
         bool ok = false;
         for (const char* k : known) ok |= it.key() == k;
         if (!ok) r.warnings.push_back("/" + pointer_key(it.key()) + ": unknown key; ignored");
@@ -257,6 +258,32 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
             }
             read_field(*f, it.value(), path, r.preset.params, r);
         }
+    }
+    if (doc.contains("shader_params")) {
+        // The shaders' own parameters: kept whether or not a shader declares them now,
+        // so a preset saved with another shader loses nothing.
+        const json& sp = doc["shader_params"];
+        if (!sp.is_object()) return fail("/shader_params: expected an object, got " + describe(sp));
+        ShaderParamValues values;
+        for (auto it = sp.begin(); it != sp.end(); ++it) {
+            const std::string path = "/shader_params/" + pointer_key(it.key());
+            const json& v = it.value();
+            ShaderParamValue value;
+            if (v.is_boolean()) {
+                value = {{v.get<bool>() ? 1.0f : 0.0f}, true};
+            } else if (v.is_number() && std::isfinite(v.get<double>())) {
+                value.numbers = {v.get<float>()};
+            } else if (v.is_array() && v.size() == 3 &&
+                       std::all_of(v.begin(), v.end(), [](const json& c) { return c.is_number(); })) {
+                for (const json& c : v) value.numbers.push_back(c.get<float>());
+            } else {
+                r.errors.push_back(path + ": expected a number, true or false, or three numbers r,g,b, got " +
+                                   describe(v));
+                continue;
+            }
+            values[it.key()] = value;
+        }
+        r.preset.params.shader_params = values;
     }
     r.ok = r.errors.empty();
     if (!r.ok) r.preset.params = base;  // a failed load changes nothing
@@ -308,7 +335,25 @@ std::string preset_to_json(const Preset& preset) {
         }
         o << (i + 1 < all.size() ? ",\n" : "\n");
     }
-    o << "  }\n}\n";
+    o << "  }";
+    const ShaderParamValues& sp = preset.params.shader_params;
+    if (!sp.empty()) {
+        o << ",\n  \"shader_params\": {\n";
+        size_t i = 0;
+        for (const auto& [name, v] : sp) {
+            o << "    " << json(name).dump() << ": ";
+            if (v.boolean) o << (!v.numbers.empty() && v.numbers[0] != 0.0f ? "true" : "false");
+            else if (v.numbers.size() == 1) o << float_text(v.numbers[0]);
+            else {
+                o << "[";
+                for (size_t c = 0; c < v.numbers.size(); ++c) o << (c ? ", " : "") << float_text(v.numbers[c]);
+                o << "]";
+            }
+            o << (++i < sp.size() ? ",\n" : "\n");
+        }
+        o << "  }";
+    }
+    o << "\n}\n";
     return o.str();
 }
 
@@ -348,7 +393,14 @@ std::string preset_schema_json() {
           {"version", {{"type", "integer"}, {"minimum", 1}, {"maximum", kPresetVersion}}},
           {"name", {{"type", "string"}}},
           {"description", {{"type", "string"}}},
-          {"params", {{"type", "object"}, {"properties", props}, {"additionalProperties", false}}}}},
+          {"params", {{"type", "object"}, {"properties", props}, {"additionalProperties", false}}},
+          {"shader_params",
+           {{"description", "Values of the shaders' own @param/@color/@toggle uniforms, by uniform name."},
+            {"type", "object"},
+            {"additionalProperties",
+             {{"oneOf", json::array({json{{"type", "number"}}, json{{"type", "boolean"}},
+                                     json{{"type", "array"}, {"items", {{"type", "number"}}},
+                                          {"minItems", 3}, {"maxItems", 3}}})}}}}}}},
     };
     return schema.dump(2) + "\n";
 }

@@ -4,6 +4,7 @@ add_library(furlab_params STATIC
   fur_params.cpp
   param_parse.cpp
   atomic_file.cpp
+  shader_params.cpp
 )
 target_include_directories(furlab_params PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(furlab_params PUBLIC glm::glm)

@@ -6,6 +6,8 @@
 // This header knows nothing of GL, windows, UI or JSON.
 #pragma once
 
+#include "renderer/shader_params.hpp"
+
 #include <glm/vec3.hpp>
 
 #include <span>
@@ -66,6 +68,9 @@ struct FurParams {
     // scene
     glm::vec3 background{0.10f, 0.10f, 0.12f};
     int model = static_cast<int>(Model::sphere);
+    // Not in the field table: the values of the shaders' own @param/@color/@toggle
+    // uniforms (renderer/shader_params.hpp), by uniform name.
+    ShaderParamValues shader_params;
 };
 
 enum class FieldType { Int, Float, Bool, Enum, Color, Vec3 };

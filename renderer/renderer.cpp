@@ -4,6 +4,7 @@
 #include "renderer/coverage.hpp"
 #include "renderer/noise.hpp"
 #include "renderer/param_uniforms.hpp"
+#include "renderer/shader_files.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -64,6 +65,8 @@ std::unique_ptr<Renderer> Renderer::create(const std::filesystem::path& dir,
                                             diagnostics);
     r->blur_ = ShaderProgram::from_files(dir / "post.vert", dir / "blur.frag", diagnostics);
     if (!ok || !r->polygon_ || !r->blur_) return nullptr;
+    const Programs& built = r->variants_.begin()->second;
+    r->scan_shader_params(built.shell, built.fin);
 
     r->empty_vao_ = gl::make_vertex_array();
     r->polygon_vao_ = gl::make_vertex_array();
@@ -104,6 +107,7 @@ bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagno
                                                       shader_dir_ / "background_polygon.frag", diagnostics);
     ShaderProgram blur = ShaderProgram::from_files(shader_dir_ / "post.vert", shader_dir_ / "blur.frag", diagnostics);
     if (!fresh.shell || !fresh.fin || !polygon || !blur) return false;
+    scan_shader_params(fresh.shell, fresh.fin);
     variants_.clear();
     variants_.emplace(variant_key(current), std::move(fresh));
     polygon_ = std::move(polygon);
@@ -162,6 +166,7 @@ void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat
                    const glm::mat4& model_matrix, double time) {
     glUseProgram(prog.id());
     upload_field_uniforms(prog, p);
+    upload_shader_params(prog, p);
     glUniformMatrix4fv(prog.uniform("u_model_matrix"), 1, GL_FALSE, glm::value_ptr(model_matrix));
     glUniformMatrix4fv(prog.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
     glUniform3fv(prog.uniform("u_eye_pos"), 1, glm::value_ptr(eye));
@@ -180,6 +185,47 @@ void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat
     glUniform1fv(prog.uniform("u_subpixel_alpha"), static_cast<GLsizei>(sub.layer_alpha.size()), sub.layer_alpha.data());
     glUniform1fv(prog.uniform("u_subpixel_mean"), static_cast<GLsizei>(sub.layer_mean.size()), sub.layer_mean.data());
     glUniform1f(prog.uniform("u_tilt_spread"), sub.tilt_spread);
+}
+
+void Renderer::scan_shader_params(const ShaderProgram& shell, const ShaderProgram& fin) {
+    shader_params_.clear();
+    shader_param_issues_.clear();
+    std::vector<std::filesystem::path> files;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(shader_dir_, ec)) {
+        const auto ext = e.path().extension();
+        if (ext == ".vert" || ext == ".frag" || ext == ".glsl") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& file : files) {
+        std::string err;
+        auto text = read_text_file(file, err);
+        if (!text) continue;
+        std::vector<ShaderParamIssue> issues;
+        for (ShaderParamDecl& d : parse_shader_params(*text, file.string(), issues)) {
+            // Declared but not read by the fur programs (unused, or compiled out):
+            // nothing to show.
+            if (shell.uniform(d.name) < 0 && fin.uniform(d.name) < 0) continue;
+            bool dup = std::any_of(shader_params_.begin(), shader_params_.end(),
+                                   [&](const ShaderParamDecl& o) { return o.name == d.name; });
+            if (dup) continue;  // an include seen by both stages declares it once
+            shader_params_.push_back(std::move(d));
+        }
+        for (const ShaderParamIssue& i : issues) shader_param_issues_.push_back(i.to_string());
+    }
+}
+
+void Renderer::upload_shader_params(const ShaderProgram& prog, const FurParams& p) const {
+    for (const ShaderParamDecl& d : shader_params_) {
+        GLint loc = prog.uniform(d.name);
+        if (loc < 0) continue;
+        ShaderParamValue v = shader_param_value(d, p.shader_params);
+        switch (d.kind) {
+        case ShaderParamKind::Float: glUniform1f(loc, v.numbers[0]); break;
+        case ShaderParamKind::Color: glUniform3fv(loc, 1, v.numbers.data()); break;
+        case ShaderParamKind::Toggle: glUniform1i(loc, v.numbers[0] != 0.0f ? 1 : 0); break;
+        }
+    }
 }
 
 void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::mat4& view_proj, const glm::vec3& eye,

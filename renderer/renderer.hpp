@@ -62,6 +62,12 @@ public:
     // model other than the sphere), one line each, for the caller to show.
     const std::vector<std::string>& notes() const { return notes_; }
 
+    // The shaders' own annotated uniforms (@param/@color/@toggle) that the programs in
+    // use read, in file order, and the malformed annotations (file:line messages),
+    // as of the last successful build or reload.
+    const std::vector<ShaderParamDecl>& shader_params() const { return shader_params_; }
+    const std::vector<std::string>& shader_param_issues() const { return shader_param_issues_; }
+
     GpuMesh& mesh_for(const FurParams& params);
     const std::filesystem::path& shader_dir() const { return shader_dir_; }
 
@@ -96,6 +102,10 @@ private:
     gl::Buffer polygon_vbo_;
     RenderTarget scene_, half_blurred_;
     std::vector<std::string> notes_;
+    std::vector<ShaderParamDecl> shader_params_;
+    std::vector<std::string> shader_param_issues_;
+    void scan_shader_params(const ShaderProgram& shell, const ShaderProgram& fin);
+    void upload_shader_params(const ShaderProgram& prog, const FurParams& p) const;
     SubpixelTables subpixel_;
     std::array<float, 4> subpixel_key_{-1, -1, -1, -1};
 };

@@ -15,6 +15,10 @@ uniform float u_inner_shadow;
 uniform float u_normal_tilt;
 uniform int u_normal_tilt_mode;   // 0: analytic, 1: screen-space (seed)
 uniform float u_tilt_spread;      // mean length of the tilted normals over the pattern
+// Declared by the shader, not by the field table: the panel shows them from these
+// annotations and presets keep them under "shader_params" (renderer/shader_params.hpp).
+uniform vec3 u_tint;        // @color default=1,1,1 label="Tint"
+uniform float u_tip_gloss;  // @param min=0 max=3 default=1 label="Tip gloss"
 
 // `h`: height in the coat (0 root, 1 tip); `lean`: normal tilt along (T, B);
 // `frame_light`/`frame_half`: (N.L, T.L, B.L) and (N.H, T.H, B.H); `subpixel`: 0
@@ -33,11 +37,11 @@ vec3 fur_shade(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subp
     float n_dot_l = (frame_light.x - dot(k_lean, frame_light.yz)) * inv_len;
     float n_dot_h = (frame_half.x - dot(k_lean, frame_half.yz)) * inv_len;
 
-    vec3 base_color = mix(u_root_color, u_tip_color, h);
+    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);
     float attenuation = mix(1.0 - u_inner_shadow, 1.0, h);
     float diffuse = spread * max(n_dot_l, 0.0);
     // No highlight on the side of the surface turned away from the light.
     float lit_side = step(0.0, frame_light.x);
-    float specular = lit_side * energy * pow(max(n_dot_h, 0.0), shininess);
+    float specular = lit_side * energy * mix(1.0, u_tip_gloss, h) * pow(max(n_dot_h, 0.0), shininess);
     return attenuation * (base_color * (u_ambient + u_diffuse * diffuse) + u_specular * specular * vec3(1.0));
 }

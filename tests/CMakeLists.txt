@@ -15,6 +15,7 @@ add_executable(furlab_tests
   ui_test.cpp
   preset_test.cpp
   shader_watch_test.cpp
+  shader_params_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_cli GTest::gtest_main)
 

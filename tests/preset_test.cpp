@@ -236,3 +236,33 @@ TEST(Preset, OlderVersionsAreMigrated) {
     EXPECT_TRUE(parse_preset(v1).ok);
     EXPECT_FLOAT_EQ(parse_preset(v1).preset.params.length, 0.3f);
 }
+
+TEST(Preset, ShaderParamsRoundTripAndAreKeptWhateverTheShaderDeclares) {
+    // Values of uniforms no shader declares any more load and save unchanged too:
+    // the preset knows nothing of the shaders, so nothing is lost.
+    PresetLoad r = parse_preset(doc("\"shells\": 12", ", \"shader_params\": {\"u_curl\": 0.5, \"u_sparkle\": true, "
+                                                      "\"u_tint\": [1, 0.8, 0.6], \"u_gone\": 2}"));
+    ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
+    EXPECT_TRUE(r.warnings.empty()) << r.warnings[0];
+    const ShaderParamValues& sp = r.preset.params.shader_params;
+    ASSERT_EQ(sp.size(), 4u);
+    EXPECT_EQ(sp.at("u_curl").numbers, std::vector<float>{0.5f});
+    EXPECT_TRUE(sp.at("u_sparkle").boolean);
+    EXPECT_EQ(sp.at("u_tint").numbers, (std::vector<float>{1.0f, 0.8f, 0.6f}));
+    std::string text = preset_to_json(r.preset);
+    EXPECT_NE(text.find("\"shader_params\": {\n    \"u_curl\": 0.5,\n    \"u_gone\": 2,\n    \"u_sparkle\": true,\n"
+                        "    \"u_tint\": [1, 0.8, 0.6]\n  }"),
+              std::string::npos)
+        << text;
+    PresetLoad again = parse_preset(text);
+    ASSERT_TRUE(again.ok);
+    EXPECT_EQ(again.preset.params.shader_params, sp);
+    EXPECT_EQ(preset_to_json(again.preset), text) << "same bytes";
+}
+
+TEST(Preset, BadShaderParamValuesNameTheirPath) {
+    EXPECT_EQ(only_error(parse_preset(doc("", ", \"shader_params\": {\"u_tint\": [1, 2]}"))),
+              "/shader_params/u_tint: expected a number, true or false, or three numbers r,g,b, got an array");
+    EXPECT_EQ(only_error(parse_preset(doc("", ", \"shader_params\": 3"))),
+              "/shader_params: expected an object, got the number 3");
+}

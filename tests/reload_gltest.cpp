@@ -60,8 +60,8 @@ TEST(ShaderReload, SwapsProgramsKeepsTheLastGoodOneAndReportsErrors) {
     EXPECT_EQ(centre(magenta)[1], 0);
 
     // A broken edit in an included file: reported there, and the old program stays.
-    replace_in(dir / "lighting.glsl", "    vec3 base_color = mix(u_root_color, u_tip_color, h);",
-               "    vec3 base_color = mix(u_root_color, u_tip_color, h) oops;");
+    replace_in(dir / "lighting.glsl", "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);",
+               "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h) oops;");
     diags.clear();
     EXPECT_FALSE(r->reload_shaders(p, diags));
     bool found = false;
@@ -145,5 +145,45 @@ TEST(ShaderReload, ThousandEditReloadCyclesLeaveObjectsAndMemoryFlat) {
     // Flat: allocator noise and caches warm up by a few MiB at most; a leaked program
     // per cycle would be tens of MiB over a thousand.
     EXPECT_LT(kib_after - kib_before, 16 * 1024);
+    fs::remove_all(dir);
+}
+
+TEST(ShaderReload, AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform) {
+    fs::path dir = fs::temp_directory_path() / ("furlab-shader-params-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir);
+    std::vector<ShaderDiagnostic> diags;
+    auto r = Renderer::create(dir, diags);
+    ASSERT_NE(r, nullptr);
+    auto names = [&] {
+        std::vector<std::string> n;
+        for (const ShaderParamDecl& d : r->shader_params()) n.push_back(d.name);
+        return n;
+    };
+    // The shipped shaders declare two (lighting.glsl).
+    EXPECT_EQ(names(), (std::vector<std::string>{"u_tint", "u_tip_gloss"}));
+    EXPECT_TRUE(r->shader_param_issues().empty());
+    FurParams p;
+    p.silhouette = static_cast<int>(Silhouette::none);
+    Image neutral = draw(*r, p);
+    p.shader_params["u_tint"] = {{0.2f, 1.0f, 0.2f}, false};
+    Image green = draw(*r, p);
+    EXPECT_LT(centre(green)[0], centre(neutral)[0]) << "the tint reaches the shader";
+    EXPECT_GE(centre(green)[1], centre(neutral)[1] - 2);
+
+    // A new one declared in a file, a malformed one reported with its line, and the
+    // tint removed from the shader: it leaves the list, its value stays in the look.
+    replace_in(dir / "lighting.glsl", "uniform vec3 u_tint;        // @color default=1,1,1 label=\"Tint\"",
+               "const vec3 u_tint = vec3(1.0);\nuniform float u_glow; // @param min=0 max=1 default=0\n"
+               "uniform float u_broken; // @param min=1 max=0");
+    replace_in(dir / "lighting.glsl", "    vec3 base_color = u_tint *", "    vec3 base_color = (u_tint + u_glow) *");
+    diags.clear();
+    ASSERT_TRUE(r->reload_shaders(p, diags)) << (diags.empty() ? "" : diags[0].to_string());
+    EXPECT_EQ(names(), (std::vector<std::string>{"u_glow", "u_tip_gloss"}));
+    ASSERT_EQ(r->shader_param_issues().size(), 1u);
+    EXPECT_NE(r->shader_param_issues()[0].find("lighting.glsl:"), std::string::npos) << r->shader_param_issues()[0];
+    EXPECT_NE(r->shader_param_issues()[0].find("min must be below max"), std::string::npos);
+    EXPECT_EQ(p.shader_params.count("u_tint"), 1u);
+    EXPECT_EQ(draw(*r, p).rgba, neutral.rgba) << "u_glow defaults to 0, the tint is a constant 1 now";
     fs::remove_all(dir);
 }

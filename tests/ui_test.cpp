@@ -39,6 +39,7 @@ protected:
         ImGui::SetNextWindowSize(ImVec2(1100, 2950));
         ImGui::Begin("panel");
         draw_param_widgets(params, state);
+        draw_shader_param_widgets(params, shader_decls, {}, state);
         ImGui::End();
         commit_edits(params, state, history);
         ImGui::Render();
@@ -72,6 +73,7 @@ protected:
     FurParams params;
     PanelState state;
     EditHistory history;
+    std::vector<ShaderParamDecl> shader_decls;
 };
 
 }  // namespace
@@ -84,7 +86,7 @@ TEST_F(PanelTest, EveryFieldHasItsWidget) {
         const WidgetRect& r = state.rects[std::string(f.key)];
         EXPECT_GT(r.max.x - r.min.x, 10.0f) << f.key;
     }
-    EXPECT_EQ(drawn.size(), fields().size());
+    EXPECT_EQ(drawn.size(), fields().size()) << "no shader parameters declared: none drawn";
     std::set<std::string> groups;
     for (const FieldInfo& f : fields()) groups.insert(std::string(f.group));
     EXPECT_EQ(state.group_rects.size(), groups.size());
@@ -180,4 +182,19 @@ TEST(EditHistory, BranchesAndLimits) {
         d = e;
     }
     EXPECT_EQ(h.size(), 3u);  // the limit
+}
+
+TEST_F(PanelTest, ShaderDeclaredParameterGetsASliderAndUndo) {
+    std::vector<ShaderParamIssue> issues;
+    shader_decls = parse_shader_params("uniform float u_curl; // @param min=0 max=2 default=0.5 label=\"Curl\"\n",
+                                       "x.frag", issues);
+    frame();
+    ASSERT_TRUE(state.rects.count("u_curl")) << "declared in the shader, drawn with no C++ change";
+    const WidgetRect r = state.rects["u_curl"];
+    drag(r.center(), ImVec2(r.max.x + 3000, r.center().y));
+    ASSERT_EQ(params.shader_params.count("u_curl"), 1u);
+    EXPECT_FLOAT_EQ(params.shader_params["u_curl"].numbers[0], 2.0f) << "clamped to max";
+    EXPECT_EQ(history.size(), 1u);
+    key('Z', true, false);
+    EXPECT_EQ(params.shader_params.count("u_curl"), 0u) << "undo restores the look without it";
 }

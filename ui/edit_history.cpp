@@ -7,7 +7,7 @@ bool same_params(const FurParams& a, const FurParams& b) {
     for (const FieldInfo& f : fields()) {
         if (format_value(f, a) != format_value(f, b)) return false;
     }
-    return true;
+    return a.shader_params == b.shader_params;
 }
 
 void EditHistory::record(const FurParams& before, const FurParams& after) {

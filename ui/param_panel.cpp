@@ -124,6 +124,51 @@ bool draw_param_widgets(P& p, PanelState& s) {
     return changed;
 }
 
+bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, const std::vector<std::string>& issues,
+                               PanelState& s) {
+    if (decls.empty() && issues.empty()) return false;
+    ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
+    if (!ImGui::CollapsingHeader("shader parameters")) return false;
+    bool changed = false;
+    for (const ShaderParamDecl& d : decls) {
+        ShaderParamValue v = shader_param_value(d, p.shader_params);
+        const std::string label = d.label + "##" + d.name;
+        bool edited = false;
+        switch (d.kind) {
+        case ShaderParamKind::Float:
+            edited = ImGui::SliderFloat(label.c_str(), &v.numbers[0], d.min, d.max, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+            break;
+        case ShaderParamKind::Color:
+            edited = ImGui::ColorEdit3(label.c_str(), v.numbers.data(), ImGuiColorEditFlags_Float);
+            break;
+        case ShaderParamKind::Toggle: {
+            bool on = v.numbers[0] != 0.0f;
+            edited = ImGui::Checkbox(label.c_str(), &on);
+            v.numbers[0] = on ? 1.0f : 0.0f;
+            break;
+        }
+        }
+        s.drawn.push_back(d.name);
+        s.rects[d.name] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("uniform %s, declared in %s:%d\nright-click: reset to default", d.name.c_str(),
+                              d.file.c_str(), d.line);
+        if (ImGui::BeginPopupContextItem(("shader-param-menu-" + d.name).c_str())) {
+            if (ImGui::MenuItem("Reset to default")) {
+                v.numbers = d.default_value;
+                edited = true;
+            }
+            ImGui::EndPopup();
+        }
+        if (edited) {
+            p.shader_params[d.name] = v;
+            changed = true;
+        }
+    }
+    for (const std::string& issue : issues) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", issue.c_str());
+    return changed;
+}
+
 void commit_edits(const P& p, PanelState& s, EditHistory& history) {
     // A drag in progress is not a step yet; its end is.
     if (ImGui::IsAnyItemActive()) return;

@@ -34,6 +34,12 @@ struct PanelState {
 // Draws the fields' widgets into the current window. Returns true if a value changed.
 bool draw_param_widgets(FurParams& params, PanelState& state);
 
+// The shaders' own annotated uniforms (from the renderer, as data) under a "shader
+// parameters" header, and their annotation problems; values go to
+// params.shader_params. Returns true if a value changed.
+bool draw_shader_param_widgets(FurParams& params, const std::vector<ShaderParamDecl>& decls,
+                               const std::vector<std::string>& issues, PanelState& state);
+
 // After the widgets: turns a finished edit (no widget active any more, values differ
 // from the last step) into one undo step. Call once per frame.
 void commit_edits(const FurParams& params, PanelState& state, EditHistory& history);
