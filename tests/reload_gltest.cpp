@@ -79,6 +79,18 @@ TEST(ShaderReload, SwapsProgramsKeepsTheLastGoodOneAndReportsErrors) {
 
 namespace {
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 // Live GL program and shader objects: names are small integers in Mesa, so asking
 // about each name up to well past the largest handed out counts them all.
 std::pair<int, int> live_program_and_shader_objects() {
@@ -143,8 +155,12 @@ TEST(ShaderReload, ThousandEditReloadCyclesLeaveObjectsAndMemoryFlat) {
                 kib_after);
     EXPECT_EQ(objects_after, objects_before);
     // Flat: allocator noise and caches warm up by a few MiB at most; a leaked program
-    // per cycle would be tens of MiB over a thousand.
-    EXPECT_LT(kib_after - kib_before, 16 * 1024);
+    // per cycle would be tens of MiB over a thousand. Under AddressSanitizer freed
+    // memory sits in its quarantine (hundreds of MiB), so the resident size says
+    // nothing there; LeakSanitizer checks the heap at exit instead.
+    if (!kAddressSanitizer) {
+        EXPECT_LT(kib_after - kib_before, 16 * 1024);
+    }
     fs::remove_all(dir);
 }
 
