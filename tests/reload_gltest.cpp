@@ -153,7 +153,10 @@ TEST(ShaderReload, ThousandEditReloadCyclesLeaveObjectsAndMemoryFlat) {
     std::printf("[ figures  ] %d cycles: programs %d -> %d, shaders %d -> %d, resident %ld -> %ld KiB\n", cycles,
                 objects_before.first, objects_after.first, objects_before.second, objects_after.second, kib_before,
                 kib_after);
-    EXPECT_EQ(objects_after, objects_before);
+    // Not growing: programs that were current when deleted may still count at one
+    // moment and not at the next, so fewer is fine; a leak would add one per cycle.
+    EXPECT_LE(objects_after.first, objects_before.first);
+    EXPECT_LE(objects_after.second, objects_before.second);
     // Flat: allocator noise and caches warm up by a few MiB at most; a leaked program
     // per cycle would be tens of MiB over a thousand. Under AddressSanitizer freed
     // memory sits in its quarantine (hundreds of MiB), so the resident size says
