@@ -402,9 +402,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             shader_errors = r.errors;
             for (const std::string& e : r.errors) err << e << "\n";
             if (r.ok) reload_event = watch.last_event_time();  // latency reported after the frame
-            char buf[96];
-            std::snprintf(buf, sizeof buf, r.ok ? "shaders reloaded" : "shaders not reloaded: see the errors");
-            message = buf;
+            message = r.ok ? "shaders reloaded" : "shaders not reloaded: see the errors";
             message_until = now + 3.0;
         }
         if (!shader_errors.empty()) {

@@ -1,6 +1,8 @@
 // shader_watch.cpp: inotify on the shader folder with a polling fallback (see header).
 #include "app/shader_watch.hpp"
 
+#include "renderer/shader_files.hpp"
+
 #include <sys/inotify.h>
 #include <unistd.h>
 
@@ -34,11 +36,6 @@ bool read_file(const std::filesystem::path& p, std::string& out) {
 }
 
 }  // namespace
-
-bool ShaderWatch::is_shader_file(const std::filesystem::path& p) {
-    const auto ext = p.extension();
-    return ext == ".vert" || ext == ".frag" || ext == ".glsl";
-}
 
 ShaderWatch::ShaderWatch(std::filesystem::path dir, bool use_inotify) : dir_(std::move(dir)) {
     if (use_inotify) {

@@ -39,8 +39,6 @@ public:
     // When the first event of the change last reported arrived (for latency figures).
     double last_event_time() const { return last_event_time_; }
 
-    static bool is_shader_file(const std::filesystem::path& p);
-
 private:
     using Stat = std::pair<std::filesystem::file_time_type, std::uintmax_t>;
     void read_events(double now);

@@ -192,10 +192,8 @@ void Renderer::scan_shader_params(const ShaderProgram& shell, const ShaderProgra
     shader_param_issues_.clear();
     std::vector<std::filesystem::path> files;
     std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(shader_dir_, ec)) {
-        const auto ext = e.path().extension();
-        if (ext == ".vert" || ext == ".frag" || ext == ".glsl") files.push_back(e.path());
-    }
+    for (const auto& e : std::filesystem::directory_iterator(shader_dir_, ec))
+        if (is_shader_file(e.path())) files.push_back(e.path());
     std::sort(files.begin(), files.end());
     for (const auto& file : files) {
         std::string err;

@@ -52,4 +52,9 @@ std::optional<std::string> read_text_file(const std::filesystem::path& path, std
     return ss.str();
 }
 
+bool is_shader_file(const std::filesystem::path& path) {
+    const auto ext = path.extension();
+    return ext == ".vert" || ext == ".frag" || ext == ".glsl";
+}
+
 }  // namespace furlab

@@ -14,6 +14,10 @@ namespace furlab {
 // nullopt and sets `error` when the folder (or its shell.vert) is missing.
 std::optional<std::filesystem::path> find_shader_dir(const std::string& override_dir, std::string& error);
 
+// Whether a file of the shader folder is a shader source (.vert, .frag, .glsl): what
+// the hot reload watches and the annotation scan reads.
+bool is_shader_file(const std::filesystem::path& path);
+
 // Reads a whole file; nullopt with `error` ("path: reason") on failure.
 std::optional<std::string> read_text_file(const std::filesystem::path& path, std::string& error);
 

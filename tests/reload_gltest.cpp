@@ -37,15 +37,29 @@ void replace_in(const fs::path& file, const std::string& from, const std::string
     std::ofstream(file, std::ios::trunc) << text;
 }
 
+// A copy of the shipped shaders in a temporary folder (removed at the end of the
+// test), to edit, and a renderer reading it.
+struct ShaderCopy {
+    explicit ShaderCopy(const std::string& name)
+        : dir(fs::temp_directory_path() / ("furlab-" + name + "-" + std::to_string(::getpid()))) {
+        fs::remove_all(dir);
+        fs::copy(FURLAB_TEST_SHADER_DIR, dir);
+        std::vector<ShaderDiagnostic> diags;
+        renderer = Renderer::create(dir, diags);
+    }
+    ~ShaderCopy() { fs::remove_all(dir); }
+    fs::path dir;
+    std::unique_ptr<Renderer> renderer;
+};
+
 }  // namespace
 
 TEST(ShaderReload, SwapsProgramsKeepsTheLastGoodOneAndReportsErrors) {
-    fs::path dir = fs::temp_directory_path() / ("furlab-reload-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::copy(FURLAB_TEST_SHADER_DIR, dir);
-    std::vector<ShaderDiagnostic> diags;
-    auto r = Renderer::create(dir, diags);
+    ShaderCopy copy("reload");
+    const fs::path& dir = copy.dir;
+    Renderer* r = copy.renderer.get();
     ASSERT_NE(r, nullptr);
+    std::vector<ShaderDiagnostic> diags;
     FurParams p;
     p.silhouette = static_cast<int>(Silhouette::none);
     Image before = draw(*r, p);
@@ -74,7 +88,6 @@ TEST(ShaderReload, SwapsProgramsKeepsTheLastGoodOneAndReportsErrors) {
     replace_in(dir / "lighting.glsl", " oops;", ";");
     diags.clear();
     EXPECT_TRUE(r->reload_shaders(p, diags));
-    fs::remove_all(dir);
 }
 
 namespace {
@@ -116,12 +129,11 @@ TEST(ShaderReload, ThousandEditReloadCyclesLeaveObjectsAndMemoryFlat) {
     // (FURLAB_RELOAD_CYCLES), the same checks.
     const char* env = std::getenv("FURLAB_RELOAD_CYCLES");
     const int cycles = env ? std::atoi(env) : 1000;
-    fs::path dir = fs::temp_directory_path() / ("furlab-reload-cycles-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::copy(FURLAB_TEST_SHADER_DIR, dir);
-    std::vector<ShaderDiagnostic> diags;
-    auto r = Renderer::create(dir, diags);
+    ShaderCopy copy("reload-cycles");
+    const fs::path& dir = copy.dir;
+    Renderer* r = copy.renderer.get();
     ASSERT_NE(r, nullptr);
+    std::vector<ShaderDiagnostic> diags;
     FurParams p;
     const std::string line = "    frag_color = vec4(color, alpha);";
     std::string err;
@@ -164,16 +176,14 @@ TEST(ShaderReload, ThousandEditReloadCyclesLeaveObjectsAndMemoryFlat) {
     if (!kAddressSanitizer) {
         EXPECT_LT(kib_after - kib_before, 16 * 1024);
     }
-    fs::remove_all(dir);
 }
 
 TEST(ShaderReload, AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform) {
-    fs::path dir = fs::temp_directory_path() / ("furlab-shader-params-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::copy(FURLAB_TEST_SHADER_DIR, dir);
-    std::vector<ShaderDiagnostic> diags;
-    auto r = Renderer::create(dir, diags);
+    ShaderCopy copy("shader-params");
+    const fs::path& dir = copy.dir;
+    Renderer* r = copy.renderer.get();
     ASSERT_NE(r, nullptr);
+    std::vector<ShaderDiagnostic> diags;
     auto names = [&] {
         std::vector<std::string> n;
         for (const ShaderParamDecl& d : r->shader_params()) n.push_back(d.name);
@@ -204,5 +214,4 @@ TEST(ShaderReload, AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform) {
     EXPECT_NE(r->shader_param_issues()[0].find("min must be below max"), std::string::npos);
     EXPECT_EQ(p.shader_params.count("u_tint"), 1u);
     EXPECT_EQ(draw(*r, p).rgba, neutral.rgba) << "u_glow defaults to 0, the tint is a constant 1 now";
-    fs::remove_all(dir);
 }
