@@ -101,6 +101,24 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
                 return kBadInput;
             }
             o.frames = n;
+        } else if (a == "--view") {
+            size_t comma = value.find(',');
+            float yaw = 0, pitch = 0;
+            bool ok = comma != std::string::npos;
+            if (ok) {
+                auto [e1, c1] = std::from_chars(value.data(), value.data() + comma, yaw);
+                auto [e2, c2] = std::from_chars(value.data() + comma + 1, value.data() + value.size(), pitch);
+                ok = c1 == std::errc() && e1 == value.data() + comma && c2 == std::errc() &&
+                     e2 == value.data() + value.size() && std::isfinite(yaw) && pitch >= -89.0f && pitch <= 89.0f;
+            }
+            if (!ok) {
+                err << prefix << "--view: expected YAW,PITCH in degrees with pitch in -89..89, got '" << value
+                    << "'\n";
+                return kBadInput;
+            }
+            o.has_view = true;
+            o.view_yaw_deg = yaw;
+            o.view_pitch_deg = pitch;
         } else if (a == "--shaders") {
             o.shader_dir = value;
         } else if (a == "--out") {

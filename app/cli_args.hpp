@@ -1,5 +1,5 @@
 // cli_args.hpp: the options the furlab commands share (--model, --size, --time,
-// --set, --shaders, --out, --frames, --json), parsed into one struct. Each command
+// --set, --shaders, --out, --frames, --json, --view), parsed into one struct. Each command
 // names the options it accepts; anything else is a usage error. Values go through
 // the field table, so `--set` accepts exactly what presets and the panel accept.
 #pragma once
@@ -29,6 +29,11 @@ struct Options {
     bool json = false;
     bool help = false;
     std::string preset;  // --preset FILE, loaded into params before any --set
+    // --view YAW,PITCH in degrees: where the camera looks from (render only); the
+    // default camera's framing distance is kept.
+    bool has_view = false;
+    float view_yaw_deg = 0.0f;
+    float view_pitch_deg = 0.0f;
 };
 
 // Parses `args` (after the command name). Returns kOk, or kUsage / kBadInput after

@@ -4,13 +4,15 @@
 #include "renderer/image_io.hpp"
 
 #include <epoxy/gl.h>
+#include <glm/trigonometric.hpp>
 
 namespace furlab::cli {
 
 namespace {
 const char* kHelp =
     "usage: furlab render [--model sphere|teapot] [--size WxH] [--time SECONDS]\n"
-    "                     [--preset FILE] [--set key=value ...] [--shaders DIR] --out FILE.png\n"
+    "                     [--preset FILE] [--set key=value ...] [--shaders DIR]\n"
+    "                     [--view YAW,PITCH] --out FILE.png\n"
     "Renders one frame of fur headless (EGL, no window) and writes it as PNG.\n"
     "  --model M        sphere (default) or teapot; same as --set model=M\n"
     "  --size WxH       image size in pixels (default 640x480)\n"
@@ -18,12 +20,13 @@ const char* kHelp =
     "  --preset FILE    start from a preset (presets/library/*.json)\n"
     "  --set key=value  set a parameter, on top of the preset; 'furlab params' lists them\n"
     "  --shaders DIR    read shell.vert/shell.frag from DIR instead of the built-in folder\n"
+    "  --view YAW,PITCH camera direction in degrees (default 20,14); pitch 89 looks down\n"
     "  --out FILE.png   where to write the image (required)\n";
 }
 
 int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
-    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--preset", "--shaders", "--out"}, "render", opts, err);
+    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--preset", "--shaders", "--view", "--out"}, "render", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;
@@ -37,6 +40,10 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
     if ((rc = open_headless(opts, "render", h, err)) != kOk) return rc;
     const float aspect = static_cast<float>(opts.width) / static_cast<float>(opts.height);
     Camera camera = h.renderer->default_camera(opts.params, aspect);
+    if (opts.has_view) {
+        camera.yaw = glm::radians(opts.view_yaw_deg);
+        camera.pitch = glm::radians(opts.view_pitch_deg);
+    }
     h.renderer->draw(opts.params, camera, opts.time, h.target);
     for (const std::string& note : h.renderer->notes()) err << "furlab render: warning: " << note << "\n";
     Image img = h.target.read_pixels();

@@ -59,6 +59,34 @@ TEST(CliRender, SameArgumentsGiveIdenticalFiles) {
     fs::remove(b);
 }
 
+TEST(CliRender, ViewTurnsTheCamera) {
+    fs::path a = tmp("view1.png"), b = tmp("view2.png"), c = tmp("view3.png");
+    auto render = [](const fs::path& p, const char* view) {
+        std::vector<std::string> v = {"render", "--size", "160x120", "--model", "teapot", "--out", p.string()};
+        if (view) {
+            v.push_back("--view");
+            v.push_back(view);
+        }
+        return test::run_cli(v).rc;
+    };
+    ASSERT_EQ(render(a, nullptr), 0);
+    ASSERT_EQ(render(b, "20.0535,14.3239"), 0);  // the default camera, in degrees
+    ASSERT_EQ(render(c, "20,70"), 0);            // from above
+    std::string err;
+    auto ia = read_png(a.string(), err), ib = read_png(b.string(), err), ic = read_png(c.string(), err);
+    ASSERT_TRUE(ia && ib && ic) << err;
+    double d_same = 0, d_top = 0;
+    for (size_t k = 0; k < ia->rgba.size(); ++k) {
+        d_same += std::abs(int(ia->rgba[k]) - int(ib->rgba[k]));
+        d_top += std::abs(int(ia->rgba[k]) - int(ic->rgba[k]));
+    }
+    d_same /= static_cast<double>(ia->rgba.size());
+    d_top /= static_cast<double>(ia->rgba.size());
+    EXPECT_LT(d_same, 0.5);
+    EXPECT_GT(d_top, 5.0);
+    for (const fs::path& p : {a, b, c}) fs::remove(p);
+}
+
 TEST(CliRender, UnwritablePathIsBadInputNamingIt) {
     test::CliRun r = test::run_cli({"render", "--size", "32x32", "--out", "/nonexistent-dir/x.png"});
     EXPECT_EQ(r.rc, 1);

@@ -45,6 +45,11 @@ TEST(Cli, BadSizeTimeFramesModel) {
     EXPECT_EQ(test::run_cli({"render", "--time", "soon", "--out", "x.png"}).rc, 1);
     EXPECT_EQ(test::run_cli({"render", "--time", "inf", "--out", "x.png"}).rc, 1);
     EXPECT_EQ(test::run_cli({"bench", "--frames", "0"}).rc, 1);
+    for (const char* v : {"30", "30,", ",10", "a,b", "10,90", "10,-95", "inf,0", "1,2,3"}) {
+        test::CliRun rv = test::run_cli({"render", "--view", v, "--out", "x.png"});
+        EXPECT_EQ(rv.rc, 1) << v;
+        EXPECT_TRUE(contains(rv.err, "--view: expected YAW,PITCH in degrees")) << rv.err;
+    }
     test::CliRun r = test::run_cli({"render", "--model", "cube", "--out", "x.png"});
     EXPECT_EQ(r.rc, 1);
     EXPECT_TRUE(contains(r.err, "--model: expected sphere or teapot, got 'cube'")) << r.err;
