@@ -235,7 +235,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
 
     std::vector<ShaderDiagnostic> diags;
     std::unique_ptr<Renderer> renderer = Renderer::create(*shader_dir, diags);
-    for (const ShaderDiagnostic& d : diags) err << d.to_string() << "\n";
+    for (const ShaderDiagnostic& d : unique_diagnostics(diags)) err << d.to_string() << "\n";
     int exit_code = kOk;
     if (!renderer) {
         err << "furlab: the shaders in " << shader_dir->string() << " do not build (see above)\n";

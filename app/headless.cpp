@@ -20,7 +20,7 @@ int open_headless(const Options& opts, const std::string& command, Headless& h, 
     }
     std::vector<ShaderDiagnostic> diags;
     h.renderer = Renderer::create(*dir, diags);
-    for (const ShaderDiagnostic& d : diags) err << d.to_string() << "\n";
+    for (const ShaderDiagnostic& d : unique_diagnostics(diags)) err << d.to_string() << "\n";
     if (!h.renderer) {
         err << prefix << "the shaders in " << dir->string() << " do not build (see above)\n";
         return kBadInput;

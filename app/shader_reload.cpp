@@ -3,7 +3,6 @@
 
 #include "app/shader_validate.hpp"
 
-#include <algorithm>
 #include <chrono>
 
 namespace furlab {
@@ -25,12 +24,10 @@ ReloadResult reload_shader_dir(Renderer& renderer, const FurParams& params, cons
         r.ok = renderer.reload_shaders(params, diags);
         r.build_ms = ms_since(t0);
     }
-    for (const ShaderDiagnostic& d : diags) {
-        if (d.severity != "error" && r.ok) continue;  // warnings of a good build stay quiet
-        const std::string line = d.to_string();
-        if (std::find(r.errors.begin(), r.errors.end(), line) == r.errors.end()) r.errors.push_back(line);
-    }
-    if (r.ok) r.errors.clear();
+    // Warnings of a good build stay quiet.
+    if (r.ok) return r;
+    r.diagnostics = unique_diagnostics(diags);
+    for (const ShaderDiagnostic& d : r.diagnostics) r.errors.push_back(d.to_string());
     return r;
 }
 

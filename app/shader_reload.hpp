@@ -15,7 +15,8 @@ namespace furlab {
 
 struct ReloadResult {
     bool ok = false;
-    std::vector<std::string> errors;  // "file:line: error: message"
+    std::vector<std::string> errors;  // "file:line: error: message", each once
+    std::vector<ShaderDiagnostic> diagnostics;  // the same, structured (the editor marks lines)
     double validate_ms = 0, build_ms = 0;
 };
 

@@ -21,6 +21,10 @@ struct ShaderDiagnostic {
     std::string to_string() const;  // "file:line: error: message"
 };
 
+// Each diagnostic once, in order: programs that include the same file (the shells and
+// the fins both include lighting.glsl) report its error once each.
+std::vector<ShaderDiagnostic> unique_diagnostics(const std::vector<ShaderDiagnostic>& diags);
+
 class ShaderProgram {
 public:
     ShaderProgram() = default;

@@ -108,6 +108,23 @@ TEST(CliRender, BrokenShaderFolderReportsFileAndLine) {
     fs::remove_all(dir);
 }
 
+TEST(CliRender, ErrorInASharedIncludeIsReportedOnce) {
+    // lighting.glsl is included by the shells and the fins: one mistake, one line.
+    fs::path dir = tmp("shaders-inc");
+    fs::remove_all(dir);
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir);
+    std::ofstream(dir / "lighting.glsl", std::ios::app) << "\nfloat broken() { return nope; }\n";
+    test::CliRun r = test::run_cli({"render", "--shaders", dir.string(), "--out", tmp("never.png").string()});
+    EXPECT_EQ(r.rc, 1);
+    const std::string where = (dir / "lighting.glsl").string() + ":";
+    size_t first = r.err.find(where);
+    ASSERT_NE(first, std::string::npos) << r.err;
+    std::string line = r.err.substr(first, r.err.find('\n', first) - first);
+    EXPECT_NE(line.find("nope"), std::string::npos) << line;
+    EXPECT_EQ(r.err.find(line, first + 1), std::string::npos) << "reported twice:\n" << r.err;
+    fs::remove_all(dir);
+}
+
 TEST(CliBench, JsonHasTheAgreedFields) {
     test::CliRun r = test::run_cli({"bench", "--size", "64x48", "--frames", "3", "--json"});
     ASSERT_EQ(r.rc, 0) << r.err;
