@@ -14,6 +14,8 @@ add_library(furlab_cli STATIC
   shader_watch.cpp
   shader_validate.cpp
   shader_reload.cpp
+  shader_documents.cpp
+  input_queue.cpp
 )
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 # glslang needs Threads::Threads defined before it is found (Debian 12's package).

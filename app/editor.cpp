@@ -3,6 +3,8 @@
 
 #include "app/cli_args.hpp"
 #include "app/config_dir.hpp"
+#include "app/input_queue.hpp"
+#include "app/shader_documents.hpp"
 #include "app/shader_reload.hpp"
 #include "app/shader_watch.hpp"
 #include "renderer/image_io.hpp"
@@ -12,6 +14,7 @@
 #include "presets/preset.hpp"
 #include "ui/param_panel.hpp"
 #include "ui/preset_panel.hpp"
+#include "ui/shader_editor_panel.hpp"
 #include "ui/stats_panel.hpp"
 
 #include <epoxy/gl.h>
@@ -37,12 +40,14 @@ namespace {
 
 const char* kHelp =
     "usage: furlab [--model sphere|teapot] [--preset FILE] [--set key=value ...] [--shaders DIR] [--size WxH]\n"
-    "              [--screenshot FILE.png [--frames N]]\n"
+    "              [--edit SHADER] [--screenshot FILE.png [--frames N]]\n"
     "Opens the editor: the fur preview with a panel of every parameter.\n"
     "  mouse: left-drag orbits, Shift+left-drag turns the model, middle/right-drag pans,\n"
-    "         wheel zooms;  F frames the model;  F2 shows stats;  Ctrl+Z / Ctrl+Shift+Z /\n"
+    "         wheel zooms;  F frames the model;  F2 shows stats;  F3 the shader editor\n"
+    "         (Ctrl+S saves and rebuilds);  Ctrl+Z / Ctrl+Shift+Z /\n"
     "         Ctrl+Y undo and redo;  F12 saves a screenshot of the preview (Shift+F12:\n"
     "         with the panel) in the working directory.\n"
+    "  --edit SHADER      open SHADER of the shader folder (e.g. lighting.glsl) in the shader editor\n"
     "  --screenshot FILE  draw N frames (default 10), save the window with the panel, exit\n";
 
 struct WindowConfig {
@@ -96,17 +101,32 @@ std::string timestamped_name() {
     return buf;
 }
 
-// Key presses queued by a GLFW callback: ImGui 1.86 reads the keyboard as a state
-// per frame, so a tap shorter than a frame (easy at a few fps on a software
-// rasteriser) would be lost; the editor's own shortcuts come from this queue.
+// The key presses of this frame, in order, for the editor's own shortcuts: ImGui
+// 1.86 reads the keyboard as a state per frame, so a tap shorter than a frame (easy
+// at a few fps on a software rasteriser) would be lost if read from ImGui.
 struct KeyPress {
     int key;
     int mods;
 };
 std::vector<KeyPress> g_key_presses;
+// ImGui's own keys and characters (text fields), paced to its frames (input_queue.hpp).
+InputQueue g_input;
+GLFWkeyfun g_imgui_on_key = nullptr;
+GLFWcharfun g_imgui_on_char = nullptr;
 
-void on_key(GLFWwindow*, int key, int, int action, int mods) {
-    if (action == GLFW_PRESS) g_key_presses.push_back({key, mods});
+void on_key(GLFWwindow*, int key, int scancode, int action, int mods) {
+    g_input.key(key, scancode, static_cast<InputQueue::Action>(action), mods);
+}
+
+void on_char(GLFWwindow*, unsigned int codepoint) { g_input.character(codepoint); }
+
+void deliver_input(GLFWwindow* window) {
+    g_input.deliver(
+        [&](int key, int scancode, int action, int mods) {
+            if (action == GLFW_PRESS) g_key_presses.push_back({key, mods});
+            g_imgui_on_key(window, key, scancode, action, mods);
+        },
+                    [&](unsigned int c) { g_imgui_on_char(window, c); });
 }
 
 // Files dropped on the window, loaded as presets by the frame loop.
@@ -168,15 +188,16 @@ struct Orbit {
 
 int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     // --screenshot is the editor's own flag; the shared parser knows the rest.
-    std::string screenshot;
+    std::string screenshot, edit;
     std::vector<std::string> rest;
     for (size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "--screenshot") {
+        if (args[i] == "--screenshot" || args[i] == "--edit") {
             if (i + 1 >= args.size()) {
-                err << "furlab: option '--screenshot' needs a file name\n";
+                err << "furlab: option '" << args[i] << "' needs a file name\n";
                 return kUsage;
             }
-            screenshot = args[++i];
+            (args[i] == "--edit" ? edit : screenshot) = args[i + 1];
+            ++i;
         } else {
             rest.push_back(args[i]);
         }
@@ -220,8 +241,6 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     }
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
-    // Installed before ImGui's backend, which chains to it.
-    glfwSetKeyCallback(window, on_key);
     glfwSetDropCallback(window, on_drop);
 
     IMGUI_CHECKVERSION();
@@ -231,6 +250,9 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     io.IniFilename = ini.empty() ? nullptr : ini.c_str();
     ImGui::StyleColorsDark();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
+    // Ours in front of the backend's key and character callbacks; the queue feeds them.
+    g_imgui_on_key = glfwSetKeyCallback(window, on_key);
+    g_imgui_on_char = glfwSetCharCallback(window, on_char);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
     std::vector<ShaderDiagnostic> diags;
@@ -243,8 +265,30 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     }
 
     ShaderWatch watch(*shader_dir);
-    std::vector<std::string> shader_errors;  // of the last failed reload, shown until fixed
-    double reload_event = -1;                // file event time of a reload not yet on screen
+    std::vector<ShaderDiagnostic> shader_errors;  // of the last failed reload, shown until fixed
+    ShaderEditorState shader_editor;
+    refresh_documents(shader_editor, *shader_dir);
+    bool show_shader_editor = false;
+    if (!edit.empty()) {
+        // A name in the shader folder, or a path to one of its files.
+        int index = find_document(shader_editor, (*shader_dir / edit).string());
+        if (index < 0) index = find_document(shader_editor, edit);
+        std::string e;
+        if (index < 0) {
+            err << "furlab: --edit: " << edit << " is not a shader file of " << shader_dir->string() << "\n";
+        } else if (!open_document(shader_editor.docs[static_cast<size_t>(index)], e)) {
+            err << "furlab: --edit: " << e << "\n";
+        } else {
+            shader_editor.current = index;
+            show_shader_editor = true;
+        }
+    }
+    // A reload not yet on screen: when its save happened and how long each part took,
+    // reported after the first frame drawn with it.
+    struct PendingReload {
+        double event = -1, detected = 0, validate_ms = 0, build_ms = 0;
+        const char* source = "";
+    } reload_pending;
     FurParams params = opts.params;
     EditHistory history;
     PanelState panel;
@@ -284,6 +328,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         }
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        deliver_input(window);
         ImGui::NewFrame();
         const float aspect = static_cast<float>(fb_w) / static_cast<float>(fb_h);
 
@@ -311,10 +356,12 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             if (io.MouseWheel != 0.0f)
                 view.camera.distance = std::clamp(view.camera.distance * std::pow(0.9f, io.MouseWheel), 0.3f, 50.0f);
         }
-        bool screenshot_preview = false, screenshot_ui = false;
+        bool screenshot_preview = false, screenshot_ui = false, save_shortcut = false;
         for (const KeyPress& k : g_key_presses) {
             const bool ctrl = k.mods & GLFW_MOD_CONTROL, shift = k.mods & GLFW_MOD_SHIFT;
             if (k.key == GLFW_KEY_F12) (shift ? screenshot_ui : screenshot_preview) = true;
+            if (k.key == GLFW_KEY_S && ctrl) save_shortcut = true;
+            if (k.key == GLFW_KEY_F3) show_shader_editor = !show_shader_editor;
             if (k.key == GLFW_KEY_Z || k.key == GLFW_KEY_Y)
                 apply_undo_shortcut(k.key == GLFW_KEY_Z ? 'Z' : 'Y', ctrl, shift, params, panel, history);
             if (io.WantTextInput || ctrl) continue;
@@ -334,6 +381,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         for (const std::string& path : g_dropped)
             if (action.kind == PresetAction::none) action = request_load(presets, path);
         g_dropped.clear();
+        ImGui::Checkbox("shader editor (F3)", &show_shader_editor);
         draw_param_widgets(params, panel);
         draw_shader_param_widgets(params, renderer->shader_params(), renderer->shader_param_issues(), panel);
         ImGui::End();
@@ -395,27 +443,105 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         }
         if (show_stats) draw_stats_window(stats, gl_renderer, params.shells, &show_stats);
         const double now = glfwGetTime();
-        // A saved shader file: rebuild; a file that does not compile keeps the last good
-        // programs and shows its file:line messages until it is fixed.
-        if (!watch.poll(now).empty()) {
-            ReloadResult r = reload_shader_dir(*renderer, params, *shader_dir);
-            shader_errors = r.errors;
-            for (const std::string& e : r.errors) err << e << "\n";
-            if (r.ok) reload_event = watch.last_event_time();  // latency reported after the frame
-            message = r.ok ? "shaders reloaded" : "shaders not reloaded: see the errors";
-            message_until = now + 3.0;
+        // The in-app shader editor: its save goes through the same reload as a save
+        // from another editor, and marks the file as seen so it reloads once.
+        bool reload_now = false;
+        if (show_shader_editor) {
+            ShaderEditorAction act = draw_shader_editor(shader_editor, save_shortcut, &show_shader_editor);
+            std::string e;
+            ShaderDocument* doc = act.doc >= 0 ? &shader_editor.docs[static_cast<size_t>(act.doc)] : nullptr;
+            switch (act.kind) {
+            case ShaderEditorAction::open:
+                shader_editor.messages.clear();
+                if (!open_document(*doc, e)) shader_editor.messages = {"not opened: " + e};
+                break;
+            case ShaderEditorAction::save:
+                if (save_document(*doc, &watch, e)) {
+                    shader_editor.messages = {"saved " + doc->name};
+                    reload_now = true;
+                    reload_pending.event = now;
+                    reload_pending.source = "the save";
+                } else {
+                    shader_editor.messages = {"not saved (the file on disk is unchanged): " + e};
+                }
+                break;
+            case ShaderEditorAction::revert:
+                shader_editor.messages = {revert_document(*doc, e) ? "reverted to " + doc->path : "not reverted: " + e};
+                break;
+            case ShaderEditorAction::take_disk:
+                doc->text = doc->disk = *doc->disk_changed;
+                doc->disk_changed.reset();
+                break;
+            case ShaderEditorAction::keep_mine:
+                doc->disk = *doc->disk_changed;
+                doc->disk_changed.reset();
+                break;
+            case ShaderEditorAction::none: break;
+            }
         }
-        if (!shader_errors.empty()) {
-            ImGui::SetNextWindowPos(ImVec2(10.0f, 160.0f), ImGuiCond_FirstUseEver);
-            ImGui::Begin("Shader errors");
-            ImGui::TextDisabled("The last good shaders keep drawing until these are fixed.");
-            for (const std::string& e : shader_errors) ImGui::TextWrapped("%s", e.c_str());
+        // A shader file saved by another editor: the open document follows it (or
+        // asks, when it has unsaved edits), then the shaders rebuild.
+        for (const std::filesystem::path& changed : watch.poll(now)) {
+            document_changed_on_disk(shader_editor, changed);
+            if (!reload_now) {
+                reload_now = true;
+                reload_pending.event = watch.last_event_time();
+                reload_pending.source = "the file event";
+            }
+        }
+        // A file that does not compile keeps the last good programs and shows its
+        // file:line messages (and marks them in the shader editor) until it is fixed.
+        if (reload_now) {
+            reload_pending.detected = glfwGetTime();
+            ReloadResult r = reload_shader_dir(*renderer, params, *shader_dir);
+            shader_errors = r.diagnostics;
+            set_marks(shader_editor, r.diagnostics);
+            for (const std::string& e : r.errors) err << e << "\n";
+            reload_pending.validate_ms = r.validate_ms;
+            reload_pending.build_ms = r.build_ms;
+            if (!r.ok) reload_pending.event = -1;
+            message = r.ok ? "shaders reloaded" : "shaders not reloaded: see the errors";
+            if (std::string(reload_pending.source) == "the save") {
+                const size_t n = r.diagnostics.size();
+                if (shader_editor.messages.empty()) shader_editor.messages.emplace_back("saved");
+                shader_editor.messages.back() +=
+                    r.ok ? "; the shaders rebuilt with it"
+                         : "; it does not build (" + std::to_string(n) + (n == 1 ? " problem" : " problems") +
+                               ", marked below): the last good shaders keep drawing";
+            }
+        }
+        // The shader editor lists the errors itself; otherwise they get a window.
+        if (!shader_errors.empty() && !show_shader_editor) {
+            ImGui::SetNextWindowPos(ImVec2(10.0f, static_cast<float>(fb_h) - 170.0f), ImGuiCond_FirstUseEver);
+            ImGui::Begin("Shader errors", nullptr, ImGuiWindowFlags_NoFocusOnAppearing);
+            ImGui::TextDisabled("The last good shaders keep drawing until these are fixed. Click one to edit it.");
+            for (size_t i = 0; i < shader_errors.size(); ++i) {
+                const ShaderDiagnostic& d = shader_errors[i];
+                const std::string label = d.to_string() + "##err" + std::to_string(i);
+                ImGui::PushTextWrapPos(0.0f);
+                if (ImGui::Selectable(label.c_str())) {
+                    int index = find_document(shader_editor, d.file);
+                    if (index >= 0) {
+                        show_shader_editor = true;
+                        shader_editor.current = index;
+                        shader_editor.scroll_to_line = d.line;
+                        std::string e;
+                        ShaderDocument& doc = shader_editor.docs[static_cast<size_t>(index)];
+                        if (!doc.loaded && !open_document(doc, e)) shader_editor.messages = {"not opened: " + e};
+                        ImGui::SetWindowFocus("Shader editor");
+                    }
+                }
+                ImGui::PopTextWrapPos();
+            }
             ImGui::End();
         }
         if (now < message_until) {
             ImGui::SetNextWindowPos(ImVec2(10.0f, static_cast<float>(fb_h) - 40.0f));
+            // Never focused: a window that takes the focus when it appears would end
+            // the typing in the shader editor (whose save shows this message).
             ImGui::Begin("##message", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                                   ImGuiWindowFlags_NoInputs);
+                                                   ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
+                                                   ImGuiWindowFlags_NoNav);
             ImGui::TextUnformatted(message.c_str());
             ImGui::End();
         }
@@ -451,15 +577,24 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             }
         }
         glfwSwapBuffers(window);
-        if (reload_event >= 0) {
-            // From the file event to this frame, drawn with the new programs, on screen.
+        if (reload_pending.event >= 0) {
+            // From the save (or the file event) to this frame, drawn with the new
+            // programs, on screen; split into its parts.
             glFinish();
-            char buf[96];
-            std::snprintf(buf, sizeof buf, "shaders reloaded: %.0f ms from the save to the first frame",
-                          (glfwGetTime() - reload_event) * 1000.0);
+            const double done = glfwGetTime();
+            const double total = (done - reload_pending.event) * 1000.0;
+            const double waited = (reload_pending.detected - reload_pending.event) * 1000.0;
+            const double frame_ms =
+                total - waited - reload_pending.validate_ms - reload_pending.build_ms;
+            char buf[240];
+            std::snprintf(buf, sizeof buf,
+                          "shaders reloaded: %.0f ms from %s to the first frame (until picked up %.0f, "
+                          "glslang %.0f, GL build %.0f, the frame with them %.0f)",
+                          total, reload_pending.source, waited, reload_pending.validate_ms, reload_pending.build_ms,
+                          frame_ms);
             message = buf;
             err << buf << "\n";
-            reload_event = -1;
+            reload_pending.event = -1;
         }
         auto t_now = std::chrono::steady_clock::now();
         stats.add(std::chrono::duration<float, std::milli>(t_now - t_prev).count());

@@ -56,8 +56,12 @@ bool check_stage(EShLanguage stage, ShaderSource src, const std::string& defines
     const char* text = src.text.c_str();
     shader.setStrings(&text, 1);
     bool ok = shader.parse(GetDefaultResources(), 330, ECoreProfile, false, false, EShMsgDefault);
-    for (const ShaderDiagnostic& d : parse_info_log(to_mesa_log(shader.getInfoLog()), src))
+    for (const ShaderDiagnostic& d : parse_info_log(to_mesa_log(shader.getInfoLog()), src)) {
+        // glslang's "'' : compilation terminated" follows an error and says nothing
+        // more (it stops after undeclared names); the error before it is the news.
+        if (d.message.find("compilation terminated") != std::string::npos) continue;
         if (seen.insert(d.to_string()).second) diagnostics.push_back(d);
+    }
     return ok;
 }
 

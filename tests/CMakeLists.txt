@@ -16,6 +16,9 @@ add_executable(furlab_tests
   preset_test.cpp
   shader_watch_test.cpp
   shader_params_test.cpp
+  shader_documents_test.cpp
+  input_queue_test.cpp
+  shader_editor_ui_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_cli GTest::gtest_main)
 

@@ -1,6 +1,7 @@
 // editor_smoke_test.cpp: the real editor in a real window under Xvfb: `furlab
 // --screenshot` draws a few frames and saves the window, and the picture must hold
-// both the panel and fur. Also: with no display the editor says so and exits 1.
+// both the panel and fur. Also: with no display the editor says so and exits 1; and
+// the in-app shader editor, driven with real key presses, saves and reloads once.
 #include "renderer/image_io.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <sys/wait.h>
 
 using namespace furlab;
@@ -80,4 +82,69 @@ TEST(EditorSmoke, NoDisplayIsOneClearLine) {
     EXPECT_NE(all.find("no display"), std::string::npos) << all;
     EXPECT_NE(all.find("furlab render"), std::string::npos) << all;
     fs::remove(log);
+}
+
+// The in-app shader editor as an artist uses it, in the real editor under Xvfb with
+// real key presses (xdotool): type a broken line at the end of lighting.glsl, Ctrl+S,
+// see the error on that line; fix it, Ctrl+S, see the shaders reload, once.
+TEST(EditorSmoke, InAppShaderEditorSavesThroughTheReloadOnce) {
+    fs::path dir = fs::temp_directory_path() / ("furlab-editor-edit-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir / "shaders");
+    const fs::path file = dir / "shaders" / "lighting.glsl";
+    int lines = 0;
+    {
+        std::ifstream in(file);
+        for (std::string l; std::getline(in, l);) ++lines;
+    }
+    const fs::path log = dir / "log.txt";
+    std::ofstream(dir / "session.sh") << R"(set -u
+wait_for() {  # wait_for TEXT: until the editor's log has TEXT (at most 120 s)
+  for i in $(seq 1 240); do grep -q "$1" ")" << log.string() << R"(" && return 0; sleep 0.5; done
+  echo "timed out waiting for: $1"; return 1
+}
+")" << FURLAB_TEST_BINARY << R"(" --shaders ")" << (dir / "shaders").string() << R"(" --edit lighting.glsl \
+  --size 1000x700 2> ")" << log.string() << R"(" &
+P=$!
+for i in $(seq 1 240); do xdotool search --name '^furlab$' > /dev/null 2>&1 && break; sleep 0.5; done
+sleep 3
+# Into the code area (no window manager: the keyboard follows the pointer).
+xdotool mousemove 400 300 click 1
+sleep 2
+xdotool key ctrl+End
+xdotool type --delay 40 'float furlab_typed = ;'
+xdotool key ctrl+s
+wait_for 'lighting.glsl:' || { kill $P; exit 1; }
+xdotool key BackSpace
+xdotool type --delay 40 '1.0;'
+xdotool key ctrl+s
+wait_for 'shaders reloaded' || { kill $P; exit 1; }
+sleep 3  # a second reload of the same save would show up by now
+kill $P
+wait $P
+exit 0
+)";
+    std::string cmd = "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + dir.string() +
+                      " xvfb-run -a -s '-screen 0 1280x800x24' bash " + (dir / "session.sh").string() + " > " +
+                      (dir / "out.txt").string() + " 2>&1";
+    int rc = run(cmd);
+    std::stringstream all;
+    all << std::ifstream(log).rdbuf();
+    const std::string text = all.str();
+    ASSERT_EQ(rc, 0) << std::ifstream(dir / "out.txt").rdbuf() << "\n" << text;
+    // The broken line is reported where it was typed: one past the file's last line.
+    EXPECT_NE(text.find(file.string() + ":" + std::to_string(lines + 1) + ": error"), std::string::npos) << text;
+    // The fix is on disk, and its save reloaded the shaders exactly once.
+    std::stringstream saved;
+    saved << std::ifstream(file).rdbuf();
+    EXPECT_NE(saved.str().find("float furlab_typed = 1.0;"), std::string::npos) << saved.str();
+    size_t reloads = 0;
+    for (size_t at = text.find("shaders reloaded"); at != std::string::npos; at = text.find("shaders reloaded", at + 1))
+        ++reloads;
+    EXPECT_EQ(reloads, 1u) << text;
+    EXPECT_NE(text.find("from the save to the first frame"), std::string::npos) << text;
+    for (const auto& e : fs::directory_iterator(dir / "shaders"))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left " << e.path();
+    fs::remove_all(dir);
 }

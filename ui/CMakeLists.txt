@@ -5,5 +5,6 @@ add_library(furlab_ui STATIC
   param_panel.cpp
   stats_panel.cpp
   preset_panel.cpp
+  shader_editor_panel.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params PkgConfig::IMGUI PkgConfig::STB)

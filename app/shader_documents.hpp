@@ -1,0 +1,43 @@
+// shader_documents.hpp: the file side of the in-app shader editor
+// (ui/shader_editor_panel.hpp draws it): which files the shader folder has, opening,
+// saving and reverting them, and what to do when a file changes on disk. A save is
+// atomic (temporary file and rename, so a crash never leaves half a shader) and is
+// marked as seen by the folder watch, because the editor rebuilds the shaders itself
+// after its own save: one save, one reload. Compiler diagnostics become line marks on
+// the documents they point at. No GL, no ImGui.
+#pragma once
+
+#include "app/shader_watch.hpp"
+#include "renderer/shader_program.hpp"
+#include "ui/shader_editor_panel.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace furlab {
+
+// Lists the shader files of `dir` (sorted by name) in `state.docs`, keeping documents
+// already there (and their edits); files that went away and have no edits are dropped.
+void refresh_documents(ShaderEditorState& state, const std::filesystem::path& dir);
+
+// Reads the document from disk (text and disk both become the file's content).
+bool open_document(ShaderDocument& doc, std::string& error);
+// Writes the buffer atomically and tells `watch` it has seen the result. On failure
+// the file on disk is unchanged and `error` says why.
+bool save_document(ShaderDocument& doc, ShaderWatch* watch, std::string& error);
+// The buffer back to the file on disk.
+bool revert_document(ShaderDocument& doc, std::string& error);
+
+// The watch reported `file` changed. A document without edits takes the new content;
+// one with edits keeps them and records the new content for the artist to choose.
+// A new file is added to the list. Returns the index of the document, -1 if none.
+int document_changed_on_disk(ShaderEditorState& state, const std::filesystem::path& file);
+
+// The index of the document whose path is `file` (as a diagnostic names it), or -1.
+int find_document(const ShaderEditorState& state, const std::string& file);
+
+// Replaces the line marks with `diags` (empty after a good build).
+void set_marks(ShaderEditorState& state, const std::vector<ShaderDiagnostic>& diags);
+
+}  // namespace furlab

@@ -1,0 +1,183 @@
+// shader_editor_ui_test.cpp: the shader editor window without a real window: an ImGui
+// context driven by synthetic mouse and keyboard input. Choosing a file asks the app
+// to open it; typing edits the buffer and marks it unsaved; Ctrl+S saves only when
+// the editor has the focus; Revert asks before dropping edits; a file changed on disk
+// under unsaved edits offers both versions; a listed problem opens its line.
+#include "ui/shader_editor_panel.hpp"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+using namespace furlab;
+
+namespace {
+
+class EditorPanel : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = ImVec2(1200, 800);
+        io.DeltaTime = 1.0f / 60.0f;
+        io.IniFilename = nullptr;
+        unsigned char* pixels = nullptr;
+        int w = 0, h = 0;
+        io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+        io.KeyMap[ImGuiKey_End] = 269;  // GLFW's codes, as the backend maps them
+        io.KeyMap[ImGuiKey_Home] = 268;
+        io.KeyMap[ImGuiKey_DownArrow] = 264;
+        for (const char* name : {"lighting.glsl", "shell.frag"}) {
+            ShaderDocument d;
+            d.name = name;
+            d.path = std::string("/shaders/") + name;
+            state.docs.push_back(d);
+        }
+        frame();
+    }
+    void TearDown() override { ImGui::DestroyContext(); }
+
+    ShaderEditorAction frame(bool save = false) {
+        ImGui::NewFrame();
+        // A second window, to take the focus away from the editor.
+        ImGui::SetNextWindowPos(ImVec2(900, 600));
+        ImGui::SetNextWindowSize(ImVec2(200, 100));
+        ImGui::Begin("other");
+        ImGui::Text("elsewhere");
+        ImGui::End();
+        ShaderEditorAction a = draw_shader_editor(state, save, &open);
+        ImGui::Render();
+        return a;
+    }
+    // A click; returns the first action the frames of the click produced.
+    ShaderEditorAction click(ImVec2 pos) {
+        ImGuiIO& io = ImGui::GetIO();
+        ShaderEditorAction got;
+        auto keep = [&](ShaderEditorAction a) {
+            if (got.kind == ShaderEditorAction::none) got = a;
+        };
+        io.MousePos = pos;
+        keep(frame());
+        io.MouseDown[0] = true;
+        keep(frame());
+        io.MouseDown[0] = false;
+        keep(frame());
+        return got;
+    }
+    ShaderEditorAction click(const std::string& rect) {
+        EXPECT_TRUE(state.rects.count(rect)) << rect << " not drawn";
+        return click(state.rects[rect].center());
+    }
+    void open_doc(int i, const std::string& text) {
+        ShaderDocument& d = state.docs[static_cast<size_t>(i)];
+        d.loaded = true;
+        d.text = d.disk = text;
+        state.current = i;
+        frame();
+    }
+    void key(int k, bool ctrl) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.KeyCtrl = ctrl;
+        io.KeysDown[k] = true;
+        frame();
+        io.KeysDown[k] = false;
+        io.KeyCtrl = false;
+        frame();
+        frame();  // a scroll set in one frame shows in the next
+    }
+    ShaderEditorState state;
+    bool open = true;
+};
+
+}  // namespace
+
+TEST_F(EditorPanel, ChoosingAFileAsksToOpenIt) {
+    ShaderEditorAction a = click("file:shell.frag");
+    EXPECT_EQ(a.kind, ShaderEditorAction::open);
+    EXPECT_EQ(a.doc, 1);
+    EXPECT_EQ(state.current, 1);
+}
+
+TEST_F(EditorPanel, TypingEditsAndCtrlSSavesOnlyWithFocus) {
+    open_doc(0, "vec3 light() { return vec3(1); }\n");
+    ASSERT_TRUE(state.rects.count("text"));
+    const WidgetRect r = state.rects["text"];
+    click(ImVec2(r.min.x + 4, r.min.y + 6));  // into the text, line 1
+    ImGui::GetIO().AddInputCharacter('x');
+    frame();
+    EXPECT_TRUE(state.text_active);
+    EXPECT_TRUE(state.docs[0].dirty());
+    EXPECT_NE(state.docs[0].text.find('x'), std::string::npos);
+    EXPECT_EQ(state.docs[0].text.size(), state.docs[0].disk.size() + 1);
+    ShaderEditorAction a = frame(/*save=*/true);
+    EXPECT_EQ(a.kind, ShaderEditorAction::save);
+    EXPECT_EQ(a.doc, 0);
+
+    click(ImVec2(1000, 650));  // the other window takes the focus
+    EXPECT_FALSE(state.focused);
+    EXPECT_EQ(frame(/*save=*/true).kind, ShaderEditorAction::none) << "Ctrl+S elsewhere is not ours";
+    EXPECT_EQ(click("save").kind, ShaderEditorAction::save) << "the button saves anyway";
+}
+
+TEST_F(EditorPanel, RevertAsksBeforeDroppingEdits) {
+    open_doc(1, "void main() {}\n");
+    EXPECT_EQ(click("revert").kind, ShaderEditorAction::revert) << "nothing to lose: no question";
+    state.docs[1].text += "// edit\n";
+    EXPECT_EQ(click("revert").kind, ShaderEditorAction::none);
+    EXPECT_TRUE(state.confirm_revert);
+    EXPECT_EQ(click("revert_cancel").kind, ShaderEditorAction::none);
+    EXPECT_FALSE(state.confirm_revert);
+    click("revert");
+    EXPECT_EQ(click("revert_confirm").kind, ShaderEditorAction::revert);
+}
+
+TEST_F(EditorPanel, ChangedOnDiskUnderEditsOffersBoth) {
+    open_doc(0, "a\n");
+    state.docs[0].text = "mine\n";
+    state.docs[0].disk_changed = "theirs\n";
+    frame();
+    EXPECT_EQ(click("take_disk").kind, ShaderEditorAction::take_disk);
+    EXPECT_EQ(click("keep_mine").kind, ShaderEditorAction::keep_mine);
+}
+
+TEST_F(EditorPanel, MarkedLinesAndAClickOnAProblem) {
+    open_doc(0, "line1\nline2\nline3\n");
+    state.marks = {{"/shaders/shell.frag", 2, "error: 'x' : undeclared identifier"},
+                   {"/shaders/lighting.glsl", 3, "error: syntax error"},
+                   {"/shaders/lighting.glsl", 3, "error: another on the same line"}};
+    EXPECT_EQ(marked_lines(state.marks, "/shaders/lighting.glsl"), std::vector<int>{3});
+    frame();
+    ShaderEditorAction a = click("mark:0");
+    EXPECT_EQ(state.current, 1) << "the problem's file is chosen";
+    EXPECT_EQ(a.kind, ShaderEditorAction::open) << "and opened, as it was not yet";
+    EXPECT_EQ(state.scroll_to_line, 2);
+    state.docs[1].loaded = true;
+    state.docs[1].text = state.docs[1].disk = "a\nb\n";
+    frame();
+    EXPECT_EQ(state.scroll_to_line, 0) << "scrolled there";
+}
+
+TEST_F(EditorPanel, TheViewFollowsTheCaret) {
+    std::string text;
+    for (int i = 1; i <= 200; ++i) text += "float line" + std::to_string(i) + " = 1.0;\n";
+    open_doc(0, text);
+    const WidgetRect r = state.rects["text"];
+    click(ImVec2(r.min.x + 4, r.min.y + 6));
+    ASSERT_TRUE(state.text_active);
+    EXPECT_EQ(state.first_visible_line, 1);
+    ASSERT_LT(state.last_visible_line, 150) << "the test needs a file longer than the view";
+    key(269, /*ctrl=*/true);  // Ctrl+End: the end of the text
+    EXPECT_EQ(state.caret_line, 201);
+    EXPECT_LE(state.first_visible_line, 201);
+    EXPECT_GE(state.last_visible_line, 200) << "the caret's line is in view";
+    key(268, /*ctrl=*/true);  // Ctrl+Home
+    EXPECT_EQ(state.caret_line, 1);
+    EXPECT_EQ(state.first_visible_line, 1);
+    // A problem on line 120, clicked in the list: the view goes there.
+    state.marks = {{state.docs[0].path, 120, "error: here"}};
+    frame();
+    click("mark:0");
+    frame();
+    frame();
+    EXPECT_LE(state.first_visible_line, 120);
+    EXPECT_GE(state.last_visible_line, 120);
+}
