@@ -5,6 +5,7 @@ add_library(furlab_cli STATIC
   headless.cpp
   cmd_render.cpp
   cmd_bench.cpp
+  cmd_bench_reload.cpp
   cmd_params.cpp
   cmd_preset.cpp
   cmd_shaders.cpp

@@ -3,6 +3,7 @@
 // just the submission.
 #include "app/commands.hpp"
 #include "app/headless.hpp"
+#include "app/cli_args.hpp"
 
 #include <epoxy/gl.h>
 
@@ -13,13 +14,17 @@
 
 namespace furlab::cli {
 
+int cmd_bench_reload(const Options& opts, std::ostream& out, std::ostream& err);  // cmd_bench_reload.cpp
+
 namespace {
 const char* kHelp =
     "usage: furlab bench [--model M] [--size WxH] [--frames N] [--preset FILE] [--set key=value ...]\n"
-    "                    [--shaders DIR] [--json]\n"
+    "                    [--shaders DIR] [--reload] [--json]\n"
     "Renders N frames headless (after a warm-up), each ended with glFinish, and prints\n"
     "the median and 95th-percentile frame time and the fps.\n"
-    "  --frames N   frames to time (default 30)\n"
+    "  --frames N   frames to time (default 30; with --reload, reloads, default 10)\n"
+    "  --reload     time hot reloads instead: a rename-save of lighting.glsl in a copy of\n"
+    "               the shader folder to the first frame drawn with it, split into parts\n"
     "  --json       print exactly one JSON object instead of text\n";
 
 double percentile(std::vector<double> v, double q) {
@@ -42,11 +47,21 @@ std::string json_escape(const std::string& s) {
 
 int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
-    int rc = parse_options(args, {"--model", "--size", "--frames", "--set", "--preset", "--shaders", "--json"}, "bench", opts, err);
+    // --reload is bench's own switch; the shared parser knows the rest.
+    std::vector<std::string> rest;
+    bool reload = false;
+    for (const std::string& a : args) (a == "--reload" ? reload = true : (rest.push_back(a), false));
+    const bool frames_given = std::find(args.begin(), args.end(), "--frames") != args.end() ||
+                              std::any_of(args.begin(), args.end(), [](const std::string& a) { return a.rfind("--frames=", 0) == 0; });
+    int rc = parse_options(rest, {"--model", "--size", "--frames", "--set", "--preset", "--shaders", "--json"}, "bench", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;
         return kOk;
+    }
+    if (reload) {
+        if (!frames_given) opts.frames = 10;
+        return cmd_bench_reload(opts, out, err);
     }
     Headless h;
     if ((rc = open_headless(opts, "bench", h, err)) != kOk) return rc;

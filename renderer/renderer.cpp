@@ -101,17 +101,41 @@ Renderer::Programs Renderer::build_programs(const FurParams& params, std::vector
 bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics) {
     // Only the variant in use is built now (the next frame needs it, and the reload's
     // latency is the artist's wait); the others are rebuilt from the new files when
-    // next asked for.
-    Programs fresh = build_programs(current, diagnostics);
-    ShaderProgram polygon = ShaderProgram::from_files(shader_dir_ / "background_polygon.vert",
-                                                      shader_dir_ / "background_polygon.frag", diagnostics);
-    ShaderProgram blur = ShaderProgram::from_files(shader_dir_ / "post.vert", shader_dir_ / "blur.frag", diagnostics);
-    if (!fresh.shell || !fresh.fin || !polygon || !blur) return false;
+    // next asked for. A program whose files did not change is kept: rebuilding it
+    // would cost a compile now and, on llvmpipe, another at its first draw.
+    const std::string defines = variant_defines(current);
+    auto it = variants_.find(variant_key(current));
+    Programs* old = it == variants_.end() ? nullptr : &it->second;
+    struct Slot {
+        ShaderProgram* old;
+        std::filesystem::path vert, frag;
+        std::string defines;
+        ShaderProgram fresh;
+        bool keep = false;
+    };
+    std::array<Slot, 4> slots{{
+        {old ? &old->shell : nullptr, shader_dir_ / "shell.vert", shader_dir_ / "shell.frag", defines, {}},
+        {old ? &old->fin : nullptr, shader_dir_ / "fin.vert", shader_dir_ / "fin.frag", defines, {}},
+        {&polygon_, shader_dir_ / "background_polygon.vert", shader_dir_ / "background_polygon.frag", "", {}},
+        {&blur_, shader_dir_ / "post.vert", shader_dir_ / "blur.frag", "", {}},
+    }};
+    bool ok = true;
+    for (Slot& slot : slots) {
+        slot.keep = slot.old && slot.old->built_from(slot.vert, slot.frag, slot.defines);
+        if (slot.keep) continue;
+        slot.fresh = ShaderProgram::from_files(slot.vert, slot.frag, diagnostics, {}, slot.defines);
+        ok &= static_cast<bool>(slot.fresh);
+    }
+    if (!ok) return false;  // the programs in use stay as they are
+    auto take = [](Slot& slot) { return slot.keep ? std::move(*slot.old) : std::move(slot.fresh); };
+    Programs fresh{take(slots[0]), take(slots[1])};
+    polygon_ = take(slots[2]);
+    blur_ = take(slots[3]);
     scan_shader_params(fresh.shell, fresh.fin);
     variants_.clear();
     variants_.emplace(variant_key(current), std::move(fresh));
-    polygon_ = std::move(polygon);
-    blur_ = std::move(blur);
+    last_reload_kept_ = 0;
+    for (const Slot& slot : slots) last_reload_kept_ += slot.keep ? 1 : 0;
     return true;
 }
 

@@ -41,8 +41,12 @@ public:
     // Rebuilds every program from the shader folder (after the artist saved a file).
     // On success the new programs replace the old ones; on failure nothing changes
     // (the last good programs keep drawing) and `diagnostics` says file:line why.
-    // The variant `current` selects is rebuilt too, so it cannot fail later.
+    // The variant `current` selects is rebuilt too, so it cannot fail later; a program
+    // whose files (and #includes) did not change is kept as it is.
     bool reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics);
+    // How many of the four programs (shell, fin, polygon, blur) the last successful
+    // reload kept unchanged.
+    int programs_kept_by_last_reload() const { return last_reload_kept_; }
 
     // The camera that frames `model` with its fur at `aspect`.
     Camera default_camera(const FurParams& params, float aspect);
@@ -102,6 +106,7 @@ private:
     gl::Buffer polygon_vbo_;
     RenderTarget scene_, half_blurred_;
     std::vector<std::string> notes_;
+    int last_reload_kept_ = 0;
     std::vector<ShaderParamDecl> shader_params_;
     std::vector<std::string> shader_param_issues_;
     void scan_shader_params(const ShaderProgram& shell, const ShaderProgram& fin);

@@ -163,7 +163,21 @@ ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vert, const
         return result;
     }
     result.program_ = std::move(prog);
+    result.source_key_ = vs_src->text + '\x01' + fs_src->text;
+    for (const std::string& n : feedback) result.source_key_ += '\x01' + n;
     return result;
+}
+
+bool ShaderProgram::built_from(const std::filesystem::path& vert, const std::filesystem::path& frag,
+                               const std::string& defines) const {
+    if (!program_) return false;
+    std::string err;
+    auto vs_src = load_shader_source(vert, err);
+    auto fs_src = vs_src ? load_shader_source(frag, err) : std::nullopt;
+    if (!vs_src || !fs_src) return false;
+    vs_src->insert_after_first_line(defines);
+    fs_src->insert_after_first_line(defines);
+    return source_key_ == vs_src->text + '\x01' + fs_src->text;
 }
 
 }  // namespace furlab

@@ -43,8 +43,15 @@ public:
                                     const std::vector<std::string>& feedback = {},
                                     const std::string& defines = {});
 
+    // Whether this program was built from exactly what these files (with their
+    // #includes) and defines give now: a reload keeps such a program instead of
+    // compiling it again (on llvmpipe a new program also costs its first draw).
+    bool built_from(const std::filesystem::path& vert, const std::filesystem::path& frag,
+                    const std::string& defines = {}) const;
+
 private:
     gl::Program program_;
+    std::string source_key_;  // both stages' final text
     mutable std::unordered_map<std::string, GLint> locations_;
 };
 

@@ -137,6 +137,22 @@ TEST(CliBench, JsonHasTheAgreedFields) {
     EXPECT_GE(j["frame_ms_p95"].get<double>(), j["frame_ms_median"].get<double>());
 }
 
+TEST(CliBench, ReloadLatencyIsSplitIntoItsParts) {
+    test::CliRun r = test::run_cli({"bench", "--reload", "--size", "64x48", "--frames", "3", "--json"});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    for (const char* k : {"reload_ms_median", "picked_up_ms", "glslang_ms", "gl_build_ms", "first_frame_ms",
+                          "plain_frame_ms", "rounds"})
+        ASSERT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j["rounds"], 3);
+    // The watch waits its 5 ms settle after the rename; each part takes some time.
+    EXPECT_GE(j["picked_up_ms"].get<double>(), 5.0);
+    for (const char* k : {"glslang_ms", "gl_build_ms", "first_frame_ms", "plain_frame_ms"})
+        EXPECT_GT(j[k].get<double>(), 0.0) << k;
+    // The copy of the shader folder is gone afterwards.
+    EXPECT_FALSE(fs::exists(fs::temp_directory_path() / ("furlab-reload-bench-" + std::to_string(::getpid()))));
+}
+
 TEST(CliPreset, RenderWithPresetAndSetOnTop) {
     const std::string lib = std::string(FURLAB_TEST_SOURCE_DIR) + "/presets/library/";
     fs::path out = tmp("preset.png");

@@ -90,6 +90,28 @@ TEST(ShaderReload, SwapsProgramsKeepsTheLastGoodOneAndReportsErrors) {
     EXPECT_TRUE(r->reload_shaders(p, diags));
 }
 
+TEST(ShaderReload, ProgramsWhoseFilesDidNotChangeAreKept) {
+    ShaderCopy copy("reload-keep");
+    Renderer* r = copy.renderer.get();
+    ASSERT_NE(r, nullptr);
+    std::vector<ShaderDiagnostic> diags;
+    FurParams p;
+    draw(*r, p);
+    ASSERT_TRUE(r->reload_shaders(p, diags));
+    EXPECT_EQ(r->programs_kept_by_last_reload(), 4) << "nothing changed: nothing rebuilt";
+    // shell.frag is the shells' alone.
+    replace_in(copy.dir / "shell.frag", "    frag_color = vec4(color, alpha);", "    frag_color = vec4(color, alpha * 0.5);");
+    ASSERT_TRUE(r->reload_shaders(p, diags));
+    EXPECT_EQ(r->programs_kept_by_last_reload(), 3) << "the fins, the polygon and the blur are kept";
+    Image half = draw(*r, p);
+    // lighting.glsl is included by the shells and the fins.
+    replace_in(copy.dir / "lighting.glsl", "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);",
+               "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h) * 0.5;");
+    ASSERT_TRUE(r->reload_shaders(p, diags));
+    EXPECT_EQ(r->programs_kept_by_last_reload(), 2);
+    EXPECT_NE(draw(*r, p).rgba, half.rgba) << "the rebuilt programs draw";
+}
+
 namespace {
 
 #if defined(__SANITIZE_ADDRESS__)
