@@ -14,6 +14,7 @@
 #include "presets/preset.hpp"
 #include "ui/param_panel.hpp"
 #include "ui/preset_panel.hpp"
+#include "ui/quit_dialog.hpp"
 #include "ui/shader_editor_panel.hpp"
 #include "ui/stats_panel.hpp"
 
@@ -46,7 +47,8 @@ const char* kHelp =
     "         wheel zooms;  F frames the model;  F2 shows stats;  F3 the shader editor\n"
     "         (Ctrl+S saves and rebuilds);  Ctrl+Z / Ctrl+Shift+Z /\n"
     "         Ctrl+Y undo and redo;  F12 saves a screenshot of the preview (Shift+F12:\n"
-    "         with the panel) in the working directory.\n"
+    "         with the panel) in the working directory;  Ctrl+Q quits (asking first\n"
+    "         about unsaved shader edits or look).\n"
     "  --edit SHADER      open SHADER of the shader folder (e.g. lighting.glsl) in the shader editor\n"
     "  --screenshot FILE  draw N frames (default 10), save the window with the panel, exit\n";
 
@@ -318,8 +320,26 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     auto t_prev = std::chrono::steady_clock::now();
     const double t_start = glfwGetTime();
 
-    while (renderer && !glfwWindowShouldClose(window)) {
+    QuitDialogState quit;
+    bool quit_confirmed = false;
+    // A close (the window's button, Ctrl+Q) with unsaved shader edits or look is held
+    // back while the quit dialog asks; --screenshot runs close without asking.
+    auto hold_close = [&] {
+        if (quit_confirmed || !screenshot.empty()) return false;
+        quit.shader_files.clear();
+        for (const ShaderDocument& d : shader_editor.docs)
+            if (d.dirty()) quit.shader_files.push_back(d.name);
+        quit.look_unsaved = !same_params(params, saved_params);
+        quit.look_name = presets.current_name;
+        if (quit.shader_files.empty() && !quit.look_unsaved) return false;
+        glfwSetWindowShouldClose(window, GLFW_FALSE);
+        quit.open = true;
+        return true;
+    };
+
+    while (renderer) {
         glfwPollEvents();
+        if (glfwWindowShouldClose(window) && !hold_close()) break;
         int fb_w = 0, fb_h = 0;
         glfwGetFramebufferSize(window, &fb_w, &fb_h);
         if (fb_w <= 0 || fb_h <= 0) {  // minimised
@@ -361,6 +381,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             const bool ctrl = k.mods & GLFW_MOD_CONTROL, shift = k.mods & GLFW_MOD_SHIFT;
             if (k.key == GLFW_KEY_F12) (shift ? screenshot_ui : screenshot_preview) = true;
             if (k.key == GLFW_KEY_S && ctrl) save_shortcut = true;
+            if (k.key == GLFW_KEY_Q && ctrl) glfwSetWindowShouldClose(window, GLFW_TRUE);
             if (k.key == GLFW_KEY_F3) show_shader_editor = !show_shader_editor;
             if (k.key == GLFW_KEY_Z || k.key == GLFW_KEY_Y)
                 apply_undo_shortcut(k.key == GLFW_KEY_Z ? 'Z' : 'Y', ctrl, shift, params, panel, history);
@@ -442,6 +463,26 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         case PresetAction::none: break;
         }
         if (show_stats) draw_stats_window(stats, gl_renderer, params.shells, &show_stats);
+        switch (draw_quit_dialog(quit)) {
+        case QuitChoice::save_and_quit: {
+            quit.messages.clear();
+            for (ShaderDocument& d : shader_editor.docs) {
+                std::string e;
+                if (d.dirty() && !save_document(d, &watch, e)) quit.messages.push_back("not saved: " + e);
+            }
+            if (quit.messages.empty()) {
+                quit_confirmed = true;
+                glfwSetWindowShouldClose(window, GLFW_TRUE);
+            }
+            break;
+        }
+        case QuitChoice::quit:
+            quit_confirmed = true;
+            glfwSetWindowShouldClose(window, GLFW_TRUE);
+            break;
+        case QuitChoice::cancel:
+        case QuitChoice::none: break;
+        }
         const double now = glfwGetTime();
         // The in-app shader editor: its save goes through the same reload as a save
         // from another editor, and marks the file as seen so it reloads once.

@@ -121,6 +121,12 @@ xdotool type --delay 40 '1.0;'
 xdotool key ctrl+s
 wait_for 'shaders reloaded' || { kill $P; exit 1; }
 sleep 3  # a second reload of the same save would show up by now
+# An edit not saved, then Ctrl+Q: the editor asks instead of quitting.
+xdotool type --delay 40 ' // not saved'
+sleep 3
+xdotool key ctrl+q
+sleep 5
+kill -0 $P 2> /dev/null || { echo "quit with unsaved edits without asking"; exit 1; }
 kill $P
 wait $P
 exit 0
@@ -139,6 +145,7 @@ exit 0
     std::stringstream saved;
     saved << std::ifstream(file).rdbuf();
     EXPECT_NE(saved.str().find("float furlab_typed = 1.0;"), std::string::npos) << saved.str();
+    EXPECT_EQ(saved.str().find("// not saved"), std::string::npos) << "an edit was saved without Ctrl+S";
     size_t reloads = 0;
     for (size_t at = text.find("shaders reloaded"); at != std::string::npos; at = text.find("shaders reloaded", at + 1))
         ++reloads;
@@ -146,5 +153,27 @@ exit 0
     EXPECT_NE(text.find("from the save to the first frame"), std::string::npos) << text;
     for (const auto& e : fs::directory_iterator(dir / "shaders"))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left " << e.path();
+    fs::remove_all(dir);
+}
+
+TEST(EditorSmoke, CtrlQWithNothingUnsavedQuits) {
+    fs::path dir = fs::temp_directory_path() / ("furlab-editor-quit-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "session.sh") << R"(set -u
+")" << FURLAB_TEST_BINARY << R"(" --size 640x480 &
+P=$!
+for i in $(seq 1 240); do xdotool search --name '^furlab$' > /dev/null 2>&1 && break; sleep 0.5; done
+sleep 3
+xdotool mousemove 300 300
+xdotool key ctrl+q
+for i in $(seq 1 120); do kill -0 $P 2> /dev/null || break; sleep 0.5; done
+kill -0 $P 2> /dev/null && { echo "still running 60 s after Ctrl+Q"; kill $P; exit 1; }
+wait $P
+)";
+    std::string cmd = "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + dir.string() +
+                      " xvfb-run -a -s '-screen 0 1280x800x24' bash " + (dir / "session.sh").string() + " > " +
+                      (dir / "out.txt").string() + " 2>&1";
+    EXPECT_EQ(run(cmd), 0) << std::ifstream(dir / "out.txt").rdbuf();
     fs::remove_all(dir);
 }

@@ -2,7 +2,9 @@
 // context driven by synthetic mouse and keyboard input. Choosing a file asks the app
 // to open it; typing edits the buffer and marks it unsaved; Ctrl+S saves only when
 // the editor has the focus; Revert asks before dropping edits; a file changed on disk
-// under unsaved edits offers both versions; a listed problem opens its line.
+// under unsaved edits offers both versions; a listed problem opens its line. And the
+// quit dialog: it offers to save shader edits only when there are some.
+#include "ui/quit_dialog.hpp"
 #include "ui/shader_editor_panel.hpp"
 
 #include <gtest/gtest.h>
@@ -180,4 +182,68 @@ TEST_F(EditorPanel, TheViewFollowsTheCaret) {
     frame();
     EXPECT_LE(state.first_visible_line, 120);
     EXPECT_GE(state.last_visible_line, 120);
+}
+
+namespace {
+
+class QuitTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = ImVec2(1200, 800);
+        io.DeltaTime = 1.0f / 60.0f;
+        io.IniFilename = nullptr;
+        unsigned char* pixels = nullptr;
+        int w = 0, h = 0;
+        io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    }
+    void TearDown() override { ImGui::DestroyContext(); }
+    QuitChoice frame() {
+        ImGui::NewFrame();
+        QuitChoice c = draw_quit_dialog(state);
+        ImGui::Render();
+        return c;
+    }
+    QuitChoice click(const std::string& rect) {
+        EXPECT_TRUE(state.rects.count(rect)) << rect;
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = state.rects[rect].center();
+        QuitChoice got = QuitChoice::none;
+        for (bool down : {false, true, false}) {
+            io.MouseDown[0] = down;
+            QuitChoice c = frame();
+            if (got == QuitChoice::none) got = c;
+        }
+        return got;
+    }
+    QuitDialogState state;
+};
+
+}  // namespace
+
+TEST_F(QuitTest, OffersToSaveShaderEditsAndCanBeCancelled) {
+    state.open = true;
+    state.shader_files = {"lighting.glsl"};
+    frame();
+    frame();
+    EXPECT_TRUE(state.rects.count("save_and_quit"));
+    EXPECT_EQ(click("cancel"), QuitChoice::cancel);
+    EXPECT_FALSE(state.open);
+    frame();
+    EXPECT_TRUE(state.rects.empty()) << "closed";
+    state.open = true;
+    frame();
+    frame();
+    EXPECT_EQ(click("save_and_quit"), QuitChoice::save_and_quit);
+}
+
+TEST_F(QuitTest, AnUnsavedLookAloneCanOnlyBeDroppedOrKept) {
+    state.open = true;
+    state.look_unsaved = true;
+    state.look_name = "untitled";
+    frame();
+    frame();
+    EXPECT_FALSE(state.rects.count("save_and_quit")) << "a look needs a name to be saved: the panel does that";
+    EXPECT_EQ(click("quit"), QuitChoice::quit);
 }

@@ -6,5 +6,6 @@ add_library(furlab_ui STATIC
   stats_panel.cpp
   preset_panel.cpp
   shader_editor_panel.cpp
+  quit_dialog.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params PkgConfig::IMGUI PkgConfig::STB)

@@ -1,0 +1,36 @@
+// quit_dialog.hpp: the question asked when the artist closes furlab with work that
+// is not saved: shader files edited in the shader editor (which can be saved right
+// here) and a look that differs from its preset (which cannot be saved without a
+// name, so the dialog says so and offers to go back). Nothing unsaved is dropped
+// without the artist saying so. It only draws and reports the choice; the app saves
+// and quits. No GL, no files.
+#pragma once
+
+#include "ui/param_panel.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace furlab {
+
+struct QuitDialogState {
+    bool open = false;                     // set by the app when a close is held back
+    std::vector<std::string> shader_files;  // names of the shader files with unsaved edits
+    bool look_unsaved = false;
+    std::string look_name;                 // the preset the look came from, for the text
+    std::vector<std::string> messages;     // e.g. a save that failed
+    std::map<std::string, WidgetRect> rects;  // the buttons, for tests
+};
+
+enum class QuitChoice {
+    none,           // still asking
+    save_and_quit,  // save the shader files, then quit
+    quit,           // quit, dropping what is unsaved
+    cancel,         // go back to work
+};
+
+// Opens the modal when state.open is set; returns the choice once made.
+QuitChoice draw_quit_dialog(QuitDialogState& state);
+
+}  // namespace furlab
