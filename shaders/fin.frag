@@ -24,10 +24,12 @@ void main() {
     // Fins fade out where the edge turns towards the viewer: there the shells show
     // the fur well and a fin would be seen at a slant.
     float fade = 1.0 - smoothstep(0.15, 0.5, v_facing);
-    // Near the root the shells already cover the contour; an opaque fin root there
-    // would draw a dark line along the base's silhouette.
+    // Near the root the shells already cover the contour, seen edge-on there and so
+    // showing their bright upper layers; the fin's shadowed root drawn over them made a
+    // dark broken line along the base's silhouette (still faint with a fade over the
+    // lowest third). Fins show from 15% of the height and fully from 60%.
     float footprint;
-    float root_fade = smoothstep(0.0, 0.35, v_height);
+    float root_fade = smoothstep(0.15, 0.6, v_height);
     float alpha = u_fin_opacity * fade * root_fade * fur_alpha(s, v_threshold, v_subpixel_alpha, footprint);
     if (alpha < 1.0 / 255.0) discard;
     vec3 color = fur_shade(v_height, vec2(0.0), v_light, v_half, 0.0);
