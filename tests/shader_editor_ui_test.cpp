@@ -7,6 +7,8 @@
 #include "ui/quit_dialog.hpp"
 #include "ui/shader_editor_panel.hpp"
 
+#include "tests/imgui_context.hpp"
+
 #include <gtest/gtest.h>
 #include <imgui.h>
 
@@ -17,14 +19,8 @@ namespace {
 class EditorPanel : public ::testing::Test {
 protected:
     void SetUp() override {
-        ImGui::CreateContext();
+        test::create_imgui_context(ImVec2(1200, 800));
         ImGuiIO& io = ImGui::GetIO();
-        io.DisplaySize = ImVec2(1200, 800);
-        io.DeltaTime = 1.0f / 60.0f;
-        io.IniFilename = nullptr;
-        unsigned char* pixels = nullptr;
-        int w = 0, h = 0;
-        io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
         io.KeyMap[ImGuiKey_End] = 269;  // GLFW's codes, as the backend maps them
         io.KeyMap[ImGuiKey_Home] = 268;
         io.KeyMap[ImGuiKey_DownArrow] = 264;
@@ -189,14 +185,7 @@ namespace {
 class QuitTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        ImGui::CreateContext();
-        ImGuiIO& io = ImGui::GetIO();
-        io.DisplaySize = ImVec2(1200, 800);
-        io.DeltaTime = 1.0f / 60.0f;
-        io.IniFilename = nullptr;
-        unsigned char* pixels = nullptr;
-        int w = 0, h = 0;
-        io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+        test::create_imgui_context(ImVec2(1200, 800));
     }
     void TearDown() override { ImGui::DestroyContext(); }
     QuitChoice frame() {

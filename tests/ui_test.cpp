@@ -5,6 +5,8 @@
 #include "ui/edit_history.hpp"
 #include "ui/param_panel.hpp"
 
+#include "tests/imgui_context.hpp"
+
 #include <gtest/gtest.h>
 #include <imgui.h>
 
@@ -17,14 +19,8 @@ namespace {
 class PanelTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        ImGui::CreateContext();
+        test::create_imgui_context(ImVec2(1200, 3000));
         ImGuiIO& io = ImGui::GetIO();
-        io.DisplaySize = ImVec2(1200, 3000);
-        io.DeltaTime = 1.0f / 60.0f;
-        io.IniFilename = nullptr;
-        unsigned char* pixels = nullptr;
-        int w = 0, h = 0;
-        io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
         io.KeyMap[ImGuiKey_Z] = 'Z';
         io.KeyMap[ImGuiKey_Y] = 'Y';
         frame();
