@@ -1,10 +1,13 @@
 // fur_params.cpp: the field table (one row per FurParams member) and the small
-// helpers every consumer of the table shares: defaults, formatting, key lookup.
+// helpers every consumer of the table shares: defaults, formatting, key lookup, and
+// the s term's wrapped frequency derived from `frequency`.
 #include "renderer/fur_params.hpp"
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace furlab {
 namespace {
@@ -19,7 +22,8 @@ const std::vector<FieldInfo> kFields = {
      "Height of the outermost shell above the surface, in model units (model radius 1)."},
 
     {"frequency", "Frequency", "strands", FieldType::Float, &P::frequency, 10, 2000,
-     "f in the fur function abs(sin(f*2*s) + sin(f*t)): strands per unit of texture space."},
+     "f in the fur function abs(sin(f*2*s) + sin(f*t)): strands per unit of texture space "
+     "(the s term's f rounded to a multiple of pi, so the pattern closes where s wraps round)."},
     {"sharpness", "Sharpness", "strands", FieldType::Float, &P::sharpness, 1.01, 4.0,
      "Upper smoothstep edge as a multiple of the threshold (seed: 1.4); lower is sharper."},
     {"density", "Density", "strands", FieldType::Float, &P::density, 0.05, 1.0,
@@ -203,6 +207,11 @@ const char* field_type_name(FieldType type) {
     case FieldType::Vec3: return "vec3";
     }
     return "?";
+}
+
+float wrapped_s_frequency(float frequency) {
+    const float pi = std::numbers::pi_v<float>;
+    return pi * std::max(1.0f, std::round(frequency / pi));
 }
 
 }  // namespace furlab

@@ -121,4 +121,12 @@ std::string_view nearest_key(std::string_view unknown);
 
 const char* field_type_name(FieldType type);
 
+// The frequency of the fur function's s term, sin(2 f_s s): `frequency` rounded to a
+// whole multiple of pi (at least pi), so that 2 f_s s advances by a whole number of
+// turns over one unit of s. Every mesh whose s goes round with period 1 (the sphere's
+// meridian s = 0/1, the teapot's rings and tubes) then shows no seam where s wraps;
+// the noise texture tiles with period 1 too. The t term keeps `frequency` itself.
+// Computed here once per frame and uploaded as u_frequency_s: no per-fragment cost.
+float wrapped_s_frequency(float frequency);
+
 }  // namespace furlab

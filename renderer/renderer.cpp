@@ -167,6 +167,8 @@ void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat
     glUseProgram(prog.id());
     upload_field_uniforms(prog, p);
     upload_shader_params(prog, p);
+    // The s term's frequency, rounded so the pattern closes where s wraps (fur.glsl).
+    glUniform1f(prog.uniform("u_frequency_s"), wrapped_s_frequency(p.frequency));
     glUniformMatrix4fv(prog.uniform("u_model_matrix"), 1, GL_FALSE, glm::value_ptr(model_matrix));
     glUniformMatrix4fv(prog.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
     glUniform3fv(prog.uniform("u_eye_pos"), 1, glm::value_ptr(eye));

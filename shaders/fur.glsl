@@ -1,6 +1,11 @@
 // fur.glsl: the seed's fur function with its noise, and its anti-aliased form. Shared
 // by the shells, the fins and the tests (one copy of the formula).
-//   value     = abs(sin(f*2*s) + sin(f*t))
+//   value     = abs(sin(f_s*2*s) + sin(f*t))
+// f_s is the frequency rounded to a whole multiple of pi (u_frequency_s, computed once
+// on the CPU), so 2 f_s s turns a whole number of times over one unit of s: the
+// pattern closes without a seam where a mesh's s wraps from 1 to 0 (the sphere's
+// meridian, the teapot's rings and tubes). The t term keeps f, as do the sqrt(f)
+// normalisation and the thresholds.
 //   threshold = (2/sqrt(f)) * ((layer-1)/N)          (scaled by `density`, 1 = seed)
 //   alpha     = smoothstep(threshold, sharpness*threshold, value/sqrt(f))
 // Noise (seed: Perlin noise) displaces (s, t) by up to `noise_distortion` strand
@@ -19,6 +24,7 @@ uniform float u_noise_frequency_variation;
 uniform int u_noise_seed;
 uniform sampler2D u_noise_texture;  // RGB: two displacement channels, one frequency potential
 uniform int u_noise_cells;          // lattice cells per texture tile
+uniform float u_frequency_s;        // f rounded to a multiple of pi, for the s term
 
 
 struct FurSample {
@@ -35,19 +41,19 @@ vec3 fur_noise(vec2 uv) {
 }
 
 FurSample fur_sample(vec2 uv) {
-    float f = u_frequency;
+    float f = u_frequency, fs = u_frequency_s;
 #if !FURLAB_NOISE
-    return FurSample(sin(2.0 * f * uv.s) + sin(f * uv.t), vec2(2.0 * f * uv.s, f * uv.t));
+    return FurSample(sin(2.0 * fs * uv.s) + sin(f * uv.t), vec2(2.0 * fs * uv.s, f * uv.t));
 #endif
     vec3 n = fur_noise(uv);
-    // Displacement in strand periods: pi/f along s (the 2 f s term), 2 pi/f along t.
-    vec2 st = uv + u_noise_distortion * n.xy * vec2(kPi / f, 2.0 * kPi / f) * 0.5;
+    // Displacement in strand periods: pi/f_s along s (the 2 f_s s term), 2 pi/f along t.
+    vec2 st = uv + u_noise_distortion * n.xy * vec2(kPi / fs, 2.0 * kPi / f) * 0.5;
     // Frequency variation through a potential: adding v h P(s, t) to the coordinates
     // changes the local frequency by v h dP/ds, about +-v, without the phase drift
     // that multiplying f by the noise gives far from the origin (h: one noise cell).
     float cell = 1.0 / float(u_noise_cells);
     st += u_noise_frequency_variation * cell * 0.4 * vec2(n.z);
-    vec2 phase = vec2(2.0 * f * st.s, f * st.t);
+    vec2 phase = vec2(2.0 * fs * st.s, f * st.t);
     return FurSample(sin(phase.x) + sin(phase.y), phase);
 }
 

@@ -1,14 +1,23 @@
 // fur_reference.hpp: the seed's fur function written again on the CPU, straight from
-// the report, as the reference the shader is compared against pixel by pixel.
+// the report, as the reference the shader is compared against pixel by pixel. Like
+// the shader, the s term uses f rounded to a whole multiple of pi (so the pattern
+// wraps with period 1 in s); written out again here rather than taken from the
+// renderer, so a change to either side shows.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace furlab::test {
 
+inline float wrapped_frequency(float f) {
+    const float pi = std::numbers::pi_v<float>;
+    return pi * std::max(1.0f, std::round(f / pi));
+}
+
 inline float seed_value(float s, float t, float f) {
-    return std::abs(std::sin(f * 2.0f * s) + std::sin(f * t));
+    return std::abs(std::sin(wrapped_frequency(f) * 2.0f * s) + std::sin(f * t));
 }
 
 // alpha = smoothstep(threshold, sharpness * threshold, value / sqrt(f)), with

@@ -1,13 +1,17 @@
 // mesh_test.cpp: invariants of the built-in meshes: unit normals, tangents orthogonal
-// to normals and along +s, outward winding, no NaN, expected triangle counts, and the
-// teapot's extent as Newell's control points imply.
+// to normals and along +s, outward winding, no NaN, expected triangle counts, the
+// teapot's extent as Newell's control points imply, and that the fur function's
+// pattern runs on where the sphere's s wraps.
 #include "renderer/mesh.hpp"
 #include "renderer/teapot_data.hpp"
+#include "tests/fur_reference.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 using namespace furlab;
 
@@ -62,6 +66,16 @@ FrameAgreement frame_agreement(const Mesh& m) {
     return r;
 }
 
+// How far the fur function's two phases, 2 f_s s and f t (f_s: f rounded to a
+// multiple of pi, as the shader does), differ between two texture coordinates, in
+// radians, modulo whole turns: 0 where the pattern runs on without a seam.
+double phase_gap(glm::vec2 a, glm::vec2 b, float f) {
+    const double two_pi = 2.0 * std::numbers::pi;
+    auto wrapped = [&](double x) { return std::abs(x - two_pi * std::round(x / two_pi)); };
+    double fs = test::wrapped_frequency(f);
+    return std::max(wrapped(2.0 * fs * (static_cast<double>(a.x) - b.x)), wrapped(f * (static_cast<double>(a.y) - b.y)));
+}
+
 }  // namespace
 
 TEST(Sphere, WellFormed) {
@@ -93,6 +107,28 @@ TEST(Sphere, CellsAreSquareAtTheEquator) {
     float s_rate = glm::length(eq1.position - eq0.position) / (eq1.uv.x - eq0.uv.x);
     float t_rate = glm::length(below.position - eq0.position) / (below.uv.y - eq0.uv.y);
     EXPECT_NEAR(s_rate / t_rate, 2.0f, 0.01f);
+}
+
+TEST(Sphere, PatternRunsOnAcrossTheMeridian) {
+    // The first and last columns of the sphere are the meridian s = 0 and s = 1: the
+    // same points with s one apart. 2 f s over one unit is a whole number of turns
+    // only for the rounded f_s the shader uses; with f itself (the seed's formula) the
+    // pattern jumps there, by 3.6 radians at the default f = 250.
+    Mesh m = make_sphere();
+    const int segments = 48, rings = 24;
+    for (float f : {10.0f, 40.0f, 250.0f, 333.3f, 1000.0f, 2000.0f})
+        for (int i = 0; i <= rings; ++i) {
+            const Vertex& first = m.vertices[static_cast<size_t>(i * (segments + 1))];
+            const Vertex& last = m.vertices[static_cast<size_t>(i * (segments + 1) + segments)];
+            ASSERT_LT(glm::length(first.position - last.position), 1e-6f);
+            ASSERT_FLOAT_EQ(last.uv.x - first.uv.x, 1.0f);
+            EXPECT_LT(phase_gap(first.uv, last.uv, f), 1e-3) << "f " << f << " ring " << i;
+            float t = first.uv.y;
+            EXPECT_NEAR(test::seed_value(first.uv.x, t, f), test::seed_value(last.uv.x, t, f), 2e-3f)
+                << "f " << f << " ring " << i;
+        }
+    // The rounding moves the s term's frequency by at most pi/2.
+    for (float f : {10.0f, 250.0f, 2000.0f}) EXPECT_LE(std::abs(test::wrapped_frequency(f) - f), 1.5708f);
 }
 
 TEST(Teapot, WellFormedWithoutNaNAtCollapsedCorners) {

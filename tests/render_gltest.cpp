@@ -1,11 +1,15 @@
 // render_gltest.cpp: whole frames through the real passes: the sphere and the teapot
-// are covered with fur that has strand-scale detail, the look does not depend on the
-// image size in analytic tilt mode, and the same inputs give the same pixels.
+// are covered with fur that has strand-scale detail, the sphere shows no seam where
+// its s wraps, the look does not depend on the image size in analytic tilt mode, and
+// the same inputs give the same pixels.
 #include "tests/gl_environment.hpp"
 
+#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 using namespace furlab;
 
@@ -87,6 +91,47 @@ TEST(Render, TeapotIsCoveredWithStrands) {
     // Wider than tall, like a teapot (spout and handle).
     EXPECT_GT(s.max_x - s.min_x, 1.4 * (s.max_y - s.min_y));
     EXPECT_GT(s.detail, 4.0);
+}
+
+TEST(Render, SphereShowsNoSeamAtItsMeridian) {
+    // Looking straight at the meridian s = 0/1 (model +x). A seam there is a column
+    // where the image changes more from one pixel to the next than it does anywhere
+    // else around it: with the seed's sin(2 f s), 2 f over one turn of s is not a
+    // whole number of turns and the strands jump by 3.6 radians of phase (the
+    // meridian's difference was 1.8 times the largest elsewhere); the rounded s
+    // frequency closes the pattern.
+    FurParams p;
+    p.blur = static_cast<int>(Blur::none);
+    const int w = 640, h = 480;
+    Camera cam = test::renderer().default_camera(p, static_cast<float>(w) / h);
+    cam.yaw = glm::radians(90.0f);
+    cam.pitch = 0.0f;
+    Image img = render(p, w, h, &cam);
+    // Where the meridian and its latitudes +-30 degrees land in the image.
+    glm::mat4 view_proj = cam.projection(static_cast<float>(w) / h) * cam.view();
+    auto pixel = [&](glm::vec3 q) {
+        glm::vec4 c = view_proj * glm::vec4(q, 1.0f);
+        return glm::vec2((c.x / c.w * 0.5f + 0.5f) * w - 0.5f, (0.5f - c.y / c.w * 0.5f) * h - 0.5f);
+    };
+    const float lat = glm::radians(30.0f);
+    glm::vec2 top = pixel({std::cos(lat), std::sin(lat), 0}), bottom = pixel({std::cos(lat), -std::sin(lat), 0});
+    const int seam = static_cast<int>(std::floor(pixel({1, 0, 0}).x));  // between seam and seam + 1
+    ASSERT_GT(seam, 100);
+    ASSERT_LT(seam, w - 100);
+    // Mean difference between column x and x + 1 over those rows.
+    auto column_step = [&](int x) {
+        double sum = 0;
+        int rows = 0;
+        for (int y = static_cast<int>(top.y); y <= static_cast<int>(bottom.y); ++y, ++rows)
+            sum += std::abs(luma(img.at(x + 1, y)) - luma(img.at(x, y)));
+        return sum / rows;
+    };
+    double at_seam = std::max({column_step(seam - 1), column_step(seam), column_step(seam + 1)});
+    double elsewhere = 0;
+    for (int d = 4; d <= 60; ++d) elsewhere = std::max({elsewhere, column_step(seam - d), column_step(seam + d)});
+    std::printf("[ figures  ] column step at the meridian %.2f, largest within 60 px of it %.2f (ratio %.2f)\n", at_seam,
+                elsewhere, at_seam / elsewhere);
+    EXPECT_LT(at_seam, 1.3 * elsewhere);
 }
 
 TEST(Render, LongerFurReachesFurther) {
