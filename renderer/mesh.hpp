@@ -42,6 +42,9 @@ Mesh make_sphere(int segments = 48, int rings = 24);
 
 // Newell's Utah teapot, tessellated from its 32 bicubic Bezier patches with
 // `subdivisions` quads per patch side; y up, centred, body radius 1 (height 1.575).
+// Its texture coordinates run on from patch to patch (s modulo 1 where it goes round)
+// at the sphere's rate, so strands have the sphere's size (teapot.cpp says where they
+// cannot). The vertices are laid out patch by patch, (subdivisions + 1)^2 each.
 Mesh make_teapot(int subdivisions = 10);
 
 // Unit normal (zero for a degenerate triangle) and centroid of every triangle, for

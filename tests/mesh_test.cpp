@@ -1,7 +1,8 @@
 // mesh_test.cpp: invariants of the built-in meshes: unit normals, tangents orthogonal
 // to normals and along +s, outward winding, no NaN, expected triangle counts, the
-// teapot's extent as Newell's control points imply, and that the fur function's
-// pattern runs on where the sphere's s wraps.
+// teapot's extent as Newell's control points imply, and the texture coordinates the
+// fur function needs: no seam (the pattern runs on wherever two patches meet
+// smoothly, and where the sphere's s wraps) and strands of the sphere's size.
 #include "renderer/mesh.hpp"
 #include "renderer/teapot_data.hpp"
 #include "tests/fur_reference.hpp"
@@ -11,7 +12,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <numbers>
+#include <tuple>
+#include <vector>
 
 using namespace furlab;
 
@@ -74,6 +79,37 @@ double phase_gap(glm::vec2 a, glm::vec2 b, float f) {
     auto wrapped = [&](double x) { return std::abs(x - two_pi * std::round(x / two_pi)); };
     double fs = test::wrapped_frequency(f);
     return std::max(wrapped(2.0 * fs * (static_cast<double>(a.x) - b.x)), wrapped(f * (static_cast<double>(a.y) - b.y)));
+}
+
+// Per triangle, the phase rates of the fur function along s and along t (how fast
+// 2 f_s s and f t change per model unit, in their steepest direction), divided by
+// the rates on the sphere's equator (f/pi for both), with the triangle's area.
+struct StrandRates {
+    double along_s, along_t, area;
+    size_t triangle;
+};
+std::vector<StrandRates> strand_rates(const Mesh& m) {
+    std::vector<StrandRates> out;
+    for (size_t t = 0; t < m.triangle_count(); ++t) {
+        const Vertex& a = m.vertices[m.indices[3 * t]];
+        const Vertex& b = m.vertices[m.indices[3 * t + 1]];
+        const Vertex& c = m.vertices[m.indices[3 * t + 2]];
+        glm::dvec3 e1(b.position - a.position), e2(c.position - a.position), n = glm::cross(e1, e2);
+        double n2 = glm::dot(n, n);
+        if (n2 < 1e-18) continue;
+        // The gradient of the linear function with values 0, d1, d2 at a, b, c.
+        auto gradient = [&](double d1, double d2) { return (glm::cross(n, e2) * d1 + glm::cross(e1, n) * d2) / n2; };
+        double gs = glm::length(gradient(b.uv.x - a.uv.x, c.uv.x - a.uv.x));
+        double gt = glm::length(gradient(b.uv.y - a.uv.y, c.uv.y - a.uv.y));
+        // 2 f s on the equator changes by 2 f / (2 pi) per model unit, f t by f / pi.
+        out.push_back({2.0 * std::numbers::pi * gs, std::numbers::pi * gt, std::sqrt(n2) / 2, t});
+    }
+    return out;
+}
+
+// make_teapot lays the patches out in Newell's order, (n+1)^2 vertices each.
+int teapot_patch(const Mesh& m, size_t triangle, int subdivisions = 10) {
+    return static_cast<int>(m.indices[3 * triangle] / static_cast<uint32_t>((subdivisions + 1) * (subdivisions + 1)));
 }
 
 }  // namespace
@@ -206,20 +242,121 @@ TEST(Teapot, FrameFollowsTextureAndWindingIsOutward) {
 }
 
 TEST(Teapot, SameTextureScaleAsSphere) {
-    // Strands must be the same size on every patch and on the sphere: texture units
-    // per model unit along s are 1/(2 pi) and along t 1/pi on the sphere's equator.
+    // Strands must be the sphere's size: on the body (radius 0.75 to 1 about the axis,
+    // like the sphere near its equator) both phase rates are the equator's within the
+    // radius, and over the whole teapot the median strand is within 5% of it along t
+    // and 1/radius finer round the axis at most, as on the body.
     Mesh m = make_teapot();
-    double uv_total = 0, area_total = 0;
-    for (size_t t = 0; t < m.triangle_count(); ++t) {
-        const Vertex& a = m.vertices[m.indices[3 * t]];
-        const Vertex& b = m.vertices[m.indices[3 * t + 1]];
-        const Vertex& c = m.vertices[m.indices[3 * t + 2]];
-        double area = glm::length(glm::cross(b.position - a.position, c.position - a.position)) / 2;
-        glm::vec2 d1 = b.uv - a.uv, d2 = c.uv - a.uv;
-        double uv_area = std::abs(d1.x * d2.y - d1.y * d2.x) / 2;
-        uv_total += uv_area;
-        area_total += area;
+    std::vector<StrandRates> rates = strand_rates(m);
+    double body_area = 0, body_s = 0, body_t = 0;
+    for (const StrandRates& r : rates) {
+        int patch = teapot_patch(m, r.triangle);
+        if (patch < 4 || patch > 11) continue;
+        body_area += r.area;
+        body_s += r.along_s * r.area;
+        body_t += r.along_t * r.area;
     }
-    const double sphere_rate = 1.0 / (2.0 * M_PI * M_PI);
-    EXPECT_NEAR(uv_total / area_total / sphere_rate, 1.0, 0.1);
+    // Round the axis s goes once per turn like the sphere's, so strands are
+    // 1/radius times finer: between 1 and 1/0.75.
+    EXPECT_GT(body_s / body_area, 1.0);
+    EXPECT_LT(body_s / body_area, 1.2);
+    EXPECT_NEAR(body_t / body_area, 1.0, 0.03);
+    auto median = [&](double StrandRates::*rate) {
+        std::sort(rates.begin(), rates.end(), [&](const StrandRates& a, const StrandRates& b) { return a.*rate < b.*rate; });
+        double total = 0, half = 0;
+        for (const StrandRates& r : rates) total += r.area;
+        for (const StrandRates& r : rates)
+            if ((half += r.area) >= total / 2) return r.*rate;
+        return 0.0;
+    };
+    EXPECT_GT(median(&StrandRates::along_s), 1.0);
+    EXPECT_LT(median(&StrandRates::along_s), 1.2);
+    EXPECT_NEAR(median(&StrandRates::along_t), 1.0, 0.05);
+}
+
+TEST(Teapot, StrandsAreTheSphereSizeAlmostEverywhere) {
+    // Per triangle, both phase rates within [2/3, 3/2] of the sphere's equator, by
+    // area. What cannot be: the base converges to its centre as the sphere does to
+    // its poles (s must go once round it to run on from the body's; 14% of the area,
+    // a quarter of it in range); the handle and spout make up the rest of their one
+    // turn of s in a narrow band along their least-seen line (the band is out of
+    // range by design, a fifth of the way round); the knob's neck and the lid next
+    // to it. Measured: 83% of the whole teapot (the sphere itself: 75%, its rate
+    // round being 1/sin(colatitude)), 93% without the base, rim and body 100%.
+    // Before this parametrisation (each patch scaled on its own): 77%, seams at
+    // every patch border.
+    Mesh m = make_teapot();
+    double total = 0, in = 0, total_but_base = 0, in_but_base = 0, body = 0, body_in = 0;
+    const double bins[] = {0.0, 0.5, 0.67, 0.8, 0.9, 1.1, 1.25, 1.5, 2.0, 3.0, 1e30};
+    double hist_s[10] = {}, hist_t[10] = {};
+    for (const StrandRates& r : strand_rates(m)) {
+        bool ok = r.along_s >= 2.0 / 3 && r.along_s <= 1.5 && r.along_t >= 2.0 / 3 && r.along_t <= 1.5;
+        int patch = teapot_patch(m, r.triangle);
+        total += r.area;
+        in += ok ? r.area : 0;
+        if (patch < 28) {
+            total_but_base += r.area;
+            in_but_base += ok ? r.area : 0;
+        }
+        if (patch < 12) {  // rim and body
+            body += r.area;
+            body_in += ok ? r.area : 0;
+        }
+        for (int k = 0; k < 10; ++k) {
+            if (r.along_s >= bins[k] && r.along_s < bins[k + 1]) hist_s[k] += r.area;
+            if (r.along_t >= bins[k] && r.along_t < bins[k + 1]) hist_t[k] += r.area;
+        }
+    }
+    std::printf("[ figures  ] area with both rates in [0.67, 1.5]: %.1f%% (without the base %.1f%%, rim and body %.1f%%)\n",
+                100 * in / total, 100 * in_but_base / total_but_base, 100 * body_in / body);
+    for (auto [name, hist] : {std::pair{"along s", hist_s}, std::pair{"along t", hist_t}}) {
+        std::printf("[ figures  ] %s:", name);
+        for (int k = 0; k < 10; ++k) std::printf(" [%g,%g) %.1f%%", bins[k], k == 9 ? INFINITY : bins[k + 1], 100 * hist[k] / total);
+        std::printf("\n");
+    }
+    EXPECT_GT(in / total, 0.80);
+    EXPECT_GT(in_but_base / total_but_base, 0.91);
+    EXPECT_GT(body_in / body, 0.99);
+}
+
+TEST(Teapot, PatternRunsOnAcrossSmoothPatchBorders) {
+    // Wherever two patches meet smoothly (the same point with the same welded normal;
+    // the handle's ends on the body keep two normals, a crease), the fur function's
+    // phases must agree, s modulo its period 1: no seam. The one exception is the
+    // base centre, where every angle round the axis meets (the sphere's poles do the
+    // same).
+    Mesh m = make_teapot();
+    Bounds box = m.bounds();
+    std::map<std::tuple<long, long, long>, std::vector<uint32_t>> at;
+    for (uint32_t k = 0; k < m.vertices.size(); ++k) {
+        glm::vec3 p = m.vertices[k].position * 1e4f;
+        at[{std::lround(p.x), std::lround(p.y), std::lround(p.z)}].push_back(k);
+    }
+    size_t pairs = 0, creases = 0;
+    double worst = 0;
+    for (const auto& [key, group] : at)
+        for (size_t i = 0; i < group.size(); ++i)
+            for (size_t j = i + 1; j < group.size(); ++j) {
+                const Vertex &a = m.vertices[group[i]], &b = m.vertices[group[j]];
+                if (glm::dot(a.normal, b.normal) < 0.9999f) {
+                    ++creases;
+                    continue;
+                }
+                bool base_centre = std::abs(a.position.y - box.min.y) < 1e-4f &&
+                                   std::abs(a.position.x + 0.2625f / 2) < 1e-4f && std::abs(a.position.z) < 1e-4f;
+                if (base_centre) continue;
+                ++pairs;
+                for (float f : {250.0f, 1000.0f, 2000.0f}) {
+                    double gap = phase_gap(a.uv, b.uv, f);
+                    worst = std::max(worst, gap);
+                    EXPECT_LT(gap, 0.01) << "f " << f << " at " << a.position.x << ", " << a.position.y << ", "
+                                          << a.position.z << ": uv " << a.uv.x << ", " << a.uv.y << " against "
+                                          << b.uv.x << ", " << b.uv.y;
+                }
+            }
+    std::printf("[ figures  ] %zu vertex pairs on smooth patch borders, worst phase gap %.2g rad (f up to 2000); %zu on creases\n",
+                pairs, worst, creases);
+    // Every border: 4 rings of 4 patches (rim, bodies, bottom), 2 of the lid, the
+    // tubes' halves and segments, each 11 points a side.
+    EXPECT_GT(pairs, 900u);
 }
