@@ -27,11 +27,14 @@ void main() {
     // Near the root the shells already cover the contour, seen edge-on there and so
     // showing their bright upper layers; the fin's shadowed root drawn over them made a
     // dark broken line along the base's silhouette (still faint with a fade over the
-    // lowest third). Fins show from 15% of the height and fully from 60%.
+    // lowest third). Fins show from 10% of the height and fully from 40%.
     float footprint;
-    float root_fade = smoothstep(0.15, 0.6, v_height);
+    float root_fade = smoothstep(0.1, 0.4, v_height);
     float alpha = u_fin_opacity * fade * root_fade * fur_alpha(s, v_threshold, v_subpixel_alpha, footprint);
     if (alpha < 1.0 / 255.0) discard;
-    vec3 color = fur_shade(v_height, vec2(0.0), v_light, v_half, 0.0);
+    // Shaded as if half-way up at the root: the inner shadow darkens roots buried
+    // under the coat, but a fin shows strands in profile where the coat ends, lit from
+    // the side; with the full shadow the fins drew a dark band along the contour.
+    vec3 color = fur_shade(0.5 + 0.5 * v_height, vec2(0.0), v_light, v_half, 0.0);
     frag_color = vec4(color, alpha);
 }

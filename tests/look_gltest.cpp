@@ -165,8 +165,9 @@ TEST(Silhouette, FinsChangeTheContourAndLeaveTheInteriorAlone) {
     // The sphere's disc is about 100 px in radius here; its inner 70% shows no fin.
     Split s = diff(a, b, 70);
     EXPECT_EQ(s.changed_inside, 0);
-    // Measured 0.28 (0.33 before the fins' roots were faded out over more of their
-    // height, see fin.frag); 0 without fins.
+    // Measured 0.33: 0.91 before the fins' roots were faded in over more of their
+    // height and shaded lighter (see fin.frag), which made them match the shells'
+    // edge better and so differ less from no fins; 0 without fins.
     EXPECT_GT(s.outside, 0.2) << "fins must add fur at the contour";
 }
 
