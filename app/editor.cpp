@@ -6,6 +6,7 @@
 #include "app/input_queue.hpp"
 #include "app/shader_documents.hpp"
 #include "app/shader_reload.hpp"
+#include "app/shader_snapshot.hpp"
 #include "app/shader_watch.hpp"
 #include "renderer/image_io.hpp"
 #include "renderer/renderer.hpp"
@@ -259,11 +260,36 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
 
     std::vector<ShaderDiagnostic> diags;
     std::unique_ptr<Renderer> renderer = Renderer::create(*shader_dir, diags);
-    for (const ShaderDiagnostic& d : unique_diagnostics(diags)) err << d.to_string() << "\n";
+    const std::vector<ShaderDiagnostic> start_errors =
+        renderer ? std::vector<ShaderDiagnostic>{} : unique_diagnostics(diags);
+    for (const ShaderDiagnostic& d : start_errors) err << d.to_string() << "\n";
+    // A folder that does not build: draw with its last good copy (shader_snapshot.hpp)
+    // and let the artist fix it here; without a copy there is nothing to draw with.
+    const std::filesystem::path snapshot = config.empty() ? std::filesystem::path()
+                                                          : shader_snapshot_dir(config, *shader_dir);
+    bool on_snapshot = false;
+    if (!renderer && !snapshot.empty()) {
+        if (auto copy = find_shader_snapshot(snapshot)) {
+            std::vector<ShaderDiagnostic> copy_diags;
+            renderer = Renderer::create(*copy, copy_diags);
+            on_snapshot = renderer != nullptr;
+            if (on_snapshot)
+                err << "furlab: the shaders in " << shader_dir->string()
+                    << " do not build (see above); drawing with the last good copy of them (" << copy->string()
+                    << ") until they do\n";
+        }
+    }
+    auto keep_good_copy = [&] {
+        std::string e;
+        if (!snapshot.empty() && !save_shader_snapshot(*shader_dir, snapshot, e))
+            err << "furlab: warning: no last good copy of the shaders kept: " << e << "\n";
+    };
     int exit_code = kOk;
     if (!renderer) {
         err << "furlab: the shaders in " << shader_dir->string() << " do not build (see above)\n";
         exit_code = kBadInput;
+    } else if (!on_snapshot) {
+        keep_good_copy();
     }
 
     ShaderWatch watch(*shader_dir);
@@ -271,6 +297,20 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     ShaderEditorState shader_editor;
     refresh_documents(shader_editor, *shader_dir);
     bool show_shader_editor = false;
+    if (on_snapshot) {
+        // Straight to the first error, in the shader editor.
+        shader_errors = start_errors;
+        set_marks(shader_editor, start_errors);
+        show_shader_editor = true;
+        int index = start_errors.empty() ? -1 : find_document(shader_editor, start_errors.front().file);
+        std::string e;
+        if (index >= 0 && open_document(shader_editor.docs[static_cast<size_t>(index)], e)) {
+            shader_editor.current = index;
+            shader_editor.scroll_to_line = start_errors.front().line;
+        }
+        shader_editor.messages = {"These shaders do not build: furlab is drawing with their last good copy until "
+                                  "they do. Fix and save (Ctrl+S)."};
+    }
     if (!edit.empty()) {
         // A name in the shader folder, or a path to one of its files.
         int index = find_document(shader_editor, (*shader_dir / edit).string());
@@ -538,6 +578,10 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             shader_errors = r.diagnostics;
             set_marks(shader_editor, r.diagnostics);
             for (const std::string& e : r.errors) err << e << "\n";
+            if (r.ok) {
+                keep_good_copy();
+                on_snapshot = false;
+            }
             reload_pending.validate_ms = r.validate_ms;
             reload_pending.build_ms = r.build_ms;
             if (!r.ok) reload_pending.event = -1;

@@ -21,7 +21,7 @@ ReloadResult reload_shader_dir(Renderer& renderer, const FurParams& params, cons
     r.validate_ms = ms_since(t0);
     if (valid) {
         t0 = std::chrono::steady_clock::now();
-        r.ok = renderer.reload_shaders(params, diags);
+        r.ok = renderer.reload_shaders(params, diags, dir);
         r.build_ms = ms_since(t0);
     }
     // Warnings of a good build stay quiet.

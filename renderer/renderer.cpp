@@ -98,6 +98,15 @@ Renderer::Programs Renderer::build_programs(const FurParams& params, std::vector
     return p;
 }
 
+bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics,
+                              const std::filesystem::path& dir) {
+    const std::filesystem::path previous = shader_dir_;
+    shader_dir_ = dir;
+    if (reload_shaders(current, diagnostics)) return true;
+    shader_dir_ = previous;  // later variants still build from the last good folder
+    return false;
+}
+
 bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics) {
     // Only the variant in use is built now (the next frame needs it, and the reload's
     // latency is the artist's wait); the others are rebuilt from the new files when

@@ -44,6 +44,11 @@ public:
     // The variant `current` selects is rebuilt too, so it cannot fail later; a program
     // whose files (and #includes) did not change is kept as it is.
     bool reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics);
+    // The same from another folder, which becomes the renderer's folder only if it
+    // builds (the editor starts on the last good copy of a folder that does not build,
+    // and moves to the folder itself once the artist has fixed it).
+    bool reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics,
+                        const std::filesystem::path& dir);
     // How many of the four programs (shell, fin, polygon, blur) the last successful
     // reload kept unchanged.
     int programs_kept_by_last_reload() const { return last_reload_kept_; }

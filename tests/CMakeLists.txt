@@ -19,6 +19,7 @@ add_executable(furlab_tests
   shader_documents_test.cpp
   input_queue_test.cpp
   shader_editor_ui_test.cpp
+  shader_snapshot_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_cli GTest::gtest_main)
 

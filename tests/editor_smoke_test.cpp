@@ -177,3 +177,54 @@ wait $P
     EXPECT_EQ(run(cmd), 0) << std::ifstream(dir / "out.txt").rdbuf();
     fs::remove_all(dir);
 }
+
+// A shader folder broken while furlab was closed: the editor starts anyway on the
+// last good copy of it (kept by the previous run), with the error in view; with no
+// copy (a fresh config folder) it says the shaders do not build and exits 1.
+TEST(EditorSmoke, BrokenShadersAtStartDrawWithTheLastGoodCopy) {
+    fs::path dir = fs::temp_directory_path() / ("furlab-editor-snapshot-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir / "shaders");
+    auto editor = [&](const std::string& config, const std::string& shot) {
+        std::string cmd = "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + (dir / config).string() +
+                          " xvfb-run -a -s '-screen 0 1280x800x24' " + FURLAB_TEST_BINARY + " --shaders " +
+                          (dir / "shaders").string() + " --screenshot " + (dir / shot).string() + " --frames 2 > " +
+                          (dir / "log.txt").string() + " 2>&1";
+        return run(cmd);
+    };
+    auto log = [&] {
+        std::stringstream s;
+        s << std::ifstream(dir / "log.txt").rdbuf();
+        return s.str();
+    };
+    ASSERT_EQ(editor("config", "good.png"), 0) << log();  // keeps the copy
+    {
+        std::ifstream in(dir / "shaders" / "shell.frag");
+        std::stringstream s;
+        s << in.rdbuf();
+        std::string text = s.str();
+        const std::string line = "    frag_color = vec4(color, alpha);";
+        ASSERT_NE(text.find(line), std::string::npos);
+        text.replace(text.find(line), line.size(), "    frag_color = vec4(color, alpha) oops;");
+        std::ofstream(dir / "shaders" / "shell.frag", std::ios::trunc) << text;
+    }
+    EXPECT_EQ(editor("config", "broken.png"), 0) << log();
+    const std::string broken = log();
+    EXPECT_NE(broken.find((dir / "shaders" / "shell.frag").string() + ":"), std::string::npos) << broken;
+    EXPECT_NE(broken.find("drawing with the last good copy"), std::string::npos) << broken;
+    std::string err;
+    auto img = read_png((dir / "broken.png").string(), err);
+    ASSERT_TRUE(img) << err;
+    int fur = 0;
+    for (int y = 0; y < img->height; y += 2)
+        for (int x = 0; x < img->width; x += 2) {
+            const uint8_t* p = img->at(x, y);
+            if (p[0] > p[2] + 10 && luma(p) > 40) ++fur;
+        }
+    EXPECT_GT(fur, 5000) << "the last good shaders draw the fur";
+
+    EXPECT_EQ(editor("fresh-config", "never.png"), 1) << log();
+    EXPECT_NE(log().find("do not build"), std::string::npos) << log();
+    fs::remove_all(dir);
+}

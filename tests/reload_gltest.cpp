@@ -112,6 +112,30 @@ TEST(ShaderReload, ProgramsWhoseFilesDidNotChangeAreKept) {
     EXPECT_NE(draw(*r, p).rgba, half.rgba) << "the rebuilt programs draw";
 }
 
+TEST(ShaderReload, FromAnotherFolderSwitchesOnlyIfItBuilds) {
+    // The editor's start on a last good copy: the renderer reads the copy, then moves
+    // to the artist's folder once that builds; a folder that does not build leaves it
+    // on the copy, and variants built later still come from the copy.
+    ShaderCopy good("reload-from-good"), other("reload-from-other");
+    Renderer* r = good.renderer.get();
+    ASSERT_NE(r, nullptr);
+    FurParams p;
+    p.silhouette = static_cast<int>(Silhouette::none);
+    std::vector<ShaderDiagnostic> diags;
+    replace_in(other.dir / "shell.frag", "    frag_color = vec4(color, alpha);", "    frag_color = vec4(color, alpha) oops;");
+    EXPECT_FALSE(r->reload_shaders(p, diags, other.dir));
+    EXPECT_EQ(r->shader_dir(), good.dir);
+    FurParams other_variant = p;
+    other_variant.antialias = !p.antialias;
+    draw(*r, other_variant);
+    EXPECT_TRUE(r->notes().empty()) << "a new variant still builds, from the good folder: " << r->notes()[0];
+    replace_in(other.dir / "shell.frag", "    frag_color = vec4(color, alpha) oops;", "    frag_color = vec4(1.0, 0.0, 1.0, 1.0);");
+    diags.clear();
+    ASSERT_TRUE(r->reload_shaders(p, diags, other.dir)) << (diags.empty() ? "" : diags[0].to_string());
+    EXPECT_EQ(r->shader_dir(), other.dir);
+    EXPECT_EQ(centre(draw(*r, p))[1], 0) << "drawn with the other folder's magenta shells";
+}
+
 namespace {
 
 #if defined(__SANITIZE_ADDRESS__)
