@@ -27,11 +27,7 @@ bool same_file(const std::string& a, const std::string& b) {
 }  // namespace
 
 void refresh_documents(ShaderEditorState& state, const fs::path& dir) {
-    std::vector<fs::path> files;
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec))
-        if (e.is_regular_file(ec) && is_shader_file(e.path())) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
+    const std::vector<fs::path> files = list_shader_files(dir);
     const std::string current = state.current >= 0 && state.current < static_cast<int>(state.docs.size())
                                     ? state.docs[static_cast<size_t>(state.current)].path
                                     : std::string();

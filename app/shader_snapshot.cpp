@@ -29,11 +29,10 @@ bool save_shader_snapshot(const fs::path& shader_dir, const fs::path& snapshot, 
         error = fresh.string() + ": " + ec.message();
         return false;
     }
-    for (const auto& e : fs::directory_iterator(shader_dir, ec)) {
-        if (!e.is_regular_file() || !is_shader_file(e.path())) continue;
-        fs::copy_file(e.path(), fresh / e.path().filename(), fs::copy_options::overwrite_existing, ec);
+    for (const fs::path& file : list_shader_files(shader_dir)) {
+        fs::copy_file(file, fresh / file.filename(), fs::copy_options::overwrite_existing, ec);
         if (ec) {
-            error = e.path().string() + ": " + ec.message();
+            error = file.string() + ": " + ec.message();
             fs::remove_all(fresh, ec);
             return false;
         }

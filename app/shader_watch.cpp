@@ -60,13 +60,11 @@ ShaderWatch::~ShaderWatch() {
 
 std::map<std::filesystem::path, ShaderWatch::Stat> ShaderWatch::stats() const {
     std::map<std::filesystem::path, Stat> s;
-    std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(dir_, ec)) {
-        if (!is_shader_file(e.path())) continue;
+    for (const std::filesystem::path& file : list_shader_files(dir_)) {
         std::error_code e1, e2;
-        auto t = std::filesystem::last_write_time(e.path(), e1);
-        auto n = std::filesystem::file_size(e.path(), e2);
-        if (!e1 && !e2) s[e.path()] = {t, n};
+        auto t = std::filesystem::last_write_time(file, e1);
+        auto n = std::filesystem::file_size(file, e2);
+        if (!e1 && !e2) s[file] = {t, n};
     }
     return s;
 }

@@ -225,12 +225,7 @@ void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat
 void Renderer::scan_shader_params(const ShaderProgram& shell, const ShaderProgram& fin) {
     shader_params_.clear();
     shader_param_issues_.clear();
-    std::vector<std::filesystem::path> files;
-    std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(shader_dir_, ec))
-        if (is_shader_file(e.path())) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    for (const auto& file : files) {
+    for (const auto& file : list_shader_files(shader_dir_)) {
         std::string err;
         auto text = read_text_file(file, err);
         if (!text) continue;

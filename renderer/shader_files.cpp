@@ -1,6 +1,7 @@
 // shader_files.cpp: shader folder lookup and file reading (see header).
 #include "renderer/shader_files.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -55,6 +56,15 @@ std::optional<std::string> read_text_file(const std::filesystem::path& path, std
 bool is_shader_file(const std::filesystem::path& path) {
     const auto ext = path.extension();
     return ext == ".vert" || ext == ".frag" || ext == ".glsl";
+}
+
+std::vector<std::filesystem::path> list_shader_files(const std::filesystem::path& dir) {
+    std::vector<std::filesystem::path> files;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+        if (e.is_regular_file(ec) && is_shader_file(e.path())) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
 }
 
 }  // namespace furlab

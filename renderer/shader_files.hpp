@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace furlab {
 
@@ -15,8 +16,12 @@ namespace furlab {
 std::optional<std::filesystem::path> find_shader_dir(const std::string& override_dir, std::string& error);
 
 // Whether a file of the shader folder is a shader source (.vert, .frag, .glsl): what
-// the hot reload watches and the annotation scan reads.
+// the hot reload watches, the annotation scan reads, the shader editor lists and the
+// last good copy keeps.
 bool is_shader_file(const std::filesystem::path& path);
+// The shader files of `dir` (regular files, is_shader_file), sorted by name; empty if
+// the folder cannot be read.
+std::vector<std::filesystem::path> list_shader_files(const std::filesystem::path& dir);
 
 // Reads a whole file; nullopt with `error` ("path: reason") on failure.
 std::optional<std::string> read_text_file(const std::filesystem::path& path, std::string& error);
