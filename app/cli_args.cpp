@@ -53,8 +53,8 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
             err << prefix << "unknown option '" << args[i] << "'; see 'furlab " << command << " --help'\n";
             return kUsage;
         }
-        if (a == "--json") {
-            o.json = true;
+        if (a == "--json" || a == "--reload") {
+            (a == "--json" ? o.json : o.reload) = true;
             continue;
         }
         if (!has_inline) {

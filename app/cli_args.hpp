@@ -1,5 +1,5 @@
 // cli_args.hpp: the options the furlab commands share (--model, --size, --time,
-// --set, --shaders, --out, --frames, --json, --view), parsed into one struct. Each command
+// --set, --shaders, --out, --frames, --json, --reload, --view), parsed into one struct. Each command
 // names the options it accepts; anything else is a usage error. Values go through
 // the field table, so `--set` accepts exactly what presets and the panel accept.
 #pragma once
@@ -27,6 +27,7 @@ struct Options {
     std::string out;
     int frames = 30;
     bool json = false;
+    bool reload = false;  // bench --reload
     bool help = false;
     std::string preset;  // --preset FILE, loaded into params before any --set
     // --view YAW,PITCH in degrees: where the camera looks from (render only); the

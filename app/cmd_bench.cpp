@@ -2,8 +2,8 @@
 // frame ends with glFinish so the time is the GPU's (or llvmpipe's) whole work, not
 // just the submission.
 #include "app/commands.hpp"
+#include "app/bench_report.hpp"
 #include "app/headless.hpp"
-#include "app/cli_args.hpp"
 
 #include <epoxy/gl.h>
 
@@ -13,8 +13,6 @@
 #include <cstdio>
 
 namespace furlab::cli {
-
-int cmd_bench_reload(const Options& opts, std::ostream& out, std::ostream& err);  // cmd_bench_reload.cpp
 
 namespace {
 const char* kHelp =
@@ -34,35 +32,20 @@ double percentile(std::vector<double> v, double q) {
     return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
 }
 
-std::string json_escape(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '"' || c == '\\') o += '\\';
-        if (static_cast<unsigned char>(c) < 0x20) continue;
-        o += c;
-    }
-    return o;
-}
 }  // namespace
 
 int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
-    // --reload is bench's own switch; the shared parser knows the rest.
-    std::vector<std::string> rest;
-    bool reload = false;
-    for (const std::string& a : args) (a == "--reload" ? reload = true : (rest.push_back(a), false));
-    const bool frames_given = std::find(args.begin(), args.end(), "--frames") != args.end() ||
-                              std::any_of(args.begin(), args.end(), [](const std::string& a) { return a.rfind("--frames=", 0) == 0; });
-    int rc = parse_options(rest, {"--model", "--size", "--frames", "--set", "--preset", "--shaders", "--json"}, "bench", opts, err);
+    opts.frames = 0;  // not given: 30 frames, or 10 reloads (--frames takes 1..100000)
+    int rc = parse_options(args, {"--model", "--size", "--frames", "--set", "--preset", "--shaders", "--reload", "--json"},
+                           "bench", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;
         return kOk;
     }
-    if (reload) {
-        if (!frames_given) opts.frames = 10;
-        return cmd_bench_reload(opts, out, err);
-    }
+    if (opts.frames == 0) opts.frames = opts.reload ? 10 : 30;
+    if (opts.reload) return cmd_bench_reload(opts, out, err);
     Headless h;
     if ((rc = open_headless(opts, "bench", h, err)) != kOk) return rc;
     const float aspect = static_cast<float>(opts.width) / static_cast<float>(opts.height);

@@ -8,7 +8,7 @@
 //   GL build   compile and link of the variant in use
 //   frame      the first frame with the new programs (llvmpipe compiles its code for
 //              the new shaders during this draw), against a frame without a reload.
-#include "app/commands.hpp"
+#include "app/bench_report.hpp"
 #include "app/headless.hpp"
 #include "app/shader_reload.hpp"
 #include "app/shader_watch.hpp"
@@ -124,7 +124,7 @@ int cmd_bench_reload(const Options& given, std::ostream& out, std::ostream& err)
                       "\"gl_build_ms\": %.3f, \"first_frame_ms\": %.3f, \"plain_frame_ms\": %.3f, "
                       "\"rounds\": %d, \"width\": %d, \"height\": %d, \"gl_renderer\": \"%s\"}\n",
                       median(total), median(picked), median(glslang), median(build), median(frame), median(plain),
-                      opts.frames, opts.width, opts.height, gl_renderer.c_str());
+                      opts.frames, opts.width, opts.height, json_escape(gl_renderer).c_str());
     } else {
         std::snprintf(buf, sizeof buf,
                       "%s, %dx%d, %d reloads of lighting.glsl (rename-saves), medians:\n"
