@@ -129,7 +129,7 @@ void deliver_input(GLFWwindow* window) {
             if (action == GLFW_PRESS) g_key_presses.push_back({key, mods});
             g_imgui_on_key(window, key, scancode, action, mods);
         },
-                    [&](unsigned int c) { g_imgui_on_char(window, c); });
+        [&](unsigned int c) { g_imgui_on_char(window, c); });
 }
 
 // Files dropped on the window, loaded as presets by the frame loop.
@@ -302,34 +302,25 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         shader_errors = start_errors;
         set_marks(shader_editor, start_errors);
         show_shader_editor = true;
-        int index = start_errors.empty() ? -1 : find_document(shader_editor, start_errors.front().file);
         std::string e;
-        if (index >= 0 && open_document(shader_editor.docs[static_cast<size_t>(index)], e)) {
-            shader_editor.current = index;
-            shader_editor.scroll_to_line = start_errors.front().line;
-        }
+        if (!start_errors.empty()) show_document(shader_editor, start_errors.front().file, start_errors.front().line, e);
         shader_editor.messages = {"These shaders do not build: furlab is drawing with their last good copy until "
                                   "they do. Fix and save (Ctrl+S)."};
     }
     if (!edit.empty()) {
         // A name in the shader folder, or a path to one of its files.
-        int index = find_document(shader_editor, (*shader_dir / edit).string());
-        if (index < 0) index = find_document(shader_editor, edit);
         std::string e;
-        if (index < 0) {
-            err << "furlab: --edit: " << edit << " is not a shader file of " << shader_dir->string() << "\n";
-        } else if (!open_document(shader_editor.docs[static_cast<size_t>(index)], e)) {
-            err << "furlab: --edit: " << e << "\n";
-        } else {
-            shader_editor.current = index;
-            show_shader_editor = true;
-        }
+        int index = show_document(shader_editor, (*shader_dir / edit).string(), 0, e);
+        if (index < 0 && e.empty()) index = show_document(shader_editor, edit, 0, e);
+        if (index >= 0) show_shader_editor = true;
+        else if (!e.empty()) err << "furlab: --edit: " << e << "\n";
+        else err << "furlab: --edit: " << edit << " is not a shader file of " << shader_dir->string() << "\n";
     }
     // A reload not yet on screen: when its save happened and how long each part took,
     // reported after the first frame drawn with it.
     struct PendingReload {
         double event = -1, detected = 0, validate_ms = 0, build_ms = 0;
-        const char* source = "";
+        bool from_save = false;  // the shader editor's own save, not a file event
     } reload_pending;
     FurParams params = opts.params;
     EditHistory history;
@@ -541,7 +532,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
                     shader_editor.messages = {"saved " + doc->name};
                     reload_now = true;
                     reload_pending.event = now;
-                    reload_pending.source = "the save";
+                    reload_pending.from_save = true;
                 } else {
                     shader_editor.messages = {"not saved (the file on disk is unchanged): " + e};
                 }
@@ -567,7 +558,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             if (!reload_now) {
                 reload_now = true;
                 reload_pending.event = watch.last_event_time();
-                reload_pending.source = "the file event";
+                reload_pending.from_save = false;
             }
         }
         // A file that does not compile keeps the last good programs and shows its
@@ -578,15 +569,12 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             shader_errors = r.diagnostics;
             set_marks(shader_editor, r.diagnostics);
             for (const std::string& e : r.errors) err << e << "\n";
-            if (r.ok) {
-                keep_good_copy();
-                on_snapshot = false;
-            }
+            if (r.ok) keep_good_copy();
             reload_pending.validate_ms = r.validate_ms;
             reload_pending.build_ms = r.build_ms;
             if (!r.ok) reload_pending.event = -1;
             message = r.ok ? "shaders reloaded" : "shaders not reloaded: see the errors";
-            if (std::string(reload_pending.source) == "the save") {
+            if (reload_pending.from_save) {
                 const size_t n = r.diagnostics.size();
                 if (shader_editor.messages.empty()) shader_editor.messages.emplace_back("saved");
                 shader_editor.messages.back() +=
@@ -605,15 +593,13 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
                 const std::string label = d.to_string() + "##err" + std::to_string(i);
                 ImGui::PushTextWrapPos(0.0f);
                 if (ImGui::Selectable(label.c_str())) {
-                    int index = find_document(shader_editor, d.file);
-                    if (index >= 0) {
+                    std::string e;
+                    if (show_document(shader_editor, d.file, d.line, e) >= 0) {
                         show_shader_editor = true;
-                        shader_editor.current = index;
-                        shader_editor.scroll_to_line = d.line;
-                        std::string e;
-                        ShaderDocument& doc = shader_editor.docs[static_cast<size_t>(index)];
-                        if (!doc.loaded && !open_document(doc, e)) shader_editor.messages = {"not opened: " + e};
                         ImGui::SetWindowFocus("Shader editor");
+                    } else if (!e.empty()) {
+                        show_shader_editor = true;
+                        shader_editor.messages = {"not opened: " + e};
                     }
                 }
                 ImGui::PopTextWrapPos();
@@ -675,7 +661,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             std::snprintf(buf, sizeof buf,
                           "shaders reloaded: %.0f ms from %s to the first frame (until picked up %.0f, "
                           "glslang %.0f, GL build %.0f, the frame with them %.0f)",
-                          total, reload_pending.source, waited, reload_pending.validate_ms, reload_pending.build_ms,
+                          total, reload_pending.from_save ? "the save" : "the file event", waited, reload_pending.validate_ms, reload_pending.build_ms,
                           frame_ms);
             message = buf;
             err << buf << "\n";

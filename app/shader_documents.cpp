@@ -103,6 +103,18 @@ int find_document(const ShaderEditorState& state, const std::string& file) {
     return -1;
 }
 
+int show_document(ShaderEditorState& state, const std::string& file, int line, std::string& error) {
+    error.clear();
+    const int index = find_document(state, file);
+    if (index < 0) return -1;
+    ShaderDocument& doc = state.docs[static_cast<size_t>(index)];
+    if (!doc.loaded && !open_document(doc, error)) return -1;
+    state.current = index;
+    state.confirm_revert = false;
+    if (line > 0) state.scroll_to_line = line;
+    return index;
+}
+
 void set_marks(ShaderEditorState& state, const std::vector<ShaderDiagnostic>& diags) {
     state.marks.clear();
     for (const ShaderDiagnostic& d : diags) {

@@ -37,6 +37,11 @@ int document_changed_on_disk(ShaderEditorState& state, const std::filesystem::pa
 // The index of the document whose path is `file` (as a diagnostic names it), or -1.
 int find_document(const ShaderEditorState& state, const std::string& file);
 
+// Makes `file` the open document, read from disk unless it is already (its edits are
+// kept), scrolled to `line` (0: where it was). Returns its index; -1 with `error`
+// empty when the folder has no such file, or with `error` set when it cannot be read.
+int show_document(ShaderEditorState& state, const std::string& file, int line, std::string& error);
+
 // Replaces the line marks with `diags` (empty after a good build).
 void set_marks(ShaderEditorState& state, const std::vector<ShaderDiagnostic>& diags);
 

@@ -167,3 +167,20 @@ TEST_F(Documents, DiagnosticsMarkTheLinesOfTheFileTheyName) {
     set_marks(state, {});
     EXPECT_TRUE(state.marks.empty()) << "a good build clears them";
 }
+
+TEST_F(Documents, ShowDocumentOpensKeepsEditsAndScrolls) {
+    refresh_documents(state, dir);
+    std::string error;
+    EXPECT_EQ(show_document(state, (dir / "nope.glsl").string(), 3, error), -1);
+    EXPECT_TRUE(error.empty()) << "not in the folder is not a read error";
+    const int index = show_document(state, (dir / "lighting.glsl").string(), 7, error);
+    ASSERT_GE(index, 0) << error;
+    EXPECT_EQ(state.current, index);
+    EXPECT_EQ(state.scroll_to_line, 7);
+    EXPECT_TRUE(doc("lighting.glsl").loaded);
+    doc("lighting.glsl").text += "// edit\n";
+    state.current = -1;
+    EXPECT_EQ(show_document(state, (dir / "lighting.glsl").string(), 0, error), index);
+    EXPECT_TRUE(doc("lighting.glsl").dirty()) << "an open document keeps its edits";
+    EXPECT_EQ(state.scroll_to_line, 7) << "line 0 leaves the scroll alone";
+}
