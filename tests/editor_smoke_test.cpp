@@ -23,6 +23,16 @@ int run(const std::string& cmd) {
     return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
 }
 
+// Runs `command` (the editor, or a shell script that drives it) in a fresh Xvfb
+// display, with `config` as XDG_CONFIG_HOME and its output in `log`; the exit status.
+// Leak checking is off for the editor process only: glfwTerminate unloads Mesa's GLX
+// driver, after which LeakSanitizer reports two 56-byte blocks of the driver's with no
+// stack to name or suppress them by. Address and UB checks stay on.
+int run_under_xvfb(const fs::path& config, const std::string& command, const fs::path& log) {
+    return run("ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + config.string() +
+               " xvfb-run -a -s '-screen 0 1280x800x24' " + command + " > " + log.string() + " 2>&1");
+}
+
 float luma(const uint8_t* p) { return 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]; }
 
 }  // namespace
@@ -31,13 +41,10 @@ TEST(EditorSmoke, ScreenshotShowsPanelAndFur) {
     fs::path dir = fs::temp_directory_path() / ("furlab-editor-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     fs::path shot = dir / "editor.png";
-    // Leak checking is off for the editor process only: glfwTerminate unloads Mesa's
-    // GLX driver, after which LeakSanitizer reports two 56-byte blocks of the driver's
-    // with no stack to name or suppress them by. Address and UB checks stay on.
-    std::string cmd = "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + dir.string() + " xvfb-run -a -s '-screen 0 1280x800x24' " +
-                      FURLAB_TEST_BINARY + " --screenshot " + shot.string() + " --frames 4 > " +
-                      (dir / "log.txt").string() + " 2>&1";
-    ASSERT_EQ(run(cmd), 0) << std::ifstream(dir / "log.txt").rdbuf();
+    ASSERT_EQ(run_under_xvfb(dir, std::string(FURLAB_TEST_BINARY) + " --screenshot " + shot.string() + " --frames 4",
+                             dir / "log.txt"),
+              0)
+        << std::ifstream(dir / "log.txt").rdbuf();
     std::string err;
     auto img = read_png(shot.string(), err);
     ASSERT_TRUE(img) << err;
@@ -131,10 +138,7 @@ kill $P
 wait $P
 exit 0
 )";
-    std::string cmd = "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + dir.string() +
-                      " xvfb-run -a -s '-screen 0 1280x800x24' bash " + (dir / "session.sh").string() + " > " +
-                      (dir / "out.txt").string() + " 2>&1";
-    int rc = run(cmd);
+    int rc = run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt");
     std::stringstream all;
     all << std::ifstream(log).rdbuf();
     const std::string text = all.str();
@@ -171,10 +175,7 @@ for i in $(seq 1 120); do kill -0 $P 2> /dev/null || break; sleep 0.5; done
 kill -0 $P 2> /dev/null && { echo "still running 60 s after Ctrl+Q"; kill $P; exit 1; }
 wait $P
 )";
-    std::string cmd = "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + dir.string() +
-                      " xvfb-run -a -s '-screen 0 1280x800x24' bash " + (dir / "session.sh").string() + " > " +
-                      (dir / "out.txt").string() + " 2>&1";
-    EXPECT_EQ(run(cmd), 0) << std::ifstream(dir / "out.txt").rdbuf();
+    EXPECT_EQ(run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt"), 0) << std::ifstream(dir / "out.txt").rdbuf();
     fs::remove_all(dir);
 }
 
@@ -187,11 +188,10 @@ TEST(EditorSmoke, BrokenShadersAtStartDrawWithTheLastGoodCopy) {
     fs::create_directories(dir);
     fs::copy(FURLAB_TEST_SHADER_DIR, dir / "shaders");
     auto editor = [&](const std::string& config, const std::string& shot) {
-        std::string cmd = "ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + (dir / config).string() +
-                          " xvfb-run -a -s '-screen 0 1280x800x24' " + FURLAB_TEST_BINARY + " --shaders " +
-                          (dir / "shaders").string() + " --screenshot " + (dir / shot).string() + " --frames 2 > " +
-                          (dir / "log.txt").string() + " 2>&1";
-        return run(cmd);
+        return run_under_xvfb(dir / config,
+                              std::string(FURLAB_TEST_BINARY) + " --shaders " + (dir / "shaders").string() +
+                                  " --screenshot " + (dir / shot).string() + " --frames 2",
+                              dir / "log.txt");
     };
     auto log = [&] {
         std::stringstream s;
