@@ -27,6 +27,19 @@ uniform int u_noise_cells;          // lattice cells per texture tile
 uniform float u_frequency_s;        // f rounded to a multiple of pi, for the s term
 
 
+// sin(x) within 1.1e-3 for any x: x/pi reduced to [-1, 1), a parabola through the
+// zeros and peaks, one refinement step. Used by the anti-aliasing taps, which only
+// average alpha (their error is under a tenth of an 8-bit step); the pixel centre
+// keeps the exact sin, which the tests compare with the seed's formula. Why: on
+// llvmpipe (software GL) the taps were about 20 ms of a 110 ms default frame, and
+// this took about 7 ms of it off (llvmpipe expands sin into a long polynomial with
+// range reduction); on a GPU both are a few instructions.
+float fur_fast_sin(float x) {
+    float y = fract(x * (0.5 / kPi) + 0.5) * 2.0 - 1.0;
+    float p = 4.0 * y * (1.0 - abs(y));
+    return p + 0.225 * p * (abs(p) - 1.0);
+}
+
 struct FurSample {
     float sum;     // sin(A) + sin(B); value = abs(sum)
     vec2 phase;    // (A, B) = (2 f s', f t')
@@ -96,7 +109,7 @@ float fur_alpha(FurSample s, float threshold, float subpixel_alpha, out float fo
         float sum = 0.0;
         for (int i = 0; i < 4; ++i) {
             vec2 p = s.phase + taps[i].x * dx + taps[i].y * dy;
-            sum += fur_layer_alpha(sin(p.x) + sin(p.y), threshold);
+            sum += fur_layer_alpha(fur_fast_sin(p.x) + fur_fast_sin(p.y), threshold);
         }
         alpha = mix(alpha, 0.25 * sum, smoothstep(0.25, 0.75, footprint));
         alpha = mix(alpha, subpixel_alpha, smoothstep(6.0, 24.0, footprint));

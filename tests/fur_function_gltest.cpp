@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 using namespace furlab;
 
@@ -116,4 +119,52 @@ TEST(FurFunction, FirstShellIsFullyCoveredAtSeedDensity) {
     FurParams p = seed_only();
     AlphaError e = compare(p, 1, 0.1f, 0.2f, 0.05f);
     EXPECT_EQ(e.mean_alpha_255, 255);
+}
+
+TEST(FurFunction, FastSineOfTheTapsIsWithinItsBound) {
+    // fur_fast_sin (fur.glsl) replaces sin in the anti-aliasing taps. The real shader
+    // source evaluates it, one phase a pixel, over the phases the taps see (a
+    // frequency of 2000 over a unit of texture space reaches about 4000 radians);
+    // the 16-bit target holds (sin + 1) / 2 to 1/65535, read back as floats.
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("furlab-fastsin-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    const std::string fur = (test::renderer().shader_dir() / "fur.glsl").string();
+    constexpr int kW = 512, kH = 250;  // 128000 phases, -4000 to 4000 in steps of 1/16 (exact in float)
+    std::ofstream(dir / "probe.vert")
+        << "#version 330 core\nvoid main() {\n"
+        << "  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));\n"
+        << "  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0); }\n";
+    std::ofstream(dir / "probe.frag")
+        << "#version 330 core\n#include \"" << fur << "\"\nout vec4 c;\n"
+        << "void main() { float i = floor(gl_FragCoord.x) + " << kW << ".0 * floor(gl_FragCoord.y);\n"
+        << "  c = vec4(0.5 + 0.5 * fur_fast_sin(-4000.0 + 0.0625 * i), 0.0, 0.0, 1.0); }\n";
+    std::vector<ShaderDiagnostic> diags;
+    ShaderProgram prog = ShaderProgram::from_files(dir / "probe.vert", dir / "probe.frag", diags, {},
+                                                   variant_defines(FurParams{}));
+    fs::remove_all(dir);
+    ASSERT_TRUE(prog) << (diags.empty() ? "" : diags[0].to_string());
+    RenderTarget target;
+    std::string err;
+    ASSERT_TRUE(target.create(kW, kH, err, ColorDepth::bits16)) << err;
+    target.bind();
+    glViewport(0, 0, kW, kH);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(prog.id());
+    gl::VertexArray vao = gl::make_vertex_array();
+    glBindVertexArray(vao.get());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    std::vector<float> px(static_cast<size_t>(kW) * kH * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, kW, kH, GL_RGBA, GL_FLOAT, px.data());
+    double worst = 0;
+    for (int i = 0; i < kW * kH; ++i) {
+        double x = -4000.0 + 0.0625 * i;
+        worst = std::max(worst, std::abs((2.0 * px[4 * static_cast<size_t>(i)] - 1.0) - std::sin(x)));
+    }
+    // 1.1e-3 is the approximation's own error; the rest is float phase reduction.
+    EXPECT_LT(worst, 1.5e-3);
+    EXPECT_GT(worst, 2e-4) << "the exact sin, not the approximation, was evaluated";
 }
