@@ -23,6 +23,7 @@ add_library(furlab_renderer STATIC
   render_target.cpp
   image_io.cpp
   front_faces.cpp
+  screen_rect.cpp
   silhouette_edges.cpp
   coverage.cpp
   gpu_mesh.cpp

@@ -4,6 +4,7 @@
 #include "renderer/coverage.hpp"
 #include "renderer/noise.hpp"
 #include "renderer/param_uniforms.hpp"
+#include "renderer/screen_rect.hpp"
 #include "renderer/shader_files.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -45,12 +46,22 @@ struct Renderer::Model {
         attr(3, 2, offsetof(FinVertex, vertex) + offsetof(Vertex, uv));
         attr(4, 1, offsetof(FinVertex, height));
         glBindVertexArray(0);
+        lo = hi = mesh.vertices.empty() ? glm::vec3(0.0f) : mesh.vertices.front().position;
+        for (const Vertex& v : mesh.vertices) {
+            lo = glm::min(lo, v.position);
+            hi = glm::max(hi, v.position);
+        }
+        center = 0.5f * (lo + hi);
+        for (const Vertex& v : mesh.vertices) radius = std::max(radius, glm::length(v.position - center));
     }
     GpuMesh gpu;
     SilhouetteEdges edges;
     gl::VertexArray vao;  // fins
     gl::Buffer vbo;
     std::vector<FinVertex> fins;
+    // The mesh's box and a ball round it, for the post passes' scissor.
+    glm::vec3 lo{0.0f}, hi{0.0f}, center{0.0f};
+    float radius = 0.0f;
 };
 
 Renderer::~Renderer() = default;
@@ -313,12 +324,26 @@ void Renderer::draw_background_polygon(const FurParams& params, const Camera& ca
     glEnable(GL_CULL_FACE);
 }
 
-void Renderer::post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out) {
+void Renderer::post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out,
+                            const PixelRect& model_rect) {
     std::string err;
     if (half_blurred_.width() != out.width() || half_blurred_.height() != out.height())
         half_blurred_.create(out.width(), out.height(), err);
     const bool full = params.blur == static_cast<int>(Blur::full);
     const float sigma = params.blur == static_cast<int>(Blur::none) ? kContourSigma : params.blur_radius;
+    // Outside the model's rectangle the scene is background, and so is its blur: a
+    // clear writes it. The filter runs where its kernel (blur.frag's tap count, and a
+    // pixel of bilinear reach) can see the model; the horizontal pass also covers
+    // the rows the vertical pass reads.
+    const int reach = static_cast<int>(std::ceil(2.5f * std::max(sigma, 0.3f))) + 1;
+    const PixelRect final_rect = model_rect.grown(reach, reach, out.width(), out.height());
+    const PixelRect first_rect = model_rect.grown(reach, 2 * reach, out.width(), out.height());
+    out.bind();
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(params.background.r, params.background.g, params.background.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    if (final_rect.empty()) return;
+    glEnable(GL_SCISSOR_TEST);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
@@ -330,6 +355,7 @@ void Renderer::post_process(const FurParams& params, const RenderTarget& scene, 
     glBindVertexArray(empty_vao_.get());
     // Horizontal pass into the intermediate target.
     half_blurred_.bind();
+    glScissor(first_rect.x, first_rect.y, first_rect.width, first_rect.height);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, scene.color_texture());
     glUniform2f(blur_.uniform("u_direction"), 1.0f / static_cast<float>(out.width()), 0.0f);
@@ -337,6 +363,7 @@ void Renderer::post_process(const FurParams& params, const RenderTarget& scene, 
     glDrawArrays(GL_TRIANGLES, 0, 3);
     // Vertical pass, mixed with the sharp frame by the mask, into the output.
     out.bind();
+    glScissor(final_rect.x, final_rect.y, final_rect.width, final_rect.height);
     glBindTexture(GL_TEXTURE_2D, half_blurred_.color_texture());
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, scene.color_texture());
@@ -344,6 +371,7 @@ void Renderer::post_process(const FurParams& params, const RenderTarget& scene, 
     glUniform2f(blur_.uniform("u_direction"), 0.0f, 1.0f / static_cast<float>(out.height()));
     glUniform1i(blur_.uniform("u_final"), 1);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_SCISSOR_TEST);
     glBindVertexArray(0);
 }
 
@@ -441,8 +469,16 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     glDisable(GL_BLEND);
     glBindVertexArray(0);
 
-    // 4. Post.
-    if (post) post_process(params, scene, target);
+    // 4. Post, inside the rectangle the model with its fur (strands bend, they never
+    //    reach further than their length) can cover.
+    if (post) {
+        const int w = target.width(), h = target.height();
+        const glm::vec3 reach(params.length);
+        const PixelRect box = projected_box(model.lo - reach, model.hi + reach, view_proj * model_matrix, w, h);
+        const glm::vec3 center_view = glm::vec3(camera.view() * model_matrix * glm::vec4(model.center, 1.0f));
+        const PixelRect ball = projected_ball(center_view, model.radius + params.length, camera.projection(aspect), w, h);
+        post_process(params, scene, target, intersect(box, ball));
+    }
 }
 
 }  // namespace furlab

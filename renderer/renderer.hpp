@@ -15,6 +15,7 @@
 #include "renderer/fur_params.hpp"
 #include "renderer/gpu_mesh.hpp"
 #include "renderer/render_target.hpp"
+#include "renderer/screen_rect.hpp"
 #include "renderer/shader_program.hpp"
 #include "renderer/silhouette_edges.hpp"
 
@@ -99,7 +100,8 @@ private:
     void update_noise(const FurParams& params);
     void draw_fins(Model& m, const glm::vec3& eye_model);
     void draw_background_polygon(const FurParams& params, const Camera& camera, const glm::mat4& model_matrix);
-    void post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out);
+    void post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out,
+                      const PixelRect& model_rect);
 
     std::filesystem::path shader_dir_;
     std::map<unsigned, Programs> variants_;

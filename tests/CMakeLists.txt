@@ -11,6 +11,7 @@ add_executable(furlab_tests
   cli_test.cpp
   readme_test.cpp
   front_faces_test.cpp
+  screen_rect_test.cpp
   noise_test.cpp
   ui_test.cpp
   preset_test.cpp
