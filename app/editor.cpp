@@ -18,6 +18,7 @@
 #include "ui/quit_dialog.hpp"
 #include "ui/shader_editor_panel.hpp"
 #include "ui/stats_panel.hpp"
+#include "ui/view_area.hpp"
 
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
@@ -345,6 +346,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     RenderTarget preview;
     Orbit view;
     int framed_model = -1;
+    double shift_time = 0;  // when the view's shift last moved towards the free span
     std::string message;
     double message_until = 0;
     int frame = 0;
@@ -381,13 +383,10 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         ImGui_ImplGlfw_NewFrame();
         deliver_input(window);
         ImGui::NewFrame();
-        const float aspect = static_cast<float>(fb_w) / static_cast<float>(fb_h);
 
-        // The camera frames the model when it changes (and on F).
-        if (params.model != framed_model) {
-            view.camera = renderer->default_camera(params, aspect);
-            framed_model = params.model;
-        }
+        // The camera frames the model when it changes (and on F), once this frame's
+        // panels say how much of the window is free (below).
+        bool reframe = params.model != framed_model;
         if (!io.WantCaptureMouse) {
             ImVec2 d = io.MouseDelta;
             if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift) {
@@ -417,7 +416,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             if (k.key == GLFW_KEY_Z || k.key == GLFW_KEY_Y)
                 apply_undo_shortcut(k.key == GLFW_KEY_Z ? 'Z' : 'Y', ctrl, shift, params, panel, history);
             if (io.WantTextInput || ctrl) continue;
-            if (k.key == GLFW_KEY_F) view.camera = renderer->default_camera(params, aspect);
+            if (k.key == GLFW_KEY_F) reframe = true;
             if (k.key == GLFW_KEY_F2) show_stats = !show_stats;
         }
         g_key_presses.clear();
@@ -426,6 +425,9 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fb_w) - 420.0f, 10.0f), ImGuiCond_FirstUseEver);
         ImGui::SetNextWindowSize(ImVec2(410.0f, static_cast<float>(fb_h) - 20.0f), ImGuiCond_FirstUseEver);
         ImGui::Begin("furlab");
+        const PanelRect panel_rect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y,
+                                   ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
+                                   ImGui::GetWindowPos().y + ImGui::GetWindowSize().y};
         ImGui::TextDisabled("undo %zu / %zu   (Ctrl+Z, Ctrl+Shift+Z)", history.position(), history.size());
         presets.unsaved = !same_params(params, saved_params);
         PresetAction action;
@@ -618,6 +620,24 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         }
         ImGui::Render();
 
+        // The model sits in the middle of the part of the window the side panels leave
+        // free, and moves there smoothly when a panel opens, closes or is resized; F
+        // (and a new model) frame it for that part.
+        std::vector<PanelRect> side_panels{panel_rect};
+        if (show_shader_editor)
+            side_panels.push_back({shader_editor.window.min.x, shader_editor.window.min.y,
+                                   shader_editor.window.max.x, shader_editor.window.max.y});
+        const FreeSpan free = free_span(static_cast<float>(fb_w), static_cast<float>(fb_h), side_panels);
+        const float shift_goal = center_shift(free, static_cast<float>(fb_w));
+        if (reframe) {
+            view.camera = renderer->default_camera(params, free.width() / static_cast<float>(fb_h));
+            view.camera.shift.x = shift_goal;
+            framed_model = params.model;
+        }
+        const float follow = static_cast<float>(std::min(1.0, 10.0 * std::max(0.0, now - shift_time)));
+        view.camera.shift.x += (shift_goal - view.camera.shift.x) * follow;
+        shift_time = now;
+
         // The preview: the renderer draws into an offscreen target, copied to the window.
         if (preview.width() != fb_w || preview.height() != fb_h) preview.create(fb_w, fb_h, error);
         renderer->draw(params, view.camera, now - t_start, preview, view.model);
@@ -627,6 +647,11 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, fb_w, fb_h);
         if (screenshot_preview) {
+            // The preview alone, so with the model in its middle rather than beside
+            // where the panels were.
+            Camera centred = view.camera;
+            centred.shift = glm::vec2(0.0f);
+            renderer->draw(params, centred, now - t_start, preview, view.model);
             std::string name = timestamped_name(), e;
             bool ok = write_png(name, preview.read_pixels(), e);
             message = ok ? "saved " + name + " (preview)" : "screenshot failed: " + e;

@@ -17,7 +17,9 @@ glm::vec3 Camera::eye() const {
 glm::mat4 Camera::view() const { return glm::lookAt(eye(), target, glm::vec3(0, 1, 0)); }
 
 glm::mat4 Camera::projection(float aspect) const {
-    return glm::perspective(fov_y, aspect, near_plane, far_plane);
+    glm::mat4 shifted(1.0f);
+    shifted[3] = glm::vec4(shift, 0.0f, 1.0f);  // added after the divide by w
+    return shifted * glm::perspective(fov_y, aspect, near_plane, far_plane);
 }
 
 Camera frame_points(std::span<const glm::vec3> points, float aspect) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <span>
@@ -17,6 +18,11 @@ struct Camera {
     float fov_y = 0.8f;      // radians
     float near_plane = 0.05f;
     float far_plane = 100.0f;
+    // Where the target appears on screen, in normalised device coordinates (0, 0:
+    // the middle). A shift of the image, not a turn of the camera: the perspective is
+    // the same, the editor uses it to centre the model in the part of the window its
+    // panels leave free.
+    glm::vec2 shift{0.0f};
 
     glm::vec3 eye() const;
     glm::mat4 view() const;

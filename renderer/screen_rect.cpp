@@ -64,16 +64,20 @@ bool tangent_span(float lateral, float depth, float radius, float& lo, float& hi
 PixelRect projected_ball(const glm::vec3& center_view, float radius, const glm::mat4& projection, int width,
                          int height) {
     const PixelRect whole{0, 0, width, height};
-    // glm::perspective: x_ndc = P00 * x / -z, y_ndc = P11 * y / -z, nothing else.
-    if (projection[2][0] != 0.0f || projection[2][1] != 0.0f || projection[2][3] != -1.0f) return whole;
+    // glm::perspective, perhaps shifted (Camera::shift): x_ndc = P00 * x / -z - P20,
+    // y_ndc = P11 * y / -z - P21; any other projection gets no bound.
+    const glm::mat4& p = projection;
+    if (p[2][3] != -1.0f || p[0][1] != 0.0f || p[1][0] != 0.0f || p[3][0] != 0.0f || p[3][1] != 0.0f ||
+        p[0][3] != 0.0f || p[1][3] != 0.0f || p[3][3] != 0.0f)
+        return whole;
     float x_lo, x_hi, y_lo, y_hi;
     const float depth = -center_view.z;
     if (!tangent_span(center_view.x, depth, radius, x_lo, x_hi) ||
         !tangent_span(center_view.y, depth, radius, y_lo, y_hi))
         return whole;
     auto to_px = [](float ndc, int size) { return (ndc * 0.5f + 0.5f) * static_cast<float>(size); };
-    const float px0 = to_px(projection[0][0] * x_lo, width), px1 = to_px(projection[0][0] * x_hi, width);
-    const float py0 = to_px(projection[1][1] * y_lo, height), py1 = to_px(projection[1][1] * y_hi, height);
+    const float px0 = to_px(p[0][0] * x_lo - p[2][0], width), px1 = to_px(p[0][0] * x_hi - p[2][0], width);
+    const float py0 = to_px(p[1][1] * y_lo - p[2][1], height), py1 = to_px(p[1][1] * y_hi - p[2][1], height);
     int x0 = std::max(static_cast<int>(std::floor(px0)) - 1, 0), x1 = std::min(static_cast<int>(std::ceil(px1)) + 1, width);
     int y0 = std::max(static_cast<int>(std::floor(py0)) - 1, 0), y1 = std::min(static_cast<int>(std::ceil(py1)) + 1, height);
     if (x1 <= x0 || y1 <= y0) return {};

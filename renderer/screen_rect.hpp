@@ -25,10 +25,11 @@ PixelRect projected_box(const glm::vec3& lo, const glm::vec3& hi, const glm::mat
                         int height);
 
 // The same for a ball of `radius` round `center_view` (in view space: the eye at the
-// origin looking down -z) under the symmetric perspective `projection`: exact, from
+// origin looking down -z) under the perspective `projection` (Camera's, shifted or
+// not): exact, from
 // the lines through the eye that touch the ball. A box of a round model is much
 // larger on screen than the model; the renderer intersects both. The whole target
-// if the eye is inside or level with the ball, or the projection is not symmetric.
+// if the eye is inside or level with the ball, or the projection is another kind.
 PixelRect projected_ball(const glm::vec3& center_view, float radius, const glm::mat4& projection, int width,
                          int height);
 

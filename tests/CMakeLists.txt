@@ -12,6 +12,7 @@ add_executable(furlab_tests
   readme_test.cpp
   front_faces_test.cpp
   screen_rect_test.cpp
+  view_area_test.cpp
   noise_test.cpp
   ui_test.cpp
   preset_test.cpp

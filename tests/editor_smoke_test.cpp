@@ -75,6 +75,20 @@ TEST(EditorSmoke, ScreenshotShowsPanelAndFur) {
         }
     EXPECT_GT(fur, 50000) << "no fur in the preview";
     EXPECT_GT(detail / std::max(fur, 1), 3.0) << "the fur has no strands";
+    // The model sits in the middle of what the panel (x 860..1270 at this size)
+    // leaves free, not in the middle of the window, half under the panel.
+    double sum_x = 0;
+    int count = 0;
+    for (int y = 0; y < img->height; ++y)
+        for (int x = 0; x < 860; ++x) {
+            const uint8_t* p = img->at(x, y);
+            if (p[0] > p[2] + 10 && luma(p) > 40) {
+                sum_x += x;
+                ++count;
+            }
+        }
+    ASSERT_GT(count, 0);
+    EXPECT_NEAR(sum_x / count, 430.0, 30.0) << "the model is not centred in the free part of the window";
     // The editor kept its settings in the config folder, not the working directory.
     EXPECT_TRUE(fs::exists(dir / "furlab" / "imgui.ini"));
     fs::remove_all(dir);

@@ -80,9 +80,11 @@ TEST(ScreenRect, BallHoldsEveryPointOfTheBallAndIsTighterThanItsBox) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     for (float yaw : {0.0f, 0.35f, 1.3f})
-        for (glm::vec3 c : {glm::vec3(0.0f), glm::vec3(0.9f, -0.4f, 0.2f)}) {
+        for (glm::vec3 c : {glm::vec3(0.0f), glm::vec3(0.9f, -0.4f, 0.2f)})
+        for (glm::vec2 shift : {glm::vec2(0.0f), glm::vec2(0.4f, -0.2f)}) {  // the editor's off-centre view
             Camera cam;
             cam.yaw = yaw;
+            cam.shift = shift;
             const glm::mat4 proj = cam.projection(float(w) / h), view = cam.view();
             const float radius = 1.12f;
             const glm::vec3 cv = glm::vec3(view * glm::vec4(c, 1.0f));

@@ -7,5 +7,6 @@ add_library(furlab_ui STATIC
   preset_panel.cpp
   shader_editor_panel.cpp
   quit_dialog.cpp
+  view_area.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params PkgConfig::IMGUI PkgConfig::STB)

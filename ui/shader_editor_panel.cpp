@@ -161,15 +161,21 @@ void draw_code(ShaderEditorState& s, ShaderDocument& d, float height) {
 ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, bool* open) {
     ShaderEditorAction action;
     s.rects.clear();
+    s.window = WidgetRect{};
     s.text_active = false;
+    // Along the left side, leaving the middle of a 1280-wide window to the preview
+    // (the editor centres the model between its side panels, ui/view_area.hpp).
     ImGui::SetNextWindowPos(ImVec2(20.0f, 40.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(760.0f, 560.0f), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(560.0f, 600.0f), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Shader editor", open)) {
         s.focused = false;
         ImGui::End();
         return action;
     }
     s.focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
+    s.window = WidgetRect{ImGui::GetWindowPos(),
+                          ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
+                                 ImGui::GetWindowPos().y + ImGui::GetWindowSize().y)};
     auto choose = [&](int index) {
         s.current = index;
         s.confirm_revert = false;
@@ -213,8 +219,11 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
         ImGui::SameLine();
         ImGui::TextDisabled("%s%s   line %d", d.path.c_str(), d.dirty() ? "  (unsaved)" : "", s.caret_line);
         if (s.confirm_revert) {
+            // The question wraps and the answers go below it: a narrow editor window
+            // must not clip them.
+            ImGui::PushTextWrapPos(0.0f);
             ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "Drop your unsaved edits to %s?", d.name.c_str());
-            ImGui::SameLine();
+            ImGui::PopTextWrapPos();
             if (ImGui::Button("Drop them")) {
                 action = {ShaderEditorAction::revert, s.current};
                 s.confirm_revert = false;
@@ -225,8 +234,10 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
             record(s, "revert_cancel");
         }
         if (d.disk_changed) {
+            ImGui::PushTextWrapPos(0.0f);
             ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "%s changed on disk while you had unsaved edits.",
                                d.name.c_str());
+            ImGui::PopTextWrapPos();
             if (ImGui::Button("Load the file from disk")) action = {ShaderEditorAction::take_disk, s.current};
             record(s, "take_disk");
             ImGui::SameLine();

@@ -51,6 +51,7 @@ struct ShaderEditorState {
     int first_visible_line = 1, last_visible_line = 1;  // of the code area, this frame
     float code_view_height = 0;  // the caret is kept in view when this changes too
     std::map<std::string, WidgetRect> rects;
+    WidgetRect window{};  // the window's rectangle this frame (zero when collapsed or closed)
 };
 
 struct ShaderEditorAction {
