@@ -18,6 +18,7 @@ add_library(furlab_cli STATIC
   shader_documents.cpp
   input_queue.cpp
   shader_snapshot.cpp
+  preview_scale.cpp
 )
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 # glslang needs Threads::Threads defined before it is found (Debian 12's package).

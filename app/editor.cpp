@@ -4,6 +4,7 @@
 #include "app/cli_args.hpp"
 #include "app/config_dir.hpp"
 #include "app/input_queue.hpp"
+#include "app/preview_scale.hpp"
 #include "app/shader_documents.hpp"
 #include "app/shader_reload.hpp"
 #include "app/shader_snapshot.hpp"
@@ -347,6 +348,8 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     Orbit view;
     int framed_model = -1;
     double shift_time = 0;  // when the view's shift last moved towards the free span
+    PreviewScale preview_scale;
+    bool told_preview_scale = false;
     std::string message;
     double message_until = 0;
     int frame = 0;
@@ -407,6 +410,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
                 view.camera.distance = std::clamp(view.camera.distance * std::pow(0.9f, io.MouseWheel), 0.3f, 50.0f);
         }
         bool screenshot_preview = false, screenshot_ui = false, save_shortcut = false;
+        const bool keys_this_frame = !g_key_presses.empty();
         for (const KeyPress& k : g_key_presses) {
             const bool ctrl = k.mods & GLFW_MOD_CONTROL, shift = k.mods & GLFW_MOD_SHIFT;
             if (k.key == GLFW_KEY_F12) (shift ? screenshot_ui : screenshot_preview) = true;
@@ -495,7 +499,30 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         }
         case PresetAction::none: break;
         }
-        if (show_stats) draw_stats_window(stats, gl_renderer, params.shells, &show_stats);
+        // The preview's size this frame: smaller while the artist interacts, when
+        // full frames are slow (app/preview_scale.hpp).
+        // A widget being dragged or typed into (a focused text field that is only
+        // looked at is not), or the camera being moved in the view.
+        const bool interacting =
+            (ImGui::IsAnyItemActive() && (ImGui::IsAnyMouseDown() || keys_this_frame)) ||
+            (!io.WantCaptureMouse && (ImGui::IsAnyMouseDown() || io.MouseWheel != 0.0f));
+        const float scale = preview_scale.update(interacting, glfwGetTime(), stats.last_ms());
+        std::string preview_note;
+        if (scale < 1.0f) {
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "preview drawn at %.0f%% now", 100.0f * scale);
+            preview_note = buf;
+            if (!told_preview_scale) {  // once a session: why the preview is softer while dragging
+                std::snprintf(buf, sizeof buf,
+                              "full frames take %.0f ms here: the preview is drawn at %.0f%% while you interact "
+                              "(the Stats window, F2, turns this off)",
+                              preview_scale.full_frame_ms(), 100.0f * scale);
+                err << buf << "\n";
+                told_preview_scale = true;
+            }
+        }
+        if (show_stats)
+            draw_stats_window(stats, gl_renderer, params.shells, preview_note, &preview_scale.enabled, &show_stats);
         switch (draw_quit_dialog(quit)) {
         case QuitChoice::save_and_quit: {
             quit.messages.clear();
@@ -638,22 +665,31 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         view.camera.shift.x += (shift_goal - view.camera.shift.x) * follow;
         shift_time = now;
 
-        // The preview: the renderer draws into an offscreen target, copied to the window.
-        if (preview.width() != fb_w || preview.height() != fb_h) preview.create(fb_w, fb_h, error);
+        // The preview: the renderer draws into an offscreen target (the window's size,
+        // or smaller while interacting), copied, and scaled up if smaller, to the window.
+        const int pw = std::max(1, static_cast<int>(std::lround(fb_w * scale)));
+        const int ph = std::max(1, static_cast<int>(std::lround(fb_h * scale)));
+        if (preview.width() != pw || preview.height() != ph) preview.create(pw, ph, error);
         renderer->draw(params, view.camera, now - t_start, preview, view.model);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, preview.framebuffer());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-        glBlitFramebuffer(0, 0, fb_w, fb_h, 0, 0, fb_w, fb_h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBlitFramebuffer(0, 0, pw, ph, 0, 0, fb_w, fb_h, GL_COLOR_BUFFER_BIT,
+                          pw == fb_w && ph == fb_h ? GL_NEAREST : GL_LINEAR);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
         glViewport(0, 0, fb_w, fb_h);
         if (screenshot_preview) {
             // The preview alone, so with the model in its middle rather than beside
             // where the panels were.
+            // At the window's full size whatever the preview is drawn at now.
             Camera centred = view.camera;
             centred.shift = glm::vec2(0.0f);
-            renderer->draw(params, centred, now - t_start, preview, view.model);
+            RenderTarget full;
             std::string name = timestamped_name(), e;
-            bool ok = write_png(name, preview.read_pixels(), e);
+            bool ok = full.create(fb_w, fb_h, e);
+            if (ok) {
+                renderer->draw(params, centred, now - t_start, full, view.model);
+                ok = write_png(name, full.read_pixels(), e);
+            }
             message = ok ? "saved " + name + " (preview)" : "screenshot failed: " + e;
             message_until = now + 3.0;
         }

@@ -13,6 +13,7 @@ add_executable(furlab_tests
   front_faces_test.cpp
   screen_rect_test.cpp
   view_area_test.cpp
+  preview_scale_test.cpp
   noise_test.cpp
   ui_test.cpp
   preset_test.cpp

@@ -193,6 +193,37 @@ wait $P
     fs::remove_all(dir);
 }
 
+// Orbiting with the mouse on a renderer whose full frames miss the budget (llvmpipe:
+// about 300 ms at 1280x800) draws the preview smaller until the drag ends, and says
+// so once.
+TEST(EditorSmoke, DraggingOnASlowRendererDrawsASmallerPreview) {
+    fs::path dir = fs::temp_directory_path() / ("furlab-editor-scale-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    std::ofstream(dir / "session.sh") << R"(set -u
+")" << FURLAB_TEST_BINARY << R"(" --size 1280x800 &
+P=$!
+for i in $(seq 1 240); do xdotool search --name '^furlab$' > /dev/null 2>&1 && break; sleep 0.5; done
+sleep 4
+xdotool mousemove 400 400 mousedown 1
+for i in $(seq 1 30); do xdotool mousemove_relative 4 0; sleep 0.1; done
+xdotool mouseup 1
+sleep 2
+xdotool key ctrl+q
+for i in $(seq 1 120); do kill -0 $P 2> /dev/null || break; sleep 0.5; done
+kill -0 $P 2> /dev/null && { echo "still running 60 s after Ctrl+Q"; kill $P; exit 1; }
+wait $P
+)";
+    EXPECT_EQ(run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt"), 0)
+        << std::ifstream(dir / "out.txt").rdbuf();
+    std::stringstream log;
+    log << std::ifstream(dir / "out.txt").rdbuf();
+    const std::string text = log.str();
+    EXPECT_NE(text.find("the preview is drawn at"), std::string::npos) << text;
+    EXPECT_EQ(text.find("the preview is drawn at"), text.rfind("the preview is drawn at")) << "said more than once";
+    fs::remove_all(dir);
+}
+
 // A shader folder broken while furlab was closed: the editor starts anyway on the
 // last good copy of it (kept by the previous run), with the error in view; with no
 // copy (a fresh config folder) it says the shaders do not build and exits 1.

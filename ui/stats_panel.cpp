@@ -18,7 +18,8 @@ float FrameStats::mean_ms() const {
     return sum / static_cast<float>(count_);
 }
 
-void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, int shells, bool* open) {
+void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, int shells,
+                       const std::string& preview_note, bool* adaptive, bool* open) {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowBgAlpha(0.6f);
     if (!ImGui::Begin("Stats (F2)", open, ImGuiWindowFlags_AlwaysAutoResize)) {
@@ -31,6 +32,11 @@ void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, 
                      mean * 2.5f + 1.0f, ImVec2(240, 48));
     ImGui::Text("%s", gl_renderer.c_str());
     ImGui::Text("%d shells", shells);
+    ImGui::Checkbox("smaller preview while interacting", adaptive);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("When full frames are slow (software GL), draw the preview smaller while you drag,\n"
+                          "orbit or type, and at full size again as soon as you stop");
+    if (!preview_note.empty()) ImGui::TextDisabled("%s", preview_note.c_str());
     ImGui::End();
 }
 

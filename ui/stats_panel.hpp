@@ -23,7 +23,10 @@ private:
     size_t next_ = 0, count_ = 0;
 };
 
-// Draws the stats window; `gl_renderer` is the GL_RENDERER string the app read.
-void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, int shells, bool* open);
+// Draws the stats window; `gl_renderer` is the GL_RENDERER string the app read,
+// `preview_note` a line on how large the preview is drawn (empty: full size), and
+// `adaptive` the checkbox that lets the app draw it smaller while the artist interacts.
+void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, int shells,
+                       const std::string& preview_note, bool* adaptive, bool* open);
 
 }  // namespace furlab
