@@ -35,6 +35,20 @@ int run_under_xvfb(const fs::path& config, const std::string& command, const fs:
 
 float luma(const uint8_t* p) { return 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]; }
 
+// A bash script for run_under_xvfb: starts the editor with `args`, waits for its
+// window, runs `actions` (xdotool lines), presses Ctrl+Q, which must end the editor
+// within 60 s, and exits with the editor's status.
+std::string session_script(const std::string& args, const std::string& actions) {
+    return std::string("set -u\n\"") + FURLAB_TEST_BINARY + "\" " + args + R"( &
+P=$!
+for i in $(seq 1 240); do xdotool search --name '^furlab$' > /dev/null 2>&1 && break; sleep 0.5; done
+)" + actions + R"(xdotool key ctrl+q
+for i in $(seq 1 120); do kill -0 $P 2> /dev/null || break; sleep 0.5; done
+kill -0 $P 2> /dev/null && { echo "still running 60 s after Ctrl+Q"; kill $P; exit 1; }
+wait $P
+)";
+}
+
 }  // namespace
 
 TEST(EditorSmoke, ScreenshotShowsPanelAndFur) {
@@ -178,17 +192,7 @@ TEST(EditorSmoke, CtrlQWithNothingUnsavedQuits) {
     fs::path dir = fs::temp_directory_path() / ("furlab-editor-quit-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
-    std::ofstream(dir / "session.sh") << R"(set -u
-")" << FURLAB_TEST_BINARY << R"(" --size 640x480 &
-P=$!
-for i in $(seq 1 240); do xdotool search --name '^furlab$' > /dev/null 2>&1 && break; sleep 0.5; done
-sleep 3
-xdotool mousemove 300 300
-xdotool key ctrl+q
-for i in $(seq 1 120); do kill -0 $P 2> /dev/null || break; sleep 0.5; done
-kill -0 $P 2> /dev/null && { echo "still running 60 s after Ctrl+Q"; kill $P; exit 1; }
-wait $P
-)";
+    std::ofstream(dir / "session.sh") << session_script("--size 640x480", "sleep 3\nxdotool mousemove 300 300\n");
     EXPECT_EQ(run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt"), 0) << std::ifstream(dir / "out.txt").rdbuf();
     fs::remove_all(dir);
 }
@@ -200,20 +204,12 @@ TEST(EditorSmoke, DraggingOnASlowRendererDrawsASmallerPreview) {
     fs::path dir = fs::temp_directory_path() / ("furlab-editor-scale-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
-    std::ofstream(dir / "session.sh") << R"(set -u
-")" << FURLAB_TEST_BINARY << R"(" --size 1280x800 &
-P=$!
-for i in $(seq 1 240); do xdotool search --name '^furlab$' > /dev/null 2>&1 && break; sleep 0.5; done
-sleep 4
+    std::ofstream(dir / "session.sh") << session_script("--size 1280x800", R"(sleep 4
 xdotool mousemove 400 400 mousedown 1
 for i in $(seq 1 30); do xdotool mousemove_relative 4 0; sleep 0.1; done
 xdotool mouseup 1
 sleep 2
-xdotool key ctrl+q
-for i in $(seq 1 120); do kill -0 $P 2> /dev/null || break; sleep 0.5; done
-kill -0 $P 2> /dev/null && { echo "still running 60 s after Ctrl+Q"; kill $P; exit 1; }
-wait $P
-)";
+)");
     EXPECT_EQ(run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt"), 0)
         << std::ifstream(dir / "out.txt").rdbuf();
     std::stringstream log;
