@@ -349,6 +349,14 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     int framed_model = -1;
     double shift_time = 0;  // when the view's shift last moved towards the free span
     PreviewScale preview_scale;
+    // What the preview target holds (see the draw below).
+    struct DrawnPreview {
+        FurParams params;
+        Camera camera;
+        glm::mat4 model{1.0f};
+        bool valid = false;
+    } drawn;
+    int preview_draws = 0;
     bool told_preview_scale = false;
     std::string message;
     double message_until = 0;
@@ -595,6 +603,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         if (reload_now) {
             reload_pending.detected = glfwGetTime();
             ReloadResult r = reload_shader_dir(*renderer, params, *shader_dir);
+            drawn.valid = false;
             shader_errors = r.diagnostics;
             set_marks(shader_editor, r.diagnostics);
             for (const std::string& e : r.errors) err << e << "\n";
@@ -663,14 +672,28 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         }
         const float follow = static_cast<float>(std::min(1.0, 10.0 * std::max(0.0, now - shift_time)));
         view.camera.shift.x += (shift_goal - view.camera.shift.x) * follow;
+        // Settled within a tenth of a pixel: exactly there, so a still look stops redrawing.
+        if (std::abs(shift_goal - view.camera.shift.x) * static_cast<float>(fb_w) < 0.2f)
+            view.camera.shift.x = shift_goal;
         shift_time = now;
 
         // The preview: the renderer draws into an offscreen target (the window's size,
         // or smaller while interacting), copied, and scaled up if smaller, to the window.
         const int pw = std::max(1, static_cast<int>(std::lround(fb_w * scale)));
         const int ph = std::max(1, static_cast<int>(std::lround(fb_h * scale)));
-        if (preview.width() != pw || preview.height() != ph) preview.create(pw, ph, error);
-        renderer->draw(params, view.camera, now - t_start, preview, view.model);
+        if (preview.width() != pw || preview.height() != ph) {
+            preview.create(pw, ph, error);
+            drawn.valid = false;
+        }
+        // Drawn again only when what it shows can have changed: the look, the view,
+        // the model's turn, the shaders, or the time for a look that moves with it.
+        // A still look then costs one frame, and the panel answers at ImGui's speed.
+        if (!drawn.valid || renderer->animated(params) || !same_values(params, drawn.params) ||
+            !(view.camera == drawn.camera) || view.model != drawn.model) {
+            renderer->draw(params, view.camera, now - t_start, preview, view.model);
+            drawn = {params, view.camera, view.model, true};
+            ++preview_draws;
+        }
         glBindFramebuffer(GL_READ_FRAMEBUFFER, preview.framebuffer());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
         glBlitFramebuffer(0, 0, pw, ph, 0, 0, fb_w, fb_h, GL_COLOR_BUFFER_BIT,
@@ -699,7 +722,9 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             std::string name = screenshot.empty() ? timestamped_name() : screenshot, e;
             bool ok = write_png(name, read_window(fb_w, fb_h), e);
             if (!screenshot.empty()) {
-                if (ok) out << "wrote " << name << " (" << fb_w << "x" << fb_h << ", " << frame << " frames)\n";
+                if (ok)
+                    out << "wrote " << name << " (" << fb_w << "x" << fb_h << ", " << frame << " frames, the preview drawn "
+                        << preview_draws << (preview_draws == 1 ? " time)\n" : " times)\n");
                 else err << "furlab: " << e << "\n";
                 exit_code = ok ? kOk : kBadInput;
                 glfwSetWindowShouldClose(window, GLFW_TRUE);

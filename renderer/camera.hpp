@@ -24,6 +24,8 @@ struct Camera {
     // panels leave free.
     glm::vec2 shift{0.0f};
 
+    bool operator==(const Camera&) const = default;
+
     glm::vec3 eye() const;
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;

@@ -154,6 +154,28 @@ std::string format_value(const FieldInfo& field, const FurParams& p) {
     return {};
 }
 
+bool same_values(const FurParams& a, const FurParams& b) {
+    for (const FieldInfo& f : kFields) {
+        switch (f.type) {
+        case FieldType::Int:
+        case FieldType::Enum:
+            if (a.*std::get<int P::*>(f.member) != b.*std::get<int P::*>(f.member)) return false;
+            break;
+        case FieldType::Float:
+            if (a.*std::get<float P::*>(f.member) != b.*std::get<float P::*>(f.member)) return false;
+            break;
+        case FieldType::Bool:
+            if (a.*std::get<bool P::*>(f.member) != b.*std::get<bool P::*>(f.member)) return false;
+            break;
+        case FieldType::Color:
+        case FieldType::Vec3:
+            if (a.*std::get<glm::vec3 P::*>(f.member) != b.*std::get<glm::vec3 P::*>(f.member)) return false;
+            break;
+        }
+    }
+    return a.shader_params == b.shader_params;
+}
+
 std::string_view nearest_key(std::string_view unknown) {
     std::string_view best;
     size_t best_d = SIZE_MAX;

@@ -115,6 +115,11 @@ const FurParams& default_params();
 // "teapot", "0.5,0.5,0.5").
 std::string format_value(const FieldInfo& field, const FurParams& p);
 
+// Whether every field of the table and every shader parameter of `a` and `b` is
+// exactly equal (not as formatted): what decides whether the editor must draw its
+// preview again.
+bool same_values(const FurParams& a, const FurParams& b);
+
 // Nearest known key by edit distance, for "did you mean" messages; empty if nothing
 // is reasonably close.
 std::string_view nearest_key(std::string_view unknown);

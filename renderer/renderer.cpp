@@ -159,6 +159,17 @@ bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagno
     return true;
 }
 
+bool Renderer::animated(const FurParams& params) {
+    std::vector<ShaderDiagnostic> diags;
+    const Programs* progs = programs_for(params, diags);
+    if (!progs) return false;
+    // Fins are drawn for fins, and for the polygon on a model other than the sphere.
+    const bool fins = params.silhouette != static_cast<int>(Silhouette::none);
+    const bool polygon = params.silhouette == static_cast<int>(Silhouette::background_polygon);
+    return progs->shell.uniform("u_time") >= 0 || (fins && progs->fin.uniform("u_time") >= 0) ||
+           (polygon && polygon_.uniform("u_time") >= 0);
+}
+
 Renderer::Model& Renderer::model_for(const FurParams& params) {
     // Meshes are built on first use: a render of the sphere never pays for the teapot.
     if (params.model == static_cast<int>(furlab::Model::teapot)) {

@@ -68,6 +68,11 @@ public:
     void draw_layers(GpuMesh& mesh, const FurParams& params, const glm::mat4& view_proj, const glm::vec3& eye,
                      int first_layer, int layer_count, bool blend);
 
+    // Whether a frame of `params` depends on the time passed to draw(): the programs
+    // it draws with read u_time (the wind, or an artist's own animation in a shader).
+    // A frame that does not can be drawn once and shown until something changes.
+    bool animated(const FurParams& params);
+
     // Things the last draw() could not do as asked (e.g. the background polygon on a
     // model other than the sphere), one line each, for the caller to show.
     const std::vector<std::string>& notes() const { return notes_; }

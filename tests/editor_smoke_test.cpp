@@ -197,6 +197,37 @@ TEST(EditorSmoke, CtrlQWithNothingUnsavedQuits) {
     fs::remove_all(dir);
 }
 
+// A still look (no wind) is drawn once and shown until something changes; one that
+// moves with time is drawn every frame. The still one's screenshot must still show it.
+TEST(EditorSmoke, StillLookIsDrawnOnceAndAWindyOneEveryFrame) {
+    fs::path dir = fs::temp_directory_path() / ("furlab-editor-still-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    auto session = [&](const std::string& wind, const std::string& name) {
+        const fs::path log = dir / (name + ".txt");
+        EXPECT_EQ(run_under_xvfb(dir, std::string(FURLAB_TEST_BINARY) + " --size 640x480 --set gravity=0 --set wind_strength=" +
+                                          wind + " --frames 6 --screenshot " + (dir / (name + ".png")).string(),
+                                 log),
+                  0);
+        std::stringstream text;
+        text << std::ifstream(log).rdbuf();
+        return text.str();
+    };
+    const std::string still = session("0", "still"), windy = session("0.6", "windy");
+    EXPECT_NE(still.find("6 frames, the preview drawn 1 time"), std::string::npos) << still;
+    EXPECT_NE(windy.find("6 frames, the preview drawn 6 times"), std::string::npos) << windy;
+    std::string err;
+    auto img = read_png((dir / "still.png").string(), err);
+    ASSERT_TRUE(img) << err;
+    int fur = 0;
+    for (int y = 0; y < img->height; ++y)
+        for (int x = 0; x < img->width / 2; ++x) {
+            const uint8_t* p = img->at(x, y);
+            if (p[0] > p[2] + 10 && luma(p) > 40) ++fur;
+        }
+    EXPECT_GT(fur, 10000) << "the still look's last frame shows no fur";
+    fs::remove_all(dir);
+}
+
 // Orbiting with the mouse on a renderer whose full frames miss the budget (llvmpipe:
 // about 300 ms at 1280x800) draws the preview smaller until the drag ends, and says
 // so once.

@@ -261,3 +261,26 @@ TEST(ShaderReload, AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform) {
     EXPECT_EQ(p.shader_params.count("u_tint"), 1u);
     EXPECT_EQ(draw(*r, p).rgba, neutral.rgba) << "u_glow defaults to 0, the tint is a constant 1 now";
 }
+
+TEST(ShaderReload, AnimatedWhenTheWindOrAnEditedShaderReadsTheTime) {
+    // The editor draws a still look once and shows it until something changes; what
+    // moves with time must keep being drawn: the wind, and an artist's own use of
+    // u_time in a shader.
+    ShaderCopy copy("animated");
+    Renderer* r = copy.renderer.get();
+    ASSERT_NE(r, nullptr);
+    FurParams still;
+    still.wind_strength = 0.0f;
+    still.gravity = 0.0f;
+    EXPECT_FALSE(r->animated(still));
+    FurParams windy = still;
+    windy.wind_strength = 0.6f;
+    EXPECT_TRUE(r->animated(windy));
+    // The same still look, once shell.frag pulses with the time.
+    replace_in(copy.dir / "shell.frag", "uniform int u_pass;", "uniform int u_pass;\nuniform float u_time;");
+    replace_in(copy.dir / "shell.frag", "    frag_color = vec4(color, alpha);",
+               "    frag_color = vec4(color * (0.75 + 0.25 * sin(u_time)), alpha);");
+    std::vector<ShaderDiagnostic> diags;
+    ASSERT_TRUE(r->reload_shaders(still, diags)) << (diags.empty() ? "" : diags[0].to_string());
+    EXPECT_TRUE(r->animated(still));
+}

@@ -109,8 +109,12 @@ TEST(ScreenRect, BallHoldsEveryPointOfTheBallAndIsTighterThanItsBox) {
                 min_x = std::min(min_x, px);
                 max_x = std::max(max_x, px);
             }
-            if (min_x > 0) EXPECT_LT(min_x - static_cast<float>(ball.x), 3.0f);
-            if (max_x < w) EXPECT_LT(static_cast<float>(ball.x + ball.width) - max_x, 3.0f);
+            if (min_x > 0) {
+                EXPECT_LT(min_x - static_cast<float>(ball.x), 3.0f);
+            }
+            if (max_x < w) {
+                EXPECT_LT(static_cast<float>(ball.x + ball.width) - max_x, 3.0f);
+            }
         }
 }
 
