@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <string>
 
@@ -93,4 +94,21 @@ TEST(FieldTable, NearestKeySuggestsCloseKeys) {
     EXPECT_EQ(nearest_key("root_colour"), "root_color");
     EXPECT_EQ(nearest_key("tilt"), "normal_tilt");
     EXPECT_EQ(nearest_key("zzzzzzzzzzzz"), "");
+}
+
+TEST(FieldTable, SameValuesIsExactWhereTheTextIsNot) {
+    FurParams a, b;
+    EXPECT_TRUE(same_values(a, b));
+    b.length = std::nextafter(a.length, 1.0f);  // prints the same with %g
+    EXPECT_EQ(format_value(*find_field("length"), a), format_value(*find_field("length"), b));
+    EXPECT_FALSE(same_values(a, b)) << "a drag by one float step must redraw the preview";
+    b = a;
+    b.tip_color.z += 0.01f;
+    EXPECT_FALSE(same_values(a, b));
+    b = a;
+    b.silhouette = static_cast<int>(Silhouette::none);
+    EXPECT_FALSE(same_values(a, b));
+    b = a;
+    b.shader_params["u_tint"] = ShaderParamValue{{0.5f, 0.5f, 0.5f}, false};
+    EXPECT_FALSE(same_values(a, b));
 }
