@@ -357,6 +357,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         bool valid = false;
     } drawn;
     int preview_draws = 0;
+    bool drew_full_preview = false;  // by the last frame, at the window's size
     bool told_preview_scale = false;
     std::string message;
     double message_until = 0;
@@ -514,7 +515,10 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         const bool interacting =
             (ImGui::IsAnyItemActive() && (ImGui::IsAnyMouseDown() || keys_this_frame)) ||
             (!io.WantCaptureMouse && (ImGui::IsAnyMouseDown() || io.MouseWheel != 0.0f));
-        const float scale = preview_scale.update(interacting, glfwGetTime(), stats.last_ms());
+        // Only a frame that drew the preview at full size tells what one costs (a still
+        // look's frames draw none).
+        const float scale =
+            preview_scale.update(interacting, glfwGetTime(), drew_full_preview ? stats.last_ms() : 0.0f);
         std::string preview_note;
         if (scale < 1.0f) {
             char buf[160];
@@ -693,6 +697,9 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
             renderer->draw(params, view.camera, now - t_start, preview, view.model);
             drawn = {params, view.camera, view.model, true};
             ++preview_draws;
+            drew_full_preview = scale >= 1.0f;
+        } else {
+            drew_full_preview = false;
         }
         glBindFramebuffer(GL_READ_FRAMEBUFFER, preview.framebuffer());
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);

@@ -17,8 +17,8 @@ public:
     bool enabled = true;
 
     // Called once a frame, before drawing: whether the artist is interacting now,
-    // the time, and the duration of the previous frame (with the scale it was drawn
-    // at). Returns the scale (of each side, 1: full size) to draw this frame at, in
+    // the time, and the duration of the previous frame if it drew the preview (0 if
+    // it drew none: a still look is shown without drawing). Returns the scale (of each side, 1: full size) to draw this frame at, in
     // steps of 0.05 so the preview target is not reallocated every frame.
     float update(bool interacting, double now, float previous_frame_ms);
 

@@ -40,3 +40,12 @@ TEST(PreviewScale, VerySlowRendererStopsAtTheSmallestScaleAndCanBeTurnedOff) {
     p.enabled = false;
     EXPECT_EQ(p.update(true, 1.1, 5000.0f), 1.0f);
 }
+
+TEST(PreviewScale, FramesThatDrewNoPreviewTeachNothing) {
+    PreviewScale p;
+    p.update(false, 0.0, 300.0f);
+    // A still look: frames that only draw the panel are fast and say 0.
+    for (int i = 1; i <= 20; ++i) p.update(false, i * 0.016, 0.0f);
+    EXPECT_NEAR(p.full_frame_ms(), 300.0f, 1e-3f);
+    EXPECT_LT(p.update(true, 1.0, 0.0f), 1.0f) << "the first drag of a still look is reduced at once";
+}
