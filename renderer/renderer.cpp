@@ -46,13 +46,8 @@ struct Renderer::Model {
         attr(3, 2, offsetof(FinVertex, vertex) + offsetof(Vertex, uv));
         attr(4, 1, offsetof(FinVertex, height));
         glBindVertexArray(0);
-        lo = hi = mesh.vertices.empty() ? glm::vec3(0.0f) : mesh.vertices.front().position;
-        for (const Vertex& v : mesh.vertices) {
-            lo = glm::min(lo, v.position);
-            hi = glm::max(hi, v.position);
-        }
-        center = 0.5f * (lo + hi);
-        for (const Vertex& v : mesh.vertices) radius = std::max(radius, glm::length(v.position - center));
+        box = mesh.bounds();
+        for (const Vertex& v : mesh.vertices) radius = std::max(radius, glm::length(v.position - box.center()));
     }
     GpuMesh gpu;
     SilhouetteEdges edges;
@@ -60,8 +55,8 @@ struct Renderer::Model {
     gl::Buffer vbo;
     std::vector<FinVertex> fins;
     // The mesh's box and a ball round it, for the post passes' scissor.
-    glm::vec3 lo{0.0f}, hi{0.0f}, center{0.0f};
-    float radius = 0.0f;
+    Bounds box;
+    float radius = 0.0f;  // of the ball round the box's centre
 };
 
 Renderer::~Renderer() = default;
@@ -420,7 +415,8 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     const float aspect = static_cast<float>(target.width()) / static_cast<float>(target.height());
-    const glm::mat4 view_proj = camera.projection(aspect) * camera.view();
+    const glm::mat4 view = camera.view(), projection = camera.projection(aspect);
+    const glm::mat4 view_proj = projection * view;
     const glm::vec3 eye = camera.eye();
     const glm::vec3 eye_model = glm::vec3(glm::inverse(model_matrix) * glm::vec4(eye, 1.0f));
 
@@ -485,9 +481,9 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
     if (post) {
         const int w = target.width(), h = target.height();
         const glm::vec3 reach(params.length);
-        const PixelRect box = projected_box(model.lo - reach, model.hi + reach, view_proj * model_matrix, w, h);
-        const glm::vec3 center_view = glm::vec3(camera.view() * model_matrix * glm::vec4(model.center, 1.0f));
-        const PixelRect ball = projected_ball(center_view, model.radius + params.length, camera.projection(aspect), w, h);
+        const PixelRect box = projected_box(model.box.min - reach, model.box.max + reach, view_proj * model_matrix, w, h);
+        const glm::vec3 center_view = glm::vec3(view * model_matrix * glm::vec4(model.box.center(), 1.0f));
+        const PixelRect ball = projected_ball(center_view, model.radius + params.length, projection, w, h);
         post_process(params, scene, target, intersect(box, ball));
     }
 }

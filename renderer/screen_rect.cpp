@@ -8,6 +8,35 @@
 
 namespace furlab {
 
+namespace {
+
+// The pixels whose area the span [min, max] (in pixels) touches, plus one of
+// rasterisation and filter slack on each side, clipped to the target.
+PixelRect covering(float min_x, float min_y, float max_x, float max_y, int width, int height) {
+    const int x0 = std::max(static_cast<int>(std::floor(min_x)) - 1, 0);
+    const int y0 = std::max(static_cast<int>(std::floor(min_y)) - 1, 0);
+    const int x1 = std::min(static_cast<int>(std::ceil(max_x)) + 1, width);
+    const int y1 = std::min(static_cast<int>(std::ceil(max_y)) + 1, height);
+    if (x1 <= x0 || y1 <= y0) return {};
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// The interval of tan(angle off the view axis) a circle of `radius` at lateral offset
+// `lateral` and depth `depth` covers, seen from the origin; false if the lines that
+// touch it leave the half-space in front of the eye.
+bool tangent_span(float lateral, float depth, float radius, float& lo, float& hi) {
+    const float dist = std::sqrt(lateral * lateral + depth * depth);
+    if (depth <= 0.0f || dist <= radius) return false;
+    const float center = std::atan2(lateral, depth), half = std::asin(radius / dist);
+    constexpr float kLimit = 1.5607963f;  // pi/2 - 0.01: tan is unbounded beyond
+    if (center - half <= -kLimit || center + half >= kLimit) return false;
+    lo = std::tan(center - half);
+    hi = std::tan(center + half);
+    return true;
+}
+
+}  // namespace
+
 PixelRect PixelRect::grown(int dx, int dy, int w, int h) const {
     if (empty()) return *this;
     int x0 = std::max(0, x - dx), y0 = std::max(0, y - dy);
@@ -31,35 +60,8 @@ PixelRect projected_box(const glm::vec3& lo, const glm::vec3& hi, const glm::mat
         min_y = std::min(min_y, py);
         max_y = std::max(max_y, py);
     }
-    // Pixels whose area the projected box touches, plus a pixel for rasterisation
-    // and filter rounding.
-    int x0 = static_cast<int>(std::floor(min_x)) - 1, y0 = static_cast<int>(std::floor(min_y)) - 1;
-    int x1 = static_cast<int>(std::ceil(max_x)) + 1, y1 = static_cast<int>(std::ceil(max_y)) + 1;
-    x0 = std::max(x0, 0);
-    y0 = std::max(y0, 0);
-    x1 = std::min(x1, width);
-    y1 = std::min(y1, height);
-    if (x1 <= x0 || y1 <= y0) return {};
-    return {x0, y0, x1 - x0, y1 - y0};
+    return covering(min_x, min_y, max_x, max_y, width, height);
 }
-
-namespace {
-
-// The interval of tan(angle off the view axis) a circle of `radius` at lateral offset
-// `lateral` and depth `depth` covers, seen from the origin; false if the lines that
-// touch it leave the half-space in front of the eye.
-bool tangent_span(float lateral, float depth, float radius, float& lo, float& hi) {
-    const float dist = std::sqrt(lateral * lateral + depth * depth);
-    if (depth <= 0.0f || dist <= radius) return false;
-    const float center = std::atan2(lateral, depth), half = std::asin(radius / dist);
-    constexpr float kLimit = 1.5607963f;  // pi/2 - 0.01: tan is unbounded beyond
-    if (center - half <= -kLimit || center + half >= kLimit) return false;
-    lo = std::tan(center - half);
-    hi = std::tan(center + half);
-    return true;
-}
-
-}  // namespace
 
 PixelRect projected_ball(const glm::vec3& center_view, float radius, const glm::mat4& projection, int width,
                          int height) {
@@ -78,10 +80,7 @@ PixelRect projected_ball(const glm::vec3& center_view, float radius, const glm::
     auto to_px = [](float ndc, int size) { return (ndc * 0.5f + 0.5f) * static_cast<float>(size); };
     const float px0 = to_px(p[0][0] * x_lo - p[2][0], width), px1 = to_px(p[0][0] * x_hi - p[2][0], width);
     const float py0 = to_px(p[1][1] * y_lo - p[2][1], height), py1 = to_px(p[1][1] * y_hi - p[2][1], height);
-    int x0 = std::max(static_cast<int>(std::floor(px0)) - 1, 0), x1 = std::min(static_cast<int>(std::ceil(px1)) + 1, width);
-    int y0 = std::max(static_cast<int>(std::floor(py0)) - 1, 0), y1 = std::min(static_cast<int>(std::ceil(py1)) + 1, height);
-    if (x1 <= x0 || y1 <= y0) return {};
-    return {x0, y0, x1 - x0, y1 - y0};
+    return covering(px0, py0, px1, py1, width, height);
 }
 
 PixelRect intersect(const PixelRect& a, const PixelRect& b) {
