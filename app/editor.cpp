@@ -438,9 +438,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fb_w) - 420.0f, 10.0f), ImGuiCond_FirstUseEver);
         ImGui::SetNextWindowSize(ImVec2(410.0f, static_cast<float>(fb_h) - 20.0f), ImGuiCond_FirstUseEver);
         ImGui::Begin("furlab");
-        const PanelRect panel_rect{ImGui::GetWindowPos().x, ImGui::GetWindowPos().y,
-                                   ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
-                                   ImGui::GetWindowPos().y + ImGui::GetWindowSize().y};
+        const WidgetRect panel_rect = WidgetRect::of_current_window();
         ImGui::TextDisabled("undo %zu / %zu   (Ctrl+Z, Ctrl+Shift+Z)", history.position(), history.size());
         presets.unsaved = !same_params(params, saved_params);
         PresetAction action;
@@ -663,10 +661,9 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         // The model sits in the middle of the part of the window the side panels leave
         // free, and moves there smoothly when a panel opens, closes or is resized; F
         // (and a new model) frame it for that part.
-        std::vector<PanelRect> side_panels{panel_rect};
-        if (show_shader_editor)
-            side_panels.push_back({shader_editor.window.min.x, shader_editor.window.min.y,
-                                   shader_editor.window.max.x, shader_editor.window.max.y});
+        auto as_panel = [](const WidgetRect& r) { return PanelRect{r.min.x, r.min.y, r.max.x, r.max.y}; };
+        std::vector<PanelRect> side_panels{as_panel(panel_rect)};
+        if (show_shader_editor) side_panels.push_back(as_panel(shader_editor.window));
         const FreeSpan free = free_span(static_cast<float>(fb_w), static_cast<float>(fb_h), side_panels);
         const float shift_goal = center_shift(free, static_cast<float>(fb_w));
         if (reframe) {

@@ -22,7 +22,6 @@ public:
     // steps of 0.05 so the preview target is not reallocated every frame.
     float update(bool interacting, double now, float previous_frame_ms);
 
-    float scale() const { return scale_; }
     // The frame time measured at full size (a running mean), 0 until one was seen.
     float full_frame_ms() const { return full_ms_; }
 

@@ -6,6 +6,13 @@
 #include <cstdio>
 
 namespace furlab {
+
+WidgetRect WidgetRect::of_last_item() { return {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
+
+WidgetRect WidgetRect::of_current_window() {
+    const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    return {pos, ImVec2(pos.x + size.x, pos.y + size.y)};
+}
 namespace {
 
 using P = FurParams;
@@ -97,7 +104,7 @@ bool draw_param_widgets(P& p, PanelState& s) {
             std::string header(group);
             ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
             open = ImGui::CollapsingHeader(header.c_str());
-            s.group_rects[header] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+            s.group_rects[header] = WidgetRect::of_last_item();
             if (ImGui::BeginPopupContextItem(("group-menu-" + header).c_str())) {
                 if (ImGui::MenuItem(("Reset group \"" + header + "\"").c_str())) {
                     reset_group(p, group);
@@ -110,7 +117,7 @@ bool draw_param_widgets(P& p, PanelState& s) {
         changed |= field_widget(p, f);
         const std::string key(f.key);
         s.drawn.push_back(key);
-        s.rects[key] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+        s.rects[key] = WidgetRect::of_last_item();
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s", tooltip_text(f).c_str());
         if (ImGui::BeginPopupContextItem(("field-menu-" + key).c_str())) {
@@ -149,7 +156,7 @@ bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, 
         }
         }
         s.drawn.push_back(d.name);
-        s.rects[d.name] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+        s.rects[d.name] = WidgetRect::of_last_item();
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("uniform %s, declared in %s:%d\nright-click: reset to default", d.name.c_str(),
                               d.file.c_str(), d.line);

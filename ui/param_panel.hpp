@@ -20,6 +20,8 @@ namespace furlab {
 struct WidgetRect {
     ImVec2 min, max;
     ImVec2 center() const { return ImVec2((min.x + max.x) * 0.5f, (min.y + max.y) * 0.5f); }
+    static WidgetRect of_last_item();      // the widget just drawn
+    static WidgetRect of_current_window();  // between Begin and End
 };
 
 struct PanelState {

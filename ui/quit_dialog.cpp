@@ -9,7 +9,7 @@ namespace {
 constexpr const char* kPopup = "Quit furlab?";
 
 void record(QuitDialogState& s, const std::string& name) {
-    s.rects[name] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+    s.rects[name] = WidgetRect::of_last_item();
 }
 }  // namespace
 

@@ -54,7 +54,7 @@ std::string file_name_of(const std::string& path) {
 }
 
 void record(ShaderEditorState& s, const std::string& name) {
-    s.rects[name] = WidgetRect{ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+    s.rects[name] = WidgetRect::of_last_item();
 }
 
 // The code area of document `d`: a gutter with the line numbers (its own child, so it
@@ -173,9 +173,7 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
         return action;
     }
     s.focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
-    s.window = WidgetRect{ImGui::GetWindowPos(),
-                          ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
-                                 ImGui::GetWindowPos().y + ImGui::GetWindowSize().y)};
+    s.window = WidgetRect::of_current_window();
     auto choose = [&](int index) {
         s.current = index;
         s.confirm_revert = false;
