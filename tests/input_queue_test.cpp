@@ -28,12 +28,19 @@ std::string frame(InputQueue& q) {
     return out;
 }
 
+// A key pressed and released, with the character it types (0: none), as GLFW
+// reports a quick tap.
+void tap(InputQueue& q, int key, unsigned character = 0) {
+    q.key(key, 0, InputQueue::press, 0);
+    if (character) q.character(character);
+    q.key(key, 0, InputQueue::release, 0);
+}
+
 }  // namespace
 
 TEST(InputQueue, ATapWithinOneFrameIsSeenDownByAFrame) {
     InputQueue q;
-    q.key(kBackspace, 0, InputQueue::press, 0);
-    q.key(kBackspace, 0, InputQueue::release, 0);
+    tap(q, kBackspace);
     EXPECT_EQ(frame(q), "+BS ");  // this frame sees it down
     EXPECT_EQ(frame(q), "-BS ");  // and the next one up
     EXPECT_EQ(frame(q), "");
@@ -41,10 +48,7 @@ TEST(InputQueue, ATapWithinOneFrameIsSeenDownByAFrame) {
 
 TEST(InputQueue, TwoTapsOfOneKeyTakeTwoFrames) {
     InputQueue q;
-    for (int i = 0; i < 2; ++i) {
-        q.key(kBackspace, 0, InputQueue::press, 0);
-        q.key(kBackspace, 0, InputQueue::release, 0);
-    }
+    for (int i = 0; i < 2; ++i) tap(q, kBackspace);
     EXPECT_EQ(frame(q), "+BS ");
     EXPECT_EQ(frame(q), "-BS +BS ");
     EXPECT_EQ(frame(q), "-BS ");
@@ -54,16 +58,9 @@ TEST(InputQueue, TypingFlowsAndKeepsItsOrderWithEditingKeys) {
     InputQueue q;
     // "ab", Backspace, "c": a text field handles characters before keys within a
     // frame, so the Backspace waits for the frame after "ab", and "c" for the next.
-    for (char c : {'a', 'b'}) {
-        q.key(c - 'a' + kA, 0, InputQueue::press, 0);
-        q.character(static_cast<unsigned>(c));
-        q.key(c - 'a' + kA, 0, InputQueue::release, 0);
-    }
-    q.key(kBackspace, 0, InputQueue::press, 0);
-    q.key(kBackspace, 0, InputQueue::release, 0);
-    q.key('C', 0, InputQueue::press, 0);
-    q.character('c');
-    q.key('C', 0, InputQueue::release, 0);
+    for (char c : {'a', 'b'}) tap(q, c - 'a' + kA, static_cast<unsigned>(c));
+    tap(q, kBackspace);
+    tap(q, 'C', 'c');
     EXPECT_EQ(frame(q), "+A 'a' -A +B 'b' -B ");
     EXPECT_EQ(frame(q), "+BS ");
     EXPECT_EQ(frame(q), "-BS +C 'c' -C ");
