@@ -33,6 +33,21 @@ int run_under_xvfb(const fs::path& config, const std::string& command, const fs:
                " xvfb-run -a -s '-screen 0 1280x800x24' " + command + " > " + log.string() + " 2>&1");
 }
 
+// An empty folder of this test run's own under the temporary directory.
+fs::path fresh_dir(const std::string& name) {
+    fs::path dir = fs::temp_directory_path() / ("furlab-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+// A whole file as text ("" if it cannot be read).
+std::string read_all(const fs::path& file) {
+    std::stringstream s;
+    s << std::ifstream(file).rdbuf();
+    return s.str();
+}
+
 float luma(const uint8_t* p) { return 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]; }
 
 // A bash script for run_under_xvfb: starts the editor with `args`, waits for its
@@ -52,8 +67,7 @@ wait $P
 }  // namespace
 
 TEST(EditorSmoke, ScreenshotShowsPanelAndFur) {
-    fs::path dir = fs::temp_directory_path() / ("furlab-editor-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const fs::path dir = fresh_dir("editor");
     fs::path shot = dir / "editor.png";
     ASSERT_EQ(run_under_xvfb(dir, std::string(FURLAB_TEST_BINARY) + " --screenshot " + shot.string() + " --frames 4",
                              dir / "log.txt"),
@@ -112,8 +126,7 @@ TEST(EditorSmoke, NoDisplayIsOneClearLine) {
     std::string log = (fs::temp_directory_path() / ("furlab-nodisplay-" + std::to_string(::getpid()))).string();
     int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(FURLAB_TEST_BINARY) + " 2> " + log);
     EXPECT_EQ(rc, 1);
-    std::ifstream in(log);
-    std::string all((std::istreambuf_iterator<char>(in)), {});
+    const std::string all = read_all(log);
     EXPECT_NE(all.find("no display"), std::string::npos) << all;
     EXPECT_NE(all.find("furlab render"), std::string::npos) << all;
     fs::remove(log);
@@ -123,9 +136,7 @@ TEST(EditorSmoke, NoDisplayIsOneClearLine) {
 // real key presses (xdotool): type a broken line at the end of lighting.glsl, Ctrl+S,
 // see the error on that line; fix it, Ctrl+S, see the shaders reload, once.
 TEST(EditorSmoke, InAppShaderEditorSavesThroughTheReloadOnce) {
-    fs::path dir = fs::temp_directory_path() / ("furlab-editor-edit-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = fresh_dir("editor-edit");
     fs::copy(FURLAB_TEST_SHADER_DIR, dir / "shaders");
     const fs::path file = dir / "shaders" / "lighting.glsl";
     int lines = 0;
@@ -167,17 +178,14 @@ wait $P
 exit 0
 )";
     int rc = run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt");
-    std::stringstream all;
-    all << std::ifstream(log).rdbuf();
-    const std::string text = all.str();
+    const std::string text = read_all(log);
     ASSERT_EQ(rc, 0) << std::ifstream(dir / "out.txt").rdbuf() << "\n" << text;
     // The broken line is reported where it was typed: one past the file's last line.
     EXPECT_NE(text.find(file.string() + ":" + std::to_string(lines + 1) + ": error"), std::string::npos) << text;
     // The fix is on disk, and its save reloaded the shaders exactly once.
-    std::stringstream saved;
-    saved << std::ifstream(file).rdbuf();
-    EXPECT_NE(saved.str().find("float furlab_typed = 1.0;"), std::string::npos) << saved.str();
-    EXPECT_EQ(saved.str().find("// not saved"), std::string::npos) << "an edit was saved without Ctrl+S";
+    const std::string saved = read_all(file);
+    EXPECT_NE(saved.find("float furlab_typed = 1.0;"), std::string::npos) << saved;
+    EXPECT_EQ(saved.find("// not saved"), std::string::npos) << "an edit was saved without Ctrl+S";
     size_t reloads = 0;
     for (size_t at = text.find("shaders reloaded"); at != std::string::npos; at = text.find("shaders reloaded", at + 1))
         ++reloads;
@@ -189,9 +197,7 @@ exit 0
 }
 
 TEST(EditorSmoke, CtrlQWithNothingUnsavedQuits) {
-    fs::path dir = fs::temp_directory_path() / ("furlab-editor-quit-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = fresh_dir("editor-quit");
     std::ofstream(dir / "session.sh") << session_script("--size 640x480", "sleep 3\nxdotool mousemove 300 300\n");
     EXPECT_EQ(run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt"), 0) << std::ifstream(dir / "out.txt").rdbuf();
     fs::remove_all(dir);
@@ -200,17 +206,14 @@ TEST(EditorSmoke, CtrlQWithNothingUnsavedQuits) {
 // A still look (no wind) is drawn once and shown until something changes; one that
 // moves with time is drawn every frame. The still one's screenshot must still show it.
 TEST(EditorSmoke, StillLookIsDrawnOnceAndAWindyOneEveryFrame) {
-    fs::path dir = fs::temp_directory_path() / ("furlab-editor-still-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const fs::path dir = fresh_dir("editor-still");
     auto session = [&](const std::string& wind, const std::string& name) {
         const fs::path log = dir / (name + ".txt");
         EXPECT_EQ(run_under_xvfb(dir, std::string(FURLAB_TEST_BINARY) + " --size 640x480 --set gravity=0 --set wind_strength=" +
                                           wind + " --frames 6 --screenshot " + (dir / (name + ".png")).string(),
                                  log),
                   0);
-        std::stringstream text;
-        text << std::ifstream(log).rdbuf();
-        return text.str();
+        return read_all(log);
     };
     const std::string still = session("0", "still"), windy = session("0.6", "windy");
     EXPECT_NE(still.find("6 frames, the preview drawn 1 time"), std::string::npos) << still;
@@ -232,9 +235,7 @@ TEST(EditorSmoke, StillLookIsDrawnOnceAndAWindyOneEveryFrame) {
 // about 300 ms at 1280x800) draws the preview smaller until the drag ends, and says
 // so once.
 TEST(EditorSmoke, DraggingOnASlowRendererDrawsASmallerPreview) {
-    fs::path dir = fs::temp_directory_path() / ("furlab-editor-scale-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = fresh_dir("editor-scale");
     std::ofstream(dir / "session.sh") << session_script("--size 1280x800", R"(sleep 4
 xdotool mousemove 400 400 mousedown 1
 for i in $(seq 1 30); do xdotool mousemove_relative 4 0; sleep 0.1; done
@@ -243,9 +244,7 @@ sleep 2
 )");
     EXPECT_EQ(run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt"), 0)
         << std::ifstream(dir / "out.txt").rdbuf();
-    std::stringstream log;
-    log << std::ifstream(dir / "out.txt").rdbuf();
-    const std::string text = log.str();
+    const std::string text = read_all(dir / "out.txt");
     EXPECT_NE(text.find("the preview is drawn at"), std::string::npos) << text;
     EXPECT_EQ(text.find("the preview is drawn at"), text.rfind("the preview is drawn at")) << "said more than once";
     fs::remove_all(dir);
@@ -255,9 +254,7 @@ sleep 2
 // last good copy of it (kept by the previous run), with the error in view; with no
 // copy (a fresh config folder) it says the shaders do not build and exits 1.
 TEST(EditorSmoke, BrokenShadersAtStartDrawWithTheLastGoodCopy) {
-    fs::path dir = fs::temp_directory_path() / ("furlab-editor-snapshot-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    const fs::path dir = fresh_dir("editor-snapshot");
     fs::copy(FURLAB_TEST_SHADER_DIR, dir / "shaders");
     auto editor = [&](const std::string& config, const std::string& shot) {
         return run_under_xvfb(dir / config,
@@ -265,17 +262,10 @@ TEST(EditorSmoke, BrokenShadersAtStartDrawWithTheLastGoodCopy) {
                                   " --screenshot " + (dir / shot).string() + " --frames 2",
                               dir / "log.txt");
     };
-    auto log = [&] {
-        std::stringstream s;
-        s << std::ifstream(dir / "log.txt").rdbuf();
-        return s.str();
-    };
+    auto log = [&] { return read_all(dir / "log.txt"); };
     ASSERT_EQ(editor("config", "good.png"), 0) << log();  // keeps the copy
     {
-        std::ifstream in(dir / "shaders" / "shell.frag");
-        std::stringstream s;
-        s << in.rdbuf();
-        std::string text = s.str();
+        std::string text = read_all(dir / "shaders" / "shell.frag");
         const std::string line = "    frag_color = vec4(color, alpha);";
         ASSERT_NE(text.find(line), std::string::npos);
         text.replace(text.find(line), line.size(), "    frag_color = vec4(color, alpha) oops;");
