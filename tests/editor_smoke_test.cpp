@@ -3,6 +3,7 @@
 // both the panel and fur. Also: with no display the editor says so and exits 1; and
 // the in-app shader editor, driven with real key presses, saves and reloads once.
 #include "renderer/image_io.hpp"
+#include "tests/test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,8 @@
 #include <sys/wait.h>
 
 using namespace furlab;
+using test::fresh_dir;
+using test::read_all;
 namespace fs = std::filesystem;
 
 namespace {
@@ -31,21 +34,6 @@ int run(const std::string& cmd) {
 int run_under_xvfb(const fs::path& config, const std::string& command, const fs::path& log) {
     return run("ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + config.string() +
                " xvfb-run -a -s '-screen 0 1280x800x24' " + command + " > " + log.string() + " 2>&1");
-}
-
-// An empty folder of this test run's own under the temporary directory.
-fs::path fresh_dir(const std::string& name) {
-    fs::path dir = fs::temp_directory_path() / ("furlab-" + name + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    return dir;
-}
-
-// A whole file as text ("" if it cannot be read).
-std::string read_all(const fs::path& file) {
-    std::stringstream s;
-    s << std::ifstream(file).rdbuf();
-    return s.str();
 }
 
 float luma(const uint8_t* p) { return 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]; }

@@ -4,6 +4,7 @@
 // editor is; a clean document follows the disk, one with edits asks; a failed save
 // leaves the file as it was; diagnostics land on the document they name.
 #include "app/shader_documents.hpp"
+#include "tests/test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,22 +25,14 @@ double now() {
 class Documents : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("furlab-docs-" + std::to_string(::getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
+        dir = test::fresh_dir(std::string("docs-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         write("shell.frag", "void main() {}\n");
         write("lighting.glsl", "vec3 light() { return vec3(1); }\n");
         write("README.txt", "not a shader\n");
     }
     void TearDown() override { fs::remove_all(dir); }
     void write(const std::string& name, const std::string& text) { std::ofstream(dir / name, std::ios::trunc) << text; }
-    std::string read(const std::string& name) {
-        std::ifstream in(dir / name);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        return ss.str();
-    }
+    std::string read(const std::string& name) { return test::read_all(dir / name); }
     std::vector<fs::path> watch_for(ShaderWatch& w, double seconds) {
         std::vector<fs::path> got;
         const double end = now() + seconds;

@@ -2,6 +2,7 @@
 // only the shader files are copied, a new copy replaces the old one whole, each
 // folder has its own copy, and a missing copy is reported as none.
 #include "app/shader_snapshot.hpp"
+#include "tests/test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,14 +13,7 @@
 using namespace furlab;
 namespace fs = std::filesystem;
 
-namespace {
-std::string read(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-}  // namespace
+using test::read_all;
 
 TEST(ShaderSnapshot, CopiesTheShaderFilesAndReplacesTheOldCopyWhole) {
     const fs::path root = fs::temp_directory_path() / ("furlab-snapshot-" + std::to_string(::getpid()));
@@ -39,7 +33,7 @@ TEST(ShaderSnapshot, CopiesTheShaderFilesAndReplacesTheOldCopyWhole) {
     std::string error;
     ASSERT_TRUE(save_shader_snapshot(a, snap, error)) << error;
     ASSERT_TRUE(find_shader_snapshot(snap));
-    EXPECT_EQ(read(snap / "shell.vert"), "// vert 1\n");
+    EXPECT_EQ(read_all(snap / "shell.vert"), "// vert 1\n");
     EXPECT_TRUE(fs::exists(snap / "extra.glsl"));
     EXPECT_FALSE(fs::exists(snap / "notes.txt")) << "only shader files";
 
@@ -47,7 +41,7 @@ TEST(ShaderSnapshot, CopiesTheShaderFilesAndReplacesTheOldCopyWhole) {
     fs::remove(a / "extra.glsl");
     std::ofstream(a / "shell.vert", std::ios::trunc) << "// vert 2\n";
     ASSERT_TRUE(save_shader_snapshot(a, snap, error)) << error;
-    EXPECT_EQ(read(snap / "shell.vert"), "// vert 2\n");
+    EXPECT_EQ(read_all(snap / "shell.vert"), "// vert 2\n");
     EXPECT_FALSE(fs::exists(snap / "extra.glsl"));
     int entries = 0;
     for ([[maybe_unused]] const auto& e : fs::directory_iterator(snap.parent_path())) ++entries;

@@ -3,6 +3,7 @@
 // being written, or truncated and not yet refilled, is never handed over; the in-app
 // editor's own save (mark_seen) is not reported; polling works without inotify.
 #include "app/shader_watch.hpp"
+#include "tests/test_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,22 +27,14 @@ double now() {
 class Watched : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir = fs::temp_directory_path() / ("furlab-watch-" + std::to_string(::getpid()) + "-" +
-                                           ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
+        dir = test::fresh_dir(std::string("watch-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         write(dir / "shell.frag", "void main() {}\n");
         write(dir / "notes.txt", "not a shader\n");
     }
     void TearDown() override { fs::remove_all(dir); }
 
     static void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::trunc) << text; }
-    static std::string read(const fs::path& p) {
-        std::ifstream in(p);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        return ss.str();
-    }
+    static std::string read(const fs::path& p) { return test::read_all(p); }
     // Polls for `seconds`, collecting every report (with the content at report time).
     static std::vector<std::pair<fs::path, std::string>> run(ShaderWatch& w, double seconds) {
         std::vector<std::pair<fs::path, std::string>> got;
