@@ -1,5 +1,5 @@
 # furlab: real-time shell fur, tuned live. Top-level build: one static library per
-# module (renderer, later ui and presets), the furlab executable, and the tests.
+# module (io, params, renderer, live, ui, presets, app), the furlab executable, and the tests.
 cmake_minimum_required(VERSION 3.25)
 project(furlab VERSION 0.1.0 LANGUAGES CXX)
 
@@ -29,7 +29,10 @@ find_package(glm REQUIRED)
 set(FURLAB_SOURCE_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(FURLAB_INSTALL_SHADER_DIR "${CMAKE_INSTALL_FULL_DATADIR}/furlab/shaders")
 
+add_subdirectory(io)
+add_subdirectory(params)
 add_subdirectory(renderer)
+add_subdirectory(live)
 add_subdirectory(ui)
 add_subdirectory(presets)
 add_subdirectory(app)

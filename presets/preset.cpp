@@ -1,8 +1,8 @@
 // preset.cpp: preset parsing, validation, migration and saving (see header).
 #include "presets/preset.hpp"
 
-#include "renderer/atomic_file.hpp"
-#include "renderer/param_parse.hpp"
+#include "io/atomic_file.hpp"
+#include "params/param_parse.hpp"
 
 #include <nlohmann/json.hpp>
 

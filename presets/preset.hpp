@@ -6,7 +6,7 @@
 // load changes nothing. No GL, no ImGui.
 #pragma once
 
-#include "renderer/fur_params.hpp"
+#include "params/fur_params.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,14 +1,5 @@
-# renderer: GL only. No GLFW, no ImGui, no JSON (see renderer/README.md).
-# The field table and its text parsing: no GL, shared by ui/ and the renderer.
-add_library(furlab_params STATIC
-  fur_params.cpp
-  param_parse.cpp
-  atomic_file.cpp
-  shader_params.cpp
-)
-target_include_directories(furlab_params PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(furlab_params PUBLIC glm::glm)
-
+# renderer: GL only. No GLFW, no ImGui, no JSON: meshes, the shader program table,
+# passes, headless EGL and PNG out.
 add_library(furlab_renderer STATIC
   mesh.cpp
   noise.cpp
@@ -18,6 +9,7 @@ add_library(furlab_renderer STATIC
   camera.cpp
   egl_context.cpp
   shader_source.cpp
+  shader_diagnostic.cpp
   shader_program.cpp
   shader_files.cpp
   render_target.cpp
@@ -31,7 +23,7 @@ add_library(furlab_renderer STATIC
   renderer.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(furlab_renderer PUBLIC furlab_params PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB)
+target_link_libraries(furlab_renderer PUBLIC furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB)
 target_compile_definitions(furlab_renderer PRIVATE
   FURLAB_SOURCE_SHADER_DIR="${FURLAB_SOURCE_SHADER_DIR}"
   FURLAB_INSTALL_SHADER_DIR="${FURLAB_INSTALL_SHADER_DIR}")

@@ -10,7 +10,7 @@
 // lighting the way Toksvig filters normal maps). Pure CPU.
 #pragma once
 
-#include "renderer/fur_params.hpp"
+#include "params/fur_params.hpp"
 
 #include <vector>
 

@@ -11,7 +11,7 @@
 #include <stb_image_write.h>
 #pragma GCC diagnostic pop
 
-#include "renderer/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 #include <vector>
 

@@ -2,7 +2,7 @@
 // u_<key>, by a loop over the table: no per-parameter code anywhere.
 #pragma once
 
-#include "renderer/fur_params.hpp"
+#include "params/fur_params.hpp"
 #include "renderer/shader_program.hpp"
 
 namespace furlab {

@@ -12,7 +12,7 @@
 
 #include "renderer/camera.hpp"
 #include "renderer/coverage.hpp"
-#include "renderer/fur_params.hpp"
+#include "params/fur_params.hpp"
 #include "renderer/gpu_mesh.hpp"
 #include "renderer/render_target.hpp"
 #include "renderer/screen_rect.hpp"

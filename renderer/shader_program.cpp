@@ -44,24 +44,6 @@ gl::Shader compile(GLenum stage, const ShaderSource& src, std::vector<ShaderDiag
 
 }  // namespace
 
-std::string ShaderDiagnostic::to_string() const {
-    std::string s = file;
-    if (line > 0) s += ":" + std::to_string(line);
-    return s + ": " + severity + ": " + message;
-}
-
-std::vector<ShaderDiagnostic> unique_diagnostics(const std::vector<ShaderDiagnostic>& diags) {
-    std::vector<ShaderDiagnostic> out;
-    std::vector<std::string> seen;
-    for (const ShaderDiagnostic& d : diags) {
-        std::string line = d.to_string();
-        if (std::find(seen.begin(), seen.end(), line) != seen.end()) continue;
-        seen.push_back(std::move(line));
-        out.push_back(d);
-    }
-    return out;
-}
-
 std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const ShaderSource& source) {
     const std::string unknown = "?";
     const std::string& file = source.files.empty() ? unknown : source.files.front();

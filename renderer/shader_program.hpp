@@ -4,6 +4,7 @@
 #pragma once
 
 #include "renderer/gl_handles.hpp"
+#include "renderer/shader_diagnostic.hpp"
 
 #include <filesystem>
 #include <string>
@@ -12,18 +13,6 @@
 #include <vector>
 
 namespace furlab {
-
-struct ShaderDiagnostic {
-    std::string file;  // file name as given (e.g. "shaders/shell.frag")
-    int line = 0;      // 1-based; 0 when the driver gave none (link errors)
-    std::string severity;  // "error" or "warning"
-    std::string message;
-    std::string to_string() const;  // "file:line: error: message"
-};
-
-// Each diagnostic once, in order: programs that include the same file (the shells and
-// the fins both include lighting.glsl) report its error once each.
-std::vector<ShaderDiagnostic> unique_diagnostics(const std::vector<ShaderDiagnostic>& diags);
 
 class ShaderProgram {
 public:

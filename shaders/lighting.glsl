@@ -16,7 +16,7 @@ uniform float u_normal_tilt;
 uniform int u_normal_tilt_mode;   // 0: analytic, 1: screen-space (seed)
 uniform float u_tilt_spread;      // mean length of the tilted normals over the pattern
 // Declared by the shader, not by the field table: the panel shows them from these
-// annotations and presets keep them under "shader_params" (renderer/shader_params.hpp).
+// annotations and presets keep them under "shader_params" (params/shader_params.hpp).
 uniform vec3 u_tint;        // @color default=1,1,1 label="Tint"
 uniform float u_tip_gloss;  // @param min=0 max=3 default=1 label="Tip gloss"
 

@@ -1,50 +1,51 @@
-# tests: *_test.cpp need no GL; *_gltest.cpp render through the headless EGL context.
+# tests: unit/ needs no GL; gl/ renders through the headless EGL context; window/ runs
+# the editor in a real window under Xvfb, driven with xdotool.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(furlab_tests
-  fur_params_test.cpp
-  param_parse_test.cpp
-  mesh_test.cpp
-  shader_source_test.cpp
-  shader_log_test.cpp
-  cli_test.cpp
-  readme_test.cpp
-  front_faces_test.cpp
-  screen_rect_test.cpp
-  view_area_test.cpp
-  preview_scale_test.cpp
-  noise_test.cpp
-  ui_test.cpp
-  preset_test.cpp
-  shader_watch_test.cpp
-  shader_params_test.cpp
-  shader_documents_test.cpp
-  input_queue_test.cpp
-  shader_editor_ui_test.cpp
-  shader_snapshot_test.cpp
+  unit/fur_params_test.cpp
+  unit/param_parse_test.cpp
+  unit/mesh_test.cpp
+  unit/shader_source_test.cpp
+  unit/shader_log_test.cpp
+  unit/cli_test.cpp
+  unit/readme_test.cpp
+  unit/front_faces_test.cpp
+  unit/screen_rect_test.cpp
+  unit/view_area_test.cpp
+  unit/preview_scale_test.cpp
+  unit/noise_test.cpp
+  unit/ui_test.cpp
+  unit/preset_test.cpp
+  unit/shader_watch_test.cpp
+  unit/shader_params_test.cpp
+  unit/shader_documents_test.cpp
+  unit/input_queue_test.cpp
+  unit/shader_editor_ui_test.cpp
+  unit/shader_snapshot_test.cpp
 )
-target_link_libraries(furlab_tests PRIVATE furlab_cli GTest::gtest_main)
+target_link_libraries(furlab_tests PRIVATE furlab_app GTest::gtest_main)
 
 add_executable(furlab_gltests
-  gl_environment.cpp
-  fur_function_gltest.cpp
-  render_gltest.cpp
-  shader_build_gltest.cpp
-  cli_render_gltest.cpp
-  antialias_gltest.cpp
-  look_gltest.cpp
-  library_gltest.cpp
-  reload_gltest.cpp
+  gl/gl_environment.cpp
+  gl/fur_function_gltest.cpp
+  gl/render_gltest.cpp
+  gl/shader_build_gltest.cpp
+  gl/cli_render_gltest.cpp
+  gl/antialias_gltest.cpp
+  gl/look_gltest.cpp
+  gl/library_gltest.cpp
+  gl/reload_gltest.cpp
 )
-target_link_libraries(furlab_gltests PRIVATE furlab_cli GTest::gtest)
+target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 
 # The editor in a real window under Xvfb (installed by scripts/install-deps).
-add_executable(furlab_editor_tests editor_smoke_test.cpp)
-target_link_libraries(furlab_editor_tests PRIVATE furlab_renderer GTest::gtest_main)
-add_dependencies(furlab_editor_tests furlab)
+add_executable(furlab_window_tests window/editor_window_test.cpp)
+target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
+add_dependencies(furlab_window_tests furlab)
 
-foreach(t furlab_tests furlab_gltests furlab_editor_tests)
+foreach(t furlab_tests furlab_gltests furlab_window_tests)
   target_compile_definitions(${t} PRIVATE
     FURLAB_TEST_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders"
     FURLAB_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -55,7 +56,7 @@ endforeach()
 set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 gtest_discover_tests(furlab_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
-gtest_discover_tests(furlab_editor_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(furlab_window_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 
 # CPU benchmarks (Google Benchmark). ctest runs them once, briefly, so they keep
 # building and running; their figures come from running the binary by hand.

@@ -1,7 +1,7 @@
 // cli_runner.hpp: runs a furlab command in-process and captures what it printed.
 #pragma once
 
-#include "app/commands.hpp"
+#include "app/cli/commands.hpp"
 
 #include <sstream>
 #include <string>

@@ -9,4 +9,4 @@ add_library(furlab_ui STATIC
   quit_dialog.cpp
   view_area.cpp
 )
-target_link_libraries(furlab_ui PUBLIC furlab_params PkgConfig::IMGUI PkgConfig::STB)
+target_link_libraries(furlab_ui PUBLIC furlab_params furlab_live PkgConfig::IMGUI)

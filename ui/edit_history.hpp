@@ -3,7 +3,7 @@
 // so undo restores exactly what the artist saw. Knows no ImGui and no GL.
 #pragma once
 
-#include "renderer/fur_params.hpp"
+#include "params/fur_params.hpp"
 
 #include <cstddef>
 #include <vector>

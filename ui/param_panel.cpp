@@ -1,7 +1,7 @@
 // param_panel.cpp: the table-generated parameter widgets (see header).
 #include "ui/param_panel.hpp"
 
-#include "renderer/param_parse.hpp"
+#include "params/param_parse.hpp"
 
 #include <cstdio>
 

@@ -6,7 +6,7 @@
 // undo steps are recorded per completed edit. ImGui only: no GL, no GLFW.
 #pragma once
 
-#include "renderer/fur_params.hpp"
+#include "params/fur_params.hpp"
 #include "ui/edit_history.hpp"
 
 #include <imgui.h>

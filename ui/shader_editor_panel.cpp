@@ -174,6 +174,7 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
     }
     s.focused = ImGui::IsWindowFocused(ImGuiFocusedFlags_RootAndChildWindows);
     s.window = WidgetRect::of_current_window();
+    if (s.current != s.shown) s.confirm_revert = false;
     auto choose = [&](int index) {
         s.current = index;
         s.confirm_revert = false;
@@ -271,6 +272,7 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
     if (save_shortcut && s.focused && action.kind == ShaderEditorAction::none && s.current >= 0 &&
         s.docs[static_cast<size_t>(s.current)].loaded)
         action = {ShaderEditorAction::save, s.current};
+    s.shown = s.current;
     ImGui::End();
     return action;
 }

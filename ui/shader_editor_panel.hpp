@@ -5,9 +5,10 @@
 // when it would drop edits). When a file that has unsaved edits changes on disk, it
 // asks which version to keep instead of silently dropping either.
 // Like the preset panel it only draws and reports what the artist asked for; the app
-// reads, writes and reloads the files (app/shader_documents.hpp). No GL, no files.
+// reads, writes and reloads the files (live/shader_documents.hpp). No GL, no files.
 #pragma once
 
+#include "live/shader_documents.hpp"
 #include "ui/param_panel.hpp"
 
 #include <map>
@@ -17,32 +18,11 @@
 
 namespace furlab {
 
-struct ShaderDocument {
-    std::string name;  // file name, as listed
-    std::string path;  // where it is read from and saved to
-    bool loaded = false;
-    std::string disk;  // the file's content when it was opened, saved or reverted
-    std::string text;  // the edit buffer
-    // A newer content found on disk while the buffer had unsaved edits: the artist
-    // chooses (the panel's "changed on disk" bar).
-    std::optional<std::string> disk_changed;
-    bool dirty() const { return loaded && text != disk; }
-};
-
-// A diagnostic placed on a line of a document (1-based; 0: no line, a link error).
-struct ShaderLineMark {
-    std::string path;
-    int line = 0;
-    std::string message;  // "error: ..." as the compiler said it
-};
-
-struct ShaderEditorState {
-    std::vector<ShaderDocument> docs;
-    int current = -1;                 // index into docs, -1: none open
-    std::vector<ShaderLineMark> marks;  // of the last build; cleared when it succeeds
-    std::vector<std::string> messages;  // of the last save or revert
-    int scroll_to_line = 0;           // set by the app (a click on an error): shown next frame
+// The documents (live/shader_documents.hpp) and what this window adds to show them.
+struct ShaderEditorState : ShaderDocumentSet {
     bool confirm_revert = false;      // the revert confirmation is open
+    // The document shown last frame: the question ends when the app shows another.
+    int shown = -1;
     // Filled each frame: whether the window (or its editor) has the keyboard focus,
     // which decides where Ctrl+S goes, and where the widgets are, for tests.
     bool focused = false;

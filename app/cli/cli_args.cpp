@@ -1,0 +1,135 @@
+// cli_args.cpp: option parsing shared by the commands (see header).
+#include "app/cli/cli_args.hpp"
+
+#include "presets/preset.hpp"
+#include "params/param_parse.hpp"
+
+#include <charconv>
+#include <cmath>
+
+namespace furlab::cli {
+namespace {
+
+bool parse_int(const std::string& s, int& out) {
+    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+    return ec == std::errc() && end == s.data() + s.size();
+}
+
+bool parse_size(const std::string& s, int& w, int& h) {
+    size_t x = s.find('x');
+    if (x == std::string::npos) return false;
+    return parse_int(s.substr(0, x), w) && parse_int(s.substr(x + 1), h);
+}
+
+}  // namespace
+
+int parse_options(const std::vector<std::string>& args, const std::set<std::string>& allowed,
+                  const std::string& command, Options& o, std::ostream& err) {
+    const std::string prefix = "furlab " + command + ": ";
+    for (size_t i = 0; i + 1 < args.size(); ++i) {
+        if (args[i] != "--preset" || !allowed.count("--preset")) continue;
+        o.preset = args[i + 1];
+        PresetLoad load = load_preset_file(o.preset, o.params);
+        for (const std::string& w : load.warnings) err << prefix << "warning: " << w << "\n";
+        for (const std::string& e : load.errors) err << prefix << e << "\n";
+        if (!load.ok) return kBadInput;
+        o.params = load.preset.params;
+    }
+    for (size_t i = 0; i < args.size(); ++i) {
+        std::string a = args[i];
+        std::string value;
+        bool has_inline = false;
+        // Accept both "--size 640x480" and "--size=640x480".
+        if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos && a.rfind("--set", 0) != 0) {
+            value = a.substr(a.find('=') + 1);
+            a = a.substr(0, a.find('='));
+            has_inline = true;
+        }
+        if (a == "--help" || a == "-h") {
+            o.help = true;
+            continue;
+        }
+        if (!allowed.count(a)) {
+            err << prefix << "unknown option '" << args[i] << "'; see 'furlab " << command << " --help'\n";
+            return kUsage;
+        }
+        if (a == "--json" || a == "--reload") {
+            (a == "--json" ? o.json : o.reload) = true;
+            continue;
+        }
+        if (!has_inline) {
+            if (i + 1 >= args.size()) {
+                err << prefix << "option '" << a << "' needs a value; see 'furlab " << command << " --help'\n";
+                return kUsage;
+            }
+            value = args[++i];
+        }
+        if (a == "--preset") {
+            // Applied above.
+        } else if (a == "--set") {
+            ParseResult r = apply_assignment(o.params, value);
+            if (!r.ok) {
+                err << prefix << r.error << "\n";
+                return kBadInput;
+            }
+        } else if (a == "--model") {
+            ParseResult r = apply_value(o.params, *find_field("model"), value);
+            if (!r.ok) {
+                err << prefix << "--model: expected sphere or teapot, got '" << value << "'\n";
+                return kBadInput;
+            }
+        } else if (a == "--size") {
+            int w = 0, h = 0;
+            if (!parse_size(value, w, h) || w < 1 || h < 1 || w > 8192 || h > 8192) {
+                err << prefix << "--size: expected WIDTHxHEIGHT with each in 1..8192, got '" << value << "'\n";
+                return kBadInput;
+            }
+            o.width = w;
+            o.height = h;
+        } else if (a == "--time") {
+            double t = 0;
+            auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), t);
+            if (ec != std::errc() || end != value.data() + value.size() || !std::isfinite(t)) {
+                err << prefix << "--time: expected a number of seconds, got '" << value << "'\n";
+                return kBadInput;
+            }
+            o.time = t;
+        } else if (a == "--frames") {
+            int n = 0;
+            if (!parse_int(value, n) || n < 1 || n > 100000) {
+                err << prefix << "--frames: expected an integer in 1..100000, got '" << value << "'\n";
+                return kBadInput;
+            }
+            o.frames = n;
+        } else if (a == "--view") {
+            size_t comma = value.find(',');
+            float yaw = 0, pitch = 0;
+            bool ok = comma != std::string::npos;
+            if (ok) {
+                auto [e1, c1] = std::from_chars(value.data(), value.data() + comma, yaw);
+                auto [e2, c2] = std::from_chars(value.data() + comma + 1, value.data() + value.size(), pitch);
+                ok = c1 == std::errc() && e1 == value.data() + comma && c2 == std::errc() &&
+                     e2 == value.data() + value.size() && std::isfinite(yaw) && pitch >= -89.0f && pitch <= 89.0f;
+            }
+            if (!ok) {
+                err << prefix << "--view: expected YAW,PITCH in degrees with pitch in -89..89, got '" << value
+                    << "'\n";
+                return kBadInput;
+            }
+            o.has_view = true;
+            o.view_yaw_deg = yaw;
+            o.view_pitch_deg = pitch;
+        } else if (a == "--shaders") {
+            o.shader_dir = value;
+        } else if (a == "--out") {
+            if (value.empty()) {
+                err << prefix << "--out: expected a file name\n";
+                return kBadInput;
+            }
+            o.out = value;
+        }
+    }
+    return kOk;
+}
+
+}  // namespace furlab::cli

@@ -1,0 +1,47 @@
+// cli_args.hpp: the options the furlab commands share (--model, --size, --time,
+// --set, --shaders, --out, --frames, --json, --reload, --view), parsed into one struct. Each command
+// names the options it accepts; anything else is a usage error. Values go through
+// the field table, so `--set` accepts exactly what presets and the panel accept.
+#pragma once
+
+#include "params/fur_params.hpp"
+
+#include <ostream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace furlab::cli {
+
+// Exit codes of every command.
+constexpr int kOk = 0;
+constexpr int kBadInput = 1;  // a value, key, file or path that is not what was expected
+constexpr int kUsage = 2;     // unknown option, missing argument
+
+struct Options {
+    FurParams params;
+    int width = 640;
+    int height = 480;
+    double time = 0.0;
+    std::string shader_dir;
+    std::string out;
+    int frames = 30;
+    bool json = false;
+    bool reload = false;  // bench --reload
+    bool help = false;
+    std::string preset;  // --preset FILE, loaded into params before any --set
+    // --view YAW,PITCH in degrees: where the camera looks from (render only); the
+    // default camera's framing distance is kept.
+    bool has_view = false;
+    float view_yaw_deg = 0.0f;
+    float view_pitch_deg = 0.0f;
+};
+
+// Parses `args` (after the command name). Returns kOk, or kUsage / kBadInput after
+// writing one line to `err` that names the option or value and what was expected.
+// `--preset FILE` (where allowed) is applied first, whatever its position, so that
+// `--set` always refines the preset; its warnings go to `err` too.
+int parse_options(const std::vector<std::string>& args, const std::set<std::string>& allowed,
+                  const std::string& command, Options& opts, std::ostream& err);
+
+}  // namespace furlab::cli

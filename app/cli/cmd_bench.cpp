@@ -1,0 +1,89 @@
+// cmd_bench.cpp: `furlab bench`: frame times of the real renderer, headless. Each
+// frame ends with glFinish so the time is the GPU's (or llvmpipe's) whole work, not
+// just the submission.
+#include "app/cli/commands.hpp"
+#include "app/cli/bench_report.hpp"
+#include "app/cli/headless.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace furlab::cli {
+
+namespace {
+const char* kHelp =
+    "usage: furlab bench [--model M] [--size WxH] [--frames N] [--preset FILE] [--set key=value ...]\n"
+    "                    [--shaders DIR] [--reload] [--json]\n"
+    "Renders N frames headless (after a warm-up), each ended with glFinish, and prints\n"
+    "the median and 95th-percentile frame time and the fps.\n"
+    "  --frames N   frames to time (default 30; with --reload, reloads, default 10)\n"
+    "  --reload     time hot reloads instead: a rename-save of lighting.glsl in a copy of\n"
+    "               the shader folder to the first frame drawn with it, split into parts\n"
+    "  --json       print exactly one JSON object instead of text\n";
+
+double percentile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    // Nearest-rank: the smallest value with at least q of the samples at or below it.
+    size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
+    return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
+}
+
+}  // namespace
+
+int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    Options opts;
+    opts.frames = 0;  // not given: 30 frames, or 10 reloads (--frames takes 1..100000)
+    int rc = parse_options(args, {"--model", "--size", "--frames", "--set", "--preset", "--shaders", "--reload", "--json"},
+                           "bench", opts, err);
+    if (rc != kOk) return rc;
+    if (opts.help) {
+        out << kHelp;
+        return kOk;
+    }
+    if (opts.frames == 0) opts.frames = opts.reload ? 10 : 30;
+    if (opts.reload) return cmd_bench_reload(opts, out, err);
+    Headless h;
+    if ((rc = open_headless(opts, "bench", h, err)) != kOk) return rc;
+    const float aspect = static_cast<float>(opts.width) / static_cast<float>(opts.height);
+    Camera camera = h.renderer->default_camera(opts.params, aspect);
+
+    // Warm-up: shader compilation in the driver, buffer uploads, caches.
+    for (int i = 0; i < 3; ++i) {
+        h.renderer->draw(opts.params, camera, 0.0, h.target);
+        glFinish();
+    }
+    std::vector<double> ms;
+    for (int i = 0; i < opts.frames; ++i) {
+        auto t0 = std::chrono::steady_clock::now();
+        h.renderer->draw(opts.params, camera, i / 60.0, h.target);
+        glFinish();
+        auto t1 = std::chrono::steady_clock::now();
+        ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+    }
+    const double median = percentile(ms, 0.5), p95 = percentile(ms, 0.95);
+    const std::string gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    char buf[1024];
+    if (opts.json) {
+        std::snprintf(buf, sizeof buf,
+                      "{\"fps_median\": %.3f, \"frame_ms_median\": %.3f, \"frame_ms_p95\": %.3f, "
+                      "\"gl_renderer\": \"%s\", \"width\": %d, \"height\": %d, \"shells\": %d, "
+                      "\"model\": \"%s\", \"frames\": %d}\n",
+                      1000.0 / median, median, p95, json_escape(gl_renderer).c_str(), opts.width, opts.height,
+                      opts.params.shells, format_value(*find_field("model"), opts.params).c_str(), opts.frames);
+    } else {
+        std::snprintf(buf, sizeof buf,
+                      "%s, %dx%d, %s, %d shells, %d frames\n"
+                      "frame time: median %.2f ms, p95 %.2f ms\nfps: %.3f (median)\n",
+                      gl_renderer.c_str(), opts.width, opts.height,
+                      format_value(*find_field("model"), opts.params).c_str(), opts.params.shells, opts.frames,
+                      median, p95, 1000.0 / median);
+    }
+    out << buf;
+    return kOk;
+}
+
+}  // namespace furlab::cli

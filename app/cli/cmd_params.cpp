@@ -1,0 +1,92 @@
+// cmd_params.cpp: `furlab params`: the field table, for people (a text table) and
+// for scripts (--json: one array of objects). The README's parameter table is made
+// from this output, so it cannot drift from the code.
+#include "app/cli/cli_args.hpp"
+#include "app/cli/commands.hpp"
+#include "params/param_parse.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+namespace furlab::cli {
+
+namespace {
+const char* kHelp =
+    "usage: furlab params [--json | --markdown]\n"
+    "Lists every parameter: key, group, type, range, default and description.\n"
+    "  --json       one JSON array of objects with key, label, group, type, min, max,\n"
+    "               default, options (enums) and description\n"
+    "  --markdown   the table README.md shows (a test keeps the two equal)\n";
+
+nlohmann::json default_json(const FieldInfo& f) {
+    const FurParams& d = default_params();
+    switch (f.type) {
+    case FieldType::Int: return d.*std::get<int FurParams::*>(f.member);
+    case FieldType::Float: return d.*std::get<float FurParams::*>(f.member);
+    case FieldType::Bool: return d.*std::get<bool FurParams::*>(f.member);
+    case FieldType::Enum: return format_value(f, d);
+    case FieldType::Color:
+    case FieldType::Vec3: {
+        const glm::vec3& v = d.*std::get<glm::vec3 FurParams::*>(f.member);
+        return nlohmann::json::array({v.x, v.y, v.z});
+    }
+    }
+    return nullptr;
+}
+}  // namespace
+
+int cmd_params(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    Options opts;
+    // --markdown is this command's own flag; the shared parser knows the rest.
+    bool markdown = false;
+    std::vector<std::string> rest;
+    for (const std::string& a : args) {
+        if (a == "--markdown") markdown = true;
+        else rest.push_back(a);
+    }
+    int rc = parse_options(rest, {"--json"}, "params", opts, err);
+    if (rc != kOk) return rc;
+    if (opts.help) {
+        out << kHelp;
+        return kOk;
+    }
+    if (opts.json) {
+        nlohmann::json list = nlohmann::json::array();
+        for (const FieldInfo& f : fields()) {
+            nlohmann::json o{{"key", f.key},   {"label", f.label}, {"group", f.group},
+                             {"type", field_type_name(f.type)}, {"min", f.min}, {"max", f.max},
+                             {"default", default_json(f)}, {"description", f.description}};
+            if (f.type == FieldType::Enum) o["options"] = f.options;
+            list.push_back(o);
+        }
+        out << list.dump(2) << "\n";
+        return kOk;
+    }
+    if (markdown) {
+        // A '|' inside a cell would end it.
+        auto cell = [](std::string s) {
+            for (size_t i = s.find('|'); i != std::string::npos; i = s.find('|', i + 2)) s.replace(i, 1, "\\|");
+            return s;
+        };
+        out << "| key | group | type | default | accepts | description |\n";
+        out << "| --- | --- | --- | --- | --- | --- |\n";
+        for (const FieldInfo& f : fields())
+            out << "| `" << f.key << "` | " << f.group << " | " << field_type_name(f.type) << " | `"
+                << format_value(f, default_params()) << "` | " << cell(expected_text(f)) << " | " << cell(std::string(f.description))
+                << " |\n";
+        return kOk;
+    }
+    char line[512];
+    std::snprintf(line, sizeof line, "%-18s %-9s %-8s %-22s %s\n", "key", "group", "type", "default", "expected");
+    out << line;
+    for (const FieldInfo& f : fields()) {
+        std::snprintf(line, sizeof line, "%-18s %-9s %-8s %-22s %s\n", std::string(f.key).c_str(),
+                      std::string(f.group).c_str(), field_type_name(f.type),
+                      format_value(f, default_params()).c_str(), expected_text(f).c_str());
+        out << line << "    " << f.description << "\n";
+    }
+    return kOk;
+}
+
+}  // namespace furlab::cli

@@ -1,0 +1,94 @@
+// cmd_preset.cpp: `furlab preset check FILE...` (every problem as FILE: /json/path:
+// message; exit 0 when every file loads, warnings included, unless --strict) and
+// `furlab preset thumbnail FILE...` (re-renders NAME.png beside each preset, the
+// picture the look-regression test compares with).
+#include "app/cli/cli_args.hpp"
+#include "app/cli/commands.hpp"
+#include "app/cli/headless.hpp"
+#include "presets/preset.hpp"
+#include "renderer/image_io.hpp"
+
+#include <filesystem>
+
+namespace furlab::cli {
+
+namespace {
+const char* kHelp =
+    "usage: furlab preset check [--strict] FILE...\n"
+    "       furlab preset thumbnail FILE...\n"
+    "       furlab preset schema\n"
+    "check      load each preset and print every problem as FILE: /json/path: message;\n"
+    "           exit 0 when all load (warnings allowed unless --strict), 1 otherwise\n"
+    "thumbnail  render each preset at 320x240 to NAME.png beside it\n"
+    "schema     print the JSON Schema of the format (presets/preset.schema.json)\n";
+}
+
+// The thumbnail of a preset: what the library's look-regression test renders too.
+constexpr int kThumbWidth = 320, kThumbHeight = 240;
+
+std::string thumbnail_path(const std::string& preset_path) {
+    return std::filesystem::path(preset_path).replace_extension(".png").string();
+}
+
+int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+        (args.empty() ? err : out) << kHelp;
+        return args.empty() ? kUsage : kOk;
+    }
+    const std::string& sub = args[0];
+    bool strict = false;
+    std::vector<std::string> files;
+    for (size_t i = 1; i < args.size(); ++i) {
+        if (args[i] == "--strict" && sub == "check") strict = true;
+        else if (args[i].rfind("--", 0) == 0) {
+            err << "furlab preset: unknown option '" << args[i] << "'\n";
+            return kUsage;
+        } else files.push_back(args[i]);
+    }
+    if (files.empty() && sub != "schema") {
+        err << "furlab preset " << sub << ": no FILE given\n" << kHelp;
+        return kUsage;
+    }
+    if (sub == "schema") {
+        out << preset_schema_json();
+        return kOk;
+    }
+    if (sub == "check") {
+        int rc = kOk;
+        for (const std::string& f : files) {
+            PresetLoad load = load_preset_file(f);
+            for (const std::string& w : load.warnings) out << w << (strict ? "" : " (warning)") << "\n";
+            for (const std::string& e : load.errors) out << e << "\n";
+            if (!load.ok || (strict && !load.warnings.empty())) rc = kBadInput;
+            else if (load.warnings.empty()) out << f << ": ok\n";
+        }
+        return rc;
+    }
+    if (sub == "thumbnail") {
+        Options opts;
+        opts.width = kThumbWidth;
+        opts.height = kThumbHeight;
+        Headless h;
+        int rc = open_headless(opts, "preset", h, err);
+        if (rc != kOk) return rc;
+        for (const std::string& f : files) {
+            PresetLoad load = load_preset_file(f);
+            for (const std::string& e : load.errors) err << e << "\n";
+            if (!load.ok) return kBadInput;
+            const FurParams& p = load.preset.params;
+            h.renderer->draw(p, h.renderer->default_camera(p, static_cast<float>(kThumbWidth) / kThumbHeight), 0.0,
+                             h.target);
+            std::string png = thumbnail_path(f), e;
+            if (!write_png(png, h.target.read_pixels(), e)) {
+                err << "furlab preset: " << e << "\n";
+                return kBadInput;
+            }
+            out << "wrote " << png << "\n";
+        }
+        return kOk;
+    }
+    err << "furlab preset: unknown subcommand '" << sub << "'\n" << kHelp;
+    return kUsage;
+}
+
+}  // namespace furlab::cli

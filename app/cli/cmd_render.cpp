@@ -1,0 +1,61 @@
+// cmd_render.cpp: `furlab render`: one frame, headless, to a PNG file.
+#include "app/cli/commands.hpp"
+#include "app/cli/headless.hpp"
+#include "renderer/image_io.hpp"
+
+#include <epoxy/gl.h>
+#include <glm/trigonometric.hpp>
+
+namespace furlab::cli {
+
+namespace {
+const char* kHelp =
+    "usage: furlab render [--model sphere|teapot] [--size WxH] [--time SECONDS]\n"
+    "                     [--preset FILE] [--set key=value ...] [--shaders DIR]\n"
+    "                     [--view YAW,PITCH] --out FILE.png\n"
+    "Renders one frame of fur headless (EGL, no window) and writes it as PNG.\n"
+    "  --model M        sphere (default) or teapot; same as --set model=M\n"
+    "  --size WxH       image size in pixels (default 640x480)\n"
+    "  --time SECONDS   the moment of the animation to render (default 0)\n"
+    "  --preset FILE    start from a preset (presets/library/*.json)\n"
+    "  --set key=value  set a parameter, on top of the preset; 'furlab params' lists them\n"
+    "  --shaders DIR    read shell.vert/shell.frag from DIR instead of the built-in folder\n"
+    "  --view YAW,PITCH camera direction in degrees (default 20,14); pitch 89 looks down\n"
+    "  --out FILE.png   where to write the image (required)\n";
+}
+
+int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    Options opts;
+    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--preset", "--shaders", "--view", "--out"}, "render", opts, err);
+    if (rc != kOk) return rc;
+    if (opts.help) {
+        out << kHelp;
+        return kOk;
+    }
+    if (opts.out.empty()) {
+        err << "furlab render: --out FILE.png is required; see 'furlab render --help'\n";
+        return kUsage;
+    }
+    Headless h;
+    if ((rc = open_headless(opts, "render", h, err)) != kOk) return rc;
+    const float aspect = static_cast<float>(opts.width) / static_cast<float>(opts.height);
+    Camera camera = h.renderer->default_camera(opts.params, aspect);
+    if (opts.has_view) {
+        camera.yaw = glm::radians(opts.view_yaw_deg);
+        camera.pitch = glm::radians(opts.view_pitch_deg);
+    }
+    h.renderer->draw(opts.params, camera, opts.time, h.target);
+    for (const std::string& note : h.renderer->notes()) err << "furlab render: warning: " << note << "\n";
+    Image img = h.target.read_pixels();
+    std::string error;
+    if (!write_png(opts.out, img, error)) {
+        err << "furlab render: " << error << "\n";
+        return kBadInput;
+    }
+    out << "wrote " << opts.out << " (" << opts.width << "x" << opts.height << ", "
+        << format_value(*find_field("model"), opts.params) << ", " << opts.params.shells << " shells, "
+        << reinterpret_cast<const char*>(glGetString(GL_RENDERER)) << ")\n";
+    return kOk;
+}
+
+}  // namespace furlab::cli

@@ -1,0 +1,9 @@
+# params: the field table (FurParams and its fields), parsing values from text, and
+# the parameters a shader declares. No GL, no JSON, no UI.
+add_library(furlab_params STATIC
+  fur_params.cpp
+  param_parse.cpp
+  shader_params.cpp
+)
+target_include_directories(furlab_params PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(furlab_params PUBLIC glm::glm)

@@ -1,0 +1,239 @@
+// fur_params.cpp: the field table (one row per FurParams member) and the small
+// helpers every consumer of the table shares: defaults, formatting, key lookup, and
+// the s term's wrapped frequency derived from `frequency`.
+#include "params/fur_params.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace furlab {
+namespace {
+
+using P = FurParams;
+
+// Keep rows in panel order; groups appear in the order of their first row.
+const std::vector<FieldInfo> kFields = {
+    {"shells", "Shells", "shells", FieldType::Int, &P::shells, 1, 256,
+     "Number of transparent shell layers drawn above the base surface."},
+    {"length", "Fur length", "shells", FieldType::Float, &P::length, 0.0, 0.5,
+     "Height of the outermost shell above the surface, in model units (model radius 1)."},
+
+    {"frequency", "Frequency", "strands", FieldType::Float, &P::frequency, 10, 2000,
+     "f in the fur function abs(sin(f*2*s) + sin(f*t)): strands per unit of texture space "
+     "(the s term's f rounded to a multiple of pi, so the pattern closes where s wraps round)."},
+    {"sharpness", "Sharpness", "strands", FieldType::Float, &P::sharpness, 1.01, 4.0,
+     "Upper smoothstep edge as a multiple of the threshold (seed: 1.4); lower is sharper."},
+    {"density", "Density", "strands", FieldType::Float, &P::density, 0.05, 1.0,
+     "How much of each shell is strand: 1 is the seed's coverage, lower gives sparser, thinner strands."},
+    {"antialias", "Anti-aliasing", "strands", FieldType::Bool, &P::antialias, 0, 1,
+     "Band-limit the fur function by each pixel's footprint (sub-pixel strands fade to their mean "
+     "coverage) and smooth the contour.", {}, false, true},
+
+    {"root_color", "Root colour", "colour", FieldType::Color, &P::root_color, 0, 1,
+     "Colour at the base of the strands."},
+    {"tip_color", "Tip colour", "colour", FieldType::Color, &P::tip_color, 0, 1,
+     "Colour at the tips; shells blend from root to tip along their height."},
+
+    {"ambient", "Ambient", "lighting", FieldType::Float, &P::ambient, 0, 2,
+     "Ambient light strength (falls off towards the inner shells)."},
+    {"diffuse", "Diffuse", "lighting", FieldType::Float, &P::diffuse, 0, 2,
+     "Diffuse (Lambert) strength (falls off towards the inner shells)."},
+    {"specular", "Specular", "lighting", FieldType::Float, &P::specular, 0, 2,
+     "Blinn-Phong specular strength (falls off towards the inner shells)."},
+    {"shininess", "Shininess", "lighting", FieldType::Float, &P::shininess, 1, 256,
+     "Blinn-Phong exponent: higher gives a tighter highlight."},
+    {"inner_shadow", "Inner shadow", "lighting", FieldType::Float, &P::inner_shadow, 0, 1,
+     "How much the lighting is attenuated at the innermost shell (0: none, 1: black at the root)."},
+    {"normal_tilt", "Normal tilt", "lighting", FieldType::Float, &P::normal_tilt, 0, 4,
+     "How far strand normals lean along the gradient of the fur function."},
+    {"normal_tilt_mode", "Tilt mode", "lighting", FieldType::Enum, &P::normal_tilt_mode, 0, 1,
+     "analytic: texture-space gradient (same look at any resolution); screen: the seed's dFdx/dFdy.",
+     {"analytic", "screen"}},
+    {"light_dir", "Light direction", "lighting", FieldType::Vec3, &P::light_dir, -1, 1,
+     "Direction towards the light in world space (normalised when used)."},
+
+    {"noise_seed", "Seed", "noise", FieldType::Int, &P::noise_seed, 0, 1000000,
+     "Seed of the Perlin noise: the same seed gives the same irregularity."},
+    {"noise_distortion", "Distortion", "noise", FieldType::Float, &P::noise_distortion, 0, 2,
+     "How far the noise displaces the texture coordinates of the fur function, in strand periods."},
+    {"noise_frequency_variation", "Frequency variation", "noise", FieldType::Float,
+     &P::noise_frequency_variation, 0, 0.9, "How much the noise varies the frequency across the surface (0.25: +-25%)."},
+    {"noise_size", "Texture size", "noise", FieldType::Int, &P::noise_size, 0, 2048,
+     "Side of the noise texture in texels; 0 chooses it from the frequency as the seed did "
+     "(larger for higher frequencies); 1..15 count as 16.", {}, false},
+    {"noise_in_shader", "Noise in shader", "noise", FieldType::Bool, &P::noise_in_shader, 0, 1,
+     "Compute Perlin noise per fragment instead of reading the precomputed texture (the seed's future work).",
+     {}, false, true},
+
+    {"wind_strength", "Wind strength", "wind and gravity", FieldType::Float, &P::wind_strength, 0, 1,
+     "How far the wind bends the strands (1: the tips turn by up to 90 degrees). Strands bend, never stretch."},
+    {"wind_direction", "Wind direction", "wind and gravity", FieldType::Vec3, &P::wind_direction, -1, 1,
+     "Direction the wind blows towards, in world space."},
+    {"wind_speed", "Wind speed", "wind and gravity", FieldType::Float, &P::wind_speed, 0, 10,
+     "How fast the strands sway, in cycles per second."},
+    {"wind_turbulence", "Turbulence", "wind and gravity", FieldType::Float, &P::wind_turbulence, 0, 1,
+     "Gusts that vary over the surface and in time (0: the whole coat sways as one)."},
+    {"gravity", "Gravity", "wind and gravity", FieldType::Float, &P::gravity, 0, 1,
+     "Droop of the strands towards -y, growing towards the tips (the seed's future work)."},
+
+    {"silhouette", "Silhouette fix", "silhouette", FieldType::Enum, &P::silhouette, 0, 2,
+     "none; fins: strand-textured fins on the silhouette edges of any mesh; background_polygon: the seed's "
+     "camera-facing polygon behind the sphere (sphere only).",
+     {"none", "fins", "background_polygon"}, false},
+    {"fin_opacity", "Fin opacity", "silhouette", FieldType::Float, &P::fin_opacity, 0, 1,
+     "Opacity of the silhouette fins (or the background polygon)."},
+
+    {"blur", "Blur", "post", FieldType::Enum, &P::blur, 0, 2,
+     "none; full: the seed's Gaussian blur of the whole frame; edges: blur only along the contour.",
+     {"none", "full", "edges"}, false},
+    {"blur_radius", "Blur radius", "post", FieldType::Float, &P::blur_radius, 0.3, 8,
+     "Gaussian standard deviation of the blur, in pixels."},
+
+    {"background", "Background", "scene", FieldType::Color, &P::background, 0, 1,
+     "Clear colour behind the model.", {}, false},
+    {"model", "Model", "scene", FieldType::Enum, &P::model, 0, 1,
+     "Which surface grows the fur.", {"sphere", "teapot"}, false},
+};
+
+size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<size_t> row(b.size() + 1);
+    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (size_t i = 1; i <= a.size(); ++i) {
+        size_t diag = row[0];
+        row[0] = i;
+        for (size_t j = 1; j <= b.size(); ++j) {
+            size_t up = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
+            diag = up;
+        }
+    }
+    return row[b.size()];
+}
+
+std::string format_float(double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+}  // namespace
+
+std::span<const FieldInfo> fields() { return kFields; }
+
+const FieldInfo* find_field(std::string_view key) {
+    for (const FieldInfo& f : kFields)
+        if (f.key == key) return &f;
+    return nullptr;
+}
+
+const FurParams& default_params() {
+    static const FurParams defaults{};
+    return defaults;
+}
+
+std::string format_value(const FieldInfo& field, const FurParams& p) {
+    switch (field.type) {
+    case FieldType::Int: return std::to_string(p.*std::get<int P::*>(field.member));
+    case FieldType::Float: return format_float(p.*std::get<float P::*>(field.member));
+    case FieldType::Bool: return (p.*std::get<bool P::*>(field.member)) ? "true" : "false";
+    case FieldType::Enum: {
+        int v = p.*std::get<int P::*>(field.member);
+        if (v >= 0 && v < static_cast<int>(field.options.size()))
+            return std::string(field.options[static_cast<size_t>(v)]);
+        return std::to_string(v);
+    }
+    case FieldType::Color:
+    case FieldType::Vec3: {
+        const glm::vec3& v = p.*std::get<glm::vec3 P::*>(field.member);
+        return format_float(v.x) + "," + format_float(v.y) + "," + format_float(v.z);
+    }
+    }
+    return {};
+}
+
+bool same_values(const FurParams& a, const FurParams& b) {
+    for (const FieldInfo& f : kFields) {
+        switch (f.type) {
+        case FieldType::Int:
+        case FieldType::Enum:
+            if (a.*std::get<int P::*>(f.member) != b.*std::get<int P::*>(f.member)) return false;
+            break;
+        case FieldType::Float:
+            if (a.*std::get<float P::*>(f.member) != b.*std::get<float P::*>(f.member)) return false;
+            break;
+        case FieldType::Bool:
+            if (a.*std::get<bool P::*>(f.member) != b.*std::get<bool P::*>(f.member)) return false;
+            break;
+        case FieldType::Color:
+        case FieldType::Vec3:
+            if (a.*std::get<glm::vec3 P::*>(f.member) != b.*std::get<glm::vec3 P::*>(f.member)) return false;
+            break;
+        }
+    }
+    return a.shader_params == b.shader_params;
+}
+
+std::string_view nearest_key(std::string_view unknown) {
+    std::string_view best;
+    size_t best_d = SIZE_MAX;
+    for (const FieldInfo& f : kFields) {
+        size_t d = edit_distance(unknown, f.key);
+        // A key that contains the typed word ("tilt" -> "normal_tilt") is a good hint too.
+        if (unknown.size() >= 3 && f.key.find(unknown) != std::string_view::npos) d = std::min(d, size_t{2});
+        if (d < best_d) {
+            best_d = d;
+            best = f.key;
+        }
+    }
+    // Beyond about half the word, a suggestion is noise rather than help.
+    if (best_d > std::max<size_t>(2, unknown.size() / 2)) return {};
+    return best;
+}
+
+std::string variant_defines(const FurParams& p) {
+    // Features that are off when their strengths are zero compile out too.
+    std::string out = std::string("#define FURLAB_NOISE ") +
+                      (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? "1\n" : "0\n") +
+                      "#define FURLAB_WIND " + (p.wind_strength > 0 || p.gravity > 0 ? "1\n" : "0\n");
+    for (const FieldInfo& f : kFields) {
+        if (!f.variant) continue;
+        std::string name(f.key);
+        for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        out += "#define FURLAB_" + name + ((p.*std::get<bool P::*>(f.member)) ? " 1\n" : " 0\n");
+    }
+    return out;
+}
+
+unsigned variant_key(const FurParams& p) {
+    unsigned key = (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? 1u : 0u) |
+                   (p.wind_strength > 0 || p.gravity > 0 ? 2u : 0u);
+    unsigned bit = 4;
+    for (const FieldInfo& f : kFields) {
+        if (!f.variant) continue;
+        if (p.*std::get<bool P::*>(f.member)) key |= bit;
+        bit <<= 1;
+    }
+    return key;
+}
+
+const char* field_type_name(FieldType type) {
+    switch (type) {
+    case FieldType::Int: return "integer";
+    case FieldType::Float: return "number";
+    case FieldType::Bool: return "boolean";
+    case FieldType::Enum: return "enum";
+    case FieldType::Color: return "colour";
+    case FieldType::Vec3: return "vec3";
+    }
+    return "?";
+}
+
+float wrapped_s_frequency(float frequency) {
+    const float pi = std::numbers::pi_v<float>;
+    return pi * std::max(1.0f, std::round(frequency / pi));
+}
+
+}  // namespace furlab

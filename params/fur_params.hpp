@@ -1,0 +1,137 @@
+// fur_params.hpp: the spine of furlab. Every fur parameter exists once, here: as a
+// member of FurParams with its default in-class, and as a row of the field table that
+// the shader uniforms, the `--set` command line, the `params` listing (and later the
+// editor panel and the presets) iterate. Adding a parameter means: a member here, a
+// row in fur_params.cpp, and (if it shades) a `u_<key>` uniform in the shaders.
+// This header knows nothing of GL, windows, UI or JSON.
+#pragma once
+
+#include "params/shader_params.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace furlab {
+
+// Enumerations are stored as ints so the table can treat them uniformly; their
+// spelling lives in the field's `options`.
+enum class Model : int { sphere = 0, teapot = 1 };
+enum class NormalTiltMode : int { analytic = 0, screen = 1 };
+enum class Silhouette : int { none = 0, fins = 1, background_polygon = 2 };
+enum class Blur : int { none = 0, full = 1, edges = 2 };
+
+struct FurParams {
+    // shells
+    int shells = 30;            // number of shell layers above the base
+    float length = 0.12f;       // fur length, in model units (model radius is 1)
+    // strands
+    float frequency = 250.0f;   // f in the seed's fur function
+    float sharpness = 1.4f;     // the seed's smoothstep factor
+    float density = 1.0f;       // 1 = the seed's coverage; lower = fewer, thinner strands
+    // Off by default for now: on llvmpipe it costs about 30% of the frame (see README).
+    bool antialias = true;      // band-limit the fur function and smooth the contour
+    // colour
+    glm::vec3 root_color{0.36f, 0.27f, 0.20f};
+    glm::vec3 tip_color{0.86f, 0.76f, 0.62f};
+    // lighting
+    float ambient = 0.25f;
+    float diffuse = 0.75f;
+    float specular = 0.35f;
+    float shininess = 24.0f;
+    float inner_shadow = 0.7f;  // how much darker the innermost shell is than the tips
+    float normal_tilt = 0.6f;   // strength of the strand normal tilt
+    int normal_tilt_mode = static_cast<int>(NormalTiltMode::analytic);
+    glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the light, world space
+    // noise
+    int noise_seed = 1;
+    float noise_distortion = 0.35f;          // texture-coordinate displacement, in strand periods
+    float noise_frequency_variation = 0.25f; // relative change of f across the surface
+    int noise_size = 0;                      // texture side in texels; 0 = from the frequency
+    bool noise_in_shader = false;            // evaluate Perlin noise per fragment instead
+    // wind and gravity
+    float wind_strength = 0.6f;              // bend of the strands at full gust, 0..1
+    glm::vec3 wind_direction{1.0f, 0.0f, 0.3f};
+    float wind_speed = 1.2f;                 // sway frequency, Hz
+    float wind_turbulence = 0.5f;            // gusts varying over the surface and in time
+    float gravity = 0.25f;                   // droop towards -y, growing towards the tips
+    // silhouette
+    int silhouette = static_cast<int>(Silhouette::fins);
+    float fin_opacity = 0.8f;
+    // post
+    int blur = static_cast<int>(Blur::edges);  // the seed blurred its final look; edges keeps the interior
+    float blur_radius = 1.5f;                // Gaussian sigma in pixels
+    // scene
+    glm::vec3 background{0.10f, 0.10f, 0.12f};
+    int model = static_cast<int>(Model::sphere);
+    // Not in the field table: the values of the shaders' own @param/@color/@toggle
+    // uniforms (params/shader_params.hpp), by uniform name.
+    ShaderParamValues shader_params;
+};
+
+enum class FieldType { Int, Float, Bool, Enum, Color, Vec3 };
+
+// Pointer to the member the field describes; the alternative matches FieldType
+// (Int and Enum use int, Color and Vec3 use glm::vec3).
+using MemberPtr = std::variant<int FurParams::*, float FurParams::*, bool FurParams::*,
+                               glm::vec3 FurParams::*>;
+
+struct FieldInfo {
+    std::string_view key;        // stable name: presets, --set, uniform u_<key>
+    std::string_view label;      // human label for the panel
+    std::string_view group;      // panel group
+    FieldType type;
+    MemberPtr member;
+    double min;                  // range; for Enum: 0 .. options-1; Color: 0..1 per channel
+    double max;
+    std::string_view description;
+    std::vector<std::string_view> options = {};  // Enum spellings, index = stored value
+    bool shades = true;          // uploaded to the shaders as u_<key>
+    // A switch that selects a shader variant instead: compiled in as
+    // `#define FURLAB_<KEY> 0|1`, so a disabled feature costs nothing per fragment
+    // (a software rasteriser pays for both sides of a branch it cannot skip).
+    bool variant = false;
+};
+
+// The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and
+// FURLAB_WIND, 0 when those features' strengths are all zero), and a key that tells
+// variants apart (one bit per define).
+std::string variant_defines(const FurParams& p);
+unsigned variant_key(const FurParams& p);
+
+// The table, in display (and preset) order.
+std::span<const FieldInfo> fields();
+const FieldInfo* find_field(std::string_view key);
+
+// The default value of a field, from a default-constructed FurParams: the in-class
+// defaults are the only place defaults are written.
+const FurParams& default_params();
+
+// A field's value in `p`, as text the command line accepts back ("30", "1.4", "true",
+// "teapot", "0.5,0.5,0.5").
+std::string format_value(const FieldInfo& field, const FurParams& p);
+
+// Whether every field of the table and every shader parameter of `a` and `b` is
+// exactly equal (not as formatted): what decides whether the editor must draw its
+// preview again.
+bool same_values(const FurParams& a, const FurParams& b);
+
+// Nearest known key by edit distance, for "did you mean" messages; empty if nothing
+// is reasonably close.
+std::string_view nearest_key(std::string_view unknown);
+
+const char* field_type_name(FieldType type);
+
+// The frequency of the fur function's s term, sin(2 f_s s): `frequency` rounded to a
+// whole multiple of pi (at least pi), so that 2 f_s s advances by a whole number of
+// turns over one unit of s. Every mesh whose s goes round with period 1 (the sphere's
+// meridian s = 0/1, the teapot's rings and tubes) then shows no seam where s wraps;
+// the noise texture tiles with period 1 too. The t term keeps `frequency` itself.
+// Computed here once per frame and uploaded as u_frequency_s: no per-fragment cost.
+float wrapped_s_frequency(float frequency);
+
+}  // namespace furlab

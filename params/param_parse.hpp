@@ -1,0 +1,27 @@
+// param_parse.hpp: text to parameter values through the field table, for
+// `--set key=value` (and any other plain-text source). Strict: a value must have
+// the field's type and lie in its range; errors say what was expected.
+#pragma once
+
+#include "params/fur_params.hpp"
+
+#include <string>
+#include <string_view>
+
+namespace furlab {
+
+struct ParseResult {
+    bool ok = true;
+    std::string error;  // one line: names the key, the value and what was expected
+};
+
+// Parses "key=value" and stores the value in `p`; `p` is untouched on error.
+ParseResult apply_assignment(FurParams& p, std::string_view assignment);
+
+// Parses `value` for `field` and stores it in `p`; `p` is untouched on error.
+ParseResult apply_value(FurParams& p, const FieldInfo& field, std::string_view value);
+
+// "an integer in 1..256", "one of sphere|teapot", "three numbers r,g,b in 0..1"
+std::string expected_text(const FieldInfo& field);
+
+}  // namespace furlab

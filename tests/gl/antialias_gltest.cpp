@@ -1,0 +1,95 @@
+// antialias_gltest.cpp: the author's unsolved problem, measured. The reference is the
+// same frame rendered with antialias=false at 4x the width and height and
+// box-filtered down (16 samples a pixel); the error is the mean absolute difference
+// over all channels. With antialias=true the error must be at most half the error
+// with antialias=false, for the default look and for 4x its frequency (sub-pixel
+// strands). Blur is off in all of them: it is judged on its own.
+#include "renderer/image_io.hpp"
+#include "tests/gl/gl_environment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+using namespace furlab;
+
+namespace {
+
+constexpr int kW = 640, kH = 480, kScale = 4;
+
+Image render_at(const FurParams& p, int w, int h, const Camera& cam) {
+    RenderTarget target;
+    std::string err;
+    EXPECT_TRUE(target.create(w, h, err)) << err;
+    test::renderer().draw(p, cam, 0.0, target);
+    return target.read_pixels();
+}
+
+Image box_down(const Image& big, int scale) {
+    Image small;
+    small.width = big.width / scale;
+    small.height = big.height / scale;
+    small.rgba.resize(static_cast<size_t>(small.width) * small.height * 4);
+    for (int y = 0; y < small.height; ++y)
+        for (int x = 0; x < small.width; ++x)
+            for (int c = 0; c < 4; ++c) {
+                int sum = 0;
+                for (int j = 0; j < scale; ++j)
+                    for (int i = 0; i < scale; ++i) sum += big.at(x * scale + i, y * scale + j)[c];
+                small.at(x, y)[c] = static_cast<uint8_t>((sum + scale * scale / 2) / (scale * scale));
+            }
+    return small;
+}
+
+double mean_abs_diff(const Image& a, const Image& b) {
+    double sum = 0;
+    size_t n = 0;
+    for (size_t i = 0; i < a.rgba.size(); ++i) {
+        if (i % 4 == 3) continue;  // colour channels (alpha is 255 everywhere)
+        sum += std::abs(static_cast<int>(a.rgba[i]) - static_cast<int>(b.rgba[i]));
+        ++n;
+    }
+    return sum / static_cast<double>(n);
+}
+
+struct AaFigures {
+    double plain, antialiased;
+};
+
+AaFigures measure(FurParams p) {
+    p.blur = static_cast<int>(Blur::none);
+    Camera cam = test::renderer().default_camera(p, static_cast<float>(kW) / kH);
+    FurParams off = p, on = p;
+    off.antialias = false;
+    on.antialias = true;
+    Image reference = box_down(render_at(off, kW * kScale, kH * kScale, cam), kScale);
+    AaFigures f;
+    f.plain = mean_abs_diff(render_at(off, kW, kH, cam), reference);
+    f.antialiased = mean_abs_diff(render_at(on, kW, kH, cam), reference);
+    if (const char* dir = std::getenv("FURLAB_AA_DUMP")) {
+        std::string e, base = std::string(dir) + "/f" + std::to_string(static_cast<int>(p.frequency));
+        write_png(base + "-reference.png", reference, e);
+        write_png(base + "-plain.png", render_at(off, kW, kH, cam), e);
+        write_png(base + "-aa.png", render_at(on, kW, kH, cam), e);
+    }
+    std::printf("[ figures  ] frequency %g: error plain %.3f, antialiased %.3f, ratio %.3f\n", p.frequency, f.plain,
+                f.antialiased, f.antialiased / f.plain);
+    return f;
+}
+
+}  // namespace
+
+TEST(Antialias, HalvesTheErrorAtTheDefaultLook) {
+    // Measured: 0.48 (the 16-bit scene target took it from 0.55).
+    AaFigures f = measure(FurParams{});
+    EXPECT_LE(f.antialiased, 0.5 * f.plain);
+}
+
+TEST(Antialias, HalvesTheErrorWithSubPixelStrands) {
+    FurParams p;
+    p.frequency *= 4.0f;
+    AaFigures f = measure(p);
+    EXPECT_LE(f.antialiased, 0.5 * f.plain);
+}

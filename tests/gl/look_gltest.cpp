@@ -1,0 +1,240 @@
+// look_gltest.cpp: each feature of the seed's look changes the picture where it
+// should and nowhere else: wind bends without stretching (shell positions read back
+// with transform feedback), wind follows --time, fins act only near the silhouette,
+// the edge blur leaves the interior alone, the background polygon is sphere-only,
+// noise in the shader matches the noise texture, and the noise texture follows the
+// frequency.
+#include "renderer/param_uniforms.hpp"
+#include "renderer/shader_program.hpp"
+#include "tests/gl/gl_environment.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace furlab;
+
+namespace {
+
+Image render(const FurParams& p, int w, int h, double time = 0.0) {
+    RenderTarget target;
+    std::string err;
+    EXPECT_TRUE(target.create(w, h, err)) << err;
+    Renderer& r = test::renderer();
+    FurParams framing = p;  // same camera for every variant of a test
+    framing.length = 0.12f;
+    r.draw(p, r.default_camera(framing, static_cast<float>(w) / h), time, target);
+    return target.read_pixels();
+}
+
+// Mean absolute channel difference inside / outside a disc about the image centre.
+struct Split {
+    double inside = 0, outside = 0;
+    int changed_inside = 0;
+};
+Split diff(const Image& a, const Image& b, double radius) {
+    Split s;
+    size_t ni = 0, no = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            double r = std::hypot(x + 0.5 - a.width / 2.0, y + 0.5 - a.height / 2.0);
+            int d = 0, worst = 0;
+            for (int c = 0; c < 3; ++c) {
+                int e = std::abs(a.at(x, y)[c] - b.at(x, y)[c]);
+                d += e;
+                worst = std::max(worst, e);
+            }
+            if (r < radius) {
+                s.inside += d;
+                ++ni;
+                s.changed_inside += worst > 1;
+            } else {
+                s.outside += d;
+                ++no;
+            }
+        }
+    s.inside /= 3.0 * ni;
+    s.outside /= 3.0 * no;
+    return s;
+}
+
+FurParams calm() {
+    FurParams p;
+    p.wind_strength = 0;
+    p.gravity = 0;
+    return p;
+}
+
+}  // namespace
+
+TEST(Wind, StrandsBendWithoutStretching) {
+    // Shell positions of every sphere vertex for layers 0..N, captured from the real
+    // shell.vert; the polyline through a vertex's layers must stay the fur length.
+    namespace fs = std::filesystem;
+    fs::path frag = fs::temp_directory_path() / ("furlab-tf-" + std::to_string(::getpid()) + ".frag");
+    std::ofstream(frag) << "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+    GpuMesh& mesh = test::renderer().mesh_for(FurParams{});
+    // A draw needs a complete framebuffer even with rasterisation off, and the
+    // headless context has none of its own.
+    RenderTarget fb;
+    std::string err;
+    ASSERT_TRUE(fb.create(4, 4, err)) << err;
+    fb.bind();
+    const size_t nverts = mesh.mesh().vertices.size();
+    for (float strength : {0.0f, 0.3f, 1.0f})
+        for (float gravity : {0.0f, 0.6f})
+            for (double time : {0.0, 0.7, 3.1}) {
+                FurParams p;
+                p.wind_strength = strength;
+                p.gravity = gravity;
+                p.wind_turbulence = 1.0f;
+                std::vector<ShaderDiagnostic> diags;
+                ShaderProgram prog = ShaderProgram::from_files(test::renderer().shader_dir() / "shell.vert", frag, diags,
+                                                               {"gl_Position"}, variant_defines(p));
+                ASSERT_TRUE(prog) << (diags.empty() ? "" : diags[0].to_string());
+                glUseProgram(prog.id());
+                upload_field_uniforms(prog, p);
+                glm::mat4 identity(1.0f);
+                glUniformMatrix4fv(prog.uniform("u_model_matrix"), 1, GL_FALSE, glm::value_ptr(identity));
+                glUniformMatrix4fv(prog.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(identity));
+                glUniform3f(prog.uniform("u_eye_pos"), 0, 0, 5);
+                glUniform1i(prog.uniform("u_pass"), 1);
+                glUniform1i(prog.uniform("u_first_layer"), 0);
+                glUniform1f(prog.uniform("u_time"), static_cast<float>(time));
+                const int layers = p.shells + 1;
+                gl::Buffer out = gl::make_buffer();
+                glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, out.get());
+                glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(nverts * layers * 16), nullptr,
+                             GL_STATIC_READ);
+                glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, out.get());
+                glEnable(GL_RASTERIZER_DISCARD);
+                glBindVertexArray(mesh.vertex_array());
+                GLuint query = 0;
+                glGenQueries(1, &query);
+                glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query);
+                glBeginTransformFeedback(GL_POINTS);
+                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(nverts), layers);
+                glEndTransformFeedback();
+                glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
+                GLuint written = 0;
+                glGetQueryObjectuiv(query, GL_QUERY_RESULT, &written);
+                glDeleteQueries(1, &query);
+                ASSERT_EQ(written, nverts * layers) << "GL error " << glGetError();
+                glDisable(GL_RASTERIZER_DISCARD);
+                std::vector<glm::vec4> pos(nverts * layers);
+                glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(pos.size() * 16), pos.data());
+                double worst = 0, max_bend = 0;
+                for (size_t v = 0; v < nverts; ++v) {
+                    double len = 0;
+                    for (int k = 0; k + 1 < layers; ++k)
+                        len += glm::length(glm::vec3(pos[(k + 1) * nverts + v] - pos[k * nverts + v]));
+                    worst = std::max(worst, std::abs(len / p.length - 1.0));
+                    glm::vec3 straight = mesh.mesh().vertices[v].normal * p.length;
+                    glm::vec3 tip = glm::vec3(pos[p.shells * nverts + v] - pos[v]);
+                    max_bend = std::max<double>(max_bend, glm::length(tip - straight));
+                }
+                EXPECT_LT(worst, 0.01) << "strength " << strength << " gravity " << gravity << " time " << time;
+                if (strength > 0 || gravity > 0) EXPECT_GT(max_bend, 0.2 * p.length) << "the wind must bend the strands";
+                else EXPECT_LT(max_bend, 1e-5);
+            }
+    std::filesystem::remove(frag);
+}
+
+TEST(Wind, OffIsStillAndOnMovesWithTime) {
+    FurParams still = calm();
+    EXPECT_EQ(render(still, 160, 120, 0.0).rgba, render(still, 160, 120, 2.5).rgba);
+    FurParams windy;
+    windy.wind_strength = 0.6f;
+    EXPECT_NE(render(windy, 160, 120, 0.0).rgba, render(windy, 160, 120, 2.5).rgba);
+    // Gravity alone droops but does not move.
+    FurParams droop = calm();
+    droop.gravity = 0.5f;
+    EXPECT_EQ(render(droop, 160, 120, 0.0).rgba, render(droop, 160, 120, 2.5).rgba);
+    EXPECT_NE(render(droop, 160, 120, 0.0).rgba, render(still, 160, 120, 0.0).rgba);
+}
+
+TEST(Silhouette, FinsChangeTheContourAndLeaveTheInteriorAlone) {
+    FurParams none = calm(), fins = calm();
+    none.silhouette = static_cast<int>(Silhouette::none);
+    fins.silhouette = static_cast<int>(Silhouette::fins);
+    Image a = render(none, 320, 240), b = render(fins, 320, 240);
+    // The sphere's disc is about 100 px in radius here; its inner 70% shows no fin.
+    Split s = diff(a, b, 70);
+    EXPECT_EQ(s.changed_inside, 0);
+    // Measured 0.33: 0.91 before the fins' roots were faded in over more of their
+    // height and shaded lighter (see fin.frag), which made them match the shells'
+    // edge better and so differ less from no fins; 0 without fins.
+    EXPECT_GT(s.outside, 0.2) << "fins must add fur at the contour";
+}
+
+TEST(Silhouette, FinsWorkOnTheTeapot) {
+    FurParams none = calm(), fins = calm();
+    none.model = fins.model = static_cast<int>(Model::teapot);
+    none.silhouette = static_cast<int>(Silhouette::none);
+    fins.silhouette = static_cast<int>(Silhouette::fins);
+    EXPECT_NE(render(none, 320, 240).rgba, render(fins, 320, 240).rgba);
+}
+
+TEST(Silhouette, BackgroundPolygonIsSphereOnly) {
+    FurParams none = calm(), poly = calm();
+    none.silhouette = static_cast<int>(Silhouette::none);
+    poly.silhouette = static_cast<int>(Silhouette::background_polygon);
+    Image a = render(none, 320, 240), b = render(poly, 320, 240);
+    Split s = diff(a, b, 70);
+    EXPECT_EQ(s.changed_inside, 0);
+    EXPECT_GT(s.outside, 0.05);  // a soft fringe in a ring a few pixels wide
+    EXPECT_TRUE(test::renderer().notes().empty());
+    // On the teapot: fins instead, and a note saying so.
+    poly.model = static_cast<int>(Model::teapot);
+    FurParams fins = poly;
+    fins.silhouette = static_cast<int>(Silhouette::fins);
+    Image c = render(poly, 160, 120);
+    ASSERT_EQ(test::renderer().notes().size(), 1u);
+    EXPECT_NE(test::renderer().notes()[0].find("sphere only"), std::string::npos);
+    EXPECT_EQ(c.rgba, render(fins, 160, 120).rgba);
+}
+
+TEST(Blur, EdgesLeaveTheInteriorAndFullBlursIt) {
+    FurParams none = calm(), edges = calm(), full = calm();
+    none.blur = static_cast<int>(Blur::none);
+    edges.blur = static_cast<int>(Blur::edges);
+    full.blur = static_cast<int>(Blur::full);
+    Image a = render(none, 320, 240), b = render(edges, 320, 240), c = render(full, 320, 240);
+    Split se = diff(a, b, 80), sf = diff(a, c, 80);
+    EXPECT_EQ(se.changed_inside, 0) << "blur=edges must leave the interior within 1/255";
+    EXPECT_GT(se.outside, 0.05);
+    EXPECT_GT(sf.inside, 1.0) << "blur=full blurs everything";
+}
+
+TEST(Noise, InShaderMatchesTexture) {
+    FurParams tex = calm(), shader = calm();
+    shader.noise_in_shader = true;
+    Image a = render(tex, 320, 240), b = render(shader, 320, 240);
+    Split s = diff(a, b, 1e9);
+    // The same lattice and hash: only filtering and 8-bit storage differ.
+    EXPECT_LT(s.inside, 2.0);
+    FurParams plain = calm();
+    plain.noise_distortion = 0;
+    plain.noise_frequency_variation = 0;
+    EXPECT_GT(diff(a, render(plain, 320, 240), 1e9).inside, 2.0 * s.inside) << "noise must change the fur";
+}
+
+TEST(Noise, TextureFollowsFrequencyAndSize) {
+    FurParams p = calm();
+    render(p, 32, 24);
+    EXPECT_EQ(test::renderer().noise_texture_size(), 512);
+    p.frequency = 1000;
+    render(p, 32, 24);
+    EXPECT_EQ(test::renderer().noise_texture_size(), 2048);
+    p.noise_size = 64;
+    render(p, 32, 24);
+    EXPECT_EQ(test::renderer().noise_texture_size(), 64);
+    // Another seed, another pattern.
+    FurParams q = calm(), r = calm();
+    r.noise_seed = 99;
+    EXPECT_NE(render(q, 160, 120).rgba, render(r, 160, 120).rgba);
+}

@@ -1,0 +1,146 @@
+// cli_test.cpp: the command line without GL: exit codes and messages for bad keys,
+// values, sizes, options and commands; `params` output; the real binary's exit codes.
+#include "app/cli/commands.hpp"
+#include "tests/cli_runner.hpp"
+#include "params/fur_params.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+using namespace furlab;
+
+namespace {
+
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(Cli, UnknownKeyIsBadInputWithSuggestion) {
+    test::CliRun r = test::run_cli({"render", "--set", "shell=10", "--out", "/tmp/never.png"});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(contains(r.err, "unknown parameter 'shell' (did you mean 'shells'?)")) << r.err;
+}
+
+TEST(Cli, ValueOutOfRangeNamesRange) {
+    test::CliRun r = test::run_cli({"render", "--set", "shells=1000", "--out", "/tmp/never.png"});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(contains(r.err, "shells: expected an integer in 1..256, got '1000'")) << r.err;
+    r = test::run_cli({"bench", "--set", "frequency=abc"});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(contains(r.err, "frequency: expected a number in 10..2000, got 'abc'")) << r.err;
+}
+
+TEST(Cli, BadSizeTimeFramesModel) {
+    for (const char* s : {"0x480", "640x", "640", "axb", "100000x10", "-5x5"}) {
+        test::CliRun r = test::run_cli({"render", "--size", s, "--out", "/tmp/never.png"});
+        EXPECT_EQ(r.rc, 1) << s;
+        EXPECT_TRUE(contains(r.err, "--size: expected WIDTHxHEIGHT")) << r.err;
+    }
+    EXPECT_EQ(test::run_cli({"render", "--time", "soon", "--out", "x.png"}).rc, 1);
+    EXPECT_EQ(test::run_cli({"render", "--time", "inf", "--out", "x.png"}).rc, 1);
+    EXPECT_EQ(test::run_cli({"bench", "--frames", "0"}).rc, 1);
+    for (const char* v : {"30", "30,", ",10", "a,b", "10,90", "10,-95", "inf,0", "1,2,3"}) {
+        test::CliRun rv = test::run_cli({"render", "--view", v, "--out", "x.png"});
+        EXPECT_EQ(rv.rc, 1) << v;
+        EXPECT_TRUE(contains(rv.err, "--view: expected YAW,PITCH in degrees")) << rv.err;
+    }
+    test::CliRun r = test::run_cli({"render", "--model", "cube", "--out", "x.png"});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(contains(r.err, "--model: expected sphere or teapot, got 'cube'")) << r.err;
+}
+
+TEST(Cli, UsageErrors) {
+    EXPECT_EQ(test::run_cli({"render", "--frobnicate"}).rc, 2);
+    EXPECT_EQ(test::run_cli({"render", "--out"}).rc, 2);
+    test::CliRun r = test::run_cli({"render"});
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_TRUE(contains(r.err, "--out FILE.png is required")) << r.err;
+    EXPECT_EQ(test::run_cli({"params", "--size", "3x3"}).rc, 2);  // params takes no size
+    r = test::run_cli({"paint"});
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_TRUE(contains(r.err, "unknown command 'paint'"));
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+    for (const char* cmd : {"render", "bench", "params"}) {
+        test::CliRun r = test::run_cli({cmd, "--help"});
+        EXPECT_EQ(r.rc, 0) << cmd;
+        EXPECT_TRUE(contains(r.out, std::string("usage: furlab ") + cmd)) << r.out;
+    }
+    EXPECT_EQ(test::run_cli({"--help"}).rc, 0);
+}
+
+TEST(Cli, ParamsJsonListsTheWholeTable) {
+    test::CliRun r = test::run_cli({"params", "--json"});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.is_array());
+    ASSERT_EQ(j.size(), fields().size());
+    for (size_t i = 0; i < j.size(); ++i) {
+        EXPECT_EQ(j[i]["key"], std::string(fields()[i].key));
+        for (const char* k : {"key", "type", "min", "max", "default", "group", "description"})
+            EXPECT_TRUE(j[i].contains(k)) << k;
+    }
+    EXPECT_EQ(j[0]["key"], "shells");
+    EXPECT_EQ(j[0]["default"], 30);
+    EXPECT_EQ(j[0]["type"], "integer");
+}
+
+TEST(Cli, ParamsTextHasEveryKey) {
+    test::CliRun r = test::run_cli({"params"});
+    ASSERT_EQ(r.rc, 0);
+    for (const FieldInfo& f : fields()) EXPECT_TRUE(contains(r.out, std::string(f.key))) << f.key;
+}
+
+TEST(Cli, RealBinaryExitCodes) {
+    auto status = [](const std::string& args) {
+        std::string cmd = std::string(FURLAB_TEST_BINARY) + " " + args + " >/dev/null 2>&1";
+        int s = std::system(cmd.c_str());
+        return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+    };
+    EXPECT_EQ(status("--help"), 0);
+    EXPECT_EQ(status("params --json"), 0);
+    EXPECT_EQ(status("render --set nope=1 --out /tmp/x.png"), 1);
+    EXPECT_EQ(status("render --bogus"), 2);
+    EXPECT_EQ(status("nothing"), 2);
+}
+
+TEST(Cli, NoGlContextIsOneClearLine) {
+    // Pointing glvnd at no EGL vendor makes every platform fail, as on a machine with
+    // no EGL driver installed.
+    std::string log = ::testing::TempDir() + "furlab-noegl.txt";
+    std::string cmd = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json " + std::string(FURLAB_TEST_BINARY) +
+                      " render --size 8x8 --out /tmp/furlab-noegl.png 2>" + log;
+    int s = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(s));
+    EXPECT_EQ(WEXITSTATUS(s), 1);
+    std::ifstream in(log);
+    std::string all((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(all.find("no headless OpenGL 3.3 core context (tried EGL device platform"), std::string::npos) << all;
+    EXPECT_NE(all.find("EGL surfaceless platform"), std::string::npos) << all;
+}
+
+TEST(Cli, ShadersCheckWithGlslang) {
+    test::CliRun r = test::run_cli({"shaders", "check", FURLAB_TEST_SHADER_DIR});
+    EXPECT_EQ(r.rc, 0) << r.out;
+    EXPECT_NE(r.out.find("all shaders compile"), std::string::npos) << r.out;
+    // A broken include is reported at its own file and line, once.
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / ("furlab-check-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir);
+    std::ofstream(dir / "lighting.glsl", std::ios::app) << "\nvoid broken() { undeclared_thing = 1.0; }\n";
+    r = test::run_cli({"shaders", "check", dir.string()});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_NE(r.out.find((dir / "lighting.glsl").string() + ":"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("undeclared_thing"), std::string::npos) << r.out;
+    EXPECT_EQ(test::run_cli({"shaders", "check", "/no/such/dir"}).rc, 1);
+    EXPECT_EQ(test::run_cli({"shaders"}).rc, 2);
+    fs::remove_all(dir);
+}

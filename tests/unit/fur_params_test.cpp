@@ -1,0 +1,114 @@
+// fur_params_test.cpp: the field table's invariants: unique keys, defaults inside
+// their ranges, member pointers of the declared type, the seed's defaults.
+#include "params/fur_params.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+using namespace furlab;
+
+namespace {
+
+// The default of a field as numbers (one per component), for range checks.
+std::vector<double> default_components(const FieldInfo& f) {
+    const FurParams& d = default_params();
+    switch (f.type) {
+    case FieldType::Int:
+    case FieldType::Enum: return {static_cast<double>(d.*std::get<int FurParams::*>(f.member))};
+    case FieldType::Float: return {d.*std::get<float FurParams::*>(f.member)};
+    case FieldType::Bool: return {d.*std::get<bool FurParams::*>(f.member) ? 1.0 : 0.0};
+    case FieldType::Color:
+    case FieldType::Vec3: {
+        glm::vec3 v = d.*std::get<glm::vec3 FurParams::*>(f.member);
+        return {v.x, v.y, v.z};
+    }
+    }
+    return {};
+}
+
+}  // namespace
+
+TEST(FieldTable, KeysAreUniqueAndWellFormed) {
+    std::set<std::string> seen;
+    for (const FieldInfo& f : fields()) {
+        EXPECT_TRUE(seen.insert(std::string(f.key)).second) << "duplicate key " << f.key;
+        for (char c : f.key) EXPECT_TRUE((c >= 'a' && c <= 'z') || c == '_' || (c >= '0' && c <= '9')) << f.key;
+        EXPECT_FALSE(f.label.empty()) << f.key;
+        EXPECT_FALSE(f.group.empty()) << f.key;
+        EXPECT_FALSE(f.description.empty()) << f.key;
+        EXPECT_LT(f.min, f.max) << f.key;
+    }
+}
+
+TEST(FieldTable, RequiredKeysExist) {
+    for (const char* key : {"shells", "length", "frequency", "sharpness", "density", "root_color", "tip_color",
+                            "ambient", "diffuse", "specular", "shininess", "inner_shadow", "normal_tilt",
+                            "normal_tilt_mode", "light_dir", "background", "model"})
+        EXPECT_NE(find_field(key), nullptr) << key;
+    EXPECT_EQ(find_field("no_such_key"), nullptr);
+}
+
+TEST(FieldTable, MemberPointerMatchesType) {
+    for (const FieldInfo& f : fields()) {
+        switch (f.type) {
+        case FieldType::Int:
+        case FieldType::Enum: EXPECT_TRUE(std::holds_alternative<int FurParams::*>(f.member)) << f.key; break;
+        case FieldType::Float: EXPECT_TRUE(std::holds_alternative<float FurParams::*>(f.member)) << f.key; break;
+        case FieldType::Bool: EXPECT_TRUE(std::holds_alternative<bool FurParams::*>(f.member)) << f.key; break;
+        case FieldType::Color:
+        case FieldType::Vec3: EXPECT_TRUE(std::holds_alternative<glm::vec3 FurParams::*>(f.member)) << f.key; break;
+        }
+    }
+}
+
+TEST(FieldTable, DefaultsLieInsideRanges) {
+    for (const FieldInfo& f : fields()) {
+        for (double v : default_components(f)) {
+            EXPECT_GE(v, f.min) << f.key;
+            EXPECT_LE(v, f.max) << f.key;
+        }
+        if (f.type == FieldType::Enum) {
+            EXPECT_EQ(f.max, static_cast<double>(f.options.size() - 1)) << f.key;
+            EXPECT_EQ(f.min, 0.0) << f.key;
+        }
+    }
+}
+
+TEST(FieldTable, SeedDefaults) {
+    const FurParams& d = default_params();
+    EXPECT_EQ(d.shells, 30);
+    EXPECT_FLOAT_EQ(d.sharpness, 1.4f);
+    EXPECT_FLOAT_EQ(d.density, 1.0f);  // 1 is exactly the seed's threshold
+    EXPECT_EQ(find_field("shells")->min, 1);
+    EXPECT_EQ(find_field("shells")->max, 256);
+    EXPECT_EQ(format_value(*find_field("model"), d), "sphere");
+    EXPECT_EQ(format_value(*find_field("normal_tilt_mode"), d), "analytic");
+}
+
+TEST(FieldTable, NearestKeySuggestsCloseKeys) {
+    EXPECT_EQ(nearest_key("shell"), "shells");
+    EXPECT_EQ(nearest_key("frequncy"), "frequency");
+    EXPECT_EQ(nearest_key("root_colour"), "root_color");
+    EXPECT_EQ(nearest_key("tilt"), "normal_tilt");
+    EXPECT_EQ(nearest_key("zzzzzzzzzzzz"), "");
+}
+
+TEST(FieldTable, SameValuesIsExactWhereTheTextIsNot) {
+    FurParams a, b;
+    EXPECT_TRUE(same_values(a, b));
+    b.length = std::nextafter(a.length, 1.0f);  // prints the same with %g
+    EXPECT_EQ(format_value(*find_field("length"), a), format_value(*find_field("length"), b));
+    EXPECT_FALSE(same_values(a, b)) << "a drag by one float step must redraw the preview";
+    b = a;
+    b.tip_color.z += 0.01f;
+    EXPECT_FALSE(same_values(a, b));
+    b = a;
+    b.silhouette = static_cast<int>(Silhouette::none);
+    EXPECT_FALSE(same_values(a, b));
+    b = a;
+    b.shader_params["u_tint"] = ShaderParamValue{{0.5f, 0.5f, 0.5f}, false};
+    EXPECT_FALSE(same_values(a, b));
+}

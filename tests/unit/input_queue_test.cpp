@@ -1,0 +1,92 @@
+// input_queue_test.cpp: key and character events reach ImGui in order and each key
+// press is seen by a frame, however many events arrive between two frames.
+#include "app/editor/input_queue.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+using namespace furlab;
+
+namespace {
+
+constexpr int kBackspace = 259, kEnd = 269, kCtrlKey = 341, kS = 'S', kA = 'A';
+
+// One frame's delivery, written as text: "+K" press, "-K" release, "'c'" a character.
+std::string frame(InputQueue& q) {
+    std::string out;
+    q.deliver(
+        [&](int key, int, int action, int) {
+            std::string name = key == kBackspace ? "BS"
+                               : key == kCtrlKey ? "Ctrl"
+                               : key == kEnd     ? "End"
+                                                 : std::string(1, static_cast<char>(key));
+            out += (action == InputQueue::press ? "+" : "-") + name + " ";
+        },
+        [&](unsigned int c) { out += "'" + std::string(1, static_cast<char>(c)) + "' "; });
+    return out;
+}
+
+// A key pressed and released, with the character it types (0: none), as GLFW
+// reports a quick tap.
+void tap(InputQueue& q, int key, unsigned character = 0) {
+    q.key(key, 0, InputQueue::press, 0);
+    if (character) q.character(character);
+    q.key(key, 0, InputQueue::release, 0);
+}
+
+}  // namespace
+
+TEST(InputQueue, ATapWithinOneFrameIsSeenDownByAFrame) {
+    InputQueue q;
+    tap(q, kBackspace);
+    EXPECT_EQ(frame(q), "+BS ");  // this frame sees it down
+    EXPECT_EQ(frame(q), "-BS ");  // and the next one up
+    EXPECT_EQ(frame(q), "");
+}
+
+TEST(InputQueue, TwoTapsOfOneKeyTakeTwoFrames) {
+    InputQueue q;
+    for (int i = 0; i < 2; ++i) tap(q, kBackspace);
+    EXPECT_EQ(frame(q), "+BS ");
+    EXPECT_EQ(frame(q), "-BS +BS ");
+    EXPECT_EQ(frame(q), "-BS ");
+}
+
+TEST(InputQueue, TypingFlowsAndKeepsItsOrderWithEditingKeys) {
+    InputQueue q;
+    // "ab", Backspace, "c": a text field handles characters before keys within a
+    // frame, so the Backspace waits for the frame after "ab", and "c" for the next.
+    for (char c : {'a', 'b'}) tap(q, c - 'a' + kA, static_cast<unsigned>(c));
+    tap(q, kBackspace);
+    tap(q, 'C', 'c');
+    EXPECT_EQ(frame(q), "+A 'a' -A +B 'b' -B ");
+    EXPECT_EQ(frame(q), "+BS ");
+    EXPECT_EQ(frame(q), "-BS +C 'c' -C ");
+    EXPECT_EQ(q.pending(), 0u);
+}
+
+TEST(InputQueue, ShortcutsKeepTheirPlaceAfterTyping) {
+    InputQueue q;
+    q.character('x');
+    q.key(kCtrlKey, 0, InputQueue::press, InputQueue::kModCtrl);
+    q.key(kS, 0, InputQueue::press, InputQueue::kModCtrl);  // Ctrl+S: held to a frame
+    q.key(kS, 0, InputQueue::release, InputQueue::kModCtrl);
+    q.key(kCtrlKey, 0, InputQueue::release, 0);
+    // Not in the frame of the "x": a text field ignores a frame's characters while
+    // Ctrl is down.
+    EXPECT_EQ(frame(q), "'x' ");
+    EXPECT_EQ(frame(q), "+Ctrl +S ");
+    EXPECT_EQ(frame(q), "-S -Ctrl ");
+}
+
+TEST(InputQueue, RepeatsAreDroppedAndHeldKeysPassThrough) {
+    InputQueue q;
+    q.key(kEnd, 0, InputQueue::press, 0);
+    for (int i = 0; i < 50; ++i) q.key(kEnd, 0, InputQueue::repeat, 0);
+    EXPECT_EQ(q.pending(), 1u) << "ImGui repeats a held key itself";
+    EXPECT_EQ(frame(q), "+End ");
+    q.key(kEnd, 0, InputQueue::release, 0);  // released in a later frame: delivered at once
+    EXPECT_EQ(frame(q), "-End ");
+}

@@ -1,0 +1,280 @@
+// editor_smoke_test.cpp: the real editor in a real window under Xvfb: `furlab
+// --screenshot` draws a few frames and saves the window, and the picture must hold
+// both the panel and fur. Also: with no display the editor says so and exits 1; and
+// the in-app shader editor, driven with real key presses, saves and reloads once.
+#include "renderer/image_io.hpp"
+#include "tests/test_files.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+using namespace furlab;
+using test::fresh_dir;
+using test::read_all;
+namespace fs = std::filesystem;
+
+namespace {
+
+int run(const std::string& cmd) {
+    int s = std::system(cmd.c_str());
+    return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+}
+
+// Runs `command` (the editor, or a shell script that drives it) in a fresh Xvfb
+// display, with `config` as XDG_CONFIG_HOME and its output in `log`; the exit status.
+// Leak checking is off for the editor process only: glfwTerminate unloads Mesa's GLX
+// driver, after which LeakSanitizer reports two 56-byte blocks of the driver's with no
+// stack to name or suppress them by. Address and UB checks stay on.
+int run_under_xvfb(const fs::path& config, const std::string& command, const fs::path& log) {
+    return run("ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + config.string() +
+               " xvfb-run -a -s '-screen 0 1280x800x24' " + command + " > " + log.string() + " 2>&1");
+}
+
+float luma(const uint8_t* p) { return 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]; }
+
+// A bash script for run_under_xvfb: starts the editor with `args`, waits for its
+// window, runs `actions` (xdotool lines), presses Ctrl+Q, which must end the editor
+// within 60 s, and exits with the editor's status.
+std::string session_script(const std::string& args, const std::string& actions) {
+    return std::string("set -u\n\"") + FURLAB_TEST_BINARY + "\" " + args + R"( &
+P=$!
+for i in $(seq 1 240); do xdotool search --name '^furlab$' > /dev/null 2>&1 && break; sleep 0.5; done
+)" + actions + R"(xdotool key ctrl+q
+for i in $(seq 1 120); do kill -0 $P 2> /dev/null || break; sleep 0.5; done
+kill -0 $P 2> /dev/null && { echo "still running 60 s after Ctrl+Q"; kill $P; exit 1; }
+wait $P
+)";
+}
+
+}  // namespace
+
+TEST(EditorWindow, ScreenshotShowsPanelAndFur) {
+    const fs::path dir = fresh_dir("editor");
+    fs::path shot = dir / "editor.png";
+    ASSERT_EQ(run_under_xvfb(dir, std::string(FURLAB_TEST_BINARY) + " --screenshot " + shot.string() + " --frames 4",
+                             dir / "log.txt"),
+              0)
+        << std::ifstream(dir / "log.txt").rdbuf();
+    std::string err;
+    auto img = read_png(shot.string(), err);
+    ASSERT_TRUE(img) << err;
+    EXPECT_EQ(img->width, 1280);
+    EXPECT_EQ(img->height, 800);
+
+    // The panel (right side): ImGui's blue headers and light text on a dark window.
+    int header = 0, text = 0;
+    for (int y = 0; y < img->height; ++y)
+        for (int x = img->width - 420; x < img->width; ++x) {
+            const uint8_t* p = img->at(x, y);
+            if (p[2] > 100 && p[2] > p[0] + 40) ++header;
+            if (luma(p) > 200) ++text;
+        }
+    EXPECT_GT(header, 2000) << "no panel headers";
+    EXPECT_GT(text, 2000) << "no panel text";
+
+    // The fur (left and middle): warm colours with strand-scale detail.
+    int fur = 0;
+    double detail = 0;
+    for (int y = 200; y < 600; ++y)
+        for (int x = 300; x < 800; ++x) {
+            const uint8_t* p = img->at(x, y);
+            if (p[0] > p[2] + 10 && luma(p) > 40) {
+                ++fur;
+                detail += std::abs(luma(p) - luma(img->at(x + 1, y)));
+            }
+        }
+    EXPECT_GT(fur, 50000) << "no fur in the preview";
+    EXPECT_GT(detail / std::max(fur, 1), 3.0) << "the fur has no strands";
+    // The model sits in the middle of what the panel (x 860..1270 at this size)
+    // leaves free, not in the middle of the window, half under the panel.
+    double sum_x = 0;
+    int count = 0;
+    for (int y = 0; y < img->height; ++y)
+        for (int x = 0; x < 860; ++x) {
+            const uint8_t* p = img->at(x, y);
+            if (p[0] > p[2] + 10 && luma(p) > 40) {
+                sum_x += x;
+                ++count;
+            }
+        }
+    ASSERT_GT(count, 0);
+    EXPECT_NEAR(sum_x / count, 430.0, 30.0) << "the model is not centred in the free part of the window";
+    // The editor kept its settings in the config folder, not the working directory.
+    EXPECT_TRUE(fs::exists(dir / "furlab" / "imgui.ini"));
+    fs::remove_all(dir);
+}
+
+TEST(EditorWindow, NoDisplayIsOneClearLine) {
+    std::string log = (fs::temp_directory_path() / ("furlab-nodisplay-" + std::to_string(::getpid()))).string();
+    int rc = run("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(FURLAB_TEST_BINARY) + " 2> " + log);
+    EXPECT_EQ(rc, 1);
+    const std::string all = read_all(log);
+    EXPECT_NE(all.find("no display"), std::string::npos) << all;
+    EXPECT_NE(all.find("furlab render"), std::string::npos) << all;
+    fs::remove(log);
+}
+
+// The in-app shader editor as an artist uses it, in the real editor under Xvfb with
+// real key presses (xdotool): type a broken line at the end of lighting.glsl, Ctrl+S,
+// see the error on that line; fix it, Ctrl+S, see the shaders reload, once.
+TEST(EditorWindow, InAppShaderEditorSavesThroughTheReloadOnce) {
+    const fs::path dir = fresh_dir("editor-edit");
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir / "shaders");
+    const fs::path file = dir / "shaders" / "lighting.glsl";
+    int lines = 0;
+    {
+        std::ifstream in(file);
+        for (std::string l; std::getline(in, l);) ++lines;
+    }
+    const fs::path log = dir / "log.txt";
+    std::ofstream(dir / "session.sh") << R"(set -u
+wait_for() {  # wait_for TEXT: until the editor's log has TEXT (at most 120 s)
+  for i in $(seq 1 240); do grep -q "$1" ")" << log.string() << R"(" && return 0; sleep 0.5; done
+  echo "timed out waiting for: $1"; return 1
+}
+")" << FURLAB_TEST_BINARY << R"(" --shaders ")" << (dir / "shaders").string() << R"(" --edit lighting.glsl \
+  --size 1000x700 2> ")" << log.string() << R"(" &
+P=$!
+for i in $(seq 1 240); do xdotool search --name '^furlab$' > /dev/null 2>&1 && break; sleep 0.5; done
+sleep 3
+# Into the code area (no window manager: the keyboard follows the pointer).
+xdotool mousemove 400 300 click 1
+sleep 2
+xdotool key ctrl+End
+xdotool type --delay 40 'float furlab_typed = ;'
+xdotool key ctrl+s
+wait_for 'lighting.glsl:' || { kill $P; exit 1; }
+xdotool key BackSpace
+xdotool type --delay 40 '1.0;'
+xdotool key ctrl+s
+wait_for 'shaders reloaded' || { kill $P; exit 1; }
+sleep 3  # a second reload of the same save would show up by now
+# An edit not saved, then Ctrl+Q: the editor asks instead of quitting.
+xdotool type --delay 40 ' // not saved'
+sleep 3
+xdotool key ctrl+q
+sleep 5
+kill -0 $P 2> /dev/null || { echo "quit with unsaved edits without asking"; exit 1; }
+kill $P
+wait $P
+exit 0
+)";
+    int rc = run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt");
+    const std::string text = read_all(log);
+    ASSERT_EQ(rc, 0) << std::ifstream(dir / "out.txt").rdbuf() << "\n" << text;
+    // The broken line is reported where it was typed: one past the file's last line.
+    EXPECT_NE(text.find(file.string() + ":" + std::to_string(lines + 1) + ": error"), std::string::npos) << text;
+    // The fix is on disk, and its save reloaded the shaders exactly once.
+    const std::string saved = read_all(file);
+    EXPECT_NE(saved.find("float furlab_typed = 1.0;"), std::string::npos) << saved;
+    EXPECT_EQ(saved.find("// not saved"), std::string::npos) << "an edit was saved without Ctrl+S";
+    size_t reloads = 0;
+    for (size_t at = text.find("shaders reloaded"); at != std::string::npos; at = text.find("shaders reloaded", at + 1))
+        ++reloads;
+    EXPECT_EQ(reloads, 1u) << text;
+    EXPECT_NE(text.find("from the save to the first frame"), std::string::npos) << text;
+    for (const auto& e : fs::directory_iterator(dir / "shaders"))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left " << e.path();
+    fs::remove_all(dir);
+}
+
+TEST(EditorWindow, CtrlQWithNothingUnsavedQuits) {
+    const fs::path dir = fresh_dir("editor-quit");
+    std::ofstream(dir / "session.sh") << session_script("--size 640x480", "sleep 3\nxdotool mousemove 300 300\n");
+    EXPECT_EQ(run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt"), 0) << std::ifstream(dir / "out.txt").rdbuf();
+    fs::remove_all(dir);
+}
+
+// A still look (no wind) is drawn once and shown until something changes; one that
+// moves with time is drawn every frame. The still one's screenshot must still show it.
+TEST(EditorWindow, StillLookIsDrawnOnceAndAWindyOneEveryFrame) {
+    const fs::path dir = fresh_dir("editor-still");
+    auto session = [&](const std::string& wind, const std::string& name) {
+        const fs::path log = dir / (name + ".txt");
+        EXPECT_EQ(run_under_xvfb(dir, std::string(FURLAB_TEST_BINARY) + " --size 640x480 --set gravity=0 --set wind_strength=" +
+                                          wind + " --frames 6 --screenshot " + (dir / (name + ".png")).string(),
+                                 log),
+                  0);
+        return read_all(log);
+    };
+    const std::string still = session("0", "still"), windy = session("0.6", "windy");
+    EXPECT_NE(still.find("6 frames, the preview drawn 1 time"), std::string::npos) << still;
+    EXPECT_NE(windy.find("6 frames, the preview drawn 6 times"), std::string::npos) << windy;
+    std::string err;
+    auto img = read_png((dir / "still.png").string(), err);
+    ASSERT_TRUE(img) << err;
+    int fur = 0;
+    for (int y = 0; y < img->height; ++y)
+        for (int x = 0; x < img->width / 2; ++x) {
+            const uint8_t* p = img->at(x, y);
+            if (p[0] > p[2] + 10 && luma(p) > 40) ++fur;
+        }
+    EXPECT_GT(fur, 10000) << "the still look's last frame shows no fur";
+    fs::remove_all(dir);
+}
+
+// Orbiting with the mouse on a renderer whose full frames miss the budget (llvmpipe:
+// about 300 ms at 1280x800) draws the preview smaller until the drag ends, and says
+// so once.
+TEST(EditorWindow, DraggingOnASlowRendererDrawsASmallerPreview) {
+    const fs::path dir = fresh_dir("editor-scale");
+    std::ofstream(dir / "session.sh") << session_script("--size 1280x800", R"(sleep 4
+xdotool mousemove 400 400 mousedown 1
+for i in $(seq 1 30); do xdotool mousemove_relative 4 0; sleep 0.1; done
+xdotool mouseup 1
+sleep 2
+)");
+    EXPECT_EQ(run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt"), 0)
+        << std::ifstream(dir / "out.txt").rdbuf();
+    const std::string text = read_all(dir / "out.txt");
+    EXPECT_NE(text.find("the preview is drawn at"), std::string::npos) << text;
+    EXPECT_EQ(text.find("the preview is drawn at"), text.rfind("the preview is drawn at")) << "said more than once";
+    fs::remove_all(dir);
+}
+
+// A shader folder broken while furlab was closed: the editor starts anyway on the
+// last good copy of it (kept by the previous run), with the error in view; with no
+// copy (a fresh config folder) it says the shaders do not build and exits 1.
+TEST(EditorWindow, BrokenShadersAtStartDrawWithTheLastGoodCopy) {
+    const fs::path dir = fresh_dir("editor-snapshot");
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir / "shaders");
+    auto editor = [&](const std::string& config, const std::string& shot) {
+        return run_under_xvfb(dir / config,
+                              std::string(FURLAB_TEST_BINARY) + " --shaders " + (dir / "shaders").string() +
+                                  " --screenshot " + (dir / shot).string() + " --frames 2",
+                              dir / "log.txt");
+    };
+    auto log = [&] { return read_all(dir / "log.txt"); };
+    ASSERT_EQ(editor("config", "good.png"), 0) << log();  // keeps the copy
+    {
+        std::string text = read_all(dir / "shaders" / "shell.frag");
+        const std::string line = "    frag_color = vec4(color, alpha);";
+        ASSERT_NE(text.find(line), std::string::npos);
+        text.replace(text.find(line), line.size(), "    frag_color = vec4(color, alpha) oops;");
+        std::ofstream(dir / "shaders" / "shell.frag", std::ios::trunc) << text;
+    }
+    EXPECT_EQ(editor("config", "broken.png"), 0) << log();
+    const std::string broken = log();
+    EXPECT_NE(broken.find((dir / "shaders" / "shell.frag").string() + ":"), std::string::npos) << broken;
+    EXPECT_NE(broken.find("drawing with the last good copy"), std::string::npos) << broken;
+    std::string err;
+    auto img = read_png((dir / "broken.png").string(), err);
+    ASSERT_TRUE(img) << err;
+    int fur = 0;
+    for (int y = 0; y < img->height; y += 2)
+        for (int x = 0; x < img->width; x += 2) {
+            const uint8_t* p = img->at(x, y);
+            if (p[0] > p[2] + 10 && luma(p) > 40) ++fur;
+        }
+    EXPECT_GT(fur, 5000) << "the last good shaders draw the fur";
+
+    EXPECT_EQ(editor("fresh-config", "never.png"), 1) << log();
+    EXPECT_NE(log().find("do not build"), std::string::npos) << log();
+    fs::remove_all(dir);
+}
