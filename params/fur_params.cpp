@@ -154,7 +154,14 @@ std::string format_value(const FieldInfo& field, const FurParams& p) {
     return {};
 }
 
-bool same_values(const FurParams& a, const FurParams& b) {
+bool equal_as_saved(const FurParams& a, const FurParams& b) {
+    for (const FieldInfo& f : fields()) {
+        if (format_value(f, a) != format_value(f, b)) return false;
+    }
+    return a.shader_params == b.shader_params;
+}
+
+bool exactly_equal(const FurParams& a, const FurParams& b) {
     for (const FieldInfo& f : kFields) {
         switch (f.type) {
         case FieldType::Int:

@@ -118,7 +118,11 @@ std::string format_value(const FieldInfo& field, const FurParams& p);
 // Whether every field of the table and every shader parameter of `a` and `b` is
 // exactly equal (not as formatted): what decides whether the editor must draw its
 // preview again.
-bool same_values(const FurParams& a, const FurParams& b);
+bool exactly_equal(const FurParams& a, const FurParams& b);
+// Whether `a` and `b` read the same as a preset would save them (every field as
+// formatted text, shader parameters exactly): what decides whether a look is unsaved
+// and whether an edit is an undo step. A drag below the saved precision is neither.
+bool equal_as_saved(const FurParams& a, const FurParams& b);
 
 // Nearest known key by edit distance, for "did you mean" messages; empty if nothing
 // is reasonably close.

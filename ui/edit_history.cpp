@@ -3,15 +3,8 @@
 
 namespace furlab {
 
-bool same_params(const FurParams& a, const FurParams& b) {
-    for (const FieldInfo& f : fields()) {
-        if (format_value(f, a) != format_value(f, b)) return false;
-    }
-    return a.shader_params == b.shader_params;
-}
-
 void EditHistory::record(const FurParams& before, const FurParams& after) {
-    if (same_params(before, after)) return;
+    if (equal_as_saved(before, after)) return;
     entries_.resize(position_);
     entries_.push_back({before, after});
     if (entries_.size() > limit_) entries_.erase(entries_.begin());

@@ -35,6 +35,4 @@ private:
     size_t limit_;
 };
 
-bool same_params(const FurParams& a, const FurParams& b);
-
 }  // namespace furlab

@@ -179,7 +179,7 @@ bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, 
 void commit_edits(const P& p, PanelState& s, EditHistory& history) {
     // A drag in progress is not a step yet; its end is.
     if (ImGui::IsAnyItemActive()) return;
-    if (same_params(s.committed, p)) return;
+    if (equal_as_saved(s.committed, p)) return;
     history.record(s.committed, p);
     s.committed = p;
 }

@@ -374,7 +374,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         quit.shader_files.clear();
         for (const ShaderDocument& d : shader_editor.docs)
             if (d.dirty()) quit.shader_files.push_back(d.name);
-        quit.look_unsaved = !same_params(params, saved_params);
+        quit.look_unsaved = !equal_as_saved(params, saved_params);
         quit.look_name = presets.current_name;
         if (quit.shader_files.empty() && !quit.look_unsaved) return false;
         glfwSetWindowShouldClose(window, GLFW_FALSE);
@@ -440,7 +440,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         ImGui::Begin("furlab");
         const WidgetRect panel_rect = WidgetRect::of_current_window();
         ImGui::TextDisabled("undo %zu / %zu   (Ctrl+Z, Ctrl+Shift+Z)", history.position(), history.size());
-        presets.unsaved = !same_params(params, saved_params);
+        presets.unsaved = !equal_as_saved(params, saved_params);
         PresetAction action;
         if (ImGui::CollapsingHeader("presets", ImGuiTreeNodeFlags_DefaultOpen)) action = draw_preset_panel(presets);
         for (const std::string& path : g_dropped)
@@ -689,7 +689,7 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
         // Drawn again only when what it shows can have changed: the look, the view,
         // the model's turn, the shaders, or the time for a look that moves with it.
         // A still look then costs one frame, and the panel answers at ImGui's speed.
-        if (!drawn.valid || renderer->animated(params) || !same_values(params, drawn.params) ||
+        if (!drawn.valid || renderer->animated(params) || !exactly_equal(params, drawn.params) ||
             !(view.camera == drawn.camera) || view.model != drawn.model) {
             renderer->draw(params, view.camera, now - t_start, preview, view.model);
             drawn = {params, view.camera, view.model, true};

@@ -98,17 +98,17 @@ TEST(FieldTable, NearestKeySuggestsCloseKeys) {
 
 TEST(FieldTable, SameValuesIsExactWhereTheTextIsNot) {
     FurParams a, b;
-    EXPECT_TRUE(same_values(a, b));
+    EXPECT_TRUE(exactly_equal(a, b));
     b.length = std::nextafter(a.length, 1.0f);  // prints the same with %g
     EXPECT_EQ(format_value(*find_field("length"), a), format_value(*find_field("length"), b));
-    EXPECT_FALSE(same_values(a, b)) << "a drag by one float step must redraw the preview";
+    EXPECT_FALSE(exactly_equal(a, b)) << "a drag by one float step must redraw the preview";
     b = a;
     b.tip_color.z += 0.01f;
-    EXPECT_FALSE(same_values(a, b));
+    EXPECT_FALSE(exactly_equal(a, b));
     b = a;
     b.silhouette = static_cast<int>(Silhouette::none);
-    EXPECT_FALSE(same_values(a, b));
+    EXPECT_FALSE(exactly_equal(a, b));
     b = a;
     b.shader_params["u_tint"] = ShaderParamValue{{0.5f, 0.5f, 0.5f}, false};
-    EXPECT_FALSE(same_values(a, b));
+    EXPECT_FALSE(exactly_equal(a, b));
 }
