@@ -1,6 +1,7 @@
 // shader_watch.cpp: inotify on the shader folder with a polling fallback (see header).
 #include "live/shader_watch.hpp"
 
+#include "io/file_read.hpp"
 #include "renderer/shader_files.hpp"
 
 #include <sys/inotify.h>
@@ -25,13 +26,13 @@ constexpr double kRetry = 0.05;
 // Polling: fast without inotify, a slow safety net with it.
 constexpr double kPollFallback = 0.1, kPollSafety = 1.0;
 
-bool read_file(const std::filesystem::path& p, std::string& out) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) return false;
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) return false;
-    out = ss.str();
+// Through the one reader: a FIFO or a device dropped into the folder is skipped, not
+// waited on or read without end.
+bool read_content(const std::filesystem::path& p, std::string& out) {
+    std::string error;
+    auto text = read_file(p, kMaxShaderBytes, error);
+    if (!text) return false;
+    out = std::move(*text);
     return true;
 }
 
@@ -50,7 +51,7 @@ ShaderWatch::ShaderWatch(std::filesystem::path dir, bool use_inotify) : dir_(std
     polled_stats_ = last_stats_;
     for (const auto& [path, stat] : last_stats_) {
         std::string text;
-        if (read_file(path, text)) seen_[path] = std::move(text);
+        if (read_content(path, text)) seen_[path] = std::move(text);
     }
 }
 
@@ -124,7 +125,7 @@ std::vector<std::filesystem::path> ShaderWatch::poll(double now) {
             continue;
         }
         std::string text;
-        if (!read_file(path, text) || text.empty()) {
+        if (!read_content(path, text) || text.empty()) {
             // Not yet (truncated, or mid-rename): try again shortly, unless it is gone.
             std::error_code ec;
             if (!std::filesystem::exists(path, ec)) {
@@ -152,7 +153,7 @@ std::vector<std::filesystem::path> ShaderWatch::poll(double now) {
 
 void ShaderWatch::mark_seen(const std::filesystem::path& file) {
     std::string text;
-    if (read_file(file, text)) seen_[file] = std::move(text);
+    if (read_content(file, text)) seen_[file] = std::move(text);
     std::error_code e1, e2;
     auto t = std::filesystem::last_write_time(file, e1);
     auto n = std::filesystem::file_size(file, e2);

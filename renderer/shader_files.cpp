@@ -1,12 +1,12 @@
 // shader_files.cpp: shader folder lookup and file reading (see header).
 #include "renderer/shader_files.hpp"
 
+#include "io/file_read.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 namespace furlab {
 
@@ -39,18 +39,7 @@ std::optional<std::filesystem::path> find_shader_dir(const std::string& override
 }
 
 std::optional<std::string> read_text_file(const std::filesystem::path& path, std::string& error) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        error = path.string() + ": cannot open (" + std::strerror(errno) + ")";
-        return std::nullopt;
-    }
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) {
-        error = path.string() + ": read error";
-        return std::nullopt;
-    }
-    return ss.str();
+    return read_text(path, kMaxShaderBytes, error);
 }
 
 bool is_shader_file(const std::filesystem::path& path) {

@@ -23,7 +23,9 @@ bool is_shader_file(const std::filesystem::path& path);
 // the folder cannot be read.
 std::vector<std::filesystem::path> list_shader_files(const std::filesystem::path& dir);
 
-// Reads a whole file; nullopt with `error` ("path: reason") on failure.
+// Reads a shader file through the one reader (io/file_read.hpp): regular files only,
+// never blocking, at most kMaxShaderBytes, no NUL bytes; nullopt with `error`
+// ("path: reason") on failure.
 std::optional<std::string> read_text_file(const std::filesystem::path& path, std::string& error);
 
 }  // namespace furlab
