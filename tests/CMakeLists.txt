@@ -4,6 +4,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(furlab_tests
+  unit/atomic_file_test.cpp
   unit/file_read_test.cpp
   unit/fur_params_test.cpp
   unit/param_parse_test.cpp
