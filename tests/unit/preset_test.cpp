@@ -1,8 +1,9 @@
 // preset_test.cpp: the preset format: every warning and error class with its exact
 // message, partial presets, a failed load that changes nothing, round trips (same
 // values, same bytes), an interrupted save that leaves the old file intact, the
-// migration mechanism, the schema kept in step with the field table, and the whole
-// JSONTestSuite fed to the loader.
+// migration mechanism and the schema kept in step with the field table. (The
+// JSONTestSuite, which is not ours to ship, is fed to `preset check` by
+// scripts/json-test-suite from .ci/run.)
 #include "presets/preset.hpp"
 #include "renderer/shader_files.hpp"
 
@@ -188,29 +189,6 @@ TEST(Preset, SchemaFileIsInStepWithTheFieldTable) {
     auto file = read_text_file(std::string(FURLAB_TEST_SOURCE_DIR) + "/presets/preset.schema.json", err);
     ASSERT_TRUE(file) << err;
     EXPECT_EQ(*file, preset_schema_json()) << "regenerate: build/furlab preset schema > presets/preset.schema.json";
-}
-
-TEST(Preset, JsonTestSuiteNeverCrashesAndRejectsInvalidJson) {
-    fs::path dir = fs::path(FURLAB_TEST_SOURCE_DIR) / ".." / "shared" / "data" / "json-test-suite" / "test_parsing";
-    ASSERT_TRUE(fs::is_directory(dir)) << dir;
-    int n = 0, y = 0;
-    for (const auto& e : fs::directory_iterator(dir)) {
-        const std::string name = e.path().filename().string();
-        PresetLoad r = load_preset_file(e.path().string());
-        if (name.rfind("n_", 0) == 0) {
-            ++n;
-            ASSERT_FALSE(r.ok) << name;
-            ASSERT_FALSE(r.errors.empty()) << name;
-            EXPECT_EQ(r.errors[0].rfind(e.path().string() + ": ", 0), 0u) << r.errors[0];
-        } else if (name.rfind("y_", 0) == 0) {
-            ++y;
-            // Valid JSON, but not a preset: rejected for what it is, never as invalid JSON.
-            ASSERT_FALSE(r.ok) << name;
-            EXPECT_EQ(r.errors[0].find("invalid JSON"), std::string::npos) << name << ": " << r.errors[0];
-        }
-    }
-    EXPECT_GT(n, 150);
-    EXPECT_GT(y, 80);
 }
 
 TEST(Preset, OlderVersionsAreMigrated) {
