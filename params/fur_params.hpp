@@ -33,7 +33,8 @@ struct FurParams {
     float frequency = 250.0f;   // f in the seed's fur function
     float sharpness = 1.4f;     // the seed's smoothstep factor
     float density = 1.0f;       // 1 = the seed's coverage; lower = fewer, thinner strands
-    // Off by default for now: on llvmpipe it costs about 30% of the frame (see README).
+    // On by default (the seed's final look had no aliasing to speak of at its size);
+    // on llvmpipe it costs about a fifth of the frame (docs/speed.md).
     bool antialias = true;      // band-limit the fur function and smooth the contour
     // colour
     glm::vec3 root_color{0.36f, 0.27f, 0.20f};
