@@ -16,6 +16,7 @@ add_executable(furlab_tests
   unit/front_faces_test.cpp
   unit/screen_rect_test.cpp
   unit/view_area_test.cpp
+  unit/window_fit_test.cpp
   unit/preview_scale_test.cpp
   unit/noise_test.cpp
   unit/ui_test.cpp

@@ -8,5 +8,7 @@ add_library(furlab_ui STATIC
   shader_editor_panel.cpp
   quit_dialog.cpp
   view_area.cpp
+  window_fit.cpp
+  param_search.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params furlab_live PkgConfig::IMGUI)
