@@ -14,12 +14,16 @@ add_library(furlab_app STATIC
   cli/dispatch.cpp
   editor/config_dir.cpp
   editor/editor.cpp
+  editor/editor_command.cpp
+  editor/editor_input.cpp
+  editor/editor_presets.cpp
+  editor/editor_preview.cpp
+  editor/editor_shaders.cpp
+  editor/editor_window.cpp
+  editor/window_config.cpp
   editor/input_queue.cpp
   editor/preview_scale.cpp
 )
-target_compile_definitions(furlab_app PRIVATE
-  FURLAB_SOURCE_PRESET_DIR="${PROJECT_SOURCE_DIR}/presets/library"
-  FURLAB_INSTALL_PRESET_DIR="${CMAKE_INSTALL_FULL_DATADIR}/furlab/presets")
 target_link_libraries(furlab_app PUBLIC furlab_renderer furlab_live furlab_ui furlab_presets
   nlohmann_json::nlohmann_json PkgConfig::GLFW)
 

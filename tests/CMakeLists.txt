@@ -24,6 +24,8 @@ add_executable(furlab_tests
   unit/input_queue_test.cpp
   unit/shader_editor_ui_test.cpp
   unit/shader_snapshot_test.cpp
+  unit/preset_library_test.cpp
+  unit/window_config_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_app GTest::gtest_main)
 

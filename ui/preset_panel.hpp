@@ -2,19 +2,16 @@
 // (click to load), Save and Save As, a marker when the look has unsaved changes, a
 // confirmation before unsaved changes are dropped, copy/paste of the look as preset
 // JSON through the clipboard, and the messages of the last load or save. It only
-// reports what the artist asked for; the app reads and writes the files.
+// reports what the artist asked for; the app reads and writes the files. The
+// entries are the preset library's listing (presets/preset_library.hpp).
 #pragma once
+
+#include "presets/preset_library.hpp"
 
 #include <string>
 #include <vector>
 
 namespace furlab {
-
-struct PresetEntry {
-    std::string name;  // shown
-    std::string path;  // loaded
-    bool library = false;
-};
 
 struct PresetPanelState {
     std::vector<PresetEntry> entries;

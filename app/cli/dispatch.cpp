@@ -19,6 +19,8 @@ const char* kUsageText =
 }
 
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    // Before the editor's options, which it would be taken for.
+    if (!args.empty() && args[0] == "--help-editor") return cmd_editor({"--help"}, out, err);
     // No command, or options only: the editor.
     if (args.empty() || (args[0].rfind("--", 0) == 0 && args[0] != "--help")) return cmd_editor(args, out, err);
     const std::string& cmd = args[0];
@@ -28,7 +30,6 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (cmd == "params") return cmd_params(rest, out, err);
     if (cmd == "preset") return cmd_preset(rest, out, err);
     if (cmd == "shaders") return cmd_shaders(rest, out, err);
-    if (cmd == "--help-editor") return cmd_editor({"--help"}, out, err);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
         out << kUsageText;
         return kOk;

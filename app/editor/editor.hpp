@@ -1,14 +1,191 @@
 // editor.hpp: `furlab` with no command: the editor window. A GLFW window with the
-// live fur preview behind the ImGui panel (parameters, stats), an orbit camera, undo
-// and redo, screenshots. The only code that knows GLFW; it owns the frame loop.
+// live fur preview behind the ImGui panel (parameters, presets, stats), an orbit
+// camera, undo and redo, the in-app shader editor with live reload, screenshots.
+// The Editor object holds all of a session's state; frame() runs one frame as one
+// update per concern, each in its own file: input and orbit (editor_input.cpp),
+// preset actions (editor_presets.cpp), the shader session (editor_shaders.cpp), the
+// preview and screenshots (editor_preview.cpp). The window's and ImGui's lifetime is
+// editor_window.hpp's; the command line is cmd_editor's (editor_command.cpp).
 #pragma once
 
+#include "app/cli/cli_args.hpp"
+#include "app/editor/editor_window.hpp"
+#include "app/editor/input_queue.hpp"
+#include "app/editor/preview_scale.hpp"
+#include "live/shader_watch.hpp"
+#include "presets/preset.hpp"
+#include "renderer/renderer.hpp"
+#include "ui/edit_history.hpp"
+#include "ui/param_panel.hpp"
+#include "ui/preset_panel.hpp"
+#include "ui/quit_dialog.hpp"
+#include "ui/shader_editor_panel.hpp"
+#include "ui/stats_panel.hpp"
+
+#include <glm/glm.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
 namespace furlab::cli {
 
 int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+struct EditorOptions {
+    Options cli;               // --model, --set, --preset, --shaders, --size, --frames
+    std::string screenshot;    // --screenshot FILE: draw cli.frames frames, save, exit
+    std::string edit;          // --edit SHADER
+    bool test_events = false;  // --test-events: "furlab-event: ..." lines on stderr
+};
+
+class Editor {
+public:
+    // Opens the window and builds the shaders; null with the exit code in `rc` (and
+    // the reason on `err`) when there is no window to draw in.
+    static std::unique_ptr<Editor> open(EditorOptions options, const std::filesystem::path& shader_dir,
+                                        std::ostream& out, std::ostream& err, int& rc);
+    // The frame loop, until the window closes; the exit code.
+    int run();
+
+private:
+    Editor(EditorOptions options, std::filesystem::path shader_dir, std::unique_ptr<EditorWindow> window,
+           std::ostream& out, std::ostream& err);
+    // One frame; false when the loop ends.
+    bool frame();
+
+    // editor_input.cpp: GLFW callbacks (reaching the Editor through the window's user
+    // pointer), the queue into ImGui, this frame's shortcuts and the orbit camera.
+    static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
+    static void on_char(GLFWwindow* w, unsigned int codepoint);
+    static void on_drop(GLFWwindow* w, int count, const char** paths);
+    void deliver_input();
+    void update_input();
+    bool hold_close();
+
+    // editor.cpp: the panel and the small windows.
+    PresetAction draw_panel();
+    void draw_stats(float scale);
+    void update_quit_dialog();
+    void draw_message(double now);
+
+    // editor_presets.cpp
+    void start_presets();
+    void update_presets(PresetAction action);
+    void take_preset(const PresetLoad& load, const std::string& path, bool user_file);
+    void save_preset_to(const std::string& path, const std::string& name);
+
+    // editor_shaders.cpp
+    void start_shaders();
+    void keep_good_copy();
+    void update_shaders(double now);
+    void reload_shaders();
+    void draw_shader_errors();
+    void report_reload();
+
+    // editor_preview.cpp
+    float update_preview_scale();
+    void update_view(double now);
+    void draw_preview(double now, float scale);
+    void take_preview_screenshot(double now);
+    void take_window_screenshot(double now);
+
+    // --test-events: one "furlab-event: WHAT" line on stderr, for tests to wait on.
+    void test_event(const std::string& what);
+
+    EditorOptions opts_;
+    const std::filesystem::path shader_dir_, config_;
+    std::ostream& out_;
+    std::ostream& err_;
+    // First, so that it goes last: everything below may hold GL objects.
+    std::unique_ptr<EditorWindow> window_;
+    std::unique_ptr<Renderer> renderer_;
+    int exit_code_ = kOk;
+    std::string gl_renderer_;
+
+    // Input. Key presses of this frame, in order, for the editor's own shortcuts: ImGui
+    // 1.86 reads the keyboard as a state per frame, so a tap shorter than a frame
+    // (easy at a few fps on a software rasteriser) would be lost if read from ImGui.
+    struct KeyPress {
+        int key, mods;
+    };
+    InputQueue input_;  // ImGui's own keys and characters, paced to its frames
+    std::vector<KeyPress> key_presses_;
+    std::vector<std::string> dropped_;  // files dropped on the window, loaded as presets
+    struct Requests {                   // what this frame's keys asked for
+        bool screenshot_preview = false, screenshot_ui = false, save_shortcut = false;
+        bool reframe = false, keys = false;
+    } asked_;
+
+    // The look and its presets.
+    FurParams params_;
+    EditHistory history_;
+    PanelState panel_;
+    PresetPanelState presets_;
+    FurParams saved_params_;  // what the unsaved marker compares with
+
+    // The shader session.
+    struct PendingReload {  // a reload not yet on screen (reported after its first frame)
+        double event = -1, detected = 0, validate_ms = 0, build_ms = 0;
+        bool from_save = false;  // the shader editor's own save, not a file event
+    };
+    struct Shaders {
+        std::filesystem::path snapshot;  // where the last good copy is kept
+        bool on_snapshot = false;        // drawing with it
+        std::vector<ShaderDiagnostic> start_errors;
+        std::unique_ptr<ShaderWatch> watch;
+        std::vector<ShaderDiagnostic> errors;  // of the last failed reload, shown until fixed
+        ShaderEditorState editor;
+        bool show_editor = false;
+        PendingReload pending;
+        bool reload_now = false;
+    } shaders_;
+
+    // The view and the preview.
+    struct View {
+        Camera camera;
+        glm::mat4 model{1.0f};
+        int framed_model = -1;
+        double shift_time = 0;  // when the shift last moved towards the free span
+    } view_;
+    struct Preview {
+        RenderTarget target;
+        int asked_w = 0, asked_h = 0;  // the size last asked of target.create()
+        bool target_ok = false;        // false: that create() failed; nothing is drawn into it
+        PreviewScale scale;
+        struct {  // what the target holds
+            FurParams params;
+            Camera camera;
+            glm::mat4 model{1.0f};
+            bool valid = false;
+        } drawn;
+        int draws = 0;
+        bool drew_full = false;  // by the last frame, at the window's size
+        bool told_scale = false;
+    } preview_;
+
+    // The frame.
+    int fb_w_ = 0, fb_h_ = 0;
+    WidgetRect panel_rect_{};
+    FrameStats stats_;
+    bool show_stats_ = true;
+    std::string message_;
+    double message_until_ = 0;
+    int frame_ = 0;
+    std::chrono::steady_clock::time_point t_prev_;
+    double t_start_ = 0;
+    QuitDialogState quit_;
+    bool quit_confirmed_ = false;
+
+    // --test-events: what was last said, so that changes are said once.
+    struct Told {
+        bool text_active = false;
+        std::set<std::string> unsaved_shaders;
+    } told_;
+};
 
 }  // namespace furlab::cli

@@ -76,6 +76,20 @@ TEST(Cli, HelpOnEveryCommand) {
     EXPECT_EQ(test::run_cli({"--help"}).rc, 0);
 }
 
+// The top-level help points at --help-editor: it prints the editor's help (the same
+// as 'furlab --model sphere --help' would), opening no window.
+TEST(Cli, HelpEditorPrintsTheEditorsOptions) {
+    test::CliRun top = test::run_cli({"--help"});
+    ASSERT_TRUE(contains(top.out, "--help-editor")) << top.out;
+    test::CliRun r = test::run_cli({"--help-editor"});
+    EXPECT_EQ(r.rc, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_TRUE(contains(r.out, "usage: furlab [--model sphere|teapot]")) << r.out;
+    EXPECT_TRUE(contains(r.out, "--screenshot FILE")) << r.out;
+    EXPECT_TRUE(contains(r.out, "--test-events")) << r.out;
+    EXPECT_EQ(r.out, test::run_cli({"--model", "sphere", "--help"}).out);
+}
+
 TEST(Cli, ParamsJsonListsTheWholeTable) {
     test::CliRun r = test::run_cli({"params", "--json"});
     ASSERT_EQ(r.rc, 0) << r.err;

@@ -1,7 +1,9 @@
-// editor_smoke_test.cpp: the real editor in a real window under Xvfb: `furlab
+// editor_window_test.cpp: the real editor in a real window under Xvfb: `furlab
 // --screenshot` draws a few frames and saves the window, and the picture must hold
 // both the panel and fur. Also: with no display the editor says so and exits 1; and
 // the in-app shader editor, driven with real key presses, saves and reloads once.
+// Scripts that drive the window wait for the editor's --test-events lines before each
+// step, never for a fixed time, so a loaded machine makes them slower, not flaky.
 #include "renderer/image_io.hpp"
 #include "tests/test_files.hpp"
 
@@ -38,13 +40,59 @@ int run_under_xvfb(const fs::path& config, const std::string& command, const fs:
 
 float luma(const uint8_t* p) { return 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]; }
 
-// A bash script for run_under_xvfb: starts the editor with `args`, waits for its
-// window, runs `actions` (xdotool lines), presses Ctrl+Q, which must end the editor
-// within 60 s, and exits with the editor's status.
-std::string session_script(const std::string& args, const std::string& actions) {
-    return std::string("set -u\n\"") + FURLAB_TEST_BINARY + "\" " + args + R"( &
+// The start of a bash script that drives the editor: functions that wait for the
+// editor's "furlab-event: ..." lines (--test-events) in `log`, where its stderr goes,
+// instead of sleeping and hoping it is ready. Their bound (120 s) is for a failure,
+// not a pace: under load they wait as long as the editor needs. $P is the editor.
+std::string script_helpers(const fs::path& log) {
+    return "set -u\nLOG=\"" + log.string() + R"sh("
+# wait_for TEXT: until the log has TEXT; fails when the editor ends without it.
+wait_for() {
+  for i in $(seq 1 600); do
+    grep -qF -- "$1" "$LOG" && return 0
+    kill -0 $P 2> /dev/null || { grep -qF -- "$1" "$LOG" && return 0; echo "the editor ended before: $1"; return 1; }
+    sleep 0.2
+  done
+  echo "timed out waiting for: $1"; return 1
+}
+# wait_count TEXT N: until the log has TEXT on N lines.
+wait_count() {
+  for i in $(seq 1 600); do
+    [ "$(grep -cF -- "$1" "$LOG")" -ge "$2" ] && return 0
+    kill -0 $P 2> /dev/null || { echo "the editor ended before $2 times: $1"; return 1; }
+    sleep 0.2
+  done
+  echo "timed out waiting for $2 times: $1"; return 1
+}
+last_frame() { grep -o 'furlab-event: frame [0-9]* drawn at [0-9.]*' "$LOG" | tail -n 1; }
+# wait_frames N: until N more frames have been drawn.
+wait_frames() {
+  local n; n=$(last_frame | awk '{print $3}')
+  wait_for "furlab-event: frame $(( ${n:-0} + $1 )) drawn"
+}
+# wait_editor_seconds S: until the editor draws a frame S s (its own clock) after the
+# last one, so that whatever its frames would do in S s (a watch poll) has been done.
+wait_editor_seconds() {
+  local goal; goal=$(last_frame | awk -v s="$1" '{print $NF + s}')
+  for i in $(seq 1 600); do
+    last_frame | awk -v g="$goal" '{exit !($NF >= g)}' && return 0
+    kill -0 $P 2> /dev/null || { echo "the editor ended within $1 s"; return 1; }
+    sleep 0.2
+  done
+  echo "timed out waiting for $1 s of the editor's frames"; return 1
+}
+)sh";
+}
+
+// A bash script for run_under_xvfb: starts the editor with `args`, waits until it is
+// ready for input, runs `actions` (xdotool lines, which may use the helpers above),
+// presses Ctrl+Q, which must end the editor within 60 s, and exits with the editor's
+// status. The editor's stderr is appended to the script's output at the end.
+std::string session_script(const fs::path& log, const std::string& args, const std::string& actions) {
+    return script_helpers(log) + "trap 'cat \"$LOG\"' EXIT\n\"" + FURLAB_TEST_BINARY + "\" --test-events " + args +
+           R"( 2> "$LOG" &
 P=$!
-for i in $(seq 1 240); do xdotool search --name '^furlab$' > /dev/null 2>&1 && break; sleep 0.5; done
+wait_for 'furlab-event: ready' || exit 1
 )" + actions + R"(xdotool key ctrl+q
 for i in $(seq 1 120); do kill -0 $P 2> /dev/null || break; sleep 0.5; done
 kill -0 $P 2> /dev/null && { echo "still running 60 s after Ctrl+Q"; kill $P; exit 1; }
@@ -133,19 +181,14 @@ TEST(EditorWindow, InAppShaderEditorSavesThroughTheReloadOnce) {
         for (std::string l; std::getline(in, l);) ++lines;
     }
     const fs::path log = dir / "log.txt";
-    std::ofstream(dir / "session.sh") << R"(set -u
-wait_for() {  # wait_for TEXT: until the editor's log has TEXT (at most 120 s)
-  for i in $(seq 1 240); do grep -q "$1" ")" << log.string() << R"(" && return 0; sleep 0.5; done
-  echo "timed out waiting for: $1"; return 1
-}
-")" << FURLAB_TEST_BINARY << R"(" --shaders ")" << (dir / "shaders").string() << R"(" --edit lighting.glsl \
-  --size 1000x700 2> ")" << log.string() << R"(" &
+    std::ofstream(dir / "session.sh") << script_helpers(log) << "\"" << FURLAB_TEST_BINARY << "\" --shaders \""
+                                      << (dir / "shaders").string() << R"(" --edit lighting.glsl \
+  --size 1000x700 --test-events 2> "$LOG" &
 P=$!
-for i in $(seq 1 240); do xdotool search --name '^furlab$' > /dev/null 2>&1 && break; sleep 0.5; done
-sleep 3
+wait_for 'furlab-event: ready' || { kill $P; exit 1; }
 # Into the code area (no window manager: the keyboard follows the pointer).
 xdotool mousemove 400 300 click 1
-sleep 2
+wait_for 'furlab-event: shader editor focused' || { kill $P; exit 1; }
 xdotool key ctrl+End
 xdotool type --delay 40 'float furlab_typed = ;'
 xdotool key ctrl+s
@@ -154,12 +197,15 @@ xdotool key BackSpace
 xdotool type --delay 40 '1.0;'
 xdotool key ctrl+s
 wait_for 'shaders reloaded' || { kill $P; exit 1; }
-sleep 3  # a second reload of the same save would show up by now
-# An edit not saved, then Ctrl+Q: the editor asks instead of quitting.
+# A second reload of the same save would show up within 3 s of the editor's frames
+# (its watch polls the folder every second as a safety net beside inotify).
+wait_editor_seconds 3 || { kill $P; exit 1; }
+# An edit not saved (the third time the file has unsaved edits), then Ctrl+Q: the
+# editor asks instead of quitting.
 xdotool type --delay 40 ' // not saved'
-sleep 3
+wait_count 'furlab-event: shader lighting.glsl has unsaved edits' 3 || { kill $P; exit 1; }
 xdotool key ctrl+q
-sleep 5
+wait_for 'furlab-event: quit dialog open' || { echo "quit with unsaved edits without asking"; kill $P; exit 1; }
 kill -0 $P 2> /dev/null || { echo "quit with unsaved edits without asking"; exit 1; }
 kill $P
 wait $P
@@ -186,7 +232,7 @@ exit 0
 
 TEST(EditorWindow, CtrlQWithNothingUnsavedQuits) {
     const fs::path dir = fresh_dir("editor-quit");
-    std::ofstream(dir / "session.sh") << session_script("--size 640x480", "sleep 3\nxdotool mousemove 300 300\n");
+    std::ofstream(dir / "session.sh") << session_script(dir / "log.txt", "--size 640x480", "xdotool mousemove 300 300\n");
     EXPECT_EQ(run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt"), 0) << std::ifstream(dir / "out.txt").rdbuf();
     fs::remove_all(dir);
 }
@@ -224,11 +270,13 @@ TEST(EditorWindow, StillLookIsDrawnOnceAndAWindyOneEveryFrame) {
 // so once.
 TEST(EditorWindow, DraggingOnASlowRendererDrawsASmallerPreview) {
     const fs::path dir = fresh_dir("editor-scale");
-    std::ofstream(dir / "session.sh") << session_script("--size 1280x800", R"(sleep 4
+    // Each step of the drag waits for a frame, so the drag spans frames however slow.
+    std::ofstream(dir / "session.sh") << session_script(dir / "log.txt", "--size 1280x800", R"(
 xdotool mousemove 400 400 mousedown 1
-for i in $(seq 1 30); do xdotool mousemove_relative 4 0; sleep 0.1; done
+wait_frames 2 || exit 1
+for i in $(seq 1 30); do xdotool mousemove_relative 4 0; wait_frames 1 || exit 1; done
 xdotool mouseup 1
-sleep 2
+wait_frames 2 || exit 1
 )");
     EXPECT_EQ(run_under_xvfb(dir, "bash " + (dir / "session.sh").string(), dir / "out.txt"), 0)
         << std::ifstream(dir / "out.txt").rdbuf();

@@ -1,0 +1,97 @@
+// editor_input.cpp: the Editor's input: the GLFW callbacks (they find the Editor
+// through the window's user pointer, so there is no global state), the queue that
+// paces keys and characters into ImGui, this frame's shortcuts, the orbit camera, and
+// the close that waits for the quit dialog. Not the actions the shortcuts start:
+// those are read from asked_ by the other updates.
+#include "app/editor/editor.hpp"
+
+#include <imgui.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace furlab::cli {
+
+namespace {
+Editor* owner(GLFWwindow* w) { return static_cast<Editor*>(glfwGetWindowUserPointer(w)); }
+}  // namespace
+
+void Editor::on_key(GLFWwindow* w, int key, int scancode, int action, int mods) {
+    owner(w)->input_.key(key, scancode, static_cast<InputQueue::Action>(action), mods);
+}
+
+void Editor::on_char(GLFWwindow* w, unsigned int codepoint) { owner(w)->input_.character(codepoint); }
+
+void Editor::on_drop(GLFWwindow* w, int count, const char** paths) {
+    for (int i = 0; i < count; ++i) owner(w)->dropped_.emplace_back(paths[i]);
+}
+
+void Editor::deliver_input() {
+    input_.deliver(
+        [&](int key, int scancode, int action, int mods) {
+            if (action == GLFW_PRESS) key_presses_.push_back({key, mods});
+            window_->imgui_key(key, scancode, action, mods);
+        },
+        [&](unsigned int c) { window_->imgui_char(c); });
+}
+
+void Editor::update_input() {
+    ImGuiIO& io = ImGui::GetIO();
+    // The camera frames the model when it changes (and on F), once this frame's
+    // panels say how much of the window is free (update_view).
+    asked_ = Requests{};
+    asked_.reframe = params_.model != view_.framed_model;
+    if (!io.WantCaptureMouse) {
+        ImVec2 d = io.MouseDelta;
+        if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift) {
+            // Turn the model itself, so motion-driven effects have something to follow.
+            glm::mat4 turn = glm::rotate(glm::mat4(1.0f), d.x * 0.01f, glm::vec3(0, 1, 0));
+            turn = glm::rotate(turn, d.y * 0.01f, glm::vec3(1, 0, 0));
+            view_.model = turn * view_.model;
+        } else if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            view_.camera.yaw -= d.x * 0.008f;
+            view_.camera.pitch = std::clamp(view_.camera.pitch + d.y * 0.008f, -1.5f, 1.5f);
+        } else if (ImGui::IsMouseDown(ImGuiMouseButton_Middle) || ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+            glm::mat4 v = view_.camera.view();
+            glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
+            float scale = view_.camera.distance * 0.0015f;
+            view_.camera.target += (-d.x * right + d.y * up) * scale;
+        }
+        if (io.MouseWheel != 0.0f)
+            view_.camera.distance = std::clamp(view_.camera.distance * std::pow(0.9f, io.MouseWheel), 0.3f, 50.0f);
+    }
+    asked_.keys = !key_presses_.empty();
+    for (const KeyPress& k : key_presses_) {
+        const bool ctrl = k.mods & GLFW_MOD_CONTROL, shift = k.mods & GLFW_MOD_SHIFT;
+        if (k.key == GLFW_KEY_F12) (shift ? asked_.screenshot_ui : asked_.screenshot_preview) = true;
+        if (k.key == GLFW_KEY_S && ctrl) asked_.save_shortcut = true;
+        if (k.key == GLFW_KEY_Q && ctrl) glfwSetWindowShouldClose(window_->handle(), GLFW_TRUE);
+        if (k.key == GLFW_KEY_F3) shaders_.show_editor = !shaders_.show_editor;
+        if (k.key == GLFW_KEY_Z || k.key == GLFW_KEY_Y)
+            apply_undo_shortcut(k.key == GLFW_KEY_Z ? 'Z' : 'Y', ctrl, shift, params_, panel_, history_);
+        if (io.WantTextInput || ctrl) continue;
+        if (k.key == GLFW_KEY_F) asked_.reframe = true;
+        if (k.key == GLFW_KEY_F2) show_stats_ = !show_stats_;
+    }
+    key_presses_.clear();
+}
+
+// A close (the window's button, Ctrl+Q) with unsaved shader edits or look is held
+// back while the quit dialog asks; --screenshot runs close without asking.
+bool Editor::hold_close() {
+    if (quit_confirmed_ || !opts_.screenshot.empty()) return false;
+    quit_.shader_files.clear();
+    for (const ShaderDocument& d : shaders_.editor.docs)
+        if (d.dirty()) quit_.shader_files.push_back(d.name);
+    quit_.look_unsaved = !equal_as_saved(params_, saved_params_);
+    quit_.look_name = presets_.current_name;
+    if (quit_.shader_files.empty() && !quit_.look_unsaved) return false;
+    glfwSetWindowShouldClose(window_->handle(), GLFW_FALSE);
+    if (!quit_.open) test_event("quit dialog open");
+    quit_.open = true;
+    return true;
+}
+
+}  // namespace furlab::cli

@@ -1,0 +1,176 @@
+// editor_preview.cpp: the Editor's preview and screenshots: the size the preview is
+// drawn at this frame (smaller while the artist interacts on a slow renderer,
+// preview_scale.hpp), the camera's framing of the part of the window the panels leave
+// free, the draw into the offscreen target (only when what it shows can have changed)
+// and its blit to the window, and the F12 / Shift+F12 / --screenshot pictures.
+#include "app/editor/editor.hpp"
+
+#include "renderer/image_io.hpp"
+#include "ui/view_area.hpp"
+
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+namespace furlab::cli {
+
+namespace {
+
+// The window's back buffer (what is about to be shown, panel included).
+Image read_window(int width, int height) {
+    Image img;
+    img.width = width;
+    img.height = height;
+    img.rgba.resize(static_cast<size_t>(width) * height * 4);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    flip_rows(img);
+    for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+    return img;
+}
+
+std::string timestamped_name() {
+    std::time_t now = std::time(nullptr);
+    char buf[64];
+    std::strftime(buf, sizeof buf, "furlab-%Y%m%d-%H%M%S.png", std::localtime(&now));
+    return buf;
+}
+
+}  // namespace
+
+float Editor::update_preview_scale() {
+    const ImGuiIO& io = ImGui::GetIO();
+    // A widget being dragged or typed into (a focused text field that is only looked
+    // at is not), or the camera being moved in the view.
+    const bool interacting = (ImGui::IsAnyItemActive() && (ImGui::IsAnyMouseDown() || asked_.keys)) ||
+                             (!io.WantCaptureMouse && (ImGui::IsAnyMouseDown() || io.MouseWheel != 0.0f));
+    // Only a frame that drew the preview at full size tells what one costs (a still
+    // look's frames draw none).
+    const float scale =
+        preview_.scale.update(interacting, glfwGetTime(), preview_.drew_full ? stats_.last_ms() : 0.0f);
+    if (scale < 1.0f && !preview_.told_scale) {  // once a session: why the preview is softer while dragging
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "full frames take %.0f ms here: the preview is drawn at %.0f%% while you interact "
+                      "(the Stats window, F2, turns this off)",
+                      preview_.scale.full_frame_ms(), 100.0f * scale);
+        err_ << buf << "\n";
+        preview_.told_scale = true;
+    }
+    return scale;
+}
+
+// The model sits in the middle of the part of the window the side panels leave free,
+// and moves there smoothly when a panel opens, closes or is resized; F (and a new
+// model) frame it for that part.
+void Editor::update_view(double now) {
+    auto as_panel = [](const WidgetRect& r) { return PanelRect{r.min.x, r.min.y, r.max.x, r.max.y}; };
+    std::vector<PanelRect> side_panels{as_panel(panel_rect_)};
+    if (shaders_.show_editor) side_panels.push_back(as_panel(shaders_.editor.window));
+    const FreeSpan free = free_span(static_cast<float>(fb_w_), static_cast<float>(fb_h_), side_panels);
+    const float shift_goal = center_shift(free, static_cast<float>(fb_w_));
+    if (asked_.reframe) {
+        view_.camera = renderer_->default_camera(params_, free.width() / static_cast<float>(fb_h_));
+        view_.camera.shift.x = shift_goal;
+        view_.framed_model = params_.model;
+    }
+    const float follow = static_cast<float>(std::min(1.0, 10.0 * std::max(0.0, now - view_.shift_time)));
+    view_.camera.shift.x += (shift_goal - view_.camera.shift.x) * follow;
+    // Settled within a tenth of a pixel: exactly there, so a still look stops redrawing.
+    if (std::abs(shift_goal - view_.camera.shift.x) * static_cast<float>(fb_w_) < 0.2f)
+        view_.camera.shift.x = shift_goal;
+    view_.shift_time = now;
+}
+
+// The renderer draws into an offscreen target (the window's size, or smaller while
+// interacting), copied, and scaled up if smaller, to the window.
+void Editor::draw_preview(double now, float scale) {
+    Preview& p = preview_;
+    const int pw = std::max(1, static_cast<int>(std::lround(fb_w_ * scale)));
+    const int ph = std::max(1, static_cast<int>(std::lround(fb_h_ * scale)));
+    if (p.asked_w != pw || p.asked_h != ph) {
+        p.asked_w = pw;
+        p.asked_h = ph;
+        p.drawn.valid = false;
+        std::string e;
+        p.target_ok = p.target.create(pw, ph, e);
+        if (!p.target_ok) {
+            // Said once per size; tried again when the window (or the scale) changes.
+            message_ = "no preview at " + std::to_string(pw) + "x" + std::to_string(ph) + ": " + e;
+            message_until_ = now + 5.0;
+            err_ << "furlab: " << message_ << "\n";
+        }
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb_w_, fb_h_);
+    if (!p.target_ok) {  // nothing to show but the panels
+        glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        p.drew_full = false;
+        return;
+    }
+    // Drawn again only when what it shows can have changed: the look, the view, the
+    // model's turn, the shaders, or the time for a look that moves with it. A still
+    // look then costs one frame, and the panel answers at ImGui's speed.
+    if (!p.drawn.valid || renderer_->animated(params_) || !exactly_equal(params_, p.drawn.params) ||
+        !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model) {
+        renderer_->draw(params_, view_.camera, now - t_start_, p.target, view_.model);
+        p.drawn = {params_, view_.camera, view_.model, true};
+        ++p.draws;
+        p.drew_full = scale >= 1.0f;
+    } else {
+        p.drew_full = false;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, p.target.framebuffer());
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glBlitFramebuffer(0, 0, pw, ph, 0, 0, fb_w_, fb_h_, GL_COLOR_BUFFER_BIT,
+                      pw == fb_w_ && ph == fb_h_ ? GL_NEAREST : GL_LINEAR);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb_w_, fb_h_);
+}
+
+// F12: the preview alone, so with the model in its middle rather than beside where
+// the panels were, at the window's full size whatever the preview is drawn at now.
+void Editor::take_preview_screenshot(double now) {
+    if (!asked_.screenshot_preview) return;
+    Camera centred = view_.camera;
+    centred.shift = glm::vec2(0.0f);
+    RenderTarget full;
+    std::string name = timestamped_name(), e;
+    bool ok = full.create(fb_w_, fb_h_, e);
+    if (ok) {
+        renderer_->draw(params_, centred, now - t_start_, full, view_.model);
+        ok = write_png(name, full.read_pixels(), e);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb_w_, fb_h_);
+    message_ = ok ? "saved " + name + " (preview)" : "screenshot failed: " + e;
+    message_until_ = now + 3.0;
+}
+
+// Shift+F12 and --screenshot: the window as shown, panels included.
+void Editor::take_window_screenshot(double now) {
+    const bool run_done = !opts_.screenshot.empty() && frame_ >= opts_.cli.frames;
+    if (!asked_.screenshot_ui && !run_done) return;
+    std::string name = opts_.screenshot.empty() ? timestamped_name() : opts_.screenshot, e;
+    bool ok = write_png(name, read_window(fb_w_, fb_h_), e);
+    if (!opts_.screenshot.empty()) {
+        if (ok)
+            out_ << "wrote " << name << " (" << fb_w_ << "x" << fb_h_ << ", " << frame_ << " frames, the preview drawn "
+                 << preview_.draws << (preview_.draws == 1 ? " time)\n" : " times)\n");
+        else err_ << "furlab: " << e << "\n";
+        exit_code_ = ok ? kOk : kBadInput;
+        glfwSetWindowShouldClose(window_->handle(), GLFW_TRUE);
+    } else {
+        message_ = ok ? "saved " + name + " (with panel)" : "screenshot failed: " + e;
+        message_until_ = now + 3.0;
+    }
+}
+
+}  // namespace furlab::cli
