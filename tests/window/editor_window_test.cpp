@@ -326,3 +326,26 @@ TEST(EditorWindow, BrokenShadersAtStartDrawWithTheLastGoodCopy) {
     EXPECT_NE(log().find("do not build"), std::string::npos) << log();
     fs::remove_all(dir);
 }
+
+// A window.json that cannot be used (here a size that is not a number) is the
+// default size with one warning naming the file; it used to abort the editor.
+TEST(EditorWindow, BadWindowConfigIsOneWarningNotAnAbort) {
+    const fs::path dir = fresh_dir("editor-bad-config");
+    fs::create_directories(dir / "furlab");
+    const fs::path config = dir / "furlab" / "window.json";
+    std::ofstream(config) << R"({"width":"huge"})";
+    const fs::path shot = dir / "shot.png", log = dir / "log.txt";
+    ASSERT_EQ(run_under_xvfb(dir, std::string(FURLAB_TEST_BINARY) + " --screenshot " + shot.string() + " --frames 2", log),
+              0)
+        << read_all(log);
+    const std::string text = read_all(log);
+    const std::string warning = "furlab: warning: " + config.string();
+    EXPECT_NE(text.find(warning), std::string::npos) << text;
+    EXPECT_EQ(text.find(warning), text.rfind(warning)) << "warned more than once: " << text;
+    std::string err;
+    auto img = read_png(shot.string(), err);
+    ASSERT_TRUE(img) << err;
+    EXPECT_EQ(img->width, 1280);
+    EXPECT_EQ(img->height, 800);
+    fs::remove_all(dir);
+}
