@@ -12,10 +12,11 @@
 
 namespace furlab {
 
-// The #define blocks of every combination of the feature switches the renderer compiles.
+// The #define blocks of every combination of the feature switches the renderer
+// compiles: 2^n for the n names of variant_define_names (params/fur_params.hpp).
 std::vector<std::string> all_variant_defines();
 
-// Validates every program of `dir` (shell, fin, background polygon, blur) with each of
+// Validates every program of the program table (renderer/program_table.hpp) in `dir` with each of
 // `variants` (for the programs that take the feature defines). True when all compile;
 // each problem is appended to `diagnostics` once.
 bool validate_shader_dir(const std::filesystem::path& dir, const std::vector<std::string>& variants,

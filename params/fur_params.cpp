@@ -214,6 +214,17 @@ std::string variant_defines(const FurParams& p) {
     return out;
 }
 
+std::vector<std::string> variant_define_names() {
+    std::vector<std::string> names{"FURLAB_NOISE", "FURLAB_WIND"};
+    for (const FieldInfo& f : kFields) {
+        if (!f.variant) continue;
+        std::string name(f.key);
+        for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+        names.push_back("FURLAB_" + name);
+    }
+    return names;
+}
+
 unsigned variant_key(const FurParams& p) {
     unsigned key = (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? 1u : 0u) |
                    (p.wind_strength > 0 || p.gravity > 0 ? 2u : 0u);

@@ -102,6 +102,10 @@ struct FieldInfo {
 // variants apart (one bit per define).
 std::string variant_defines(const FurParams& p);
 unsigned variant_key(const FurParams& p);
+// The names of those defines, in the order variant_defines writes them
+// ("FURLAB_NOISE", "FURLAB_WIND", then FURLAB_<KEY> of each `variant` field):
+// what the shader check combines into every variant.
+std::vector<std::string> variant_define_names();
 
 // The table, in display (and preset) order.
 std::span<const FieldInfo> fields();

@@ -5,11 +5,15 @@ add_library(furlab_renderer STATIC
   noise.cpp
   sphere.cpp
   teapot.cpp
+  teapot_patches.cpp
+  teapot_uv.cpp
+  teapot_frame.cpp
   teapot_data.cpp
   camera.cpp
   egl_context.cpp
   shader_source.cpp
   shader_diagnostic.cpp
+  shader_log.cpp
   shader_program.cpp
   shader_files.cpp
   render_target.cpp
@@ -21,6 +25,10 @@ add_library(furlab_renderer STATIC
   gpu_mesh.cpp
   param_uniforms.cpp
   renderer.cpp
+  renderer_programs.cpp
+  renderer_noise.cpp
+  renderer_silhouettes.cpp
+  renderer_post.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(furlab_renderer PUBLIC furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB)

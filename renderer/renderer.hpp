@@ -14,6 +14,7 @@
 #include "renderer/coverage.hpp"
 #include "params/fur_params.hpp"
 #include "renderer/gpu_mesh.hpp"
+#include "renderer/program_table.hpp"
 #include "renderer/render_target.hpp"
 #include "renderer/screen_rect.hpp"
 #include "renderer/shader_program.hpp"
@@ -50,8 +51,8 @@ public:
     // and moves to the folder itself once the artist has fixed it).
     bool reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics,
                         const std::filesystem::path& dir);
-    // How many of the four programs (shell, fin, polygon, blur) the last successful
-    // reload kept unchanged.
+    // How many of the programs of the table (program_table.hpp: shell, fin, polygon,
+    // blur) the last successful reload kept unchanged.
     int programs_kept_by_last_reload() const { return last_reload_kept_; }
 
     // The camera that frames `model` with its fur at `aspect`.
@@ -91,26 +92,32 @@ public:
 
 private:
     struct Model;
-    struct Programs {
-        ShaderProgram shell, fin;
-    };
+    // One program per row of the program table (program_table.hpp). A variant's set
+    // holds the programs that take the feature #defines; fixed_ holds the others.
+    using ProgramSet = std::array<ShaderProgram, kProgramCount>;
     Renderer() = default;
-    // The shell and fin programs of the variant `params` selects, compiled on first
-    // use; nullptr (with the diagnostics in `diagnostics`) if that variant fails.
-    const Programs* programs_for(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics);
-    Programs build_programs(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics) const;
+    // The variant programs `params` selects, compiled on first use; nullptr (with the
+    // diagnostics in `diagnostics`) if that variant fails.
+    const ProgramSet* programs_for(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics);
+    ProgramSet build_variant(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics) const;
+    // A table row's program: from `variant` if it takes the defines, else fixed_.
+    const ShaderProgram& program(const ProgramSet& variant, ProgramId id) const;
     Model& model_for(const FurParams& params);
     void use(const ShaderProgram& prog, const FurParams& params, const glm::mat4& view_proj,
              const glm::vec3& eye, const glm::mat4& model_matrix, double time);
     void update_noise(const FurParams& params);
     void draw_fins(Model& m, const glm::vec3& eye_model);
-    void draw_background_polygon(const FurParams& params, const Camera& camera, const glm::mat4& model_matrix);
+    void draw_background_polygon(const ShaderProgram& polygon, const FurParams& params, const Camera& camera,
+                                 const glm::mat4& model_matrix);
+    // Sizes the post passes' two targets like `target`; false with `error` when one
+    // cannot be made (then neither is drawn into until a later call succeeds).
+    bool prepare_post_targets(const RenderTarget& target, ColorDepth depth, std::string& error);
     void post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out,
                       const PixelRect& model_rect);
 
     std::filesystem::path shader_dir_;
-    std::map<unsigned, Programs> variants_;
-    ShaderProgram polygon_, blur_;
+    std::map<unsigned, ProgramSet> variants_;
+    ProgramSet fixed_;
     std::unique_ptr<Model> sphere_, teapot_;
     gl::Texture noise_;
     int noise_size_ = 0, noise_seed_ = -1;
@@ -121,7 +128,7 @@ private:
     int last_reload_kept_ = 0;
     std::vector<ShaderParamDecl> shader_params_;
     std::vector<std::string> shader_param_issues_;
-    void scan_shader_params(const ShaderProgram& shell, const ShaderProgram& fin);
+    void scan_shader_params(const ProgramSet& variant);
     void upload_shader_params(const ShaderProgram& prog, const FurParams& p) const;
     SubpixelTables subpixel_;
     std::array<float, 4> subpixel_key_{-1, -1, -1, -1};

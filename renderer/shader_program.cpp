@@ -1,11 +1,10 @@
 // shader_program.cpp: GL shader compile/link and info-log parsing (see header).
 #include "renderer/shader_program.hpp"
 
+#include "renderer/shader_log.hpp"
 #include "renderer/shader_source.hpp"
 
 #include <algorithm>
-#include <cctype>
-#include <cstdlib>
 
 namespace furlab {
 namespace {
@@ -34,7 +33,7 @@ gl::Shader compile(GLenum stage, const ShaderSource& src, std::vector<ShaderDiag
     if (!ok) {
         bool any_error = false;
         for (const auto& d : found) any_error |= d.severity == "error";
-        if (!any_error) found.push_back({name, 0, "error", "compilation failed"});
+        if (!any_error) found.push_back(make_diagnostic(name, 0, "error", "compilation failed"));
         diags.insert(diags.end(), found.begin(), found.end());
         return {};
     }
@@ -43,57 +42,6 @@ gl::Shader compile(GLenum stage, const ShaderSource& src, std::vector<ShaderDiag
 }
 
 }  // namespace
-
-std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const ShaderSource& source) {
-    const std::string unknown = "?";
-    const std::string& file = source.files.empty() ? unknown : source.files.front();
-    std::vector<ShaderDiagnostic> out;
-    size_t pos = 0;
-    while (pos < log.size()) {
-        size_t end = log.find('\n', pos);
-        if (end == std::string_view::npos) end = log.size();
-        std::string_view ln = log.substr(pos, end - pos);
-        pos = end + 1;
-        while (!ln.empty() && std::isspace(static_cast<unsigned char>(ln.back()))) ln.remove_suffix(1);
-        if (ln.empty()) continue;
-
-        ShaderDiagnostic d{file, 0, "error", std::string(ln)};
-        // Mesa: "0:12(5): error: msg"; NVIDIA: "0(12) : error C1008: msg".
-        size_t i = 0;
-        while (i < ln.size() && std::isdigit(static_cast<unsigned char>(ln[i]))) ++i;
-        if (i > 0 && i < ln.size() && (ln[i] == ':' || ln[i] == '(')) {
-            size_t j = i + 1, k = j;
-            while (k < ln.size() && std::isdigit(static_cast<unsigned char>(ln[k]))) ++k;
-            if (k > j) {
-                d.line = std::atoi(std::string(ln.substr(j, k - j)).c_str());
-                // Back to the file and line the artist wrote.
-                if (d.line >= 1 && static_cast<size_t>(d.line) <= source.lines.size()) {
-                    const SourceLine& origin = source.lines[static_cast<size_t>(d.line - 1)];
-                    d.file = source.files[static_cast<size_t>(origin.file)];
-                    d.line = origin.line;
-                }
-                size_t colon = ln.find(':', k);
-                std::string_view rest = colon == std::string_view::npos ? ln.substr(k) : ln.substr(colon + 1);
-                while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
-                for (const char* sev : {"error", "warning"}) {
-                    std::string_view s(sev);
-                    if (rest.substr(0, s.size()) == s) {
-                        d.severity = sev;
-                        rest.remove_prefix(s.size());
-                        // NVIDIA adds a code ("C0000"); drop it and the colon.
-                        size_t c = rest.find(':');
-                        if (c != std::string_view::npos && c < 8) rest.remove_prefix(c + 1);
-                        while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
-                        break;
-                    }
-                }
-                d.message = std::string(rest);
-            }
-        }
-        out.push_back(std::move(d));
-    }
-    return out;
-}
 
 GLint ShaderProgram::uniform(std::string_view name) const {
     auto it = locations_.find(std::string(name));
@@ -110,12 +58,12 @@ ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vert, const
     std::string err;
     auto vs_src = load_shader_source(vert, err);
     if (!vs_src) {
-        diags.push_back({vert.string(), 0, "error", err});
+        diags.push_back(make_diagnostic(vert.string(), 0, "error", err));
         return result;
     }
     auto fs_src = load_shader_source(frag, err);
     if (!fs_src) {
-        diags.push_back({frag.string(), 0, "error", err});
+        diags.push_back(make_diagnostic(frag.string(), 0, "error", err));
         return result;
     }
     // After the #version line, which must come first.
@@ -141,7 +89,7 @@ ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vert, const
     glDetachShader(prog.get(), fs.get());
     if (!ok) {
         std::string log = info_log(prog.get(), true);
-        diags.push_back({vert.string() + " + " + frag.string(), 0, "error", "link failed: " + log});
+        diags.push_back(make_diagnostic(vert.string() + " + " + frag.string(), 0, "error", "link failed: " + log));
         return result;
     }
     result.program_ = std::move(prog);

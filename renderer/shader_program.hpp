@@ -5,6 +5,7 @@
 
 #include "renderer/gl_handles.hpp"
 #include "renderer/shader_diagnostic.hpp"
+#include "renderer/shader_log.hpp"  // parse_info_log
 
 #include <filesystem>
 #include <string>
@@ -43,13 +44,5 @@ private:
     std::string source_key_;  // both stages' final text
     mutable std::unordered_map<std::string, GLint> locations_;
 };
-
-struct ShaderSource;
-
-// Parses a GL info log (Mesa "0:12(5): error: ..." or NVIDIA "0(12) : error C0000: ...")
-// into diagnostics, mapping each line number of the compiled text back to the file
-// and line it came from (see shader_source.hpp). Lines it cannot parse are kept
-// whole, line 0, against the main file.
-std::vector<ShaderDiagnostic> parse_info_log(std::string_view log, const ShaderSource& source);
 
 }  // namespace furlab

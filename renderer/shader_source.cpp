@@ -1,4 +1,4 @@
-// shader_source.cpp: #include expansion with #line bookkeeping (see header).
+// shader_source.cpp: #include expansion with its line map (see header).
 #include "renderer/shader_source.hpp"
 
 #include "renderer/shader_files.hpp"
@@ -10,13 +10,21 @@ namespace {
 
 constexpr int kMaxDepth = 8;
 
-bool expand(const std::filesystem::path& path, int depth, ShaderSource& out, std::string& error) {
+bool expand(const std::filesystem::path& path, int depth, const ShaderFileReader& read, ShaderSource& out,
+            ShaderSourceError& error) {
     if (depth > kMaxDepth) {
-        error = path.string() + ": includes nest deeper than " + std::to_string(kMaxDepth) + " (a cycle?)";
+        error = {path.string(), 0, "includes nest deeper than " + std::to_string(kMaxDepth) + " (a cycle?)"};
         return false;
     }
-    auto text = read_text_file(path, error);
-    if (!text) return false;
+    std::string read_error;
+    auto text = read ? read(path, read_error) : read_text_file(path, read_error);
+    if (!text) {
+        // The reader's "path: reason": the reason is the message.
+        const std::string prefix = path.string() + ": ";
+        const bool named = read_error.compare(0, prefix.size(), prefix) == 0;
+        error = {path.string(), 0, named ? read_error.substr(prefix.size()) : read_error};
+        return false;
+    }
     const int number = static_cast<int>(out.files.size());
     out.files.push_back(path.string());
 
@@ -25,20 +33,18 @@ bool expand(const std::filesystem::path& path, int depth, ShaderSource& out, std
     while (pos < text->size()) {
         size_t end = text->find('\n', pos);
         if (end == std::string::npos) end = text->size();
-        std::string line = text->substr(pos, end - pos);
+        std::string_view line = std::string_view(*text).substr(pos, end - pos);
         pos = end + 1;
         ++line_no;
-        size_t first = line.find_first_not_of(" \t");
-        if (first != std::string::npos && line.compare(first, 8, "#include") == 0) {
-            size_t open = line.find('"', first + 8);
-            size_t close = open == std::string::npos ? open : line.find('"', open + 1);
-            if (close == std::string::npos || close == open + 1) {
-                error = path.string() + ":" + std::to_string(line_no) + ": expected #include \"file\"";
-                return false;
-            }
-            std::filesystem::path inc = path.parent_path() / line.substr(open + 1, close - open - 1);
-            if (!expand(inc, depth + 1, out, error)) {
-                error = path.string() + ":" + std::to_string(line_no) + ": in this include: " + error;
+        const IncludeLine inc = parse_include_line(line);
+        if (inc.kind == IncludeLine::malformed) {
+            error = {path.string(), line_no, "expected #include \"file\""};
+            return false;
+        }
+        if (inc.kind == IncludeLine::include) {
+            ShaderSourceError inner;
+            if (!expand(path.parent_path() / inc.name, depth + 1, read, out, inner)) {
+                error = {path.string(), line_no, "in this include: " + inner.to_string()};
                 return false;
             }
             continue;
@@ -52,6 +58,19 @@ bool expand(const std::filesystem::path& path, int depth, ShaderSource& out, std
 
 }  // namespace
 
+std::string ShaderSourceError::to_string() const {
+    return line > 0 ? file + ":" + std::to_string(line) + ": " + message : file + ": " + message;
+}
+
+IncludeLine parse_include_line(std::string_view line) {
+    const size_t first = line.find_first_not_of(" \t");
+    if (first == std::string_view::npos || line.compare(first, 8, "#include") != 0) return {};
+    const size_t open = line.find('"', first + 8);
+    const size_t close = open == std::string_view::npos ? open : line.find('"', open + 1);
+    if (close == std::string_view::npos || close == open + 1) return {IncludeLine::malformed, {}};
+    return {IncludeLine::include, line.substr(open + 1, close - open - 1)};
+}
+
 void ShaderSource::insert_after_first_line(const std::string& block) {
     size_t eol = text.find('\n');
     if (eol == std::string::npos || block.empty()) return;
@@ -61,9 +80,17 @@ void ShaderSource::insert_after_first_line(const std::string& block) {
     lines.insert(lines.begin() + (lines.empty() ? 0 : 1), count, first);
 }
 
-std::optional<ShaderSource> load_shader_source(const std::filesystem::path& path, std::string& error) {
+std::optional<ShaderSource> load_shader_source(const std::filesystem::path& path, ShaderSourceError& error,
+                                               const ShaderFileReader& read) {
     ShaderSource src;
-    if (!expand(path, 0, src, error)) return std::nullopt;
+    if (!expand(path, 0, read, src, error)) return std::nullopt;
+    return src;
+}
+
+std::optional<ShaderSource> load_shader_source(const std::filesystem::path& path, std::string& error) {
+    ShaderSourceError e;
+    auto src = load_shader_source(path, e);
+    if (!src) error = e.to_string();
     return src;
 }
 

@@ -9,6 +9,7 @@ add_executable(furlab_tests
   unit/mesh_test.cpp
   unit/shader_source_test.cpp
   unit/shader_log_test.cpp
+  unit/shader_diagnostics_test.cpp
   unit/cli_test.cpp
   unit/readme_test.cpp
   unit/front_faces_test.cpp

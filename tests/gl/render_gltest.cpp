@@ -183,3 +183,20 @@ TEST(Render, AnalyticTiltLookIsIndependentOfResolution) {
     EXPECT_LT(std::abs(a1 - a3), 0.5 * std::abs(s1 - s3))
         << "analytic " << a1 << " vs " << a3 << ", screen " << s1 << " vs " << s3;
 }
+
+TEST(Render, TargetWithoutPixelsIsNotDrawnInto) {
+    // A target whose create() failed: draw() says so instead of binding it (and its
+    // offscreen post targets, made to match, would fail the same way).
+    RenderTarget failed;
+    std::string err;
+    EXPECT_FALSE(failed.create(1 << 30, 4, err));
+    Renderer& r = test::renderer();
+    FurParams p;
+    r.draw(p, r.default_camera(p, 1.0f), 0.0, failed);
+    ASSERT_EQ(r.notes().size(), 1u);
+    EXPECT_NE(r.notes()[0].find("nothing drawn"), std::string::npos) << r.notes()[0];
+    // The next frame into a good target draws as before, post passes included.
+    Image img = render(p, 64, 48);
+    EXPECT_TRUE(r.notes().empty());
+    EXPECT_GT(stats(img, p).coverage, 0.1);
+}

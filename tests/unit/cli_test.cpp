@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -143,4 +144,43 @@ TEST(Cli, ShadersCheckWithGlslang) {
     EXPECT_EQ(test::run_cli({"shaders", "check", "/no/such/dir"}).rc, 1);
     EXPECT_EQ(test::run_cli({"shaders"}).rc, 2);
     fs::remove_all(dir);
+}
+
+TEST(Cli, ShadersCheckReportsHostileNamesAndExitsOne) {
+    // A 40,000-character include name (once a regex stack overflow: SIGSEGV) and a
+    // folder named like "file:line: " with a missing include (once an uncaught
+    // std::out_of_range from stoi: abort), through the real binary: exit 1 and a
+    // message at the #include line.
+    namespace fs = std::filesystem;
+    const fs::path root = fs::temp_directory_path() / ("furlab-hostile-" + std::to_string(::getpid()));
+    fs::remove_all(root);
+    auto prepare = [&](const fs::path& dir, const std::string& include) {
+        fs::create_directories(dir);
+        fs::copy(FURLAB_TEST_SHADER_DIR, dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+        std::ifstream in(dir / "shell.frag");
+        std::string text((std::istreambuf_iterator<char>(in)), {});
+        const size_t at = text.find("#include \"fur.glsl\"");
+        text.replace(at, 0, "#include \"" + include + "\"\n");
+        std::ofstream(dir / "shell.frag", std::ios::trunc) << text;
+        return 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+    };
+    const fs::path long_name = root / "long", odd_name = root / "s:99999999999: x";
+    const long line = prepare(long_name, std::string(40000, 'a'));
+    EXPECT_EQ(prepare(odd_name, "missing.glsl"), line);
+    for (const fs::path& dir : {long_name, odd_name}) {
+        const fs::path log = root / "out.txt";
+        const std::string cmd = std::string("'") + FURLAB_TEST_BINARY + "' shaders check '" + dir.string() + "' > '" +
+                                log.string() + "' 2>&1";
+        const int s = std::system(cmd.c_str());
+        ASSERT_TRUE(WIFEXITED(s)) << dir;
+        EXPECT_EQ(WEXITSTATUS(s), 1) << dir;
+        std::ifstream in(log);
+        const std::string out((std::istreambuf_iterator<char>(in)), {});
+        EXPECT_TRUE(contains(out, (dir / "shell.frag").string() + ":" + std::to_string(line) + ": error: in this include: ")) << out.substr(0, 2000);
+        EXPECT_LT(out.size(), 20000u) << "the 40,000-character name is clipped";
+    }
+    test::CliRun r = test::run_cli({"shaders", "check", odd_name.string()});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(contains(r.out, "missing.glsl: cannot open")) << r.out;
+    fs::remove_all(root);
 }

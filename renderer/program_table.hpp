@@ -1,0 +1,45 @@
+// program_table.hpp: the one list of the renderer's GL programs: each program's
+// name, its vertex and fragment file in the shader folder, whether it is compiled
+// once per feature variant (with variant_defines, params/fur_params.hpp) and which
+// vertex outputs it captures with transform feedback. The renderer's build and
+// reload and the glslang validation (live/shader_validate.cpp) all iterate it, so a
+// new program is one row here. Plain data: no GL calls, no file access.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+namespace furlab {
+
+// Index of a program in the table (and in the renderer's program sets).
+enum class ProgramId : size_t { shell, fin, background_polygon, blur };
+
+struct ProgramInfo {
+    ProgramId id;
+    std::string_view name;  // what messages and tests call it
+    std::string_view vert;  // file names in the shader folder
+    std::string_view frag;
+    bool variants;  // compiled with the feature #defines, once per variant in use
+    std::span<const std::string_view> feedback = {};  // transform-feedback outputs
+};
+
+inline constexpr std::array<ProgramInfo, 4> kProgramTable{{
+    {ProgramId::shell, "shell", "shell.vert", "shell.frag", true},
+    {ProgramId::fin, "fin", "fin.vert", "fin.frag", true},
+    {ProgramId::background_polygon, "background_polygon", "background_polygon.vert", "background_polygon.frag", false},
+    {ProgramId::blur, "blur", "post.vert", "blur.frag", false},
+}};
+inline constexpr size_t kProgramCount = kProgramTable.size();
+
+constexpr size_t index_of(ProgramId id) { return static_cast<size_t>(id); }
+
+// Rows are in ProgramId order: the renderer indexes its program sets by id.
+static_assert([] {
+    for (size_t i = 0; i < kProgramCount; ++i)
+        if (index_of(kProgramTable[i].id) != i) return false;
+    return true;
+}());
+
+}  // namespace furlab

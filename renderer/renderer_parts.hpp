@@ -1,0 +1,57 @@
+// renderer_parts.hpp: what the files of the Renderer share and nobody else needs:
+// the model a frame draws (its GPU mesh, silhouette edges and fin buffer, and the
+// box and ball the post passes scissor to) and the constants of the passes. The
+// Renderer's code is split by pass: renderer.cpp (create, the frame), renderer_
+// programs.cpp (program variants and reload), renderer_noise.cpp (noise texture),
+// renderer_silhouettes.cpp (fins, background polygon), renderer_post.cpp (blur and
+// contour filter). Internal to renderer/: not part of its interface.
+#pragma once
+
+#include "renderer/renderer.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace furlab {
+
+// Triangles this far (cosine) past edge-on are still submitted for the shells: the
+// shell offset can turn a silhouette triangle towards the camera.
+inline constexpr float kFrontMargin = 0.3f;
+// Texture unit of the noise texture.
+inline constexpr GLint kNoiseUnit = 1;
+// The contour filter of `antialias` when no blur is asked for: a Gaussian of this
+// sigma along the contour only (the shells' polygon edges alias there).
+inline constexpr float kContourSigma = 0.7f;
+
+struct Renderer::Model {
+    explicit Model(const Mesh& mesh) : gpu(mesh), edges(gpu.mesh()) {
+        vao = gl::make_vertex_array();
+        vbo = gl::make_buffer();
+        glBindVertexArray(vao.get());
+        glBindBuffer(GL_ARRAY_BUFFER, vbo.get());
+        const auto stride = static_cast<GLsizei>(sizeof(FinVertex));
+        auto attr = [&](GLuint loc, GLint n, size_t offset) {
+            glEnableVertexAttribArray(loc);
+            glVertexAttribPointer(loc, n, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offset));
+        };
+        attr(0, 3, offsetof(FinVertex, vertex) + offsetof(Vertex, position));
+        attr(1, 3, offsetof(FinVertex, vertex) + offsetof(Vertex, normal));
+        attr(2, 4, offsetof(FinVertex, vertex) + offsetof(Vertex, tangent));
+        attr(3, 2, offsetof(FinVertex, vertex) + offsetof(Vertex, uv));
+        attr(4, 1, offsetof(FinVertex, height));
+        glBindVertexArray(0);
+        box = mesh.bounds();
+        for (const Vertex& v : mesh.vertices) radius = std::max(radius, glm::length(v.position - box.center()));
+    }
+    GpuMesh gpu;
+    SilhouetteEdges edges;
+    gl::VertexArray vao;  // fins
+    gl::Buffer vbo;
+    std::vector<FinVertex> fins;
+    // The mesh's box and a ball round it, for the post passes' scissor.
+    Bounds box;
+    float radius = 0.0f;  // of the ball round the box's centre
+};
+
+}  // namespace furlab
