@@ -4,20 +4,17 @@
 // the position and an up vector through a sine (strands radiating from the rim),
 // combined by a smoothstep as in the fur function. Its normals lean away from the
 // centre, and the sine's phase follows the model's rotation so the fringe seems to
-// turn with the sphere. Sphere only, as in the report.
+// turn with the sphere; they are lit as the coat is, without its highlight
+// (lighting.glsl). Sphere only, as in the report.
 
-uniform float u_length;
-uniform float u_frequency;
+#include "layers.glsl"
+#include "lighting.glsl"
+
 uniform float u_sharpness;
 uniform float u_fin_opacity;
 uniform float u_polygon_phase;     // model rotation about the view axis, radians
 uniform float u_polygon_radius;    // sphere radius in the same units as v_local
 uniform vec3 u_view_light;         // light direction in view space
-uniform vec3 u_root_color;
-uniform vec3 u_tip_color;
-uniform float u_ambient;
-uniform float u_diffuse;
-uniform float u_inner_shadow;
 
 in vec2 v_local;
 out vec4 frag_color;
@@ -28,14 +25,13 @@ void main() {
     if (h < 0.0 || h > 1.0) discard;
     // The angle to the up vector; strands as dense around the rim as on the sphere.
     float angle = atan(v_local.x, v_local.y);
-    float strands = u_frequency / 3.14159265 * 2.0;
+    float strands = u_frequency / kPi * 2.0;
     float value = abs(sin(strands * 0.5 * (angle + u_polygon_phase)));
     float alpha = u_fin_opacity * smoothstep(h, u_sharpness * h + 1e-3, value) * (1.0 - h);
     if (alpha < 1.0 / 255.0) discard;
     // Normals lean away from the centre, towards the viewer at the rim.
     vec3 n = normalize(vec3(normalize(v_local) * 0.8, 0.6));
     float diffuse = max(dot(n, normalize(u_view_light)), 0.0);
-    float attenuation = mix(1.0 - u_inner_shadow, 1.0, h);
-    vec3 color = attenuation * mix(u_root_color, u_tip_color, h) * (u_ambient + u_diffuse * diffuse);
+    vec3 color = fur_attenuation(h) * fur_matte(h, diffuse);
     frag_color = vec4(color, alpha);
 }

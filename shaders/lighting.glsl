@@ -3,7 +3,9 @@
 // vectors as dot products with the surface frame (normal, tangent, binormal); the
 // fragment stage tilts the normal within that frame per pixel, so it needs no vector
 // normalisation (dot(frame, L) is linear, so interpolating it is exact for a
-// directional light).
+// directional light). The background polygon shades with its matte part.
+#ifndef FURLAB_LIGHTING_GLSL
+#define FURLAB_LIGHTING_GLSL
 
 uniform vec3 u_root_color;
 uniform vec3 u_tip_color;
@@ -19,6 +21,19 @@ uniform float u_tilt_spread;      // mean length of the tilted normals over the 
 // annotations and presets keep them under "shader_params" (params/shader_params.hpp).
 uniform vec3 u_tint;        // @color default=1,1,1 label="Tint"
 uniform float u_tip_gloss;  // @param min=0 max=3 default=1 label="Tip gloss"
+
+// The coat's colour at height `h` (0 root, 1 tip) under ambient light plus
+// `diffuse` (the normal's cosine to the light, filtered): no highlight, and before
+// the inner shadow. Also what the background polygon shades with.
+vec3 fur_matte(float h, float diffuse) {
+    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);
+    return base_color * (u_ambient + u_diffuse * diffuse);
+}
+
+// The inner shells' darkening at height `h`.
+float fur_attenuation(float h) {
+    return mix(1.0 - u_inner_shadow, 1.0, h);
+}
 
 // `h`: height in the coat (0 root, 1 tip); `lean`: normal tilt along (T, B);
 // `frame_light`/`frame_half`: (N.L, T.L, B.L) and (N.H, T.H, B.H); `subpixel`: 0
@@ -37,11 +52,11 @@ vec3 fur_shade(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subp
     float n_dot_l = (frame_light.x - dot(k_lean, frame_light.yz)) * inv_len;
     float n_dot_h = (frame_half.x - dot(k_lean, frame_half.yz)) * inv_len;
 
-    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);
-    float attenuation = mix(1.0 - u_inner_shadow, 1.0, h);
     float diffuse = spread * max(n_dot_l, 0.0);
     // No highlight on the side of the surface turned away from the light.
     float lit_side = step(0.0, frame_light.x);
     float specular = lit_side * energy * mix(1.0, u_tip_gloss, h) * pow(max(n_dot_h, 0.0), shininess);
-    return attenuation * (base_color * (u_ambient + u_diffuse * diffuse) + u_specular * specular * vec3(1.0));
+    return fur_attenuation(h) * (fur_matte(h, diffuse) + u_specular * specular * vec3(1.0));
 }
+
+#endif

@@ -104,11 +104,11 @@ TEST(ShaderReload, ProgramsWhoseFilesDidNotChangeAreKept) {
     ASSERT_TRUE(r->reload_shaders(p, diags));
     EXPECT_EQ(r->programs_kept_by_last_reload(), 3) << "the fins, the polygon and the blur are kept";
     Image half = draw(*r, p);
-    // lighting.glsl is included by the shells and the fins.
+    // lighting.glsl is included by the shells, the fins and the background polygon.
     replace_in(copy.dir / "lighting.glsl", "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);",
                "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h) * 0.5;");
     ASSERT_TRUE(r->reload_shaders(p, diags));
-    EXPECT_EQ(r->programs_kept_by_last_reload(), 2);
+    EXPECT_EQ(r->programs_kept_by_last_reload(), 1) << "only the blur is kept";
     EXPECT_NE(draw(*r, p).rgba, half.rgba) << "the rebuilt programs draw";
 }
 

@@ -1,0 +1,48 @@
+// displace.glsl: where a vertex of the coat sits and how it is lit, for the vertex
+// stages of the shells and the fins: the root in world space, the strand bent by the
+// wind and gravity (wind.glsl) up to height h, and the light and half vectors as dot
+// products with the strand's frame (lighting.glsl reads them). Not the layer's
+// threshold or sub-pixel alpha, which each stage takes from layers.glsl itself.
+#ifndef FURLAB_DISPLACE_GLSL
+#define FURLAB_DISPLACE_GLSL
+
+#include "wind.glsl"
+#include "layers.glsl"
+
+uniform mat4 u_model_matrix;
+uniform vec3 u_eye_pos;
+uniform vec3 u_light_dir;    // towards the light, world space
+
+struct FurPoint {
+    vec3 root;     // the strand's root, world space
+    vec3 normal;   // the surface normal at the root, world space
+    vec3 world;    // the point at height h on the bent strand
+    vec3 dir;      // the strand's direction there
+    vec3 light;    // (N.L, T.L, B.L), N along the strand
+    vec3 halfway;  // (N.H, T.H, B.H)
+};
+
+// `tangent`: xyz along +s, w the handedness; `h`: 0 root, 1 tip.
+FurPoint fur_displace(vec3 position, vec3 normal, vec4 tangent, float h) {
+    FurPoint f;
+    mat3 rot = mat3(u_model_matrix);  // rotations only: no inverse-transpose needed
+    f.root = (u_model_matrix * vec4(position, 1.0)).xyz;
+    f.normal = normalize(rot * normal);
+    vec3 t = normalize(rot * tangent.xyz);
+
+    vec3 bend_dir;
+    float angle;
+    fur_bend(f.root, f.normal, t, bend_dir, angle);
+    f.world = f.root + fur_arc(f.normal, bend_dir, angle, h, u_length, f.dir);
+    // Shade with the frame turned with the strand.
+    t = normalize(t - f.dir * dot(t, f.dir));
+    vec3 b = tangent.w * cross(f.dir, t);  // along +t
+
+    vec3 l = normalize(u_light_dir);
+    vec3 hv = normalize(l + normalize(u_eye_pos - f.world));
+    f.light = vec3(dot(f.dir, l), dot(t, l), dot(b, l));
+    f.halfway = vec3(dot(f.dir, hv), dot(t, hv), dot(b, hv));
+    return f;
+}
+
+#endif
