@@ -1,6 +1,7 @@
 // shader_snapshot.cpp: the last good copy of a shader folder (see header).
 #include "live/shader_snapshot.hpp"
 
+#include "renderer/program_table.hpp"
 #include "renderer/shader_files.hpp"
 
 #include <cstdio>
@@ -51,7 +52,7 @@ bool save_shader_snapshot(const fs::path& shader_dir, const fs::path& snapshot, 
 
 std::optional<fs::path> find_shader_snapshot(const fs::path& snapshot) {
     std::error_code ec;
-    if (fs::is_regular_file(snapshot / "shell.vert", ec)) return snapshot;
+    if (fs::is_regular_file(snapshot / kProgramTable.front().vert, ec)) return snapshot;
     return std::nullopt;
 }
 

@@ -1,10 +1,10 @@
 // renderer_parts.hpp: what the files of the Renderer share and nobody else needs:
 // the model a frame draws (its GPU mesh, silhouette edges and fin buffer, and the
 // box and ball the post passes scissor to) and the constants of the passes. The
-// Renderer's code is split by pass: renderer.cpp (create, the frame), renderer_
-// programs.cpp (program variants and reload), renderer_noise.cpp (noise texture),
-// renderer_silhouettes.cpp (fins, background polygon), renderer_post.cpp (blur and
-// contour filter). Internal to renderer/: not part of its interface.
+// Renderer's code is split by pass: renderer.cpp (create, the frame),
+// renderer_programs.cpp (program variants and reload), renderer_noise.cpp (noise
+// texture), renderer_silhouettes.cpp (fins, background polygon), renderer_post.cpp
+// (blur and contour filter). Internal to renderer/: not part of its interface.
 #pragma once
 
 #include "renderer/renderer.hpp"

@@ -1,6 +1,8 @@
 // shader_files.cpp: shader folder lookup and file reading (see header).
 #include "renderer/shader_files.hpp"
 
+#include "renderer/program_table.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
@@ -31,7 +33,8 @@ std::optional<std::filesystem::path> find_shader_dir(const std::string& override
     }
     for (const char* candidate : {FURLAB_SOURCE_SHADER_DIR, FURLAB_INSTALL_SHADER_DIR}) {
         fs::path p(candidate);
-        if (fs::exists(p / "shell.vert", ec)) return p;
+        // A folder with the first program's vertex shader is a shader folder.
+        if (fs::exists(p / kProgramTable.front().vert, ec)) return p;
     }
     error = std::string("no shader folder found (looked in ") + FURLAB_SOURCE_SHADER_DIR + " and " +
             FURLAB_INSTALL_SHADER_DIR + "); pass --shaders DIR";
