@@ -10,8 +10,46 @@ namespace {
 
 constexpr int kMaxDepth = 8;
 
-bool expand(const std::filesystem::path& path, int depth, const ShaderFileReader& read, ShaderSource& out,
-            ShaderSourceError& error) {
+namespace fs = std::filesystem;
+
+// Whether `inner` lies inside `root` (both normalised the same way).
+bool inside(const fs::path& root, const fs::path& inner) {
+    const fs::path rel = inner.lexically_relative(root);
+    return !rel.empty() && *rel.begin() != ".." && !rel.is_absolute();
+}
+
+// Where `name`, included from `from`, resolves, or why it may not be read: includes
+// are files of the shader folder (`root`, the folder of the file being loaded) and of
+// its subfolders only. The reason never shows the refused file's content, which is
+// never read.
+std::optional<fs::path> resolve_include(const fs::path& folder, const fs::path& from, std::string_view name,
+                                        std::string& why) {
+    const fs::path root = folder.empty() ? fs::path(".") : folder;
+    const fs::path inc(name);
+    if (inc.is_absolute()) {
+        why = "an absolute path; includes are files of the shader folder";
+        return std::nullopt;
+    }
+    const fs::path target = (from.parent_path() / inc).lexically_normal();
+    // Judged as absolute paths, so a folder given as "" or "." compares as any other.
+    if (!inside(fs::absolute(root).lexically_normal(), fs::absolute(target).lexically_normal())) {
+        why = "leaves the shader folder; includes are files of the shader folder";
+        return std::nullopt;
+    }
+    // A symlink inside the folder may point out of it: judged by where it leads.
+    std::error_code ec;
+    if (fs::exists(target, ec)) {
+        const fs::path real = fs::canonical(target, ec), real_root = fs::canonical(root, ec);
+        if (!ec && !inside(real_root, real)) {
+            why = "a link that leaves the shader folder; includes are files of the shader folder";
+            return std::nullopt;
+        }
+    }
+    return target;
+}
+
+bool expand(const fs::path& root, const fs::path& path, int depth, const ShaderFileReader& read,
+            ShaderSource& out, ShaderSourceError& error) {
     if (depth > kMaxDepth) {
         error = {path.string(), 0, "includes nest deeper than " + std::to_string(kMaxDepth) + " (a cycle?)"};
         return false;
@@ -42,8 +80,14 @@ bool expand(const std::filesystem::path& path, int depth, const ShaderFileReader
             return false;
         }
         if (inc.kind == IncludeLine::include) {
+            std::string why;
+            const auto target = resolve_include(root, path, inc.name, why);
+            if (!target) {
+                error = {path.string(), line_no, "#include \"" + std::string(inc.name) + "\" is refused: " + why};
+                return false;
+            }
             ShaderSourceError inner;
-            if (!expand(path.parent_path() / inc.name, depth + 1, read, out, inner)) {
+            if (!expand(root, *target, depth + 1, read, out, inner)) {
                 error = {path.string(), line_no, "in this include: " + inner.to_string()};
                 return false;
             }
@@ -83,7 +127,7 @@ void ShaderSource::insert_after_first_line(const std::string& block) {
 std::optional<ShaderSource> load_shader_source(const std::filesystem::path& path, ShaderSourceError& error,
                                                const ShaderFileReader& read) {
     ShaderSource src;
-    if (!expand(path, 0, read, src, error)) return std::nullopt;
+    if (!expand(path.parent_path(), path, 0, read, src, error)) return std::nullopt;
     return src;
 }
 

@@ -3,6 +3,9 @@
 // and lighting. A line map records where every line of the expanded text came from,
 // so the driver's messages name the file and line the artist edits, through any
 // include. (A map, not `#line` directives: Mesa ignores their source-string number.)
+// Includes never leave the shader folder (the folder of the file loaded): an absolute
+// name, one that climbs out through "..", or a symlink that leads out is refused with
+// a message that shows nothing of that file.
 #pragma once
 
 #include <filesystem>

@@ -10,6 +10,8 @@ add_executable(furlab_tests
   unit/param_parse_test.cpp
   unit/mesh_test.cpp
   unit/shader_source_test.cpp
+  unit/shader_include_test.cpp
+  unit/cli_shaders_test.cpp
   unit/shader_log_test.cpp
   unit/shader_diagnostics_test.cpp
   unit/cli_test.cpp
