@@ -27,7 +27,7 @@ struct Rule {
 const std::map<std::string, Rule>& rules() {
     static const std::map<std::string, Rule> r = {
         {"io", {{}, {"epoxy/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
-        {"params", {{"io"}, {"epoxy/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
+        {"params", {{}, {"epoxy/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
         {"renderer", {{"params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
         {"live", {{"renderer", "params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
         {"presets", {{"params", "io"}, {"epoxy/", "GLFW/", "imgui", "backends/"}}},
