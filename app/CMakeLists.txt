@@ -6,6 +6,7 @@ add_library(furlab_app STATIC
   cli/cli_args.cpp
   cli/headless.cpp
   cli/cmd_render.cpp
+  cli/frame_export.cpp
   cli/cmd_bench.cpp
   cli/cmd_bench_reload.cpp
   cli/cmd_params.cpp

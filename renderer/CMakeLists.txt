@@ -1,5 +1,7 @@
 # renderer: GL only. No GLFW, no ImGui, no JSON: meshes, the shader program table,
 # passes, headless EGL and PNG out.
+# Animated WebP for turntables and clips (Debian libwebp-dev).
+pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebpmux libwebpdemux libwebp)
 add_library(furlab_renderer STATIC
   mesh.cpp
   noise.cpp
@@ -18,6 +20,7 @@ add_library(furlab_renderer STATIC
   shader_files.cpp
   render_target.cpp
   image_io.cpp
+  webp_animation.cpp
   front_faces.cpp
   screen_rect.cpp
   silhouette_edges.cpp
@@ -31,7 +34,7 @@ add_library(furlab_renderer STATIC
   renderer_post.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(furlab_renderer PUBLIC furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB)
+target_link_libraries(furlab_renderer PUBLIC furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB PkgConfig::WEBP)
 target_compile_definitions(furlab_renderer PRIVATE
   FURLAB_SOURCE_SHADER_DIR="${FURLAB_SOURCE_SHADER_DIR}"
   FURLAB_INSTALL_SHADER_DIR="${FURLAB_INSTALL_SHADER_DIR}")

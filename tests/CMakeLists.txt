@@ -12,6 +12,7 @@ add_executable(furlab_tests
   unit/shader_source_test.cpp
   unit/shader_include_test.cpp
   unit/cli_shaders_test.cpp
+  unit/frame_export_test.cpp
   unit/module_rules_test.cpp
   unit/shader_log_test.cpp
   unit/shader_diagnostics_test.cpp

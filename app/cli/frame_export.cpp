@@ -1,0 +1,173 @@
+// frame_export.cpp: checking the pattern, the frame loop, progress and Ctrl+C (see
+// header).
+#include "app/cli/frame_export.hpp"
+
+#include "renderer/image_io.hpp"
+#include "renderer/webp_animation.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cctype>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+namespace furlab::cli {
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;  // a signal handler can only set a flag
+
+void on_interrupt(int) { g_interrupted = 1; }
+
+// Restores the previous SIGINT and SIGTERM handlers on every way out.
+struct InterruptGuard {
+    struct sigaction old_int {}, old_term {};
+    InterruptGuard() {
+        g_interrupted = 0;
+        struct sigaction sa {};
+        sa.sa_handler = on_interrupt;
+        sigemptyset(&sa.sa_mask);
+        sigaction(SIGINT, &sa, &old_int);
+        sigaction(SIGTERM, &sa, &old_term);
+    }
+    ~InterruptGuard() {
+        sigaction(SIGINT, &old_int, nullptr);
+        sigaction(SIGTERM, &old_term, nullptr);
+    }
+};
+
+bool ends_with(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+}  // namespace
+
+std::optional<ExportKind> check_export(const ExportSettings& s, std::string& error) {
+    namespace fs = std::filesystem;
+    if (s.frames < 1 || s.frames > kMaxExportFrames) {
+        error = "--frames " + std::to_string(s.frames) + ": expected 1 to " + std::to_string(kMaxExportFrames);
+        return std::nullopt;
+    }
+    if (!(s.fps > 0.0 && s.fps <= 240.0)) {
+        error = "--fps: expected more than 0 and at most 240";
+        return std::nullopt;
+    }
+    const fs::path path(s.out);
+    const std::string name = path.filename().string();
+    // Count the conversions: only "%d" with flags and a width ("%03d"), and "%%".
+    int conversions = 0;
+    for (size_t i = 0; i < s.out.size(); ++i) {
+        if (s.out[i] != '%') continue;
+        if (i + 1 < s.out.size() && s.out[i + 1] == '%') {
+            ++i;
+            continue;
+        }
+        size_t j = i + 1;
+        while (j < s.out.size() && (s.out[j] == '0' || s.out[j] == '-')) ++j;
+        size_t digits = 0;
+        while (j < s.out.size() && std::isdigit(static_cast<unsigned char>(s.out[j])) && digits < 2) ++j, ++digits;
+        if (j >= s.out.size() || s.out[j] != 'd') {
+            error = "--out " + s.out + ": only %d (with a width, as in %03d) and %% may follow a %";
+            return std::nullopt;
+        }
+        ++conversions;
+        i = j;
+    }
+    const bool webp = ends_with(s.out, ".webp");
+    if (webp && conversions > 0) {
+        error = "--out " + s.out + ": a .webp holds every frame; it takes no %d";
+        return std::nullopt;
+    }
+    if (!webp && conversions != 1) {
+        error = "--out " + s.out + (conversions == 0 ? ": needs a %d for the frame number (out/frame-%03d.png) "
+                                                       "or a name ending in .webp"
+                                                     : ": has more than one %d");
+        return std::nullopt;
+    }
+    if (!webp && name.find('%') == std::string::npos) {
+        error = "--out " + s.out + ": the %d goes in the file name, not the folder";
+        return std::nullopt;
+    }
+    const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+        error = "--out " + s.out + ": the folder " + dir.string() + " does not exist";
+        return std::nullopt;
+    }
+    return webp ? ExportKind::webp : ExportKind::png_sequence;
+}
+
+std::string frame_file(const std::string& pattern, int index) {
+    // The pattern is checked: one %d with at most a two-digit width, and %%.
+    std::string out(pattern.size() + 32, '\0');
+    const int n = std::snprintf(out.data(), out.size(), pattern.c_str(), index);
+    out.resize(n > 0 ? static_cast<size_t>(n) : 0);
+    return out;
+}
+
+std::string progress_text(int done, int total, double elapsed_s) {
+    char buf[96];
+    if (done <= 0) {
+        std::snprintf(buf, sizeof buf, "frame %d/%d", done, total);
+    } else {
+        const double left = elapsed_s / done * (total - done);
+        std::snprintf(buf, sizeof buf, "frame %d/%d, %.1f s left", done, total, left);
+    }
+    return buf;
+}
+
+int export_frames(Headless& h, const Options& opts, const ExportSettings& s, const Camera& camera,
+                  std::ostream& out, std::ostream& err, bool progress_in_place) {
+    std::string error;
+    const auto kind = check_export(s, error);
+    if (!kind) {
+        err << "furlab render: " << error << "\n";
+        return kUsage;
+    }
+    InterruptGuard guard;
+    std::unique_ptr<WebPAnimation> webp;
+    if (*kind == ExportKind::webp) webp = std::make_unique<WebPAnimation>(opts.width, opts.height, s.fps);
+    const auto start = std::chrono::steady_clock::now();
+    int written = 0;
+    for (int i = 0; i < s.frames; ++i) {
+        if (g_interrupted) break;
+        // i / N of the turn: the frame after the last would be frame 0 again.
+        const float angle = s.turntable ? static_cast<float>(glm::radians(s.degrees * i / s.frames)) : 0.0f;
+        const glm::mat4 model = glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0.0f, 1.0f, 0.0f));
+        h.renderer->draw(opts.params, camera, opts.time + i / s.fps, h.target, model);
+        const Image img = h.target.read_pixels();
+        const bool ok = webp ? webp->add(img, error) : write_png(frame_file(s.out, i), img, error);
+        if (!ok) {
+            if (progress_in_place) err << "\n";
+            err << "furlab render: " << error << "\n";
+            return kBadInput;
+        }
+        ++written;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (progress_in_place) err << "\r" << progress_text(written, s.frames, elapsed) << "   " << std::flush;
+        else err << progress_text(written, s.frames, elapsed) << "\n";
+    }
+    if (progress_in_place) err << "\n";
+    if (g_interrupted) {
+        // The PNGs written are whole; an unfinished WebP is not written at all.
+        err << "furlab render: interrupted after " << written << " of " << s.frames << " frames"
+            << (webp ? "; no .webp written\n" : "; the frames written are complete\n");
+        return 130;
+    }
+    if (webp && !webp->finish(s.out, error)) {
+        err << "furlab render: " << error << "\n";
+        return kBadInput;
+    }
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    char rate[64];
+    std::snprintf(rate, sizeof rate, "%.2f frames/s", written / (secs > 0 ? secs : 1e-9));
+    out << "wrote " << (webp ? s.out : frame_file(s.out, 0) + " .. " + frame_file(s.out, s.frames - 1)) << " ("
+        << written << " frames, " << opts.width << "x" << opts.height
+        << (s.turntable ? ", turning " + std::to_string(static_cast<int>(s.degrees)) + " degrees" : std::string())
+        << ", " << rate << ")\n";
+    return kOk;
+}
+
+}  // namespace furlab::cli

@@ -1,0 +1,48 @@
+// frame_export.hpp: `furlab render --frames N`: a turntable or a clip to files. The
+// frames follow time (wind, animation) at --fps, and with --turntable D the model
+// also turns by D degrees over the N frames, so that a full turn loops (the frame
+// after the last would be the first). The output is a printf-style pattern with one
+// %d (one PNG a frame) or a name ending in .webp (one animated WebP, looping
+// forever). Progress goes to stderr: one line updated in place on a terminal, plain
+// lines otherwise. Ctrl+C stops after the file being written, so only complete
+// files are left: every PNG and the WebP go through the atomic writer, and the WebP
+// is only written at the end. Not the renderer (renderer/) nor the option parsing.
+#pragma once
+
+#include "app/cli/headless.hpp"
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace furlab::cli {
+
+enum class ExportKind { png_sequence, webp };
+
+struct ExportSettings {
+    int frames = 1;
+    double fps = 24.0;
+    bool turntable = false;
+    double degrees = 360.0;  // over the whole clip, with turntable
+    std::string out;         // the pattern
+};
+
+inline constexpr int kMaxExportFrames = 100000;
+
+// What `s.out` asks for, or nullopt with `error`: a pattern with no %d that is not
+// .webp, more than one conversion, a %d in the folder part, a folder that does not
+// exist, a frame count or fps out of range.
+std::optional<ExportKind> check_export(const ExportSettings& s, std::string& error);
+
+// The file of frame `index` of a PNG pattern checked by check_export.
+std::string frame_file(const std::string& pattern, int index);
+
+// "frame 12/24, 3.1 s left" (the estimate from the mean time of the frames so far).
+std::string progress_text(int done, int total, double elapsed_s);
+
+// Renders and writes the frames; kOk, kBadInput on a failed write, or 130 when Ctrl+C
+// stopped it (after the file being written was complete).
+int export_frames(Headless& h, const Options& opts, const ExportSettings& s, const Camera& camera,
+                  std::ostream& out, std::ostream& err, bool progress_in_place);
+
+}  // namespace furlab::cli
