@@ -3,10 +3,12 @@
 // the s term's wrapped frequency derived from `frequency`.
 #include "params/fur_params.hpp"
 
+#include "params/field_visit.hpp"
+#include "params/number_format.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 
 namespace furlab {
@@ -113,12 +115,6 @@ size_t edit_distance(std::string_view a, std::string_view b) {
     return row[b.size()];
 }
 
-std::string format_float(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
-
 }  // namespace
 
 std::span<const FieldInfo> fields() { return kFields; }
@@ -135,23 +131,22 @@ const FurParams& default_params() {
 }
 
 std::string format_value(const FieldInfo& field, const FurParams& p) {
-    switch (field.type) {
-    case FieldType::Int: return std::to_string(p.*std::get<int P::*>(field.member));
-    case FieldType::Float: return format_float(p.*std::get<float P::*>(field.member));
-    case FieldType::Bool: return (p.*std::get<bool P::*>(field.member)) ? "true" : "false";
-    case FieldType::Enum: {
-        int v = p.*std::get<int P::*>(field.member);
-        if (v >= 0 && v < static_cast<int>(field.options.size()))
-            return std::string(field.options[static_cast<size_t>(v)]);
-        return std::to_string(v);
-    }
-    case FieldType::Color:
-    case FieldType::Vec3: {
-        const glm::vec3& v = p.*std::get<glm::vec3 P::*>(field.member);
-        return format_float(v.x) + "," + format_float(v.y) + "," + format_float(v.z);
-    }
-    }
-    return {};
+    auto vec = [](const glm::vec3& v) {
+        return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
+    };
+    return visit_field(field, p, overloaded{
+        [](IntCRef k) { return std::to_string(k.value); },
+        [](FloatCRef k) { return format_number(k.value); },
+        [](BoolCRef k) { return std::string(k.value ? "true" : "false"); },
+        [](EnumCRef k) {
+            // An index outside the options (never set by the parsers) shows as a number.
+            if (k.value >= 0 && k.value < static_cast<int>(k.options.size()))
+                return std::string(k.options[static_cast<size_t>(k.value)]);
+            return std::to_string(k.value);
+        },
+        [&](ColorCRef k) { return vec(k.value); },
+        [&](Vec3CRef k) { return vec(k.value); },
+    });
 }
 
 bool equal_as_saved(const FurParams& a, const FurParams& b) {
@@ -163,22 +158,7 @@ bool equal_as_saved(const FurParams& a, const FurParams& b) {
 
 bool exactly_equal(const FurParams& a, const FurParams& b) {
     for (const FieldInfo& f : kFields) {
-        switch (f.type) {
-        case FieldType::Int:
-        case FieldType::Enum:
-            if (a.*std::get<int P::*>(f.member) != b.*std::get<int P::*>(f.member)) return false;
-            break;
-        case FieldType::Float:
-            if (a.*std::get<float P::*>(f.member) != b.*std::get<float P::*>(f.member)) return false;
-            break;
-        case FieldType::Bool:
-            if (a.*std::get<bool P::*>(f.member) != b.*std::get<bool P::*>(f.member)) return false;
-            break;
-        case FieldType::Color:
-        case FieldType::Vec3:
-            if (a.*std::get<glm::vec3 P::*>(f.member) != b.*std::get<glm::vec3 P::*>(f.member)) return false;
-            break;
-        }
+        if (!visit_field_pair(f, a, b, [](auto ka, auto kb) { return ka.value == kb.value; })) return false;
     }
     return a.shader_params == b.shader_params;
 }

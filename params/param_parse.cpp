@@ -1,9 +1,11 @@
 // param_parse.cpp: strict parsing of parameter values from text (see header).
 #include "params/param_parse.hpp"
 
+#include "params/field_visit.hpp"
+#include "params/number_format.hpp"
+
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 
 namespace furlab {
 namespace {
@@ -33,12 +35,6 @@ bool parse_int(std::string_view s, long long& out) {
     return ec == std::errc() && end == s.data() + s.size();
 }
 
-std::string num(double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
-
 ParseResult fail(const FieldInfo& f, std::string_view value) {
     return {false, std::string(f.key) + ": expected " + expected_text(f) + ", got '" +
                        std::string(value) + "'"};
@@ -47,75 +43,91 @@ ParseResult fail(const FieldInfo& f, std::string_view value) {
 }  // namespace
 
 std::string expected_text(const FieldInfo& f) {
-    switch (f.type) {
-    case FieldType::Int: return "an integer in " + num(f.min) + ".." + num(f.max);
-    case FieldType::Float: return "a number in " + num(f.min) + ".." + num(f.max);
-    case FieldType::Bool: return "true or false";
-    case FieldType::Enum: {
-        std::string s = "one of ";
-        for (size_t i = 0; i < f.options.size(); ++i) s += (i ? "|" : "") + std::string(f.options[i]);
-        return s;
-    }
-    case FieldType::Color: return "three numbers r,g,b in " + num(f.min) + ".." + num(f.max);
-    case FieldType::Vec3: return "three numbers x,y,z in " + num(f.min) + ".." + num(f.max);
-    }
-    return {};
+    const std::string range = format_number(f.min) + ".." + format_number(f.max);
+    // The const visit: only the kind matters here, not the value.
+    return visit_field(f, default_params(), overloaded{
+        [&](IntCRef) { return "an integer in " + range; },
+        [&](FloatCRef) { return "a number in " + range; },
+        [](BoolCRef) { return std::string("true or false"); },
+        [](EnumCRef k) {
+            std::string s = "one of ";
+            for (size_t i = 0; i < k.options.size(); ++i) s += (i ? "|" : "") + std::string(k.options[i]);
+            return s;
+        },
+        [&](ColorCRef) { return "three numbers r,g,b in " + range; },
+        [&](Vec3CRef) { return "three numbers x,y,z in " + range; },
+    });
 }
+
+namespace {
+
+// Three comma-separated numbers in the field's range.
+bool parse_three(const FieldInfo& f, std::string_view v, double (&c)[3]) {
+    std::string_view rest = v;
+    for (int i = 0; i < 3; ++i) {
+        size_t comma = rest.find(',');
+        std::string_view part = i < 2 ? rest.substr(0, comma) : rest;
+        if ((i < 2 && comma == std::string_view::npos) || !parse_double(part, c[i]) || c[i] < f.min ||
+            c[i] > f.max)
+            return false;
+        if (i < 2) rest = rest.substr(comma + 1);
+    }
+    return true;
+}
+
+glm::vec3 to_vec3(const double (&c)[3]) {
+    return glm::vec3(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
+}
+
+}  // namespace
 
 ParseResult apply_value(FurParams& p, const FieldInfo& f, std::string_view value) {
     std::string_view v = trim(value);
-    switch (f.type) {
-    case FieldType::Int: {
-        long long i = 0;
-        if (!parse_int(v, i) || i < f.min || i > f.max) return fail(f, value);
-        p.*std::get<int P::*>(f.member) = static_cast<int>(i);
-        return {};
-    }
-    case FieldType::Float: {
-        double d = 0;
-        if (!parse_double(v, d) || d < f.min || d > f.max) return fail(f, value);
-        p.*std::get<float P::*>(f.member) = static_cast<float>(d);
-        return {};
-    }
-    case FieldType::Bool: {
-        bool b;
-        if (v == "true" || v == "1" || v == "on" || v == "yes") b = true;
-        else if (v == "false" || v == "0" || v == "off" || v == "no") b = false;
-        else return fail(f, value);
-        p.*std::get<bool P::*>(f.member) = b;
-        return {};
-    }
-    case FieldType::Enum: {
-        for (size_t i = 0; i < f.options.size(); ++i) {
-            if (f.options[i] == v) {
-                p.*std::get<int P::*>(f.member) = static_cast<int>(i);
-                return {};
+    return visit_field(f, p, overloaded{
+        [&](IntRef k) {
+            long long i = 0;
+            if (!parse_int(v, i) || i < f.min || i > f.max) return fail(f, value);
+            k.value = static_cast<int>(i);
+            return ParseResult{};
+        },
+        [&](FloatRef k) {
+            double d = 0;
+            if (!parse_double(v, d) || d < f.min || d > f.max) return fail(f, value);
+            k.value = static_cast<float>(d);
+            return ParseResult{};
+        },
+        [&](BoolRef k) {
+            if (v == "true" || v == "1" || v == "on" || v == "yes") k.value = true;
+            else if (v == "false" || v == "0" || v == "off" || v == "no") k.value = false;
+            else return fail(f, value);
+            return ParseResult{};
+        },
+        [&](EnumRef k) {
+            for (size_t i = 0; i < k.options.size(); ++i) {
+                if (k.options[i] == v) {
+                    k.value = static_cast<int>(i);
+                    return ParseResult{};
+                }
             }
-        }
-        return fail(f, value);
-    }
-    case FieldType::Color:
-    case FieldType::Vec3: {
-        double c[3];
-        std::string_view rest = v;
-        for (int i = 0; i < 3; ++i) {
-            size_t comma = rest.find(',');
-            std::string_view part = i < 2 ? rest.substr(0, comma) : rest;
-            if ((i < 2 && comma == std::string_view::npos) || !parse_double(part, c[i]) ||
-                c[i] < f.min || c[i] > f.max)
-                return fail(f, value);
-            if (i < 2) rest = rest.substr(comma + 1);
-        }
-        // A zero direction has no meaning; the shaders would normalise it to NaN.
-        if (f.type == FieldType::Vec3 && c[0] == 0 && c[1] == 0 && c[2] == 0)
-            return {false, std::string(f.key) + ": expected a non-zero direction, got '" +
-                               std::string(value) + "'"};
-        p.*std::get<glm::vec3 P::*>(f.member) =
-            glm::vec3(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
-        return {};
-    }
-    }
-    return fail(f, value);
+            return fail(f, value);
+        },
+        [&](ColorRef k) {
+            double c[3];
+            if (!parse_three(f, v, c)) return fail(f, value);
+            k.value = to_vec3(c);
+            return ParseResult{};
+        },
+        [&](Vec3Ref k) {
+            double d[3];
+            if (!parse_three(f, v, d)) return fail(f, value);
+            // A zero direction has no meaning; the shaders would normalise it to NaN.
+            if (d[0] == 0 && d[1] == 0 && d[2] == 0)
+                return ParseResult{false, std::string(f.key) + ": expected a non-zero direction, got '" +
+                                              std::string(value) + "'"};
+            k.value = to_vec3(d);
+            return ParseResult{};
+        },
+    });
 }
 
 ParseResult apply_assignment(FurParams& p, std::string_view assignment) {

@@ -1,6 +1,8 @@
 // param_uniforms.cpp: the table-driven uniform upload (see header).
 #include "renderer/param_uniforms.hpp"
 
+#include "params/field_visit.hpp"
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include <string>
@@ -12,14 +14,14 @@ void upload_field_uniforms(const ShaderProgram& prog, const FurParams& p) {
         if (!f.shades) continue;
         GLint loc = prog.uniform("u_" + std::string(f.key));
         if (loc < 0) continue;  // not used by this program
-        switch (f.type) {
-        case FieldType::Int:
-        case FieldType::Enum: glUniform1i(loc, p.*std::get<int FurParams::*>(f.member)); break;
-        case FieldType::Float: glUniform1f(loc, p.*std::get<float FurParams::*>(f.member)); break;
-        case FieldType::Bool: glUniform1i(loc, p.*std::get<bool FurParams::*>(f.member) ? 1 : 0); break;
-        case FieldType::Color:
-        case FieldType::Vec3: glUniform3fv(loc, 1, glm::value_ptr(p.*std::get<glm::vec3 FurParams::*>(f.member))); break;
-        }
+        visit_field(f, p, overloaded{
+            [&](IntCRef k) { glUniform1i(loc, k.value); },
+            [&](EnumCRef k) { glUniform1i(loc, k.value); },
+            [&](FloatCRef k) { glUniform1f(loc, k.value); },
+            [&](BoolCRef k) { glUniform1i(loc, k.value ? 1 : 0); },
+            [&](ColorCRef k) { glUniform3fv(loc, 1, glm::value_ptr(k.value)); },
+            [&](Vec3CRef k) { glUniform3fv(loc, 1, glm::value_ptr(k.value)); },
+        });
     }
 }
 

@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(furlab_tests
   unit/file_read_test.cpp
   unit/fur_params_test.cpp
+  unit/field_visit_test.cpp
   unit/param_parse_test.cpp
   unit/mesh_test.cpp
   unit/shader_source_test.cpp

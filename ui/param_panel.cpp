@@ -1,6 +1,7 @@
 // param_panel.cpp: the table-generated parameter widgets (see header).
 #include "ui/param_panel.hpp"
 
+#include "params/field_visit.hpp"
 #include "params/param_parse.hpp"
 
 #include <cstdio>
@@ -27,52 +28,48 @@ bool field_widget(P& p, const FieldInfo& f) {
     const std::string label = std::string(f.label) + "##" + std::string(f.key);
     // AlwaysClamp: a value typed with Ctrl+click is clamped to the range too.
     const ImGuiSliderFlags clamp = ImGuiSliderFlags_AlwaysClamp;
-    switch (f.type) {
-    case FieldType::Int: {
-        int& v = p.*std::get<int P::*>(f.member);
-        return ImGui::SliderInt(label.c_str(), &v, static_cast<int>(f.min), static_cast<int>(f.max), "%d", clamp);
-    }
-    case FieldType::Float: {
-        float& v = p.*std::get<float P::*>(f.member);
-        // Ranges over two decades feel even on a logarithmic slider.
-        ImGuiSliderFlags flags = clamp;
-        if (f.min > 0 && f.max / f.min >= 100) flags |= ImGuiSliderFlags_Logarithmic;
-        return ImGui::SliderFloat(label.c_str(), &v, static_cast<float>(f.min), static_cast<float>(f.max), "%.3f", flags);
-    }
-    case FieldType::Bool: return ImGui::Checkbox(label.c_str(), &(p.*std::get<bool P::*>(f.member)));
-    case FieldType::Enum: {
-        int& v = p.*std::get<int P::*>(f.member);
-        bool changed = false;
-        const char* preview = v >= 0 && v < static_cast<int>(f.options.size())
-                                  ? f.options[static_cast<size_t>(v)].data() : "?";
-        if (ImGui::BeginCombo(label.c_str(), preview)) {
-            for (size_t i = 0; i < f.options.size(); ++i) {
-                bool selected = static_cast<int>(i) == v;
-                if (ImGui::Selectable(std::string(f.options[i]).c_str(), selected)) {
-                    changed = v != static_cast<int>(i);
-                    v = static_cast<int>(i);
+    return visit_field(f, p, overloaded{
+        [&](IntRef k) {
+            return ImGui::SliderInt(label.c_str(), &k.value, static_cast<int>(f.min), static_cast<int>(f.max), "%d",
+                                    clamp);
+        },
+        [&](FloatRef k) {
+            // Ranges over two decades feel even on a logarithmic slider.
+            ImGuiSliderFlags flags = clamp;
+            if (f.min > 0 && f.max / f.min >= 100) flags |= ImGuiSliderFlags_Logarithmic;
+            return ImGui::SliderFloat(label.c_str(), &k.value, static_cast<float>(f.min), static_cast<float>(f.max),
+                                      "%.3f", flags);
+        },
+        [&](BoolRef k) { return ImGui::Checkbox(label.c_str(), &k.value); },
+        [&](EnumRef k) {
+            int& v = k.value;
+            bool changed = false;
+            const char* preview = v >= 0 && v < static_cast<int>(k.options.size())
+                                      ? k.options[static_cast<size_t>(v)].data() : "?";
+            if (ImGui::BeginCombo(label.c_str(), preview)) {
+                for (size_t i = 0; i < k.options.size(); ++i) {
+                    bool selected = static_cast<int>(i) == v;
+                    if (ImGui::Selectable(std::string(k.options[i]).c_str(), selected)) {
+                        changed = v != static_cast<int>(i);
+                        v = static_cast<int>(i);
+                    }
                 }
+                ImGui::EndCombo();
             }
-            ImGui::EndCombo();
-        }
-        return changed;
-    }
-    case FieldType::Color: {
-        glm::vec3& c = p.*std::get<glm::vec3 P::*>(f.member);
-        return ImGui::ColorEdit3(label.c_str(), &c.x, ImGuiColorEditFlags_Float);
-    }
-    case FieldType::Vec3: {
-        // A direction: three components in the range; a zero vector has no direction,
-        // so an edit that reaches it is undone.
-        glm::vec3& d = p.*std::get<glm::vec3 P::*>(f.member);
-        glm::vec3 before = d;
-        bool changed = ImGui::SliderFloat3(label.c_str(), &d.x, static_cast<float>(f.min),
-                                           static_cast<float>(f.max), "%.2f", clamp);
-        if (d.x == 0 && d.y == 0 && d.z == 0) d = before;
-        return changed;
-    }
-    }
-    return false;
+            return changed;
+        },
+        [&](ColorRef k) { return ImGui::ColorEdit3(label.c_str(), &k.value.x, ImGuiColorEditFlags_Float); },
+        [&](Vec3Ref k) {
+            // A direction: three components in the range; a zero vector has no direction,
+            // so an edit that reaches it is undone.
+            glm::vec3& d = k.value;
+            glm::vec3 before = d;
+            bool changed = ImGui::SliderFloat3(label.c_str(), &d.x, static_cast<float>(f.min),
+                                               static_cast<float>(f.max), "%.2f", clamp);
+            if (d.x == 0 && d.y == 0 && d.z == 0) d = before;
+            return changed;
+        },
+    });
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // from this output, so it cannot drift from the code.
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
+#include "params/field_visit.hpp"
 #include "params/param_parse.hpp"
 
 #include <nlohmann/json.hpp>
@@ -21,18 +22,15 @@ const char* kHelp =
 
 nlohmann::json default_json(const FieldInfo& f) {
     const FurParams& d = default_params();
-    switch (f.type) {
-    case FieldType::Int: return d.*std::get<int FurParams::*>(f.member);
-    case FieldType::Float: return d.*std::get<float FurParams::*>(f.member);
-    case FieldType::Bool: return d.*std::get<bool FurParams::*>(f.member);
-    case FieldType::Enum: return format_value(f, d);
-    case FieldType::Color:
-    case FieldType::Vec3: {
-        const glm::vec3& v = d.*std::get<glm::vec3 FurParams::*>(f.member);
-        return nlohmann::json::array({v.x, v.y, v.z});
-    }
-    }
-    return nullptr;
+    auto array = [](const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+    return visit_field(f, d, overloaded{
+        [](IntCRef k) { return nlohmann::json(k.value); },
+        [](FloatCRef k) { return nlohmann::json(k.value); },
+        [](BoolCRef k) { return nlohmann::json(k.value); },
+        [&](EnumCRef) { return nlohmann::json(format_value(f, d)); },
+        [&](ColorCRef k) { return array(k.value); },
+        [&](Vec3CRef k) { return array(k.value); },
+    });
 }
 }  // namespace
 

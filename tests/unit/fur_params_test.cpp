@@ -2,9 +2,12 @@
 // their ranges, member pointers of the declared type, the seed's defaults.
 #include "params/fur_params.hpp"
 
+#include "params/field_visit.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -14,19 +17,16 @@ namespace {
 
 // The default of a field as numbers (one per component), for range checks.
 std::vector<double> default_components(const FieldInfo& f) {
-    const FurParams& d = default_params();
-    switch (f.type) {
-    case FieldType::Int:
-    case FieldType::Enum: return {static_cast<double>(d.*std::get<int FurParams::*>(f.member))};
-    case FieldType::Float: return {d.*std::get<float FurParams::*>(f.member)};
-    case FieldType::Bool: return {d.*std::get<bool FurParams::*>(f.member) ? 1.0 : 0.0};
-    case FieldType::Color:
-    case FieldType::Vec3: {
-        glm::vec3 v = d.*std::get<glm::vec3 FurParams::*>(f.member);
-        return {v.x, v.y, v.z};
-    }
-    }
-    return {};
+    auto one = [](double v) { return std::vector<double>{v}; };
+    auto three = [](const glm::vec3& v) { return std::vector<double>{v.x, v.y, v.z}; };
+    return visit_field(f, default_params(), overloaded{
+        [&](IntCRef k) { return one(k.value); },
+        [&](EnumCRef k) { return one(k.value); },
+        [&](FloatCRef k) { return one(k.value); },
+        [&](BoolCRef k) { return one(k.value ? 1.0 : 0.0); },
+        [&](ColorCRef k) { return three(k.value); },
+        [&](Vec3CRef k) { return three(k.value); },
+    });
 }
 
 }  // namespace
@@ -52,15 +52,19 @@ TEST(FieldTable, RequiredKeysExist) {
 }
 
 TEST(FieldTable, MemberPointerMatchesType) {
+    // visit_field reads the member through the alternative its type names: a row whose
+    // member pointer has another type throws std::bad_variant_access here.
     for (const FieldInfo& f : fields()) {
-        switch (f.type) {
-        case FieldType::Int:
-        case FieldType::Enum: EXPECT_TRUE(std::holds_alternative<int FurParams::*>(f.member)) << f.key; break;
-        case FieldType::Float: EXPECT_TRUE(std::holds_alternative<float FurParams::*>(f.member)) << f.key; break;
-        case FieldType::Bool: EXPECT_TRUE(std::holds_alternative<bool FurParams::*>(f.member)) << f.key; break;
-        case FieldType::Color:
-        case FieldType::Vec3: EXPECT_TRUE(std::holds_alternative<glm::vec3 FurParams::*>(f.member)) << f.key; break;
-        }
+        std::optional<FieldType> seen;
+        EXPECT_NO_THROW(seen = visit_field(f, default_params(), overloaded{
+            [](IntCRef) { return FieldType::Int; },
+            [](EnumCRef) { return FieldType::Enum; },
+            [](FloatCRef) { return FieldType::Float; },
+            [](BoolCRef) { return FieldType::Bool; },
+            [](ColorCRef) { return FieldType::Color; },
+            [](Vec3CRef) { return FieldType::Vec3; },
+        })) << f.key;
+        EXPECT_EQ(seen, f.type) << f.key;
     }
 }
 

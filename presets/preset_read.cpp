@@ -1,16 +1,17 @@
-// preset.cpp: preset parsing, validation, migration and saving (see header).
+// preset_read.cpp: reading presets: the JSON checks (encoding, syntax, format and
+// version), migrations, and each field and shader parameter read with its warnings
+// and errors by JSON path. Writing is preset_write.cpp, the schema preset_schema.cpp.
 #include "presets/preset.hpp"
 
-#include "io/atomic_file.hpp"
+#include "params/field_visit.hpp"
+#include "params/number_format.hpp"
 #include "params/param_parse.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <charconv>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 namespace furlab {
 namespace {
@@ -19,18 +20,7 @@ namespace {
 using json = nlohmann::ordered_json;
 using P = FurParams;
 
-std::string num(double v) {
-    char buf[32];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
-}
-
-// The shortest text that reads back as the same float ("0.36", not 0.3600000143).
-std::string float_text(float v) {
-    char buf[32];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
-}
+std::string num(double v) { return format_number(v, NumberStyle::exact_double); }
 
 std::string describe(const json& v) {
     switch (v.type()) {
@@ -74,51 +64,7 @@ void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p
                                  "; clamped to " + num(out));
         }
     };
-    switch (f.type) {
-    case FieldType::Int: {
-        bool integral = v.is_number_integer() || v.is_number_unsigned() ||
-                        (v.is_number_float() && std::isfinite(v.get<double>()) &&
-                         v.get<double>() == std::floor(v.get<double>()));
-        if (!integral) {
-            r.errors.push_back(path + ": expected an integer, got " + describe(v));
-            return;
-        }
-        double out;
-        clamp_warn(v.get<double>(), f.min, f.max, out);
-        p.*std::get<int P::*>(f.member) = static_cast<int>(out);
-        return;
-    }
-    case FieldType::Float: {
-        if (!v.is_number()) {
-            r.errors.push_back(path + ": expected a number, got " + describe(v));
-            return;
-        }
-        double out;
-        clamp_warn(v.get<double>(), f.min, f.max, out);
-        p.*std::get<float P::*>(f.member) = static_cast<float>(out);
-        return;
-    }
-    case FieldType::Bool:
-        if (!v.is_boolean()) {
-            r.errors.push_back(path + ": expected true or false, got " + describe(v));
-            return;
-        }
-        p.*std::get<bool P::*>(f.member) = v.get<bool>();
-        return;
-    case FieldType::Enum: {
-        if (v.is_string()) {
-            for (size_t i = 0; i < f.options.size(); ++i)
-                if (f.options[i] == v.get<std::string>()) {
-                    p.*std::get<int P::*>(f.member) = static_cast<int>(i);
-                    return;
-                }
-        }
-        r.errors.push_back(path + ": expected " + expected_text(f) + ", got " + describe(v));
-        return;
-    }
-    case FieldType::Color:
-    case FieldType::Vec3: {
-        const char* what = f.type == FieldType::Color ? "a colour [r, g, b]" : "a vector [x, y, z]";
+    auto three = [&](glm::vec3& target, const char* what, bool direction) {
         if (!v.is_array()) {
             r.errors.push_back(path + ": expected " + std::string(what) + ", got " + describe(v));
             return;
@@ -138,14 +84,54 @@ void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p
             clamp_warn(v[i].get<double>(), f.min, f.max, c);
             out[static_cast<int>(i)] = static_cast<float>(c);
         }
-        if (f.type == FieldType::Vec3 && out == glm::vec3(0)) {
+        if (direction && out == glm::vec3(0)) {
             r.errors.push_back(path + ": expected a direction, got the zero vector");
             return;
         }
-        p.*std::get<glm::vec3 P::*>(f.member) = out;
-        return;
-    }
-    }
+        target = out;
+    };
+    visit_field(f, p, overloaded{
+        [&](IntRef k) {
+            bool integral = v.is_number_integer() || v.is_number_unsigned() ||
+                            (v.is_number_float() && std::isfinite(v.get<double>()) &&
+                             v.get<double>() == std::floor(v.get<double>()));
+            if (!integral) {
+                r.errors.push_back(path + ": expected an integer, got " + describe(v));
+                return;
+            }
+            double out;
+            clamp_warn(v.get<double>(), f.min, f.max, out);
+            k.value = static_cast<int>(out);
+        },
+        [&](FloatRef k) {
+            if (!v.is_number()) {
+                r.errors.push_back(path + ": expected a number, got " + describe(v));
+                return;
+            }
+            double out;
+            clamp_warn(v.get<double>(), f.min, f.max, out);
+            k.value = static_cast<float>(out);
+        },
+        [&](BoolRef k) {
+            if (!v.is_boolean()) {
+                r.errors.push_back(path + ": expected true or false, got " + describe(v));
+                return;
+            }
+            k.value = v.get<bool>();
+        },
+        [&](EnumRef k) {
+            if (v.is_string()) {
+                for (size_t i = 0; i < k.options.size(); ++i)
+                    if (k.options[i] == v.get<std::string>()) {
+                        k.value = static_cast<int>(i);
+                        return;
+                    }
+            }
+            r.errors.push_back(path + ": expected " + expected_text(f) + ", got " + describe(v));
+        },
+        [&](ColorRef k) { three(k.value, "a colour [r, g, b]", false); },
+        [&](Vec3Ref k) { three(k.value, "a vector [x, y, z]", true); },
+    });
 }
 
 }  // namespace
@@ -306,107 +292,6 @@ PresetLoad load_preset_file(const std::string& path, const FurParams& base) {
     for (std::string& w : r.warnings) w = path + ": " + w;
     for (std::string& e : r.errors) e = path + ": " + e;
     return r;
-}
-
-std::string preset_to_json(const Preset& preset) {
-    std::ostringstream o;
-    o << "{\n"
-      << "  \"format\": \"furlab-preset\",\n"
-      << "  \"version\": " << kPresetVersion << ",\n"
-      << "  \"name\": " << json(preset.name).dump() << ",\n"
-      << "  \"description\": " << json(preset.description).dump() << ",\n"
-      << "  \"params\": {\n";
-    const auto all = fields();
-    for (size_t i = 0; i < all.size(); ++i) {
-        const FieldInfo& f = all[i];
-        o << "    \"" << f.key << "\": ";
-        const P& p = preset.params;
-        switch (f.type) {
-        case FieldType::Int: o << p.*std::get<int P::*>(f.member); break;
-        case FieldType::Float: o << float_text(p.*std::get<float P::*>(f.member)); break;
-        case FieldType::Bool: o << ((p.*std::get<bool P::*>(f.member)) ? "true" : "false"); break;
-        case FieldType::Enum: o << json(format_value(f, p)).dump(); break;
-        case FieldType::Color:
-        case FieldType::Vec3: {
-            const glm::vec3& v = p.*std::get<glm::vec3 P::*>(f.member);
-            o << "[" << float_text(v.x) << ", " << float_text(v.y) << ", " << float_text(v.z) << "]";
-            break;
-        }
-        }
-        o << (i + 1 < all.size() ? ",\n" : "\n");
-    }
-    o << "  }";
-    const ShaderParamValues& sp = preset.params.shader_params;
-    if (!sp.empty()) {
-        o << ",\n  \"shader_params\": {\n";
-        size_t i = 0;
-        for (const auto& [name, v] : sp) {
-            o << "    " << json(name).dump() << ": ";
-            if (v.boolean) o << (!v.numbers.empty() && v.numbers[0] != 0.0f ? "true" : "false");
-            else if (v.numbers.size() == 1) o << float_text(v.numbers[0]);
-            else {
-                o << "[";
-                for (size_t c = 0; c < v.numbers.size(); ++c) o << (c ? ", " : "") << float_text(v.numbers[c]);
-                o << "]";
-            }
-            o << (++i < sp.size() ? ",\n" : "\n");
-        }
-        o << "  }";
-    }
-    o << "\n}\n";
-    return o.str();
-}
-
-std::string preset_schema_json() {
-    json props = json::object();
-    for (const FieldInfo& f : fields()) {
-        json s{{"description", std::string(f.description)}};
-        switch (f.type) {
-        case FieldType::Int: s["type"] = "integer"; s["minimum"] = f.min; s["maximum"] = f.max; break;
-        case FieldType::Float: s["type"] = "number"; s["minimum"] = f.min; s["maximum"] = f.max; break;
-        case FieldType::Bool: s["type"] = "boolean"; break;
-        case FieldType::Enum: {
-            json options = json::array();
-            for (auto o : f.options) options.push_back(std::string(o));
-            s["enum"] = options;
-            break;
-        }
-        case FieldType::Color:
-        case FieldType::Vec3:
-            s["type"] = "array";
-            s["items"] = json{{"type", "number"}, {"minimum", f.min}, {"maximum", f.max}};
-            s["minItems"] = 3;
-            s["maxItems"] = 3;
-            break;
-        }
-        props[std::string(f.key)] = s;
-    }
-    json schema{
-        {"$schema", "https://json-schema.org/draft/2020-12/schema"},
-        {"$id", "https://furlab.invalid/preset.schema.json"},
-        {"title", "furlab preset"},
-        {"description", "A furlab look (generated from the field table by 'furlab preset schema')."},
-        {"type", "object"},
-        {"required", json::array({"format", "version"})},
-        {"properties",
-         {{"format", {{"const", "furlab-preset"}}},
-          {"version", {{"type", "integer"}, {"minimum", 1}, {"maximum", kPresetVersion}}},
-          {"name", {{"type", "string"}}},
-          {"description", {{"type", "string"}}},
-          {"params", {{"type", "object"}, {"properties", props}, {"additionalProperties", false}}},
-          {"shader_params",
-           {{"description", "Values of the shaders' own @param/@color/@toggle uniforms, by uniform name."},
-            {"type", "object"},
-            {"additionalProperties",
-             {{"oneOf", json::array({json{{"type", "number"}}, json{{"type", "boolean"}},
-                                     json{{"type", "array"}, {"items", {{"type", "number"}}},
-                                          {"minItems", 3}, {"maxItems", 3}}})}}}}}}},
-    };
-    return schema.dump(2) + "\n";
-}
-
-bool save_preset_file(const std::string& path, const Preset& preset, std::string& error, size_t fail_after_bytes) {
-    return write_file_atomically(path, preset_to_json(preset), error, fail_after_bytes);
 }
 
 }  // namespace furlab

@@ -1,0 +1,95 @@
+// field_visit.hpp: the one place that turns a field's FieldType into a typed
+// reference to its member. Every consumer of the field table (formatting, parsing,
+// presets, uniforms, the panel, the `params` listing) calls visit_field() with one
+// overload per kind instead of its own switch, so a new field type is added here and
+// the compiler names every visitor that lacks an overload for it.
+// Not a place for behaviour: what a kind means to a consumer stays in the consumer.
+#pragma once
+
+#include "params/fur_params.hpp"
+
+#include <span>
+#include <string_view>
+#include <type_traits>
+
+namespace furlab {
+
+// One small struct per kind, so that Int and Enum (both int) and Color and Vec3 (both
+// glm::vec3) stay distinguishable to overload resolution. T is the member's type,
+// const-qualified when visiting a const FurParams.
+namespace field_kind {
+template <class T> struct Int { T& value; };
+template <class T> struct Float { T& value; };
+template <class T> struct Bool { T& value; };
+template <class T> struct Enum {
+    T& value;  // index into options
+    std::span<const std::string_view> options;
+};
+template <class T> struct Color { T& value; };  // r, g, b in the field's range
+template <class T> struct Vec3 { T& value; };   // a direction (never zero)
+}  // namespace field_kind
+
+using IntRef = field_kind::Int<int>;
+using FloatRef = field_kind::Float<float>;
+using BoolRef = field_kind::Bool<bool>;
+using EnumRef = field_kind::Enum<int>;
+using ColorRef = field_kind::Color<glm::vec3>;
+using Vec3Ref = field_kind::Vec3<glm::vec3>;
+using IntCRef = field_kind::Int<const int>;
+using FloatCRef = field_kind::Float<const float>;
+using BoolCRef = field_kind::Bool<const bool>;
+using EnumCRef = field_kind::Enum<const int>;
+using ColorCRef = field_kind::Color<const glm::vec3>;
+using Vec3CRef = field_kind::Vec3<const glm::vec3>;
+
+// Builds one visitor out of several lambdas: visit_field(f, p, overloaded{...}).
+template <class... Fs> struct overloaded : Fs... { using Fs::operator()...; };
+template <class... Fs> overloaded(Fs...) -> overloaded<Fs...>;
+
+namespace detail {
+template <class Params, class Vis>
+decltype(auto) visit_field_impl(const FieldInfo& f, Params& p, Vis&& vis) {
+    // Params is FurParams or const FurParams; the references carry its constness.
+    constexpr bool is_const = std::is_const_v<Params>;
+    using I = std::conditional_t<is_const, const int, int>;
+    using F = std::conditional_t<is_const, const float, float>;
+    using B = std::conditional_t<is_const, const bool, bool>;
+    using V = std::conditional_t<is_const, const glm::vec3, glm::vec3>;
+    switch (f.type) {
+    case FieldType::Int: return vis(field_kind::Int<I>{p.*std::get<int FurParams::*>(f.member)});
+    case FieldType::Float: return vis(field_kind::Float<F>{p.*std::get<float FurParams::*>(f.member)});
+    case FieldType::Bool: return vis(field_kind::Bool<B>{p.*std::get<bool FurParams::*>(f.member)});
+    case FieldType::Enum:
+        return vis(field_kind::Enum<I>{p.*std::get<int FurParams::*>(f.member), f.options});
+    case FieldType::Color: return vis(field_kind::Color<V>{p.*std::get<glm::vec3 FurParams::*>(f.member)});
+    case FieldType::Vec3: break;
+    }
+    // Vec3, the last kind, outside the switch so every path returns.
+    return vis(field_kind::Vec3<V>{p.*std::get<glm::vec3 FurParams::*>(f.member)});
+}
+}  // namespace detail
+
+// Calls `vis` with the typed reference to `f`'s member of `p`; every overload of
+// `vis` must return the same type, which visit_field returns.
+template <class Vis> decltype(auto) visit_field(const FieldInfo& f, FurParams& p, Vis&& vis) {
+    return detail::visit_field_impl(f, p, std::forward<Vis>(vis));
+}
+template <class Vis> decltype(auto) visit_field(const FieldInfo& f, const FurParams& p, Vis&& vis) {
+    return detail::visit_field_impl(f, p, std::forward<Vis>(vis));
+}
+
+// The same field of two parameter sets at once (comparisons): `vis(a_ref, b_ref)`,
+// both references of the same kind.
+template <class Vis>
+decltype(auto) visit_field_pair(const FieldInfo& f, const FurParams& a, const FurParams& b, Vis&& vis) {
+    // Named template parameters, not decltype of a captured parameter: GCC 12 gets the
+    // latter wrong inside a nested generic lambda.
+    return visit_field(f, a, [&]<class KA>(KA ka) {
+        return visit_field(f, b, [&]<class KB>(KB kb) {
+            if constexpr (std::is_same_v<KA, KB>) return vis(ka, kb);
+            else return decltype(vis(ka, ka)){};  // never reached: one field, one kind
+        });
+    });
+}
+
+}  // namespace furlab

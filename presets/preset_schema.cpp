@@ -1,0 +1,66 @@
+// preset_schema.cpp: the JSON Schema of the preset format, generated from the field
+// table (presets/preset.schema.json is its output; a test keeps the two equal). Not
+// used to validate: the reader's own checks give better messages.
+#include "presets/preset.hpp"
+
+#include "params/field_visit.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace furlab {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+void three_numbers(json& s, const FieldInfo& f) {
+    s["type"] = "array";
+    s["items"] = json{{"type", "number"}, {"minimum", f.min}, {"maximum", f.max}};
+    s["minItems"] = 3;
+    s["maxItems"] = 3;
+}
+
+}  // namespace
+
+std::string preset_schema_json() {
+    json props = json::object();
+    for (const FieldInfo& f : fields()) {
+        json s{{"description", std::string(f.description)}};
+        visit_field(f, default_params(), overloaded{
+            [&](IntCRef) { s["type"] = "integer"; s["minimum"] = f.min; s["maximum"] = f.max; },
+            [&](FloatCRef) { s["type"] = "number"; s["minimum"] = f.min; s["maximum"] = f.max; },
+            [&](BoolCRef) { s["type"] = "boolean"; },
+            [&](EnumCRef k) {
+                json options = json::array();
+                for (auto o : k.options) options.push_back(std::string(o));
+                s["enum"] = options;
+            },
+            [&](ColorCRef) { three_numbers(s, f); },
+            [&](Vec3CRef) { three_numbers(s, f); },
+        });
+        props[std::string(f.key)] = s;
+    }
+    json schema{
+        {"$schema", "https://json-schema.org/draft/2020-12/schema"},
+        {"$id", "https://furlab.invalid/preset.schema.json"},
+        {"title", "furlab preset"},
+        {"description", "A furlab look (generated from the field table by 'furlab preset schema')."},
+        {"type", "object"},
+        {"required", json::array({"format", "version"})},
+        {"properties",
+         {{"format", {{"const", "furlab-preset"}}},
+          {"version", {{"type", "integer"}, {"minimum", 1}, {"maximum", kPresetVersion}}},
+          {"name", {{"type", "string"}}},
+          {"description", {{"type", "string"}}},
+          {"params", {{"type", "object"}, {"properties", props}, {"additionalProperties", false}}},
+          {"shader_params",
+           {{"description", "Values of the shaders' own @param/@color/@toggle uniforms, by uniform name."},
+            {"type", "object"},
+            {"additionalProperties",
+             {{"oneOf", json::array({json{{"type", "number"}}, json{{"type", "boolean"}},
+                                     json{{"type", "array"}, {"items", {{"type", "number"}}},
+                                          {"minItems", 3}, {"maxItems", 3}}})}}}}}}},
+    };
+    return schema.dump(2) + "\n";
+}
+
+}  // namespace furlab
