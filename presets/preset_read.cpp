@@ -3,15 +3,17 @@
 // and errors by JSON path. Writing is preset_write.cpp, the schema preset_schema.cpp.
 #include "presets/preset.hpp"
 
+#include "io/file_read.hpp"
 #include "params/field_visit.hpp"
 #include "params/number_format.hpp"
 #include "params/param_parse.hpp"
+#include "presets/preset_document.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <limits>
 
 namespace furlab {
 namespace {
@@ -37,15 +39,25 @@ std::string describe(const json& v) {
     }
 }
 
-// JSON pointer escaping of a key (RFC 6901).
-std::string pointer_key(const std::string& k) {
-    std::string out;
-    for (char c : k) {
-        if (c == '~') out += "~0";
-        else if (c == '/') out += "~1";
-        else out += c;
-    }
-    return out;
+using preset_detail::pointer_key;
+
+// Warnings kept in full; beyond them only a count, so a hostile preset with 100,000
+// unknown keys costs neither time (no "did you mean" search) nor a screenful each.
+constexpr size_t kMaxWarnings = 20;
+
+// Adds the warning `make()` builds, or only counts it once the cap is reached.
+template <class Make> void warn(PresetLoad& r, size_t& dropped, Make&& make) {
+    if (r.warnings.size() < kMaxWarnings) r.warnings.push_back(make());
+    else ++dropped;
+}
+
+// A shader parameter's number as a float: a value a float cannot hold (beyond
+// +-3.4e38) would become inf, which a preset cannot save. The bound is where rounding
+// to nearest gives inf (2^128 - 2^103), not FLT_MAX itself: "3.4028235e+38", the
+// shortest text of FLT_MAX that the writer saves, is a little above it.
+bool fits_float(double v) {
+    static const double limit = std::ldexp(1.0, 128) - std::ldexp(1.0, 103);
+    return std::isfinite(v) && std::fabs(v) < limit;
 }
 
 // Migrations: entry v turns a version-v document into version v+1. Version 1 is the
@@ -55,13 +67,15 @@ const std::vector<PresetMigration>& migrations() {
     return list;
 }
 
-void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p, PresetLoad& r) {
+void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p, PresetLoad& r, size_t& dropped) {
     auto clamp_warn = [&](double value, double lo, double hi, double& out) {
         out = value;
         if (value < lo || value > hi) {
             out = std::min(std::max(value, lo), hi);
-            r.warnings.push_back(path + ": " + num(value) + " is outside " + num(lo) + ".." + num(hi) +
-                                 "; clamped to " + num(out));
+            warn(r, dropped, [&] {
+                return path + ": " + num(value) + " is outside " + num(lo) + ".." + num(hi) + "; clamped to " +
+                       num(out);
+            });
         }
     };
     auto three = [&](glm::vec3& target, const char* what, bool direction) {
@@ -160,7 +174,9 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
                                  const std::vector<PresetMigration>& steps) {
     PresetLoad r;
     r.preset.params = base;
+    size_t dropped = 0;  // warnings beyond kMaxWarnings
     auto fail = [&](std::string msg) {
+        if (dropped > 0) r.warnings.push_back("and " + std::to_string(dropped) + " more warnings");
         r.errors.push_back(std::move(msg));
         r.ok = false;
         return r;
@@ -176,8 +192,10 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
     if (body.find('\0') != std::string_view::npos) return fail("binary data (NUL bytes); expected JSON text");
 
     json doc;
+    std::vector<std::string> duplicates;
+    size_t duplicate_count = 0;
     try {
-        doc = json::parse(body.begin(), body.end());
+        preset_detail::parse_document_text(body, doc, duplicates, kMaxWarnings, duplicate_count);
     } catch (const json::parse_error& e) {
         // Line and column of the byte where parsing stopped.
         size_t at = e.byte > 0 ? e.byte - 1 : 0, line = 1, col = 1;
@@ -200,6 +218,9 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         size_t bracket = what.find("] ");
         return fail("invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
     }
+    for (const std::string& d : duplicates)
+        warn(r, dropped, [&] { return d + ": duplicate key; the last value is used"; });
+    dropped += duplicate_count - duplicates.size();
     if (!doc.is_object()) return fail("/: expected a preset object, got " + describe(doc));
     if (!doc.contains("format")) return fail("/format: missing; expected \"furlab-preset\"");
     if (doc["format"] != "furlab-preset")
@@ -207,6 +228,11 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
     if (!doc.contains("version")) return fail("/version: missing; expected an integer");
     if (!doc["version"].is_number_integer() && !doc["version"].is_number_unsigned())
         return fail("/version: expected an integer, got " + describe(doc["version"]));
+    // Beyond long long (18446744073709551615) is newer too, and said as written.
+    if (doc["version"].is_number_unsigned() &&
+        doc["version"].get<unsigned long long>() > static_cast<unsigned long long>(std::numeric_limits<long long>::max()))
+        return fail("/version: " + doc["version"].dump() + " is newer than this furlab reads (up to " +
+                    std::to_string(current_version) + "); update furlab");
     const long long version = doc["version"].get<long long>();
     if (version > current_version)
         return fail("/version: " + std::to_string(version) + " is newer than this furlab reads (up to " +
@@ -227,7 +253,7 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         static const char* known[] = {"format", "version", "name", "description", "params", "shader_params"};
         bool ok = false;
         for (const char* k : known) ok |= it.key() == k;
-        if (!ok) r.warnings.push_back("/" + pointer_key(it.key()) + ": unknown key; ignored");
+        if (!ok) warn(r, dropped, [&] { return "/" + pointer_key(it.key()) + ": unknown key; ignored"; });
     }
     if (doc.contains("params")) {
         const json& params = doc["params"];
@@ -236,13 +262,15 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
             const std::string path = "/params/" + pointer_key(it.key());
             const FieldInfo* f = find_field(it.key());
             if (!f) {
-                std::string msg = path + ": unknown parameter";
-                std::string_view near = nearest_key(it.key());
-                if (!near.empty()) msg += " (did you mean \"" + std::string(near) + "\"?)";
-                r.warnings.push_back(msg + "; ignored");
+                warn(r, dropped, [&] {
+                    std::string msg = path + ": unknown parameter";
+                    std::string_view near = nearest_key(it.key());
+                    if (!near.empty()) msg += " (did you mean \"" + std::string(near) + "\"?)";
+                    return msg + "; ignored";
+                });
                 continue;
             }
-            read_field(*f, it.value(), path, r.preset.params, r);
+            read_field(*f, it.value(), path, r.preset.params, r, dropped);
         }
     }
     if (doc.contains("shader_params")) {
@@ -257,10 +285,21 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
             ShaderParamValue value;
             if (v.is_boolean()) {
                 value = {{v.get<bool>() ? 1.0f : 0.0f}, true};
-            } else if (v.is_number() && std::isfinite(v.get<double>())) {
+            } else if (v.is_number() && !fits_float(v.get<double>())) {
+                r.errors.push_back(path + ": " + v.dump() + " is beyond the range of a float (+-3.4e38)");
+                continue;
+            } else if (v.is_number()) {
                 value.numbers = {v.get<float>()};
             } else if (v.is_array() && v.size() == 3 &&
                        std::all_of(v.begin(), v.end(), [](const json& c) { return c.is_number(); })) {
+                bool fit = true;
+                for (size_t c = 0; c < 3 && fit; ++c) {
+                    if (fits_float(v[c].get<double>())) continue;
+                    r.errors.push_back(path + "/" + std::to_string(c) + ": " + v[c].dump() +
+                                       " is beyond the range of a float (+-3.4e38)");
+                    fit = false;
+                }
+                if (!fit) continue;
                 for (const json& c : v) value.numbers.push_back(c.get<float>());
             } else {
                 r.errors.push_back(path + ": expected a number, true or false, or three numbers r,g,b, got " +
@@ -271,6 +310,7 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         }
         r.preset.params.shader_params = values;
     }
+    if (dropped > 0) r.warnings.push_back("and " + std::to_string(dropped) + " more warnings");
     r.ok = r.errors.empty();
     if (!r.ok) r.preset.params = base;  // a failed load changes nothing
     return r;
@@ -278,17 +318,16 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
 
 PresetLoad load_preset_file(const std::string& path, const FurParams& base) {
     PresetLoad r;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        r.errors.push_back(path + ": cannot open");
+    // The one reader: a FIFO or device is refused without waiting on it, a directory
+    // is named as one, and more than kMaxPresetBytes is not read at all.
+    std::string error;
+    std::optional<std::string> text = read_file(path, kMaxPresetBytes, error);
+    if (!text) {
+        r.errors.push_back(error);
         r.preset.params = base;
         return r;
     }
-    // Read at most one byte past the limit: a huge file is refused, not slurped.
-    std::string text(kPresetMaxBytes + 1, '\0');
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<size_t>(in.gcount()));
-    r = parse_preset(text, base);
+    r = parse_preset(*text, base);
     for (std::string& w : r.warnings) w = path + ": " + w;
     for (std::string& e : r.errors) e = path + ": " + e;
     return r;

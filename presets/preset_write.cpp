@@ -3,11 +3,13 @@
 #include "presets/preset.hpp"
 
 #include "io/atomic_file.hpp"
+#include "io/file_read.hpp"
 #include "params/field_visit.hpp"
 #include "params/number_format.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <sstream>
 
 namespace furlab {
@@ -17,7 +19,33 @@ using json = nlohmann::ordered_json;
 using P = FurParams;
 
 // The shortest text that reads back as the same float ("0.36", not 0.3600000143).
-std::string float_text(float v) { return format_number(v, NumberStyle::exact_float); }
+// JSON has no inf or nan: like nlohmann's dump(), they are written as null, so the
+// text stays JSON; save_preset_file refuses such a preset before writing it.
+std::string float_text(float v) {
+    return std::isfinite(v) ? format_number(v, NumberStyle::exact_float) : "null";
+}
+
+// A string as JSON; replace: invalid UTF-8 becomes U+FFFD instead of an exception.
+std::string string_text(const std::string& s) { return json(s).dump(-1, ' ', false, json::error_handler_t::replace); }
+
+// The JSON path of the first value the text could not carry (a non-finite number),
+// or empty when every value is finite.
+std::string first_non_finite(const Preset& preset) {
+    auto finite3 = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+    for (const FieldInfo& f : fields()) {
+        bool finite = visit_field(f, preset.params, overloaded{
+            [](FloatCRef k) { return std::isfinite(k.value); },
+            [&](ColorCRef k) { return finite3(k.value); },
+            [&](Vec3CRef k) { return finite3(k.value); },
+            [](auto) { return true; },  // ints, booleans and enums are always finite
+        });
+        if (!finite) return "/params/" + std::string(f.key);
+    }
+    for (const auto& [name, v] : preset.params.shader_params)
+        for (float x : v.numbers)
+            if (!std::isfinite(x)) return "/shader_params/" + name;
+    return {};
+}
 
 }  // namespace
 
@@ -26,8 +54,8 @@ std::string preset_to_json(const Preset& preset) {
     o << "{\n"
       << "  \"format\": \"furlab-preset\",\n"
       << "  \"version\": " << kPresetVersion << ",\n"
-      << "  \"name\": " << json(preset.name).dump() << ",\n"
-      << "  \"description\": " << json(preset.description).dump() << ",\n"
+      << "  \"name\": " << string_text(preset.name) << ",\n"
+      << "  \"description\": " << string_text(preset.description) << ",\n"
       << "  \"params\": {\n";
     const auto all = fields();
     for (size_t i = 0; i < all.size(); ++i) {
@@ -53,7 +81,7 @@ std::string preset_to_json(const Preset& preset) {
         o << ",\n  \"shader_params\": {\n";
         size_t i = 0;
         for (const auto& [name, v] : sp) {
-            o << "    " << json(name).dump() << ": ";
+            o << "    " << string_text(name) << ": ";
             if (v.boolean) o << (!v.numbers.empty() && v.numbers[0] != 0.0f ? "true" : "false");
             else if (v.numbers.size() == 1) o << float_text(v.numbers[0]);
             else {
@@ -70,7 +98,18 @@ std::string preset_to_json(const Preset& preset) {
 }
 
 bool save_preset_file(const std::string& path, const Preset& preset, std::string& error, size_t fail_after_bytes) {
-    return write_file_atomically(path, preset_to_json(preset), error, fail_after_bytes);
+    // Never write what would not load back.
+    if (std::string at = first_non_finite(preset); !at.empty()) {
+        error = path + ": not saved: " + at + " is not a finite number (JSON has no inf or nan)";
+        return false;
+    }
+    std::string text = preset_to_json(preset);
+    if (text.size() > kMaxPresetBytes) {
+        error = path + ": not saved: the preset would be " + std::to_string(text.size()) +
+                " bytes; presets are at most 1 MiB";
+        return false;
+    }
+    return write_file_atomically(path, text, error, fail_after_bytes);
 }
 
 }  // namespace furlab

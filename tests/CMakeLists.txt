@@ -12,6 +12,7 @@ add_executable(furlab_tests
   unit/shader_source_test.cpp
   unit/shader_log_test.cpp
   unit/cli_test.cpp
+  unit/cli_options_test.cpp
   unit/readme_test.cpp
   unit/front_faces_test.cpp
   unit/screen_rect_test.cpp
@@ -20,6 +21,7 @@ add_executable(furlab_tests
   unit/noise_test.cpp
   unit/ui_test.cpp
   unit/preset_test.cpp
+  unit/preset_hostile_test.cpp
   unit/shader_watch_test.cpp
   unit/shader_params_test.cpp
   unit/shader_documents_test.cpp

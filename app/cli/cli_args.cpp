@@ -5,6 +5,7 @@
 #include "params/param_parse.hpp"
 
 #include <charconv>
+#include <filesystem>
 #include <cmath>
 
 namespace furlab::cli {
@@ -26,9 +27,15 @@ bool parse_size(const std::string& s, int& w, int& h) {
 int parse_options(const std::vector<std::string>& args, const std::set<std::string>& allowed,
                   const std::string& command, Options& o, std::ostream& err) {
     const std::string prefix = "furlab " + command + ": ";
-    for (size_t i = 0; i + 1 < args.size(); ++i) {
-        if (args[i] != "--preset" || !allowed.count("--preset")) continue;
-        o.preset = args[i + 1];
+    for (size_t i = 0; i < args.size() && allowed.count("--preset"); ++i) {
+        // Both spellings: "--preset FILE" and "--preset=FILE".
+        if (args[i] == "--preset" && i + 1 < args.size()) o.preset = args[i + 1];
+        else if (args[i].rfind("--preset=", 0) == 0) o.preset = args[i].substr(9);
+        else continue;
+        if (o.preset.empty()) {
+            err << prefix << "--preset: expected a file name\n";
+            return kBadInput;
+        }
         PresetLoad load = load_preset_file(o.preset, o.params);
         for (const std::string& w : load.warnings) err << prefix << "warning: " << w << "\n";
         for (const std::string& e : load.errors) err << prefix << e << "\n";
@@ -39,11 +46,19 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
         std::string a = args[i];
         std::string value;
         bool has_inline = false;
-        // Accept both "--size 640x480" and "--size=640x480".
-        if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos && a.rfind("--set", 0) != 0) {
+        // Accept both "--size 640x480" and "--size=640x480" (and "--set=key=value":
+        // the option ends at the first '=').
+        if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos) {
             value = a.substr(a.find('=') + 1);
             a = a.substr(0, a.find('='));
             has_inline = true;
+        }
+        const bool flag = a == "--help" || a == "-h" || a == "--json" || a == "--reload";
+        if (flag && has_inline) {
+            // A flag has no value; "--json=false" must not silently mean --json.
+            err << prefix << "option '" << a << "' takes no value, got '" << args[i] << "'; see 'furlab " << command
+                << " --help'\n";
+            return kUsage;
         }
         if (a == "--help" || a == "-h") {
             o.help = true;
@@ -126,10 +141,33 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
                 err << prefix << "--out: expected a file name\n";
                 return kBadInput;
             }
+            // Said before any work, in the option's words (the atomic writer would only
+            // see its rename fail).
+            std::error_code ec;
+            if (std::filesystem::is_directory(value, ec)) {
+                err << prefix << "--out: " << value << " is a directory\n";
+                return kBadInput;
+            }
             o.out = value;
         }
     }
+    // Never write over an input: "--preset look.json --out look.json" would replace
+    // the preset with a picture.
+    if (!o.out.empty() && !o.preset.empty() && same_file(o.out, o.preset)) {
+        err << prefix << "--out: " << o.out << " is the --preset file; choose another name\n";
+        return kBadInput;
+    }
     return kOk;
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    if (std::filesystem::equivalent(a, b, ec)) return true;
+    // One of them may not exist yet: compare the names as they would resolve.
+    const auto ca = std::filesystem::weakly_canonical(a, ec);
+    if (ec) return false;
+    const auto cb = std::filesystem::weakly_canonical(b, ec);
+    return !ec && ca == cb;
 }
 
 }  // namespace furlab::cli

@@ -41,7 +41,14 @@ struct Options {
 // writing one line to `err` that names the option or value and what was expected.
 // `--preset FILE` (where allowed) is applied first, whatever its position, so that
 // `--set` always refines the preset; its warnings go to `err` too.
+// Every option takes "--opt value" and "--opt=value" alike; a flag given a value
+// ("--json=1") is a usage error. `--out` naming a directory, or the --preset file, is
+// refused (kBadInput) before any work.
 int parse_options(const std::vector<std::string>& args, const std::set<std::string>& allowed,
                   const std::string& command, Options& opts, std::ostream& err);
+
+// Whether `a` and `b` name the same file (existing: the same inode; otherwise the same
+// resolved path), so that no command writes its output over one of its inputs.
+bool same_file(const std::string& a, const std::string& b);
 
 }  // namespace furlab::cli

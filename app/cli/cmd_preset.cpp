@@ -65,6 +65,18 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
         return rc;
     }
     if (sub == "thumbnail") {
+        // Never write over an input: "fox.png" as a preset has itself as its thumbnail,
+        // and "a.json" would overwrite a preset given as "a.png". Checked for every file
+        // before anything is rendered.
+        for (const std::string& f : files) {
+            for (const std::string& input : files) {
+                if (!same_file(thumbnail_path(f), input)) continue;
+                err << "furlab preset thumbnail: " << f << ": its thumbnail " << thumbnail_path(f)
+                    << (input == f ? " is the preset itself" : " is the input " + input)
+                    << "; rename the preset to end in .json\n";
+                return kBadInput;
+            }
+        }
         Options opts;
         opts.width = kThumbWidth;
         opts.height = kThumbHeight;

@@ -24,6 +24,12 @@ int cmd_shaders(const std::vector<std::string>& args, std::ostream& out, std::os
         (args.empty() || args[0] != "--help" ? err : out) << kHelp;
         return args.size() == 1 && args[0] == "--help" ? kOk : kUsage;
     }
+    if (args.size() == 2 && args[1].rfind("-", 0) == 0) {
+        // An option where DIR goes: help, or a usage error, never a folder named "--json".
+        const bool help = args[1] == "--help" || args[1] == "-h";
+        (help ? out : err) << (help ? "" : "furlab shaders: unknown option '" + args[1] + "'\n") << kHelp;
+        return help ? kOk : kUsage;
+    }
     std::string error;
     auto dir = find_shader_dir(args.size() == 2 ? args[1] : "", error);
     if (!dir) {

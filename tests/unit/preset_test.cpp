@@ -175,7 +175,7 @@ TEST(Preset, InterruptedSaveLeavesOldFileIntact) {
 TEST(Preset, FileErrorsArePrefixedWithThePath) {
     PresetLoad r = load_preset_file("/no/such/preset.json");
     EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.errors[0], "/no/such/preset.json: cannot open");
+    EXPECT_EQ(r.errors[0], "/no/such/preset.json: cannot open (No such file or directory)");
     fs::path path = temp("bad.json");
     std::ofstream(path) << doc("\"shells\": \"thirty\"");
     r = load_preset_file(path.string());
