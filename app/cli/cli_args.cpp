@@ -116,6 +116,26 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
                 return kBadInput;
             }
             o.frames = n;
+            o.has_frames = true;
+        } else if (a == "--fps" || a == "--turntable") {
+            double v = 0;
+            auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+            const bool fps = a == "--fps";
+            if (ec != std::errc() || end != value.data() + value.size() || !std::isfinite(v) ||
+                (fps && !(v > 0.0 && v <= 240.0)) || (!fps && std::abs(v) > 36000.0)) {
+                err << prefix << a
+                    << (fps ? ": expected frames per second, more than 0 and at most 240, got '"
+                            : ": expected degrees to turn over the frames (-36000..36000), got '")
+                    << value << "'\n";
+                return kBadInput;
+            }
+            if (fps) {
+                o.fps = v;
+                o.has_fps = true;
+            } else {
+                o.turntable = true;
+                o.turntable_deg = v;
+            }
         } else if (a == "--view") {
             size_t comma = value.find(',');
             float yaw = 0, pitch = 0;

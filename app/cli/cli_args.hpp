@@ -1,5 +1,5 @@
 // cli_args.hpp: the options the furlab commands share (--model, --size, --time,
-// --set, --shaders, --out, --frames, --json, --reload, --view), parsed into one struct. Each command
+// --set, --shaders, --out, --frames, --fps, --turntable, --json, --reload, --view), parsed into one struct. Each command
 // names the options it accepts; anything else is a usage error. Values go through
 // the field table, so `--set` accepts exactly what presets and the panel accept.
 #pragma once
@@ -26,6 +26,11 @@ struct Options {
     std::string shader_dir;
     std::string out;
     int frames = 30;
+    bool has_frames = false;  // --frames given (render: export N frames)
+    double fps = 24.0;        // --fps: the clip's frame rate (render --frames)
+    bool has_fps = false;
+    bool turntable = false;   // --turntable DEGREES: the model turns that much over the clip
+    double turntable_deg = 360.0;
     bool json = false;
     bool reload = false;  // bench --reload
     bool help = false;

@@ -1,5 +1,5 @@
 // cmd_params.cpp: `furlab params`: the field table, for people (a text table) and
-// for scripts (--json: one array of objects). The README's parameter table is made
+// for scripts (--json: one array of objects). The parameter table of docs/parameters.md is made
 // from this output, so it cannot drift from the code.
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
@@ -18,7 +18,7 @@ const char* kHelp =
     "Lists every parameter: key, group, type, range, default and description.\n"
     "  --json       one JSON array of objects with key, label, group, type, min, max,\n"
     "               default, options (enums) and description\n"
-    "  --markdown   the table README.md shows (a test keeps the two equal)\n";
+    "  --markdown   the table docs/parameters.md shows (a test keeps the two equal)\n";
 
 nlohmann::json default_json(const FieldInfo& f) {
     const FurParams& d = default_params();

@@ -1,10 +1,14 @@
-// cmd_render.cpp: `furlab render`: one frame, headless, to a PNG file.
+// cmd_render.cpp: `furlab render`: one frame, headless, to a PNG file; with --frames,
+// a turntable or a clip (app/cli/frame_export.hpp).
 #include "app/cli/commands.hpp"
+#include "app/cli/frame_export.hpp"
 #include "app/cli/headless.hpp"
 #include "renderer/image_io.hpp"
 
 #include <epoxy/gl.h>
 #include <glm/trigonometric.hpp>
+
+#include <unistd.h>
 
 namespace furlab::cli {
 
@@ -13,7 +17,9 @@ const char* kHelp =
     "usage: furlab render [--model sphere|teapot] [--size WxH] [--time SECONDS]\n"
     "                     [--preset FILE] [--set key=value ...] [--shaders DIR]\n"
     "                     [--view YAW,PITCH] --out FILE.png\n"
-    "Renders one frame of fur headless (EGL, no window) and writes it as PNG.\n"
+    "       furlab render --frames N [--fps F] [--turntable DEGREES] --out PATTERN [options above]\n"
+    "Renders one frame of fur headless (EGL, no window) and writes it as PNG; with\n"
+    "--frames, N frames: a turntable or a clip.\n"
     "  --model M        sphere (default) or teapot; same as --set model=M\n"
     "  --size WxH       image size in pixels (default 640x480)\n"
     "  --time SECONDS   the moment of the animation to render (default 0)\n"
@@ -21,12 +27,19 @@ const char* kHelp =
     "  --set key=value  set a parameter, on top of the preset; 'furlab params' lists them\n"
     "  --shaders DIR    read shell.vert/shell.frag from DIR instead of the built-in folder\n"
     "  --view YAW,PITCH camera direction in degrees (default 20,14); pitch 89 looks down\n"
-    "  --out FILE.png   where to write the image (required)\n";
+    "  --out FILE.png   where to write the image (required)\n"
+    "  --frames N       render N frames, following time at --fps (wind, animation)\n"
+    "  --fps F          frames per second of the clip (default 24)\n"
+    "  --turntable D    turn the model by D degrees over the N frames (360: a loop)\n"
+    "  --out PATTERN    with --frames: out/frame-%03d.png (one PNG a frame) or\n"
+    "                   turn.webp (one animated WebP, looping); Ctrl+C leaves only\n"
+    "                   complete files\n";
 }
 
 int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
-    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--preset", "--shaders", "--view", "--out"}, "render", opts, err);
+    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--preset", "--shaders", "--view", "--out", "--frames", "--fps",
+                                  "--turntable"}, "render", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;
@@ -36,6 +49,16 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
         err << "furlab render: --out FILE.png is required; see 'furlab render --help'\n";
         return kUsage;
     }
+    if (!opts.has_frames && (opts.turntable || opts.has_fps)) {
+        err << "furlab render: --turntable and --fps need --frames N; see 'furlab render --help'\n";
+        return kUsage;
+    }
+    ExportSettings clip{opts.frames, opts.fps, opts.turntable, opts.turntable_deg, opts.out};
+    std::string error;
+    if (opts.has_frames && !check_export(clip, error)) {  // said before the shaders build
+        err << "furlab render: " << error << "\n";
+        return kBadInput;
+    }
     Headless h;
     if ((rc = open_headless(opts, "render", h, err)) != kOk) return rc;
     const float aspect = static_cast<float>(opts.width) / static_cast<float>(opts.height);
@@ -44,10 +67,10 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
         camera.yaw = glm::radians(opts.view_yaw_deg);
         camera.pitch = glm::radians(opts.view_pitch_deg);
     }
+    if (opts.has_frames) return export_frames(h, opts, clip, camera, out, err, ::isatty(STDERR_FILENO) != 0);
     h.renderer->draw(opts.params, camera, opts.time, h.target);
     for (const std::string& note : h.renderer->notes()) err << "furlab render: warning: " << note << "\n";
     Image img = h.target.read_pixels();
-    std::string error;
     if (!write_png(opts.out, img, error)) {
         err << "furlab render: " << error << "\n";
         return kBadInput;

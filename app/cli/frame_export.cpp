@@ -124,7 +124,7 @@ int export_frames(Headless& h, const Options& opts, const ExportSettings& s, con
     const auto kind = check_export(s, error);
     if (!kind) {
         err << "furlab render: " << error << "\n";
-        return kUsage;
+        return kBadInput;
     }
     InterruptGuard guard;
     std::unique_ptr<WebPAnimation> webp;

@@ -128,8 +128,10 @@ TEST(FurFunction, FastSineOfTheTapsIsWithinItsBound) {
     // the 16-bit target holds (sin + 1) / 2 to 1/65535, read back as floats.
     namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / ("furlab-fastsin-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    const std::string fur = (test::renderer().shader_dir() / "fur.glsl").string();
+    // The probe sits in a copy of the shader folder: includes never leave their folder.
+    fs::remove_all(dir);
+    fs::copy(test::renderer().shader_dir(), dir, fs::copy_options::recursive);
+    const std::string fur = "fur.glsl";
     constexpr int kW = 512, kH = 250;  // 128000 phases, -4000 to 4000 in steps of 1/16 (exact in float)
     std::ofstream(dir / "probe.vert")
         << "#version 330 core\nvoid main() {\n"
