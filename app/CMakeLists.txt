@@ -16,11 +16,14 @@ add_library(furlab_app STATIC
   editor/editor.cpp
   editor/editor_command.cpp
   editor/editor_input.cpp
+  editor/editor_layout.cpp
   editor/editor_presets.cpp
   editor/editor_preview.cpp
   editor/editor_shaders.cpp
+  editor/editor_session.cpp
   editor/editor_window.cpp
   editor/window_config.cpp
+  editor/session_file.cpp
   editor/input_queue.cpp
   editor/preview_scale.cpp
 )

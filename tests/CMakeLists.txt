@@ -28,6 +28,7 @@ add_executable(furlab_tests
   unit/input_queue_test.cpp
   unit/shader_editor_ui_test.cpp
   unit/shader_snapshot_test.cpp
+  unit/session_file_test.cpp
   unit/preset_library_test.cpp
   unit/window_config_test.cpp
 )
@@ -47,7 +48,7 @@ add_executable(furlab_gltests
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 
 # The editor in a real window under Xvfb (installed by scripts/install-deps).
-add_executable(furlab_window_tests window/editor_window_test.cpp)
+add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 add_dependencies(furlab_window_tests furlab)
 

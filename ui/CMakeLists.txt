@@ -10,5 +10,7 @@ add_library(furlab_ui STATIC
   view_area.cpp
   window_fit.cpp
   param_search.cpp
+  window_keep.cpp
+  restore_dialog.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params furlab_live PkgConfig::IMGUI)

@@ -2,6 +2,7 @@
 #include "ui/param_panel.hpp"
 
 #include "params/param_parse.hpp"
+#include "ui/param_search.hpp"
 
 #include <cstdio>
 
@@ -22,8 +23,15 @@ std::string tooltip_text(const FieldInfo& f) {
            format_value(f, default_params()) + "\nright-click: reset to default";
 }
 
-// The widget for one field; returns true if it changed the value.
-bool field_widget(P& p, const FieldInfo& f) {
+bool blank(const char* text) {
+    for (const char* c = text; *c; ++c)
+        if (*c != ' ' && *c != '\t') return false;
+    return true;
+}
+
+// The widget for one field; returns true if it changed the value. `swatch`: where a
+// colour field's square is (left empty for other types).
+bool field_widget(P& p, const FieldInfo& f, WidgetRect& swatch) {
     const std::string label = std::string(f.label) + "##" + std::string(f.key);
     // AlwaysClamp: a value typed with Ctrl+click is clamped to the range too.
     const ImGuiSliderFlags clamp = ImGuiSliderFlags_AlwaysClamp;
@@ -59,6 +67,10 @@ bool field_widget(P& p, const FieldInfo& f) {
     }
     case FieldType::Color: {
         glm::vec3& c = p.*std::get<glm::vec3 P::*>(f.member);
+        // Where ImGui puts the colour square: at the end of the item width.
+        const ImVec2 at = ImGui::GetCursorScreenPos();
+        const float w = ImGui::CalcItemWidth(), side = ImGui::GetFrameHeight();
+        swatch = {ImVec2(at.x + w - side, at.y), ImVec2(at.x + w, at.y + side)};
         return ImGui::ColorEdit3(label.c_str(), &c.x, ImGuiColorEditFlags_Float);
     }
     case FieldType::Vec3: {
@@ -95,11 +107,22 @@ bool draw_param_widgets(P& p, PanelState& s) {
     s.drawn.clear();
     s.rects.clear();
     s.group_rects.clear();
+    s.swatches.clear();
     bool changed = false;
     std::string_view group;
     bool open = false;
+    const bool searching = !blank(s.search);
+    bool any = false;
     for (const FieldInfo& f : fields()) {
-        if (f.group != group) {
+        if (searching) {
+            if (!field_matches(f, s.search)) continue;
+            any = true;
+            if (f.group != group) {
+                group = f.group;
+                ImGui::TextDisabled("%s", std::string(group).c_str());
+            }
+            open = true;
+        } else if (f.group != group) {
             group = f.group;
             std::string header(group);
             ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
@@ -114,8 +137,10 @@ bool draw_param_widgets(P& p, PanelState& s) {
             }
         }
         if (!open) continue;
-        changed |= field_widget(p, f);
+        WidgetRect swatch{};
+        changed |= field_widget(p, f, swatch);
         const std::string key(f.key);
+        if (f.type == FieldType::Color) s.swatches[key] = swatch;
         s.drawn.push_back(key);
         s.rects[key] = WidgetRect::of_last_item();
         if (ImGui::IsItemHovered())
@@ -128,16 +153,44 @@ bool draw_param_widgets(P& p, PanelState& s) {
             ImGui::EndPopup();
         }
     }
+    if (searching && !any) ImGui::TextDisabled("no parameter matches \"%s\"", s.search);
     return changed;
+}
+
+void draw_param_search(PanelState& s) {
+    if (s.focus_search) ImGui::SetKeyboardFocusHere();
+    s.focus_search = false;
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    ImGui::InputTextWithHint("##search", "search parameters (Ctrl+F)", s.search, sizeof s.search);
+    s.search_rect = WidgetRect::of_last_item();
+    s.search_active = ImGui::IsItemActive();
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Shows only the parameters whose label, key, group or description\nhas every word typed here");
 }
 
 bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, const std::vector<std::string>& issues,
                                PanelState& s) {
     if (decls.empty() && issues.empty()) return false;
-    ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
-    if (!ImGui::CollapsingHeader("shader parameters")) return false;
+    const bool searching = !blank(s.search);
+    auto matches = [&](const ShaderParamDecl& d) {
+        FieldInfo f{};
+        f.key = d.name;
+        f.label = d.label;
+        f.group = "shader parameters";
+        return field_matches(f, s.search);
+    };
+    if (searching) {
+        bool any = false;
+        for (const ShaderParamDecl& d : decls) any |= matches(d);
+        if (!any) return false;
+        ImGui::TextDisabled("shader parameters");
+    } else {
+        ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
+        if (!ImGui::CollapsingHeader("shader parameters")) return false;
+    }
     bool changed = false;
     for (const ShaderParamDecl& d : decls) {
+        if (searching && !matches(d)) continue;
         ShaderParamValue v = shader_param_value(d, p.shader_params);
         const std::string label = d.label + "##" + d.name;
         bool edited = false;

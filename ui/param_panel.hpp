@@ -1,6 +1,7 @@
 // param_panel.hpp: the parameter panel, generated from the field table: one widget
 // per field (slider, colour editor, checkbox, combo or direction by its type) in a
-// collapsing header per group, with a tooltip (description, range, default), a
+// collapsing header per group (while the search box has text: only the fields that
+// match it, under their groups' names), with a tooltip (description, range, default), a
 // right-click "Reset to default" per widget and "Reset group" per header. A field
 // added to the table appears here with no UI code. Edits go to FurParams in place;
 // undo steps are recorded per completed edit. ImGui only: no GL, no GLFW.
@@ -31,7 +32,17 @@ struct PanelState {
     std::vector<std::string> drawn;
     std::map<std::string, WidgetRect> rects;  // main widget of each field, screen space
     std::map<std::string, WidgetRect> group_rects;
+    std::map<std::string, WidgetRect> swatches;  // the colour square of each colour field
+    // The search box (draw_param_search): only fields matching it are drawn
+    // (ui/param_search.hpp), under their group's name instead of a collapsing header.
+    char search[64] = "";
+    bool focus_search = false;  // Ctrl+F: the keyboard goes to the box next frame
+    WidgetRect search_rect;
+    bool search_active = false;  // the box has the keyboard
 };
+
+// The search box, for the top of the panel.
+void draw_param_search(PanelState& state);
 
 // Draws the fields' widgets into the current window. Returns true if a value changed.
 bool draw_param_widgets(FurParams& params, PanelState& state);

@@ -1,6 +1,8 @@
 // quit_dialog.cpp: the unsaved-work question on quit (see header).
 #include "ui/quit_dialog.hpp"
 
+#include "ui/window_keep.hpp"
+
 #include <imgui.h>
 
 namespace furlab {
@@ -25,24 +27,36 @@ QuitChoice draw_quit_dialog(QuitDialogState& s) {
             ImGui::TextUnformatted("These shader files have unsaved edits:");
             for (const std::string& f : s.shader_files) ImGui::BulletText("%s", f.c_str());
         }
-        if (s.look_unsaved)
-            ImGui::TextWrapped("The look has changes not saved to a preset (%s); Cancel, then Save or Save As "
-                               "on the presets panel, to keep them.",
+        // A fixed wrap width: wrapped text in a window sized to its content would
+        // otherwise make a tall, narrow dialog.
+        ImGui::PushTextWrapPos(420.0f);
+        if (s.look_unsaved && s.look_has_file)
+            ImGui::TextWrapped("The look has changes not saved to its preset, %s.", s.look_name.c_str());
+        if (s.look_unsaved && !s.look_has_file) {
+            ImGui::TextWrapped("The look (%s) is not saved to a preset of yours. To save it, name it:",
                                s.look_name.c_str());
-        for (const std::string& m : s.messages) ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.4f, 1.0f), "%s", m.c_str());
-        ImGui::Separator();
-        if (!s.shader_files.empty()) {
-            if (ImGui::Button("Save the shaders and quit")) choice = QuitChoice::save_and_quit;
-            record(s, "save_and_quit");
-            ImGui::SameLine();
+            ImGui::SetNextItemWidth(260.0f);
+            if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+            ImGui::InputTextWithHint("##look-name", "name", s.new_name, sizeof s.new_name);
         }
+        for (const std::string& m : s.messages) ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.4f, 1.0f), "%s", m.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::Separator();
+        const bool needs_name = s.look_unsaved && !s.look_has_file && !s.new_name[0];
+        if (ImGui::Button("Save and quit")) {
+            if (needs_name) s.messages = {"name the look first"};
+            else choice = QuitChoice::save_and_quit;
+        }
+        record(s, "save_and_quit");
+        ImGui::SameLine();
         if (ImGui::Button("Quit without saving")) choice = QuitChoice::quit;
         record(s, "quit");
         ImGui::SameLine();
-        if (ImGui::Button("Cancel")) choice = QuitChoice::cancel;
+        if (ImGui::Button("Cancel") || escape_pressed()) choice = QuitChoice::cancel;
         record(s, "cancel");
         if (choice == QuitChoice::quit || choice == QuitChoice::cancel) {
             s.open = false;
+            s.messages.clear();
             ImGui::CloseCurrentPopup();
         }
         ImGui::EndPopup();

@@ -1,9 +1,10 @@
 // quit_dialog.hpp: the question asked when the artist closes furlab with work that
-// is not saved: shader files edited in the shader editor (which can be saved right
-// here) and a look that differs from its preset (which cannot be saved without a
-// name, so the dialog says so and offers to go back). Nothing unsaved is dropped
-// without the artist saying so. It only draws and reports the choice; the app saves
-// and quits. No GL, no files.
+// is not saved: shader files edited in the shader editor and a look that differs
+// from its preset. "Save and quit" saves both (the look to its preset file, or, when
+// it has none, as a new preset under the name asked for here); "Quit without saving"
+// and "Cancel" (also Escape) are the other ways out. Nothing unsaved is dropped
+// without the artist saying so. The dialog is sized to its content. It only draws and
+// reports the choice; the app saves and quits. No GL, no files.
 #pragma once
 
 #include "ui/param_panel.hpp"
@@ -19,13 +20,15 @@ struct QuitDialogState {
     std::vector<std::string> shader_files;  // names of the shader files with unsaved edits
     bool look_unsaved = false;
     std::string look_name;                 // the preset the look came from, for the text
+    bool look_has_file = false;            // false: saving it needs the name below
+    char new_name[128] = "";               // the name to save an untitled look as
     std::vector<std::string> messages;     // e.g. a save that failed
     std::map<std::string, WidgetRect> rects;  // the buttons, for tests
 };
 
 enum class QuitChoice {
     none,           // still asking
-    save_and_quit,  // save the shader files, then quit
+    save_and_quit,  // save the shader files and the look (as new_name without a file), then quit
     quit,           // quit, dropping what is unsaved
     cancel,         // go back to work
 };

@@ -163,10 +163,7 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
     s.rects.clear();
     s.window = WidgetRect{};
     s.text_active = false;
-    // Along the left side, leaving the middle of a 1280-wide window to the preview
-    // (the editor centres the model between its side panels, ui/view_area.hpp).
-    ImGui::SetNextWindowPos(ImVec2(20.0f, 40.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(560.0f, 600.0f), ImGuiCond_FirstUseEver);
+    // Where it goes is the editor's (app/editor/editor_layout.cpp).
     if (!ImGui::Begin("Shader editor", open)) {
         s.focused = false;
         ImGui::End();

@@ -20,7 +20,7 @@ float FrameStats::mean_ms() const {
 
 void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, int shells,
                        const std::string& preview_note, bool* adaptive, bool* open) {
-    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    // Where it goes is the editor's (a corner the model does not use).
     ImGui::SetNextWindowBgAlpha(0.6f);
     if (!ImGui::Begin("Stats (F2)", open, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();

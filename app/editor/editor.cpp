@@ -1,5 +1,5 @@
 // editor.cpp: the Editor's construction, frame loop and frame(), the panel and the
-// small windows (stats, quit dialog, message) (see header). Each concern's update
+// small windows (stats, quit dialog) (see header). Each concern's update
 // lives in its own file; this one only puts them in order.
 #include "app/editor/editor.hpp"
 
@@ -45,6 +45,7 @@ Editor::Editor(EditorOptions options, std::filesystem::path shader_dir, std::uni
     params_ = opts_.cli.params;
     saved_params_ = params_;
     start_presets();
+    start_session();
     t_prev_ = std::chrono::steady_clock::now();
     t_start_ = glfwGetTime();
 }
@@ -52,6 +53,7 @@ Editor::Editor(EditorOptions options, std::filesystem::path shader_dir, std::uni
 int Editor::run() {
     while (renderer_ && frame()) {
     }
+    if (renderer_) end_session();
     if (!config_.empty() && opts_.screenshot.empty()) {
         WindowConfig wc;
         glfwGetWindowSize(window_->handle(), &wc.width, &wc.height);
@@ -77,13 +79,16 @@ bool Editor::frame() {
     ImGui::NewFrame();
 
     update_input();
+    update_popups();
     update_presets(draw_panel());
     const float scale = update_preview_scale();
     draw_stats(scale);
     update_quit_dialog();
     const double now = glfwGetTime();
+    update_session(now);
     update_shaders(now);
-    draw_message(now);
+    fit_windows();
+    draw_status(now);
     ImGui::Render();
 
     update_view(now);
@@ -91,7 +96,7 @@ bool Editor::frame() {
     take_preview_screenshot(now);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frame_;
-    take_window_screenshot(now);
+    take_window_screenshot();
     glfwSwapBuffers(window);
     report_reload();
     auto t_now = std::chrono::steady_clock::now();
@@ -101,6 +106,7 @@ bool Editor::frame() {
         char buf[96];
         std::snprintf(buf, sizeof buf, "frame %d drawn at %.3f s", frame_, glfwGetTime() - t_start_);
         test_event(buf);
+        tell_layout();
         // By the second frame shown every window has been laid out once, so a click
         // lands on what the picture shows.
         if (frame_ == 2) test_event("ready");
@@ -109,10 +115,21 @@ bool Editor::frame() {
 }
 
 PresetAction Editor::draw_panel() {
-    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(fb_w_) - 420.0f, 10.0f), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(410.0f, static_cast<float>(fb_h_) - 20.0f), ImGuiCond_FirstUseEver);
-    ImGui::Begin("furlab");
+    place_next_window("furlab");
+    ImGui::Begin("furlab", nullptr, ImGuiWindowFlags_MenuBar);
     panel_rect_ = WidgetRect::of_current_window();
+    if (ImGui::BeginMenuBar()) {
+        if (ImGui::BeginMenu("View")) {
+            if (ImGui::MenuItem("Reset layout")) reset_layout_ = true;
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every window back to where it was on the first start");
+            ImGui::MenuItem("Stats", "F2", &show_stats_);
+            ImGui::MenuItem("Shader editor", "F3", &shaders_.show_editor);
+            ImGui::EndMenu();
+        }
+        ImGui::EndMenuBar();
+    }
+    if (asked_.find) panel_.focus_search = true;
+    draw_param_search(panel_);
     ImGui::TextDisabled("undo %zu / %zu   (Ctrl+Z, Ctrl+Shift+Z)", history_.position(), history_.size());
     presets_.unsaved = !equal_as_saved(params_, saved_params_);
     PresetAction action;
@@ -121,8 +138,11 @@ PresetAction Editor::draw_panel() {
         if (action.kind == PresetAction::none) action = request_load(presets_, path);
     dropped_.clear();
     ImGui::Checkbox("shader editor (F3)", &shaders_.show_editor);
+    // Room for the longest label ("Frequency variation") beside the widgets.
+    ImGui::PushItemWidth(-ImGui::GetFontSize() * 10.5f);
     draw_param_widgets(params_, panel_);
     draw_shader_param_widgets(params_, renderer_->shader_params(), renderer_->shader_param_issues(), panel_);
+    ImGui::PopItemWidth();
     ImGui::End();
     commit_edits(params_, panel_, history_);
     return action;
@@ -135,8 +155,9 @@ void Editor::draw_stats(float scale) {
         std::snprintf(buf, sizeof buf, "preview drawn at %.0f%% now", 100.0f * scale);
         preview_note = buf;
     }
-    if (show_stats_)
-        draw_stats_window(stats_, gl_renderer_, params_.shells, preview_note, &preview_.scale.enabled, &show_stats_);
+    if (!show_stats_) return;
+    place_next_window("Stats (F2)");
+    draw_stats_window(stats_, gl_renderer_, params_.shells, preview_note, &preview_.scale.enabled, &show_stats_);
 }
 
 void Editor::update_quit_dialog() {
@@ -148,6 +169,7 @@ void Editor::update_quit_dialog() {
             std::string e;
             if (d.dirty() && !save_document(d, shaders_.watch.get(), e)) quit_.messages.push_back("not saved: " + e);
         }
+        if (quit_.look_unsaved && !save_look(quit_.new_name)) quit_.messages.push_back(status_.text);
         if (quit_.messages.empty()) {
             quit_confirmed_ = true;
             glfwSetWindowShouldClose(window, GLFW_TRUE);
@@ -161,18 +183,12 @@ void Editor::update_quit_dialog() {
     case QuitChoice::cancel:
     case QuitChoice::none: break;
     }
-}
-
-void Editor::draw_message(double now) {
-    if (now >= message_until_) return;
-    ImGui::SetNextWindowPos(ImVec2(10.0f, static_cast<float>(fb_h_) - 40.0f));
-    // Never focused: a window that takes the focus when it appears would end the
-    // typing in the shader editor (whose save shows this message).
-    ImGui::Begin("##message", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
-                                           ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoFocusOnAppearing |
-                                           ImGuiWindowFlags_NoNav);
-    ImGui::TextUnformatted(message_.c_str());
-    ImGui::End();
+    if (opts_.test_events && quit_.rects.count("save_and_quit")) {
+        char buf[96];
+        const ImVec2 c = quit_.rects["save_and_quit"].center();
+        std::snprintf(buf, sizeof buf, "quit dialog save_and_quit at %.0f %.0f", c.x, c.y);
+        if (told_.quit_button != buf) test_event(told_.quit_button = buf);
+    }
 }
 
 void Editor::test_event(const std::string& what) {

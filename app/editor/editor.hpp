@@ -20,13 +20,17 @@
 #include "ui/preset_panel.hpp"
 #include "ui/quit_dialog.hpp"
 #include "ui/shader_editor_panel.hpp"
+#include "app/editor/session_file.hpp"
+#include "ui/restore_dialog.hpp"
 #include "ui/stats_panel.hpp"
+#include "ui/window_keep.hpp"
 
 #include <glm/glm.hpp>
 
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <string>
@@ -71,13 +75,38 @@ private:
     PresetAction draw_panel();
     void draw_stats(float scale);
     void update_quit_dialog();
-    void draw_message(double now);
+
+    // editor_layout.cpp: where windows start (and go back to on View > Reset layout),
+    // every window kept inside the viewport, Escape for popups, the status line.
+    void place_next_window(const char* name);
+    void update_popups();
+    void fit_windows();
+    void say(const std::string& text, const std::string& detail = {}, double seconds = 4.0);
+    void draw_status(double now);
+    void tell_layout();
 
     // editor_presets.cpp
     void start_presets();
     void update_presets(PresetAction action);
     void take_preset(const PresetLoad& load, const std::string& path, bool user_file);
-    void save_preset_to(const std::string& path, const std::string& name);
+    bool save_preset_to(const std::string& path, const std::string& name);
+    bool save_preset_as(const std::string& name);
+    // To its file, or (with none yet) as a new preset called `name`.
+    bool save_look(const std::string& name);
+    void rename_preset(const std::string& path, const std::string& name);
+    void delete_preset(const std::string& path);
+
+    // editor_session.cpp: the last session back at start, the autosave, the offer of
+    // an autosaved look after a crash.
+    struct SessionFiles {
+        std::filesystem::path session, autosave;  // empty: no session kept (no config, --screenshot)
+    };
+    SessionFiles session_files() const;
+    SessionState session_state() const;
+    void apply_session(const SessionState& s);
+    void start_session();
+    void update_session(double now);
+    void end_session();
 
     // editor_shaders.cpp
     void start_shaders();
@@ -92,7 +121,8 @@ private:
     void update_view(double now);
     void draw_preview(double now, float scale);
     void take_preview_screenshot(double now);
-    void take_window_screenshot(double now);
+    void take_window_screenshot();
+    void tell_screenshot(bool ok, const std::string& what, const std::string& error);
 
     // --test-events: one "furlab-event: WHAT" line on stderr, for tests to wait on.
     void test_event(const std::string& what);
@@ -119,6 +149,7 @@ private:
     struct Requests {                   // what this frame's keys asked for
         bool screenshot_preview = false, screenshot_ui = false, save_shortcut = false;
         bool reframe = false, keys = false;
+        bool escape = false, find = false;  // Escape; Ctrl+F (to the search box)
     } asked_;
 
     // The look and its presets.
@@ -151,6 +182,7 @@ private:
         glm::mat4 model{1.0f};
         int framed_model = -1;
         double shift_time = 0;  // when the shift last moved towards the free span
+        std::optional<Camera> pending_camera;  // a restored session's, taken after the first framing
     } view_;
     struct Preview {
         RenderTarget target;
@@ -173,18 +205,27 @@ private:
     WidgetRect panel_rect_{};
     FrameStats stats_;
     bool show_stats_ = true;
-    std::string message_;
-    double message_until_ = 0;
+    struct Status {             // the status line at the bottom of the window
+        std::string text, detail;  // detail (a full path): its tooltip
+        double until = 0;
+    } status_;
+    bool reset_layout_ = false;  // View > Reset layout: every window to its first place
     int frame_ = 0;
     std::chrono::steady_clock::time_point t_prev_;
     double t_start_ = 0;
     QuitDialogState quit_;
+    Autosaver autosave_{3.0};  // seconds between autosaves of a changing look
+    std::optional<SessionState> restorable_;  // the autosave offered at start
+    RestoreDialogState restore_;
     bool quit_confirmed_ = false;
 
     // --test-events: what was last said, so that changes are said once.
     struct Told {
         bool text_active = false;
         std::set<std::string> unsaved_shaders;
+        int popups = 0;
+        bool restore = false, search_active = false;
+        std::string panel, search, quit_button;
     } told_;
 };
 

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace furlab::cli {
 
@@ -67,6 +68,8 @@ void Editor::update_input() {
         const bool ctrl = k.mods & GLFW_MOD_CONTROL, shift = k.mods & GLFW_MOD_SHIFT;
         if (k.key == GLFW_KEY_F12) (shift ? asked_.screenshot_ui : asked_.screenshot_preview) = true;
         if (k.key == GLFW_KEY_S && ctrl) asked_.save_shortcut = true;
+        if (k.key == GLFW_KEY_F && ctrl) asked_.find = true;
+        if (k.key == GLFW_KEY_ESCAPE) asked_.escape = true;
         if (k.key == GLFW_KEY_Q && ctrl) glfwSetWindowShouldClose(window_->handle(), GLFW_TRUE);
         if (k.key == GLFW_KEY_F3) shaders_.show_editor = !shaders_.show_editor;
         if (k.key == GLFW_KEY_Z || k.key == GLFW_KEY_Y)
@@ -87,9 +90,15 @@ bool Editor::hold_close() {
         if (d.dirty()) quit_.shader_files.push_back(d.name);
     quit_.look_unsaved = !equal_as_saved(params_, saved_params_);
     quit_.look_name = presets_.current_name;
+    quit_.look_has_file = !presets_.current_path.empty();
     if (quit_.shader_files.empty() && !quit_.look_unsaved) return false;
     glfwSetWindowShouldClose(window_->handle(), GLFW_FALSE);
-    if (!quit_.open) test_event("quit dialog open");
+    if (!quit_.open) {
+        // A look from the library is offered to be saved under its own name.
+        const std::string& n = presets_.current_name;
+        std::snprintf(quit_.new_name, sizeof quit_.new_name, "%s", n == "untitled" ? "" : n.c_str());
+        test_event("quit dialog open");
+    }
     quit_.open = true;
     return true;
 }

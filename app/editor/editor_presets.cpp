@@ -1,7 +1,9 @@
 // editor_presets.cpp: the Editor's side of the preset panel: the listing at start,
 // the preset named on the command line, and the panel's actions (load, paste, copy,
-// save, save as). Loading is one undo step; a failure changes nothing and says why. A
-// library preset is never saved over: Save becomes Save As. Where presets live is
+// save, save as, save then load, rename and delete of the artist's own presets).
+// Loading is one undo step; a failure changes nothing and says why. A library preset
+// is never saved over: Save becomes Save As. What happened is said in the status line
+// (files by name, the full path in its tooltip) and on stderr. Where presets live is
 // presets/preset_library.hpp's; the panel itself is ui/preset_panel.hpp's.
 #include "app/editor/editor.hpp"
 
@@ -10,6 +12,14 @@
 #include <imgui.h>
 
 namespace furlab::cli {
+
+namespace {
+std::string joined(const std::vector<std::string>& lines) {
+    std::string all;
+    for (const std::string& l : lines) all += (all.empty() ? "" : "; ") + l;
+    return all;
+}
+}  // namespace
 
 void Editor::start_presets() {
     presets_.entries = scan_presets();
@@ -22,8 +32,13 @@ void Editor::start_presets() {
 }
 
 void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user_file) {
-    presets_.messages = l.warnings;
-    presets_.messages.insert(presets_.messages.end(), l.errors.begin(), l.errors.end());
+    std::vector<std::string> notes = l.warnings;
+    notes.insert(notes.end(), l.errors.begin(), l.errors.end());
+    const std::string shown = path == "the clipboard" ? path : file_name_of(path);
+    if (!notes.empty()) {
+        say((l.ok ? "loaded " + shown + ": " : "not loaded " + shown + ": ") + joined(notes), path, 10.0);
+        err_ << "furlab: " << path << ": " << joined(notes) << "\n";
+    }
     if (!l.ok) return;
     history_.record(params_, l.preset.params);
     params_ = l.preset.params;
@@ -31,21 +46,79 @@ void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user
     saved_params_ = params_;
     presets_.current_name = l.preset.name.empty() ? "untitled" : l.preset.name;
     presets_.current_path = user_file ? path : "";
-    if (presets_.messages.empty()) presets_.messages.push_back("loaded " + path);
+    if (notes.empty()) say("loaded " + shown, path);
 }
 
-void Editor::save_preset_to(const std::string& path, const std::string& name) {
+bool Editor::save_preset_to(const std::string& path, const std::string& name) {
     std::string e;
     Preset p{name, "", params_};
-    if (save_preset_file(path, p, e)) {
-        saved_params_ = params_;
-        presets_.current_name = name;
-        presets_.current_path = path;
-        presets_.messages = {"saved " + path};
-        presets_.entries = scan_presets();
-    } else {
-        presets_.messages = {"not saved: " + e};
+    if (!save_preset_file(path, p, e)) {
+        say("not saved: " + e, path, 10.0);
+        err_ << "furlab: not saved: " << e << "\n";
+        return false;
     }
+    saved_params_ = params_;
+    presets_.current_name = name;
+    presets_.current_path = path;
+    say("saved " + file_name_of(path), path);
+    err_ << "furlab: saved " << path << "\n";
+    test_event("preset saved " + path);
+    presets_.entries = scan_presets();
+    return true;
+}
+
+// A new preset of the artist's: in their folder, named after its slug.
+bool Editor::save_preset_as(const std::string& name) {
+    std::filesystem::path dir = user_preset_dir();
+    std::error_code ec;
+    if (dir.empty() || (std::filesystem::create_directories(dir, ec), ec)) {
+        say("not saved: no folder for your presets (" + dir.string() + ")", {}, 10.0);
+        return false;
+    }
+    return save_preset_to((dir / (slug(name) + ".json")).string(), name);
+}
+
+bool Editor::save_look(const std::string& name) {
+    return presets_.current_path.empty() ? save_preset_as(name) : save_preset_to(presets_.current_path, presets_.current_name);
+}
+
+void Editor::rename_preset(const std::string& path, const std::string& name) {
+    PresetLoad l = load_preset_file(path);
+    if (!l.ok) {
+        say("not renamed: " + joined(l.errors), path, 10.0);
+        return;
+    }
+    l.preset.name = name;
+    const std::string to = (std::filesystem::path(path).parent_path() / (slug(name) + ".json")).string();
+    if (to != path && std::filesystem::exists(to)) {
+        say("not renamed: " + file_name_of(to) + " exists already", to, 10.0);
+        return;
+    }
+    std::string e;
+    if (!save_preset_file(to, l.preset, e)) {
+        say("not renamed: " + e, path, 10.0);
+        return;
+    }
+    std::error_code ec;
+    if (to != path) std::filesystem::remove(path, ec);
+    if (presets_.current_path == path) {
+        presets_.current_path = to;
+        presets_.current_name = name;
+    }
+    say("renamed " + file_name_of(path) + " to " + file_name_of(to), to);
+    presets_.entries = scan_presets();
+}
+
+void Editor::delete_preset(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::remove(path, ec)) {
+        say("not deleted: " + (ec ? ec.message() : "no such file"), path, 10.0);
+        return;
+    }
+    // The look stays on screen; it no longer has a file to be saved to.
+    if (presets_.current_path == path) presets_.current_path.clear();
+    say("deleted " + file_name_of(path), path);
+    presets_.entries = scan_presets();
 }
 
 void Editor::update_presets(PresetAction action) {
@@ -60,19 +133,16 @@ void Editor::update_presets(PresetAction action) {
     }
     case PresetAction::copy:
         ImGui::SetClipboardText(preset_to_json(Preset{presets_.current_name, "", params_}).c_str());
-        presets_.messages = {"copied the look to the clipboard"};
+        say("copied the look to the clipboard");
         break;
     case PresetAction::save: save_preset_to(presets_.current_path, presets_.current_name); break;
-    case PresetAction::save_as: {
-        std::filesystem::path dir = user_preset_dir();
-        std::error_code ec;
-        if (dir.empty() || (std::filesystem::create_directories(dir, ec), ec)) {
-            presets_.messages = {"not saved: no folder for your presets (" + dir.string() + ")"};
-            break;
-        }
-        save_preset_to((dir / (slug(action.name) + ".json")).string(), action.name);
+    case PresetAction::save_as: save_preset_as(action.name); break;
+    case PresetAction::save_then_load:
+        if (save_look(action.name))
+            take_preset(load_preset_file(action.path, params_), action.path, !is_library_preset(action.path));
         break;
-    }
+    case PresetAction::rename: rename_preset(action.path, action.name); break;
+    case PresetAction::remove: delete_preset(action.path); break;
     case PresetAction::none: break;
     }
 }

@@ -80,6 +80,13 @@ void Editor::update_view(double now) {
         view_.camera.shift.x = shift_goal;
         view_.framed_model = params_.model;
     }
+    if (view_.pending_camera) {  // where the last session left it
+        view_.camera.target = view_.pending_camera->target;
+        view_.camera.yaw = view_.pending_camera->yaw;
+        view_.camera.pitch = view_.pending_camera->pitch;
+        view_.camera.distance = view_.pending_camera->distance;
+        view_.pending_camera.reset();
+    }
     const float follow = static_cast<float>(std::min(1.0, 10.0 * std::max(0.0, now - view_.shift_time)));
     view_.camera.shift.x += (shift_goal - view_.camera.shift.x) * follow;
     // Settled within a tenth of a pixel: exactly there, so a still look stops redrawing.
@@ -102,9 +109,8 @@ void Editor::draw_preview(double now, float scale) {
         p.target_ok = p.target.create(pw, ph, e);
         if (!p.target_ok) {
             // Said once per size; tried again when the window (or the scale) changes.
-            message_ = "no preview at " + std::to_string(pw) + "x" + std::to_string(ph) + ": " + e;
-            message_until_ = now + 5.0;
-            err_ << "furlab: " << message_ << "\n";
+            say("no preview at " + std::to_string(pw) + "x" + std::to_string(ph) + ": " + e, {}, 5.0);
+            err_ << "furlab: " << status_.text << "\n";
         }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -135,6 +141,16 @@ void Editor::draw_preview(double now, float scale) {
     glViewport(0, 0, fb_w_, fb_h_);
 }
 
+// F12 and Shift+F12 say what they wrote in the status line and on stderr (with the
+// full path in the tooltip), or why they could not.
+void Editor::tell_screenshot(bool ok, const std::string& what, const std::string& error) {
+    const std::string text = ok ? "saved " + what : "screenshot failed: " + error;
+    std::error_code ec;
+    say(text, ok ? std::filesystem::absolute(what.substr(0, what.find(' ')), ec).string() : "", 4.0);
+    err_ << "furlab: " << text << "\n";
+    if (ok) test_event("saved " + what.substr(0, what.find(' ')));
+}
+
 // F12: the preview alone, so with the model in its middle rather than beside where
 // the panels were, at the window's full size whatever the preview is drawn at now.
 void Editor::take_preview_screenshot(double now) {
@@ -150,12 +166,11 @@ void Editor::take_preview_screenshot(double now) {
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb_w_, fb_h_);
-    message_ = ok ? "saved " + name + " (preview)" : "screenshot failed: " + e;
-    message_until_ = now + 3.0;
+    tell_screenshot(ok, name + " (preview)", e);
 }
 
 // Shift+F12 and --screenshot: the window as shown, panels included.
-void Editor::take_window_screenshot(double now) {
+void Editor::take_window_screenshot() {
     const bool run_done = !opts_.screenshot.empty() && frame_ >= opts_.cli.frames;
     if (!asked_.screenshot_ui && !run_done) return;
     std::string name = opts_.screenshot.empty() ? timestamped_name() : opts_.screenshot, e;
@@ -168,8 +183,7 @@ void Editor::take_window_screenshot(double now) {
         exit_code_ = ok ? kOk : kBadInput;
         glfwSetWindowShouldClose(window_->handle(), GLFW_TRUE);
     } else {
-        message_ = ok ? "saved " + name + " (with panel)" : "screenshot failed: " + e;
-        message_until_ = now + 3.0;
+        tell_screenshot(ok, name + " (with panel)", e);
     }
 }
 

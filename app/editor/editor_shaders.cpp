@@ -79,6 +79,7 @@ void Editor::update_shaders(double now) {
     // another editor, and marks the file as seen so it reloads once.
     s.reload_now = false;
     if (s.show_editor) {
+        place_next_window("Shader editor");
         ShaderEditorAction act = draw_shader_editor(s.editor, asked_.save_shortcut, &s.show_editor);
         std::string e;
         ShaderDocument* doc = act.doc >= 0 ? &s.editor.docs[static_cast<size_t>(act.doc)] : nullptr;
@@ -154,7 +155,7 @@ void Editor::reload_shaders() {
     s.pending.validate_ms = r.validate_ms;
     s.pending.build_ms = r.build_ms;
     if (!r.ok) s.pending.event = -1;
-    message_ = r.ok ? "shaders reloaded" : "shaders not reloaded: see the errors";
+    say(r.ok ? "shaders reloaded" : "shaders not reloaded: see the errors");
     if (s.pending.from_save) {
         const size_t n = r.diagnostics.size();
         if (s.editor.messages.empty()) s.editor.messages.emplace_back("saved");
@@ -204,7 +205,7 @@ void Editor::report_reload() {
                   "shaders reloaded: %.0f ms from %s to the first frame (until picked up %.0f, "
                   "glslang %.0f, GL build %.0f, the frame with them %.0f)",
                   total, p.from_save ? "the save" : "the file event", waited, p.validate_ms, p.build_ms, frame_ms);
-    message_ = buf;
+    say(buf);
     err_ << buf << "\n";
     p.event = -1;
 }

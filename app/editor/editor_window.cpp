@@ -35,6 +35,8 @@ std::unique_ptr<EditorWindow> EditorWindow::open(int width, int height, const st
     w->ini_ = imgui_ini;
     ImGui::GetIO().IniFilename = w->ini_.empty() ? nullptr : w->ini_.c_str();
     ImGui::StyleColorsDark();
+    // Headings and hints drawn "disabled" must still be easy to read on the dark panel.
+    ImGui::GetStyle().Colors[ImGuiCol_TextDisabled] = ImVec4(0.68f, 0.68f, 0.70f, 1.0f);
     ImGui_ImplGlfw_InitForOpenGL(w->window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     return w;

@@ -11,6 +11,9 @@
 
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h>
+
+#include <cstdio>
 
 using namespace furlab;
 
@@ -227,12 +230,54 @@ TEST_F(QuitTest, OffersToSaveShaderEditsAndCanBeCancelled) {
     EXPECT_EQ(click("save_and_quit"), QuitChoice::save_and_quit);
 }
 
-TEST_F(QuitTest, AnUnsavedLookAloneCanOnlyBeDroppedOrKept) {
+// An untitled look can be saved from the dialog, once it has a name; until then
+// "Save and quit" asks for one instead of quitting.
+TEST_F(QuitTest, AnUntitledLookIsSavedAndQuitOnceNamed) {
     state.open = true;
     state.look_unsaved = true;
     state.look_name = "untitled";
     frame();
     frame();
-    EXPECT_FALSE(state.rects.count("save_and_quit")) << "a look needs a name to be saved: the panel does that";
+    EXPECT_EQ(click("save_and_quit"), QuitChoice::none) << "saved a look with no name";
+    ASSERT_FALSE(state.messages.empty());
+    EXPECT_NE(state.messages[0].find("name"), std::string::npos) << state.messages[0];
+    std::snprintf(state.new_name, sizeof state.new_name, "%s", "my fox");
+    frame();  // the message moved the buttons down
+    frame();
+    EXPECT_EQ(click("save_and_quit"), QuitChoice::save_and_quit);
+}
+
+TEST_F(QuitTest, ALookWithAFileIsSavedAndQuitOrDropped) {
+    state.open = true;
+    state.look_unsaved = true;
+    state.look_has_file = true;
+    state.look_name = "my fox";
+    frame();
+    frame();
     EXPECT_EQ(click("quit"), QuitChoice::quit);
+    state.open = true;
+    frame();
+    frame();
+    EXPECT_EQ(click("save_and_quit"), QuitChoice::save_and_quit);
+}
+
+// Escape is Cancel, and the dialog is sized to its text: wider than tall.
+TEST_F(QuitTest, EscapeCancelsAndTheDialogFitsItsText) {
+    state.open = true;
+    state.look_unsaved = true;
+    state.look_name = "untitled";
+    frame();
+    frame();
+    const WidgetRect quit = state.rects["quit"];
+    ImGuiWindow* w = ImGui::FindWindowByName("Quit furlab?");
+    ASSERT_NE(w, nullptr);
+    EXPECT_GT(w->Size.x, w->Size.y) << w->Size.x << "x" << w->Size.y;
+    EXPECT_LT(w->Size.y, 300.0f);
+    EXPECT_GT(quit.max.x, quit.min.x);
+    ImGuiIO& io = ImGui::GetIO();
+    if (io.KeyMap[ImGuiKey_Escape] < 0) io.KeyMap[ImGuiKey_Escape] = 256;
+    io.KeysDown[io.KeyMap[ImGuiKey_Escape]] = true;
+    EXPECT_EQ(frame(), QuitChoice::cancel);
+    io.KeysDown[io.KeyMap[ImGuiKey_Escape]] = false;
+    EXPECT_FALSE(state.open);
 }

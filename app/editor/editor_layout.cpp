@@ -1,0 +1,105 @@
+// editor_layout.cpp: the editor's windows as a layout. Where each starts (and where
+// View > Reset layout puts it back), every window kept inside the viewport each frame
+// (a layout saved in a bigger session must not come back off-screen, ui/window_keep),
+// Escape closing the topmost popup, and the status line: one fixed strip along the
+// bottom, kept free of windows, so that a message never moves or covers a widget.
+// Not the windows' contents (ui/), nor the camera's framing (editor_preview.cpp).
+#include "app/editor/editor.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string_view>
+
+namespace furlab::cli {
+
+namespace {
+constexpr float kStatusHeight = 26.0f;  // the strip the status line owns
+}
+
+void Editor::place_next_window(const char* name) {
+    const ImGuiCond cond = reset_layout_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+    const ImVec2 d = ImGui::GetIO().DisplaySize;
+    const float h = d.y - kStatusHeight;  // what windows may use
+    const std::string_view n(name);
+    if (n == "furlab") {
+        ImGui::SetNextWindowPos(ImVec2(d.x - 420.0f, 10.0f), cond);
+        ImGui::SetNextWindowSize(ImVec2(410.0f, h - 20.0f), cond);
+    } else if (n == "Shader editor") {
+        // Along the left side, leaving the middle of a 1280-wide window to the preview
+        // (the editor centres the model between its side panels, ui/view_area.hpp).
+        ImGui::SetNextWindowPos(ImVec2(20.0f, 40.0f), cond);
+        ImGui::SetNextWindowSize(ImVec2(560.0f, std::min(600.0f, h - 50.0f)), cond);
+    } else if (n == "Stats (F2)") {
+        // The bottom left corner: the model is framed in the middle of the free part.
+        ImGui::SetNextWindowPos(ImVec2(10.0f, h - 10.0f), cond, ImVec2(0.0f, 1.0f));
+    }
+}
+
+// At the start of the frame, before any window is drawn: Escape closes the topmost
+// popup that is not a modal (modals take it as their Cancel, ui/quit_dialog.cpp).
+void Editor::update_popups() {
+    if (asked_.escape) close_top_popup();
+}
+
+void Editor::fit_windows() {
+    const ImVec2 d = ImGui::GetIO().DisplaySize;
+    keep_windows_inside(PanelRect{0.0f, 0.0f, d.x, std::max(0.0f, d.y - kStatusHeight)}, 0.0f);
+    reset_layout_ = false;
+}
+
+void Editor::say(const std::string& text, const std::string& detail, double seconds) {
+    status_.text = text;
+    status_.detail = detail;
+    status_.until = glfwGetTime() + seconds;
+}
+
+void Editor::draw_status(double now) {
+    if (now >= status_.until) return;
+    const ImVec2 d = ImGui::GetIO().DisplaySize;
+    const ImVec2 at(0.0f, d.y - kStatusHeight), size(d.x, kStatusHeight);
+    ImGui::SetNextWindowPos(at);
+    ImGui::SetNextWindowSize(size);
+    ImGui::SetNextWindowBgAlpha(0.75f);
+    // Never focused: a window that takes the focus when it appears would end the
+    // typing in the shader editor (whose save shows a message here).
+    ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
+                                          ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                          ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextUnformatted(status_.text.c_str());
+    ImGui::End();
+    // The window takes no input, so that a click goes through to the preview; its
+    // tooltip (the full path) follows the pointer all the same.
+    if (!status_.detail.empty() && ImGui::IsMouseHoveringRect(at, ImVec2(at.x + size.x, at.y + size.y), false))
+        ImGui::SetTooltip("%s", status_.detail.c_str());
+}
+
+// --test-events: the panel's place when it changes, open popups when their number
+// changes, what the search box shows, and at "ready" where the widgets are.
+void Editor::tell_layout() {
+    if (!opts_.test_events) return;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "panel at %.0f %.0f %.0f %.0f in %d x %d", panel_rect_.min.x, panel_rect_.min.y,
+                  panel_rect_.max.x, panel_rect_.max.y, fb_w_, fb_h_);
+    if (told_.panel != buf) test_event(told_.panel = buf);
+    if (const int n = open_popup_count(); n != told_.popups) test_event("popups open " + std::to_string(told_.popups = n));
+    if (told_.search_active != panel_.search_active)
+        test_event((told_.search_active = panel_.search_active) ? "search box focused" : "search box unfocused");
+    if (told_.search != panel_.search) {
+        told_.search = panel_.search;
+        std::string drawn;
+        for (const std::string& k : panel_.drawn) drawn += " " + k;
+        test_event("search \"" + told_.search + "\" draws" + drawn);
+    }
+    if (frame_ != 2) return;
+    auto tell = [&](const std::string& what, const WidgetRect& r) {
+        std::snprintf(buf, sizeof buf, "%s at %.0f %.0f", what.c_str(), r.center().x, r.center().y);
+        test_event(buf);
+    };
+    tell("search box", panel_.search_rect);
+    for (const auto& [key, r] : panel_.rects) tell("widget " + key, r);
+    for (const auto& [key, r] : panel_.swatches) tell("swatch " + key, r);
+}
+
+}  // namespace furlab::cli

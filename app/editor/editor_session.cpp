@@ -1,0 +1,111 @@
+// editor_session.cpp: nothing lost. At start the editor takes back the look, preset
+// and camera of the last session (session.json, unless the command line names a look
+// or this is a --screenshot run), and when the last session did not end cleanly it
+// offers the look autosaved then (autosave.json). While an unsaved look changes it is
+// autosaved every few seconds; a clean exit writes session.json and removes the
+// autosave. The file format is session_file.hpp's; the dialog ui/restore_dialog.hpp's.
+#include "app/editor/editor.hpp"
+
+#include <ctime>
+
+namespace furlab::cli {
+
+Editor::SessionFiles Editor::session_files() const {
+    if (config_.empty() || !opts_.screenshot.empty()) return {};
+    return {config_ / "session.json", config_ / "autosave.json"};
+}
+
+void Editor::apply_session(const SessionState& s) {
+    history_.record(params_, s.look);
+    params_ = s.look;
+    panel_.committed = params_;
+    saved_params_ = s.saved;
+    presets_.current_name = s.preset_name;
+    presets_.current_path = s.preset_path;
+    view_.pending_camera = s.camera;
+}
+
+void Editor::start_session() {
+    const SessionFiles f = session_files();
+    if (f.session.empty()) return;
+    std::string e;
+    const bool look_given = !opts_.cli.preset.empty() || !equal_as_saved(opts_.cli.params, default_params());
+    if (!look_given) {
+        if (std::optional<SessionState> s = load_session_file(f.session, e)) apply_session(*s);
+        else if (!e.empty()) err_ << "furlab: warning: the last session is not restored: " << e << "\n";
+    }
+    if (std::optional<SessionState> a = load_session_file(f.autosave, e)) {
+        restore_.open = true;
+        restore_.look_name = a->preset_name;
+        char when[32] = "?";
+        const std::time_t t = static_cast<std::time_t>(a->written_at);
+        std::strftime(when, sizeof when, "%H:%M on %d %b", std::localtime(&t));
+        restore_.when = when;
+        restorable_ = std::move(a);
+    } else if (!e.empty()) {
+        err_ << "furlab: warning: the autosaved look cannot be offered: " << e << "\n";
+    }
+}
+
+SessionState Editor::session_state() const {
+    SessionState s;
+    s.look = params_;
+    s.saved = saved_params_;
+    s.preset_name = presets_.current_name;
+    s.preset_path = presets_.current_path;
+    s.camera = view_.camera;
+    s.written_at = static_cast<double>(std::time(nullptr));
+    return s;
+}
+
+void Editor::update_session(double now) {
+    const SessionFiles f = session_files();
+    if (f.session.empty()) return;
+    const bool offered = restore_.open;
+    switch (draw_restore_dialog(restore_)) {
+    case RestoreChoice::restore:
+        apply_session(*restorable_);
+        say("restored the look autosaved at " + restore_.when);
+        test_event("look restored");
+        break;
+    case RestoreChoice::discard: {
+        std::error_code ec;
+        std::filesystem::remove(f.autosave, ec);
+        break;
+    }
+    case RestoreChoice::later:
+    case RestoreChoice::none: break;
+    }
+    if (offered && !told_.restore) {
+        told_.restore = true;
+        test_event("restore offered: " + restore_.look_name);
+    }
+    // The offer's file is not written over until the artist has answered.
+    if (restore_.open) return;
+    if (offered) restorable_.reset();
+    const Autosaver::Step step = autosave_.step(now, params_, saved_params_);
+    std::string e;
+    std::error_code ec;
+    if (step == Autosaver::write && !save_session_file(f.autosave, session_state(), e)) {
+        say("not autosaved: " + e, {}, 10.0);
+        err_ << "furlab: warning: not autosaved: " << e << "\n";
+    } else if (step == Autosaver::write) {
+        test_event("autosaved " + f.autosave.string());
+    } else if (step == Autosaver::remove) {
+        std::filesystem::remove(f.autosave, ec);
+    }
+    autosave_.done(step, now, params_);
+}
+
+void Editor::end_session() {
+    const SessionFiles f = session_files();
+    if (f.session.empty()) return;
+    std::string e;
+    if (!save_session_file(f.session, session_state(), e))
+        err_ << "furlab: warning: the session is not kept: " << e << "\n";
+    // An offer not answered stays for the next start.
+    std::error_code ec;
+    if (!restorable_) std::filesystem::remove(f.autosave, ec);
+}
+
+}  // namespace furlab::cli

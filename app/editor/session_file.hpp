@@ -1,0 +1,58 @@
+// session_file.hpp: nothing lost between sessions. The editor's state (the look on
+// screen, what its preset file holds, the preset's name and file, the camera) as a
+// small JSON file in the config folder: session.json, written on a clean exit and
+// read on the next start; and autosave.json, written every few seconds while an
+// unsaved look changes and removed on a clean exit, so that its presence at start
+// means furlab was killed or crashed, and the look can be offered back. Writes go
+// through io/atomic_file.hpp (a crash mid-write never leaves half a file); a file that
+// cannot be used is an error message, never a crash. The look is stored as preset
+// JSON (presets/preset.hpp), so old files migrate like presets. No GLFW, no ImGui.
+#pragma once
+
+#include "params/fur_params.hpp"
+#include "renderer/camera.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace furlab {
+
+struct SessionState {
+    FurParams look;   // what was on screen
+    FurParams saved;  // what the look's preset holds (the unsaved marker compares with it)
+    std::string preset_name = "untitled";
+    std::string preset_path;  // the artist's preset file; empty for none or a library one
+    Camera camera;            // target, yaw, pitch and distance are kept
+    double written_at = 0;    // seconds since the epoch, for "from 14:02"
+};
+
+constexpr std::size_t kMaxSessionBytes = 1024 * 1024;
+
+std::string session_to_json(const SessionState& state);
+// The state in `text`; nullopt with the reason in `error` when it is not one.
+std::optional<SessionState> session_from_json(const std::string& text, std::string& error);
+
+bool save_session_file(const std::filesystem::path& file, const SessionState& state, std::string& error);
+// nullopt with an empty `error` when `file` does not exist, else with the reason.
+std::optional<SessionState> load_session_file(const std::filesystem::path& file, std::string& error);
+
+// When to write the autosave: at most every `period` seconds, only while the look
+// differs from its preset, and only when it changed since the last autosave. Once the
+// look is saved (or put back as it was) the autosave is to be removed.
+class Autosaver {
+public:
+    enum Step { nothing, write, remove };
+    explicit Autosaver(double period) : period_(period) {}
+    // What to do at `now` (seconds, any clock) for this look.
+    Step step(double now, const FurParams& look, const FurParams& saved);
+    // After the write (or the removal) was done.
+    void done(Step step, double now, const FurParams& look);
+
+private:
+    double period_, last_ = -1e300;
+    bool written_ = false;  // an autosave file is there (ours)
+    FurParams last_look_;
+};
+
+}  // namespace furlab
