@@ -2,7 +2,8 @@
 // Xvfb driven with xdotool (issue 17): a layout saved in a big session comes back
 // inside a smaller window and stays inside on resize; F12 says which file it wrote;
 // the search box filters the parameters; Escape closes the colour picker and a
-// context menu; the quit dialog's "Save and quit" saves the look. Every step waits
+// context menu; the quit dialog's "Save and quit" saves the look; a killed editor's
+// look is offered back on the next start. Every step waits
 // for the editor's --test-events lines (tests/window/editor_session.hpp).
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
@@ -171,5 +172,37 @@ wait_for 'furlab-event: preset saved' || exit 1
     const std::string text = read_all(saved);
     EXPECT_NE(text.find("\"length\": 0.123"), std::string::npos) << text;
     EXPECT_NE(text.find("Two-tone fox"), std::string::npos) << text;
+    fs::remove_all(dir);
+}
+
+// An edit (a click on the length slider) is autosaved; the editor is killed (-9, no
+// chance to clean up); the next start offers the look back.
+TEST(EditorWindow, AKilledEditorsLookIsOfferedBack) {
+    const fs::path dir = fresh_dir("editor-killed");
+    const fs::path first = dir / "first.log", second = dir / "second.log";
+    std::ofstream(dir / "kill.sh") << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\"" << (dir / "data").string()
+                                   << "\"\n"
+                                   << test::script_helpers(first) << "\"" << FURLAB_TEST_BINARY
+                                   << R"(" --test-events --size 1280x800 2> "$LOG" &
+P=$!
+wait_for 'furlab-event: ready' || { kill $P; exit 1; }
+read LX LY < <(grep -o 'widget length at [0-9]* [0-9]*' "$LOG" | awk '{print $(NF-1), $NF}')
+xdotool mousemove $LX $LY click 1
+wait_for 'furlab-event: autosaved' || { kill $P; exit 1; }
+kill -9 $P
+wait $P
+LOG=")" << second.string() << R"("
+")" << FURLAB_TEST_BINARY << R"(" --test-events --size 1280x800 2> "$LOG" &
+P=$!
+wait_for 'furlab-event: restore offered' || { kill $P; exit 1; }
+kill $P
+wait $P
+exit 0
+)";
+    ASSERT_EQ(run_under_xvfb(dir, "bash " + (dir / "kill.sh").string(), dir / "kill.out"), 0)
+        << read_all(dir / "kill.out") << read_all(first) << read_all(second);
+    const std::string autosave = read_all(dir / "furlab" / "autosave.json");
+    EXPECT_NE(autosave.find("furlab-session"), std::string::npos) << autosave;
+    EXPECT_NE(read_all(second).find("restore offered: untitled"), std::string::npos) << read_all(second);
     fs::remove_all(dir);
 }
