@@ -9,6 +9,7 @@
 #include "ui/shader_editor_panel.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <imgui_stdlib.h>
 
 #include <algorithm>
@@ -163,7 +164,12 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
     s.rects.clear();
     s.window = WidgetRect{};
     s.text_active = false;
-    // Where it goes is the editor's (app/editor/editor_layout.cpp).
+    // Where it goes is the editor's (app/editor/editor_layout.cpp, which also puts it
+    // back on View > Reset layout); drawn alone (tests, tools) it takes these.
+    if (!(GImGui->NextWindowData.Flags & ImGuiNextWindowDataFlags_HasPos)) {
+        ImGui::SetNextWindowPos(ImVec2(20.0f, 40.0f), ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSize(ImVec2(560.0f, 600.0f), ImGuiCond_FirstUseEver);
+    }
     if (!ImGui::Begin("Shader editor", open)) {
         s.focused = false;
         ImGui::End();
