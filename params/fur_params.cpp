@@ -95,7 +95,8 @@ const std::vector<FieldInfo> kFields = {
     {"background", "Background", "scene", FieldType::Color, &P::background, 0, 1,
      "Clear colour behind the model.", {}, false},
     {"model", "Model", "scene", FieldType::Enum, &P::model, 0, 1,
-     "Which surface grows the fur.", {"sphere", "teapot"}, false},
+     "Which surface grows the fur: a built-in model or the path of a mesh file (OBJ, glTF, FBX, PLY, STL, "
+     "Collada).", {"sphere", "teapot"}, false, false, &P::model_path},
 };
 
 size_t edit_distance(std::string_view a, std::string_view b) {
@@ -141,6 +142,7 @@ std::string format_value(const FieldInfo& field, const FurParams& p) {
     case FieldType::Bool: return (p.*std::get<bool P::*>(field.member)) ? "true" : "false";
     case FieldType::Enum: {
         int v = p.*std::get<int P::*>(field.member);
+        if (field.path_member && v == static_cast<int>(field.options.size())) return p.*field.path_member;
         if (v >= 0 && v < static_cast<int>(field.options.size()))
             return std::string(field.options[static_cast<size_t>(v)]);
         return std::to_string(v);
@@ -167,6 +169,7 @@ bool exactly_equal(const FurParams& a, const FurParams& b) {
         case FieldType::Int:
         case FieldType::Enum:
             if (a.*std::get<int P::*>(f.member) != b.*std::get<int P::*>(f.member)) return false;
+            if (f.path_member && a.*f.path_member != b.*f.path_member) return false;
             break;
         case FieldType::Float:
             if (a.*std::get<float P::*>(f.member) != b.*std::get<float P::*>(f.member)) return false;

@@ -20,7 +20,9 @@ namespace furlab {
 
 // Enumerations are stored as ints so the table can treat them uniformly; their
 // spelling lives in the field's `options`.
-enum class Model : int { sphere = 0, teapot = 1 };
+// `file`: the mesh file in FurParams::model_path (the field's options list only the
+// built-ins; a value that is none of them is taken as a path).
+enum class Model : int { sphere = 0, teapot = 1, file = 2 };
 enum class NormalTiltMode : int { analytic = 0, screen = 1 };
 enum class Silhouette : int { none = 0, fins = 1, background_polygon = 2 };
 enum class Blur : int { none = 0, full = 1, edges = 2 };
@@ -69,6 +71,7 @@ struct FurParams {
     // scene
     glm::vec3 background{0.10f, 0.10f, 0.12f};
     int model = static_cast<int>(Model::sphere);
+    std::string model_path;  // the mesh file when model is Model::file, as given
     // Not in the field table: the values of the shaders' own @param/@color/@toggle
     // uniforms (params/shader_params.hpp), by uniform name.
     ShaderParamValues shader_params;
@@ -96,6 +99,9 @@ struct FieldInfo {
     // `#define FURLAB_<KEY> 0|1`, so a disabled feature costs nothing per fragment
     // (a software rasteriser pays for both sides of a branch it cannot skip).
     bool variant = false;
+    // An Enum that also takes a file path (`model`): a value that is none of the
+    // options is stored here, and the int holds options.size().
+    std::string FurParams::* path_member = nullptr;
 };
 
 // The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and

@@ -54,6 +54,7 @@ std::string expected_text(const FieldInfo& f) {
     case FieldType::Enum: {
         std::string s = "one of ";
         for (size_t i = 0; i < f.options.size(); ++i) s += (i ? "|" : "") + std::string(f.options[i]);
+        if (f.path_member) s += " or the path of a mesh file";
         return s;
     }
     case FieldType::Color: return "three numbers r,g,b in " + num(f.min) + ".." + num(f.max);
@@ -92,6 +93,7 @@ ParseResult apply_value(FurParams& p, const FieldInfo& f, std::string_view value
                 return {};
             }
         }
+        if (f.path_member && !v.empty()) return apply_path(p, f, v);
         return fail(f, value);
     }
     case FieldType::Color:
@@ -116,6 +118,13 @@ ParseResult apply_value(FurParams& p, const FieldInfo& f, std::string_view value
     }
     }
     return fail(f, value);
+}
+
+ParseResult apply_path(FurParams& p, const FieldInfo& f, std::string_view path) {
+    if (!f.path_member || path.empty()) return fail(f, path);
+    p.*std::get<int P::*>(f.member) = static_cast<int>(f.options.size());
+    p.*f.path_member = std::string(path);
+    return {};
 }
 
 ParseResult apply_assignment(FurParams& p, std::string_view assignment) {

@@ -21,6 +21,10 @@ ParseResult apply_assignment(FurParams& p, std::string_view assignment);
 // Parses `value` for `field` and stores it in `p`; `p` is untouched on error.
 ParseResult apply_value(FurParams& p, const FieldInfo& field, std::string_view value);
 
+// Stores a file path in a field that takes one (`model`); fails for any other field.
+// Whether the file loads is the renderer's business.
+ParseResult apply_path(FurParams& p, const FieldInfo& field, std::string_view path);
+
 // "an integer in 1..256", "one of sphere|teapot", "three numbers r,g,b in 0..1"
 std::string expected_text(const FieldInfo& field);
 

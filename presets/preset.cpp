@@ -112,6 +112,11 @@ void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p
                     p.*std::get<int P::*>(f.member) = static_cast<int>(i);
                     return;
                 }
+            // A path (`model`); load_preset_file resolves it against the preset's folder.
+            if (f.path_member && !v.get<std::string>().empty()) {
+                apply_path(p, f, v.get<std::string>());
+                return;
+            }
         }
         r.errors.push_back(path + ": expected " + expected_text(f) + ", got " + describe(v));
         return;
@@ -303,6 +308,7 @@ PresetLoad load_preset_file(const std::string& path, const FurParams& base) {
     in.read(text.data(), static_cast<std::streamsize>(text.size()));
     text.resize(static_cast<size_t>(in.gcount()));
     r = parse_preset(text, base);
+    if (r.ok) resolve_preset_paths(r.preset.params, base, path);
     for (std::string& w : r.warnings) w = path + ": " + w;
     for (std::string& e : r.errors) e = path + ": " + e;
     return r;
@@ -368,7 +374,10 @@ std::string preset_schema_json() {
         case FieldType::Enum: {
             json options = json::array();
             for (auto o : f.options) options.push_back(std::string(o));
-            s["enum"] = options;
+            if (f.path_member)  // or a mesh file's path, relative to the preset's folder
+                s["anyOf"] = json::array({json{{"enum", options}}, json{{"type", "string"}, {"minLength", 1}}});
+            else
+                s["enum"] = options;
             break;
         }
         case FieldType::Color:
@@ -406,7 +415,9 @@ std::string preset_schema_json() {
 }
 
 bool save_preset_file(const std::string& path, const Preset& preset, std::string& error, size_t fail_after_bytes) {
-    return write_file_atomically(path, preset_to_json(preset), error, fail_after_bytes);
+    Preset relative = preset;
+    relative.params = relative_preset_paths(preset.params, path);
+    return write_file_atomically(path, preset_to_json(relative), error, fail_after_bytes);
 }
 
 }  // namespace furlab

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,12 @@ std::string preset_to_json(const Preset& preset);
 // `fail_after_bytes` (tests only) makes the write fail after that many bytes.
 bool save_preset_file(const std::string& path, const Preset& preset, std::string& error,
                       size_t fail_after_bytes = static_cast<size_t>(-1));
+
+// Paths in a preset (the `model` mesh, preset_paths.cpp): load_preset_file resolves
+// those the preset sets against `preset_file`'s folder; save_preset_file writes them
+// relative to it when they lie inside it (else as they are).
+void resolve_preset_paths(FurParams& p, const FurParams& base, const std::filesystem::path& preset_file);
+FurParams relative_preset_paths(const FurParams& p, const std::filesystem::path& preset_file);
 
 // JSON Schema (2020-12) of the format, generated from the field table: what
 // presets/preset.schema.json holds (a test keeps the two equal).

@@ -2,6 +2,8 @@
 # passes, headless EGL and PNG out.
 add_library(furlab_renderer STATIC
   mesh.cpp
+  mesh_import.cpp
+  mesh_prep.cpp
   noise.cpp
   sphere.cpp
   teapot.cpp
@@ -31,7 +33,7 @@ add_library(furlab_renderer STATIC
   renderer_post.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(furlab_renderer PUBLIC furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB)
+target_link_libraries(furlab_renderer PUBLIC furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB PkgConfig::ASSIMP)
 target_compile_definitions(furlab_renderer PRIVATE
   FURLAB_SOURCE_SHADER_DIR="${FURLAB_SOURCE_SHADER_DIR}"
   FURLAB_INSTALL_SHADER_DIR="${FURLAB_INSTALL_SHADER_DIR}")

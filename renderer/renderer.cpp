@@ -4,6 +4,8 @@
 // (program_table.hpp), not this file's.
 #include "renderer/renderer_parts.hpp"
 
+#include "renderer/mesh_import.hpp"
+
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <algorithm>
@@ -54,8 +56,30 @@ bool Renderer::animated(const FurParams& params) {
            (polygon && reads_time(ProgramId::background_polygon));
 }
 
+bool Renderer::load_model(const FurParams& params, std::string& error) {
+    if (params.model != static_cast<int>(furlab::Model::file)) return true;
+    const std::string& path = params.model_path;
+    if (files_.count(path)) return true;
+    if (auto failed = file_errors_.find(path); failed != file_errors_.end()) {
+        error = failed->second;
+        return false;
+    }
+    std::optional<Mesh> mesh = import_mesh(path, error);
+    if (!mesh) {
+        file_errors_[path] = error;
+        return false;
+    }
+    files_[path] = std::make_unique<Model>(*mesh);
+    return true;
+}
+
 Renderer::Model& Renderer::model_for(const FurParams& params) {
     // Meshes are built on first use: a render of the sphere never pays for the teapot.
+    if (params.model == static_cast<int>(furlab::Model::file)) {
+        std::string error;
+        if (load_model(params, error)) return *files_.at(params.model_path);
+        notes_.push_back(error + "; drawing the sphere");
+    }
     if (params.model == static_cast<int>(furlab::Model::teapot)) {
         if (!teapot_) teapot_ = std::make_unique<Model>(make_teapot());
         return *teapot_;

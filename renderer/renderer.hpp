@@ -85,6 +85,11 @@ public:
     const std::vector<std::string>& shader_param_issues() const { return shader_param_issues_; }
 
     GpuMesh& mesh_for(const FurParams& params);
+    // Loads (once per path; later calls reuse it) the mesh file `params` names when
+    // its model is a file; true for the built-ins. False with `error` ("FILE: what is
+    // wrong") when the file does not load: draw() then draws the sphere and says so
+    // in notes(). A path is read as given (relative to the working directory).
+    bool load_model(const FurParams& params, std::string& error);
     const std::filesystem::path& shader_dir() const { return shader_dir_; }
 
     // Side of the noise texture in use (after the auto rule), for tests and stats.
@@ -119,6 +124,8 @@ private:
     std::map<unsigned, ProgramSet> variants_;
     ProgramSet fixed_;
     std::unique_ptr<Model> sphere_, teapot_;
+    std::map<std::string, std::unique_ptr<Model>> files_;  // imported meshes by path
+    std::map<std::string, std::string> file_errors_;        // and the paths that failed
     gl::Texture noise_;
     int noise_size_ = 0, noise_seed_ = -1;
     gl::VertexArray empty_vao_, polygon_vao_;

@@ -9,6 +9,7 @@ add_executable(furlab_tests
   unit/fur_params_test.cpp
   unit/param_parse_test.cpp
   unit/mesh_test.cpp
+  unit/mesh_import_test.cpp
   unit/shader_source_test.cpp
   unit/shader_log_test.cpp
   unit/shader_diagnostics_test.cpp
@@ -22,6 +23,7 @@ add_executable(furlab_tests
   unit/noise_test.cpp
   unit/ui_test.cpp
   unit/preset_test.cpp
+  unit/preset_paths_test.cpp
   unit/shader_watch_test.cpp
   unit/shader_params_test.cpp
   unit/shader_documents_test.cpp
@@ -41,6 +43,7 @@ add_executable(furlab_gltests
   gl/cli_render_gltest.cpp
   gl/antialias_gltest.cpp
   gl/look_gltest.cpp
+  gl/model_gltest.cpp
   gl/library_gltest.cpp
   gl/reload_gltest.cpp
 )
@@ -67,6 +70,11 @@ gtest_discover_tests(furlab_window_tests PROPERTIES ENVIRONMENT "${test_env}" DI
 # CPU benchmarks (Google Benchmark). ctest runs them once, briefly, so they keep
 # building and running; their figures come from running the binary by hand.
 find_package(benchmark REQUIRED)
+# Generated meshes on disk (pictures, timing a 1M-triangle model by hand).
+add_executable(furlab_make_mesh make_mesh.cpp)
+target_include_directories(furlab_make_mesh PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(furlab_make_mesh PRIVATE glm::glm)
+
 add_executable(furlab_cpu_bench cpu_bench.cpp)
 target_link_libraries(furlab_cpu_bench PRIVATE furlab_renderer benchmark::benchmark)
 add_test(NAME cpu_bench_runs COMMAND furlab_cpu_bench --benchmark_min_time=0.01)

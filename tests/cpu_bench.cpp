@@ -1,9 +1,14 @@
 // cpu_bench.cpp: Google Benchmark for furlab's CPU work: building the meshes (done
 // when the model changes) and choosing the shells' front-facing triangles (done every
 // frame) and the noise texture (done when frequency or size change).
+// At 1,000,000 triangles (a fine sphere standing in for an imported mesh) the two
+// per-frame costs that grow with the mesh are measured too: front-face selection and
+// the silhouette edges' fins; and preparing an imported mesh of that size.
 // Run: build/tests/furlab_cpu_bench. Speed is measured here, never asserted.
 #include "renderer/front_faces.hpp"
 #include "renderer/mesh.hpp"
+#include "renderer/mesh_import.hpp"
+#include "renderer/silhouette_edges.hpp"
 #include "renderer/noise.hpp"
 
 #include <benchmark/benchmark.h>
@@ -35,6 +40,47 @@ static void BM_SelectFrontFaces(benchmark::State& state) {
     state.SetLabel(m.name);
 }
 BENCHMARK(BM_SelectFrontFaces)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+// 1000 x 501 quads less the pole rows: 1,000,000 triangles.
+static const Mesh& million() {
+    static const Mesh m = make_sphere(1000, 501);
+    return m;
+}
+
+static void BM_SelectFrontFaces1M(benchmark::State& state) {
+    FrontFaces ff(million());
+    std::vector<uint32_t> out;
+    float angle = 0;
+    for (auto _ : state) {
+        angle += 0.01f;
+        ff.select(glm::vec3(3 * std::sin(angle), 1.0f, 3 * std::cos(angle)), 0.3f, out);
+        benchmark::DoNotOptimize(out.data());
+    }
+    state.SetLabel(std::to_string(million().triangle_count()) + " triangles");
+}
+BENCHMARK(BM_SelectFrontFaces1M)->Unit(benchmark::kMillisecond);
+
+static void BM_SilhouetteFins1M(benchmark::State& state) {
+    SilhouetteEdges edges(million());
+    std::vector<FinVertex> fins;
+    float angle = 0;
+    for (auto _ : state) {
+        angle += 0.01f;
+        benchmark::DoNotOptimize(edges.build_fins(glm::vec3(3 * std::sin(angle), 1.0f, 3 * std::cos(angle)), fins));
+    }
+    state.SetLabel(std::to_string(million().triangle_count()) + " triangles");
+}
+BENCHMARK(BM_SilhouetteFins1M)->Unit(benchmark::kMillisecond);
+
+// What an imported 1M-triangle mesh without normals or UVs costs to prepare.
+static void BM_PrepareMesh1M(benchmark::State& state) {
+    RawMesh raw;
+    for (const Vertex& v : million().vertices) raw.positions.push_back(v.position);
+    raw.indices = million().indices;
+    std::string error;
+    for (auto _ : state) benchmark::DoNotOptimize(prepare_mesh(raw, error));
+}
+BENCHMARK(BM_PrepareMesh1M)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Regenerated whenever the artist changes the frequency: the budget is 5 ms
 // for 512x512, so a drag never stalls the editor.

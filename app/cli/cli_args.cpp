@@ -34,6 +34,7 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
         for (const std::string& e : load.errors) err << prefix << e << "\n";
         if (!load.ok) return kBadInput;
         o.params = load.preset.params;
+        o.preset_model_path = o.params.model == static_cast<int>(Model::file) ? o.params.model_path : "";
     }
     for (size_t i = 0; i < args.size(); ++i) {
         std::string a = args[i];
@@ -75,7 +76,7 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
         } else if (a == "--model") {
             ParseResult r = apply_value(o.params, *find_field("model"), value);
             if (!r.ok) {
-                err << prefix << "--model: expected sphere or teapot, got '" << value << "'\n";
+                err << prefix << "--model: expected sphere, teapot or a mesh file's path, got '" << value << "'\n";
                 return kBadInput;
             }
         } else if (a == "--size") {

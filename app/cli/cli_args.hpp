@@ -30,6 +30,7 @@ struct Options {
     bool reload = false;  // bench --reload
     bool help = false;
     std::string preset;  // --preset FILE, loaded into params before any --set
+    std::string preset_model_path;  // the model file the preset named (resolved), if any
     // --view YAW,PITCH in degrees: where the camera looks from (render only); the
     // default camera's framing distance is kept.
     bool has_view = false;

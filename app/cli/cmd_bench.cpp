@@ -16,7 +16,7 @@ namespace furlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: furlab bench [--model M] [--size WxH] [--frames N] [--preset FILE] [--set key=value ...]\n"
+    "usage: furlab bench [--model sphere|teapot|FILE] [--size WxH] [--frames N] [--preset FILE] [--set key=value ...]\n"
     "                    [--shaders DIR] [--reload] [--json]\n"
     "Renders N frames headless (after a warm-up), each ended with glFinish, and prints\n"
     "the median and 95th-percentile frame time and the fps.\n"
@@ -66,14 +66,14 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
     }
     const double median = percentile(ms, 0.5), p95 = percentile(ms, 0.95);
     const std::string gl_renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    char buf[1024];
+    char buf[8192];  // room for a model file's path (PATH_MAX is 4096)
     if (opts.json) {
         std::snprintf(buf, sizeof buf,
                       "{\"fps_median\": %.3f, \"frame_ms_median\": %.3f, \"frame_ms_p95\": %.3f, "
                       "\"gl_renderer\": \"%s\", \"width\": %d, \"height\": %d, \"shells\": %d, "
                       "\"model\": \"%s\", \"frames\": %d}\n",
                       1000.0 / median, median, p95, json_escape(gl_renderer).c_str(), opts.width, opts.height,
-                      opts.params.shells, format_value(*find_field("model"), opts.params).c_str(), opts.frames);
+                      opts.params.shells, json_escape(format_value(*find_field("model"), opts.params)).c_str(), opts.frames);
     } else {
         std::snprintf(buf, sizeof buf,
                       "%s, %dx%d, %s, %d shells, %d frames\n"

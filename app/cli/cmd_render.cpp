@@ -10,11 +10,12 @@ namespace furlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: furlab render [--model sphere|teapot] [--size WxH] [--time SECONDS]\n"
+    "usage: furlab render [--model sphere|teapot|FILE] [--size WxH] [--time SECONDS]\n"
     "                     [--preset FILE] [--set key=value ...] [--shaders DIR]\n"
     "                     [--view YAW,PITCH] --out FILE.png\n"
     "Renders one frame of fur headless (EGL, no window) and writes it as PNG.\n"
-    "  --model M        sphere (default) or teapot; same as --set model=M\n"
+    "  --model M        sphere (default), teapot or a mesh file (OBJ, glTF, FBX, PLY, STL,\n"
+    "                   Collada); same as --set model=M\n"
     "  --size WxH       image size in pixels (default 640x480)\n"
     "  --time SECONDS   the moment of the animation to render (default 0)\n"
     "  --preset FILE    start from a preset (presets/library/*.json)\n"

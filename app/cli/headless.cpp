@@ -25,6 +25,15 @@ int open_headless(const Options& opts, const std::string& command, Headless& h, 
         err << prefix << "the shaders in " << dir->string() << " do not build (see above)\n";
         return kBadInput;
     }
+    if (!h.renderer->load_model(opts.params, error)) {
+        err << prefix << error;
+        // A model the preset named (and no --model or --set replaced) says whose it is.
+        if (!opts.preset_model_path.empty() && opts.preset_model_path == opts.params.model_path &&
+            opts.params.model == static_cast<int>(Model::file))
+            err << " (the model of preset " << opts.preset << ")";
+        err << "\n";
+        return kBadInput;
+    }
     if (!h.target.create(opts.width, opts.height, error)) {
         err << prefix << error << "\n";
         return kBadInput;

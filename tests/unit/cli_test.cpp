@@ -51,9 +51,9 @@ TEST(Cli, BadSizeTimeFramesModel) {
         EXPECT_EQ(rv.rc, 1) << v;
         EXPECT_TRUE(contains(rv.err, "--view: expected YAW,PITCH in degrees")) << rv.err;
     }
-    test::CliRun r = test::run_cli({"render", "--model", "cube", "--out", "x.png"});
+    test::CliRun r = test::run_cli({"render", "--model", "", "--out", "x.png"});
     EXPECT_EQ(r.rc, 1);
-    EXPECT_TRUE(contains(r.err, "--model: expected sphere or teapot, got 'cube'")) << r.err;
+    EXPECT_TRUE(contains(r.err, "--model: expected sphere, teapot or a mesh file's path, got ''")) << r.err;
 }
 
 TEST(Cli, UsageErrors) {

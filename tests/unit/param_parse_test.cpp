@@ -49,7 +49,8 @@ TEST(ParamParse, RejectsWrongTypes) {
     EXPECT_FALSE(apply_assignment(p, "frequency=nan").ok);
     EXPECT_FALSE(apply_assignment(p, "frequency=100x").ok);
     EXPECT_FALSE(apply_assignment(p, "frequency=").ok);
-    EXPECT_EQ(apply_assignment(p, "model=cube").error, "model: expected one of sphere|teapot, got 'cube'");
+    // Any other word is a mesh file's path (whether it loads is the renderer's to say).
+    EXPECT_EQ(apply_assignment(p, "model=").error, "model: expected one of sphere|teapot or the path of a mesh file, got ''");
     EXPECT_FALSE(apply_assignment(p, "root_color=0.1,0.2").ok);
     EXPECT_FALSE(apply_assignment(p, "root_color=0.1,0.2,0.3,0.4").ok);
     EXPECT_FALSE(apply_assignment(p, "root_color=1.5,0,0").ok);

@@ -65,8 +65,8 @@ TEST(Preset, WrongTypesAreErrorsNamingThePath) {
     EXPECT_EQ(only_error(parse_preset(doc("\"length\": true"))), "/params/length: expected a number, got true");
     EXPECT_EQ(only_error(parse_preset(doc("\"antialias\": 1"))),
               "/params/antialias: expected true or false, got the number 1");
-    EXPECT_EQ(only_error(parse_preset(doc("\"model\": \"cube\""))),
-              "/params/model: expected one of sphere|teapot, got the string \"cube\"");
+    EXPECT_EQ(only_error(parse_preset(doc("\"model\": \"\""))),
+              "/params/model: expected one of sphere|teapot or the path of a mesh file, got the string \"\"");
     EXPECT_EQ(only_error(parse_preset(doc("\"tip_color\": [1, 0]"))),
               "/params/tip_color: expected a colour [r, g, b] of 3 numbers, got 2");
     EXPECT_EQ(only_error(parse_preset(doc("\"tip_color\": [1, \"x\", 0]"))),

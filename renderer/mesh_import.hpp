@@ -1,0 +1,43 @@
+// mesh_import.hpp: an artist's mesh file (OBJ, glTF 2.0 .gltf/.glb, FBX, PLY, STL,
+// Collada) read with assimp into the one Mesh type the fur draws, prepared the way
+// the built-in models are: every mesh of the scene merged through its node
+// transforms, triangulated, degenerate triangles dropped, smooth normals where the
+// file has none (welded by position, so UV seams and hard edges do not split them),
+// tangents from the UVs, centred and scaled to a bounding sphere of radius 1 (so
+// `length` means the same on every model). A file that does not load gives one
+// readable line. Not here: drawing, caching by path (the Renderer), maps.
+#pragma once
+
+#include "renderer/mesh.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace furlab {
+
+// Far above any mesh an artist tunes fur on, far below what would hurt.
+inline constexpr size_t kMaxMeshBytes = size_t{1} << 30;  // 1 GiB
+
+// The mesh in `path`, prepared; nullopt with `error` = "FILE: what is wrong".
+std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& error);
+
+// What the importer knows of a mesh before preparation: positions and triangles,
+// with normals and UVs where the file had them (empty otherwise).
+struct RawMesh {
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec2> uvs;
+    std::vector<uint32_t> indices;  // triangles
+};
+
+// Turns a raw mesh into a Mesh fit for fur (see the file's opening); nullopt with
+// `error` (no "FILE: " prefix) when nothing fit remains: "no faces", "no surface to
+// grow fur on", coordinates that are not finite, indices out of range.
+std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error);
+
+// Whether a mesh's texture coordinates can carry the fur function: present, finite
+// and covering some area (scans and CAD exports often have none, or all zero).
+bool has_usable_uvs(const RawMesh& raw);
+
+}  // namespace furlab

@@ -1,0 +1,131 @@
+// mesh_import_test.cpp: the importer on files the test writes: every format it
+// generates loads into a well-formed, centred, radius-1 mesh (quads and n-gons
+// triangulated, node transforms applied, normals and tangents sound, UV-less models
+// given automatic UVs), and every class of bad file is one line naming the file.
+#include "renderer/mesh_import.hpp"
+#include "tests/mesh_files.hpp"
+#include "tests/test_files.hpp"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace furlab;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path dir() {
+    static const fs::path d = test::fresh_dir("mesh-import");
+    return d;
+}
+
+Mesh load_ok(const std::string& name, const std::string& bytes) {
+    const fs::path f = dir() / name;
+    test::write_bytes(f, bytes);
+    std::string error;
+    std::optional<Mesh> m = import_mesh(f, error);
+    EXPECT_TRUE(m) << error;
+    return m ? *m : Mesh{};
+}
+
+void expect_prepared(const Mesh& m) {
+    ASSERT_FALSE(m.indices.empty());
+    float radius = 0;
+    const glm::vec3 c = m.bounds().center();
+    EXPECT_LT(glm::length(c), 1e-4f);
+    for (uint32_t i : m.indices) ASSERT_LT(i, m.vertices.size());
+    for (const Vertex& v : m.vertices) {
+        radius = std::max(radius, glm::length(v.position - c));
+        EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-4f);
+        EXPECT_NEAR(glm::length(glm::vec3(v.tangent)), 1.0f, 1e-4f);
+        EXPECT_NEAR(glm::dot(v.normal, glm::vec3(v.tangent)), 0.0f, 1e-4f);
+        EXPECT_TRUE(v.tangent.w == 1.0f || v.tangent.w == -1.0f);
+        EXPECT_TRUE(std::isfinite(v.uv.x) && std::isfinite(v.uv.y));
+    }
+    EXPECT_NEAR(radius, 1.0f, 1e-4f);
+}
+
+// The error for a bad file: one line, "FILE: ...", containing `what`.
+void expect_bad(const std::string& name, const std::string& bytes, const std::string& what = "") {
+    const fs::path f = dir() / name;
+    test::write_bytes(f, bytes);
+    std::string error;
+    EXPECT_FALSE(import_mesh(f, error)) << name;
+    EXPECT_EQ(error.rfind(f.string() + ": ", 0), 0u) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+    EXPECT_NE(error.find(what), std::string::npos) << error;
+}
+
+}  // namespace
+
+TEST(MeshImport, QuadTorusObjIsTriangulatedWithItsUvs) {
+    Mesh m = load_ok("torus.obj", test::torus_obj(24, 12, true));
+    EXPECT_EQ(m.triangle_count(), 24u * 12u * 2u);
+    expect_prepared(m);
+    // Outward normals: on the torus's outer equator, pointing away from the axis.
+    for (const Vertex& v : m.vertices) {
+        if (std::abs(v.position.y) < 1e-3f && glm::length(glm::vec2(v.position.x, v.position.z)) > 0.99f) {
+            EXPECT_GT(glm::dot(v.normal, glm::normalize(glm::vec3(v.position.x, 0, v.position.z))), 0.9f);
+        }
+    }
+}
+
+TEST(MeshImport, CubeOfQuadsAndHexagonNgon) {
+    Mesh cube = load_ok("cube.obj", test::cube_obj());
+    EXPECT_EQ(cube.triangle_count(), 12u);
+    expect_prepared(cube);
+    Mesh hex = load_ok("hexagon.obj", test::hexagon_obj());
+    EXPECT_EQ(hex.triangle_count(), 4u);
+}
+
+TEST(MeshImport, UvLessModelsGetAutomaticUvsAtTheSpheresRate) {
+    Mesh m = load_ok("bare-torus.obj", test::torus_obj(48, 24, false));
+    expect_prepared(m);
+    // Box projection: along a chart the UV changes at 1/(2 pi) (s) and 1/pi (t) per
+    // unit, the sphere's rate, so strands have the sphere's size.
+    for (size_t t = 0; t < m.triangle_count(); ++t) {
+        const Vertex& a = m.vertices[m.indices[3 * t]];
+        const Vertex& b = m.vertices[m.indices[3 * t + 1]];
+        float duv = glm::length((b.uv - a.uv) * glm::vec2(2 * std::numbers::pi, std::numbers::pi));
+        EXPECT_LE(duv, glm::length(b.position - a.position) * 1.0001f + 1e-6f);
+    }
+}
+
+TEST(MeshImport, PolesAndMixedTrianglesAndQuads) {
+    Mesh m = load_ok("blob.obj", test::blob_obj(32, 16));
+    EXPECT_EQ(m.triangle_count(), 2u * 32u * 15u);
+    expect_prepared(m);
+}
+
+TEST(MeshImport, PositionsOnlyBinaryPlyStlAndGltfWithNodeTransform) {
+    expect_prepared(load_ok("tetra.ply", test::tetra_ply()));
+    expect_prepared(load_ok("tetra.stl", test::tetra_stl()));
+    // The node's translation moves the triangle; centring brings it back.
+    Mesh tri = load_ok("triangle.gltf", test::triangle_gltf());
+    EXPECT_EQ(tri.triangle_count(), 1u);
+    expect_prepared(tri);
+}
+
+TEST(MeshImport, BadFilesAreOneLineNamingTheFile) {
+    expect_bad("empty.obj", "", "is empty");
+    expect_bad("truncated.ply", test::tetra_ply(20));
+    std::mt19937 rng(13);
+    std::string noise(4096, '\0');
+    for (char& c : noise) c = static_cast<char>(rng());
+    expect_bad("random.ply", noise);
+    expect_bad("random.glb", noise);
+    expect_bad("random.obj", noise);
+    expect_bad("out-of-range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+    expect_bad("nan.ply", test::tetra_ply(0, true), "not finite");
+    expect_bad("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+    expect_bad("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", "no surface to grow fur on");
+    expect_bad("json.obj", "{\"format\": \"furlab-preset\", \"version\": 1}\n");
+    expect_bad("missing-buffer.gltf", test::triangle_gltf("gone.bin"));
+    std::string error;
+    EXPECT_FALSE(import_mesh(dir() / "absent.obj", error));
+    EXPECT_FALSE(import_mesh(dir(), error));
+    EXPECT_NE(error.find("directory"), std::string::npos) << error;
+}

@@ -1,0 +1,56 @@
+// preset_paths_test.cpp: the model path in presets and on the command line: a path
+// is a value of `model` like sphere and teapot, read relative to the preset's folder,
+// written relative to it when the file lies inside it and as it is otherwise.
+#include "params/param_parse.hpp"
+#include "presets/preset.hpp"
+#include "tests/test_files.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace furlab;
+namespace fs = std::filesystem;
+
+TEST(ModelPath, SetTakesBuiltInsOrAPathAndFormatsItBack) {
+    FurParams p;
+    ASSERT_TRUE(apply_assignment(p, "model=meshes/fox.glb").ok);
+    EXPECT_EQ(p.model, static_cast<int>(Model::file));
+    EXPECT_EQ(p.model_path, "meshes/fox.glb");
+    EXPECT_EQ(format_value(*find_field("model"), p), "meshes/fox.glb");
+    EXPECT_FALSE(exactly_equal(p, default_params()));
+    FurParams q = p;
+    q.model_path = "other.obj";
+    EXPECT_FALSE(equal_as_saved(p, q));
+    ASSERT_TRUE(apply_assignment(p, "model=teapot").ok);
+    EXPECT_EQ(format_value(*find_field("model"), p), "teapot");
+    EXPECT_FALSE(apply_assignment(p, "model=").ok);
+    EXPECT_NE(expected_text(*find_field("model")).find("or the path of a mesh file"), std::string::npos);
+    // Other enums still take only their options.
+    EXPECT_FALSE(apply_assignment(p, "blur=some/file").ok);
+}
+
+TEST(ModelPath, PresetReadsRelativeToItsFolderAndWritesRelativeWhenInside) {
+    const fs::path dir = test::fresh_dir("preset-paths");
+    fs::create_directories(dir / "look" / "meshes");
+    const fs::path preset = dir / "look" / "fox.json";
+    std::ofstream(preset) << R"({"format": "furlab-preset", "version": 1, "params": {"model": "meshes/fox.obj"}})";
+    PresetLoad load = load_preset_file(preset.string());
+    ASSERT_TRUE(load.ok);
+    EXPECT_EQ(load.preset.params.model_path, (dir / "look" / "meshes" / "fox.obj").string());
+    // An absolute path stays as it is; a base's path the preset does not set too.
+    FurParams base;
+    ASSERT_TRUE(apply_assignment(base, "model=keep.obj").ok);
+    std::ofstream(dir / "look" / "other.json") << R"({"format": "furlab-preset", "version": 1, "params": {"shells": 5}})";
+    EXPECT_EQ(load_preset_file((dir / "look" / "other.json").string(), base).preset.params.model_path, "keep.obj");
+
+    std::string error;
+    ASSERT_TRUE(save_preset_file(preset.string(), load.preset, error)) << error;
+    EXPECT_NE(test::read_all(preset).find(R"("model": "meshes/fox.obj")"), std::string::npos) << test::read_all(preset);
+    // Outside the preset's folder: written as it is (here absolute).
+    Preset elsewhere = load.preset;
+    elsewhere.params.model_path = (dir / "fox.obj").string();
+    ASSERT_TRUE(save_preset_file(preset.string(), elsewhere, error)) << error;
+    EXPECT_NE(test::read_all(preset).find("\"model\": \"" + (dir / "fox.obj").string() + "\""), std::string::npos);
+    EXPECT_EQ(load_preset_file(preset.string()).preset.params.model_path, (dir / "fox.obj").string());
+}
