@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 using namespace furlab;
@@ -84,14 +85,21 @@ TEST(MeshImport, CubeOfQuadsAndHexagonNgon) {
 TEST(MeshImport, UvLessModelsGetAutomaticUvsAtTheSpheresRate) {
     Mesh m = load_ok("bare-torus.obj", test::torus_obj(48, 24, false));
     expect_prepared(m);
-    // Box projection: along a chart the UV changes at 1/(2 pi) (s) and 1/pi (t) per
-    // unit, the sphere's rate, so strands have the sphere's size.
+    // Box projection: the UV changes at 1/(2 pi) (s) and 1/pi (t) per unit of the
+    // chart's plane, the sphere's rate. Along the surface that is the sphere's rate
+    // where it faces the chart's axis and no less than cos(54.7 deg) = 1/sqrt(3) of it
+    // where it is most tilted: strands of the sphere's size, up to 1.73x larger.
+    double sum = 0;
     for (size_t t = 0; t < m.triangle_count(); ++t) {
         const Vertex& a = m.vertices[m.indices[3 * t]];
         const Vertex& b = m.vertices[m.indices[3 * t + 1]];
-        float duv = glm::length((b.uv - a.uv) * glm::vec2(2 * std::numbers::pi, std::numbers::pi));
-        EXPECT_LE(duv, glm::length(b.position - a.position) * 1.0001f + 1e-6f);
+        const float duv = glm::length((b.uv - a.uv) * glm::vec2(2 * std::numbers::pi, std::numbers::pi));
+        const float ratio = duv / glm::length(b.position - a.position);
+        EXPECT_LE(ratio, 1.0001f);
+        EXPECT_GE(ratio, 0.57f);
+        sum += ratio;
     }
+    std::printf("automatic UVs on the torus: mean UV rate %.3f of the sphere's\n", sum / m.triangle_count());
 }
 
 TEST(MeshImport, PolesAndMixedTrianglesAndQuads) {
