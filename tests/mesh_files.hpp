@@ -153,4 +153,37 @@ inline std::string triangle_gltf(const std::string& uri = "") {
 {"bufferView":1,"componentType":5123,"count":3,"type":"SCALAR"}]})";
 }
 
+// The same triangle as binary glTF (.glb): the JSON chunk and the buffer as the BIN
+// chunk, both padded to 4 bytes.
+inline std::string triangle_glb() {
+    std::string json = triangle_gltf("X");
+    json.replace(json.find(R"(,"uri":"X")"), 10, "");
+    while (json.size() % 4) json += ' ';
+    float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    uint16_t idx[4] = {0, 1, 2, 0};
+    std::string bin(reinterpret_cast<const char*>(pos), sizeof pos);
+    bin.append(reinterpret_cast<const char*>(idx), sizeof idx);
+    auto u32 = [](uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    const uint32_t total = 12 + 8 + static_cast<uint32_t>(json.size()) + 8 + static_cast<uint32_t>(bin.size());
+    return "glTF" + u32(2) + u32(total) + u32(static_cast<uint32_t>(json.size())) + "JSON" + json +
+           u32(static_cast<uint32_t>(bin.size())) + std::string("BIN\0", 4) + bin;
+}
+
+// A tetrahedron as Collada 1.4, under a node that scales it.
+inline std::string tetra_dae() {
+    return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+<library_geometries><geometry id="t"><mesh>
+<source id="p"><float_array id="pa" count="12">1 1 1 -1 -1 1 -1 1 -1 1 -1 -1</float_array>
+<technique_common><accessor source="#pa" count="4" stride="3"><param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+<vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+<triangles count="4"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2 0 3 1 0 2 3 1 3 2</p></triangles>
+</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s"><node id="n"><scale>3 3 3</scale><instance_geometry url="#t"/></node></visual_scene></library_visual_scenes>
+<scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)";
+}
+
 }  // namespace furlab::test

@@ -108,13 +108,19 @@ TEST(MeshImport, PolesAndMixedTrianglesAndQuads) {
     expect_prepared(m);
 }
 
-TEST(MeshImport, PositionsOnlyBinaryPlyStlAndGltfWithNodeTransform) {
+TEST(MeshImport, PositionsOnlyBinaryPlyStlGltfGlbAndColladaWithNodeTransforms) {
     expect_prepared(load_ok("tetra.ply", test::tetra_ply()));
     expect_prepared(load_ok("tetra.stl", test::tetra_stl()));
     // The node's translation moves the triangle; centring brings it back.
     Mesh tri = load_ok("triangle.gltf", test::triangle_gltf());
     EXPECT_EQ(tri.triangle_count(), 1u);
     expect_prepared(tri);
+    Mesh glb = load_ok("triangle.glb", test::triangle_glb());
+    EXPECT_EQ(glb.triangle_count(), 1u);
+    expect_prepared(glb);
+    Mesh dae = load_ok("tetra.dae", test::tetra_dae());
+    EXPECT_EQ(dae.triangle_count(), 4u);
+    expect_prepared(dae);
 }
 
 TEST(MeshImport, BadFilesAreOneLineNamingTheFile) {
