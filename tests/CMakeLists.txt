@@ -7,13 +7,19 @@ add_executable(furlab_tests
   unit/atomic_file_test.cpp
   unit/file_read_test.cpp
   unit/fur_params_test.cpp
+  unit/field_visit_test.cpp
   unit/param_parse_test.cpp
   unit/mesh_test.cpp
   unit/mesh_import_test.cpp
   unit/shader_source_test.cpp
+  unit/shader_include_test.cpp
+  unit/cli_shaders_test.cpp
+  unit/frame_export_test.cpp
+  unit/module_rules_test.cpp
   unit/shader_log_test.cpp
   unit/shader_diagnostics_test.cpp
   unit/cli_test.cpp
+  unit/cli_options_test.cpp
   unit/readme_test.cpp
   unit/front_faces_test.cpp
   unit/screen_rect_test.cpp
@@ -24,6 +30,7 @@ add_executable(furlab_tests
   unit/ui_test.cpp
   unit/preset_test.cpp
   unit/preset_paths_test.cpp
+  unit/preset_hostile_test.cpp
   unit/shader_watch_test.cpp
   unit/shader_params_test.cpp
   unit/shader_documents_test.cpp

@@ -1,16 +1,19 @@
-// preset.cpp: preset parsing, validation, migration and saving (see header).
+// preset_read.cpp: reading presets: the JSON checks (encoding, syntax, format and
+// version), migrations, and each field and shader parameter read with its warnings
+// and errors by JSON path. Writing is preset_write.cpp, the schema preset_schema.cpp.
 #include "presets/preset.hpp"
 
-#include "io/atomic_file.hpp"
+#include "io/file_read.hpp"
+#include "params/field_visit.hpp"
+#include "params/number_format.hpp"
 #include "params/param_parse.hpp"
+#include "presets/preset_document.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <charconv>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <limits>
 
 namespace furlab {
 namespace {
@@ -19,18 +22,7 @@ namespace {
 using json = nlohmann::ordered_json;
 using P = FurParams;
 
-std::string num(double v) {
-    char buf[32];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
-}
-
-// The shortest text that reads back as the same float ("0.36", not 0.3600000143).
-std::string float_text(float v) {
-    char buf[32];
-    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-    return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
-}
+std::string num(double v) { return format_number(v, NumberStyle::exact_double); }
 
 std::string describe(const json& v) {
     switch (v.type()) {
@@ -47,15 +39,25 @@ std::string describe(const json& v) {
     }
 }
 
-// JSON pointer escaping of a key (RFC 6901).
-std::string pointer_key(const std::string& k) {
-    std::string out;
-    for (char c : k) {
-        if (c == '~') out += "~0";
-        else if (c == '/') out += "~1";
-        else out += c;
-    }
-    return out;
+using preset_detail::pointer_key;
+
+// Warnings kept in full; beyond them only a count, so a hostile preset with 100,000
+// unknown keys costs neither time (no "did you mean" search) nor a screenful each.
+constexpr size_t kMaxWarnings = 20;
+
+// Adds the warning `make()` builds, or only counts it once the cap is reached.
+template <class Make> void warn(PresetLoad& r, size_t& dropped, Make&& make) {
+    if (r.warnings.size() < kMaxWarnings) r.warnings.push_back(make());
+    else ++dropped;
+}
+
+// A shader parameter's number as a float: a value a float cannot hold (beyond
+// +-3.4e38) would become inf, which a preset cannot save. The bound is where rounding
+// to nearest gives inf (2^128 - 2^103), not FLT_MAX itself: "3.4028235e+38", the
+// shortest text of FLT_MAX that the writer saves, is a little above it.
+bool fits_float(double v) {
+    static const double limit = std::ldexp(1.0, 128) - std::ldexp(1.0, 103);
+    return std::isfinite(v) && std::fabs(v) < limit;
 }
 
 // Migrations: entry v turns a version-v document into version v+1. Version 1 is the
@@ -65,65 +67,18 @@ const std::vector<PresetMigration>& migrations() {
     return list;
 }
 
-void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p, PresetLoad& r) {
+void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p, PresetLoad& r, size_t& dropped) {
     auto clamp_warn = [&](double value, double lo, double hi, double& out) {
         out = value;
         if (value < lo || value > hi) {
             out = std::min(std::max(value, lo), hi);
-            r.warnings.push_back(path + ": " + num(value) + " is outside " + num(lo) + ".." + num(hi) +
-                                 "; clamped to " + num(out));
+            warn(r, dropped, [&] {
+                return path + ": " + num(value) + " is outside " + num(lo) + ".." + num(hi) + "; clamped to " +
+                       num(out);
+            });
         }
     };
-    switch (f.type) {
-    case FieldType::Int: {
-        bool integral = v.is_number_integer() || v.is_number_unsigned() ||
-                        (v.is_number_float() && std::isfinite(v.get<double>()) &&
-                         v.get<double>() == std::floor(v.get<double>()));
-        if (!integral) {
-            r.errors.push_back(path + ": expected an integer, got " + describe(v));
-            return;
-        }
-        double out;
-        clamp_warn(v.get<double>(), f.min, f.max, out);
-        p.*std::get<int P::*>(f.member) = static_cast<int>(out);
-        return;
-    }
-    case FieldType::Float: {
-        if (!v.is_number()) {
-            r.errors.push_back(path + ": expected a number, got " + describe(v));
-            return;
-        }
-        double out;
-        clamp_warn(v.get<double>(), f.min, f.max, out);
-        p.*std::get<float P::*>(f.member) = static_cast<float>(out);
-        return;
-    }
-    case FieldType::Bool:
-        if (!v.is_boolean()) {
-            r.errors.push_back(path + ": expected true or false, got " + describe(v));
-            return;
-        }
-        p.*std::get<bool P::*>(f.member) = v.get<bool>();
-        return;
-    case FieldType::Enum: {
-        if (v.is_string()) {
-            for (size_t i = 0; i < f.options.size(); ++i)
-                if (f.options[i] == v.get<std::string>()) {
-                    p.*std::get<int P::*>(f.member) = static_cast<int>(i);
-                    return;
-                }
-            // A path (`model`); load_preset_file resolves it against the preset's folder.
-            if (f.path_member && !v.get<std::string>().empty()) {
-                apply_path(p, f, v.get<std::string>());
-                return;
-            }
-        }
-        r.errors.push_back(path + ": expected " + expected_text(f) + ", got " + describe(v));
-        return;
-    }
-    case FieldType::Color:
-    case FieldType::Vec3: {
-        const char* what = f.type == FieldType::Color ? "a colour [r, g, b]" : "a vector [x, y, z]";
+    auto three = [&](glm::vec3& target, const char* what, bool direction) {
         if (!v.is_array()) {
             r.errors.push_back(path + ": expected " + std::string(what) + ", got " + describe(v));
             return;
@@ -143,14 +98,59 @@ void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p
             clamp_warn(v[i].get<double>(), f.min, f.max, c);
             out[static_cast<int>(i)] = static_cast<float>(c);
         }
-        if (f.type == FieldType::Vec3 && out == glm::vec3(0)) {
+        if (direction && out == glm::vec3(0)) {
             r.errors.push_back(path + ": expected a direction, got the zero vector");
             return;
         }
-        p.*std::get<glm::vec3 P::*>(f.member) = out;
-        return;
-    }
-    }
+        target = out;
+    };
+    visit_field(f, p, overloaded{
+        [&](IntRef k) {
+            bool integral = v.is_number_integer() || v.is_number_unsigned() ||
+                            (v.is_number_float() && std::isfinite(v.get<double>()) &&
+                             v.get<double>() == std::floor(v.get<double>()));
+            if (!integral) {
+                r.errors.push_back(path + ": expected an integer, got " + describe(v));
+                return;
+            }
+            double out;
+            clamp_warn(v.get<double>(), f.min, f.max, out);
+            k.value = static_cast<int>(out);
+        },
+        [&](FloatRef k) {
+            if (!v.is_number()) {
+                r.errors.push_back(path + ": expected a number, got " + describe(v));
+                return;
+            }
+            double out;
+            clamp_warn(v.get<double>(), f.min, f.max, out);
+            k.value = static_cast<float>(out);
+        },
+        [&](BoolRef k) {
+            if (!v.is_boolean()) {
+                r.errors.push_back(path + ": expected true or false, got " + describe(v));
+                return;
+            }
+            k.value = v.get<bool>();
+        },
+        [&](EnumRef k) {
+            if (v.is_string()) {
+                for (size_t i = 0; i < k.options.size(); ++i)
+                    if (k.options[i] == v.get<std::string>()) {
+                        k.value = static_cast<int>(i);
+                        return;
+                    }
+                // A path (`model`); load_preset_file resolves it against the preset's folder.
+                if (f.path_member && !v.get<std::string>().empty()) {
+                    apply_path(p, f, v.get<std::string>());
+                    return;
+                }
+            }
+            r.errors.push_back(path + ": expected " + expected_text(f) + ", got " + describe(v));
+        },
+        [&](ColorRef k) { three(k.value, "a colour [r, g, b]", false); },
+        [&](Vec3Ref k) { three(k.value, "a vector [x, y, z]", true); },
+    });
 }
 
 }  // namespace
@@ -179,7 +179,9 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
                                  const std::vector<PresetMigration>& steps) {
     PresetLoad r;
     r.preset.params = base;
+    size_t dropped = 0;  // warnings beyond kMaxWarnings
     auto fail = [&](std::string msg) {
+        if (dropped > 0) r.warnings.push_back("and " + std::to_string(dropped) + " more warnings");
         r.errors.push_back(std::move(msg));
         r.ok = false;
         return r;
@@ -195,8 +197,10 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
     if (body.find('\0') != std::string_view::npos) return fail("binary data (NUL bytes); expected JSON text");
 
     json doc;
+    std::vector<std::string> duplicates;
+    size_t duplicate_count = 0;
     try {
-        doc = json::parse(body.begin(), body.end());
+        preset_detail::parse_document_text(body, doc, duplicates, kMaxWarnings, duplicate_count);
     } catch (const json::parse_error& e) {
         // Line and column of the byte where parsing stopped.
         size_t at = e.byte > 0 ? e.byte - 1 : 0, line = 1, col = 1;
@@ -219,6 +223,9 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         size_t bracket = what.find("] ");
         return fail("invalid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
     }
+    for (const std::string& d : duplicates)
+        warn(r, dropped, [&] { return d + ": duplicate key; the last value is used"; });
+    dropped += duplicate_count - duplicates.size();
     if (!doc.is_object()) return fail("/: expected a preset object, got " + describe(doc));
     if (!doc.contains("format")) return fail("/format: missing; expected \"furlab-preset\"");
     if (doc["format"] != "furlab-preset")
@@ -226,6 +233,11 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
     if (!doc.contains("version")) return fail("/version: missing; expected an integer");
     if (!doc["version"].is_number_integer() && !doc["version"].is_number_unsigned())
         return fail("/version: expected an integer, got " + describe(doc["version"]));
+    // Beyond long long (18446744073709551615) is newer too, and said as written.
+    if (doc["version"].is_number_unsigned() &&
+        doc["version"].get<unsigned long long>() > static_cast<unsigned long long>(std::numeric_limits<long long>::max()))
+        return fail("/version: " + doc["version"].dump() + " is newer than this furlab reads (up to " +
+                    std::to_string(current_version) + "); update furlab");
     const long long version = doc["version"].get<long long>();
     if (version > current_version)
         return fail("/version: " + std::to_string(version) + " is newer than this furlab reads (up to " +
@@ -246,7 +258,7 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         static const char* known[] = {"format", "version", "name", "description", "params", "shader_params"};
         bool ok = false;
         for (const char* k : known) ok |= it.key() == k;
-        if (!ok) r.warnings.push_back("/" + pointer_key(it.key()) + ": unknown key; ignored");
+        if (!ok) warn(r, dropped, [&] { return "/" + pointer_key(it.key()) + ": unknown key; ignored"; });
     }
     if (doc.contains("params")) {
         const json& params = doc["params"];
@@ -255,13 +267,15 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
             const std::string path = "/params/" + pointer_key(it.key());
             const FieldInfo* f = find_field(it.key());
             if (!f) {
-                std::string msg = path + ": unknown parameter";
-                std::string_view near = nearest_key(it.key());
-                if (!near.empty()) msg += " (did you mean \"" + std::string(near) + "\"?)";
-                r.warnings.push_back(msg + "; ignored");
+                warn(r, dropped, [&] {
+                    std::string msg = path + ": unknown parameter";
+                    std::string_view near = nearest_key(it.key());
+                    if (!near.empty()) msg += " (did you mean \"" + std::string(near) + "\"?)";
+                    return msg + "; ignored";
+                });
                 continue;
             }
-            read_field(*f, it.value(), path, r.preset.params, r);
+            read_field(*f, it.value(), path, r.preset.params, r, dropped);
         }
     }
     if (doc.contains("shader_params")) {
@@ -276,10 +290,21 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
             ShaderParamValue value;
             if (v.is_boolean()) {
                 value = {{v.get<bool>() ? 1.0f : 0.0f}, true};
-            } else if (v.is_number() && std::isfinite(v.get<double>())) {
+            } else if (v.is_number() && !fits_float(v.get<double>())) {
+                r.errors.push_back(path + ": " + v.dump() + " is beyond the range of a float (+-3.4e38)");
+                continue;
+            } else if (v.is_number()) {
                 value.numbers = {v.get<float>()};
             } else if (v.is_array() && v.size() == 3 &&
                        std::all_of(v.begin(), v.end(), [](const json& c) { return c.is_number(); })) {
+                bool fit = true;
+                for (size_t c = 0; c < 3 && fit; ++c) {
+                    if (fits_float(v[c].get<double>())) continue;
+                    r.errors.push_back(path + "/" + std::to_string(c) + ": " + v[c].dump() +
+                                       " is beyond the range of a float (+-3.4e38)");
+                    fit = false;
+                }
+                if (!fit) continue;
                 for (const json& c : v) value.numbers.push_back(c.get<float>());
             } else {
                 r.errors.push_back(path + ": expected a number, true or false, or three numbers r,g,b, got " +
@@ -290,6 +315,7 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         }
         r.preset.params.shader_params = values;
     }
+    if (dropped > 0) r.warnings.push_back("and " + std::to_string(dropped) + " more warnings");
     r.ok = r.errors.empty();
     if (!r.ok) r.preset.params = base;  // a failed load changes nothing
     return r;
@@ -297,127 +323,20 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
 
 PresetLoad load_preset_file(const std::string& path, const FurParams& base) {
     PresetLoad r;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        r.errors.push_back(path + ": cannot open");
+    // The one reader: a FIFO or device is refused without waiting on it, a directory
+    // is named as one, and more than kMaxPresetBytes is not read at all.
+    std::string error;
+    std::optional<std::string> text = read_file(path, kMaxPresetBytes, error);
+    if (!text) {
+        r.errors.push_back(error);
         r.preset.params = base;
         return r;
     }
-    // Read at most one byte past the limit: a huge file is refused, not slurped.
-    std::string text(kPresetMaxBytes + 1, '\0');
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<size_t>(in.gcount()));
-    r = parse_preset(text, base);
+    r = parse_preset(*text, base);
     if (r.ok) resolve_preset_paths(r.preset.params, base, path);
     for (std::string& w : r.warnings) w = path + ": " + w;
     for (std::string& e : r.errors) e = path + ": " + e;
     return r;
-}
-
-std::string preset_to_json(const Preset& preset) {
-    std::ostringstream o;
-    o << "{\n"
-      << "  \"format\": \"furlab-preset\",\n"
-      << "  \"version\": " << kPresetVersion << ",\n"
-      << "  \"name\": " << json(preset.name).dump() << ",\n"
-      << "  \"description\": " << json(preset.description).dump() << ",\n"
-      << "  \"params\": {\n";
-    const auto all = fields();
-    for (size_t i = 0; i < all.size(); ++i) {
-        const FieldInfo& f = all[i];
-        o << "    \"" << f.key << "\": ";
-        const P& p = preset.params;
-        switch (f.type) {
-        case FieldType::Int: o << p.*std::get<int P::*>(f.member); break;
-        case FieldType::Float: o << float_text(p.*std::get<float P::*>(f.member)); break;
-        case FieldType::Bool: o << ((p.*std::get<bool P::*>(f.member)) ? "true" : "false"); break;
-        case FieldType::Enum: o << json(format_value(f, p)).dump(); break;
-        case FieldType::Color:
-        case FieldType::Vec3: {
-            const glm::vec3& v = p.*std::get<glm::vec3 P::*>(f.member);
-            o << "[" << float_text(v.x) << ", " << float_text(v.y) << ", " << float_text(v.z) << "]";
-            break;
-        }
-        }
-        o << (i + 1 < all.size() ? ",\n" : "\n");
-    }
-    o << "  }";
-    const ShaderParamValues& sp = preset.params.shader_params;
-    if (!sp.empty()) {
-        o << ",\n  \"shader_params\": {\n";
-        size_t i = 0;
-        for (const auto& [name, v] : sp) {
-            o << "    " << json(name).dump() << ": ";
-            if (v.boolean) o << (!v.numbers.empty() && v.numbers[0] != 0.0f ? "true" : "false");
-            else if (v.numbers.size() == 1) o << float_text(v.numbers[0]);
-            else {
-                o << "[";
-                for (size_t c = 0; c < v.numbers.size(); ++c) o << (c ? ", " : "") << float_text(v.numbers[c]);
-                o << "]";
-            }
-            o << (++i < sp.size() ? ",\n" : "\n");
-        }
-        o << "  }";
-    }
-    o << "\n}\n";
-    return o.str();
-}
-
-std::string preset_schema_json() {
-    json props = json::object();
-    for (const FieldInfo& f : fields()) {
-        json s{{"description", std::string(f.description)}};
-        switch (f.type) {
-        case FieldType::Int: s["type"] = "integer"; s["minimum"] = f.min; s["maximum"] = f.max; break;
-        case FieldType::Float: s["type"] = "number"; s["minimum"] = f.min; s["maximum"] = f.max; break;
-        case FieldType::Bool: s["type"] = "boolean"; break;
-        case FieldType::Enum: {
-            json options = json::array();
-            for (auto o : f.options) options.push_back(std::string(o));
-            if (f.path_member)  // or a mesh file's path, relative to the preset's folder
-                s["anyOf"] = json::array({json{{"enum", options}}, json{{"type", "string"}, {"minLength", 1}}});
-            else
-                s["enum"] = options;
-            break;
-        }
-        case FieldType::Color:
-        case FieldType::Vec3:
-            s["type"] = "array";
-            s["items"] = json{{"type", "number"}, {"minimum", f.min}, {"maximum", f.max}};
-            s["minItems"] = 3;
-            s["maxItems"] = 3;
-            break;
-        }
-        props[std::string(f.key)] = s;
-    }
-    json schema{
-        {"$schema", "https://json-schema.org/draft/2020-12/schema"},
-        {"$id", "https://furlab.invalid/preset.schema.json"},
-        {"title", "furlab preset"},
-        {"description", "A furlab look (generated from the field table by 'furlab preset schema')."},
-        {"type", "object"},
-        {"required", json::array({"format", "version"})},
-        {"properties",
-         {{"format", {{"const", "furlab-preset"}}},
-          {"version", {{"type", "integer"}, {"minimum", 1}, {"maximum", kPresetVersion}}},
-          {"name", {{"type", "string"}}},
-          {"description", {{"type", "string"}}},
-          {"params", {{"type", "object"}, {"properties", props}, {"additionalProperties", false}}},
-          {"shader_params",
-           {{"description", "Values of the shaders' own @param/@color/@toggle uniforms, by uniform name."},
-            {"type", "object"},
-            {"additionalProperties",
-             {{"oneOf", json::array({json{{"type", "number"}}, json{{"type", "boolean"}},
-                                     json{{"type", "array"}, {"items", {{"type", "number"}}},
-                                          {"minItems", 3}, {"maxItems", 3}}})}}}}}}},
-    };
-    return schema.dump(2) + "\n";
-}
-
-bool save_preset_file(const std::string& path, const Preset& preset, std::string& error, size_t fail_after_bytes) {
-    Preset relative = preset;
-    relative.params = relative_preset_paths(preset.params, path);
-    return write_file_atomically(path, preset_to_json(relative), error, fail_after_bytes);
 }
 
 }  // namespace furlab
