@@ -97,7 +97,8 @@ const std::vector<FieldInfo> kFields = {
     {"background", "Background", "scene", FieldType::Color, &P::background, 0, 1,
      "Clear colour behind the model.", {}, false},
     {"model", "Model", "scene", FieldType::Enum, &P::model, 0, 1,
-     "Which surface grows the fur.", {"sphere", "teapot"}, false},
+     "Which surface grows the fur: a built-in model or the path of a mesh file (OBJ, glTF, FBX, PLY, STL, "
+     "Collada).", {"sphere", "teapot"}, false, false, &P::model_path},
 };
 
 size_t edit_distance(std::string_view a, std::string_view b) {
@@ -138,7 +139,8 @@ std::string format_value(const FieldInfo& field, const FurParams& p) {
         [](IntCRef k) { return std::to_string(k.value); },
         [](FloatCRef k) { return format_number(k.value); },
         [](BoolCRef k) { return std::string(k.value ? "true" : "false"); },
-        [](EnumCRef k) {
+        [&](EnumCRef k) {
+            if (field.path_member && k.value == static_cast<int>(k.options.size())) return p.*field.path_member;
             // An index outside the options (never set by the parsers) shows as a number.
             if (k.value >= 0 && k.value < static_cast<int>(k.options.size()))
                 return std::string(k.options[static_cast<size_t>(k.value)]);
@@ -159,6 +161,7 @@ bool equal_as_saved(const FurParams& a, const FurParams& b) {
 bool exactly_equal(const FurParams& a, const FurParams& b) {
     for (const FieldInfo& f : kFields) {
         if (!visit_field_pair(f, a, b, [](auto ka, auto kb) { return ka.value == kb.value; })) return false;
+        if (f.path_member && a.*f.path_member != b.*f.path_member) return false;
     }
     return a.shader_params == b.shader_params;
 }

@@ -49,9 +49,10 @@ std::string expected_text(const FieldInfo& f) {
         [&](IntCRef) { return "an integer in " + range; },
         [&](FloatCRef) { return "a number in " + range; },
         [](BoolCRef) { return std::string("true or false"); },
-        [](EnumCRef k) {
+        [&](EnumCRef k) {
             std::string s = "one of ";
             for (size_t i = 0; i < k.options.size(); ++i) s += (i ? "|" : "") + std::string(k.options[i]);
+            if (f.path_member) s += " or the path of a mesh file";
             return s;
         },
         [&](ColorCRef) { return "three numbers r,g,b in " + range; },
@@ -109,6 +110,7 @@ ParseResult apply_value(FurParams& p, const FieldInfo& f, std::string_view value
                     return ParseResult{};
                 }
             }
+            if (f.path_member && !v.empty()) return apply_path(p, f, v);
             return fail(f, value);
         },
         [&](ColorRef k) {
@@ -128,6 +130,13 @@ ParseResult apply_value(FurParams& p, const FieldInfo& f, std::string_view value
             return ParseResult{};
         },
     });
+}
+
+ParseResult apply_path(FurParams& p, const FieldInfo& f, std::string_view path) {
+    if (!f.path_member || f.type != FieldType::Enum || path.empty()) return fail(f, path);
+    p.*std::get<int FurParams::*>(f.member) = static_cast<int>(f.options.size());
+    p.*f.path_member = std::string(path);
+    return {};
 }
 
 ParseResult apply_assignment(FurParams& p, std::string_view assignment) {

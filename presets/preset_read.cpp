@@ -140,6 +140,11 @@ void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p
                         k.value = static_cast<int>(i);
                         return;
                     }
+                // A path (`model`); load_preset_file resolves it against the preset's folder.
+                if (f.path_member && !v.get<std::string>().empty()) {
+                    apply_path(p, f, v.get<std::string>());
+                    return;
+                }
             }
             r.errors.push_back(path + ": expected " + expected_text(f) + ", got " + describe(v));
         },
@@ -328,6 +333,7 @@ PresetLoad load_preset_file(const std::string& path, const FurParams& base) {
         return r;
     }
     r = parse_preset(*text, base);
+    if (r.ok) resolve_preset_paths(r.preset.params, base, path);
     for (std::string& w : r.warnings) w = path + ": " + w;
     for (std::string& e : r.errors) e = path + ": " + e;
     return r;

@@ -32,7 +32,10 @@ std::string preset_schema_json() {
             [&](EnumCRef k) {
                 json options = json::array();
                 for (auto o : k.options) options.push_back(std::string(o));
-                s["enum"] = options;
+                if (f.path_member)  // or a mesh file's path, relative to the preset's folder
+                    s["anyOf"] = json::array({json{{"enum", options}}, json{{"type", "string"}, {"minLength", 1}}});
+                else
+                    s["enum"] = options;
             },
             [&](ColorCRef) { three_numbers(s, f); },
             [&](Vec3CRef) { three_numbers(s, f); },

@@ -103,7 +103,9 @@ bool save_preset_file(const std::string& path, const Preset& preset, std::string
         error = path + ": not saved: " + at + " is not a finite number (JSON has no inf or nan)";
         return false;
     }
-    std::string text = preset_to_json(preset);
+    Preset relative = preset;
+    relative.params = relative_preset_paths(preset.params, path);
+    std::string text = preset_to_json(relative);
     if (text.size() > kMaxPresetBytes) {
         error = path + ": not saved: the preset would be " + std::to_string(text.size()) +
                 " bytes; presets are at most 1 MiB";

@@ -50,7 +50,7 @@ TEST(CliOptions, EveryValueOptionAcceptsEquals) {
     // A bad value in the "=" form gets the option's own message, so the option was read.
     struct Case { const char* arg; const char* message; };
     for (Case c : {Case{"--set=shells=1000", "shells: expected an integer in 1..256, got '1000'"},
-                   Case{"--model=cube", "--model: expected sphere or teapot"},
+                   Case{"--model=", "--model: expected sphere, teapot or a mesh file's path"},
                    Case{"--size=0x0", "--size: expected WIDTHxHEIGHT"},
                    Case{"--time=soon", "--time: expected a number of seconds"},
                    Case{"--view=1", "--view: expected YAW,PITCH"}}) {
