@@ -54,6 +54,7 @@ add_executable(furlab_gltests
   gl/model_gltest.cpp
   gl/library_gltest.cpp
   gl/reload_gltest.cpp
+  gl/export_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 
