@@ -71,7 +71,11 @@ foreach(t furlab_tests furlab_gltests furlab_window_tests)
 endforeach()
 
 # Leaks inside Mesa's llvmpipe and LLVM are not ours to fix; the suppressions name them.
-set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+# use_registers=0: LeakSanitizer's tracer crashes (SIGSEGV, "LeakSanitizer has
+# encountered a fatal error") reading the registers of llvmpipe's raster threads at
+# exit after ShaderReload.AnnotatedUniformsAppear... (reproduced alone, every time);
+# the threads' stacks and TLS are still scanned, so a leak is still found.
+set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0:use_registers=0")
 gtest_discover_tests(furlab_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(furlab_window_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
