@@ -12,6 +12,7 @@ add_library(furlab_app STATIC
   cli/cmd_params.cpp
   cli/cmd_preset.cpp
   cli/cmd_shaders.cpp
+  cli/cmd_model.cpp
   cli/dispatch.cpp
   editor/config_dir.cpp
   editor/editor.cpp

@@ -11,6 +11,7 @@ add_executable(furlab_tests
   unit/param_parse_test.cpp
   unit/mesh_test.cpp
   unit/mesh_import_test.cpp
+  unit/uv_seams_test.cpp
   unit/shader_source_test.cpp
   unit/shader_include_test.cpp
   unit/cli_shaders_test.cpp

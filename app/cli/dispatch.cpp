@@ -15,6 +15,7 @@ const char* kUsageText =
     "  params   list every fur parameter (key, type, range, default)\n"
     "  preset   check presets, render their thumbnails\n"
     "  shaders  check the shader files with glslang\n"
+    "  model    say how a mesh's UV seams show in the fur\n"
     "'furlab <command> --help' describes each command's options.\n";
 }
 
@@ -30,6 +31,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (cmd == "params") return cmd_params(rest, out, err);
     if (cmd == "preset") return cmd_preset(rest, out, err);
     if (cmd == "shaders") return cmd_shaders(rest, out, err);
+    if (cmd == "model") return cmd_model(rest, out, err);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
         out << kUsageText;
         return kOk;

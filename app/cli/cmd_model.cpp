@@ -1,0 +1,79 @@
+// cmd_model.cpp: `furlab model FILE`: what the fur sees of a mesh before it is drawn:
+// its size after import, and how visible its UV seams are (renderer/uv_seams.hpp):
+// where the strand pattern breaks and where strands change size. For an artist
+// wondering about a line across the fur, and for the seam figures in docs/models.md.
+// Not here: drawing (`furlab render --model FILE`), or changing the mesh.
+#include "app/cli/cli_args.hpp"
+#include "app/cli/commands.hpp"
+#include "renderer/mesh_import.hpp"
+#include "renderer/uv_seams.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+namespace furlab::cli {
+
+namespace {
+const char* kHelp =
+    "usage: furlab model FILE|sphere|teapot [--preset FILE] [--set frequency=F]\n"
+    "Imports a mesh as the fur does and says how its UV seams show in the fur:\n"
+    "  seams     shared edges whose two faces have different texture coordinates\n"
+    "  pattern   how much the strand pattern breaks across them: 0 runs on, 1 as\n"
+    "            unrelated as two random places (at the preset's or --set frequency)\n"
+    "  size      how much strands change size across them, and over the surface\n"
+    "Exit 1 with 'FILE: what is wrong' when the file does not load.\n";
+
+std::string fixed(double v, int digits) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+}  // namespace
+
+int cmd_model(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    std::string file;
+    std::vector<std::string> rest;
+    for (const std::string& a : args) {
+        if (file.empty() && !a.empty() && a[0] != '-') file = a;
+        else rest.push_back(a);
+    }
+    Options opts;
+    int rc = parse_options(rest, {"--preset", "--set"}, "model", opts, err);
+    if (rc != kOk) return rc;
+    if (opts.help) {
+        out << kHelp;
+        return kOk;
+    }
+    if (file.empty()) {
+        err << "furlab model: name a mesh file (or sphere, teapot)\n" << kHelp;
+        return kUsage;
+    }
+    std::optional<Mesh> mesh;
+    std::string error;
+    if (file == "sphere") mesh = make_sphere();
+    else if (file == "teapot") mesh = make_teapot();
+    else mesh = import_mesh(file, error);
+    if (!mesh) {
+        err << error << "\n";
+        return kBadInput;
+    }
+    const std::string name = std::filesystem::path(file).filename().string();
+    SeamReport s = measure_uv_seams(*mesh, opts.params.frequency);
+    out << name << ": " << mesh->triangle_count() << " triangles, " << mesh->vertices.size() << " vertices\n";
+    out << "  seams: " << s.seam_edges << " of " << s.edges << " shared edges, "
+        << fixed(100.0 * s.seam_length_fraction, 1) << "% of their length";
+    if (s.pole_edges > 0) out << " (and " << s.pole_edges << " edges round poles, where any pattern converges)";
+    out << "\n";
+    if (s.seam_edges > 0) {
+        out << "  pattern across seams: " << fixed(s.pattern_break, 2) << " (0 runs on, 1 unrelated); it runs on along "
+            << fixed(100.0 * s.continuous_fraction, 0) << "% of their length\n";
+        out << "  strand size across seams: " << fixed(s.size_jump_median, 2) << "x median, "
+            << fixed(s.size_jump_p90, 2) << "x at the 90th percentile\n";
+    }
+    out << "  strand size over the surface: " << fixed(s.size_spread, 2)
+        << "x from the 10th to the 90th percentile (by area)\n";
+    return kOk;
+}
+
+}  // namespace furlab::cli
