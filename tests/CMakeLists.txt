@@ -12,6 +12,7 @@ add_executable(furlab_tests
   unit/mesh_test.cpp
   unit/mesh_import_test.cpp
   unit/uv_seams_test.cpp
+  unit/mesh_fbx_test.cpp
   unit/shader_source_test.cpp
   unit/shader_include_test.cpp
   unit/cli_shaders_test.cpp
@@ -42,7 +43,7 @@ add_executable(furlab_tests
   unit/preset_library_test.cpp
   unit/window_config_test.cpp
 )
-target_link_libraries(furlab_tests PRIVATE furlab_app GTest::gtest_main)
+target_link_libraries(furlab_tests PRIVATE furlab_app GTest::gtest_main PkgConfig::ASSIMP)
 
 add_executable(furlab_gltests
   gl/gl_environment.cpp
