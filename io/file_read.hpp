@@ -18,6 +18,7 @@ namespace furlab {
 inline constexpr size_t kMaxPresetBytes = 1u << 20;   // 1 MiB
 inline constexpr size_t kMaxShaderBytes = 1u << 20;   // 1 MiB per shader or include
 inline constexpr size_t kMaxConfigBytes = 64u << 10;  // 64 KiB (window.json and the like)
+inline constexpr size_t kMaxImageBytes = 256u << 20;  // 256 MiB per map image
 
 // The bytes of `path`, at most `max_bytes` of them; nullopt with `error` set
 // ("FILE: is a directory, not a regular file", "FILE: cannot open (reason)", "FILE: too large

@@ -9,6 +9,7 @@
 #include "params/fur_params.hpp"
 
 #include <span>
+#include <string>
 #include <string_view>
 #include <type_traits>
 
@@ -27,6 +28,7 @@ template <class T> struct Enum {
 };
 template <class T> struct Color { T& value; };  // r, g, b in the field's range
 template <class T> struct Vec3 { T& value; };   // a direction (never zero)
+template <class T> struct Path { T& value; };   // a file path, empty for none
 }  // namespace field_kind
 
 using IntRef = field_kind::Int<int>;
@@ -35,12 +37,14 @@ using BoolRef = field_kind::Bool<bool>;
 using EnumRef = field_kind::Enum<int>;
 using ColorRef = field_kind::Color<glm::vec3>;
 using Vec3Ref = field_kind::Vec3<glm::vec3>;
+using PathRef = field_kind::Path<std::string>;
 using IntCRef = field_kind::Int<const int>;
 using FloatCRef = field_kind::Float<const float>;
 using BoolCRef = field_kind::Bool<const bool>;
 using EnumCRef = field_kind::Enum<const int>;
 using ColorCRef = field_kind::Color<const glm::vec3>;
 using Vec3CRef = field_kind::Vec3<const glm::vec3>;
+using PathCRef = field_kind::Path<const std::string>;
 
 // Builds one visitor out of several lambdas: visit_field(f, p, overloaded{...}).
 template <class... Fs> struct overloaded : Fs... { using Fs::operator()...; };
@@ -55,6 +59,7 @@ decltype(auto) visit_field_impl(const FieldInfo& f, Params& p, Vis&& vis) {
     using F = std::conditional_t<is_const, const float, float>;
     using B = std::conditional_t<is_const, const bool, bool>;
     using V = std::conditional_t<is_const, const glm::vec3, glm::vec3>;
+    using S = std::conditional_t<is_const, const std::string, std::string>;
     switch (f.type) {
     case FieldType::Int: return vis(field_kind::Int<I>{p.*std::get<int FurParams::*>(f.member)});
     case FieldType::Float: return vis(field_kind::Float<F>{p.*std::get<float FurParams::*>(f.member)});
@@ -62,6 +67,7 @@ decltype(auto) visit_field_impl(const FieldInfo& f, Params& p, Vis&& vis) {
     case FieldType::Enum:
         return vis(field_kind::Enum<I>{p.*std::get<int FurParams::*>(f.member), f.options});
     case FieldType::Color: return vis(field_kind::Color<V>{p.*std::get<glm::vec3 FurParams::*>(f.member)});
+    case FieldType::Path: return vis(field_kind::Path<S>{p.*std::get<std::string FurParams::*>(f.member)});
     case FieldType::Vec3: break;
     }
     // Vec3, the last kind, outside the switch so every path returns.

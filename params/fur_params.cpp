@@ -99,6 +99,17 @@ const std::vector<FieldInfo> kFields = {
     {"model", "Model", "scene", FieldType::Enum, &P::model, 0, 1,
      "Which surface grows the fur: a built-in model or the path of a mesh file (OBJ, glTF, FBX, PLY, STL, "
      "Collada).", {"sphere", "teapot"}, false, false, &P::model_path},
+
+    // Maps: sampled over the model's UVs by the shells and fins (renderer/map_textures).
+    {"density_map", "Density map", "maps", FieldType::Path, &P::density_map, 0, 0,
+     "Image file (PNG or JPEG) over the model's UVs scaling `density`: black grows no strands, white the "
+     "panel's density. Empty: none."},
+    {"length_map", "Length map", "maps", FieldType::Path, &P::length_map, 0, 0,
+     "Image file (PNG or JPEG) over the model's UVs scaling `length`: black is bare, white the panel's "
+     "length (strands are cut, not squashed). Empty: none."},
+    {"color_map", "Colour map", "maps", FieldType::Path, &P::color_map, 0, 0,
+     "Image file (PNG or JPEG) over the model's UVs by which the coat's colours are scaled, from the "
+     "roots to the ends of the strands. Empty: the model's own colour texture if its material has one, else none."},
 };
 
 size_t edit_distance(std::string_view a, std::string_view b) {
@@ -148,7 +159,20 @@ std::string format_value(const FieldInfo& field, const FurParams& p) {
         },
         [&](ColorCRef k) { return vec(k.value); },
         [&](Vec3CRef k) { return vec(k.value); },
+        [](PathCRef k) { return k.value; },
     });
+}
+
+const std::string* file_path_of(const FieldInfo& field, const FurParams& p) {
+    const std::string* path = nullptr;
+    if (field.type == FieldType::Path) path = &(p.*std::get<std::string P::*>(field.member));
+    else if (field.path_member && p.*std::get<int P::*>(field.member) == static_cast<int>(field.options.size()))
+        path = &(p.*field.path_member);
+    return path && !path->empty() ? path : nullptr;
+}
+
+std::string* file_path_of(const FieldInfo& field, FurParams& p) {
+    return const_cast<std::string*>(file_path_of(field, static_cast<const FurParams&>(p)));
 }
 
 bool equal_as_saved(const FurParams& a, const FurParams& b) {
@@ -183,11 +207,19 @@ std::string_view nearest_key(std::string_view unknown) {
     return best;
 }
 
+// Whether any map is set: without one the shaders sample none (FURLAB_MAPS 0).
+static bool any_map(const FurParams& p) {
+    for (const FieldInfo& f : kFields)
+        if (f.type == FieldType::Path && f.shades && file_path_of(f, p)) return true;
+    return false;
+}
+
 std::string variant_defines(const FurParams& p) {
     // Features that are off when their strengths are zero compile out too.
     std::string out = std::string("#define FURLAB_NOISE ") +
                       (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? "1\n" : "0\n") +
-                      "#define FURLAB_WIND " + (p.wind_strength > 0 || p.gravity > 0 ? "1\n" : "0\n");
+                      "#define FURLAB_WIND " + (p.wind_strength > 0 || p.gravity > 0 ? "1\n" : "0\n") +
+                      "#define FURLAB_MAPS " + (any_map(p) ? "1\n" : "0\n");
     for (const FieldInfo& f : kFields) {
         if (!f.variant) continue;
         std::string name(f.key);
@@ -198,7 +230,7 @@ std::string variant_defines(const FurParams& p) {
 }
 
 std::vector<std::string> variant_define_names() {
-    std::vector<std::string> names{"FURLAB_NOISE", "FURLAB_WIND"};
+    std::vector<std::string> names{"FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS"};
     for (const FieldInfo& f : kFields) {
         if (!f.variant) continue;
         std::string name(f.key);
@@ -210,8 +242,8 @@ std::vector<std::string> variant_define_names() {
 
 unsigned variant_key(const FurParams& p) {
     unsigned key = (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? 1u : 0u) |
-                   (p.wind_strength > 0 || p.gravity > 0 ? 2u : 0u);
-    unsigned bit = 4;
+                   (p.wind_strength > 0 || p.gravity > 0 ? 2u : 0u) | (any_map(p) ? 4u : 0u);
+    unsigned bit = 8;
     for (const FieldInfo& f : kFields) {
         if (!f.variant) continue;
         if (p.*std::get<bool P::*>(f.member)) key |= bit;
@@ -228,6 +260,7 @@ const char* field_type_name(FieldType type) {
     case FieldType::Enum: return "enum";
     case FieldType::Color: return "colour";
     case FieldType::Vec3: return "vec3";
+    case FieldType::Path: return "path";
     }
     return "?";
 }

@@ -72,17 +72,22 @@ struct FurParams {
     glm::vec3 background{0.10f, 0.10f, 0.12f};
     int model = static_cast<int>(Model::sphere);
     std::string model_path;  // the mesh file when model is Model::file, as given
+    // maps: image files (PNG, JPEG) over the model's UVs, as given; empty = no map
+    std::string density_map;  // black: no strands; white: `density`
+    std::string length_map;   // black: no length; white: `length`
+    std::string color_map;    // multiplies the root and tip colours
     // Not in the field table: the values of the shaders' own @param/@color/@toggle
     // uniforms (params/shader_params.hpp), by uniform name.
     ShaderParamValues shader_params;
 };
 
-enum class FieldType { Int, Float, Bool, Enum, Color, Vec3 };
+enum class FieldType { Int, Float, Bool, Enum, Color, Vec3, Path };
 
 // Pointer to the member the field describes; the alternative matches FieldType
-// (Int and Enum use int, Color and Vec3 use glm::vec3).
+// (Int and Enum use int, Color and Vec3 use glm::vec3, Path a string: a file path,
+// empty for none).
 using MemberPtr = std::variant<int FurParams::*, float FurParams::*, bool FurParams::*,
-                               glm::vec3 FurParams::*>;
+                               glm::vec3 FurParams::*, std::string FurParams::*>;
 
 struct FieldInfo {
     std::string_view key;        // stable name: presets, --set, uniform u_<key>
@@ -94,7 +99,7 @@ struct FieldInfo {
     double max;
     std::string_view description;
     std::vector<std::string_view> options = {};  // Enum spellings, index = stored value
-    bool shades = true;          // uploaded to the shaders as u_<key>
+    bool shades = true;          // uploaded to the shaders as u_<key> (a Path: a sampler, see renderer/maps)
     // A switch that selects a shader variant instead: compiled in as
     // `#define FURLAB_<KEY> 0|1`, so a disabled feature costs nothing per fragment
     // (a software rasteriser pays for both sides of a branch it cannot skip).
@@ -105,14 +110,21 @@ struct FieldInfo {
 };
 
 // The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and
-// FURLAB_WIND, 0 when those features' strengths are all zero), and a key that tells
+// FURLAB_WIND, 0 when those features' strengths are all zero, and FURLAB_MAPS, 1 when
+// a map field names a file), and a key that tells
 // variants apart (one bit per define).
 std::string variant_defines(const FurParams& p);
 unsigned variant_key(const FurParams& p);
 // The names of those defines, in the order variant_defines writes them
-// ("FURLAB_NOISE", "FURLAB_WIND", then FURLAB_<KEY> of each `variant` field):
+// ("FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", then FURLAB_<KEY> of each `variant` field):
 // what the shader check combines into every variant.
 std::vector<std::string> variant_define_names();
+
+// The file path a field holds, if any: a Path field's string, or an Enum's path_member
+// when the value is a path (the `model` mesh); nullptr otherwise (or when empty).
+// What presets resolve and make relative (preset_paths.cpp).
+std::string* file_path_of(const FieldInfo& field, FurParams& p);
+const std::string* file_path_of(const FieldInfo& field, const FurParams& p);
 
 // The table, in display (and preset) order.
 std::span<const FieldInfo> fields();

@@ -57,6 +57,7 @@ std::string expected_text(const FieldInfo& f) {
         },
         [&](ColorCRef) { return "three numbers r,g,b in " + range; },
         [&](Vec3CRef) { return "three numbers x,y,z in " + range; },
+        [](PathCRef) { return std::string("the path of an image file (PNG or JPEG), or nothing for none"); },
     });
 }
 
@@ -127,6 +128,11 @@ ParseResult apply_value(FurParams& p, const FieldInfo& f, std::string_view value
                 return ParseResult{false, std::string(f.key) + ": expected a non-zero direction, got '" +
                                               std::string(value) + "'"};
             k.value = to_vec3(d);
+            return ParseResult{};
+        },
+        [&](PathRef k) {
+            // Any text is a path (checked when the map is loaded); empty is none.
+            k.value = std::string(v);
             return ParseResult{};
         },
     });

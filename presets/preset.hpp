@@ -59,7 +59,7 @@ std::string preset_to_json(const Preset& preset);
 bool save_preset_file(const std::string& path, const Preset& preset, std::string& error,
                       size_t fail_after_bytes = static_cast<size_t>(-1));
 
-// Paths in a preset (the `model` mesh, preset_paths.cpp): load_preset_file resolves
+// Paths in a preset (the `model` mesh and the maps, preset_paths.cpp): load_preset_file resolves
 // those the preset sets against `preset_file`'s folder; save_preset_file writes them
 // relative to it when they lie inside it (else as they are).
 void resolve_preset_paths(FurParams& p, const FurParams& base, const std::filesystem::path& preset_file);

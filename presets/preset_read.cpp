@@ -150,6 +150,14 @@ void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p
         },
         [&](ColorRef k) { three(k.value, "a colour [r, g, b]", false); },
         [&](Vec3Ref k) { three(k.value, "a vector [x, y, z]", true); },
+        [&](PathRef k) {
+            // A map's path ("" for none); load_preset_file resolves it against the preset's folder.
+            if (!v.is_string()) {
+                r.errors.push_back(path + ": expected " + expected_text(f) + ", got " + describe(v));
+                return;
+            }
+            k.value = v.get<std::string>();
+        },
     });
 }
 

@@ -39,6 +39,7 @@ std::string preset_schema_json() {
             },
             [&](ColorCRef) { three_numbers(s, f); },
             [&](Vec3CRef) { three_numbers(s, f); },
+            [&](PathCRef) { s["type"] = "string"; },  // an image file, relative to the preset's folder; "" none
         });
         props[std::string(f.key)] = s;
     }

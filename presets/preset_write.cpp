@@ -72,6 +72,7 @@ std::string preset_to_json(const Preset& preset) {
             [&](EnumCRef) { return json(format_value(f, p)).dump(); },
             [&](ColorCRef k) { return vec(k.value); },
             [&](Vec3CRef k) { return vec(k.value); },
+            [](PathCRef k) { return string_text(k.value); },
         });
         o << (i + 1 < all.size() ? ",\n" : "\n");
     }

@@ -29,11 +29,13 @@ add_library(furlab_renderer STATIC
   coverage.cpp
   gpu_mesh.cpp
   param_uniforms.cpp
+  map_textures.cpp
   renderer.cpp
   renderer_programs.cpp
   renderer_noise.cpp
   renderer_silhouettes.cpp
   renderer_post.cpp
+  renderer_maps.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(furlab_renderer PUBLIC furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB PkgConfig::WEBP PkgConfig::ASSIMP)

@@ -1,9 +1,12 @@
-// image_io.cpp: PNG encode/decode through stb, with an atomic file write.
+// image_io.cpp: PNG encode and PNG/JPEG decode through stb (the one place stb's
+// implementation is compiled), with an atomic file write. stb never opens a file
+// here: the bytes come through io/file_read.
 #include "renderer/image_io.hpp"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 #pragma GCC diagnostic ignored "-Wunused-but-set-variable"
@@ -12,7 +15,9 @@
 #pragma GCC diagnostic pop
 
 #include "io/atomic_file.hpp"
+#include "io/file_read.hpp"
 
+#include <climits>
 #include <vector>
 
 namespace furlab {
@@ -36,11 +41,29 @@ bool write_png(const std::string& path, const Image& img, std::string& error) {
                                  error);
 }
 
-std::optional<Image> read_png(const std::string& path, std::string& error) {
+std::optional<Image> read_png(const std::string& path, std::string& error) { return read_image(path, error); }
+
+std::optional<Image> read_image(const std::string& path, std::string& error) {
+    std::optional<std::string> bytes = read_file(path, kMaxImageBytes, error);
+    if (!bytes) return std::nullopt;
+    return decode_image(*bytes, path, error);
+}
+
+std::optional<Image> decode_image(std::string_view bytes, const std::string& name, std::string& error) {
+    if (bytes.empty()) {
+        error = name + ": is empty";
+        return std::nullopt;
+    }
+    if (bytes.size() > static_cast<size_t>(INT_MAX)) {
+        error = name + ": too large to decode";
+        return std::nullopt;
+    }
     int w = 0, h = 0, comp = 0;
-    unsigned char* data = stbi_load(path.c_str(), &w, &h, &comp, 4);
+    unsigned char* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                                                static_cast<int>(bytes.size()), &w, &h, &comp, 4);
     if (!data) {
-        error = path + ": " + (stbi_failure_reason() ? stbi_failure_reason() : "cannot read PNG");
+        const char* why = stbi_failure_reason();
+        error = name + ": not a PNG or JPEG image furlab can read" + (why ? std::string(" (") + why + ")" : "");
         return std::nullopt;
     }
     Image img;

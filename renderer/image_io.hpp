@@ -1,12 +1,15 @@
-// image_io.hpp: PNG files for Image. Writing is atomic (temporary file in the same
-// folder, synced, renamed over the target), so a render or screenshot interrupted
-// midway never leaves a truncated PNG where a good one was.
+// image_io.hpp: image files for Image. Writing (PNG) is atomic (temporary file in the
+// same folder, synced, renamed over the target), so a render or screenshot interrupted
+// midway never leaves a truncated PNG where a good one was. Reading (PNG, JPEG: the
+// maps) takes the bytes through io/file_read and decodes them from memory with
+// stb_image, whose one implementation is compiled in image_io.cpp.
 #pragma once
 
 #include "renderer/render_target.hpp"
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace furlab {
 
@@ -15,5 +18,11 @@ bool write_png(const std::string& path, const Image& img, std::string& error);
 
 // Reads any PNG into RGBA; nullopt with `error` on failure (used by tests and tools).
 std::optional<Image> read_png(const std::string& path, std::string& error);
+
+// Reads a PNG or JPEG file into RGBA (rows top first); nullopt with `error` =
+// "FILE: what is wrong" (missing, not a regular file, too large, not an image).
+std::optional<Image> read_image(const std::string& path, std::string& error);
+// Decodes PNG or JPEG bytes (an embedded texture); `name` prefixes the error.
+std::optional<Image> decode_image(std::string_view bytes, const std::string& name, std::string& error);
 
 }  // namespace furlab

@@ -31,6 +31,11 @@ struct Mesh {
     std::string name;
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices;  // triangles, counter-clockwise seen from outside
+    // The colour texture of the file's material (glTF baseColorTexture, OBJ map_Kd),
+    // what color_map falls back to: a path resolved against the mesh file's folder, or
+    // for a texture inside the file "FILE#*N" with its bytes (PNG or JPEG) here.
+    std::string color_texture;
+    std::string color_texture_bytes;
 
     size_t triangle_count() const { return indices.size() / 3; }
     Bounds bounds() const;

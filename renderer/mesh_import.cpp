@@ -7,12 +7,15 @@
 
 #include "io/file_read.hpp"
 
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
 #include <cctype>
+#include <list>
 
 namespace furlab {
 namespace {
@@ -39,6 +42,33 @@ std::string readable(std::string msg) {
     return "cannot be read as a mesh: " + msg;
 }
 
+// The files a mesh names beside itself (an OBJ's .mtl) read through io/file_read too,
+// relative to the mesh's folder: assimp, reading the mesh from memory, asks for them
+// by the names the file gives.
+class FolderIO : public Assimp::IOSystem {
+public:
+    explicit FolderIO(std::filesystem::path folder) : folder_(std::move(folder)) {}
+    bool Exists(const char* name) const override { return std::filesystem::is_regular_file(resolve(name)); }
+    char getOsSeparator() const override { return '/'; }
+    Assimp::IOStream* Open(const char* name, const char* mode) override {
+        if (std::string(mode).find_first_of("wa+") != std::string::npos) return nullptr;  // reads only
+        std::string error;
+        std::optional<std::string> bytes = read_file(resolve(name), kMaxMeshBytes, error);
+        if (!bytes) return nullptr;
+        held_.push_back(std::move(*bytes));
+        return new Assimp::MemoryIOStream(reinterpret_cast<const uint8_t*>(held_.back().data()), held_.back().size());
+    }
+    void Close(Assimp::IOStream* stream) override { delete stream; }
+
+private:
+    std::filesystem::path resolve(const char* name) const {
+        std::filesystem::path p(name);
+        return p.is_absolute() ? p : folder_ / p;
+    }
+    std::filesystem::path folder_;
+    std::list<std::string> held_;  // the bytes the open streams read (freed with the importer)
+};
+
 void append(const aiMesh& am, RawMesh& raw) {
     const uint32_t base = static_cast<uint32_t>(raw.positions.size());
     for (unsigned i = 0; i < am.mNumVertices; ++i) {
@@ -54,6 +84,33 @@ void append(const aiMesh& am, RawMesh& raw) {
     }
 }
 
+// The first colour texture of the materials the meshes use, into `mesh` (see Mesh).
+// A texture inside the file is kept only when it is compressed (PNG, JPEG bytes):
+// raw texel arrays are rare enough not to be worth a second upload path.
+void find_color_texture(const aiScene& scene, const std::filesystem::path& file, Mesh& mesh) {
+    for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
+        const unsigned index = scene.mMeshes[i]->mMaterialIndex;
+        if (index >= scene.mNumMaterials) continue;
+        const aiMaterial& mat = *scene.mMaterials[index];
+        aiString path;
+        if (mat.GetTexture(aiTextureType_BASE_COLOR, 0, &path) != AI_SUCCESS &&
+            mat.GetTexture(aiTextureType_DIFFUSE, 0, &path) != AI_SUCCESS)
+            continue;
+        const std::string name = path.C_Str();
+        if (name.empty()) continue;
+        if (const aiTexture* embedded = scene.GetEmbeddedTexture(path.C_Str())) {
+            if (embedded->mHeight != 0) continue;
+            mesh.color_texture = file.string() + "#" + name;
+            mesh.color_texture_bytes.assign(reinterpret_cast<const char*>(embedded->pcData), embedded->mWidth);
+            return;
+        }
+        std::filesystem::path texture(name);
+        if (texture.is_relative()) texture = file.parent_path() / texture;
+        mesh.color_texture = texture.lexically_normal().string();
+        return;
+    }
+}
+
 }  // namespace
 
 std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& error) {
@@ -66,6 +123,8 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
     }
     const std::string ext = lower_extension(path);
     Assimp::Importer importer;
+    // The importer owns it; a .gltf is read by path, its buffers found by assimp.
+    if (ext != "gltf") importer.SetIOHandler(new FolderIO(path.parent_path()));
     // Points and lines are dropped by SortByPType's removal; every mesh is merged
     // through its node transforms by PreTransformVertices.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -98,6 +157,7 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
         return std::nullopt;
     }
     mesh->name = path.filename().string();
+    find_color_texture(*scene, path, *mesh);
     return mesh;
 }
 

@@ -5,7 +5,8 @@
 // file has none (welded by position, so UV seams and hard edges do not split them),
 // tangents from the UVs, centred and scaled to a bounding sphere of radius 1 (so
 // `length` means the same on every model). A file that does not load gives one
-// readable line. Not here: drawing, caching by path (the Renderer), maps.
+// readable line. The material's colour texture is found (Mesh::color_texture);
+// reading it is the renderer's. Not here: drawing, caching by path (the Renderer).
 #pragma once
 
 #include "renderer/mesh.hpp"

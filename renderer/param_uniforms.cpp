@@ -2,6 +2,7 @@
 #include "renderer/param_uniforms.hpp"
 
 #include "params/field_visit.hpp"
+#include "renderer/map_textures.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -21,6 +22,8 @@ void upload_field_uniforms(const ShaderProgram& prog, const FurParams& p) {
             [&](BoolCRef k) { glUniform1i(loc, k.value ? 1 : 0); },
             [&](ColorCRef k) { glUniform3fv(loc, 1, glm::value_ptr(k.value)); },
             [&](Vec3CRef k) { glUniform3fv(loc, 1, glm::value_ptr(k.value)); },
+            // A map: its sampler reads the texture unit the renderer binds it to.
+            [&](PathCRef) { glUniform1i(loc, map_texture_unit(f)); },
         });
     }
 }

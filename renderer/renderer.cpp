@@ -44,8 +44,11 @@ std::unique_ptr<Renderer> Renderer::create(const std::filesystem::path& dir,
     return r;
 }
 
-bool Renderer::animated(const FurParams& params) {
+bool Renderer::animated(const FurParams& asked) {
     std::vector<ShaderDiagnostic> diags;
+    // The variant the frame draws with, the model's colour texture included.
+    const std::optional<FurParams> patched = with_model_maps(asked, model_for(asked));
+    const FurParams& params = patched ? *patched : asked;
     const ProgramSet* progs = programs_for(params, diags);
     if (!progs) return false;
     // Fins are drawn for fins, and for the polygon on a model other than the sphere.
@@ -104,6 +107,7 @@ void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::ma
     std::vector<ShaderDiagnostic> diags;
     const ProgramSet* progs = programs_for(params, diags);
     if (!progs) return;
+    bind_maps(params);
     const ShaderProgram& shell = program(*progs, ProgramId::shell);
     use(shell, params, view_proj, eye, glm::mat4(1.0f), 0.0);
     glUniform1i(shell.uniform("u_pass"), first_layer == 0 ? 0 : 1);
@@ -117,7 +121,7 @@ void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::ma
     glBindVertexArray(0);
 }
 
-void Renderer::draw(const FurParams& params, const Camera& camera, double time, const RenderTarget& target,
+void Renderer::draw(const FurParams& asked, const Camera& camera, double time, const RenderTarget& target,
                     const glm::mat4& model_matrix) {
     notes_.clear();
     if (target.width() < 1 || target.height() < 1) {
@@ -126,6 +130,11 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
                          std::to_string(target.height()) + ")");
         return;
     }
+    // The model first: its colour texture can stand in for color_map, which selects
+    // the variant.
+    Model& model = model_for(asked);
+    const std::optional<FurParams> patched = with_model_maps(asked, model);
+    const FurParams& params = patched ? *patched : asked;
     std::vector<ShaderDiagnostic> diags;
     const ProgramSet* progs = programs_for(params, diags);
     if (!progs) {
@@ -136,9 +145,9 @@ void Renderer::draw(const FurParams& params, const Camera& camera, double time, 
         return;
     }
     const ShaderProgram& shell = program(*progs, ProgramId::shell);
-    Model& model = model_for(params);
     GpuMesh& mesh = model.gpu;
     update_noise(params);
+    bind_maps(params);
 
     // With post-processing the scene goes to an offscreen target whose alpha keeps the
     // model's coverage (cleared to 0) for the contour mask; without, straight to the

@@ -14,6 +14,7 @@
 #include "renderer/coverage.hpp"
 #include "params/fur_params.hpp"
 #include "renderer/gpu_mesh.hpp"
+#include "renderer/map_textures.hpp"
 #include "renderer/program_table.hpp"
 #include "renderer/render_target.hpp"
 #include "renderer/screen_rect.hpp"
@@ -92,6 +93,18 @@ public:
     bool load_model(const FurParams& params, std::string& error);
     const std::filesystem::path& shader_dir() const { return shader_dir_; }
 
+    // Loads the map files `params` names (density_map, length_map, color_map; read as
+    // given), again when they changed on disk. False with `error` ("FILE: what is
+    // wrong") and the failing field's key in `failed_key` at the first that does not
+    // load: draw() then draws without that map and says so in notes().
+    bool load_maps(const FurParams& params, std::string& error, std::string* failed_key = nullptr);
+    // Whether a map the last frame of `params` used (its own, or the model's colour
+    // texture standing in for color_map) changed on disk since: the editor draws again.
+    bool maps_changed(const FurParams& params);
+    // The colour texture the model's material names, which draws as color_map when
+    // that is empty; empty when it has none.
+    std::string model_color_texture(const FurParams& params);
+
     // Side of the noise texture in use (after the auto rule), for tests and stats.
     int noise_texture_size() const { return noise_size_; }
 
@@ -108,6 +121,11 @@ private:
     // A table row's program: from `variant` if it takes the defines, else fixed_.
     const ShaderProgram& program(const ProgramSet& variant, ProgramId id) const;
     Model& model_for(const FurParams& params);
+    // `params` with color_map set to the model's colour texture when it is empty and
+    // the model has one (nullopt when nothing changes): what a frame draws with.
+    std::optional<FurParams> with_model_maps(const FurParams& params, Model& model);
+    // Binds every map field's texture (white for none) to its unit, noting what fails.
+    void bind_maps(const FurParams& params);
     void use(const ShaderProgram& prog, const FurParams& params, const glm::mat4& view_proj,
              const glm::vec3& eye, const glm::mat4& model_matrix, double time);
     void update_noise(const FurParams& params);
@@ -126,6 +144,7 @@ private:
     std::unique_ptr<Model> sphere_, teapot_;
     std::map<std::string, std::unique_ptr<Model>> files_;  // imported meshes by path
     std::map<std::string, std::string> file_errors_;        // and the paths that failed
+    MapTextures maps_;
     gl::Texture noise_;
     int noise_size_ = 0, noise_seed_ = -1;
     gl::VertexArray empty_vao_, polygon_vao_;

@@ -3,7 +3,7 @@
 // box and ball the post passes scissor to) and the constants of the passes. The
 // Renderer's code is split by pass: renderer.cpp (create, the frame),
 // renderer_programs.cpp (program variants and reload), renderer_noise.cpp (noise
-// texture), renderer_silhouettes.cpp (fins, background polygon), renderer_post.cpp
+// texture), renderer_maps.cpp (the maps' files and units), renderer_silhouettes.cpp (fins, background polygon), renderer_post.cpp
 // (blur and contour filter). Internal to renderer/: not part of its interface.
 #pragma once
 
@@ -52,6 +52,7 @@ struct Renderer::Model {
     // The mesh's box and a ball round it, for the post passes' scissor.
     Bounds box;
     float radius = 0.0f;  // of the ball round the box's centre
+    bool embedded_loaded = false;  // its embedded colour texture handed to the maps
 };
 
 }  // namespace furlab

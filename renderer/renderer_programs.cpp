@@ -56,7 +56,10 @@ bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagno
     return false;
 }
 
-bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics) {
+bool Renderer::reload_shaders(const FurParams& asked, std::vector<ShaderDiagnostic>& diagnostics) {
+    // The variant the next frame draws with: the model's colour texture included.
+    const std::optional<FurParams> patched = with_model_maps(asked, model_for(asked));
+    const FurParams& current = patched ? *patched : asked;
     // Only the variant in use is built now (the next frame needs it, and the reload's
     // latency is the artist's wait); the others are rebuilt from the new files when
     // next asked for. A program whose files did not change is kept: rebuilding it

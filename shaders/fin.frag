@@ -6,6 +6,7 @@
 
 #include "fur.glsl"
 #include "lighting.glsl"
+#include "maps.glsl"
 
 in vec2 v_uv;
 in float v_height;
@@ -21,6 +22,17 @@ out vec4 frag_color;
 
 void main() {
     FurSample s = fur_sample(v_uv);
+    float threshold = v_threshold, subpixel_alpha = v_subpixel_alpha;
+    vec3 map_color = vec3(1.0);
+#if FURLAB_MAPS
+    // As the shells (shell.frag): cut above the local length, sparser, tinted.
+    FurMaps maps = fur_maps(v_uv);
+    if (v_height > maps.cut) discard;
+    float shells = float(max(u_shells, 1));
+    threshold = fur_mapped_threshold(threshold, 1.0 + v_height * (shells - 1.0), shells, maps.density);
+    subpixel_alpha *= maps.density;
+    map_color = maps.color;
+#endif
     // Fins fade out where the edge turns towards the viewer: there the shells show
     // the fur well and a fin would be seen at a slant.
     float fade = 1.0 - smoothstep(0.15, 0.5, v_facing);
@@ -30,11 +42,11 @@ void main() {
     // lowest third). Fins show from 10% of the height and fully from 40%.
     float footprint;
     float root_fade = smoothstep(0.1, 0.4, v_height);
-    float alpha = u_fin_opacity * fade * root_fade * fur_alpha(s, v_threshold, v_subpixel_alpha, footprint);
+    float alpha = u_fin_opacity * fade * root_fade * fur_alpha(s, threshold, subpixel_alpha, footprint);
     if (alpha < 1.0 / 255.0) discard;
     // Shaded as if half-way up at the root: the inner shadow darkens roots buried
     // under the coat, but a fin shows strands in profile where the coat ends, lit from
     // the side; with the full shadow the fins drew a dark band along the contour.
-    vec3 color = fur_shade(0.5 + 0.5 * v_height, vec2(0.0), v_light, v_half, 0.0);
+    vec3 color = fur_shade_mapped(0.5 + 0.5 * v_height, vec2(0.0), v_light, v_half, 0.0, map_color);
     frag_color = vec4(color, alpha);
 }

@@ -25,9 +25,16 @@ uniform float u_tip_gloss;  // @param min=0 max=3 default=1 label="Tip gloss"
 // The coat's colour at height `h` (0 root, 1 tip) under ambient light plus
 // `diffuse` (the normal's cosine to the light, filtered): no highlight, and before
 // the inner shadow. Also what the background polygon shades with.
-vec3 fur_matte(float h, float diffuse) {
+// `map_color` (a colour map's texel, maps.glsl) multiplies the root and tip colours.
+vec3 fur_matte_mapped(float h, float diffuse, vec3 map_color) {
     vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);
+    base_color *= map_color;
     return base_color * (u_ambient + u_diffuse * diffuse);
+}
+
+// Without a map: the multiplications by 1 fold away (they are exact), the same code.
+vec3 fur_matte(float h, float diffuse) {
+    return fur_matte_mapped(h, diffuse, vec3(1.0));
 }
 
 // The inner shells' darkening at height `h`.
@@ -41,7 +48,7 @@ float fur_attenuation(float h) {
 // (lean 0) and the lighting is filtered as Toksvig filters normal maps: the averaged
 // normal is shorter (u_tilt_spread), which dims the diffuse term and widens and
 // lowers the highlight.
-vec3 fur_shade(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subpixel) {
+vec3 fur_shade_mapped(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subpixel, vec3 map_color) {
     lean *= 1.0 - subpixel;
     float spread = mix(1.0, u_tilt_spread, subpixel);
     float shininess = spread * u_shininess / (spread + u_shininess * (1.0 - spread));
@@ -56,7 +63,11 @@ vec3 fur_shade(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subp
     // No highlight on the side of the surface turned away from the light.
     float lit_side = step(0.0, frame_light.x);
     float specular = lit_side * energy * mix(1.0, u_tip_gloss, h) * pow(max(n_dot_h, 0.0), shininess);
-    return fur_attenuation(h) * (fur_matte(h, diffuse) + u_specular * specular * vec3(1.0));
+    return fur_attenuation(h) * (fur_matte_mapped(h, diffuse, map_color) + u_specular * specular * vec3(1.0));
+}
+
+vec3 fur_shade(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subpixel) {
+    return fur_shade_mapped(h, lean, frame_light, frame_half, subpixel, vec3(1.0));
 }
 
 #endif

@@ -1,10 +1,15 @@
 #version 330 core
 // shell.frag: the fur function (fur.glsl) decides how much of this shell fragment is
 // strand; the strand's normal leans along the function's gradient, and it is lit with
-// the seed's layer-attenuated Blinn-Phong (lighting.glsl).
+// the seed's layer-attenuated Blinn-Phong (lighting.glsl). With maps (maps.glsl) the
+// density map raises the threshold, the length map cuts the strands (a fragment above
+// the local length is discarded: exact at every pixel, whatever the mesh's vertex
+// spacing, and the strands keep the panel's shape below the cut), the colour map
+// tints the colours; the base surface (pass 0) takes the colour map only.
 
 #include "fur.glsl"
 #include "lighting.glsl"
+#include "maps.glsl"
 
 in vec2 v_uv;
 in vec3 v_light;
@@ -20,10 +25,22 @@ out vec4 frag_color;
 void main() {
     float shells = float(max(u_shells, 1));
     FurSample s = fur_sample(v_uv);
+    float threshold = v_threshold, subpixel_alpha = v_subpixel_alpha;
+    vec3 map_color = vec3(1.0);
+#if FURLAB_MAPS
+    FurMaps maps = fur_maps(v_uv);
+    map_color = maps.color;
+    if (u_pass != 0) {
+        if (v_layer > maps.cut * shells) discard;
+        threshold = fur_mapped_threshold(threshold, v_layer, shells, maps.density);
+        // The sub-pixel coverage tables are for the panel's density: scaled with it.
+        subpixel_alpha *= maps.density;
+    }
+#endif
 
     float alpha = 1.0, footprint = 0.0;
     if (u_pass != 0) {
-        alpha = fur_alpha(s, v_threshold, v_subpixel_alpha, footprint);
+        alpha = fur_alpha(s, threshold, subpixel_alpha, footprint);
         // Transparent fragments cost blending for nothing.
         if (alpha < 1.0 / 255.0) discard;
     }
@@ -37,6 +54,6 @@ void main() {
         lean = fur_lean(s);
     }
     float subpixel = fur_subpixel(footprint);
-    vec3 color = fur_shade(v_layer / shells, lean, v_light, v_half, subpixel);
+    vec3 color = fur_shade_mapped(v_layer / shells, lean, v_light, v_half, subpixel, map_color);
     frag_color = vec4(color, alpha);
 }

@@ -52,6 +52,7 @@ add_executable(furlab_gltests
   gl/antialias_gltest.cpp
   gl/look_gltest.cpp
   gl/model_gltest.cpp
+  gl/maps_gltest.cpp
   gl/library_gltest.cpp
   gl/reload_gltest.cpp
   gl/export_gltest.cpp

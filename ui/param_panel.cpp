@@ -83,6 +83,15 @@ bool field_widget(P& p, const FieldInfo& f, WidgetRect& swatch) {
             if (d.x == 0 && d.y == 0 && d.z == 0) d = before;
             return changed;
         },
+        [&](PathRef k) {
+            // Applied on Enter only: each keystroke would try to load a half-typed path.
+            char buf[1024];
+            std::snprintf(buf, sizeof buf, "%s", k.value.c_str());
+            if (!ImGui::InputText(label.c_str(), buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) return false;
+            const bool changed = k.value != buf;
+            k.value = buf;
+            return changed;
+        },
     });
 }
 

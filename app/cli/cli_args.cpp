@@ -41,7 +41,9 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
         for (const std::string& e : load.errors) err << prefix << e << "\n";
         if (!load.ok) return kBadInput;
         o.params = load.preset.params;
-        o.preset_model_path = o.params.model == static_cast<int>(Model::file) ? o.params.model_path : "";
+        o.preset_files.clear();
+        for (const FieldInfo& f : fields())
+            if (const std::string* path = file_path_of(f, o.params)) o.preset_files[std::string(f.key)] = *path;
     }
     for (size_t i = 0; i < args.size(); ++i) {
         std::string a = args[i];

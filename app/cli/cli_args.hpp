@@ -6,6 +6,7 @@
 
 #include "params/fur_params.hpp"
 
+#include <map>
 #include <ostream>
 #include <set>
 #include <string>
@@ -35,7 +36,9 @@ struct Options {
     bool reload = false;  // bench --reload
     bool help = false;
     std::string preset;  // --preset FILE, loaded into params before any --set
-    std::string preset_model_path;  // the model file the preset named (resolved), if any
+    // The files the preset named (model, maps; resolved), by key: a failure to load one
+    // that no --model or --set replaced says whose it is.
+    std::map<std::string, std::string> preset_files;
     // --view YAW,PITCH in degrees: where the camera looks from (render only); the
     // default camera's framing distance is kept.
     bool has_view = false;

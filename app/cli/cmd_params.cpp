@@ -30,6 +30,7 @@ nlohmann::json default_json(const FieldInfo& f) {
         [&](EnumCRef) { return nlohmann::json(format_value(f, d)); },
         [&](ColorCRef k) { return array(k.value); },
         [&](Vec3CRef k) { return array(k.value); },
+        [](PathCRef k) { return nlohmann::json(k.value); },
     });
 }
 }  // namespace
@@ -69,10 +70,13 @@ int cmd_params(const std::vector<std::string>& args, std::ostream& out, std::ost
         };
         out << "| key | group | type | default | accepts | description |\n";
         out << "| --- | --- | --- | --- | --- | --- |\n";
-        for (const FieldInfo& f : fields())
-            out << "| `" << f.key << "` | " << f.group << " | " << field_type_name(f.type) << " | `"
-                << format_value(f, default_params()) << "` | " << cell(expected_text(f)) << " | " << cell(std::string(f.description))
-                << " |\n";
+        for (const FieldInfo& f : fields()) {
+            // An empty default (a map: none) as words: an empty code span shows as two backticks.
+            const std::string def = format_value(f, default_params());
+            out << "| `" << f.key << "` | " << f.group << " | " << field_type_name(f.type) << " | "
+                << (def.empty() ? std::string("(none)") : "`" + def + "`") << " | " << cell(expected_text(f)) << " | "
+                << cell(std::string(f.description)) << " |\n";
+        }
         return kOk;
     }
     char line[512];

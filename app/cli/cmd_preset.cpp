@@ -59,11 +59,13 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
             PresetLoad load = load_preset_file(f);
             for (const std::string& w : load.warnings) out << w << (strict ? "" : " (warning)") << "\n";
             for (const std::string& e : load.errors) out << e << "\n";
-            // A model file the preset names must be there (whether it loads is
-            // render's to say: check reads no meshes).
+            // A model or map file the preset names must be there (whether it loads
+            // is render's to say: check reads no meshes or images).
             const FurParams& p = load.preset.params;
-            if (load.ok && p.model == static_cast<int>(Model::file) && !std::filesystem::is_regular_file(p.model_path)) {
-                out << f << ": /params/model: " << p.model_path << ": no such file\n";
+            for (const FieldInfo& field : fields()) {
+                const std::string* path = load.ok ? file_path_of(field, p) : nullptr;
+                if (!path || std::filesystem::is_regular_file(*path)) continue;
+                out << f << ": /params/" << field.key << ": " << *path << ": no such file\n";
                 load.ok = false;
             }
             if (!load.ok || (strict && !load.warnings.empty())) rc = kBadInput;

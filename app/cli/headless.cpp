@@ -25,12 +25,22 @@ int open_headless(const Options& opts, const std::string& command, Headless& h, 
         err << prefix << "the shaders in " << dir->string() << " do not build (see above)\n";
         return kBadInput;
     }
+    // A file the preset named (and no --model or --set replaced) says whose it is.
+    auto from_preset = [&](const std::string& key) {
+        const FieldInfo* f = find_field(key);
+        const std::string* path = f ? file_path_of(*f, opts.params) : nullptr;
+        auto it = opts.preset_files.find(key);
+        return path && it != opts.preset_files.end() && it->second == *path;
+    };
     if (!h.renderer->load_model(opts.params, error)) {
         err << prefix << error;
-        // A model the preset named (and no --model or --set replaced) says whose it is.
-        if (!opts.preset_model_path.empty() && opts.preset_model_path == opts.params.model_path &&
-            opts.params.model == static_cast<int>(Model::file))
-            err << " (the model of preset " << opts.preset << ")";
+        if (from_preset("model")) err << " (the model of preset " << opts.preset << ")";
+        err << "\n";
+        return kBadInput;
+    }
+    if (std::string key; !h.renderer->load_maps(opts.params, error, &key)) {
+        err << prefix << error;
+        if (from_preset(key)) err << " (the " << key << " of preset " << opts.preset << ")";
         err << "\n";
         return kBadInput;
     }

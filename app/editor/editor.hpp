@@ -197,6 +197,7 @@ private:
         } drawn;
         int draws = 0;
         bool drew_full = false;  // by the last frame, at the window's size
+        std::vector<std::string> notes;  // the renderer's, as last said in the status line
         bool told_scale = false;
     } preview_;
 

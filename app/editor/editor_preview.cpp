@@ -122,14 +122,23 @@ void Editor::draw_preview(double now, float scale) {
         return;
     }
     // Drawn again only when what it shows can have changed: the look, the view, the
-    // model's turn, the shaders, or the time for a look that moves with it. A still
-    // look then costs one frame, and the panel answers at ImGui's speed.
+    // model's turn, the shaders, a map saved by a paint program (its file's time and
+    // size, a stat a frame), or the time for a look that moves with it. A still look
+    // then costs one frame, and the panel answers at ImGui's speed.
     if (!p.drawn.valid || renderer_->animated(params_) || !exactly_equal(params_, p.drawn.params) ||
-        !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model) {
+        !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model || renderer_->maps_changed(params_)) {
         renderer_->draw(params_, view_.camera, now - t_start_, p.target, view_.model);
         p.drawn = {params_, view_.camera, view_.model, true};
         ++p.draws;
         p.drew_full = scale >= 1.0f;
+        // What the frame could not do (a model or map that does not load: the rest
+        // of the look still applies), said once until it changes.
+        if (renderer_->notes() != p.notes) {
+            p.notes = renderer_->notes();
+            for (const std::string& n : p.notes) err_ << "furlab: " << n << "\n";
+            if (!p.notes.empty()) say(p.notes.front(), {}, 8.0);
+            test_event(p.notes.empty() ? std::string("preview notes cleared") : "preview note " + p.notes.front());
+        }
     } else {
         p.drew_full = false;
     }

@@ -25,6 +25,7 @@ FieldType kind_of(const FieldInfo& f, FurParams& p) {
         [](EnumRef) { return FieldType::Enum; },
         [](ColorRef) { return FieldType::Color; },
         [](Vec3Ref) { return FieldType::Vec3; },
+        [](PathRef) { return FieldType::Path; },
     });
 }
 
@@ -43,6 +44,7 @@ TEST(FieldVisit, ReachesEachFieldOnceWithItsKind) {
             else if constexpr (std::is_same_v<K, BoolRef>) return FieldType::Bool;
             else if constexpr (std::is_same_v<K, EnumRef>) return FieldType::Enum;
             else if constexpr (std::is_same_v<K, ColorRef>) return FieldType::Color;
+            else if constexpr (std::is_same_v<K, PathRef>) return FieldType::Path;
             else return FieldType::Vec3;
         });
         EXPECT_EQ(n, 1) << f.key;
@@ -71,6 +73,8 @@ TEST(FieldVisit, ReferencesAreTheMembers) {
     EXPECT_FALSE(p.antialias);
     visit_field(*find_field("length"), p, overloaded{[](FloatRef k) { k.value = 0.25f; }, [](auto) {}});
     EXPECT_EQ(p.length, 0.25f);
+    visit_field(*find_field("length_map"), p, overloaded{[](PathRef k) { k.value = "short.png"; }, [](auto) {}});
+    EXPECT_EQ(p.length_map, "short.png");
 
     // The const visit sees the same member, read-only.
     const FurParams& c = p;
@@ -82,9 +86,10 @@ TEST(FieldVisit, ReferencesAreTheMembers) {
 TEST(FieldVisit, PairVisitComparesTheSameMember) {
     FurParams a, b;
     b.wind_direction.y = 0.5f;
+    b.color_map = "fox.png";
     for (const FieldInfo& f : fields()) {
         bool same = visit_field_pair(f, a, b, [](auto ka, auto kb) { return ka.value == kb.value; });
-        EXPECT_EQ(same, f.key != "wind_direction") << f.key;
+        EXPECT_EQ(same, f.key != "wind_direction" && f.key != "color_map") << f.key;
     }
 }
 

@@ -26,6 +26,7 @@ std::vector<double> default_components(const FieldInfo& f) {
         [&](BoolCRef k) { return one(k.value ? 1.0 : 0.0); },
         [&](ColorCRef k) { return three(k.value); },
         [&](Vec3CRef k) { return three(k.value); },
+        [](PathCRef) { return std::vector<double>{}; },  // a path has no range
     });
 }
 
@@ -39,7 +40,9 @@ TEST(FieldTable, KeysAreUniqueAndWellFormed) {
         EXPECT_FALSE(f.label.empty()) << f.key;
         EXPECT_FALSE(f.group.empty()) << f.key;
         EXPECT_FALSE(f.description.empty()) << f.key;
-        EXPECT_LT(f.min, f.max) << f.key;
+        if (f.type != FieldType::Path) {  // a path has no range
+            EXPECT_LT(f.min, f.max) << f.key;
+        }
     }
 }
 
@@ -63,6 +66,7 @@ TEST(FieldTable, MemberPointerMatchesType) {
             [](BoolCRef) { return FieldType::Bool; },
             [](ColorCRef) { return FieldType::Color; },
             [](Vec3CRef) { return FieldType::Vec3; },
+            [](PathCRef) { return FieldType::Path; },
         })) << f.key;
         EXPECT_EQ(seen, f.type) << f.key;
     }
@@ -115,4 +119,8 @@ TEST(FieldTable, SameValuesIsExactWhereTheTextIsNot) {
     b = a;
     b.shader_params["u_tint"] = ShaderParamValue{{0.5f, 0.5f, 0.5f}, false};
     EXPECT_FALSE(exactly_equal(a, b));
+    b = a;
+    b.density_map = "spots.png";
+    EXPECT_FALSE(exactly_equal(a, b));
+    EXPECT_FALSE(equal_as_saved(a, b));
 }

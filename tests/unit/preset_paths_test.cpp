@@ -54,3 +54,50 @@ TEST(ModelPath, PresetReadsRelativeToItsFolderAndWritesRelativeWhenInside) {
     EXPECT_NE(test::read_all(preset).find("\"model\": \"" + (dir / "fox.obj").string() + "\""), std::string::npos);
     EXPECT_EQ(load_preset_file(preset.string()).preset.params.model_path, (dir / "fox.obj").string());
 }
+
+TEST(MapPaths, SetTakesAnyPathAndEmptyIsNone) {
+    FurParams p;
+    ASSERT_TRUE(apply_assignment(p, "density_map=maps/spots.png").ok);
+    EXPECT_EQ(p.density_map, "maps/spots.png");
+    EXPECT_EQ(format_value(*find_field("density_map"), p), "maps/spots.png");
+    EXPECT_NE(file_path_of(*find_field("density_map"), p), nullptr);
+    EXPECT_FALSE(exactly_equal(p, default_params()));
+    ASSERT_TRUE(apply_assignment(p, "density_map=").ok);
+    EXPECT_EQ(p.density_map, "");
+    EXPECT_EQ(file_path_of(*find_field("density_map"), p), nullptr);
+    EXPECT_TRUE(exactly_equal(p, default_params()));
+    EXPECT_STREQ(field_type_name(find_field("color_map")->type), "path");
+    // Only a set map compiles the maps variant.
+    EXPECT_NE(variant_defines(p).find("#define FURLAB_MAPS 0"), std::string::npos);
+    p.length_map = "short.png";
+    EXPECT_NE(variant_defines(p).find("#define FURLAB_MAPS 1"), std::string::npos);
+    EXPECT_NE(variant_key(p), variant_key(default_params()));
+}
+
+TEST(MapPaths, PresetReadsRelativeToItsFolderAndWritesRelativeWhenInside) {
+    const fs::path dir = test::fresh_dir("preset-map-paths");
+    fs::create_directories(dir / "look" / "maps");
+    const fs::path preset = dir / "look" / "fox.json";
+    std::ofstream(preset) << R"({"format": "furlab-preset", "version": 1, "params": {"density_map": "maps/spots.png",
+        "length_map": "", "color_map": "/abs/fox.jpg"}})";
+    PresetLoad load = load_preset_file(preset.string());
+    ASSERT_TRUE(load.ok) << (load.errors.empty() ? "" : load.errors[0]);
+    EXPECT_EQ(load.preset.params.density_map, (dir / "look" / "maps" / "spots.png").string());
+    EXPECT_EQ(load.preset.params.length_map, "");
+    EXPECT_EQ(load.preset.params.color_map, "/abs/fox.jpg");
+
+    std::string error;
+    ASSERT_TRUE(save_preset_file(preset.string(), load.preset, error)) << error;
+    const std::string text = test::read_all(preset);
+    EXPECT_NE(text.find(R"("density_map": "maps/spots.png")"), std::string::npos) << text;
+    EXPECT_NE(text.find(R"("length_map": "")"), std::string::npos) << text;
+    EXPECT_NE(text.find(R"("color_map": "/abs/fox.jpg")"), std::string::npos) << text;
+    EXPECT_EQ(load_preset_file(preset.string()).preset.params.density_map, load.preset.params.density_map);
+
+    // Not a string: an error naming the key.
+    PresetLoad bad = parse_preset(R"({"format": "furlab-preset", "version": 1, "params": {"color_map": 3}})");
+    EXPECT_FALSE(bad.ok);
+    ASSERT_FALSE(bad.errors.empty());
+    EXPECT_NE(bad.errors[0].find("/params/color_map: expected the path of an image file"), std::string::npos)
+        << bad.errors[0];
+}

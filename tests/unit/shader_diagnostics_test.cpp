@@ -144,10 +144,10 @@ TEST(ShaderDiagnostics, ExpansionReadsThroughTheGivenReader) {
 
 TEST(ShaderVariants, EveryCombinationOfTheTablesVariantDefines) {
     const std::vector<std::string> names = variant_define_names();
-    // FURLAB_NOISE, FURLAB_WIND and one per `variant` field of the table.
+    // FURLAB_NOISE, FURLAB_WIND, FURLAB_MAPS and one per `variant` field of the table.
     size_t variant_fields = 0;
     for (const FieldInfo& f : fields()) variant_fields += f.variant ? 1 : 0;
-    EXPECT_EQ(names.size(), 2 + variant_fields);
+    EXPECT_EQ(names.size(), 3 + variant_fields);
     const std::vector<std::string> all = all_variant_defines();
     EXPECT_EQ(all.size(), size_t{1} << names.size());
     EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), all.size()) << "all distinct";
@@ -158,6 +158,7 @@ TEST(ShaderVariants, EveryCombinationOfTheTablesVariantDefines) {
         p.noise_in_shader = !on;
         p.wind_strength = on ? 0.5f : 0.0f;
         p.gravity = 0.0f;
+        p.color_map = on ? "tint.png" : "";
         EXPECT_NE(std::find(all.begin(), all.end(), variant_defines(p)), all.end()) << variant_defines(p);
     }
 }
