@@ -19,6 +19,7 @@ add_library(furlab_app STATIC
   editor/editor_input.cpp
   editor/editor_layout.cpp
   editor/editor_presets.cpp
+  editor/editor_preset_list.cpp
   editor/editor_preview.cpp
   editor/editor_shaders.cpp
   editor/editor_session.cpp

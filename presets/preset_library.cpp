@@ -65,11 +65,19 @@ std::vector<PresetEntry> scan_presets(const fs::path& library, const fs::path& u
         std::sort(files.begin(), files.end());
         for (const auto& f : files) {
             PresetLoad l = load_preset_file(f.string());
-            out.push_back({l.ok && !l.preset.name.empty() ? l.preset.name : f.stem().string(), f.string(), in_library});
+            PresetEntry e;
+            e.name = l.ok && !l.preset.name.empty() ? l.preset.name : f.stem().string();
+            e.path = f.string();
+            e.library = in_library;
+            if (l.ok) e.description = l.preset.description;
+            if (const fs::path t = thumbnail_path(f); fs::is_regular_file(t, ec)) e.thumbnail = t.string();
+            out.push_back(std::move(e));
         }
     }
     return out;
 }
+
+fs::path thumbnail_path(const fs::path& path) { return fs::path(path).replace_extension(".png"); }
 
 std::vector<PresetEntry> scan_presets() { return scan_presets(library_preset_dir(), user_preset_dir()); }
 

@@ -16,7 +16,13 @@ struct PresetEntry {
     std::string name;  // shown: the preset's own name, or its file name without .json
     std::string path;  // loaded
     bool library = false;
+    std::string description;  // the preset's own, empty when it has none (or does not load)
+    std::string thumbnail;    // the picture beside it (its path with .png for .json), if there is one
 };
+
+// Where the thumbnail of the preset at `path` is, or would be written: the same path
+// with .png for .json.
+std::filesystem::path thumbnail_path(const std::filesystem::path& path);
 
 // The library folder: the source tree's presets/library when it exists (a build run
 // in place), else the installed one; empty when neither exists.
@@ -35,7 +41,7 @@ bool is_library_preset(const std::filesystem::path& path);  // in library_preset
 
 // The .json files of `library` then of `user`, each folder sorted by file name; a
 // missing folder lists nothing. A file that does not load is still listed (loading
-// it then says why).
+// it then says why). Each entry's description and thumbnail are filled in.
 std::vector<PresetEntry> scan_presets(const std::filesystem::path& library, const std::filesystem::path& user);
 std::vector<PresetEntry> scan_presets();  // library_preset_dir() and user_preset_dir()
 

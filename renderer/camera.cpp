@@ -22,6 +22,28 @@ glm::mat4 Camera::projection(float aspect) const {
     return shifted * glm::perspective(fov_y, aspect, near_plane, far_plane);
 }
 
+glm::vec3 pan_offset(const Camera& camera, glm::vec2 pixels, float viewport_height) {
+    if (!(viewport_height > 0.0f)) return glm::vec3(0.0f);
+    const glm::mat4 v = camera.view();
+    const glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
+    const float per_pixel = 2.0f * camera.distance * std::tan(camera.fov_y * 0.5f) / viewport_height;
+    // The scene follows the cursor, so the camera moves the other way.
+    return (-pixels.x * right + pixels.y * up) * per_pixel;
+}
+
+bool sphere_in_view(const glm::mat4& view_proj, glm::vec3 center, float radius, glm::vec2 ndc_min, glm::vec2 ndc_max) {
+    // Each side plane in clip space (x >= x0 * w and so on), as a world-space plane:
+    // combinations of the rows of view_proj (Gribb and Hartmann).
+    const glm::mat4 t = glm::transpose(view_proj);  // t[i]: row i of view_proj
+    const glm::vec4 planes[] = {t[0] - ndc_min.x * t[3], ndc_max.x * t[3] - t[0], t[1] - ndc_min.y * t[3],
+                                ndc_max.y * t[3] - t[1]};
+    for (const glm::vec4& p : planes) {
+        const float n = glm::length(glm::vec3(p));
+        if (!(n > 0.0f) || (glm::dot(glm::vec3(p), center) + p.w) / n < radius) return false;
+    }
+    return true;
+}
+
 Camera frame_points(std::span<const glm::vec3> points, float aspect) {
     Camera c;
     if (points.empty()) return c;

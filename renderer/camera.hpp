@@ -31,6 +31,19 @@ struct Camera {
     glm::mat4 projection(float aspect) const;
 };
 
+// How far the camera (target and eye together) moves for a pan by `pixels` (x right,
+// y down, as the mouse moves) in a viewport `viewport_height` pixels tall: the point
+// under the cursor at the target's depth stays under it (one pixel there is
+// 2 * distance * tan(fov_y / 2) / viewport_height world units).
+glm::vec3 pan_offset(const Camera& camera, glm::vec2 pixels, float viewport_height);
+
+// Whether a sphere (world `center`, `radius`) lies wholly inside the part of the view
+// `view_proj` sees that is between ndc_min and ndc_max in normalised device
+// coordinates (the whole view: -1 to 1), on its side and top and bottom planes (near
+// and far are not checked: the framing sets them around the model).
+bool sphere_in_view(const glm::mat4& view_proj, glm::vec3 center, float radius, glm::vec2 ndc_min = glm::vec2(-1.0f),
+                    glm::vec2 ndc_max = glm::vec2(1.0f));
+
 // A camera at the default yaw and pitch, aimed at the centre of the points' box,
 // just far enough that every point (the model's vertices pushed out by the fur
 // length) lies inside both the vertical and the horizontal field of view, plus a

@@ -98,6 +98,11 @@ Camera Renderer::default_camera(const FurParams& params, float aspect) {
     return frame_points(tips, aspect);
 }
 
+Renderer::Sphere Renderer::model_sphere(const FurParams& params) {
+    const Model& m = model_for(params);
+    return {m.box.center(), m.radius};
+}
+
 void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::mat4& view_proj, const glm::vec3& eye,
                            int first_layer, int layer_count, bool blend) {
     update_noise(params);

@@ -57,6 +57,13 @@ public:
 
     // The camera that frames `model` with its fur at `aspect`.
     Camera default_camera(const FurParams& params, float aspect);
+    // The bounding sphere of `model` without its fur, in model space (the fur reaches
+    // at most `length` further).
+    struct Sphere {
+        glm::vec3 center{0.0f};
+        float radius = 0.0f;
+    };
+    Sphere model_sphere(const FurParams& params);
 
     // One frame at `time` seconds (the wind's clock). `model_matrix` turns the model
     // (a rotation: the editor's Shift-drag).

@@ -12,5 +12,7 @@ add_library(furlab_ui STATIC
   param_search.cpp
   window_keep.cpp
   restore_dialog.cpp
+  shortcuts.cpp
+  help_overlay.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params furlab_live PkgConfig::IMGUI)

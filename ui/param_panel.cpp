@@ -98,21 +98,26 @@ void reset_group(P& p, std::string_view group) {
         if (f.group == group) reset_field(p, f);
 }
 
-bool draw_param_widgets(P& p, PanelState& s) {
+bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
     if (!s.initialised) {
         s.committed = p;
         s.initialised = true;
     }
-    s.drawn.clear();
-    s.rects.clear();
-    s.group_rects.clear();
-    s.swatches.clear();
+    if (part.which != ParamPart::all_but) {
+        s.drawn.clear();
+        s.rects.clear();
+        s.group_rects.clear();
+        s.swatches.clear();
+    }
     bool changed = false;
     std::string_view group;
     bool open = false;
     const bool searching = !blank(s.search);
     bool any = false;
     for (const FieldInfo& f : fields()) {
+        if ((part.which == ParamPart::only && f.group != part.group) ||
+            (part.which == ParamPart::all_but && f.group == part.group))
+            continue;
         if (searching) {
             if (!field_matches(f, s.search)) continue;
             any = true;
@@ -152,7 +157,11 @@ bool draw_param_widgets(P& p, PanelState& s) {
             ImGui::EndPopup();
         }
     }
-    if (searching && !any) ImGui::TextDisabled("no parameter matches \"%s\"", s.search);
+    // Said once, after the last part, and only when no part has a match.
+    if (searching && !any && part.which != ParamPart::only) {
+        for (const FieldInfo& f : fields()) any |= field_matches(f, s.search);
+        if (!any) ImGui::TextDisabled("no parameter matches \"%s\"", s.search);
+    }
     return changed;
 }
 

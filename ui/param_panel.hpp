@@ -44,8 +44,17 @@ struct PanelState {
 // The search box, for the top of the panel.
 void draw_param_search(PanelState& state);
 
+// Which fields a draw_param_widgets call draws: all of them (the default), only one
+// group's, or every group but that one. A panel drawn in two places (the editor puts
+// the "scene" group, the model, beside its presets) draws `only` first, then
+// `all_but`: the first call of a frame starts the state's lists, the second adds.
+struct ParamPart {
+    enum Which { all, only, all_but } which = all;
+    std::string_view group;
+};
+
 // Draws the fields' widgets into the current window. Returns true if a value changed.
-bool draw_param_widgets(FurParams& params, PanelState& state);
+bool draw_param_widgets(FurParams& params, PanelState& state, const ParamPart& part = {});
 
 // The shaders' own annotated uniforms (from the renderer, as data) under a "shader
 // parameters" header, and their annotation problems; values go to

@@ -31,6 +31,23 @@ void path_tooltip(const std::string& path) {
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.c_str());
 }
 
+// What a preset looks like, then what it is; the file is a detail, in grey.
+void entry_tooltip(const PresetPanelState& s, const PresetEntry& e) {
+    constexpr float kWidth = 240.0f;  // the thumbnail's width, and the text's
+    ImGui::BeginTooltip();
+    if (auto t = s.thumbnails.find(e.thumbnail); t != s.thumbnails.end() && t->second.width > 0)
+        ImGui::Image(t->second.texture, ImVec2(kWidth, kWidth * t->second.height / t->second.width));
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + kWidth);
+    if (!e.description.empty()) ImGui::TextUnformatted(e.description.c_str());
+    else ImGui::TextDisabled("no description");
+    // Grey, at the font's own size: the built-in pixel font loses its dots and
+    // dashes when scaled down.
+    ImGui::TextDisabled("%s", e.path.c_str());
+    if (!e.library) ImGui::TextDisabled("right-click: rename or delete");
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
+
 // The right-click menu of one of the artist's own presets.
 void entry_menu(PresetPanelState& s, const PresetEntry& e, PresetAction& action) {
     if (!ImGui::BeginPopupContextItem(("preset-menu-" + e.path).c_str())) return;
@@ -157,9 +174,14 @@ PresetAction draw_preset_panel(PresetPanelState& s) {
     ImGui::SameLine();
     ImGui::TextUnformatted("or drop a .json file");
 
+    s.hovered.clear();
     for (const char* section : {"Library", "Yours"}) {
         const bool library = section[0] == 'L';
         ImGui::TextUnformatted(section);
+        if (s.scanning) {
+            ImGui::TextDisabled("  scanning...");
+            continue;
+        }
         bool any = false;
         for (const PresetEntry& e : s.entries) {
             if (e.library != library) continue;
@@ -169,8 +191,10 @@ PresetAction draw_preset_panel(PresetPanelState& s) {
                 if (a.kind != PresetAction::none) action = a;
             }
             s.rects[e.path] = WidgetRect::of_last_item();
-            if (ImGui::IsItemHovered())
-                ImGui::SetTooltip("%s%s", e.path.c_str(), library ? "" : "\nright-click: rename or delete");
+            if (ImGui::IsItemHovered()) {
+                s.hovered = e.path;
+                entry_tooltip(s, e);
+            }
             if (!library) entry_menu(s, e, action);
         }
         if (!any) ImGui::TextDisabled("  (none yet)");

@@ -1,5 +1,6 @@
 // preset_panel.hpp: the editor's preset panel: the library's and the user's presets
-// (click to load; the user's own can be renamed and deleted from a right-click menu,
+// (click to load; resting the pointer on one shows its description and thumbnail,
+// with its path in grey; the user's own can be renamed and deleted from a right-click menu,
 // deleting asks first), Save (which asks for a name when the look has none yet) and
 // Save As, a marker when the look has unsaved changes, a confirmation before unsaved
 // changes are dropped (which offers to save them first), and copy/paste of the look
@@ -18,8 +19,18 @@
 
 namespace furlab {
 
+// A preset's thumbnail as the app uploaded it: ui/ makes no GL calls, so the editor
+// turns the picture into a texture and hands over its ImGui id.
+struct Thumbnail {
+    ImTextureID texture = nullptr;
+    int width = 0, height = 0;
+};
+
 struct PresetPanelState {
     std::vector<PresetEntry> entries;
+    bool scanning = false;  // the listing is being made (off the frame loop): "scanning..."
+    std::map<std::string, Thumbnail> thumbnails;  // by PresetEntry::thumbnail
+    std::string hovered;    // the entry whose tooltip is shown (its path), for tests
     std::string current_name = "untitled";
     std::string current_path;          // empty until saved or loaded from a user preset
     bool unsaved = false;              // the look differs from what was loaded or saved

@@ -19,10 +19,12 @@ float FrameStats::mean_ms() const {
 }
 
 void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, int shells,
-                       const std::string& preview_note, bool* adaptive, bool* open) {
+                       const std::string& preview_note, bool* adaptive, bool* open, WidgetRect* rect) {
     // Where it goes is the editor's (a corner the model does not use).
     ImGui::SetNextWindowBgAlpha(0.6f);
-    if (!ImGui::Begin("Stats (F2)", open, ImGuiWindowFlags_AlwaysAutoResize)) {
+    const bool shown = ImGui::Begin("Stats (F2)", open, ImGuiWindowFlags_AlwaysAutoResize);
+    if (rect) *rect = WidgetRect::of_current_window();
+    if (!shown) {
         ImGui::End();
         return;
     }

@@ -3,6 +3,8 @@
 // and passes the numbers in: ui/ makes no GL calls.
 #pragma once
 
+#include "ui/param_panel.hpp"
+
 #include <array>
 #include <string>
 
@@ -26,7 +28,8 @@ private:
 // Draws the stats window; `gl_renderer` is the GL_RENDERER string the app read,
 // `preview_note` a line on how large the preview is drawn (empty: full size), and
 // `adaptive` the checkbox that lets the app draw it smaller while the artist interacts.
+// `rect`, when given, gets where the window is (for tests).
 void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, int shells,
-                       const std::string& preview_note, bool* adaptive, bool* open);
+                       const std::string& preview_note, bool* adaptive, bool* open, WidgetRect* rect = nullptr);
 
 }  // namespace furlab

@@ -5,6 +5,7 @@
 
 #include "app/editor/config_dir.hpp"
 #include "app/editor/window_config.hpp"
+#include "ui/help_overlay.hpp"
 
 #include <epoxy/gl.h>
 #include <imgui.h>
@@ -83,6 +84,7 @@ bool Editor::frame() {
     update_presets(draw_panel());
     const float scale = update_preview_scale();
     draw_stats(scale);
+    draw_help();
     update_quit_dialog();
     const double now = glfwGetTime();
     update_session(now);
@@ -106,10 +108,7 @@ bool Editor::frame() {
         char buf[96];
         std::snprintf(buf, sizeof buf, "frame %d drawn at %.3f s", frame_, glfwGetTime() - t_start_);
         test_event(buf);
-        tell_layout();
-        // By the second frame shown every window has been laid out once, so a click
-        // lands on what the picture shows.
-        if (frame_ == 2) test_event("ready");
+        tell_layout();  // says "ready" once the layout has settled
     }
     return true;
 }
@@ -124,23 +123,37 @@ PresetAction Editor::draw_panel() {
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every window back to where it was on the first start");
             ImGui::MenuItem("Stats", "F2", &show_stats_);
             ImGui::MenuItem("Shader editor", "F3", &shaders_.show_editor);
+            ImGui::MenuItem("Help", "F1", &show_help_);
             ImGui::EndMenu();
         }
+        // At the right end of the menu bar, where help usually is.
+        ImGui::SetCursorPosX(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize("?").x -
+                             2.0f * ImGui::GetStyle().FramePadding.x);
+        if (ImGui::SmallButton("?")) show_help_ = !show_help_;
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every shortcut and mouse action (F1)");
+        help_button_ = WidgetRect::of_last_item();
         ImGui::EndMenuBar();
     }
     if (asked_.find) panel_.focus_search = true;
     draw_param_search(panel_);
     ImGui::TextDisabled("undo %zu / %zu   (Ctrl+Z, Ctrl+Shift+Z)", history_.position(), history_.size());
     presets_.unsaved = !equal_as_saved(params_, saved_params_);
+    // Room for the longest label ("Frequency variation") beside the widgets.
+    const float item_width = -ImGui::GetFontSize() * 10.5f;
+    // The model (the table's "scene" group) first, beside the presets: it is the first
+    // choice of a look, not a detail at the bottom.
+    ImGui::PushItemWidth(item_width);
+    draw_param_widgets(params_, panel_, {ParamPart::only, "scene"});
+    ImGui::PopItemWidth();
     PresetAction action;
-    if (ImGui::CollapsingHeader("presets", ImGuiTreeNodeFlags_DefaultOpen)) action = draw_preset_panel(presets_);
+    presets_shown_ = ImGui::CollapsingHeader("presets", ImGuiTreeNodeFlags_DefaultOpen);
+    if (presets_shown_) action = draw_preset_panel(presets_);
     for (const std::string& path : dropped_)
         if (action.kind == PresetAction::none) action = request_load(presets_, path);
     dropped_.clear();
     ImGui::Checkbox("shader editor (F3)", &shaders_.show_editor);
-    // Room for the longest label ("Frequency variation") beside the widgets.
-    ImGui::PushItemWidth(-ImGui::GetFontSize() * 10.5f);
-    draw_param_widgets(params_, panel_);
+    ImGui::PushItemWidth(item_width);
+    draw_param_widgets(params_, panel_, {ParamPart::all_but, "scene"});
     draw_shader_param_widgets(params_, renderer_->shader_params(), renderer_->shader_param_issues(), panel_);
     ImGui::PopItemWidth();
     ImGui::End();
@@ -157,8 +170,11 @@ void Editor::draw_stats(float scale) {
     }
     if (!show_stats_) return;
     place_next_window("Stats (F2)");
-    draw_stats_window(stats_, gl_renderer_, params_.shells, preview_note, &preview_.scale.enabled, &show_stats_);
+    draw_stats_window(stats_, gl_renderer_, params_.shells, preview_note, &preview_.scale.enabled, &show_stats_,
+                      &stats_rect_);
 }
+
+void Editor::draw_help() { draw_help_window(&show_help_); }
 
 void Editor::update_quit_dialog() {
     GLFWwindow* window = window_->handle();

@@ -14,6 +14,8 @@
 #include "app/editor/preview_scale.hpp"
 #include "live/shader_watch.hpp"
 #include "presets/preset.hpp"
+#include "renderer/gl_handles.hpp"
+#include "renderer/image_io.hpp"
 #include "renderer/renderer.hpp"
 #include "ui/edit_history.hpp"
 #include "ui/param_panel.hpp"
@@ -23,12 +25,15 @@
 #include "app/editor/session_file.hpp"
 #include "ui/restore_dialog.hpp"
 #include "ui/stats_panel.hpp"
+#include "ui/view_area.hpp"
 #include "ui/window_keep.hpp"
 
 #include <glm/glm.hpp>
 
 #include <chrono>
 #include <filesystem>
+#include <future>
+#include <map>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -74,6 +79,7 @@ private:
     // editor.cpp: the panel and the small windows.
     PresetAction draw_panel();
     void draw_stats(float scale);
+    void draw_help();
     void update_quit_dialog();
 
     // editor_layout.cpp: where windows start (and go back to on View > Reset layout),
@@ -95,6 +101,11 @@ private:
     bool save_look(const std::string& name);
     void rename_preset(const std::string& path, const std::string& name);
     void delete_preset(const std::string& path);
+    // editor_preset_list.cpp: the listing off the frame loop, the thumbnails.
+    void scan_preset_list();
+    void poll_preset_list();
+    void tell_preset_list();
+    bool write_thumbnail(const std::string& preset_path, std::string& error);
 
     // editor_session.cpp: the last session back at start, the autosave, the offer of
     // an autosaved look after a crash.
@@ -119,6 +130,7 @@ private:
     // editor_preview.cpp
     float update_preview_scale();
     void update_view(double now);
+    void update_fur_reach(const FreeSpan& free);
     void draw_preview(double now, float scale);
     void take_preview_screenshot(double now);
     void take_window_screenshot();
@@ -157,7 +169,19 @@ private:
     EditHistory history_;
     PanelState panel_;
     PresetPanelState presets_;
+    bool presets_shown_ = false;  // this frame (their header is open)
     FurParams saved_params_;  // what the unsaved marker compares with
+    struct PresetList {
+        struct Scan {
+            std::vector<PresetEntry> entries;
+            std::map<std::string, Image> pictures;  // decoded thumbnails, by path
+        };
+        std::future<Scan> scan;  // in flight; polled each frame
+        bool again = false;      // asked for while one was in flight
+        bool tell = false;       // --test-events: say the new list once it is drawn
+        int arrived = -1;        // the frame it came in (drawn from the next one)
+        std::vector<gl::Texture> textures;  // presets_.thumbnails' ids
+    } list_;
 
     // The shader session.
     struct PendingReload {  // a reload not yet on screen (reported after its first frame)
@@ -181,6 +205,8 @@ private:
         Camera camera;
         glm::mat4 model{1.0f};
         int framed_model = -1;
+        float framed_length = 0;    // the fur length at the last framing
+        bool fur_past_view = false;  // said in the status line (update_fur_reach)
         double shift_time = 0;  // when the shift last moved towards the free span
         std::optional<Camera> pending_camera;  // a restored session's, taken after the first framing
     } view_;
@@ -204,7 +230,12 @@ private:
     int fb_w_ = 0, fb_h_ = 0;
     WidgetRect panel_rect_{};
     FrameStats stats_;
-    bool show_stats_ = true;
+    // Closed at start: at 1280x800 and below no corner of the window is free of the
+    // framed model for it; F2 (or View > Stats) opens it in the bottom left corner.
+    bool show_stats_ = false;
+    WidgetRect stats_rect_{};
+    bool show_help_ = false;  // F1, the panel's "?" (ui/help_overlay.hpp)
+    WidgetRect help_button_{};  // the panel's "?", for tests
     struct Status {             // the status line at the bottom of the window
         std::string text, detail;  // detail (a full path): its tooltip
         double until = 0;
@@ -224,8 +255,8 @@ private:
         bool text_active = false;
         std::set<std::string> unsaved_shaders;
         int popups = 0;
-        bool restore = false, search_active = false;
-        std::string panel, search, quit_button;
+        bool restore = false, search_active = false, help = false, ready = false;
+        std::string panel, search, quit_button, stats, preset_hovered;
     } told_;
 };
 

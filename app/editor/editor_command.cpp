@@ -4,21 +4,17 @@
 #include "app/editor/editor.hpp"
 
 #include "renderer/shader_files.hpp"
+#include "ui/shortcuts.hpp"
 
 namespace furlab::cli {
 
 namespace {
 
-const char* kHelp =
+const char* kEditorUsage =
     "usage: furlab [--model sphere|teapot] [--preset FILE] [--set key=value ...] [--shaders DIR] [--size WxH]\n"
     "              [--edit SHADER] [--screenshot FILE.png [--frames N]] [--test-events]\n"
-    "Opens the editor: the fur preview with a panel of every parameter.\n"
-    "  mouse: left-drag orbits, Shift+left-drag turns the model, middle/right-drag pans,\n"
-    "         wheel zooms;  F frames the model;  F2 shows stats;  F3 the shader editor\n"
-    "         (Ctrl+S saves and rebuilds);  Ctrl+Z / Ctrl+Shift+Z /\n"
-    "         Ctrl+Y undo and redo;  F12 saves a screenshot of the preview (Shift+F12:\n"
-    "         with the panel) in the working directory;  Ctrl+Q quits (asking first\n"
-    "         about unsaved shader edits or look).\n"
+    "Opens the editor: the fur preview with a panel of every parameter.\n";
+const char* kEditorOptions =
     "  --edit SHADER      open SHADER of the shader folder (e.g. lighting.glsl) in the shader editor\n"
     "  --screenshot FILE  draw N frames (default 10), save the window with the panel, exit\n"
     "  --test-events      write 'furlab-event: ...' lines on stderr when the editor is ready for\n"
@@ -52,7 +48,9 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
                            opts.cli, err);
     if (rc != kOk) return rc;
     if (opts.cli.help) {
-        out << kHelp;
+        // The keys and mouse actions from the table the F1 help shows too.
+        out << kEditorUsage << "  keys and mouse (F1 in the editor shows them too):\n"
+            << shortcuts_as_text(4) << kEditorOptions;
         return kOk;
     }
     std::string error;

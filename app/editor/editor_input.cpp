@@ -55,10 +55,9 @@ void Editor::update_input() {
             view_.camera.yaw -= d.x * 0.008f;
             view_.camera.pitch = std::clamp(view_.camera.pitch + d.y * 0.008f, -1.5f, 1.5f);
         } else if (ImGui::IsMouseDown(ImGuiMouseButton_Middle) || ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
-            glm::mat4 v = view_.camera.view();
-            glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
-            float scale = view_.camera.distance * 0.0015f;
-            view_.camera.target += (-d.x * right + d.y * up) * scale;
+            // The preview fills the window, so its height in the mouse's units is the
+            // display's: the point under the cursor at the target's depth stays there.
+            view_.camera.target += pan_offset(view_.camera, glm::vec2(d.x, d.y), io.DisplaySize.y);
         }
         if (io.MouseWheel != 0.0f)
             view_.camera.distance = std::clamp(view_.camera.distance * std::pow(0.9f, io.MouseWheel), 0.3f, 50.0f);
@@ -71,6 +70,7 @@ void Editor::update_input() {
         if (k.key == GLFW_KEY_F && ctrl) asked_.find = true;
         if (k.key == GLFW_KEY_ESCAPE) asked_.escape = true;
         if (k.key == GLFW_KEY_Q && ctrl) glfwSetWindowShouldClose(window_->handle(), GLFW_TRUE);
+        if (k.key == GLFW_KEY_F1) show_help_ = !show_help_;
         if (k.key == GLFW_KEY_F3) shaders_.show_editor = !shaders_.show_editor;
         if (k.key == GLFW_KEY_Z || k.key == GLFW_KEY_Y)
             apply_undo_shortcut(k.key == GLFW_KEY_Z ? 'Z' : 'Y', ctrl, shift, params_, panel_, history_);

@@ -38,9 +38,12 @@ void Editor::place_next_window(const char* name) {
 }
 
 // At the start of the frame, before any window is drawn: Escape closes the topmost
-// popup that is not a modal (modals take it as their Cancel, ui/quit_dialog.cpp).
+// popup that is not a modal (modals take it as their Cancel, ui/quit_dialog.cpp);
+// with none open, it closes the help.
 void Editor::update_popups() {
-    if (asked_.escape) close_top_popup();
+    if (!asked_.escape) return;
+    if (open_popup_count() > 0) close_top_popup();
+    else show_help_ = false;
 }
 
 void Editor::fit_windows() {
@@ -92,14 +95,29 @@ void Editor::tell_layout() {
         for (const std::string& k : panel_.drawn) drawn += " " + k;
         test_event("search \"" + told_.search + "\" draws" + drawn);
     }
-    if (frame_ != 2) return;
+    std::string stats = "stats closed";
+    if (show_stats_) {
+        std::snprintf(buf, sizeof buf, "stats at %.0f %.0f %.0f %.0f", stats_rect_.min.x, stats_rect_.min.y,
+                      stats_rect_.max.x, stats_rect_.max.y);
+        stats = buf;
+    }
+    if (told_.stats != stats) test_event(told_.stats = stats);
+    tell_preset_list();
+    if (told_.help != show_help_) test_event((told_.help = show_help_) ? "help open" : "help closed");
+    // Ready for input once every window has been laid out (by the second frame shown)
+    // and the preset list, made off the frame loop, is in: its arrival moves the
+    // widgets below it, and a click must land on what the picture shows.
+    if (told_.ready || frame_ < 2 || presets_.scanning || list_.tell) return;
+    told_.ready = true;
     auto tell = [&](const std::string& what, const WidgetRect& r) {
         std::snprintf(buf, sizeof buf, "%s at %.0f %.0f", what.c_str(), r.center().x, r.center().y);
         test_event(buf);
     };
     tell("search box", panel_.search_rect);
+    tell("help button", help_button_);
     for (const auto& [key, r] : panel_.rects) tell("widget " + key, r);
     for (const auto& [key, r] : panel_.swatches) tell("swatch " + key, r);
+    test_event("ready");
 }
 
 }  // namespace furlab::cli

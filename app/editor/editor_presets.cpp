@@ -1,6 +1,7 @@
-// editor_presets.cpp: the Editor's side of the preset panel: the listing at start,
-// the preset named on the command line, and the panel's actions (load, paste, copy,
-// save, save as, save then load, rename and delete of the artist's own presets).
+// editor_presets.cpp: the Editor's side of the preset panel: the preset named on the
+// command line, and the panel's actions (load, paste, copy, save, save as, save then
+// load, rename and delete of the artist's own presets, their thumbnails with them).
+// The listing and the thumbnails' textures are editor_preset_list.cpp's.
 // Loading is one undo step; a failure changes nothing and says why. A library preset
 // is never saved over: Save becomes Save As. What happened is said in the status line
 // (files by name, the full path in its tooltip) and on stderr. Where presets live is
@@ -22,7 +23,7 @@ std::string joined(const std::vector<std::string>& lines) {
 }  // namespace
 
 void Editor::start_presets() {
-    presets_.entries = scan_presets();
+    scan_preset_list();
     if (opts_.cli.preset.empty()) return;
     // The marker then shows the --set changes on top of the preset.
     PresetLoad l = load_preset_file(opts_.cli.preset);
@@ -60,10 +61,13 @@ bool Editor::save_preset_to(const std::string& path, const std::string& name) {
     saved_params_ = params_;
     presets_.current_name = name;
     presets_.current_path = path;
-    say("saved " + file_name_of(path), path);
-    err_ << "furlab: saved " << path << "\n";
+    // The list shows it with its picture, as the library's presets have theirs.
+    std::string thumb_error;
+    const bool thumb = write_thumbnail(path, thumb_error);
+    say("saved " + file_name_of(path) + (thumb ? "" : " (no thumbnail: " + thumb_error + ")"), path);
+    err_ << "furlab: saved " << path << (thumb ? "" : " (no thumbnail: " + thumb_error + ")") << "\n";
     test_event("preset saved " + path);
-    presets_.entries = scan_presets();
+    scan_preset_list();
     return true;
 }
 
@@ -100,13 +104,17 @@ void Editor::rename_preset(const std::string& path, const std::string& name) {
         return;
     }
     std::error_code ec;
-    if (to != path) std::filesystem::remove(path, ec);
+    if (to != path) {
+        std::filesystem::remove(path, ec);
+        // Its thumbnail goes with it (a failure leaves the preset without one).
+        if (std::filesystem::exists(thumbnail_path(path), ec)) std::filesystem::rename(thumbnail_path(path), thumbnail_path(to), ec);
+    }
     if (presets_.current_path == path) {
         presets_.current_path = to;
         presets_.current_name = name;
     }
     say("renamed " + file_name_of(path) + " to " + file_name_of(to), to);
-    presets_.entries = scan_presets();
+    scan_preset_list();
 }
 
 void Editor::delete_preset(const std::string& path) {
@@ -115,13 +123,15 @@ void Editor::delete_preset(const std::string& path) {
         say("not deleted: " + (ec ? ec.message() : "no such file"), path, 10.0);
         return;
     }
+    std::filesystem::remove(thumbnail_path(path), ec);  // with its thumbnail, if it has one
     // The look stays on screen; it no longer has a file to be saved to.
     if (presets_.current_path == path) presets_.current_path.clear();
     say("deleted " + file_name_of(path), path);
-    presets_.entries = scan_presets();
+    scan_preset_list();
 }
 
 void Editor::update_presets(PresetAction action) {
+    poll_preset_list();
     switch (action.kind) {
     case PresetAction::load:
         take_preset(load_preset_file(action.path, params_), action.path, !is_library_preset(action.path));

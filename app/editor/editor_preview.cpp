@@ -79,6 +79,7 @@ void Editor::update_view(double now) {
         view_.camera = renderer_->default_camera(params_, free.width() / static_cast<float>(fb_h_));
         view_.camera.shift.x = shift_goal;
         view_.framed_model = params_.model;
+        view_.framed_length = params_.length;
     }
     if (view_.pending_camera) {  // where the last session left it
         view_.camera.target = view_.pending_camera->target;
@@ -93,6 +94,30 @@ void Editor::update_view(double now) {
     if (std::abs(shift_goal - view_.camera.shift.x) * static_cast<float>(fb_w_) < 0.2f)
         view_.camera.shift.x = shift_goal;
     view_.shift_time = now;
+    update_fur_reach(free);
+}
+
+// Fur grown longer since the framing (the `length` slider) can reach past the part of
+// the window the model is framed in; F frames it again. A zoom by hand is not a
+// reason to say so: only a length longer than the framing's.
+void Editor::update_fur_reach(const FreeSpan& free) {
+    static const std::string kText = "Fur reaches past the view: press F to reframe";
+    const Renderer::Sphere s = renderer_->model_sphere(params_);
+    const float w = static_cast<float>(fb_w_), h = static_cast<float>(fb_h_);
+    const glm::mat4 view_proj = view_.camera.projection(w / h) * view_.camera.view();
+    const glm::vec3 center(view_.model * glm::vec4(s.center, 1.0f));
+    const bool past = params_.length > view_.framed_length &&
+                      !sphere_in_view(view_proj, center, s.radius + params_.length,
+                                      glm::vec2(2.0f * free.x0 / w - 1.0f, -1.0f), glm::vec2(2.0f * free.x1 / w - 1.0f, 1.0f));
+    if (past == view_.fur_past_view) return;
+    view_.fur_past_view = past;
+    if (past) {
+        say(kText, {}, 1e9);  // until the fur is back inside (or another message)
+        test_event("fur past view");
+    } else {
+        if (status_.text == kText) status_.until = 0;
+        test_event("fur inside view");
+    }
 }
 
 // The renderer draws into an offscreen target (the window's size, or smaller while
@@ -171,7 +196,9 @@ void Editor::take_preview_screenshot(double now) {
 
 // Shift+F12 and --screenshot: the window as shown, panels included.
 void Editor::take_window_screenshot() {
-    const bool run_done = !opts_.screenshot.empty() && frame_ >= opts_.cli.frames;
+    // Not before the preset list (made off the frame loop) is in the picture.
+    const bool list_in = !presets_.scanning && list_.arrived >= 0 && frame_ >= list_.arrived + 2;
+    const bool run_done = !opts_.screenshot.empty() && frame_ >= opts_.cli.frames && list_in;
     if (!asked_.screenshot_ui && !run_done) return;
     std::string name = opts_.screenshot.empty() ? timestamped_name() : opts_.screenshot, e;
     bool ok = write_png(name, read_window(fb_w_, fb_h_), e);

@@ -106,7 +106,8 @@ TEST(PresetLibrary, ListsTheLibraryThenTheUserFolderEachSorted) {
     const fs::path dir = test::fresh_dir("library-scan");
     fs::create_directories(dir / "lib");
     fs::create_directories(dir / "user");
-    std::ofstream(dir / "lib" / "b.json") << R"({"format":"furlab-preset","version":1,"name":"Bee","params":{}})";
+    std::ofstream(dir / "lib" / "b.json")
+        << R"({"format":"furlab-preset","version":1,"name":"Bee","description":"Striped.","params":{}})";
     std::ofstream(dir / "lib" / "a.json") << "not json";
     std::ofstream(dir / "lib" / "a.png") << "";
     std::ofstream(dir / "user" / "mine.json") << R"({"format":"furlab-preset","version":1,"params":{}})";
@@ -118,6 +119,11 @@ TEST(PresetLibrary, ListsTheLibraryThenTheUserFolderEachSorted) {
     EXPECT_TRUE(l[1].library);
     EXPECT_EQ(l[2].name, "mine");  // no name of its own
     EXPECT_FALSE(l[2].library);
+    // The description from the file; the thumbnail where a .png sits beside it.
+    EXPECT_EQ(l[1].description, "Striped.");
+    EXPECT_EQ(l[0].thumbnail, (dir / "lib" / "a.png").string());
+    EXPECT_EQ(l[1].thumbnail, "");
+    EXPECT_EQ(l[2].description, "");
     EXPECT_TRUE(scan_presets(dir / "missing", fs::path()).empty());
     fs::remove_all(dir);
 }
@@ -130,4 +136,15 @@ TEST(PresetLibrary, SlugIsLowerCaseLettersDigitsAndSingleDashes) {
     EXPECT_EQ(slug(""), "preset");
     EXPECT_EQ(slug("***"), "preset");
     EXPECT_EQ(slug("über"), "ber");  // bytes outside ASCII are separators
+}
+
+// Every preset furlab ships has a description and a thumbnail beside it (the editor's
+// list shows both when the pointer rests on an entry).
+TEST(PresetLibrary, EveryShippedPresetHasADescriptionAndAThumbnail) {
+    const std::vector<PresetEntry> l = scan_presets(library_preset_dir(), fs::path());
+    ASSERT_GE(l.size(), 6u);
+    for (const PresetEntry& e : l) {
+        EXPECT_FALSE(e.description.empty()) << e.path;
+        EXPECT_EQ(e.thumbnail, thumbnail_path(e.path).string()) << e.path;
+    }
 }

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <set>
 
 using namespace furlab;
@@ -193,4 +194,38 @@ TEST_F(PanelTest, ShaderDeclaredParameterGetsASliderAndUndo) {
     EXPECT_EQ(history.size(), 1u);
     key('Z', true, false);
     EXPECT_EQ(params.shader_params.count("u_curl"), 0u) << "undo restores the look without it";
+}
+
+// The panel in two parts, as the editor draws it: the "scene" group (the model) first,
+// then every other group, below something else. Every field is drawn once, the scene's
+// above all the others, and a search with no match says so once.
+TEST(PanelParts, TheSceneGroupFirstThenTheRestDrawEveryFieldOnce) {
+    test::create_imgui_context(ImVec2(1200, 3000));
+    FurParams params;
+    PanelState state;
+    auto frame = [&] {
+        ImGui::NewFrame();
+        ImGui::SetNextWindowPos(ImVec2(0, 0));
+        ImGui::SetNextWindowSize(ImVec2(1100, 2950));
+        ImGui::Begin("panel");
+        draw_param_widgets(params, state, {ParamPart::only, "scene"});
+        ImGui::TextUnformatted("the presets go here");
+        draw_param_widgets(params, state, {ParamPart::all_but, "scene"});
+        ImGui::End();
+        ImGui::Render();
+    };
+    frame();
+    frame();
+    std::multiset<std::string> drawn(state.drawn.begin(), state.drawn.end());
+    for (const FieldInfo& f : fields()) EXPECT_EQ(drawn.count(std::string(f.key)), 1u) << f.key;
+    ASSERT_EQ(state.drawn.size(), fields().size());
+    ASSERT_TRUE(state.rects.count("model"));
+    float lowest_scene = 0, highest_other = 1e9f;
+    for (const FieldInfo& f : fields()) {
+        const WidgetRect& r = state.rects[std::string(f.key)];
+        if (f.group == "scene") lowest_scene = std::max(lowest_scene, r.max.y);
+        else highest_other = std::min(highest_other, r.min.y);
+    }
+    EXPECT_LT(lowest_scene, highest_other) << "the scene group is not above the others";
+    ImGui::DestroyContext();
 }

@@ -8,6 +8,8 @@
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
 
+#include "renderer/image_io.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -172,6 +174,12 @@ wait_for 'furlab-event: preset saved' || exit 1
     const std::string text = read_all(saved);
     EXPECT_NE(text.find("\"length\": 0.123"), std::string::npos) << text;
     EXPECT_NE(text.find("Two-tone fox"), std::string::npos) << text;
+    // With a thumbnail rendered from the look, as the library's presets have.
+    std::string err;
+    auto thumb = read_png((dir / "data" / "furlab" / "presets" / "two-tone-fox.png").string(), err);
+    ASSERT_TRUE(thumb) << err;
+    EXPECT_EQ(thumb->width, 320);
+    EXPECT_EQ(thumb->height, 240);
     fs::remove_all(dir);
 }
 

@@ -1,0 +1,57 @@
+// shortcuts.cpp: the shortcut tables (a data table) and their plain-text form (see
+// header).
+#include "ui/shortcuts.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace furlab {
+
+namespace {
+
+constexpr Shortcut kKeys[] = {
+    {"F1", "show or hide this help"},
+    {"F", "frame the model (after a change of model or fur length)"},
+    {"F2", "show or hide the Stats window"},
+    {"F3", "show or hide the shader editor"},
+    {"Ctrl+S", "in the shader editor: save the shader and rebuild"},
+    {"Ctrl+F", "search the parameters"},
+    {"Ctrl+Z", "undo"},
+    {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
+    {"F12", "screenshot of the preview, into the working directory"},
+    {"Shift+F12", "screenshot of the window, panels included"},
+    {"Escape", "close the topmost menu or dialog (its Cancel), or this help"},
+    {"Ctrl+Q", "quit (asking first about unsaved shader edits or look)"},
+};
+
+constexpr Shortcut kMouse[] = {
+    {"Left-drag in the view", "orbit the camera around the model"},
+    {"Shift+left-drag", "turn the model itself (for motion-driven effects)"},
+    {"Middle/right-drag", "pan: the point under the cursor stays under it"},
+    {"Wheel", "zoom"},
+    {"Ctrl+click a slider", "type a value"},
+    {"Right-click a parameter", "reset it to its default"},
+    {"Right-click a group header", "reset the whole group"},
+    {"Right-click your preset", "rename or delete it"},
+    {"Hover a preset", "its description and thumbnail"},
+    {"Drop a .json file", "load it as a preset (dropped on the window)"},
+};
+
+}  // namespace
+
+std::span<const Shortcut> editor_keys() { return kKeys; }
+std::span<const Shortcut> editor_mouse() { return kMouse; }
+
+std::string shortcuts_as_text(int indent) {
+    std::string text;
+    for (auto table : {editor_keys(), editor_mouse()}) {
+        size_t width = 0;  // each table aligned on its own
+        for (const Shortcut& s : table) width = std::max(width, std::strlen(s.keys));
+        for (const Shortcut& s : table)
+            text += std::string(indent, ' ') + s.keys + std::string(width + 2 - std::strlen(s.keys), ' ') + s.action +
+                    "\n";
+    }
+    return text;
+}
+
+}  // namespace furlab
