@@ -151,7 +151,8 @@ bool model_centre(const Image& img, float& cx, float& cy) {
 // cursor stays under it), in F12's pictures of the preview before and after.
 TEST(EditorWindow, APanMovesTheModelAsFarAsThePointer) {
     const fs::path dir = fresh_dir("editor-pan");
-    ASSERT_EQ(session(dir, "pan", "--size 1280x800", R"(xdotool mousemove 300 400
+    // A still look: wind would move the fur, and so the picture's centre, between them.
+    ASSERT_EQ(session(dir, "pan", "--size 1280x800 --set wind_strength=0 --set gravity=0", R"(xdotool mousemove 300 400
 xdotool key F12
 wait_for 'furlab-event: saved furlab-' || exit 1
 wait_editor_seconds 1.1 || exit 1
