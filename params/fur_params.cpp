@@ -23,6 +23,10 @@ const std::vector<FieldInfo> kFields = {
     {"length", "Fur length", "shells", FieldType::Float, &P::length, 0.0, 0.5,
      "Height of the outermost shell above the surface, in model units (model radius 1)."},
 
+    {"pattern", "Pattern", "strands", FieldType::Enum, &P::pattern, 0, 1,
+     "seed: the report's function abs(sin(f*2*s) + sin(f*t)); strands: one round strand per cell of a "
+     "jittered grid (about as many as the seed's), with the strand settings below.",
+     {"seed", "strands"}, false, true},
     {"frequency", "Frequency", "strands", FieldType::Float, &P::frequency, 10, 2000,
      "f in the fur function abs(sin(f*2*s) + sin(f*t)): strands per unit of texture space "
      "(the s term's f rounded to a multiple of pi, so the pattern closes where s wraps round)."},
@@ -33,6 +37,26 @@ const std::vector<FieldInfo> kFields = {
     {"antialias", "Anti-aliasing", "strands", FieldType::Bool, &P::antialias, 0, 1,
      "Band-limit the fur function by each pixel's footprint (sub-pixel strands fade to their mean "
      "coverage) and smooth the contour.", {}, false, true},
+    {"strand_jitter", "Root jitter", "strands", FieldType::Float, &P::strand_jitter, 0, 1,
+     "strands: how far a root lies from its grid cell's centre, as a fraction of the cell (0: a square lattice)."},
+    {"length_variation", "Length variation", "strands", FieldType::Float, &P::length_variation, 0, 1,
+     "strands: each strand is 1 - v*random of the full length (never longer than `length`)."},
+    {"thickness", "Thickness", "strands", FieldType::Float, &P::thickness, 0.02, 0.35,
+     "strands: root radius of a strand, in grid cells (0.5 would touch its neighbours)."},
+    {"taper", "Taper", "strands", FieldType::Float, &P::taper, 0, 1,
+     "strands: how much the radius shrinks from root to tip (0: cylinders, 1: pointed tips)."},
+    {"clumping", "Clumping", "strands", FieldType::Float, &P::clumping, 0, 1,
+     "strands: pull of neighbouring strands towards their clump's centre, growing towards the tips "
+     "(1: up to 0.4 cells)."},
+    {"clump_size", "Clump size", "strands", FieldType::Float, &P::clump_size, 1, 16,
+     "strands: side of a clump, in grid cells."},
+    {"curl", "Curl", "strands", FieldType::Float, &P::curl, 0, 4,
+     "strands: turns round the root axis over a strand's length; the curled path still ends within `length` "
+     "(curly strands reach lower)."},
+    {"curl_radius", "Curl radius", "strands", FieldType::Float, &P::curl_radius, 0, 0.25,
+     "strands: radius of the curl's turns, in grid cells."},
+    {"color_variation", "Colour variation", "strands", FieldType::Float, &P::color_variation, 0, 1,
+     "strands: random shift of value and hue of each strand from the coat colours."},
 
     {"root_color", "Root colour", "colour", FieldType::Color, &P::root_color, 0, 1,
      "Colour at the base of the strands."},
@@ -183,6 +207,12 @@ std::string_view nearest_key(std::string_view unknown) {
     return best;
 }
 
+// The 0 or 1 of a variant field: a Bool, or a two-option Enum's index.
+static int variant_value(const FieldInfo& f, const FurParams& p) {
+    if (const auto* b = std::get_if<bool P::*>(&f.member)) return (p.**b) ? 1 : 0;
+    return p.*std::get<int P::*>(f.member) != 0 ? 1 : 0;
+}
+
 std::string variant_defines(const FurParams& p) {
     // Features that are off when their strengths are zero compile out too.
     std::string out = std::string("#define FURLAB_NOISE ") +
@@ -192,7 +222,7 @@ std::string variant_defines(const FurParams& p) {
         if (!f.variant) continue;
         std::string name(f.key);
         for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-        out += "#define FURLAB_" + name + ((p.*std::get<bool P::*>(f.member)) ? " 1\n" : " 0\n");
+        out += "#define FURLAB_" + name + (variant_value(f, p) ? " 1\n" : " 0\n");
     }
     return out;
 }
@@ -214,7 +244,7 @@ unsigned variant_key(const FurParams& p) {
     unsigned bit = 4;
     for (const FieldInfo& f : kFields) {
         if (!f.variant) continue;
-        if (p.*std::get<bool P::*>(f.member)) key |= bit;
+        if (variant_value(f, p)) key |= bit;
         bit <<= 1;
     }
     return key;

@@ -26,18 +26,30 @@ enum class Model : int { sphere = 0, teapot = 1, file = 2 };
 enum class NormalTiltMode : int { analytic = 0, screen = 1 };
 enum class Silhouette : int { none = 0, fins = 1, background_polygon = 2 };
 enum class Blur : int { none = 0, full = 1, edges = 2 };
+enum class Pattern : int { seed = 0, strands = 1 };
 
 struct FurParams {
     // shells
     int shells = 30;            // number of shell layers above the base
     float length = 0.12f;       // fur length, in model units (model radius is 1)
     // strands
+    int pattern = static_cast<int>(Pattern::seed);  // the seed's function, or one strand per jittered cell
     float frequency = 250.0f;   // f in the seed's fur function
     float sharpness = 1.4f;     // the seed's smoothstep factor
     float density = 1.0f;       // 1 = the seed's coverage; lower = fewer, thinner strands
     // On by default (the seed's final look had no aliasing to speak of at its size);
     // on llvmpipe it costs about a fifth of the frame (docs/speed.md).
     bool antialias = true;      // band-limit the fur function and smooth the contour
+    // the strands pattern (shaders/strands.glsl); lengths and radii in grid cells
+    float strand_jitter = 0.8f;     // root offset from the cell centre, fraction of a cell
+    float length_variation = 0.3f;  // strands are 1 - v*random of the full length
+    float thickness = 0.3f;         // root radius, in cells
+    float taper = 0.8f;             // 0: cylinders, 1: pointed tips
+    float clumping = 0.3f;          // pull of the strands towards their clump's centre
+    float clump_size = 4.0f;        // clump side, in cells
+    float curl = 0.0f;              // turns round the root axis over a strand's length
+    float curl_radius = 0.1f;       // radius of those turns, in cells
+    float color_variation = 0.15f;  // random value and hue shift per strand
     // colour
     glm::vec3 root_color{0.36f, 0.27f, 0.20f};
     glm::vec3 tip_color{0.86f, 0.76f, 0.62f};
@@ -95,8 +107,8 @@ struct FieldInfo {
     std::string_view description;
     std::vector<std::string_view> options = {};  // Enum spellings, index = stored value
     bool shades = true;          // uploaded to the shaders as u_<key>
-    // A switch that selects a shader variant instead: compiled in as
-    // `#define FURLAB_<KEY> 0|1`, so a disabled feature costs nothing per fragment
+    // A switch that selects a shader variant instead (a Bool, or an Enum of two
+    // options): compiled in as `#define FURLAB_<KEY> 0|1`, so a disabled feature costs nothing per fragment
     // (a software rasteriser pays for both sides of a branch it cannot skip).
     bool variant = false;
     // An Enum that also takes a file path (`model`): a value that is none of the

@@ -1,6 +1,8 @@
 // coverage.cpp: sub-pixel tables (see header).
 #include "renderer/coverage.hpp"
 
+#include "params/strand_grid.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -34,7 +36,47 @@ const std::vector<float>& value_distribution() {
     return dist;
 }
 
+namespace {
+
+// The strands pattern (shaders/strands.glsl): one strand a cell, of length
+// L = 1 - v u (u uniform) times the reach, radius thickness (1 - taper h / top). The
+// layer at height h = k/N covers, on average, the strands' disc areas E[pi R^2] of
+// each cell; overlapping discs count once: 1 - exp(-area) for jittered roots (as if
+// scattered at random), the area itself on a lattice (no overlap below radius 0.5).
+// The strands of a layer lie (nearly) over those of the layer below, so the stack
+// from layer k up is as opaque as layer k alone.
+SubpixelTables strand_tables(const FurParams& p) {
+    const int n = std::max(1, p.shells);
+    const float reach = strand_grid(p).reach;
+    SubpixelTables t;
+    t.layer_alpha.assign(static_cast<size_t>(n), 0.0f);
+    t.layer_mean.assign(static_cast<size_t>(n), 0.0f);
+    constexpr int kLengths = 64;
+    float above = 0.0f;
+    for (int k = n; k >= 1; --k) {
+        float h = static_cast<float>(k) / static_cast<float>(n), area = 0.0f;
+        for (int i = 0; i < kLengths; ++i) {
+            float top = (1.0f - p.length_variation * (static_cast<float>(i) + 0.5f) / kLengths) * reach;
+            if (h > top) continue;
+            float r = p.thickness * (1.0f - p.taper * h / top);
+            area += std::numbers::pi_v<float> * r * r / kLengths;
+        }
+        float cover = p.strand_jitter * (1.0f - std::exp(-area)) + (1.0f - p.strand_jitter) * std::min(area, 1.0f);
+        t.layer_mean[static_cast<size_t>(k - 1)] = cover;
+        t.layer_alpha[static_cast<size_t>(k - 1)] = std::clamp((cover - above) / std::max(1.0f - above, 1e-4f), 0.0f, 1.0f);
+        above = std::max(above, cover);
+    }
+    // Mean of 1 / |N - k lean| over a disc, lean = offset / radius (strands.glsl):
+    // 2 (sqrt(1 + k^2) - 1) / k^2.
+    const float k2 = p.normal_tilt * p.normal_tilt;
+    t.tilt_spread = k2 > 1e-6f ? 2.0f * (std::sqrt(1.0f + k2) - 1.0f) / k2 : 1.0f;
+    return t;
+}
+
+}  // namespace
+
 SubpixelTables subpixel_tables(const FurParams& p) {
+    if (p.pattern == static_cast<int>(Pattern::strands)) return strand_tables(p);
     const std::vector<float>& dist = value_distribution();
     const int n = std::max(1, p.shells);
     SubpixelTables t;

@@ -7,7 +7,8 @@
 // stack k..N over the distribution of the seed's value, and each layer's alpha is
 // (T_k - T_k+1) / (1 - T_k+1): then the stack's composite is the pattern's average.
 // It also computes how much the tilted strand normals spread (for filtering the
-// lighting the way Toksvig filters normal maps). Pure CPU.
+// lighting the way Toksvig filters normal maps). For the strands pattern the same
+// tables come from the strands' mean disc areas per layer. Pure CPU.
 #pragma once
 
 #include "params/fur_params.hpp"
@@ -30,7 +31,8 @@ struct SubpixelTables {
                                      // over the pattern (1: no spread)
 };
 
-// For the shells, sharpness, density and normal tilt of `p`.
+// For the shells, sharpness, density and normal tilt of `p` (seed), or its shells,
+// strand shape and normal tilt (strands).
 SubpixelTables subpixel_tables(const FurParams& p);
 
 }  // namespace furlab

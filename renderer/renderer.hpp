@@ -138,7 +138,7 @@ private:
     void scan_shader_params(const ProgramSet& variant);
     void upload_shader_params(const ShaderProgram& prog, const FurParams& p) const;
     SubpixelTables subpixel_;
-    std::array<float, 4> subpixel_key_{-1, -1, -1, -1};
+    std::array<float, 10> subpixel_key_{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
 };
 
 }  // namespace furlab

@@ -7,6 +7,7 @@
 #include "renderer/noise.hpp"
 #include "renderer/param_uniforms.hpp"
 #include "renderer/shader_files.hpp"
+#include "params/strand_grid.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -109,9 +110,15 @@ void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat
     glUniform1f(prog.uniform("u_time"), static_cast<float>(std::fmod(time, 3600.0)));
     glUniform1i(prog.uniform("u_noise_texture"), kNoiseUnit);
     glUniform1i(prog.uniform("u_noise_cells"), noise_cells(noise_size_ > 0 ? noise_size_ : 16));
-    // The tables depend on four parameters only: rebuilt when one of them changes, not
+    // The strands pattern's grid and reach (params/strand_grid.hpp).
+    const StrandGrid grid = strand_grid(p);
+    glUniform2f(prog.uniform("u_strand_cells"), grid.cells_s, grid.cells_t);
+    glUniform1f(prog.uniform("u_strand_reach"), grid.reach);
+    // The tables depend on these parameters only: rebuilt when one of them changes, not
     // for every program every frame.
-    const std::array<float, 4> key{static_cast<float>(p.shells), p.sharpness, p.density, p.normal_tilt};
+    const std::array<float, 10> key{static_cast<float>(p.shells), p.sharpness, p.density, p.normal_tilt,
+                                    static_cast<float>(p.pattern), p.thickness, p.taper, p.length_variation,
+                                    p.strand_jitter, grid.reach};
     if (key != subpixel_key_) {
         subpixel_ = subpixel_tables(p);
         subpixel_key_ = key;

@@ -1,7 +1,8 @@
 #version 330 core
 // fin.frag: a fin shows the fur in profile. At height h above the edge the strand
 // is present where the shell at that height would be opaque, so the fin evaluates the
-// same fur function along the edge with the layer of height h: strands seen side-on,
+// same fur function (or strands.glsl's strands at height h) along the edge with the
+// layer of height h: strands seen side-on,
 // thinning towards the tips exactly as the shells do, so fins and shells blend.
 
 #include "fur.glsl"
@@ -20,7 +21,13 @@ uniform float u_fin_opacity;
 out vec4 frag_color;
 
 void main() {
+#if FURLAB_PATTERN
+    vec2 uv = fur_distorted_uv(v_uv);
+    StrandSample st = strand_sample(uv, v_height);
+    st.footprint = FURLAB_ANTIALIAS != 0 ? strand_footprint(uv) : 0.0;
+#else
     FurSample s = fur_sample(v_uv);
+#endif
     // Fins fade out where the edge turns towards the viewer: there the shells show
     // the fur well and a fin would be seen at a slant.
     float fade = 1.0 - smoothstep(0.15, 0.5, v_facing);
@@ -30,11 +37,17 @@ void main() {
     // lowest third). Fins show from 10% of the height and fully from 40%.
     float footprint;
     float root_fade = smoothstep(0.1, 0.4, v_height);
+#if FURLAB_PATTERN
+    float alpha = u_fin_opacity * fade * root_fade * strand_alpha(st, v_subpixel_alpha);
+    vec3 tint = strand_tint(st);
+#else
     float alpha = u_fin_opacity * fade * root_fade * fur_alpha(s, v_threshold, v_subpixel_alpha, footprint);
+    vec3 tint = vec3(1.0);
+#endif
     if (alpha < 1.0 / 255.0) discard;
     // Shaded as if half-way up at the root: the inner shadow darkens roots buried
     // under the coat, but a fin shows strands in profile where the coat ends, lit from
     // the side; with the full shadow the fins drew a dark band along the contour.
-    vec3 color = fur_shade(0.5 + 0.5 * v_height, vec2(0.0), v_light, v_half, 0.0);
+    vec3 color = tint * fur_shade(0.5 + 0.5 * v_height, vec2(0.0), v_light, v_half, 0.0);
     frag_color = vec4(color, alpha);
 }

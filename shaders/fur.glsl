@@ -10,8 +10,10 @@
 //   alpha     = smoothstep(threshold, sharpness*threshold, value/sqrt(f))
 // Noise (seed: Perlin noise) displaces (s, t) by up to `noise_distortion` strand
 // periods and varies the frequency by `noise_frequency_variation`.
-// FURLAB_ANTIALIAS and FURLAB_NOISE_IN_SHADER are defined (0 or 1) by the renderer
-// from the parameters of the same names: each combination is its own program.
+// FURLAB_ANTIALIAS, FURLAB_NOISE_IN_SHADER and FURLAB_PATTERN (0 seed, 1 strands) are
+// defined (0 or 1) by the renderer from the parameters of the same names: each
+// combination is its own program. The strands pattern (strands.glsl) takes the same
+// noise-distorted coordinates as the seed's function (fur_distorted_uv).
 
 #include "layers.glsl"
 #if FURLAB_NOISE_IN_SHADER
@@ -26,6 +28,9 @@ uniform sampler2D u_noise_texture;  // RGB: two displacement channels, one frequ
 uniform int u_noise_cells;          // lattice cells per texture tile
 uniform float u_frequency_s;        // f rounded to a multiple of pi, for the s term
 
+#if FURLAB_PATTERN
+#include "strands.glsl"
+#endif
 
 // sin(x) within 1.1e-3 for any x: x/pi reduced to [-1, 1), a parabola through the
 // zeros and peaks, one refinement step. Used by the anti-aliasing taps, which only
@@ -53,10 +58,11 @@ vec3 fur_noise(vec2 uv) {
 #endif
 }
 
-FurSample fur_sample(vec2 uv) {
+// The texture coordinates the pattern is evaluated at: displaced by the noise.
+vec2 fur_distorted_uv(vec2 uv) {
     float f = u_frequency, fs = u_frequency_s;
 #if !FURLAB_NOISE
-    return FurSample(sin(2.0 * fs * uv.s) + sin(f * uv.t), vec2(2.0 * fs * uv.s, f * uv.t));
+    return uv;
 #endif
     vec3 n = fur_noise(uv);
     // Displacement in strand periods: pi/f_s along s (the 2 f_s s term), 2 pi/f along t.
@@ -66,6 +72,15 @@ FurSample fur_sample(vec2 uv) {
     // that multiplying f by the noise gives far from the origin (h: one noise cell).
     float cell = 1.0 / float(u_noise_cells);
     st += u_noise_frequency_variation * cell * 0.4 * vec2(n.z);
+    return st;
+}
+
+FurSample fur_sample(vec2 uv) {
+    float f = u_frequency, fs = u_frequency_s;
+#if !FURLAB_NOISE
+    return FurSample(sin(2.0 * fs * uv.s) + sin(f * uv.t), vec2(2.0 * fs * uv.s, f * uv.t));
+#endif
+    vec2 st = fur_distorted_uv(uv);
     vec2 phase = vec2(2.0 * fs * st.s, f * st.t);
     return FurSample(sin(phase.x) + sin(phase.y), phase);
 }

@@ -27,6 +27,7 @@ add_executable(furlab_tests
   unit/window_fit_test.cpp
   unit/preview_scale_test.cpp
   unit/noise_test.cpp
+  unit/strand_length_test.cpp
   unit/ui_test.cpp
   unit/preset_test.cpp
   unit/preset_paths_test.cpp
@@ -50,6 +51,7 @@ add_executable(furlab_gltests
   gl/shader_build_gltest.cpp
   gl/cli_render_gltest.cpp
   gl/antialias_gltest.cpp
+  gl/strands_gltest.cpp
   gl/look_gltest.cpp
   gl/model_gltest.cpp
   gl/library_gltest.cpp

@@ -3,7 +3,8 @@
 // box-filtered down (16 samples a pixel); the error is the mean absolute difference
 // over all channels. With antialias=true the error must be at most half the error
 // with antialias=false, for the default look and for 4x its frequency (sub-pixel
-// strands). Blur is off in all of them: it is judged on its own.
+// strands), for the seed pattern and for the strands pattern. Blur is off in all of
+// them: it is judged on its own.
 #include "renderer/image_io.hpp"
 #include "tests/gl/gl_environment.hpp"
 
@@ -69,12 +70,12 @@ AaFigures measure(FurParams p) {
     f.plain = mean_abs_diff(render_at(off, kW, kH, cam), reference);
     f.antialiased = mean_abs_diff(render_at(on, kW, kH, cam), reference);
     if (const char* dir = std::getenv("FURLAB_AA_DUMP")) {
-        std::string e, base = std::string(dir) + "/f" + std::to_string(static_cast<int>(p.frequency));
+        std::string e, base = std::string(dir) + (p.pattern ? "/strands-f" : "/f") + std::to_string(static_cast<int>(p.frequency));
         write_png(base + "-reference.png", reference, e);
         write_png(base + "-plain.png", render_at(off, kW, kH, cam), e);
         write_png(base + "-aa.png", render_at(on, kW, kH, cam), e);
     }
-    std::printf("[ figures  ] frequency %g: error plain %.3f, antialiased %.3f, ratio %.3f\n", p.frequency, f.plain,
+    std::printf("[ figures  ] %s, frequency %g: error plain %.3f, antialiased %.3f, ratio %.3f\n", p.pattern ? "strands" : "seed", p.frequency, f.plain,
                 f.antialiased, f.antialiased / f.plain);
     return f;
 }
@@ -89,6 +90,23 @@ TEST(Antialias, HalvesTheErrorAtTheDefaultLook) {
 
 TEST(Antialias, HalvesTheErrorWithSubPixelStrands) {
     FurParams p;
+    p.frequency *= 4.0f;
+    AaFigures f = measure(p);
+    EXPECT_LE(f.antialiased, 0.5 * f.plain);
+}
+
+// The strands pattern's band-limiting (strands.glsl: the disc edge filtered over the
+// pixel footprint, fading to the mean coverage), measured the same way.
+TEST(Antialias, HalvesTheErrorOfStrandsAtTheDefaultLook) {
+    FurParams p;
+    p.pattern = static_cast<int>(Pattern::strands);
+    AaFigures f = measure(p);
+    EXPECT_LE(f.antialiased, 0.5 * f.plain);
+}
+
+TEST(Antialias, HalvesTheErrorOfSubPixelStrands) {
+    FurParams p;
+    p.pattern = static_cast<int>(Pattern::strands);
     p.frequency *= 4.0f;
     AaFigures f = measure(p);
     EXPECT_LE(f.antialiased, 0.5 * f.plain);

@@ -92,6 +92,20 @@ TEST(FieldTable, SeedDefaults) {
     EXPECT_EQ(format_value(*find_field("normal_tilt_mode"), d), "analytic");
 }
 
+TEST(FieldTable, VariantSwitchesAreTwoWay) {
+    // variant_defines writes 0 or 1 for each: a Bool, or an Enum of exactly two options.
+    for (const FieldInfo& f : fields()) {
+        if (!f.variant) continue;
+        EXPECT_TRUE(f.type == FieldType::Bool || (f.type == FieldType::Enum && f.options.size() == 2)) << f.key;
+    }
+    FurParams p;
+    EXPECT_NE(variant_defines(p).find("#define FURLAB_PATTERN 0\n"), std::string::npos);
+    p.pattern = static_cast<int>(Pattern::strands);
+    EXPECT_NE(variant_defines(p).find("#define FURLAB_PATTERN 1\n"), std::string::npos);
+    EXPECT_NE(variant_key(p), variant_key(FurParams{}));
+    EXPECT_EQ(format_value(*find_field("pattern"), FurParams{}), "seed");
+}
+
 TEST(FieldTable, NearestKeySuggestsCloseKeys) {
     EXPECT_EQ(nearest_key("shell"), "shells");
     EXPECT_EQ(nearest_key("frequncy"), "frequency");

@@ -1,0 +1,156 @@
+// strands.glsl: the `strands` pattern, the one copy of its formulas (included by
+// fur.glsl; the shells and fins call it). Each cell of a jittered grid in texture
+// space holds one round strand; a fragment of the layer at height h (0 root, 1 tip)
+// is inside a strand when the strand reaches h and the fragment lies within its
+// radius of the strand's centre at h, which curl and clumping move off the root.
+// Not here: where the coordinates come from (the noise distortion, fur.glsl), the
+// bending (wind.glsl), the lighting (lighting.glsl), the per-frame numbers
+// (params/strand_grid.cpp) and the sub-pixel tables (renderer/coverage.cpp).
+// Lengths and radii are in grid cells.
+#ifndef FURLAB_STRANDS_GLSL
+#define FURLAB_STRANDS_GLSL
+
+#include "layers.glsl"
+
+uniform vec2 u_strand_cells;   // cells per texture unit along (s, t); s whole (wraps)
+uniform float u_strand_reach;  // height fraction a full-length strand reaches
+uniform float u_strand_jitter;
+uniform float u_length_variation;
+uniform float u_thickness;
+uniform float u_taper;
+uniform float u_clumping;
+uniform float u_clump_size;
+uniform float u_curl;
+uniform float u_curl_radius;
+uniform float u_color_variation;
+// u_noise_seed (fur.glsl, which includes this file after it) seeds the strands too.
+
+struct StrandSample {
+    float margin;     // radius minus distance to the nearest strand's centre (< 0: outside)
+    float radius;     // that strand's radius at this height (0: no strand reaches it)
+    vec2 lean;        // (centre - fragment) / radius: the normal leans away from the centre
+    uint bits;        // that strand's colour bits
+    float footprint;  // cells per pixel (0 without anti-aliasing)
+};
+
+// pcg3d (Jarzynski and Olano 2020): a few integer multiplies and shifts for three
+// good 32-bit hashes; a strand needs about eight random numbers.
+uvec3 strand_hash(uvec3 v) {
+    v = v * 1664525u + 1013904223u;
+    v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+    v ^= v >> 16u;
+    v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+    return v;
+}
+
+float strand_unit8(uint bits, uint shift) {
+    return float((bits >> shift) & 0xffu) * (1.0 / 255.0);
+}
+
+// The strand of grid cell `cell` (s index already wrapped into 0..cells_s-1; `shift`
+// adds back the whole turns of s the fragment is away from it), at height h, with the
+// curl's rotation `turn` = (cos, sin) of 2 pi curl h computed once per fragment.
+// Returns radius (0 when the strand ends below h) and centre.
+float strand_at(ivec2 cell, float shift, float h, vec2 turn, out vec2 centre, out uint bits) {
+    uvec3 r = strand_hash(uvec3(uvec2(cell), uint(u_noise_seed)));
+    bits = r.z;
+    // The root: the cell's centre, moved by up to half a cell times the jitter.
+    vec2 jitter = vec2(float(r.x & 0xffffu), float(r.x >> 16u)) * (1.0 / 65535.0) - 0.5;
+    vec2 root = vec2(cell) + vec2(shift, 0.0) + 0.5 + u_strand_jitter * jitter;
+    // Present up to its own length (1 - v * random) of the height a curled strand may
+    // reach; the radius tapers over that length.
+    float top = (1.0 - u_length_variation * strand_unit8(r.y, 0u)) * u_strand_reach;
+    if (h > top) return 0.0;
+    float radius = u_thickness * (1.0 - u_taper * h / top);
+    // Curl: round the root axis, the radius ramping up from the root as h (2 - h)
+    // (and with the turns while under one: no curl, a straight strand), starting at a
+    // random angle (a rational point on the unit circle: no trig).
+    float u = strand_unit8(r.y, 8u) * 2.0 - 1.0;
+    vec2 start = vec2(1.0 - u * u, 2.0 * u) / (1.0 + u * u);
+    vec2 around = vec2(turn.x * start.x - turn.y * start.y, turn.y * start.x + turn.x * start.y);
+    centre = root + u_curl_radius * min(u_curl, 1.0) * h * (2.0 - h) * around;
+    // Clumping: towards the jittered centre of the clump the cell belongs to, by up to
+    // 0.4 cells at the tips, which keeps every strand within the 3x3 search.
+    if (u_clumping > 0.0) {
+        vec2 clump = floor(vec2(cell) / u_clump_size);
+        uint c = strand_hash(uvec3(uvec2(ivec2(clump) + 4096), uint(u_noise_seed) ^ 0x9e3779b9u)).x;
+        vec2 offset = vec2(float(c & 0xffffu), float(c >> 16u)) * (1.0 / 65535.0) - 0.5;
+        vec2 to_clump = (clump + 0.5 + 0.6 * offset) * u_clump_size + vec2(shift, 0.0) - root;
+        float pull = 0.4 * u_clumping * h;
+        centre += to_clump * min(1.0, pull * inversesqrt(max(dot(to_clump, to_clump), 1e-8)));
+    }
+    return radius;
+}
+
+// The strands near texture point `uv` at height h: the 3x3 cells around it (root
+// jitter <= 0.5, curl <= 0.25, clump pull <= 0.4 and radius <= 0.35 cells keep every
+// strand that can cover the fragment within them).
+StrandSample strand_sample(vec2 uv, float h) {
+    vec2 p = uv * u_strand_cells;
+    StrandSample s = StrandSample(-1e9, 0.0, vec2(0.0), 0u, 0.0);
+    int cells_s = int(u_strand_cells.x);
+    ivec2 base = ivec2(floor(p));
+    float angle = 2.0 * kPi * u_curl * h;
+    vec2 turn = vec2(cos(angle), sin(angle));
+    for (int j = -1; j <= 1; ++j) {
+        for (int i = -1; i <= 1; ++i) {
+            ivec2 cell = base + ivec2(i, j);
+            int wrapped = ((cell.x % cells_s) + cells_s) % cells_s;
+            vec2 centre;
+            uint bits;
+            float radius = strand_at(ivec2(wrapped, cell.y), float(cell.x - wrapped), h, turn, centre, bits);
+            if (radius <= 0.0) continue;
+            vec2 d = centre - p;
+            float margin = radius - length(d);
+            if (margin > s.margin) s = StrandSample(margin, radius, d / radius, bits, 0.0);
+        }
+    }
+    return s;
+}
+
+// Cells per pixel at `uv`: how far the distance to a strand's centre can change
+// across the pixel. Outside any branch (screen derivatives).
+float strand_footprint(vec2 uv) {
+    vec2 p = uv * u_strand_cells;
+    return max(length(vec2(dFdx(p.x), dFdy(p.x))), length(vec2(dFdx(p.y), dFdy(p.y))));
+}
+
+// Alpha of a strand fragment. Plain: inside or not. Anti-aliased: the disc's edge
+// filtered over the pixel: a linear ramp (a box filter of a straight edge) 0.65 of the
+// footprint wide, as measured against the supersampled frame (tests/gl/
+// antialias_gltest.cpp: ratio 0.59 at one footprint, 0.47 at 0.6 to 0.7, 0.64 at a
+// quarter). Narrower than one footprint because the footprint is the larger of the
+// two axes' gradient lengths and the ramps of the layers stacked on the same strand
+// compound. Measured and rejected: alpha 1 - (1 - c) / (1 - c_above) with c_above the
+// same strand's coverage one layer up (exact for nested discs, but parallax and
+// bending move the layers apart: ratio 1.2). As strands shrink below a pixel it fades
+// to the layer's mean (`subpixel_alpha`, from the CPU tables) from 0.3 to 1 cell a
+// pixel (0.2 to 0.6 measured 0.44 at 4x the frequency but 0.50 at the default).
+float strand_alpha(StrandSample s, float subpixel_alpha) {
+#if FURLAB_ANTIALIAS
+    float fade = smoothstep(0.3, 1.0, s.footprint);
+    if (s.radius <= 0.0) return subpixel_alpha * fade;
+    float alpha = clamp(s.margin / max(0.65 * s.footprint, 1e-4) + 0.5, 0.0, 1.0);
+    return mix(alpha, subpixel_alpha, fade);
+#else
+    return s.margin > 0.0 ? 1.0 : 0.0;
+#endif
+}
+
+// 0 while strands are resolved, 1 when so many share a pixel that their lighting
+// must be averaged (lighting.glsl), as fur_subpixel() for the seed.
+float strand_subpixel(float footprint) {
+    return smoothstep(0.3, 1.0, footprint);
+}
+
+// The strand's colour as a multiple of the coat's: value and a hue turn (a shift
+// orthogonal to grey), each up to +-color_variation/2.
+vec3 strand_tint(StrandSample s) {
+    if (s.radius <= 0.0) return vec3(1.0);
+    float value = strand_unit8(s.bits, 0u) - 0.5;
+    vec2 hue = vec2(strand_unit8(s.bits, 8u), strand_unit8(s.bits, 16u)) - 0.5;
+    vec3 turn = hue.x * vec3(0.7071, -0.7071, 0.0) + hue.y * vec3(0.4082, 0.4082, -0.8165);
+    return max(vec3(0.0), (1.0 + u_color_variation * value) * (1.0 + u_color_variation * turn));
+}
+
+#endif

@@ -1,0 +1,104 @@
+// strand_reference.hpp: the strands pattern (shaders/strands.glsl) written again on
+// the CPU, as the reference the shader is compared against pixel by pixel, and the
+// strand's path through the coat, for checking that no strand ends past `length`.
+// Written out again rather than shared, so a change to either side shows. Not the
+// anti-aliasing or the lighting: the plain inside-or-outside of a strand only.
+#pragma once
+
+#include "params/fur_params.hpp"
+#include "params/strand_grid.hpp"
+
+#include <glm/vec2.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace furlab::test {
+
+struct U3 {
+    uint32_t x, y, z;
+};
+
+inline U3 strand_hash(U3 v) {
+    v.x = v.x * 1664525u + 1013904223u;
+    v.y = v.y * 1664525u + 1013904223u;
+    v.z = v.z * 1664525u + 1013904223u;
+    v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+    v.x ^= v.x >> 16u; v.y ^= v.y >> 16u; v.z ^= v.z >> 16u;
+    v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+    return v;
+}
+
+inline float unit8(uint32_t bits, uint32_t shift) { return static_cast<float>((bits >> shift) & 0xffu) / 255.0f; }
+
+// One strand: its root (cell units), its top (height fraction it reaches) and its
+// centre at height h.
+struct RefStrand {
+    glm::vec2 root{0.0f};
+    float top = 0.0f;
+    glm::vec2 start{1.0f, 0.0f};  // the curl's starting direction
+    glm::vec2 to_clump{0.0f};
+};
+
+inline RefStrand ref_strand(const FurParams& p, int cx, int cy, float shift) {
+    const float reach = strand_grid(p).reach;
+    U3 r = strand_hash({static_cast<uint32_t>(cx), static_cast<uint32_t>(cy), static_cast<uint32_t>(p.noise_seed)});
+    RefStrand s;
+    glm::vec2 jitter(static_cast<float>(r.x & 0xffffu) / 65535.0f - 0.5f, static_cast<float>(r.x >> 16u) / 65535.0f - 0.5f);
+    s.root = glm::vec2(static_cast<float>(cx) + shift + 0.5f, static_cast<float>(cy) + 0.5f) + p.strand_jitter * jitter;
+    s.top = (1.0f - p.length_variation * unit8(r.y, 0u)) * reach;
+    float u = unit8(r.y, 8u) * 2.0f - 1.0f;
+    s.start = glm::vec2(1.0f - u * u, 2.0f * u) / (1.0f + u * u);
+    if (p.clumping > 0.0f) {
+        glm::vec2 clump(std::floor(static_cast<float>(cx) / p.clump_size), std::floor(static_cast<float>(cy) / p.clump_size));
+        U3 c = strand_hash({static_cast<uint32_t>(static_cast<int>(clump.x) + 4096),
+                            static_cast<uint32_t>(static_cast<int>(clump.y) + 4096),
+                            static_cast<uint32_t>(p.noise_seed) ^ 0x9e3779b9u});
+        glm::vec2 offset(static_cast<float>(c.x & 0xffffu) / 65535.0f - 0.5f, static_cast<float>(c.x >> 16u) / 65535.0f - 0.5f);
+        s.to_clump = (clump + 0.5f + 0.6f * offset) * p.clump_size + glm::vec2(shift, 0.0f) - s.root;
+    }
+    return s;
+}
+
+// The centre's offset from the root at height h (curl and clump pull), kept apart
+// from the root so that a path integrated in small steps keeps its precision.
+inline glm::vec2 ref_offset(const FurParams& p, const RefStrand& s, float h) {
+    float angle = 2.0f * 3.14159265f * p.curl * h;
+    glm::vec2 turn(std::cos(angle), std::sin(angle));
+    glm::vec2 around(turn.x * s.start.x - turn.y * s.start.y, turn.y * s.start.x + turn.x * s.start.y);
+    glm::vec2 c = p.curl_radius * std::min(p.curl, 1.0f) * h * (2.0f - h) * around;
+    float d = glm::length(s.to_clump);
+    if (p.clumping > 0.0f && d > 0.0f) c += s.to_clump * std::min(1.0f, 0.4f * p.clumping * h / d);
+    return c;
+}
+
+inline glm::vec2 ref_centre(const FurParams& p, const RefStrand& s, float h) { return s.root + ref_offset(p, s, h); }
+
+// The strand's radius at h, 0 when it ends below h.
+inline float ref_radius(const FurParams& p, const RefStrand& s, float h) {
+    if (h > s.top) return 0.0f;
+    return p.thickness * (1.0f - p.taper * h / s.top);
+}
+
+// Radius minus distance to the nearest strand's centre at texture point (s, t) and
+// height h, over every cell within two of it (the shader searches one).
+inline float ref_margin(const FurParams& p, float s, float t, float h) {
+    StrandGrid g = strand_grid(p);
+    glm::vec2 q(s * g.cells_s, t * g.cells_t);
+    int bx = static_cast<int>(std::floor(q.x)), by = static_cast<int>(std::floor(q.y));
+    int ns = static_cast<int>(g.cells_s);
+    float best = -1e9f;
+    for (int j = -2; j <= 2; ++j)
+        for (int i = -2; i <= 2; ++i) {
+            int cx = bx + i, w = ((cx % ns) + ns) % ns;
+            RefStrand st = ref_strand(p, w, by + j, static_cast<float>(cx - w));
+            float r = ref_radius(p, st, h);
+            if (r <= 0.0f) continue;
+            best = std::max(best, r - glm::length(ref_centre(p, st, h) - q));
+        }
+    return best;
+}
+
+}  // namespace furlab::test

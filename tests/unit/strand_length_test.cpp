@@ -1,0 +1,81 @@
+// strand_length_test.cpp: no strand of the `strands` pattern ends past `length`,
+// whatever its length variation, curl and clumping: each strand's path through the
+// coat (its centre at height h, tests/strand_reference.hpp, in model units: cells of
+// pi / cells_t, heights of h * length) is integrated up to the top it reaches and
+// must be no longer than `length`. Also the grid's counts against the seed's density.
+#include "tests/strand_reference.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace furlab;
+
+namespace {
+
+// Arc length of the strand of cell (cx, cy) from its root to its top, model units.
+double path_length(const FurParams& p, int cx, int cy) {
+    const StrandGrid g = strand_grid(p);
+    const double cell = kModelUnitsPerTextureUnit / g.cells_t;
+    test::RefStrand s = test::ref_strand(p, cx, cy, 0.0f);
+    constexpr int kSteps = 4000;
+    double sum = 0;
+    glm::vec2 prev = test::ref_offset(p, s, 0.0f);
+    for (int i = 1; i <= kSteps; ++i) {
+        float h = s.top * static_cast<float>(i) / kSteps;
+        glm::vec2 c = test::ref_offset(p, s, h);
+        double dx = (c.x - prev.x) * cell, dy = (c.y - prev.y) * cell, dz = p.length * s.top / kSteps;
+        sum += std::sqrt(dx * dx + dy * dy + dz * dz);
+        prev = c;
+    }
+    return sum;
+}
+
+}  // namespace
+
+TEST(StrandLength, NeverPastLengthWhateverVariationCurlAndClumping) {
+    FurParams p;
+    p.pattern = static_cast<int>(Pattern::strands);
+    int checked = 0;
+    for (float length : {0.02f, 0.12f, 0.5f})
+        for (float frequency : {10.0f, 250.0f, 2000.0f})
+            for (float curl : {0.0f, 1.0f, 4.0f})
+                for (float clumping : {0.0f, 1.0f})
+                    for (float variation : {0.0f, 0.5f, 1.0f}) {
+                        p.length = length;
+                        p.frequency = frequency;
+                        p.curl = curl;
+                        p.curl_radius = 0.25f;
+                        p.clumping = clumping;
+                        p.clump_size = 2.0f;
+                        p.length_variation = variation;
+                        double longest = 0;
+                        for (int i = 0; i < 12; ++i) {
+                            test::RefStrand s = test::ref_strand(p, 3 * i, 7 * i + 1, 0.0f);
+                            EXPECT_LE(s.top, 1.0f);
+                            longest = std::max(longest, path_length(p, 3 * i, 7 * i + 1));
+                            ++checked;
+                        }
+                        EXPECT_LE(longest, length * (1.0 + 1e-4))
+                            << "length " << length << " f " << frequency << " curl " << curl << " clumping "
+                            << clumping << " variation " << variation;
+                        // Straight strands of full length reach the outermost shell.
+                        if (curl == 0.0f && clumping == 0.0f && variation == 0.0f) {
+                            EXPECT_NEAR(longest, length, 1e-4 * length);
+                        }
+                    }
+    EXPECT_GT(checked, 1000);
+}
+
+TEST(StrandLength, GridHasTheSeedsDensityAndWraps) {
+    FurParams p;
+    for (float f : {10.0f, 250.0f, 1000.0f}) {
+        p.frequency = f;
+        StrandGrid g = strand_grid(p);
+        EXPECT_EQ(g.cells_s, std::round(g.cells_s)) << "whole along s, so the grid closes";
+        // The seed's function has two strands per period cell (pi/f by 2 pi/f): f^2/pi^2 a unit.
+        double seed = f * f / (std::numbers::pi * std::numbers::pi);
+        EXPECT_NEAR(g.cells_s * g.cells_t / seed, 1.0, 0.15) << f;
+    }
+}
