@@ -1,7 +1,8 @@
 #version 330 core
 // fin.frag: a fin shows the fur in profile. At height h above the edge the strand
 // is present where the shell at that height would be opaque, so the fin evaluates the
-// same fur function along the edge with the layer of height h: strands seen side-on,
+// same fur function (or strands.glsl's strands at height h) along the edge with the
+// layer of height h: strands seen side-on,
 // thinning towards the tips exactly as the shells do, so fins and shells blend.
 
 #include "fur.glsl"
@@ -21,9 +22,9 @@ uniform float u_fin_opacity;
 out vec4 frag_color;
 
 void main() {
-    FurSample s = fur_sample(v_uv);
     float threshold = v_threshold, subpixel_alpha = v_subpixel_alpha;
     vec3 map_color = vec3(1.0);
+    float map_density = 1.0;
 #if FURLAB_MAPS
     // As the shells (shell.frag): cut above the local length, sparser, tinted.
     FurMaps maps = fur_maps(v_uv);
@@ -32,6 +33,14 @@ void main() {
     threshold = fur_mapped_threshold(threshold, 1.0 + v_height * (shells - 1.0), shells, maps.density);
     subpixel_alpha *= maps.density;
     map_color = maps.color;
+    map_density = maps.density;
+#endif
+#if FURLAB_PATTERN
+    vec2 uv = fur_distorted_uv(v_uv);
+    StrandSample st = strand_sample(uv, v_height);
+    st.footprint = FURLAB_ANTIALIAS != 0 ? strand_footprint(uv) : 0.0;
+#else
+    FurSample s = fur_sample(v_uv);
 #endif
     // Fins fade out where the edge turns towards the viewer: there the shells show
     // the fur well and a fin would be seen at a slant.
@@ -42,11 +51,19 @@ void main() {
     // lowest third). Fins show from 10% of the height and fully from 40%.
     float footprint;
     float root_fade = smoothstep(0.1, 0.4, v_height);
+#if FURLAB_PATTERN
+    // The density map keeps the same strands as on the shells (shell.frag).
+    bool kept = float((st.bits * 2654435761u) >> 8u) * (1.0 / 16777216.0) < map_density;
+    float alpha = kept ? u_fin_opacity * fade * root_fade * strand_alpha(st, subpixel_alpha) : 0.0;
+    vec3 tint = strand_tint(st);
+#else
     float alpha = u_fin_opacity * fade * root_fade * fur_alpha(s, threshold, subpixel_alpha, footprint);
+    vec3 tint = vec3(1.0);
+#endif
     if (alpha < 1.0 / 255.0) discard;
     // Shaded as if half-way up at the root: the inner shadow darkens roots buried
     // under the coat, but a fin shows strands in profile where the coat ends, lit from
     // the side; with the full shadow the fins drew a dark band along the contour.
-    vec3 color = fur_shade_mapped(0.5 + 0.5 * v_height, vec2(0.0), v_light, v_half, 0.0, map_color);
+    vec3 color = tint * fur_shade_mapped(0.5 + 0.5 * v_height, vec2(0.0), v_light, v_half, 0.0, map_color);
     frag_color = vec4(color, alpha);
 }

@@ -1,11 +1,14 @@
 #version 330 core
 // shell.frag: the fur function (fur.glsl) decides how much of this shell fragment is
 // strand; the strand's normal leans along the function's gradient, and it is lit with
-// the seed's layer-attenuated Blinn-Phong (lighting.glsl). With maps (maps.glsl) the
-// density map raises the threshold, the length map cuts the strands (a fragment above
-// the local length is discarded: exact at every pixel, whatever the mesh's vertex
-// spacing, and the strands keep the panel's shape below the cut), the colour map
-// tints the colours; the base surface (pass 0) takes the colour map only.
+// the seed's layer-attenuated Blinn-Phong (lighting.glsl). The strands pattern
+// (strands.glsl) instead: the layer's strands, their normals leaning away from their
+// centres, each tinted by its own colour shift. With maps (maps.glsl), for either
+// pattern: the density map thins the coat (the seed's threshold is raised; whole
+// strands are dropped), the length map cuts the strands (a fragment above the local
+// length is discarded: exact at every pixel, whatever the mesh's vertex spacing, and
+// the strands keep the panel's shape below the cut), the colour map tints the
+// colours; the base surface (pass 0) takes the colour map only.
 
 #include "fur.glsl"
 #include "lighting.glsl"
@@ -24,12 +27,13 @@ out vec4 frag_color;
 
 void main() {
     float shells = float(max(u_shells, 1));
-    FurSample s = fur_sample(v_uv);
     float threshold = v_threshold, subpixel_alpha = v_subpixel_alpha;
     vec3 map_color = vec3(1.0);
+    float map_density = 1.0;
 #if FURLAB_MAPS
     FurMaps maps = fur_maps(v_uv);
     map_color = maps.color;
+    map_density = maps.density;
     if (u_pass != 0) {
         if (v_layer > maps.cut * shells) discard;
         threshold = fur_mapped_threshold(threshold, v_layer, shells, maps.density);
@@ -38,6 +42,26 @@ void main() {
     }
 #endif
 
+#if FURLAB_PATTERN
+    // Strands: the layer's height is the fraction along the strand.
+    vec2 uv = fur_distorted_uv(v_uv);
+    float footprint = FURLAB_ANTIALIAS != 0 ? strand_footprint(uv) : 0.0;
+    StrandSample st = strand_sample(uv, v_layer / shells);
+    st.footprint = footprint;
+    float alpha = 1.0;
+    if (u_pass != 0) {
+        // A density map keeps a strand when its own random number is under the map's
+        // value: white keeps every strand (r < 1), black none.
+        bool kept = float((st.bits * 2654435761u) >> 8u) * (1.0 / 16777216.0) < map_density;
+        alpha = kept ? strand_alpha(st, subpixel_alpha) : 0.0;
+        if (alpha < 1.0 / 255.0) discard;
+    }
+    // Screen mode: the derivatives of the continuous margin, as the seed's of value.
+    vec2 lean = u_normal_tilt_mode == 1 ? vec2(dFdx(st.margin), dFdy(st.margin)) : st.lean;
+    float subpixel = strand_subpixel(footprint);
+    vec3 tint = strand_tint(st);
+#else
+    FurSample s = fur_sample(v_uv);
     float alpha = 1.0, footprint = 0.0;
     if (u_pass != 0) {
         alpha = fur_alpha(s, threshold, subpixel_alpha, footprint);
@@ -54,6 +78,8 @@ void main() {
         lean = fur_lean(s);
     }
     float subpixel = fur_subpixel(footprint);
-    vec3 color = fur_shade_mapped(v_layer / shells, lean, v_light, v_half, subpixel, map_color);
+    vec3 tint = vec3(1.0);
+#endif
+    vec3 color = tint * fur_shade_mapped(v_layer / shells, lean, v_light, v_half, subpixel, map_color);
     frag_color = vec4(color, alpha);
 }
