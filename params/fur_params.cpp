@@ -81,6 +81,16 @@ const std::vector<FieldInfo> kFields = {
     {"gravity", "Gravity", "wind and gravity", FieldType::Float, &P::gravity, 0, 1,
      "Droop of the strands towards -y, growing towards the tips (the seed's future work)."},
 
+    {"inertia", "Inertia", "motion", FieldType::Float, &P::inertia, 0, 1,
+     "How much the tips lag behind when the model turns or moves (0: rigid fur, 1: full response); "
+     "the outer side of a turn lags most. Strands bend, never stretch.", {}, false},
+    {"stiffness", "Stiffness", "motion", FieldType::Float, &P::stiffness, 1, 400,
+     "How fast lagging strands return to the model, 1/s^2 (a steady turn lags by damping/stiffness "
+     "times its speed).", {}, false},
+    {"damping", "Damping", "motion", FieldType::Float, &P::damping, 0.5, 40,
+     "How fast the strands stop swinging once the model stops, 1/s (the swing decays at about half "
+     "of it per second).", {}, false},
+
     {"silhouette", "Silhouette fix", "silhouette", FieldType::Enum, &P::silhouette, 0, 2,
      "none; fins: strand-textured fins on the silhouette edges of any mesh; background_polygon: the seed's "
      "camera-facing polygon behind the sphere (sphere only).",
@@ -100,6 +110,10 @@ const std::vector<FieldInfo> kFields = {
      "Which surface grows the fur: a built-in model or the path of a mesh file (OBJ, glTF, FBX, PLY, STL, "
      "Collada).", {"sphere", "teapot"}, false, false, &P::model_path},
 };
+
+// Whether anything bends the strands: wind, gravity, or the lag of inertia (which
+// adds to the same force in wind.glsl, so FURLAB_WIND compiles it in).
+bool bends(const FurParams& p) { return p.wind_strength > 0 || p.gravity > 0 || p.inertia > 0; }
 
 size_t edit_distance(std::string_view a, std::string_view b) {
     std::vector<size_t> row(b.size() + 1);
@@ -187,7 +201,7 @@ std::string variant_defines(const FurParams& p) {
     // Features that are off when their strengths are zero compile out too.
     std::string out = std::string("#define FURLAB_NOISE ") +
                       (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? "1\n" : "0\n") +
-                      "#define FURLAB_WIND " + (p.wind_strength > 0 || p.gravity > 0 ? "1\n" : "0\n");
+                      "#define FURLAB_WIND " + (bends(p) ? "1\n" : "0\n");
     for (const FieldInfo& f : kFields) {
         if (!f.variant) continue;
         std::string name(f.key);
@@ -210,7 +224,7 @@ std::vector<std::string> variant_define_names() {
 
 unsigned variant_key(const FurParams& p) {
     unsigned key = (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? 1u : 0u) |
-                   (p.wind_strength > 0 || p.gravity > 0 ? 2u : 0u);
+                   (bends(p) ? 2u : 0u);
     unsigned bit = 4;
     for (const FieldInfo& f : kFields) {
         if (!f.variant) continue;

@@ -62,6 +62,10 @@ struct FurParams {
     float wind_speed = 1.2f;                 // sway frequency, Hz
     float wind_turbulence = 0.5f;            // gusts varying over the surface and in time
     float gravity = 0.25f;                   // droop towards -y, growing towards the tips
+    // motion (renderer/fur_dynamics.hpp): tips lag behind when the model turns or moves
+    float inertia = 0.0f;                    // 0: rigid fur (every render as before), 1: full lag
+    float stiffness = 120.0f;                // spring pulling the tips back, 1/s^2
+    float damping = 6.0f;                    // drag that stops the swing, 1/s
     // silhouette
     int silhouette = static_cast<int>(Silhouette::fins);
     float fin_opacity = 0.8f;
@@ -105,7 +109,8 @@ struct FieldInfo {
 };
 
 // The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and
-// FURLAB_WIND, 0 when those features' strengths are all zero), and a key that tells
+// FURLAB_WIND, 0 when those features' strengths are all zero; inertia counts for the
+// wind, whose force it adds to), and a key that tells
 // variants apart (one bit per define).
 std::string variant_defines(const FurParams& p);
 unsigned variant_key(const FurParams& p);

@@ -30,6 +30,7 @@ add_library(furlab_renderer STATIC
   coverage.cpp
   gpu_mesh.cpp
   param_uniforms.cpp
+  fur_dynamics.cpp
   renderer.cpp
   renderer_programs.cpp
   renderer_noise.cpp

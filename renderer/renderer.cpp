@@ -118,8 +118,14 @@ void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::ma
 }
 
 void Renderer::draw(const FurParams& params, const Camera& camera, double time, const RenderTarget& target,
-                    const glm::mat4& model_matrix) {
+                    const glm::mat4& model_matrix, const MotionLag& lag) {
     notes_.clear();
+    // Reset on every way out, so draw_layers() and the next draw never see it.
+    struct LagScope {
+        MotionLag& held;
+        ~LagScope() { held = MotionLag{}; }
+    } lag_scope{lag_};
+    lag_ = lag;
     if (target.width() < 1 || target.height() < 1) {
         // A target never made (or whose create() failed) has no framebuffer to bind.
         notes_.push_back("nothing drawn: the render target has no pixels (" + std::to_string(target.width()) + "x" +

@@ -12,6 +12,7 @@
 
 #include "renderer/camera.hpp"
 #include "renderer/coverage.hpp"
+#include "renderer/fur_dynamics.hpp"
 #include "params/fur_params.hpp"
 #include "renderer/gpu_mesh.hpp"
 #include "renderer/program_table.hpp"
@@ -59,9 +60,10 @@ public:
     Camera default_camera(const FurParams& params, float aspect);
 
     // One frame at `time` seconds (the wind's clock). `model_matrix` turns the model
-    // (a rotation: the editor's Shift-drag).
+    // (a rotation: the editor's Shift-drag). `lag`: the fur's lag behind the model's
+    // motion (FurDynamics::lag()), bending the strands by params.inertia; none by default.
     void draw(const FurParams& params, const Camera& camera, double time, const RenderTarget& target,
-              const glm::mat4& model_matrix = glm::mat4(1.0f));
+              const glm::mat4& model_matrix = glm::mat4(1.0f), const MotionLag& lag = {});
 
     // Draws `layer_count` shells from `first_layer` of an arbitrary mesh with the given
     // matrices, blending off, into the bound framebuffer: what the GL tests use to
@@ -132,6 +134,7 @@ private:
     gl::Buffer polygon_vbo_;
     RenderTarget scene_, half_blurred_;
     std::vector<std::string> notes_;
+    MotionLag lag_;  // this draw's, uploaded by use(); zero outside draw()
     int last_reload_kept_ = 0;
     std::vector<ShaderParamDecl> shader_params_;
     std::vector<std::string> shader_param_issues_;

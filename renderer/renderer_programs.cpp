@@ -107,6 +107,15 @@ void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat
     glUniform3fv(prog.uniform("u_eye_pos"), 1, glm::value_ptr(eye));
     // Seconds wrap every hour: float time loses the wind's sub-frame precision past that.
     glUniform1f(prog.uniform("u_time"), static_cast<float>(std::fmod(time, 3600.0)));
+    // The lag's drag in the units of wind.glsl's force: lag / length, so a lag of one
+    // fur length bends a tip by the arc's full quarter turn. Exactly zero without
+    // inertia, so such frames are the ones drawn before inertia existed.
+    const float lag_scale = p.inertia > 0 ? p.inertia / std::max(p.length, 1e-3f) : 0.0f;
+    const glm::vec3 lag_rotation = lag_scale > 0 ? lag_.rotation * lag_scale : glm::vec3(0.0f);
+    const glm::vec3 lag_offset = lag_scale > 0 ? lag_.offset * lag_scale : glm::vec3(0.0f);
+    glUniform3fv(prog.uniform("u_lag_rotation"), 1, glm::value_ptr(lag_rotation));
+    glUniform3fv(prog.uniform("u_lag_offset"), 1, glm::value_ptr(lag_offset));
+    glUniform3fv(prog.uniform("u_lag_center"), 1, glm::value_ptr(lag_.center));
     glUniform1i(prog.uniform("u_noise_texture"), kNoiseUnit);
     glUniform1i(prog.uniform("u_noise_cells"), noise_cells(noise_size_ > 0 ? noise_size_ : 16));
     // The tables depend on four parameters only: rebuilt when one of them changes, not

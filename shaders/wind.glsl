@@ -2,7 +2,8 @@
 // "Vindfunktionen"; gravity is its future work). A strand of length L leaves the
 // surface along the normal n and curves with constant curvature towards `bend_dir`,
 // turning by `angle` over its length: a circular arc, so the point at height h lies
-// at arc length h*L from the root, and consecutive shells stay L/N apart.
+// at arc length h*L from the root, and consecutive shells stay L/N apart. The lag of
+// the fur's inertia (renderer/fur_dynamics.hpp) is one more force on the same arc.
 
 uniform float u_time;
 uniform float u_wind_strength;
@@ -10,6 +11,11 @@ uniform vec3 u_wind_direction;
 uniform float u_wind_speed;
 uniform float u_wind_turbulence;
 uniform float u_gravity;
+// The lagging frame's drag, already times inertia / length (zero without inertia or
+// motion): at a root r it is u_lag_rotation x (r - u_lag_center) + u_lag_offset.
+uniform vec3 u_lag_rotation;
+uniform vec3 u_lag_offset;
+uniform vec3 u_lag_center;
 
 const float kHalfPi = 1.57079633;
 
@@ -29,6 +35,8 @@ void fur_bend(vec3 root, vec3 n, vec3 fallback_dir, out vec3 bend_dir, out float
     vec3 wind_dir = length(u_wind_direction) > 0.0 ? normalize(u_wind_direction) : vec3(0.0);
     vec3 force = wind_dir * u_wind_strength * sway * (1.0 + u_wind_turbulence * gust) +
                  vec3(0.0, -1.0, 0.0) * u_gravity;
+    // Inertia: tips trail where the frame lags, more the further from the turn's axis.
+    force += cross(u_lag_rotation, root - u_lag_center) + u_lag_offset;
     vec3 across = force - n * dot(force, n);  // only the part across the strand bends it
     float m = length(across);
     bend_dir = m > 1e-6 ? across / m : fallback_dir;

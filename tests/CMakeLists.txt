@@ -42,6 +42,7 @@ add_executable(furlab_tests
   unit/session_file_test.cpp
   unit/preset_library_test.cpp
   unit/window_config_test.cpp
+  unit/fur_dynamics_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_app GTest::gtest_main PkgConfig::ASSIMP)
 
@@ -57,11 +58,13 @@ add_executable(furlab_gltests
   gl/library_gltest.cpp
   gl/reload_gltest.cpp
   gl/export_gltest.cpp
+  gl/motion_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 
 # The editor in a real window under Xvfb (installed by scripts/install-deps).
-add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp)
+add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp
+  window/motion_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 add_dependencies(furlab_window_tests furlab)
 

@@ -3,9 +3,11 @@
 // frame) and the noise texture (done when frequency or size change).
 // At 1,000,000 triangles (a fine sphere standing in for an imported mesh) the two
 // per-frame costs that grow with the mesh are measured too: front-face selection and
-// the silhouette edges' fins; and preparing an imported mesh of that size.
+// the silhouette edges' fins; and preparing an imported mesh of that size. And the
+// fur's inertia simulation, once per frame at 60 and 24 fps (4 and 10 fixed steps).
 // Run: build/tests/furlab_cpu_bench. Speed is measured here, never asserted.
 #include "renderer/front_faces.hpp"
+#include "renderer/fur_dynamics.hpp"
 #include "renderer/mesh.hpp"
 #include "renderer/mesh_import.hpp"
 #include "renderer/silhouette_edges.hpp"
@@ -90,5 +92,22 @@ static void BM_MakeNoise(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(make_noise(size, seed++));
 }
 BENCHMARK(BM_MakeNoise)->Arg(256)->Arg(512)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// One frame of a turning model: the pose's rotation vector and the fixed steps.
+static void BM_FurDynamicsFrame(benchmark::State& state) {
+    const double fps = static_cast<double>(state.range(0));
+    FurDynamics d;
+    d.reset(glm::mat4(1.0f));
+    double angle = 0.0;
+    for (auto _ : state) {
+        angle += 1.5 / fps;
+        const float a = static_cast<float>(angle);
+        glm::mat4 model(1.0f);
+        model[0][0] = std::cos(a), model[0][2] = -std::sin(a), model[2][0] = std::sin(a), model[2][2] = std::cos(a);
+        d.advance(model, 1.0 / fps, 120.0f, 6.0f);
+        benchmark::DoNotOptimize(d.lag());
+    }
+}
+BENCHMARK(BM_FurDynamicsFrame)->Arg(60)->Arg(24)->Unit(benchmark::kNanosecond);
 
 BENCHMARK_MAIN();

@@ -12,5 +12,6 @@ add_library(furlab_ui STATIC
   param_search.cpp
   window_keep.cpp
   restore_dialog.cpp
+  motion_panel.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params furlab_live PkgConfig::IMGUI)

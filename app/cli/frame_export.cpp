@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cctype>
+#include <cmath>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -43,6 +44,16 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }
 
 }  // namespace
+
+glm::mat4 turntable_pose(const ExportSettings& s, int i) {
+    // i / N of the turn: the frame after the last would be frame 0 again.
+    const float angle = s.turntable ? static_cast<float>(glm::radians(s.degrees * i / s.frames)) : 0.0f;
+    return glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0.0f, 1.0f, 0.0f));
+}
+
+void advance_dynamics(FurDynamics& dynamics, const FurParams& p, const glm::mat4& model, double fps) {
+    dynamics.advance(model, 1.0 / fps, p.stiffness, p.damping);
+}
 
 std::optional<ExportKind> check_export(const ExportSettings& s, std::string& error) {
     namespace fs = std::filesystem;
@@ -130,13 +141,19 @@ int export_frames(Headless& h, const Options& opts, const ExportSettings& s, con
     std::unique_ptr<WebPAnimation> webp;
     if (*kind == ExportKind::webp) webp = std::make_unique<WebPAnimation>(opts.width, opts.height, s.fps);
     const auto start = std::chrono::steady_clock::now();
+    // The fur's lag follows the turn frame by frame, 1/fps apart. A whole number of
+    // turns loops, so the spring is first run through one loop without drawing: frame
+    // 0 then shows the lag the turn carries and the loop has no jump.
+    FurDynamics dynamics;
+    dynamics.reset(turntable_pose(s, 0));
+    if (s.turntable && opts.params.inertia > 0 && std::fmod(s.degrees, 360.0) == 0.0 && s.degrees != 0.0)
+        for (int i = 1; i <= s.frames; ++i) advance_dynamics(dynamics, opts.params, turntable_pose(s, i), s.fps);
     int written = 0;
     for (int i = 0; i < s.frames; ++i) {
         if (g_interrupted) break;
-        // i / N of the turn: the frame after the last would be frame 0 again.
-        const float angle = s.turntable ? static_cast<float>(glm::radians(s.degrees * i / s.frames)) : 0.0f;
-        const glm::mat4 model = glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0.0f, 1.0f, 0.0f));
-        h.renderer->draw(opts.params, camera, opts.time + i / s.fps, h.target, model);
+        const glm::mat4 model = turntable_pose(s, i);
+        if (i > 0) advance_dynamics(dynamics, opts.params, model, s.fps);
+        h.renderer->draw(opts.params, camera, opts.time + i / s.fps, h.target, model, dynamics.lag());
         const Image img = h.target.read_pixels();
         const bool ok = webp ? webp->add(img, error) : write_png(frame_file(s.out, i), img, error);
         if (!ok) {

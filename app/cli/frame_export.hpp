@@ -6,10 +6,14 @@
 // forever). Progress goes to stderr: one line updated in place on a terminal, plain
 // lines otherwise. Ctrl+C stops after the file being written, so only complete
 // files are left: every PNG and the WebP go through the atomic writer, and the WebP
-// is only written at the end. Not the renderer (renderer/) nor the option parsing.
+// is only written at the end. With inertia the fur lags behind the turn
+// (renderer/fur_dynamics.hpp), stepped 1/fps a frame. Not the renderer (renderer/) nor the option parsing.
 #pragma once
 
 #include "app/cli/headless.hpp"
+#include "renderer/fur_dynamics.hpp"
+
+#include <glm/mat4x4.hpp>
 
 #include <optional>
 #include <ostream>
@@ -39,6 +43,11 @@ std::string frame_file(const std::string& pattern, int index);
 
 // "frame 12/24, 3.1 s left" (the estimate from the mean time of the frames so far).
 std::string progress_text(int done, int total, double elapsed_s);
+
+// The model's pose in frame `i` (a turn about +y with turntable, else none).
+glm::mat4 turntable_pose(const ExportSettings& s, int i);
+// Moves `dynamics` on by one frame (1/fps) to the pose `model`, with p's spring.
+void advance_dynamics(FurDynamics& dynamics, const FurParams& p, const glm::mat4& model, double fps);
 
 // Renders and writes the frames; kOk, kBadInput on a failed write, or 130 when Ctrl+C
 // stopped it (after the file being written was complete).

@@ -83,8 +83,10 @@ bool Editor::frame() {
     update_presets(draw_panel());
     const float scale = update_preview_scale();
     draw_stats(scale);
+    draw_motion();
     update_quit_dialog();
     const double now = glfwGetTime();
+    update_motion(now);
     update_session(now);
     update_shaders(now);
     fit_windows();

@@ -15,7 +15,9 @@
 #include "live/shader_watch.hpp"
 #include "presets/preset.hpp"
 #include "renderer/renderer.hpp"
+#include "renderer/fur_dynamics.hpp"
 #include "ui/edit_history.hpp"
+#include "ui/motion_panel.hpp"
 #include "ui/param_panel.hpp"
 #include "ui/preset_panel.hpp"
 #include "ui/quit_dialog.hpp"
@@ -124,6 +126,10 @@ private:
     void take_window_screenshot();
     void tell_screenshot(bool ok, const std::string& what, const std::string& error);
 
+    // editor_motion.cpp: the turntable, and the fur's lag behind the model's motion.
+    void update_motion(double now);
+    void draw_motion();
+
     // --test-events: one "furlab-event: WHAT" line on stderr, for tests to wait on.
     void test_event(const std::string& what);
 
@@ -193,12 +199,24 @@ private:
             FurParams params;
             Camera camera;
             glm::mat4 model{1.0f};
+            MotionLag lag;
             bool valid = false;
         } drawn;
         int draws = 0;
         bool drew_full = false;  // by the last frame, at the window's size
         bool told_scale = false;
     } preview_;
+
+    // The model's motion: the turntable, and the inertia simulation that follows the
+    // model (Shift+drag, turntable) with its cost per frame.
+    struct Motion {
+        MotionPanelState panel;
+        FurDynamics dynamics;
+        MotionCost cost;
+        double last_time = -1;  // of the previous update_motion
+        int model = -1;         // what the simulation follows; another model starts at rest
+        bool lagging = false;   // as last told by --test-events
+    } motion_;
 
     // The frame.
     int fb_w_ = 0, fb_h_ = 0;

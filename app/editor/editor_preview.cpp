@@ -122,12 +122,13 @@ void Editor::draw_preview(double now, float scale) {
         return;
     }
     // Drawn again only when what it shows can have changed: the look, the view, the
-    // model's turn, the shaders, or the time for a look that moves with it. A still
+    // model's turn, the fur's lag, the shaders, or the time for a look that moves with it. A still
     // look then costs one frame, and the panel answers at ImGui's speed.
+    const MotionLag lag = motion_.dynamics.lag();
     if (!p.drawn.valid || renderer_->animated(params_) || !exactly_equal(params_, p.drawn.params) ||
-        !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model) {
-        renderer_->draw(params_, view_.camera, now - t_start_, p.target, view_.model);
-        p.drawn = {params_, view_.camera, view_.model, true};
+        !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model || !(lag == p.drawn.lag)) {
+        renderer_->draw(params_, view_.camera, now - t_start_, p.target, view_.model, lag);
+        p.drawn = {params_, view_.camera, view_.model, lag, true};
         ++p.draws;
         p.drew_full = scale >= 1.0f;
     } else {
@@ -161,7 +162,7 @@ void Editor::take_preview_screenshot(double now) {
     std::string name = timestamped_name(), e;
     bool ok = full.create(fb_w_, fb_h_, e);
     if (ok) {
-        renderer_->draw(params_, centred, now - t_start_, full, view_.model);
+        renderer_->draw(params_, centred, now - t_start_, full, view_.model, motion_.dynamics.lag());
         ok = write_png(name, full.read_pixels(), e);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

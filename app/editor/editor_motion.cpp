@@ -1,0 +1,48 @@
+// editor_motion.cpp: the Editor's motion: the turntable spins the model (Shift+drag,
+// in editor_input.cpp, turns it by hand), and the fur's inertia simulation
+// (renderer/fur_dynamics.hpp) follows the model's pose from frame to frame, timed
+// with a steady clock for the stats window. Not the drawing: draw_preview passes the
+// simulation's lag to the renderer.
+#include "app/editor/editor.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <chrono>
+
+namespace furlab::cli {
+
+void Editor::update_motion(double now) {
+    Motion& m = motion_;
+    const double dt = m.last_time < 0 ? 0.0 : now - m.last_time;
+    m.last_time = now;
+    if (m.panel.turntable && dt > 0) {
+        const float turn = glm::radians(m.panel.degrees_per_second) * static_cast<float>(dt);
+        view_.model = glm::rotate(glm::mat4(1.0f), turn, glm::vec3(0.0f, 1.0f, 0.0f)) * view_.model;
+    }
+    if (params_.inertia <= 0 || params_.model != m.model) {
+        // Off, or another model: the fur sits on the model, ready to lag from here.
+        m.dynamics.reset(view_.model);
+        m.model = params_.model;
+        m.cost = MotionCost{};
+        if (m.lagging) test_event("motion settled");
+        m.lagging = false;
+        if (params_.inertia <= 0) return;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    m.dynamics.advance(view_.model, dt, params_.stiffness, params_.damping);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    m.cost.mean_us = running_mean(m.cost.mean_us, us, m.cost.steps == 0 && m.cost.last_us == 0);
+    m.cost.last_us = us;
+    m.cost.steps = m.dynamics.last_steps();
+    // For the window tests: the fur starts to lag, and is back on the model.
+    if (m.dynamics.at_rest() == m.lagging) {
+        m.lagging = !m.lagging;
+        test_event(m.lagging ? "motion lagging" : "motion settled");
+    }
+}
+
+void Editor::draw_motion() {
+    if (show_stats_) draw_motion_section(motion_.panel, motion_.cost, params_.inertia > 0);
+}
+
+}  // namespace furlab::cli
