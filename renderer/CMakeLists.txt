@@ -31,6 +31,7 @@ add_library(furlab_renderer STATIC
   gpu_mesh.cpp
   param_uniforms.cpp
   map_textures.cpp
+  fur_dynamics.cpp
   renderer.cpp
   renderer_programs.cpp
   renderer_noise.cpp

@@ -14,5 +14,6 @@ add_library(furlab_ui STATIC
   restore_dialog.cpp
   shortcuts.cpp
   help_overlay.cpp
+  motion_panel.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params furlab_live PkgConfig::IMGUI)

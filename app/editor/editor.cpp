@@ -85,8 +85,10 @@ bool Editor::frame() {
     const float scale = update_preview_scale();
     draw_stats(scale);
     draw_help();
+    draw_motion();
     update_quit_dialog();
     const double now = glfwGetTime();
+    update_motion(now);
     update_session(now);
     update_shaders(now);
     fit_windows();
