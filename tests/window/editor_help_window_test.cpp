@@ -98,7 +98,12 @@ wait_for 'furlab-event: stats at' || exit 1
         EXPECT_LT(my, 200) << size << ": the model is not near the top";
         EXPECT_NE(log.find("furlab-event: stats closed"), std::string::npos) << log;
         EXPECT_LT(log.find("furlab-event: stats closed"), log.find("furlab-event: stats at")) << log;
-        EXPECT_NE(log.find("furlab-event: presets listed 6"), std::string::npos) << log;
+        // Every library preset is listed (counted from the folder, so a new look does not
+        // break the test).
+        size_t shipped = 0;
+        for (const auto& e : fs::directory_iterator(fs::path(FURLAB_TEST_SOURCE_DIR) / "presets" / "library"))
+            shipped += e.path().extension() == ".json";
+        EXPECT_NE(log.find("furlab-event: presets listed " + std::to_string(shipped)), std::string::npos) << log;
         fs::remove_all(dir);
     }
 }
