@@ -9,6 +9,7 @@ add_library(furlab_app STATIC
   cli/frame_export.cpp
   cli/cmd_bench.cpp
   cli/cmd_bench_reload.cpp
+  cli/bench_sweep.cpp
   cli/cmd_params.cpp
   cli/cmd_preset.cpp
   cli/cmd_shaders.cpp

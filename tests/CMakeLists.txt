@@ -63,6 +63,7 @@ add_executable(furlab_gltests
   gl/library_gltest.cpp
   gl/reload_gltest.cpp
   gl/export_gltest.cpp
+  gl/bench_sweep_gltest.cpp
   gl/motion_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)

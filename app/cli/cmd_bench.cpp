@@ -17,27 +17,35 @@ namespace furlab::cli {
 namespace {
 const char* kHelp =
     "usage: furlab bench [--model sphere|teapot|FILE] [--size WxH] [--frames N] [--preset FILE] [--set key=value ...]\n"
-    "                    [--shaders DIR] [--reload] [--json]\n"
+    "                    [--shaders DIR] [--reload | --sweep KEY=V1,V2,...] [--json]\n"
     "Renders N frames headless (after a warm-up), each ended with glFinish, and prints\n"
     "the median and 95th-percentile frame time and the fps.\n"
     "  --frames N   frames to time (default 30; with --reload, reloads, default 10)\n"
     "  --reload     time hot reloads instead: a rename-save of lighting.glsl in a copy of\n"
     "               the shader folder to the first frame drawn with it, split into parts\n"
+    "  --sweep KEY=V1,V2,...  time each value of one setting, in interleaved rounds, and\n"
+    "               print a table: KEY is size (values WxH) or a parameter, e.g.\n"
+    "               --sweep shells=8,16,32,64,128,256 or --sweep size=320x240,640x480\n"
     "  --json       print exactly one JSON object instead of text\n";
 
-double percentile(std::vector<double> v, double q) {
-    std::sort(v.begin(), v.end());
-    // Nearest-rank: the smallest value with at least q of the samples at or below it.
-    size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
-    return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
-}
 
 }  // namespace
 
 int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
     opts.frames = 0;  // not given: 30 frames, or 10 reloads (--frames takes 1..100000)
-    int rc = parse_options(args, {"--model", "--size", "--frames", "--set", "--preset", "--shaders", "--reload", "--json"},
+    // --sweep is this command's own option; the shared parser knows the rest.
+    std::string sweep;
+    std::vector<std::string> rest;
+    for (size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "--sweep" && i + 1 < args.size()) sweep = args[++i];
+        else if (args[i].rfind("--sweep=", 0) == 0) sweep = args[i].substr(8);
+        else if (args[i] == "--sweep") {
+            err << "furlab bench: --sweep needs KEY=V1,V2,...\n";
+            return kUsage;
+        } else rest.push_back(args[i]);
+    }
+    int rc = parse_options(rest, {"--model", "--size", "--frames", "--set", "--preset", "--shaders", "--reload", "--json"},
                            "bench", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
@@ -45,7 +53,12 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
         return kOk;
     }
     if (opts.frames == 0) opts.frames = opts.reload ? 10 : 30;
+    if (opts.reload && !sweep.empty()) {
+        err << "furlab bench: --reload and --sweep time different things; give one\n";
+        return kUsage;
+    }
     if (opts.reload) return cmd_bench_reload(opts, out, err);
+    if (!sweep.empty()) return cmd_bench_sweep(sweep, opts, out, err);
     Headless h;
     if ((rc = open_headless(opts, "bench", h, err)) != kOk) return rc;
     const float aspect = static_cast<float>(opts.width) / static_cast<float>(opts.height);
