@@ -64,6 +64,14 @@ bool save_preset_file(const std::string& path, const Preset& preset, std::string
 // relative to it when they lie inside it (else as they are).
 void resolve_preset_paths(FurParams& p, const FurParams& base, const std::filesystem::path& preset_file);
 FurParams relative_preset_paths(const FurParams& p, const std::filesystem::path& preset_file);
+// The paths of `p` (model, maps) that relative_preset_paths cannot write relative to
+// `preset_file`'s folder because they lie outside it, in field order: the editor says
+// so when it saves ("model path kept absolute: fox.obj is outside the preset's folder").
+struct OutsidePath {
+    std::string key;   // the field: "model", "density_map", ...
+    std::string path;  // as it will be written
+};
+std::vector<OutsidePath> outside_preset_paths(const FurParams& p, const std::filesystem::path& preset_file);
 
 // JSON Schema (2020-12) of the format, generated from the field table: what
 // presets/preset.schema.json holds (a test keeps the two equal).

@@ -4,6 +4,8 @@
 // paths stay relative to the working directory; this file is only about presets.
 #include "presets/preset.hpp"
 
+#include <optional>
+
 namespace furlab {
 
 namespace fs = std::filesystem;
@@ -20,17 +22,34 @@ void resolve_preset_paths(FurParams& p, const FurParams& base, const fs::path& p
     }
 }
 
+namespace {
+// `v` relative to `folder` when it lies inside it (no step up); nullopt when outside.
+std::optional<std::string> inside(const std::string& v, const fs::path& folder) {
+    const fs::path rel = fs::absolute(v).lexically_normal().lexically_relative(folder);
+    if (rel.empty() || *rel.begin() == "..") return std::nullopt;
+    return rel.string();
+}
+fs::path folder_of(const fs::path& preset_file) { return fs::absolute(preset_file).parent_path().lexically_normal(); }
+}  // namespace
+
 FurParams relative_preset_paths(const FurParams& p, const fs::path& preset_file) {
     FurParams out = p;
-    const fs::path folder = fs::absolute(preset_file).parent_path().lexically_normal();
+    const fs::path folder = folder_of(preset_file);
     for (const FieldInfo& f : fields()) {
         std::string* path = file_path_of(f, out);
         if (!path) continue;
-        std::string& v = *path;
-        const fs::path rel = fs::absolute(v).lexically_normal().lexically_relative(folder);
         // Inside the folder: no step up. Outside: kept as it is (absolute or as given).
-        if (!rel.empty() && *rel.begin() != "..") v = rel.string();
+        if (std::optional<std::string> rel = inside(*path, folder)) *path = *rel;
     }
+    return out;
+}
+
+std::vector<OutsidePath> outside_preset_paths(const FurParams& p, const fs::path& preset_file) {
+    std::vector<OutsidePath> out;
+    const fs::path folder = folder_of(preset_file);
+    for (const FieldInfo& f : fields())
+        if (const std::string* path = file_path_of(f, p); path && !inside(*path, folder))
+            out.push_back({std::string(f.key), *path});
     return out;
 }
 

@@ -10,6 +10,7 @@
 #include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/MemoryIOWrapper.h>
+#include <assimp/ProgressHandler.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -69,6 +70,24 @@ private:
     std::list<std::string> held_;  // the bytes the open streams read (freed with the importer)
 };
 
+// assimp's progress (reading, then its post-processing) to the caller's, scaled to
+// 0..0.8. A false from the caller is kept: assimp does not stop every reader on it,
+// so import_mesh checks `cancelled` once assimp returns and drops what it read.
+class Progress : public Assimp::ProgressHandler {
+public:
+    Progress(const ImportProgress& to, bool& cancelled) : to_(to), cancelled_(cancelled) {}
+    bool Update(float percentage) override {
+        if (percentage >= 0.0f) last_ = std::clamp(percentage, last_, 1.0f);
+        if (!cancelled_ && !to_(0.8f * last_)) cancelled_ = true;
+        return !cancelled_;
+    }
+
+private:
+    const ImportProgress& to_;
+    bool& cancelled_;
+    float last_ = 0.0f;
+};
+
 void append(const aiMesh& am, RawMesh& raw) {
     const uint32_t base = static_cast<uint32_t>(raw.positions.size());
     for (unsigned i = 0; i < am.mNumVertices; ++i) {
@@ -113,8 +132,17 @@ void find_color_texture(const aiScene& scene, const std::filesystem::path& file,
 
 }  // namespace
 
-std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& error) {
+std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& error,
+                                const ImportProgress& progress) {
     const std::string name = path.string();
+    bool cancelled = false;
+    // Asks the caller at a step outside assimp; true when the import is to stop.
+    auto stop_at = [&](float fraction) {
+        if (!cancelled && progress && !progress(fraction)) cancelled = true;
+        if (cancelled) error = name + ": cancelled";
+        return cancelled;
+    };
+    if (stop_at(0.0f)) return std::nullopt;
     std::optional<std::string> bytes = read_file(path, kMaxMeshBytes, error);
     if (!bytes) return std::nullopt;
     if (bytes->empty()) {
@@ -125,6 +153,7 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
     Assimp::Importer importer;
     // The importer owns it; a .gltf is read by path, its buffers found by assimp.
     if (ext != "gltf") importer.SetIOHandler(new FolderIO(path.parent_path()));
+    if (progress) importer.SetProgressHandler(new Progress(progress, cancelled));  // owned by it too
     // Points and lines are dropped by SortByPType's removal; every mesh is merged
     // through its node transforms by PreTransformVertices.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -132,6 +161,7 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
                            aiProcess_ValidateDataStructure;
     const aiScene* scene = ext == "gltf" ? importer.ReadFile(name, flags)
                                          : importer.ReadFileFromMemory(bytes->data(), bytes->size(), flags, ext.c_str());
+    if (stop_at(0.8f)) return std::nullopt;
     if (!scene) {
         std::string msg = importer.GetErrorString();
         // SortByPType removing every primitive leaves a scene with no meshes.
@@ -151,7 +181,9 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
     // Normals or UVs only count where every merged mesh has them.
     if (!all_normals) raw.normals.clear();
     if (!all_uvs) raw.uvs.clear();
+    if (stop_at(0.85f)) return std::nullopt;
     std::optional<Mesh> mesh = prepare_mesh(std::move(raw), error);
+    if (stop_at(1.0f)) return std::nullopt;
     if (!mesh) {
         error = name + ": " + error;
         return std::nullopt;

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -21,8 +22,16 @@ namespace furlab {
 // Far above any mesh an artist tunes fur on, far below what would hurt.
 inline constexpr size_t kMaxMeshBytes = size_t{1} << 30;  // 1 GiB
 
-// The mesh in `path`, prepared; nullopt with `error` = "FILE: what is wrong".
-std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& error);
+// How far an import has come (0 to 1, rising); returning false cancels it. Called on
+// the importing thread (the editor imports on a worker, ui stays responsive).
+using ImportProgress = std::function<bool(float fraction)>;
+
+// The mesh in `path`, prepared; nullopt with `error` = "FILE: what is wrong". With
+// `progress`, told how far it has come: assimp's reading (to 0.8) then the
+// preparation; when it returns false the import stops at the next report and gives
+// nullopt with `error` = "FILE: cancelled".
+std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& error,
+                                const ImportProgress& progress = {});
 
 // What the importer knows of a mesh before preparation: positions and triangles,
 // with normals and UVs where the file had them (empty otherwise).

@@ -76,6 +76,11 @@ bool Renderer::load_model(const FurParams& params, std::string& error) {
     return true;
 }
 
+void Renderer::add_model(const std::string& path, const Mesh& mesh) {
+    files_[path] = std::make_unique<Model>(mesh);
+    file_errors_.erase(path);
+}
+
 Renderer::Model& Renderer::model_for(const FurParams& params) {
     // Meshes are built on first use: a render of the sphere never pays for the teapot.
     if (params.model == static_cast<int>(furlab::Model::file)) {

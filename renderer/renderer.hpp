@@ -100,6 +100,10 @@ public:
     // wrong") when the file does not load: draw() then draws the sphere and says so
     // in notes(). A path is read as given (relative to the working directory).
     bool load_model(const FurParams& params, std::string& error);
+    // Takes `mesh`, imported elsewhere (the editor's worker thread), as the model file
+    // `path` names, in place of what was loaded from it before; the upload is GL, so
+    // it happens here, on the thread of the context.
+    void add_model(const std::string& path, const Mesh& mesh);
     const std::filesystem::path& shader_dir() const { return shader_dir_; }
 
     // Loads the map files `params` names (density_map, length_map, color_map; read as

@@ -6,6 +6,7 @@ include(GoogleTest)
 add_executable(furlab_tests
   unit/atomic_file_test.cpp
   unit/file_read_test.cpp
+  unit/file_browser_test.cpp
   unit/fur_params_test.cpp
   unit/field_visit_test.cpp
   unit/param_parse_test.cpp
@@ -69,7 +70,7 @@ target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 
 # The editor in a real window under Xvfb (installed by scripts/install-deps).
 add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp
-  window/editor_help_window_test.cpp window/motion_window_test.cpp)
+  window/editor_help_window_test.cpp window/motion_window_test.cpp window/model_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 add_dependencies(furlab_window_tests furlab)
 

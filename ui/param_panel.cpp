@@ -6,6 +6,7 @@
 #include "ui/param_search.hpp"
 
 #include <cstdio>
+#include <filesystem>
 
 namespace furlab {
 
@@ -52,8 +53,11 @@ bool field_widget(P& p, const FieldInfo& f, WidgetRect& swatch) {
         [&](EnumRef k) {
             int& v = k.value;
             bool changed = false;
+            // Past the options, a field with a path (the model's file) shows the file's name.
+            const std::string* path = file_path_of(f, static_cast<const P&>(p));
+            const std::string file = path ? std::filesystem::path(*path).filename().string() : "?";
             const char* preview = v >= 0 && v < static_cast<int>(k.options.size())
-                                      ? k.options[static_cast<size_t>(v)].data() : "?";
+                                      ? k.options[static_cast<size_t>(v)].data() : file.c_str();
             if (ImGui::BeginCombo(label.c_str(), preview)) {
                 for (size_t i = 0; i < k.options.size(); ++i) {
                     bool selected = static_cast<int>(i) == v;

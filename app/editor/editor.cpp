@@ -47,6 +47,11 @@ Editor::Editor(EditorOptions options, std::filesystem::path shader_dir, std::uni
     saved_params_ = params_;
     start_presets();
     start_session();
+    if (!config_.empty()) {
+        std::string e;
+        models_.browser.recent = load_recent_models(config_ / "recent_models.json", e);
+        if (!e.empty()) err_ << "furlab: warning: the recent models are not offered: " << e << "\n";
+    }
     t_prev_ = std::chrono::steady_clock::now();
     t_start_ = glfwGetTime();
 }
@@ -54,6 +59,7 @@ Editor::Editor(EditorOptions options, std::filesystem::path shader_dir, std::uni
 int Editor::run() {
     while (renderer_ && frame()) {
     }
+    cancel_model_loads();  // the workers stop at their next progress report
     if (renderer_) end_session();
     if (!config_.empty() && opts_.screenshot.empty()) {
         WindowConfig wc;
@@ -81,6 +87,7 @@ bool Editor::frame() {
 
     update_input();
     update_popups();
+    update_model_load();
     update_presets(draw_panel());
     const float scale = update_preview_scale();
     draw_stats(scale);
@@ -103,6 +110,7 @@ bool Editor::frame() {
     take_window_screenshot();
     glfwSwapBuffers(window);
     report_reload();
+    report_model_frame();
     auto t_now = std::chrono::steady_clock::now();
     stats_.add(std::chrono::duration<float, std::milli>(t_now - t_prev_).count());
     t_prev_ = t_now;
@@ -147,11 +155,15 @@ PresetAction Editor::draw_panel() {
     ImGui::PushItemWidth(item_width);
     draw_param_widgets(params_, panel_, {ParamPart::only, "scene"});
     ImGui::PopItemWidth();
+    draw_model_controls();
     PresetAction action;
     presets_shown_ = ImGui::CollapsingHeader("presets", ImGuiTreeNodeFlags_DefaultOpen);
     if (presets_shown_) action = draw_preset_panel(presets_);
-    for (const std::string& path : dropped_)
-        if (action.kind == PresetAction::none) action = request_load(presets_, path);
+    for (const std::string& path : dropped_) {
+        // A mesh is the model; anything else is offered to the presets (a .json).
+        if (is_mesh_file_name(path)) start_model_load(path);
+        else if (action.kind == PresetAction::none) action = request_load(presets_, path);
+    }
     dropped_.clear();
     ImGui::Checkbox("shader editor (F3)", &shaders_.show_editor);
     ImGui::PushItemWidth(item_width);

@@ -19,6 +19,7 @@
 #include "renderer/renderer.hpp"
 #include "renderer/fur_dynamics.hpp"
 #include "ui/edit_history.hpp"
+#include "ui/file_browser.hpp"
 #include "ui/motion_panel.hpp"
 #include "ui/param_panel.hpp"
 #include "ui/preset_panel.hpp"
@@ -32,6 +33,7 @@
 
 #include <glm/glm.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <future>
@@ -41,6 +43,7 @@
 #include <ostream>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace furlab::cli {
@@ -142,6 +145,15 @@ private:
     void update_motion(double now);
     void draw_motion();
 
+    // editor_model.cpp: "Open model..." (the browser), mesh files dropped on the
+    // window, the import on a worker thread with its progress bar and Cancel; the GL
+    // upload of a finished mesh here, on the main thread.
+    void draw_model_controls();
+    void start_model_load(const std::string& path);
+    void update_model_load();
+    void cancel_model_loads();
+    void report_model_frame();
+
     // --test-events: one "furlab-event: WHAT" line on stderr, for tests to wait on.
     void test_event(const std::string& what);
 
@@ -163,7 +175,7 @@ private:
     };
     InputQueue input_;  // ImGui's own keys and characters, paced to its frames
     std::vector<KeyPress> key_presses_;
-    std::vector<std::string> dropped_;  // files dropped on the window, loaded as presets
+    std::vector<std::string> dropped_;  // files dropped on the window: meshes are the model, others presets
     struct Requests {                   // what this frame's keys asked for
         bool screenshot_preview = false, screenshot_ui = false, save_shortcut = false;
         bool reframe = false, keys = false;
@@ -244,6 +256,29 @@ private:
         int model = -1;         // what the simulation follows; another model starts at rest
         bool lagging = false;   // as last told by --test-events
     } motion_;
+
+    // A model file being imported off the frame loop. The worker writes `mesh` or
+    // `error` and then sets `done`; the main thread reads them only after `done`.
+    struct ModelLoad {
+        std::string path;
+        std::atomic<float> progress{0.0f};
+        std::atomic<bool> cancel{false}, done{false};
+        std::optional<Mesh> mesh;
+        std::string error;
+        double started = 0;
+        int start_frame = 0;
+        std::jthread worker;  // last: joined before the rest goes
+    };
+    struct Models {
+        FileBrowserState browser;
+        std::unique_ptr<ModelLoad> loading;            // the one in progress, drawn as a bar
+        std::vector<std::unique_ptr<ModelLoad>> cancelled;  // let go, their workers finishing
+        WidgetRect open_button{}, cancel_button{};     // for tests
+        double loaded_at = -1;                         // a model uploaded, its first frame not yet told
+        int loads = 0;                                 // started, for the tests' events
+        bool told_open = false;                        // --test-events: what was last said
+        std::string told_open_button, told_cancel;
+    } models_;
 
     // The frame.
     int fb_w_ = 0, fb_h_ = 0;

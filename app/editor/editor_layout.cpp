@@ -39,10 +39,11 @@ void Editor::place_next_window(const char* name) {
 
 // At the start of the frame, before any window is drawn: Escape closes the topmost
 // popup that is not a modal (modals take it as their Cancel, ui/quit_dialog.cpp);
-// with none open, it closes the help.
+// with none open, the model browser (ui/file_browser.hpp), else the help.
 void Editor::update_popups() {
     if (!asked_.escape) return;
     if (open_popup_count() > 0) close_top_popup();
+    else if (models_.browser.open) models_.browser.open = false;
     else show_help_ = false;
 }
 

@@ -64,7 +64,17 @@ bool Editor::save_preset_to(const std::string& path, const std::string& name) {
     // The list shows it with its picture, as the library's presets have theirs.
     std::string thumb_error;
     const bool thumb = write_thumbnail(path, thumb_error);
-    say("saved " + file_name_of(path) + (thumb ? "" : " (no thumbnail: " + thumb_error + ")"), path);
+    // A model or map outside the preset's folder cannot be written relative to it: the
+    // preset then does not move with its folder, which the artist should know.
+    std::string outside;
+    for (const OutsidePath& o : outside_preset_paths(params_, path)) {
+        const bool absolute = std::filesystem::path(o.path).is_absolute();
+        outside += "; " + o.key + " path kept " +
+                   (absolute ? "absolute: " : "as given: ") + file_name_of(o.path) + " is outside the preset's folder";
+    }
+    if (!outside.empty()) test_event("preset paths outside" + outside);
+    say("saved " + file_name_of(path) + (thumb ? "" : " (no thumbnail: " + thumb_error + ")") + outside, path,
+        outside.empty() ? 4.0 : 10.0);
     err_ << "furlab: saved " << path << (thumb ? "" : " (no thumbnail: " + thumb_error + ")") << "\n";
     test_event("preset saved " + path);
     scan_preset_list();

@@ -79,6 +79,41 @@ std::optional<SessionState> load_session_file(const std::filesystem::path& file,
     return s;
 }
 
+std::string recent_models_to_json(const std::vector<std::string>& paths) {
+    Json j;
+    j["format"] = "furlab-recent-models";
+    j["models"] = paths;
+    return j.dump(2) + "\n";
+}
+
+std::vector<std::string> recent_models_from_json(const std::string& text, std::string& error) {
+    const Json j = Json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || j.value("format", "") != "furlab-recent-models" ||
+        !j.contains("models") || !j["models"].is_array()) {
+        error = "not a furlab list of recent models";
+        return {};
+    }
+    std::vector<std::string> out;
+    for (const Json& m : j["models"])
+        if (m.is_string() && !m.get<std::string>().empty()) out.push_back(m.get<std::string>());
+    return out;
+}
+
+bool save_recent_models(const std::filesystem::path& file, const std::vector<std::string>& paths, std::string& error) {
+    return write_file_atomically(file.string(), recent_models_to_json(paths), error);
+}
+
+std::vector<std::string> load_recent_models(const std::filesystem::path& file, std::string& error) {
+    error.clear();
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) return {};
+    std::optional<std::string> text = read_text(file, kMaxConfigBytes, error);
+    if (!text) return {};
+    std::vector<std::string> out = recent_models_from_json(*text, error);
+    if (!error.empty()) error = file.string() + ": " + error;
+    return out;
+}
+
 Autosaver::Step Autosaver::step(double now, const FurParams& look, const FurParams& saved) {
     if (equal_as_saved(look, saved)) return written_ ? remove : nothing;
     if (now - last_ < period_) return nothing;

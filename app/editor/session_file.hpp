@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace furlab {
 
@@ -36,6 +37,15 @@ std::optional<SessionState> session_from_json(const std::string& text, std::stri
 bool save_session_file(const std::filesystem::path& file, const SessionState& state, std::string& error);
 // nullopt with an empty `error` when `file` does not exist, else with the reason.
 std::optional<SessionState> load_session_file(const std::filesystem::path& file, std::string& error);
+
+// The models last opened in the editor (most recent first), kept as recent_models.json
+// in the config folder beside the session: written (atomically) as soon as a model
+// loads, so that a crash does not lose it. A missing file is an empty list; one that
+// is not a list of paths is an empty list with the reason in `error`.
+std::string recent_models_to_json(const std::vector<std::string>& paths);
+std::vector<std::string> recent_models_from_json(const std::string& text, std::string& error);
+bool save_recent_models(const std::filesystem::path& file, const std::vector<std::string>& paths, std::string& error);
+std::vector<std::string> load_recent_models(const std::filesystem::path& file, std::string& error);
 
 // When to write the autosave: at most every `period` seconds, only while the look
 // differs from its preset, and only when it changed since the last autosave. Once the

@@ -143,3 +143,34 @@ TEST(MeshImport, BadFilesAreOneLineNamingTheFile) {
     EXPECT_FALSE(import_mesh(dir(), error));
     EXPECT_NE(error.find("directory"), std::string::npos) << error;
 }
+
+// The progress plumbing (the editor imports on a worker with a progress bar and
+// Cancel): reports rise from 0 to 1; a false from the callback stops the import with
+// "FILE: cancelled" and no mesh, wherever it comes, and nothing crashes.
+TEST(MeshImport, ProgressRisesToOneAndFalseCancels) {
+    const fs::path f = dir() / "progress-torus.obj";
+    test::write_bytes(f, test::torus_obj(96, 48, true));
+    std::vector<float> seen;
+    std::string error;
+    std::optional<Mesh> m = import_mesh(f, error, [&](float p) {
+        seen.push_back(p);
+        return true;
+    });
+    ASSERT_TRUE(m) << error;
+    ASSERT_GE(seen.size(), 3u);
+    EXPECT_EQ(seen.front(), 0.0f);
+    EXPECT_EQ(seen.back(), 1.0f);
+    for (size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i], seen[i - 1]) << "report " << i;
+    // Cancelled at the first report, at one in the middle (inside assimp's reading),
+    // and at the last: nullopt, the one line, every time.
+    for (size_t at : {size_t{0}, seen.size() / 2, seen.size() - 1}) {
+        size_t calls = 0;
+        error.clear();
+        std::optional<Mesh> c = import_mesh(f, error, [&](float) { return calls++ < at; });
+        EXPECT_FALSE(c) << "cancelled at report " << at;
+        EXPECT_EQ(error, f.string() + ": cancelled") << "cancelled at report " << at;
+        EXPECT_LE(calls, seen.size()) << "asked again after the cancel";
+    }
+    // Without a callback the old signature still imports.
+    EXPECT_TRUE(import_mesh(f, error));
+}

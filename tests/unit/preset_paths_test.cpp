@@ -101,3 +101,27 @@ TEST(MapPaths, PresetReadsRelativeToItsFolderAndWritesRelativeWhenInside) {
     EXPECT_NE(bad.errors[0].find("/params/color_map: expected the path of an image file"), std::string::npos)
         << bad.errors[0];
 }
+
+// What the editor says on save: the paths that stay absolute because they lie outside
+// the preset's folder, by field, and none for paths inside it or fields not in use.
+TEST(ModelPath, OutsidePathsAreNamedByFieldAndInsideOnesAreNot) {
+    const fs::path dir = test::fresh_dir("preset-outside");
+    const fs::path preset = dir / "look" / "fox.json";
+    FurParams p;
+    EXPECT_TRUE(outside_preset_paths(p, preset).empty());
+    ASSERT_TRUE(apply_assignment(p, "model=" + (dir / "fox.obj").string()).ok);
+    ASSERT_TRUE(apply_assignment(p, "density_map=" + (dir / "look" / "maps" / "d.png").string()).ok);
+    ASSERT_TRUE(apply_assignment(p, "length_map=" + (dir / "other" / "l.png").string()).ok);
+    const std::vector<OutsidePath> out = outside_preset_paths(p, preset);
+    ASSERT_EQ(out.size(), 2u);
+    EXPECT_EQ(out[0].key, "model");
+    EXPECT_EQ(out[0].path, (dir / "fox.obj").string());
+    EXPECT_EQ(out[1].key, "length_map");
+    // Inside the folder (a step down is fine), and a built-in model: nothing to say.
+    ASSERT_TRUE(apply_assignment(p, "model=" + (dir / "look" / "m" / "fox.obj").string()).ok);
+    ASSERT_TRUE(apply_assignment(p, "length_map=").ok);
+    EXPECT_TRUE(outside_preset_paths(p, preset).empty());
+    ASSERT_TRUE(apply_assignment(p, "model=teapot").ok);
+    p.model_path = (dir / "fox.obj").string();  // left over, not in use
+    EXPECT_TRUE(outside_preset_paths(p, preset).empty());
+}

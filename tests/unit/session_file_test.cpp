@@ -101,3 +101,21 @@ TEST(Autosaver, WritesOnlyChangedUnsavedLooksAtMostOncePerPeriod) {
     a.done(Autosaver::remove, 4.0, look);
     EXPECT_EQ(a.step(20.0, look, saved), Autosaver::nothing);
 }
+
+// The browser's recent models: kept in recent_models.json beside the session, a list
+// that comes back as written; a missing file is none, a broken one none with a reason.
+TEST(SessionFile, RecentModelsRoundTripAndBadFilesAreNone) {
+    const fs::path d = test::fresh_dir("recent-models");
+    const std::vector<std::string> paths = {"/m/fox.obj", "/m/bear.glb"};
+    std::string e;
+    ASSERT_TRUE(save_recent_models(d / "recent_models.json", paths, e)) << e;
+    EXPECT_EQ(load_recent_models(d / "recent_models.json", e), paths);
+    EXPECT_TRUE(e.empty()) << e;
+    EXPECT_TRUE(load_recent_models(d / "none.json", e).empty());
+    EXPECT_TRUE(e.empty()) << e;
+    std::ofstream(d / "bad.json") << "{\"format\": \"furlab-session\"}";
+    EXPECT_TRUE(load_recent_models(d / "bad.json", e).empty());
+    EXPECT_NE(e.find("not a furlab list of recent models"), std::string::npos) << e;
+    EXPECT_EQ(recent_models_from_json(R"({"format":"furlab-recent-models","models":["/a.obj", 3, ""]})", e),
+              std::vector<std::string>{"/a.obj"});
+}

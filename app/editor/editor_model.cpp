@@ -1,0 +1,153 @@
+// editor_model.cpp: the artist's own models in the editor: the "Open model..." button
+// beside the model choice and its browser (ui/file_browser.hpp), mesh files dropped
+// on the window, and the import itself on a worker thread (import_mesh: assimp and
+// the preparation, the slow part of a big mesh) with a progress bar and Cancel. The
+// model on screen keeps drawing until the new mesh is ready; then it is uploaded here
+// (GL, main thread) and becomes the look's model, one undoable edit. A file that does
+// not load is one line in the status line, and the model stays. Not here: the
+// import (renderer/mesh_import), the cache of uploaded meshes (the Renderer).
+#include "app/editor/editor.hpp"
+
+#include "renderer/mesh_import.hpp"
+
+#include <imgui.h>
+
+#include <cstdio>
+
+namespace furlab::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string file_name(const std::string& path) { return fs::path(path).filename().string(); }
+
+}  // namespace
+
+void Editor::draw_model_controls() {
+    Models& m = models_;
+    if (ImGui::Button("Open model...")) {
+        const bool file_model = params_.model == static_cast<int>(furlab::Model::file);
+        open_file_browser(m.browser, file_model ? fs::path(params_.model_path).parent_path() : fs::path());
+    }
+    m.open_button = WidgetRect::of_last_item();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("A mesh file of your own (OBJ, glTF, FBX, PLY, STL, Collada); or drop one on the window");
+    if (ModelLoad* l = m.loading.get()) {
+        char text[160];
+        std::snprintf(text, sizeof text, "%s %.0f%%", file_name(l->path).c_str(), 100.0f * l->progress.load());
+        ImGui::SameLine();
+        ImGui::ProgressBar(l->progress.load(), ImVec2(-ImGui::GetFontSize() * 4.5f, 0.0f), text);
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) l->cancel = true;
+        m.cancel_button = WidgetRect::of_last_item();
+        const ImVec2 c = m.cancel_button.center();
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "model cancel button at %.0f %.0f for load %d", c.x, c.y, m.loads);
+        if (m.told_cancel != buf) test_event(m.told_cancel = buf);
+    }
+    const ImVec2 c = m.open_button.center();
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "model open button at %.0f %.0f", c.x, c.y);
+    if (m.told_open_button != buf) test_event(m.told_open_button = buf);
+    if (std::optional<std::string> chosen = draw_file_browser(m.browser)) start_model_load(*chosen);
+    if (m.browser.open != m.told_open) {  // said once the frame with it (and the keyboard in its path box) is drawn
+        m.told_open = m.browser.open;
+        test_event(m.told_open ? "model browser open in " + m.browser.folder.string() : "model browser closed");
+    }
+}
+
+void Editor::start_model_load(const std::string& path) {
+    Models& m = models_;
+    if (m.loading) {  // the newer choice wins; the older one's result is dropped
+        m.loading->cancel = true;
+        m.cancelled.push_back(std::move(m.loading));
+    }
+    auto l = std::make_unique<ModelLoad>();
+    l->path = path;
+    l->started = glfwGetTime();
+    l->start_frame = frame_;
+    ModelLoad* raw = l.get();
+    l->worker = std::jthread([raw] {
+        std::string error;
+        try {
+            raw->mesh = import_mesh(raw->path, error, [raw](float f) {
+                raw->progress = f;
+                return !raw->cancel.load();
+            });
+        } catch (const std::exception& e) {  // out of memory on a huge file: a message, not an abort
+            raw->mesh.reset();
+            error = raw->path + ": cannot be read as a mesh: " + e.what();
+        }
+        raw->error = std::move(error);
+        raw->done = true;
+    });
+    m.loading = std::move(l);
+    ++m.loads;
+    say("loading " + file_name(path) + "...", path, 600.0);
+    test_event("model-loading " + file_name(path));
+}
+
+// Each frame, before the panel: a cancelled load is let go at once (its worker stops at
+// its next progress report and is joined once done); a finished one is taken.
+void Editor::update_model_load() {
+    Models& m = models_;
+    std::erase_if(m.cancelled, [](const std::unique_ptr<ModelLoad>& l) { return l->done.load(); });
+    ModelLoad* l = m.loading.get();
+    if (!l) return;
+    if (l->cancel) {
+        say("cancelled loading " + file_name(l->path) + "; the model stays", l->path);
+        test_event("model-cancelled " + file_name(l->path));
+        m.cancelled.push_back(std::move(m.loading));
+        return;
+    }
+    if (!l->done) return;
+    l->worker.join();
+    const double import_s = glfwGetTime() - l->started;
+    char timing[160];
+    std::snprintf(timing, sizeof timing, " in %.2f s, %d frames drawn meanwhile", import_s, frame_ - l->start_frame);
+    if (!l->mesh) {
+        say(l->error + "; the model stays", l->path, 10.0);
+        err_ << "furlab: " << l->error << "\n";
+        test_event("model-failed " + l->error);
+        m.loading.reset();
+        return;
+    }
+    const double t0 = glfwGetTime();
+    renderer_->add_model(l->path, *l->mesh);
+    const double upload_ms = 1000.0 * (glfwGetTime() - t0);
+    const FurParams before = params_;
+    params_.model = static_cast<int>(furlab::Model::file);
+    params_.model_path = l->path;
+    history_.record(before, params_);
+    panel_.committed = params_;
+    view_.framed_model = -1;  // a new mesh is framed, even after another file
+    remember_model(m.browser.recent, l->path);
+    if (!config_.empty()) {
+        std::string e;
+        if (!save_recent_models(config_ / "recent_models.json", m.browser.recent, e))
+            err_ << "furlab: warning: the recent models are not kept: " << e << "\n";
+    }
+    const std::string name = file_name(l->path);
+    char detail[160];
+    std::snprintf(detail, sizeof detail, " (%zu triangles; upload %.0f ms)", l->mesh->indices.size() / 3, upload_ms);
+    say("loaded " + name + detail, l->path);
+    test_event("model-loaded " + name + timing + detail);
+    m.loaded_at = glfwGetTime();
+    m.loading.reset();
+}
+
+// After the swap of the first frame drawn with a newly loaded model.
+void Editor::report_model_frame() {
+    if (models_.loaded_at < 0) return;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "model first frame %.0f ms after the upload", 1000.0 * (glfwGetTime() - models_.loaded_at));
+    test_event(buf);
+    models_.loaded_at = -1;
+}
+
+void Editor::cancel_model_loads() {
+    if (models_.loading) models_.loading->cancel = true;
+    for (auto& l : models_.cancelled) l->cancel = true;
+}
+
+}  // namespace furlab::cli

@@ -1,0 +1,128 @@
+// model_window_test.cpp: the artist's own models in the editor, in a real window under
+// Xvfb driven with xdotool: the "Open model..." button opens the browser, a typed
+// path of a generated OBJ loads it (the preview then differs from the sphere's, and
+// Ctrl+Z brings the sphere back: one undoable edit); a file that does not load says
+// so and the model stays (the preview as before); Escape closes the browser; a big
+// mesh loads off the frame loop (frames keep coming) and Cancel drops it. Every step
+// waits for the editor's --test-events lines (editor_session.hpp), never for a time.
+#include "renderer/image_io.hpp"
+#include "tests/mesh_files.hpp"
+#include "tests/test_files.hpp"
+#include "tests/window/editor_session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+using namespace furlab;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A still look (no wind), so that two pictures of the same model are the same.
+const std::string kArgs = "--size 800x600 --set wind_strength=0 --set gravity=0";
+
+// Bash: clicks the "Open model..." button and waits for the browser.
+const std::string kOpenBrowser = R"(wait_for 'furlab-event: model open button at' || exit 1
+read BX BY < <(grep -o 'model open button at [0-9]* [0-9]*' "$LOG" | tail -n 1 | awk '{print $(NF-1), $NF}')
+N=$(grep -cF 'furlab-event: model browser open' "$LOG")
+xdotool mousemove $BX $BY click 1
+wait_count 'furlab-event: model browser open' $((N + 1)) || exit 1
+wait_frames 1 || exit 1
+)";
+
+// Bash: types FILE into the browser's path box (it has the keyboard) and Enter.
+std::string type_path(const fs::path& file) {
+    return "xdotool key ctrl+a\nxdotool type --delay 30 '" + file.string() + "'\nxdotool key Return\n";
+}
+
+// Bash: F12, waits for its Nth picture.
+std::string shot(int n) {
+    return "xdotool key F12\nwait_count 'furlab-event: saved furlab-' " + std::to_string(n) + " || exit 1\n";
+}
+
+int session(const fs::path& dir, const std::string& actions) {
+    std::ofstream(dir / "model.sh") << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\""
+                                    << (dir / "data").string() << "\"\n"
+                                    << test::session_script(dir / "model.log", kArgs, actions);
+    return test::run_under_xvfb(dir, "bash " + (dir / "model.sh").string(), dir / "model.out");
+}
+
+std::vector<Image> pictures(const fs::path& dir, const std::string& log) {
+    std::vector<Image> out;
+    const std::regex saved(R"(furlab-event: saved (furlab-[0-9-]+\.png))");
+    for (std::sregex_iterator it(log.begin(), log.end(), saved), end; it != end; ++it) {
+        std::string err;
+        std::optional<Image> img = read_png((dir / (*it)[1].str()).string(), err);
+        EXPECT_TRUE(img) << err;
+        if (img) out.push_back(std::move(*img));
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(EditorWindow, OpenModelLoadsATypedObjAndABadFileLeavesTheModel) {
+    const fs::path dir = test::fresh_dir("editor-model");
+    test::write_bytes(dir / "torus.obj", test::torus_obj(64, 32, true));
+    test::write_bytes(dir / "bad.obj", "this is no mesh\n");
+    ASSERT_EQ(session(dir, "wait_frames 2 || exit 1\n" + shot(1) + kOpenBrowser + type_path(dir / "bad.obj") +
+                               R"(wait_for 'furlab-event: model-failed' || exit 1
+wait_frames 2 || exit 1
+)" + shot(2) + kOpenBrowser +
+                               type_path(dir / "torus.obj") + R"(wait_for 'furlab-event: model-loaded torus.obj' || exit 1
+wait_for 'furlab-event: model first frame' || exit 1
+)" + shot(3) + kOpenBrowser +
+                               R"(xdotool key Escape
+wait_for 'furlab-event: model browser closed' || exit 1
+xdotool key ctrl+z
+wait_frames 3 || exit 1
+)"),
+              0)
+        << test::read_all(dir / "model.out");
+    const std::string log = test::read_all(dir / "model.log");
+    const std::vector<Image> shots = pictures(dir, log);
+    ASSERT_EQ(shots.size(), 3u) << log;
+    EXPECT_EQ(shots[0].rgba, shots[1].rgba) << "a file that does not load must leave the model as it was";
+    EXPECT_NE(shots[0].rgba, shots[2].rgba) << "the torus must look different from the sphere";
+    // The failure is the one line the importer gives, naming the file.
+    EXPECT_NE(log.find("furlab-event: model-failed " + (dir / "bad.obj").string() + ": "), std::string::npos) << log;
+    // Twice open (Escape closed the last), the recent models kept for the next start.
+    EXPECT_NE(test::read_all(dir / "furlab" / "recent_models.json").find((dir / "torus.obj").string()), std::string::npos);
+    fs::remove_all(dir);
+}
+
+// A big mesh: the import runs on a worker, so frames keep being
+// drawn while it loads; after Ctrl+Z (the sphere again) a second load of it is
+// cancelled with the bar's Cancel, and the sphere stays.
+TEST(EditorWindow, ABigMeshLoadsOffTheFrameLoopAndCancelDropsIt) {
+    const fs::path dir = test::fresh_dir("editor-big-model");
+    // 2 * 400 * 250 = 200,000 triangles: seconds to import, so that Cancel comes in time
+    // (the million-triangle timing is measured by hand: furlab_make_mesh blob 1000 501).
+    test::write_bytes(dir / "big.obj", test::blob_obj(400, 251));
+    ASSERT_EQ(session(dir, "wait_frames 2 || exit 1\n" + kOpenBrowser + type_path(dir / "big.obj") +
+                               R"(wait_for 'furlab-event: model-loaded big.obj' || exit 1
+wait_for 'furlab-event: model first frame' || exit 1
+xdotool key ctrl+z
+wait_frames 2 || exit 1
+)" + kOpenBrowser +
+                               type_path(dir / "big.obj") + R"(wait_for 'for load 2' || exit 1
+read CX CY < <(grep -o 'model cancel button at [0-9]* [0-9]* for load 2' "$LOG" | tail -n 1 | awk '{print $5, $6}')
+xdotool mousemove $CX $CY click 1
+wait_for 'furlab-event: model-cancelled big.obj' || exit 1
+wait_frames 2 || exit 1
+)"),
+              0)
+        << test::read_all(dir / "model.out");
+    const std::string log = test::read_all(dir / "model.log");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(model-loaded big.obj in ([0-9.]+) s, (\d+) frames drawn meanwhile \((\d+) triangles)")))
+        << log;
+    EXPECT_EQ(m[3].str(), "200000");
+    EXPECT_GE(std::stoi(m[2].str()), 2) << "the frame loop must go on while the mesh loads";
+    std::cout << "[ measured ] " << m[0].str() << "\n";
+    EXPECT_EQ(log.find("model-loaded big.obj", log.find("model-cancelled")), std::string::npos)
+        << "the cancelled load must not become the model";
+    fs::remove_all(dir);
+}
