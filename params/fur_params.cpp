@@ -80,6 +80,26 @@ const std::vector<FieldInfo> kFields = {
      {"analytic", "screen"}},
     {"light_dir", "Light direction", "lighting", FieldType::Vec3, &P::light_dir, -1, 1,
      "Direction towards the light in world space (normalised when used)."},
+    {"lighting", "Lighting model", "lighting", FieldType::Enum, &P::lighting, 0, 1,
+     "blinn_phong: the report's, from the tilted normal (ambient, diffuse, specular, shininess); kajiya_kay: "
+     "along each strand's tangent (its lean, curl, wind and gravity), diffuse sin(T, L) and two highlights "
+     "shifted along the strand (the primary and secondary settings below).",
+     {"blinn_phong", "kajiya_kay"}, false, true},
+    {"primary_shift", "Primary shift", "lighting", FieldType::Float, &P::primary_shift, -1, 1,
+     "kajiya_kay: turns the tangent of the white highlight by atan(shift) towards the half vector, which "
+     "moves the highlight along the strand (on standing fur: positive moves it away from where Blinn-Phong's "
+     "would be, negative towards it)."},
+    {"secondary_shift", "Secondary shift", "lighting", FieldType::Float, &P::secondary_shift, -1, 1,
+     "kajiya_kay: the same for the coloured highlight (light that has passed through the strand); usually "
+     "opposite to the primary's."},
+    {"primary_gloss", "Primary gloss", "lighting", FieldType::Float, &P::primary_gloss, 1, 512,
+     "kajiya_kay: exponent of the white highlight, sin(T', H)^gloss: higher gives a narrower band."},
+    {"secondary_gloss", "Secondary gloss", "lighting", FieldType::Float, &P::secondary_gloss, 1, 512,
+     "kajiya_kay: exponent of the coloured highlight (usually lower: a broader, softer band)."},
+    {"primary_strength", "Primary strength", "lighting", FieldType::Float, &P::primary_strength, 0, 2,
+     "kajiya_kay: strength of the white highlight (falls off towards the inner shells)."},
+    {"secondary_strength", "Secondary strength", "lighting", FieldType::Float, &P::secondary_strength, 0, 2,
+     "kajiya_kay: strength of the highlight tinted by the coat's colour (falls off towards the inner shells)."},
 
     {"noise_seed", "Seed", "noise", FieldType::Int, &P::noise_seed, 0, 1000000,
      "Seed of the Perlin noise: the same seed gives the same irregularity."},

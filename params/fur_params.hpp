@@ -27,6 +27,7 @@ enum class NormalTiltMode : int { analytic = 0, screen = 1 };
 enum class Silhouette : int { none = 0, fins = 1, background_polygon = 2 };
 enum class Blur : int { none = 0, full = 1, edges = 2 };
 enum class Pattern : int { seed = 0, strands = 1 };
+enum class Lighting : int { blinn_phong = 0, kajiya_kay = 1 };
 
 struct FurParams {
     // shells
@@ -62,6 +63,15 @@ struct FurParams {
     float normal_tilt = 0.6f;   // strength of the strand normal tilt
     int normal_tilt_mode = static_cast<int>(NormalTiltMode::analytic);
     glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the light, world space
+    // the strand lighting model (shaders/lighting.glsl): the seed's Blinn-Phong, or
+    // Kajiya-Kay along the strand's tangent with two shifted highlights (Scheuermann)
+    int lighting = static_cast<int>(Lighting::blinn_phong);
+    float primary_shift = 0.1f;      // tangent turned by atan(shift) for the white highlight
+    float secondary_shift = -0.25f;  // ... and for the coloured one
+    float primary_gloss = 80.0f;     // exponent of sin(T', H): higher is a narrower band
+    float secondary_gloss = 16.0f;
+    float primary_strength = 0.35f;  // white
+    float secondary_strength = 0.35f;  // tinted by the coat's colour
     // noise
     int noise_seed = 1;
     float noise_distortion = 0.35f;          // texture-coordinate displacement, in strand periods

@@ -56,14 +56,17 @@ void main() {
     bool kept = float((st.bits * 2654435761u) >> 8u) * (1.0 / 16777216.0) < map_density;
     float alpha = kept ? u_fin_opacity * fade * root_fade * strand_alpha(st, subpixel_alpha) : 0.0;
     vec3 tint = strand_tint(st);
+    // As the shells' (shell.frag): the curl's run along the surface, for Kajiya-Kay.
+    vec2 lateral = st.slope * (kPi / (u_strand_cells.y * max(u_length, 1e-6)));
 #else
     float alpha = u_fin_opacity * fade * root_fade * fur_alpha(s, threshold, subpixel_alpha, footprint);
     vec3 tint = vec3(1.0);
+    vec2 lateral = vec2(0.0);
 #endif
     if (alpha < 1.0 / 255.0) discard;
     // Shaded as if half-way up at the root: the inner shadow darkens roots buried
     // under the coat, but a fin shows strands in profile where the coat ends, lit from
     // the side; with the full shadow the fins drew a dark band along the contour.
-    vec3 color = tint * fur_shade_mapped(0.5 + 0.5 * v_height, vec2(0.0), v_light, v_half, 0.0, map_color);
+    vec3 color = tint * fur_shade_strand(0.5 + 0.5 * v_height, vec2(0.0), lateral, v_light, v_half, 0.0, map_color);
     frag_color = vec4(color, alpha);
 }

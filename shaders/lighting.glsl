@@ -1,5 +1,7 @@
 // lighting.glsl: the seed's per-pixel ambient + diffuse + Blinn-Phong specular,
-// attenuated towards the inner shells. The vertex stage passes the light and half
+// attenuated towards the inner shells, or (FURLAB_LIGHTING 1, `lighting` =
+// kajiya_kay) Kajiya-Kay along the strand's tangent with Scheuermann's two shifted
+// highlights (kajiya_kay.glsl). The vertex stage passes the light and half
 // vectors as dot products with the surface frame (normal, tangent, binormal); the
 // fragment stage tilts the normal within that frame per pixel, so it needs no vector
 // normalisation (dot(frame, L) is linear, so interpolating it is exact for a
@@ -48,7 +50,7 @@ float fur_attenuation(float h) {
 // (lean 0) and the lighting is filtered as Toksvig filters normal maps: the averaged
 // normal is shorter (u_tilt_spread), which dims the diffuse term and widens and
 // lowers the highlight.
-vec3 fur_shade_mapped(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subpixel, vec3 map_color) {
+vec3 fur_shade_blinn_phong(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subpixel, vec3 map_color) {
     lean *= 1.0 - subpixel;
     float spread = mix(1.0, u_tilt_spread, subpixel);
     float shininess = spread * u_shininess / (spread + u_shininess * (1.0 - spread));
@@ -64,6 +66,27 @@ vec3 fur_shade_mapped(float h, vec2 lean, vec3 frame_light, vec3 frame_half, flo
     float lit_side = step(0.0, frame_light.x);
     float specular = lit_side * energy * mix(1.0, u_tip_gloss, h) * pow(max(n_dot_h, 0.0), shininess);
     return fur_attenuation(h) * (fur_matte_mapped(h, diffuse, map_color) + u_specular * specular * vec3(1.0));
+}
+
+// The background polygon compiles without the variant defines: Blinn-Phong's part only.
+#if defined(FURLAB_LIGHTING) && FURLAB_LIGHTING
+#include "kajiya_kay.glsl"
+#endif
+
+// The shading of a strand fragment with the chosen model. `lateral`: the strand's
+// run along the surface per unit of its height, in the frame's (T, B) (the curl of
+// the strands pattern); only Kajiya-Kay, which lights the strand's tangent, reads it.
+vec3 fur_shade_strand(float h, vec2 lean, vec2 lateral, vec3 frame_light, vec3 frame_half, float subpixel,
+                      vec3 map_color) {
+#if defined(FURLAB_LIGHTING) && FURLAB_LIGHTING
+    return fur_shade_kajiya_kay(h, lean, lateral, frame_light, frame_half, subpixel, map_color);
+#else
+    return fur_shade_blinn_phong(h, lean, frame_light, frame_half, subpixel, map_color);
+#endif
+}
+
+vec3 fur_shade_mapped(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subpixel, vec3 map_color) {
+    return fur_shade_strand(h, lean, vec2(0.0), frame_light, frame_half, subpixel, map_color);
 }
 
 vec3 fur_shade(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subpixel) {

@@ -1,7 +1,7 @@
 #version 330 core
 // shell.frag: the fur function (fur.glsl) decides how much of this shell fragment is
 // strand; the strand's normal leans along the function's gradient, and it is lit with
-// the seed's layer-attenuated Blinn-Phong (lighting.glsl). The strands pattern
+// the seed's layer-attenuated Blinn-Phong or Kajiya-Kay (lighting.glsl). The strands pattern
 // (strands.glsl) instead: the layer's strands, their normals leaning away from their
 // centres, each tinted by its own colour shift. With maps (maps.glsl), for either
 // pattern: the density map thins the coat (the seed's threshold is raised; whole
@@ -60,6 +60,9 @@ void main() {
     vec2 lean = u_normal_tilt_mode == 1 ? vec2(dFdx(st.margin), dFdy(st.margin)) : st.lean;
     float subpixel = strand_subpixel(footprint);
     vec3 tint = strand_tint(st);
+    // The curl's run along the surface per unit of height: cells are pi / cells_t model
+    // units wide (params/strand_grid.hpp), the strand rises `length` per unit of h.
+    vec2 lateral = st.slope * (kPi / (u_strand_cells.y * max(u_length, 1e-6)));
 #else
     FurSample s = fur_sample(v_uv);
     float alpha = 1.0, footprint = 0.0;
@@ -79,7 +82,8 @@ void main() {
     }
     float subpixel = fur_subpixel(footprint);
     vec3 tint = vec3(1.0);
+    vec2 lateral = vec2(0.0);
 #endif
-    vec3 color = tint * fur_shade_mapped(v_layer / shells, lean, v_light, v_half, subpixel, map_color);
+    vec3 color = tint * fur_shade_strand(v_layer / shells, lean, lateral, v_light, v_half, subpixel, map_color);
     frag_color = vec4(color, alpha);
 }

@@ -31,6 +31,7 @@ struct StrandSample {
     vec2 lean;        // (centre - fragment) / radius: the normal leans away from the centre
     uint bits;        // that strand's colour bits
     float footprint;  // cells per pixel (0 without anti-aliasing)
+    vec2 slope;       // d centre / d h in cells: the curl's lean of the strand's tangent (Kajiya-Kay)
 };
 
 // pcg3d (Jarzynski and Olano 2020): a few integer multiplies and shifts for three
@@ -51,7 +52,7 @@ float strand_unit8(uint bits, uint shift) {
 // adds back the whole turns of s the fragment is away from it), at height h, with the
 // curl's rotation `turn` = (cos, sin) of 2 pi curl h computed once per fragment.
 // Returns radius (0 when the strand ends below h) and centre.
-float strand_at(ivec2 cell, float shift, float h, vec2 turn, out vec2 centre, out uint bits) {
+float strand_at(ivec2 cell, float shift, float h, vec2 turn, out vec2 centre, out uint bits, out vec2 slope) {
     uvec3 r = strand_hash(uvec3(uvec2(cell), uint(u_noise_seed)));
     bits = r.z;
     // The root: the cell's centre, moved by up to half a cell times the jitter.
@@ -69,6 +70,10 @@ float strand_at(ivec2 cell, float shift, float h, vec2 turn, out vec2 centre, ou
     vec2 start = vec2(1.0 - u * u, 2.0 * u) / (1.0 + u * u);
     vec2 around = vec2(turn.x * start.x - turn.y * start.y, turn.y * start.x + turn.x * start.y);
     centre = root + u_curl_radius * min(u_curl, 1.0) * h * (2.0 - h) * around;
+    // Its derivative in h (the ramp's, then the turn's): the tangent's part along the
+    // surface, which only Kajiya-Kay lighting reads (compiled out otherwise).
+    slope = u_curl_radius * min(u_curl, 1.0) * ((2.0 - 2.0 * h) * around +
+                                                h * (2.0 - h) * 2.0 * kPi * u_curl * vec2(-around.y, around.x));
     // Clumping: towards the jittered centre of the clump the cell belongs to, by up to
     // 0.4 cells at the tips, which keeps every strand within the 3x3 search.
     if (u_clumping > 0.0) {
@@ -87,7 +92,7 @@ float strand_at(ivec2 cell, float shift, float h, vec2 turn, out vec2 centre, ou
 // strand that can cover the fragment within them).
 StrandSample strand_sample(vec2 uv, float h) {
     vec2 p = uv * u_strand_cells;
-    StrandSample s = StrandSample(-1e9, 0.0, vec2(0.0), 0u, 0.0);
+    StrandSample s = StrandSample(-1e9, 0.0, vec2(0.0), 0u, 0.0, vec2(0.0));
     int cells_s = int(u_strand_cells.x);
     ivec2 base = ivec2(floor(p));
     float angle = 2.0 * kPi * u_curl * h;
@@ -96,13 +101,13 @@ StrandSample strand_sample(vec2 uv, float h) {
         for (int i = -1; i <= 1; ++i) {
             ivec2 cell = base + ivec2(i, j);
             int wrapped = ((cell.x % cells_s) + cells_s) % cells_s;
-            vec2 centre;
+            vec2 centre, slope;
             uint bits;
-            float radius = strand_at(ivec2(wrapped, cell.y), float(cell.x - wrapped), h, turn, centre, bits);
+            float radius = strand_at(ivec2(wrapped, cell.y), float(cell.x - wrapped), h, turn, centre, bits, slope);
             if (radius <= 0.0) continue;
             vec2 d = centre - p;
             float margin = radius - length(d);
-            if (margin > s.margin) s = StrandSample(margin, radius, d / radius, bits, 0.0);
+            if (margin > s.margin) s = StrandSample(margin, radius, d / radius, bits, 0.0, slope);
         }
     }
     return s;

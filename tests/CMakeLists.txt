@@ -61,6 +61,7 @@ add_executable(furlab_gltests
   gl/model_gltest.cpp
   gl/maps_gltest.cpp
   gl/library_gltest.cpp
+  gl/lighting_gltest.cpp
   gl/reload_gltest.cpp
   gl/export_gltest.cpp
   gl/motion_gltest.cpp
