@@ -62,6 +62,7 @@ add_executable(furlab_gltests
   gl/model_gltest.cpp
   gl/maps_gltest.cpp
   gl/library_gltest.cpp
+  gl/lighting_gltest.cpp
   gl/reload_gltest.cpp
   gl/export_gltest.cpp
   gl/bench_sweep_gltest.cpp
