@@ -5,7 +5,9 @@
 
 namespace furlab {
 
-GpuMesh::GpuMesh(const Mesh& mesh) : mesh_(mesh), front_(mesh_) {
+GpuMesh::GpuMesh(const Mesh& mesh) : GpuMesh(Mesh(mesh)) {}
+
+GpuMesh::GpuMesh(Mesh&& mesh) : mesh_(std::move(mesh)), front_(mesh_) {
     vao_ = gl::make_vertex_array();
     vbo_ = gl::make_buffer();
     ebo_full_ = gl::make_buffer();

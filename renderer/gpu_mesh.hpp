@@ -18,6 +18,7 @@ namespace furlab {
 class GpuMesh {
 public:
     explicit GpuMesh(const Mesh& mesh);
+    explicit GpuMesh(Mesh&& mesh);  // taken, not copied (a big model's 100 MB)
     // Not movable: front_ refers to mesh_.
     GpuMesh(GpuMesh&&) = delete;
 

@@ -81,6 +81,16 @@ void Renderer::add_model(const std::string& path, const Mesh& mesh) {
     file_errors_.erase(path);
 }
 
+Renderer::PreparedModel Renderer::prepare_model(Mesh mesh) {
+    SilhouetteEdges::Adjacency adjacency = SilhouetteEdges::adjacency(mesh);
+    return {std::move(mesh), std::move(adjacency)};
+}
+
+void Renderer::add_model(const std::string& path, PreparedModel&& prepared) {
+    files_[path] = std::make_unique<Model>(std::move(prepared.mesh), std::move(prepared.adjacency));
+    file_errors_.erase(path);
+}
+
 Renderer::Model& Renderer::model_for(const FurParams& params) {
     // Meshes are built on first use: a render of the sphere never pays for the teapot.
     if (params.model == static_cast<int>(furlab::Model::file)) {

@@ -21,6 +21,7 @@
 #include "renderer/screen_rect.hpp"
 #include "renderer/shader_program.hpp"
 #include "renderer/silhouette_edges.hpp"
+#include "renderer/silhouette_edges.hpp"
 
 #include <glm/mat4x4.hpp>
 
@@ -104,6 +105,15 @@ public:
     // `path` names, in place of what was loaded from it before; the upload is GL, so
     // it happens here, on the thread of the context.
     void add_model(const std::string& path, const Mesh& mesh);
+    // A model file's mesh with everything but the upload done (the silhouette edges'
+    // adjacency: seconds at a million triangles), by prepare_model() on any thread;
+    // add_model() then only uploads, so the frame loop never waits for the CPU work.
+    struct PreparedModel {
+        Mesh mesh;
+        SilhouetteEdges::Adjacency adjacency;
+    };
+    static PreparedModel prepare_model(Mesh mesh);
+    void add_model(const std::string& path, PreparedModel&& prepared);
     const std::filesystem::path& shader_dir() const { return shader_dir_; }
 
     // Loads the map files `params` names (density_map, length_map, color_map; read as

@@ -25,7 +25,10 @@ inline constexpr GLint kNoiseUnit = 1;
 inline constexpr float kContourSigma = 0.7f;
 
 struct Renderer::Model {
-    explicit Model(const Mesh& mesh) : gpu(mesh), edges(gpu.mesh()) {
+    explicit Model(const Mesh& mesh) : Model(Mesh(mesh), SilhouetteEdges::adjacency(mesh)) {}
+    // What a worker prepared (Renderer::prepare_model): only the GL part is left.
+    Model(Mesh&& mesh, SilhouetteEdges::Adjacency&& adjacency) : gpu(std::move(mesh)), edges(gpu.mesh(), std::move(adjacency)) {
+        const Mesh& m = gpu.mesh();
         vao = gl::make_vertex_array();
         vbo = gl::make_buffer();
         glBindVertexArray(vao.get());
@@ -41,8 +44,8 @@ struct Renderer::Model {
         attr(3, 2, offsetof(FinVertex, vertex) + offsetof(Vertex, uv));
         attr(4, 1, offsetof(FinVertex, height));
         glBindVertexArray(0);
-        box = mesh.bounds();
-        for (const Vertex& v : mesh.vertices) radius = std::max(radius, glm::length(v.position - box.center()));
+        box = m.bounds();
+        for (const Vertex& v : m.vertices) radius = std::max(radius, glm::length(v.position - box.center()));
     }
     GpuMesh gpu;
     SilhouetteEdges edges;

@@ -10,7 +10,15 @@
 
 namespace furlab {
 
-SilhouetteEdges::SilhouetteEdges(const Mesh& mesh) : mesh_(mesh) {
+SilhouetteEdges::SilhouetteEdges(const Mesh& mesh) : SilhouetteEdges(mesh, adjacency(mesh)) {}
+
+SilhouetteEdges::SilhouetteEdges(const Mesh& mesh, Adjacency&& built)
+    : mesh_(mesh), edges_(std::move(built.edges)), face_normal_(std::move(built.face_normal)),
+      face_center_(std::move(built.face_center)) {}
+
+SilhouetteEdges::Adjacency SilhouetteEdges::adjacency(const Mesh& mesh) {
+    Adjacency adj;
+    std::vector<Edge>& edges_ = adj.edges;
     // Weld: vertices at one position (to 1e-5) share an id.
     std::map<std::tuple<long, long, long>, uint32_t> ids;
     std::vector<uint32_t> weld(mesh.vertices.size());
@@ -20,8 +28,8 @@ SilhouetteEdges::SilhouetteEdges(const Mesh& mesh) : mesh_(mesh) {
         weld[i] = ids.emplace(key, static_cast<uint32_t>(ids.size())).first->second;
     }
     FaceFrames frames = face_frames(mesh);
-    face_normal_ = std::move(frames.normal);
-    face_center_ = std::move(frames.center);
+    adj.face_normal = std::move(frames.normal);
+    adj.face_center = std::move(frames.center);
     std::unordered_map<uint64_t, size_t> edge_of;
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
         for (int k = 0; k < 3; ++k) {
@@ -34,6 +42,7 @@ SilhouetteEdges::SilhouetteEdges(const Mesh& mesh) : mesh_(mesh) {
             else if (edges_[it->second].face1 < 0) edges_[it->second].face1 = static_cast<int32_t>(t);
         }
     }
+    return adj;
 }
 
 size_t SilhouetteEdges::build_fins(const glm::vec3& eye, std::vector<FinVertex>& out) const {

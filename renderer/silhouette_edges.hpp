@@ -18,6 +18,18 @@ struct FinVertex {
 
 class SilhouetteEdges {
 public:
+    struct Edge {
+        uint32_t a, b;        // vertex indices (of the first face that has the edge)
+        int32_t face0, face1; // face1 < 0 for a border edge
+    };
+    // The costly part of the construction (welding, the edge map, face frames), with
+    // no GL and no reference kept, so a big model's load builds it on a worker thread.
+    struct Adjacency {
+        std::vector<Edge> edges;
+        std::vector<glm::vec3> face_normal, face_center;
+    };
+    static Adjacency adjacency(const Mesh& mesh);
+    SilhouetteEdges(const Mesh& mesh, Adjacency&& built);
     explicit SilhouetteEdges(const Mesh& mesh);
 
     // Fin quads (two triangles each, six vertices) for every silhouette edge as seen
@@ -28,10 +40,6 @@ public:
     size_t edge_count() const { return edges_.size(); }
 
 private:
-    struct Edge {
-        uint32_t a, b;        // vertex indices (of the first face that has the edge)
-        int32_t face0, face1; // face1 < 0 for a border edge
-    };
     const Mesh& mesh_;
     std::vector<Edge> edges_;
     std::vector<glm::vec3> face_normal_, face_center_;

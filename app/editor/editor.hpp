@@ -263,7 +263,7 @@ private:
         std::string path;
         std::atomic<float> progress{0.0f};
         std::atomic<bool> cancel{false}, done{false};
-        std::optional<Mesh> mesh;
+        std::optional<Renderer::PreparedModel> mesh;  // imported and prepared on the worker
         std::string error;
         double started = 0;
         int start_frame = 0;

@@ -70,10 +70,13 @@ void Editor::start_model_load(const std::string& path) {
     l->worker = std::jthread([raw] {
         std::string error;
         try {
-            raw->mesh = import_mesh(raw->path, error, [raw](float f) {
+            std::optional<Mesh> mesh = import_mesh(raw->path, error, [raw](float f) {
                 raw->progress = f;
                 return !raw->cancel.load();
             });
+            // The silhouette adjacency too, here: on the main thread it froze the UI for
+            // 30 s at a million triangles; only the upload is left for it.
+            if (mesh && !raw->cancel.load()) raw->mesh = Renderer::prepare_model(std::move(*mesh));
         } catch (const std::exception& e) {  // out of memory on a huge file: a message, not an abort
             raw->mesh.reset();
             error = raw->path + ": cannot be read as a mesh: " + e.what();
@@ -113,7 +116,8 @@ void Editor::update_model_load() {
         return;
     }
     const double t0 = glfwGetTime();
-    renderer_->add_model(l->path, *l->mesh);
+    const size_t triangles = l->mesh->mesh.indices.size() / 3;
+    renderer_->add_model(l->path, std::move(*l->mesh));
     const double upload_ms = 1000.0 * (glfwGetTime() - t0);
     const FurParams before = params_;
     params_.model = static_cast<int>(furlab::Model::file);
@@ -129,7 +133,7 @@ void Editor::update_model_load() {
     }
     const std::string name = file_name(l->path);
     char detail[160];
-    std::snprintf(detail, sizeof detail, " (%zu triangles; upload %.0f ms)", l->mesh->indices.size() / 3, upload_ms);
+    std::snprintf(detail, sizeof detail, " (%zu triangles; upload %.0f ms)", triangles, upload_ms);
     say("loaded " + name + detail, l->path);
     test_event("model-loaded " + name + timing + detail);
     m.loaded_at = glfwGetTime();
