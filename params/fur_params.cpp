@@ -5,6 +5,7 @@
 
 #include "params/field_visit.hpp"
 #include "params/number_format.hpp"
+#include "params/strand_grid.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -258,6 +259,12 @@ static int variant_value(const FieldInfo& f, const FurParams& p) {
     return p.*std::get<int P::*>(f.member) != 0 ? 1 : 0;
 }
 
+// The strands pattern's smaller search (params/strand_grid.hpp), never for the seed:
+// its programs stay the ones they were.
+static bool strand_near4(const FurParams& p) {
+    return p.pattern == static_cast<int>(Pattern::strands) && strand_grid(p).near4;
+}
+
 std::string variant_defines(const FurParams& p) {
     // Features that are off when their strengths are zero compile out too.
     std::string out = std::string("#define FURLAB_NOISE ") +
@@ -270,7 +277,7 @@ std::string variant_defines(const FurParams& p) {
         for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
         out += "#define FURLAB_" + name + (variant_value(f, p) ? " 1\n" : " 0\n");
     }
-    return out;
+    return out + "#define FURLAB_STRAND_NEAR4 " + (strand_near4(p) ? "1\n" : "0\n");
 }
 
 std::vector<std::string> variant_define_names() {
@@ -281,6 +288,7 @@ std::vector<std::string> variant_define_names() {
         for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
         names.push_back("FURLAB_" + name);
     }
+    names.push_back("FURLAB_STRAND_NEAR4");
     return names;
 }
 
@@ -293,7 +301,7 @@ unsigned variant_key(const FurParams& p) {
         if (variant_value(f, p)) key |= bit;
         bit <<= 1;
     }
-    return key;
+    return key | (strand_near4(p) ? bit : 0u);
 }
 
 const char* field_type_name(FieldType type) {

@@ -16,6 +16,13 @@ StrandGrid strand_grid(const FurParams& p) {
     const float lateral = g.lateral_speed * kModelUnitsPerTextureUnit / g.cells_t;  // model units per unit h
     if (lateral <= 0.0f) g.reach = 1.0f;
     else g.reach = p.length > 0.0f ? p.length / std::hypot(p.length, lateral) : 0.0f;
+    // a + b h + k h (2 - h) over h in [0, 1]: concave, largest where b + k (2 - 2h) = 0.
+    const float a = 0.5f * p.strand_jitter + p.thickness;
+    const float b = 0.4f * p.clumping - p.thickness * p.taper;
+    const float k = p.curl_radius * std::min(p.curl, 1.0f);
+    const float h = k > 0.0f ? std::clamp(1.0f + b / (2.0f * k), 0.0f, 1.0f) : (b > 0.0f ? 1.0f : 0.0f);
+    g.cell_reach = a + b * h + k * h * (2.0f - h);
+    g.near4 = g.cell_reach + (p.antialias ? 0.25f : 0.0f) < 1.0f;
     return g;
 }
 

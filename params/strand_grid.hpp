@@ -25,6 +25,17 @@ struct StrandGrid {
     // Height fraction a full-length strand reaches: length / |path velocity bound|, so
     // the arc length up to it is at most `length` (1 without curl or clumping).
     float reach = 1.0f;
+    // How far a strand's disc reaches from its cell's centre, in cells: the largest over
+    // the height of half the root jitter + the curl's radius + the clump pull + the
+    // radius (which the taper shrinks as the pull grows).
+    float cell_reach = 0.0f;
+    // The shader searches only the nearest 2x2 cells (FURLAB_STRAND_NEAR4) when every
+    // strand that can cover a point has its cell's centre within a cell of it along
+    // each axis: cell_reach under 1, with a quarter cell to spare for the anti-aliased
+    // edge (strands.glsl's ramp, 0.325 footprints wide outside the disc, reaches past
+    // it only at footprints over 0.77, where the fade to the mean coverage leaves less
+    // than 1/255 of it). Otherwise the 3x3 around the point's cell.
+    bool near4 = false;
 };
 
 StrandGrid strand_grid(const FurParams& p);

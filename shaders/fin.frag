@@ -37,8 +37,7 @@ void main() {
 #endif
 #if FURLAB_PATTERN
     vec2 uv = fur_distorted_uv(v_uv);
-    StrandSample st = strand_sample(uv, v_height);
-    st.footprint = FURLAB_ANTIALIAS != 0 ? strand_footprint(uv) : 0.0;
+    StrandSample st = strand_sample(uv, v_height, FURLAB_ANTIALIAS != 0 ? strand_footprint(uv) : 0.0);
 #else
     FurSample s = fur_sample(v_uv);
 #endif

@@ -46,8 +46,7 @@ void main() {
     // Strands: the layer's height is the fraction along the strand.
     vec2 uv = fur_distorted_uv(v_uv);
     float footprint = FURLAB_ANTIALIAS != 0 ? strand_footprint(uv) : 0.0;
-    StrandSample st = strand_sample(uv, v_layer / shells);
-    st.footprint = footprint;
+    StrandSample st = strand_sample(uv, v_layer / shells, footprint);
     float alpha = 1.0;
     if (u_pass != 0) {
         // A density map keeps a strand when its own random number is under the map's

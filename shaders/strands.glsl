@@ -49,9 +49,12 @@ float strand_unit8(uint bits, uint shift) {
 
 // The strand of grid cell `cell` (s index already wrapped into 0..cells_s-1; `shift`
 // adds back the whole turns of s the fragment is away from it), at height h, with the
-// curl's rotation `turn` = (cos, sin) of 2 pi curl h computed once per fragment.
-// Returns radius (0 when the strand ends below h) and centre.
-float strand_at(ivec2 cell, float shift, float h, vec2 turn, out vec2 centre, out uint bits) {
+// curl's rotation `turn` = (cos, sin) of 2 pi curl h and its radius at h, `curl`,
+// computed once per fragment.
+// Returns radius (0 when the strand ends below h, or when its root is further than
+// `near` from the fragment's point p: then its disc cannot reach p, and neither its
+// curl nor its clump is computed) and centre.
+float strand_at(ivec2 cell, float shift, float h, vec2 turn, float curl, vec2 p, float near, out vec2 centre, out uint bits) {
     uvec3 r = strand_hash(uvec3(uvec2(cell), uint(u_noise_seed)));
     bits = r.z;
     // The root: the cell's centre, moved by up to half a cell times the jitter.
@@ -60,15 +63,19 @@ float strand_at(ivec2 cell, float shift, float h, vec2 turn, out vec2 centre, ou
     // Present up to its own length (1 - v * random) of the height a curled strand may
     // reach; the radius tapers over that length.
     float top = (1.0 - u_length_variation * strand_unit8(r.y, 0u)) * u_strand_reach;
-    if (h > top) return 0.0;
+    vec2 to_root = root - p;
+    if (h > top || dot(to_root, to_root) > near * near) return 0.0;
     float radius = u_thickness * (1.0 - u_taper * h / top);
     // Curl: round the root axis, the radius ramping up from the root as h (2 - h)
     // (and with the turns while under one: no curl, a straight strand), starting at a
     // random angle (a rational point on the unit circle: no trig).
-    float u = strand_unit8(r.y, 8u) * 2.0 - 1.0;
-    vec2 start = vec2(1.0 - u * u, 2.0 * u) / (1.0 + u * u);
-    vec2 around = vec2(turn.x * start.x - turn.y * start.y, turn.y * start.x + turn.x * start.y);
-    centre = root + u_curl_radius * min(u_curl, 1.0) * h * (2.0 - h) * around;
+    centre = root;
+    if (curl > 0.0) {
+        float u = strand_unit8(r.y, 8u) * 2.0 - 1.0;
+        vec2 start = vec2(1.0 - u * u, 2.0 * u) / (1.0 + u * u);
+        vec2 around = vec2(turn.x * start.x - turn.y * start.y, turn.y * start.x + turn.x * start.y);
+        centre += curl * around;
+    }
     // Clumping: towards the jittered centre of the clump the cell belongs to, by up to
     // 0.4 cells at the tips, which keeps every strand within the 3x3 search.
     if (u_clumping > 0.0) {
@@ -82,27 +89,61 @@ float strand_at(ivec2 cell, float shift, float h, vec2 turn, out vec2 centre, ou
     return radius;
 }
 
-// The strands near texture point `uv` at height h: the 3x3 cells around it (root
-// jitter <= 0.5, curl <= 0.25, clump pull <= 0.4 and radius <= 0.35 cells keep every
-// strand that can cover the fragment within them).
-StrandSample strand_sample(vec2 uv, float h) {
+// The strands near texture point `uv` at height h. With FURLAB_STRAND_NEAR4 (set
+// on the CPU, params/strand_grid.hpp: no strand's disc reaches a whole cell from its
+// cell's centre) the nearest 2x2 cells, those whose centres are within a cell of p
+// along each axis: the quadrant of p's cell that p lies in picks them. Otherwise the
+// 3x3 around p's cell (root jitter <= 0.5, curl <= 0.25, clump pull <= 0.4 and
+// radius <= 0.35 cells keep every strand that can cover the fragment within them).
+// Why the choice is made on the CPU, as a compiled-out loop: llvmpipe runs a branch
+// or a loop for a whole block of fragments as long as one of them needs it, so a size
+// chosen per fragment would cost the larger search; the 2x2 does 4 cells, not 9.
+// `footprint`: cells per pixel (strand_footprint; 0 without anti-aliasing).
+StrandSample strand_sample(vec2 uv, float h, float footprint) {
     vec2 p = uv * u_strand_cells;
-    StrandSample s = StrandSample(-1e9, 0.0, vec2(0.0), 0u, 0.0);
+    StrandSample s = StrandSample(-1e9, 0.0, vec2(0.0), 0u, footprint);
+    // Early-outs (llvmpipe skips a branch that no fragment of its block takes): above
+    // every strand's top; and where so many strands share a pixel that strand_alpha
+    // shows the mean coverage alone (the tint then averages out to 1 too).
+    if (h > u_strand_reach || footprint >= 1.0) return s;
+    // How far from p a root can be and its disc still reach p (or its anti-aliased
+    // edge, 0.325 footprints wide outside it): the curl's radius, the clump pull and
+    // the radius at h (tapered as over the tallest strand: no strand is wider).
+    float curl = u_curl_radius * min(u_curl, 1.0) * h * (2.0 - h);
+    float near = curl + 0.4 * u_clumping * h +
+                 u_thickness * (1.0 - u_taper * h) + 0.325 * footprint;
     int cells_s = int(u_strand_cells.x);
-    ivec2 base = ivec2(floor(p));
-    float angle = 2.0 * kPi * u_curl * h;
-    vec2 turn = vec2(cos(angle), sin(angle));
-    for (int j = -1; j <= 1; ++j) {
-        for (int i = -1; i <= 1; ++i) {
-            ivec2 cell = base + ivec2(i, j);
-            int wrapped = ((cell.x % cells_s) + cells_s) % cells_s;
+#if FURLAB_STRAND_NEAR4
+    const int kCells = 2;
+    ivec2 first = ivec2(floor(p - 0.5));
+#else
+    const int kCells = 3;
+    ivec2 first = ivec2(floor(p)) - 1;
+#endif
+    // s wraps: the first column reduced into 0..cells_s-1 once, through a float floor
+    // (exact for these magnitudes), the next ones by a subtraction. Not the integer
+    // %: llvmpipe divides integers lane by lane, two per cell were much of its cost.
+    int first_wrapped = first.x - cells_s * int(floor(float(first.x) / u_strand_cells.x));
+    first_wrapped += first_wrapped < 0 ? cells_s : 0;
+    first_wrapped -= first_wrapped >= cells_s ? cells_s : 0;
+    // The curl's turn, and no trig without curl (llvmpipe expands sin and cos into
+    // long polynomials; a branch on a uniform is skipped whole).
+    vec2 turn = vec2(1.0, 0.0);
+    if (curl > 0.0) {
+        float angle = 2.0 * kPi * u_curl * h;
+        turn = vec2(cos(angle), sin(angle));
+    }
+    for (int j = 0; j < kCells; ++j) {
+        for (int i = 0; i < kCells; ++i) {
+            int wrapped = first_wrapped + i;
+            wrapped -= wrapped >= cells_s ? cells_s : 0;
             vec2 centre;
             uint bits;
-            float radius = strand_at(ivec2(wrapped, cell.y), float(cell.x - wrapped), h, turn, centre, bits);
+            float radius = strand_at(ivec2(wrapped, first.y + j), float(first.x + i - wrapped), h, turn, curl, p, near, centre, bits);
             if (radius <= 0.0) continue;
             vec2 d = centre - p;
             float margin = radius - length(d);
-            if (margin > s.margin) s = StrandSample(margin, radius, d / radius, bits, 0.0);
+            if (margin > s.margin) s = StrandSample(margin, radius, d / radius, bits, footprint);
         }
     }
     return s;

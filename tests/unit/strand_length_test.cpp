@@ -79,3 +79,39 @@ TEST(StrandLength, GridHasTheSeedsDensityAndWraps) {
         EXPECT_NEAR(g.cells_s * g.cells_t / seed, 1.0, 0.15) << f;
     }
 }
+
+// The 2x2 search (FURLAB_STRAND_NEAR4) holds only while no strand's disc reaches
+// further than cell_reach from its cell's centre along either axis: checked on the
+// reference's strands over their heights, at the default look (which must take the
+// 2x2) and at the widest settings (which must not).
+TEST(StrandLength, CellReachBoundsEveryDisc) {
+    FurParams wide;
+    wide.pattern = static_cast<int>(Pattern::strands);
+    wide.strand_jitter = 1.0f;
+    wide.thickness = 0.35f;
+    wide.taper = 0.3f;
+    wide.clumping = 1.0f;
+    wide.clump_size = 3.0f;
+    wide.curl = 2.0f;
+    wide.curl_radius = 0.25f;
+    FurParams def;
+    def.pattern = static_cast<int>(Pattern::strands);
+    EXPECT_TRUE(strand_grid(def).near4) << strand_grid(def).cell_reach;
+    EXPECT_FALSE(strand_grid(wide).near4);
+    for (const FurParams& p : {def, wide}) {
+        const float bound = strand_grid(p).cell_reach;
+        float widest = 0.0f;
+        for (int cy = 0; cy < 40; ++cy)
+            for (int cx = 0; cx < 40; ++cx) {
+                test::RefStrand s = test::ref_strand(p, cx, cy, 0.0f);
+                for (int i = 0; i <= 32; ++i) {
+                    float h = s.top * static_cast<float>(i) / 32.0f;
+                    glm::vec2 d = test::ref_centre(p, s, h) - glm::vec2(cx + 0.5f, cy + 0.5f);
+                    float r = test::ref_radius(p, s, h);
+                    widest = std::max(widest, std::max(std::abs(d.x), std::abs(d.y)) + r);
+                }
+            }
+        EXPECT_LE(widest, bound + 1e-5f);
+        EXPECT_GT(widest, 0.7f * bound) << "the bound is not loose";
+    }
+}
