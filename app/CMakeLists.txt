@@ -19,6 +19,8 @@ add_library(furlab_app STATIC
   editor/editor_command.cpp
   editor/editor_input.cpp
   editor/editor_motion.cpp
+  editor/editor_export.cpp
+  editor/export_settings.cpp
   editor/editor_layout.cpp
   editor/editor_presets.cpp
   editor/editor_preset_list.cpp

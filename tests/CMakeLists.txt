@@ -17,6 +17,7 @@ add_executable(furlab_tests
   unit/shader_include_test.cpp
   unit/cli_shaders_test.cpp
   unit/frame_export_test.cpp
+  unit/export_settings_test.cpp
   unit/module_rules_test.cpp
   unit/shader_log_test.cpp
   unit/shader_diagnostics_test.cpp
@@ -63,13 +64,15 @@ add_executable(furlab_gltests
   gl/library_gltest.cpp
   gl/reload_gltest.cpp
   gl/export_gltest.cpp
+  gl/export_share_gltest.cpp
   gl/motion_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 
 # The editor in a real window under Xvfb (installed by scripts/install-deps).
 add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp
-  window/editor_help_window_test.cpp window/motion_window_test.cpp)
+  window/editor_help_window_test.cpp window/motion_window_test.cpp
+  window/export_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 add_dependencies(furlab_window_tests furlab)
 

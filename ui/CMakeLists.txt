@@ -15,5 +15,6 @@ add_library(furlab_ui STATIC
   shortcuts.cpp
   help_overlay.cpp
   motion_panel.cpp
+  export_dialog.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params furlab_live PkgConfig::IMGUI)

@@ -16,6 +16,7 @@ constexpr Shortcut kKeys[] = {
     {"F3", "show or hide the shader editor"},
     {"Ctrl+S", "in the shader editor: save the shader and rebuild"},
     {"Ctrl+F", "search the parameters"},
+    {"Ctrl+E", "export a turntable (PNG sequence or animated WebP)"},
     {"Ctrl+Z", "undo"},
     {"Ctrl+Shift+Z, Ctrl+Y", "redo"},
     {"F12", "screenshot of the preview, into the working directory"},

@@ -129,6 +129,37 @@ std::string progress_text(int done, int total, double elapsed_s) {
     return buf;
 }
 
+FrameExporter::FrameExporter(const ExportSettings& s, ExportKind kind, const FurParams& params, double time,
+                             int width, int height)
+    : s_(s), kind_(kind), params_(params), time_(time) {
+    if (kind_ == ExportKind::webp) webp_ = std::make_unique<WebPAnimation>(width, height, s_.fps);
+    // The fur's lag follows the turn frame by frame, 1/fps apart. A whole number of
+    // turns loops, so the spring is first run through one loop without drawing: frame
+    // 0 then shows the lag the turn carries and the loop has no jump.
+    dynamics_.reset(turntable_pose(s_, 0));
+    if (s_.turntable && params_.inertia > 0 && std::fmod(s_.degrees, 360.0) == 0.0 && s_.degrees != 0.0)
+        for (int i = 1; i <= s_.frames; ++i) advance_dynamics(dynamics_, params_, turntable_pose(s_, i), s_.fps);
+}
+
+FrameExporter::~FrameExporter() = default;
+
+bool FrameExporter::step(Renderer& renderer, const Camera& camera, RenderTarget& target, std::string& error) {
+    const int i = done_;
+    const glm::mat4 model = turntable_pose(s_, i);
+    if (i > 0) advance_dynamics(dynamics_, params_, model, s_.fps);
+    renderer.draw(params_, camera, time_ + i / s_.fps, target, model, dynamics_.lag());
+    const Image img = target.read_pixels();
+    if (!(webp_ ? webp_->add(img, error) : write_png(frame_file(s_.out, i), img, error))) return false;
+    ++done_;
+    return true;
+}
+
+bool FrameExporter::finish(std::string& written, std::string& error) {
+    if (webp_ && !webp_->finish(s_.out, error)) return false;
+    written = webp_ ? s_.out : frame_file(s_.out, 0) + " .. " + frame_file(s_.out, s_.frames - 1);
+    return true;
+}
+
 int export_frames(Headless& h, const Options& opts, const ExportSettings& s, const Camera& camera,
                   std::ostream& out, std::ostream& err, bool progress_in_place) {
     std::string error;
@@ -138,50 +169,37 @@ int export_frames(Headless& h, const Options& opts, const ExportSettings& s, con
         return kBadInput;
     }
     InterruptGuard guard;
-    std::unique_ptr<WebPAnimation> webp;
-    if (*kind == ExportKind::webp) webp = std::make_unique<WebPAnimation>(opts.width, opts.height, s.fps);
     const auto start = std::chrono::steady_clock::now();
-    // The fur's lag follows the turn frame by frame, 1/fps apart. A whole number of
-    // turns loops, so the spring is first run through one loop without drawing: frame
-    // 0 then shows the lag the turn carries and the loop has no jump.
-    FurDynamics dynamics;
-    dynamics.reset(turntable_pose(s, 0));
-    if (s.turntable && opts.params.inertia > 0 && std::fmod(s.degrees, 360.0) == 0.0 && s.degrees != 0.0)
-        for (int i = 1; i <= s.frames; ++i) advance_dynamics(dynamics, opts.params, turntable_pose(s, i), s.fps);
-    int written = 0;
-    for (int i = 0; i < s.frames; ++i) {
+    FrameExporter exporter(s, *kind, opts.params, opts.time, opts.width, opts.height);
+    while (!exporter.all_drawn()) {
         if (g_interrupted) break;
-        const glm::mat4 model = turntable_pose(s, i);
-        if (i > 0) advance_dynamics(dynamics, opts.params, model, s.fps);
-        h.renderer->draw(opts.params, camera, opts.time + i / s.fps, h.target, model, dynamics.lag());
-        const Image img = h.target.read_pixels();
-        const bool ok = webp ? webp->add(img, error) : write_png(frame_file(s.out, i), img, error);
-        if (!ok) {
+        if (!exporter.step(*h.renderer, camera, h.target, error)) {
             if (progress_in_place) err << "\n";
             err << "furlab render: " << error << "\n";
             return kBadInput;
         }
-        ++written;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (progress_in_place) err << "\r" << progress_text(written, s.frames, elapsed) << "   " << std::flush;
-        else err << progress_text(written, s.frames, elapsed) << "\n";
+        const std::string text = progress_text(exporter.done(), s.frames, elapsed);
+        if (progress_in_place) err << "\r" << text << "   " << std::flush;
+        else err << text << "\n";
     }
+    const int written = exporter.done();
     if (progress_in_place) err << "\n";
     if (g_interrupted) {
         // The PNGs written are whole; an unfinished WebP is not written at all.
         err << "furlab render: interrupted after " << written << " of " << s.frames << " frames"
-            << (webp ? "; no .webp written\n" : "; the frames written are complete\n");
+            << (*kind == ExportKind::webp ? "; no .webp written\n" : "; the frames written are complete\n");
         return 130;
     }
-    if (webp && !webp->finish(s.out, error)) {
+    std::string name;
+    if (!exporter.finish(name, error)) {
         err << "furlab render: " << error << "\n";
         return kBadInput;
     }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     char rate[64];
     std::snprintf(rate, sizeof rate, "%.2f frames/s", written / (secs > 0 ? secs : 1e-9));
-    out << "wrote " << (webp ? s.out : frame_file(s.out, 0) + " .. " + frame_file(s.out, s.frames - 1)) << " ("
-        << written << " frames, " << opts.width << "x" << opts.height
+    out << "wrote " << name << " (" << written << " frames, " << opts.width << "x" << opts.height
         << (s.turntable ? ", turning " + std::to_string(static_cast<int>(s.degrees)) + " degrees" : std::string())
         << ", " << rate << ")\n";
     return kOk;

@@ -7,7 +7,10 @@
 // lines otherwise. Ctrl+C stops after the file being written, so only complete
 // files are left: every PNG and the WebP go through the atomic writer, and the WebP
 // is only written at the end. With inertia the fur lags behind the turn
-// (renderer/fur_dynamics.hpp), stepped 1/fps a frame. Not the renderer (renderer/) nor the option parsing.
+// (renderer/fur_dynamics.hpp), stepped 1/fps a frame. FrameExporter is the one frame
+// loop: the command runs it to the end, the editor's "Export turntable..." a frame or
+// a few per UI frame, so both give the same frames and files. Not the renderer
+// (renderer/) nor the option parsing.
 #pragma once
 
 #include "app/cli/headless.hpp"
@@ -15,9 +18,14 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
+
+namespace furlab {
+class WebPAnimation;
+}
 
 namespace furlab::cli {
 
@@ -48,6 +56,35 @@ std::string progress_text(int done, int total, double elapsed_s);
 glm::mat4 turntable_pose(const ExportSettings& s, int i);
 // Moves `dynamics` on by one frame (1/fps) to the pose `model`, with p's spring.
 void advance_dynamics(FurDynamics& dynamics, const FurParams& p, const glm::mat4& model, double fps);
+
+// One export under way: frame by frame into the caller's target (its size is the
+// clip's), each written as it is drawn (a PNG) or added to the WebP, which finish()
+// writes. The look, time and settings are copied at the start, so an edit made while
+// it runs does not reach it; the model's pose is the turntable's alone.
+class FrameExporter {
+public:
+    // `s` checked by check_export (`kind` its answer); time is the clip's frame 0.
+    FrameExporter(const ExportSettings& s, ExportKind kind, const FurParams& params, double time, int width,
+                  int height);
+    ~FrameExporter();
+    // Draws frame done() into `target` with `camera` and writes it; false with `error`.
+    bool step(Renderer& renderer, const Camera& camera, RenderTarget& target, std::string& error);
+    int done() const { return done_; }
+    int total() const { return s_.frames; }
+    bool all_drawn() const { return done_ >= s_.frames; }
+    // After the last frame: writes the WebP (the PNGs are written already). The name
+    // of what was written ("turn.webp", "f-000.png .. f-023.png") in `written`.
+    bool finish(std::string& written, std::string& error);
+
+private:
+    ExportSettings s_;
+    ExportKind kind_;
+    FurParams params_;
+    double time_;
+    FurDynamics dynamics_;
+    std::unique_ptr<WebPAnimation> webp_;
+    int done_ = 0;
+};
 
 // Renders and writes the frames; kOk, kBadInput on a failed write, or 130 when Ctrl+C
 // stopped it (after the file being written was complete).

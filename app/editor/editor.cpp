@@ -87,6 +87,7 @@ bool Editor::frame() {
     draw_help();
     draw_motion();
     update_quit_dialog();
+    update_export();
     const double now = glfwGetTime();
     update_motion(now);
     update_session(now);
@@ -121,6 +122,7 @@ PresetAction Editor::draw_panel() {
     panel_rect_ = WidgetRect::of_current_window();
     if (ImGui::BeginMenuBar()) {
         if (ImGui::BeginMenu("View")) {
+            if (ImGui::MenuItem("Export turntable...", "Ctrl+E")) asked_.export_dialog = true;
             if (ImGui::MenuItem("Reset layout")) reset_layout_ = true;
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every window back to where it was on the first start");
             ImGui::MenuItem("Stats", "F2", &show_stats_);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "app/cli/cli_args.hpp"
+#include "app/cli/frame_export.hpp"
 #include "app/editor/editor_window.hpp"
 #include "app/editor/input_queue.hpp"
 #include "app/editor/preview_scale.hpp"
@@ -19,6 +20,7 @@
 #include "renderer/renderer.hpp"
 #include "renderer/fur_dynamics.hpp"
 #include "ui/edit_history.hpp"
+#include "ui/export_dialog.hpp"
 #include "ui/motion_panel.hpp"
 #include "ui/param_panel.hpp"
 #include "ui/preset_panel.hpp"
@@ -142,6 +144,15 @@ private:
     void update_motion(double now);
     void draw_motion();
 
+    // editor_export.cpp: View > Export turntable... (Ctrl+E): the dialog, and the
+    // export run a slice of frames per UI frame into its own target.
+    void update_export();
+    void open_export_dialog();
+    void start_export();
+    void step_export();
+    void end_export(const std::string& why);
+    void tell_export();
+
     // --test-events: one "furlab-event: WHAT" line on stderr, for tests to wait on.
     void test_event(const std::string& what);
 
@@ -168,6 +179,7 @@ private:
         bool screenshot_preview = false, screenshot_ui = false, save_shortcut = false;
         bool reframe = false, keys = false;
         bool escape = false, find = false;  // Escape; Ctrl+F (to the search box)
+        bool export_dialog = false;         // Ctrl+E, View > Export turntable...
     } asked_;
 
     // The look and its presets.
@@ -244,6 +256,18 @@ private:
         int model = -1;         // what the simulation follows; another model starts at rest
         bool lagging = false;   // as last told by --test-events
     } motion_;
+
+    // The turntable export: the dialog, and the export under way (its own target, at
+    // the clip's size; never the preview's).
+    struct Export {
+        ExportDialogState dialog;
+        bool opened_once = false;  // the fields keep the artist's values after the first
+        std::unique_ptr<FrameExporter> job;
+        RenderTarget target;
+        Camera camera;
+        std::chrono::steady_clock::time_point start;
+        std::string told;  // the dialog's widgets as last said by --test-events
+    } export_;
 
     // The frame.
     int fb_w_ = 0, fb_h_ = 0;

@@ -68,6 +68,7 @@ void Editor::update_input() {
         if (k.key == GLFW_KEY_F12) (shift ? asked_.screenshot_ui : asked_.screenshot_preview) = true;
         if (k.key == GLFW_KEY_S && ctrl) asked_.save_shortcut = true;
         if (k.key == GLFW_KEY_F && ctrl) asked_.find = true;
+        if (k.key == GLFW_KEY_E && ctrl) asked_.export_dialog = true;
         if (k.key == GLFW_KEY_ESCAPE) asked_.escape = true;
         if (k.key == GLFW_KEY_Q && ctrl) glfwSetWindowShouldClose(window_->handle(), GLFW_TRUE);
         if (k.key == GLFW_KEY_F1) show_help_ = !show_help_;

@@ -1,0 +1,153 @@
+// editor_export.cpp: the Editor's turntable export (View > Export turntable...,
+// Ctrl+E). The dialog (ui/export_dialog.hpp) asks for the clip; its settings are
+// checked (export_settings.hpp) before anything is drawn; the export is the command
+// line's own frame loop (cli::FrameExporter), run a slice at a time between UI
+// frames: as many frames as fit in a thirtieth of a second, at least one, into the
+// export's own target at the clip's size, so the window keeps answering and the
+// progress bar moves. The model turns as the turntable says, from its rest pose,
+// whatever the view's model was turned to, and the view itself is not touched.
+// Cancel drops the job: a WebP is only written (atomically) at the end, and each PNG
+// written is whole. Not the dialog's drawing (ui/), nor the frames (frame_export).
+#include "app/editor/editor.hpp"
+
+#include "app/editor/export_settings.hpp"
+
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include <cstdio>
+
+namespace furlab::cli {
+
+namespace {
+constexpr double kSliceSeconds = 1.0 / 30.0;  // of export per UI frame, past the first frame of a slice
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+}  // namespace
+
+void Editor::update_export() {
+    Export& x = export_;
+    if (asked_.export_dialog && !x.dialog.open) open_export_dialog();
+    step_export();
+    switch (draw_export_dialog(x.dialog)) {
+    case ExportDialogChoice::start: start_export(); break;
+    case ExportDialogChoice::cancel: end_export("cancelled"); break;
+    case ExportDialogChoice::close: test_event("export dialog closed"); break;
+    case ExportDialogChoice::none: break;
+    }
+    tell_export();
+}
+
+void Editor::open_export_dialog() {
+    ExportDialogState& d = export_.dialog;
+    if (!export_.opened_once) {  // the preview's size and a name of the look's
+        export_.opened_once = true;
+        if (fb_w_ > 0 && fb_h_ > 0) {
+            d.width = fb_w_;
+            d.height = fb_h_;
+        }
+        std::snprintf(d.path, sizeof d.path, "%s", default_export_path(presets_.current_path, d.format).c_str());
+    }
+    d.open = true;
+    d.message.clear();
+    test_event("export dialog open");
+}
+
+void Editor::start_export() {
+    Export& x = export_;
+    ExportKind kind{};
+    std::string message;
+    const auto settings = export_settings_from(x.dialog, kind, message);
+    if (settings && !x.target.create(x.dialog.width, x.dialog.height, message))
+        message = "no target at " + std::to_string(x.dialog.width) + "x" + std::to_string(x.dialog.height) + ": " +
+                  message;
+    if (!message.empty()) {
+        x.dialog.message = message;
+        test_event("export refused: " + message);
+        return;
+    }
+    // The view's camera, centred (the model in the middle of the clip, not beside
+    // where the panels are), from frame 0 of the clip's time, as `furlab render` is.
+    x.camera = view_.camera;
+    x.camera.shift = glm::vec2(0.0f);
+    x.job = std::make_unique<FrameExporter>(*settings, kind, params_, 0.0, x.dialog.width, x.dialog.height);
+    x.start = std::chrono::steady_clock::now();
+    x.dialog.message.clear();
+    x.dialog.progress = {true, 0.0f, progress_text(0, settings->frames, 0.0)};
+    test_event("export started " + settings->out);
+}
+
+void Editor::step_export() {
+    Export& x = export_;
+    if (!x.job) return;
+    const auto slice = std::chrono::steady_clock::now();
+    std::string error;
+    do {
+        if (!x.job->step(*renderer_, x.camera, x.target, error)) {
+            end_export("failed: " + error);
+            break;
+        }
+        test_event("export progress " + std::to_string(x.job->done()) + "/" + std::to_string(x.job->total()));
+    } while (!x.job->all_drawn() && seconds_since(slice) < kSliceSeconds);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb_w_, fb_h_);
+    if (!x.job) return;
+    const double elapsed = seconds_since(x.start);
+    x.dialog.progress.fraction = static_cast<float>(x.job->done()) / static_cast<float>(x.job->total());
+    x.dialog.progress.text = progress_text(x.job->done(), x.job->total(), elapsed);
+    if (!x.job->all_drawn()) return;
+    std::string written;
+    if (!x.job->finish(written, error)) {
+        end_export("failed: " + error);
+        return;
+    }
+    const int frames = x.job->total();
+    char rate[64];
+    std::snprintf(rate, sizeof rate, "%.2f frames/s", frames / (elapsed > 0 ? elapsed : 1e-9));
+    // The status line names files by name; the full path is its tooltip.
+    const std::filesystem::path first(written.substr(0, written.find(" .. ")));
+    std::string name = first.filename().string();
+    if (const size_t dots = written.find(" .. "); dots != std::string::npos)
+        name += " .. " + std::filesystem::path(written.substr(dots + 4)).filename().string();
+    say("exported " + name + " (" + std::to_string(frames) + " frames)", written, 6.0);
+    err_ << "furlab: exported " << written << " (" << frames << " frames, " << x.dialog.width << "x"
+         << x.dialog.height << ", " << rate << ")\n";
+    test_event("export done " + written + " (" + std::to_string(frames) + " frames, " + rate + ")");
+    x.job.reset();
+    x.dialog.progress = {};
+    x.dialog.open = false;  // done: the dialog closes and the status line says so
+}
+
+// Cancelled or failed: the job goes, with its unwritten WebP; the PNGs it wrote are
+// whole files. The dialog stays open, saying what happened.
+void Editor::end_export(const std::string& why) {
+    Export& x = export_;
+    if (!x.job) return;
+    const int done = x.job->done(), total = x.job->total();
+    const bool webp = x.dialog.format == ExportFormat::webp;
+    x.job.reset();
+    x.dialog.progress = {};
+    x.dialog.message = "export " + why + " after " + std::to_string(done) + " of " + std::to_string(total) +
+                       " frames" + (webp ? "; no .webp written" : "; the PNGs written are complete");
+    err_ << "furlab: " << x.dialog.message << "\n";
+    test_event("export " + why.substr(0, why.find(':')));
+}
+
+// --test-events: where the dialog's widgets are, when they move (or appear).
+void Editor::tell_export() {
+    Export& x = export_;
+    if (!opts_.test_events) return;
+    std::string line;
+    char buf[96];
+    for (const auto& [name, r] : x.dialog.rects) {
+        std::snprintf(buf, sizeof buf, " %s %.0f %.0f", name.c_str(), r.center().x, r.center().y);
+        line += buf;
+    }
+    if (line == x.told) return;
+    x.told = line;
+    if (!line.empty()) test_event("export widgets" + line);
+}
+
+}  // namespace furlab::cli

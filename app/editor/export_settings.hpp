@@ -1,0 +1,31 @@
+// export_settings.hpp: from the export dialog's fields (ui/export_dialog.hpp) to the
+// settings the frame loop takes (app/cli/frame_export.hpp), with every refusal said
+// in the dialog's words before anything is drawn: a frame count, fps or size out of
+// range, a name whose ending is not the chosen format's, a folder that does not exist
+// or is not a folder. "~/" stands for the home folder. The last word is
+// check_export's, the command line's own check, so the two accept the same patterns.
+// Also the dialog's default path. No GL, no ImGui.
+#pragma once
+
+#include "app/cli/frame_export.hpp"
+#include "ui/export_dialog.hpp"
+
+#include <optional>
+#include <string>
+
+namespace furlab::cli {
+
+inline constexpr int kMaxExportSize = 8192;
+
+// The settings and format, or nullopt with the reason in `message`.
+std::optional<ExportSettings> export_settings_from(const ExportDialogState& dialog, ExportKind& kind,
+                                                   std::string& message);
+
+// "~/x" with $HOME for "~" (unchanged without a HOME or a leading "~/").
+std::string expand_home(const std::string& path);
+
+// Where a turntable goes by default: next to the artist's preset file (its name and
+// "-turntable"), or ~/furlab-turntable, with the format's ending.
+std::string default_export_path(const std::string& preset_path, ExportFormat format);
+
+}  // namespace furlab::cli

@@ -1,0 +1,136 @@
+// export_window_test.cpp: View > Export turntable... in the real editor under Xvfb,
+// driven with xdotool: Ctrl+E opens the dialog, the fields are typed into (frames,
+// size, the file), Export writes an animated WebP that decodes with the frames and
+// size asked for, the editor says so on stderr, and its own view is the same picture
+// before and after (F12). A folder that does not exist is refused before anything is
+// drawn; a long export stopped with Cancel leaves no .webp and no temporary. The
+// script waits for the editor's --test-events lines ("export widgets ...", "export
+// done", "export cancelled"), never for a fixed time.
+#include "renderer/image_io.hpp"
+#include "renderer/webp_animation.hpp"
+#include "tests/test_files.hpp"
+#include "tests/window/editor_session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+using namespace furlab;
+using test::fresh_dir;
+using test::read_all;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Helpers for the script: `at NAME` is where the dialog's widget NAME was last said
+// to be; `set_field NAME TEXT` clicks it, selects what it holds and types TEXT.
+const char* kDialogHelpers = R"sh(
+at() { grep -o 'furlab-event: export widgets.*' "$LOG" | tail -n 1 | grep -o " $1 [0-9]* [0-9]*" | awk '{print $2, $3}'; }
+set_field() {
+  local X Y; read X Y < <(at "$1")
+  xdotool mousemove $X $Y click 1
+  wait_frames 2 || return 1
+  xdotool key ctrl+a
+  xdotool type --delay 40 "$2"
+  wait_frames 2
+}
+click() { local X Y; read X Y < <(at "$1"); xdotool mousemove $X $Y click 1; }
+open_dialog() {
+  xdotool mousemove 300 300 key ctrl+e
+  wait_for 'furlab-event: export dialog open' || return 1
+  wait_for 'furlab-event: export widgets' || return 1
+  wait_frames 3
+}
+)sh";
+
+int session(const fs::path& dir, const std::string& name, const std::string& args, const std::string& actions) {
+    std::ofstream(dir / (name + ".sh")) << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\""
+                                        << (dir / "data").string() << "\"\nDIR=\"" << dir.string() << "\"\n"
+                                        << test::session_script(dir / (name + ".log"), args,
+                                                                kDialogHelpers + actions);
+    return test::run_under_xvfb(dir, "bash " + (dir / (name + ".sh")).string(), dir / (name + ".out"));
+}
+
+std::vector<std::string> screenshots(const std::string& log) {
+    std::vector<std::string> shots;
+    const std::regex saved(R"(furlab-event: saved (furlab-\d{8}-\d{6}\.png))");
+    for (std::sregex_iterator it(log.begin(), log.end(), saved), end; it != end; ++it) shots.push_back((*it)[1]);
+    return shots;
+}
+
+}  // namespace
+
+TEST(EditorWindow, TheExportDialogWritesAnAnimatedWebPAndLeavesTheViewAsItWas) {
+    const fs::path dir = fresh_dir("editor-export");
+    // A still look, so that the view's two pictures can only differ if the export
+    // changed the view.
+    ASSERT_EQ(session(dir, "export", "--size 640x480 --set wind_strength=0 --set gravity=0", R"(
+xdotool mousemove 300 300 key F12
+wait_for 'furlab-event: saved furlab-' || exit 1
+open_dialog || exit 1
+set_field frames 3 || exit 1
+set_field width 80 || exit 1
+set_field height 60 || exit 1
+set_field path "$DIR/turn.webp" || exit 1
+click start
+wait_for 'furlab-event: export done' || exit 1
+wait_frames 2 || exit 1
+xdotool mousemove 300 300 key F12
+wait_count 'furlab-event: saved furlab-' 2 || exit 1
+)"),
+              0)
+        << read_all(dir / "export.out");
+    const std::string log = read_all(dir / "export.log");
+    const fs::path out = dir / "turn.webp";
+    EXPECT_NE(log.find("furlab: exported " + out.string() + " (3 frames, 80x60, "), std::string::npos) << log;
+    int frames = 0, w = 0, h = 0, loops = -1;
+    std::string err;
+    ASSERT_TRUE(webp_animation_info(out.string(), frames, w, h, loops, err)) << err;
+    EXPECT_EQ(frames, 3);
+    EXPECT_EQ(w, 80);
+    EXPECT_EQ(h, 60);
+    EXPECT_EQ(loops, 0);
+    const auto shots = screenshots(log);
+    ASSERT_EQ(shots.size(), 2u) << log;
+    const auto before = read_png((dir / shots[0]).string(), err), after = read_png((dir / shots[1]).string(), err);
+    ASSERT_TRUE(before && after) << err;
+    EXPECT_TRUE(before->rgba == after->rgba) << "the export changed the editor's view";
+    fs::remove_all(dir);
+}
+
+TEST(EditorWindow, TheExportDialogRefusesAMissingFolderAndCancelLeavesNoFile) {
+    const fs::path dir = fresh_dir("editor-export-cancel");
+    ASSERT_EQ(session(dir, "cancel", "--size 640x480", R"(
+open_dialog || exit 1
+set_field frames 1000 || exit 1
+set_field width 160 || exit 1
+set_field height 120 || exit 1
+set_field path "$DIR/nope/turn.webp" || exit 1
+click start
+wait_for 'furlab-event: export refused: file: the folder' || exit 1
+set_field path "$DIR/turn.webp" || exit 1
+click start
+wait_for 'furlab-event: export progress 2/1000' || exit 1
+wait_for ' cancel ' || exit 1
+wait_frames 2 || exit 1
+click cancel
+wait_for 'furlab-event: export cancelled' || exit 1
+xdotool key Escape
+wait_for 'furlab-event: export dialog closed' || exit 1
+)"),
+              0)
+        << read_all(dir / "cancel.out");
+    const std::string log = read_all(dir / "cancel.log");
+    EXPECT_EQ(log.find("export started " + (dir / "nope").string()), std::string::npos) << log;
+    EXPECT_NE(log.find("export cancelled after "), std::string::npos) << log;
+    EXPECT_NE(log.find("of 1000 frames; no .webp written"), std::string::npos) << log;
+    EXPECT_EQ(log.find("export done"), std::string::npos) << log;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        EXPECT_EQ(name.find(".webp"), std::string::npos) << "left " << e.path();
+        EXPECT_EQ(name.find(".tmp-"), std::string::npos) << "left " << e.path();
+    }
+    EXPECT_FALSE(fs::exists(dir / "nope"));
+    fs::remove_all(dir);
+}

@@ -1,0 +1,129 @@
+// export_dialog.cpp: the turntable export dialog (see header).
+#include "ui/export_dialog.hpp"
+
+#include "ui/window_keep.hpp"
+
+#include <imgui.h>
+
+#include <cstdio>
+
+namespace furlab {
+
+namespace {
+
+constexpr const char* kPopup = "Export turntable";
+constexpr const char* kPngTail = "-%03d.png";
+
+bool ends_with(const std::string& s, const std::string& tail) {
+    return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
+void record(ExportDialogState& s, const std::string& name) { s.rects[name] = WidgetRect::of_last_item(); }
+
+// A field's label on the left, in one column, so that each field's rect (for tests
+// and tools) is the field alone, without its label.
+void label(const char* text) {
+    ImGui::TextUnformatted(text);
+    ImGui::SameLine(ImGui::GetFontSize() * 9.0f);
+}
+
+// The fields, greyed out while an export runs (they are what it was started with).
+void draw_fields(ExportDialogState& s) {
+    const float w = ImGui::GetFontSize() * 7.0f;
+    label("frames");
+    ImGui::SetNextItemWidth(w);
+    ImGui::InputInt("##frames", &s.frames, 0, 0);
+    record(s, "frames");
+    label("degrees of turn");
+    ImGui::SetNextItemWidth(w);
+    ImGui::InputFloat("##degrees", &s.degrees, 0, 0, "%.0f");
+    record(s, "degrees");
+    label("frames per second");
+    ImGui::SetNextItemWidth(w);
+    ImGui::InputFloat("##fps", &s.fps, 0, 0, "%.1f");
+    record(s, "fps");
+    label("size (pixels)");
+    ImGui::SetNextItemWidth(w);
+    ImGui::InputInt("##width", &s.width, 0, 0);
+    record(s, "width");
+    ImGui::SameLine();
+    ImGui::TextUnformatted("x");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(w);
+    ImGui::InputInt("##height", &s.height, 0, 0);
+    record(s, "height");
+    label("format");
+    const ExportFormat before = s.format;
+    if (ImGui::RadioButton("animated WebP", s.format == ExportFormat::webp)) s.format = ExportFormat::webp;
+    record(s, "webp");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("PNG sequence", s.format == ExportFormat::png_sequence))
+        s.format = ExportFormat::png_sequence;
+    record(s, "png");
+    if (s.format != before)
+        std::snprintf(s.path, sizeof s.path, "%s", path_for_format(s.path, s.format).c_str());
+    label("file");
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 26.0f);
+    ImGui::InputText("##path", s.path, sizeof s.path);
+    record(s, "path");
+    label("");
+    ImGui::TextDisabled(s.format == ExportFormat::webp ? "one file, looping forever"
+                                                       : "one PNG a frame: %%03d is the frame number");
+}
+
+}  // namespace
+
+std::string path_for_format(const std::string& path, ExportFormat format) {
+    std::string stem = path;
+    if (ends_with(stem, ".webp")) stem.resize(stem.size() - 5);
+    else if (ends_with(stem, kPngTail)) stem.resize(stem.size() - std::string(kPngTail).size());
+    else if (ends_with(stem, ".png")) stem.resize(stem.size() - 4);
+    return stem + (format == ExportFormat::webp ? ".webp" : kPngTail);
+}
+
+ExportDialogChoice draw_export_dialog(ExportDialogState& s) {
+    ExportDialogChoice choice = ExportDialogChoice::none;
+    s.rects.clear();
+    if (!s.open && !ImGui::IsPopupOpen(kPopup)) return choice;
+    if (s.open && !ImGui::IsPopupOpen(kPopup)) ImGui::OpenPopup(kPopup);
+    const ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(kPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return choice;
+    if (!s.open) {  // closed by the app (the export is done)
+        ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+        return choice;
+    }
+    const bool running = s.progress.running;
+    ImGui::BeginDisabled(running);
+    draw_fields(s);
+    ImGui::EndDisabled();
+    // A fixed wrap width: wrapped text in a window sized to its content would
+    // otherwise make a tall, narrow dialog.
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+    if (!s.message.empty()) ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.4f, 1.0f), "%s", s.message.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::Separator();
+    if (running) {
+        ImGui::ProgressBar(s.progress.fraction, ImVec2(ImGui::GetFontSize() * 20.0f, 0.0f), s.progress.text.c_str());
+        record(s, "progress");
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel") || escape_pressed()) choice = ExportDialogChoice::cancel;
+        record(s, "cancel");
+    } else {
+        if (ImGui::Button("Export")) choice = ExportDialogChoice::start;
+        record(s, "start");
+        ImGui::SameLine();
+        if (ImGui::Button("Close") || escape_pressed()) choice = ExportDialogChoice::close;
+        record(s, "close");
+    }
+    if (choice == ExportDialogChoice::close) {
+        s.open = false;
+        s.message.clear();
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+    return choice;
+}
+
+}  // namespace furlab
