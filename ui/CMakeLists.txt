@@ -16,5 +16,6 @@ add_library(furlab_ui STATIC
   help_overlay.cpp
   motion_panel.cpp
   file_browser.cpp
+  export_dialog.cpp
 )
 target_link_libraries(furlab_ui PUBLIC furlab_params furlab_live PkgConfig::IMGUI)

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "app/cli/cli_args.hpp"
+#include "app/cli/frame_export.hpp"
 #include "app/editor/editor_window.hpp"
 #include "app/editor/input_queue.hpp"
 #include "app/editor/preview_scale.hpp"
@@ -20,6 +21,7 @@
 #include "renderer/fur_dynamics.hpp"
 #include "ui/edit_history.hpp"
 #include "ui/file_browser.hpp"
+#include "ui/export_dialog.hpp"
 #include "ui/motion_panel.hpp"
 #include "ui/param_panel.hpp"
 #include "ui/preset_panel.hpp"
@@ -153,6 +155,14 @@ private:
     void update_model_load();
     void cancel_model_loads();
     void report_model_frame();
+    // editor_export.cpp: View > Export turntable... (Ctrl+E): the dialog, and the
+    // export run a slice of frames per UI frame into its own target.
+    void update_export();
+    void open_export_dialog();
+    void start_export();
+    void step_export();
+    void end_export(const std::string& why);
+    void tell_export();
 
     // --test-events: one "furlab-event: WHAT" line on stderr, for tests to wait on.
     void test_event(const std::string& what);
@@ -180,6 +190,7 @@ private:
         bool screenshot_preview = false, screenshot_ui = false, save_shortcut = false;
         bool reframe = false, keys = false;
         bool escape = false, find = false;  // Escape; Ctrl+F (to the search box)
+        bool export_dialog = false;         // Ctrl+E, View > Export turntable...
     } asked_;
 
     // The look and its presets.
@@ -279,6 +290,17 @@ private:
         bool told_open = false;                        // --test-events: what was last said
         std::string told_open_button, told_cancel;
     } models_;
+    // The turntable export: the dialog, and the export under way (its own target, at
+    // the clip's size; never the preview's).
+    struct Export {
+        ExportDialogState dialog;
+        bool opened_once = false;  // the fields keep the artist's values after the first
+        std::unique_ptr<FrameExporter> job;
+        RenderTarget target;
+        Camera camera;
+        std::chrono::steady_clock::time_point start;
+        std::string told;  // the dialog's widgets as last said by --test-events
+    } export_;
 
     // The frame.
     int fb_w_ = 0, fb_h_ = 0;
