@@ -115,7 +115,10 @@ std::optional<std::string> draw_file_browser(FileBrowserState& s) {
             ImGui::SetKeyboardFocusHere();
             s.focus_path = false;
         }
-        if (ImGui::InputText("##path", s.typed, sizeof s.typed, ImGuiInputTextFlags_EnterReturnsTrue))
+        // Selected whole when it takes the keyboard, so a typed path replaces the folder
+        // shown (a second click places the cursor to edit part of it).
+        if (ImGui::InputText("##path", s.typed, sizeof s.typed,
+                             ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll))
             chosen = enter_path(s, s.typed);
         s.path_rect = WidgetRect::of_last_item();
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("Type a folder or a mesh file and press Enter");

@@ -24,14 +24,15 @@ namespace fs = std::filesystem;
 namespace {
 
 // Helpers for the script: `at NAME` is where the dialog's widget NAME was last said
-// to be; `set_field NAME TEXT` clicks it, selects what it holds and types TEXT.
+// to be; `set_field NAME TEXT` clicks it (every field selects its text whole when
+// clicked) and types TEXT over it. No Ctrl+A: under load its Ctrl and A can reach the
+// editor in different frames, and the A is then typed.
 const char* kDialogHelpers = R"sh(
 at() { grep -o 'furlab-event: export widgets.*' "$LOG" | tail -n 1 | grep -o " $1 [0-9]* [0-9]*" | awk '{print $2, $3}'; }
 set_field() {
   local X Y; read X Y < <(at "$1")
   xdotool mousemove $X $Y click 1
   wait_frames 2 || return 1
-  xdotool key ctrl+a
   xdotool type --delay 40 "$2"
   wait_frames 2
 }

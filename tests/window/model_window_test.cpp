@@ -32,9 +32,11 @@ wait_count 'furlab-event: model browser open' $((N + 1)) || exit 1
 wait_frames 1 || exit 1
 )";
 
-// Bash: types FILE into the browser's path box (it has the keyboard) and Enter.
+// Bash: types FILE into the browser's path box (it has the keyboard, its text
+// selected whole) and Enter. No Ctrl+A: under load its Ctrl and A can reach the
+// editor in different frames, and the A is then typed.
 std::string type_path(const fs::path& file) {
-    return "xdotool key ctrl+a\nxdotool type --delay 30 '" + file.string() + "'\nxdotool key Return\n";
+    return "xdotool type --delay 30 '" + file.string() + "'\nxdotool key Return\n";
 }
 
 // Bash: F12, waits for its Nth picture.
