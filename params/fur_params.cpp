@@ -23,6 +23,11 @@ const std::vector<FieldInfo> kFields = {
      "Number of transparent shell layers drawn above the base surface."},
     {"length", "Fur length", "shells", FieldType::Float, &P::length, 0.0, 0.5,
      "Height of the outermost shell above the surface, in model units (model radius 1)."},
+    {"method", "Method", "shells", FieldType::Enum, &P::method, 0, 1,
+     "shells: one blended pass per layer (the report's method); march: one pass over the outermost shell whose "
+     "pixels walk the view ray down through the same layers, front to back, stopping once opaque (much faster "
+     "on many layers; its silhouettes follow the surface's curvature).",
+     {"shells", "march"}},
 
     {"pattern", "Pattern", "strands", FieldType::Enum, &P::pattern, 0, 1,
      "seed: the report's function abs(sin(f*2*s) + sin(f*t)); strands: one round strand per cell of a "
@@ -321,7 +326,11 @@ unsigned variant_key(const FurParams& p) {
         if (variant_value(f, p)) key |= bit;
         bit <<= 1;
     }
-    return key | (strand_near4(p) ? bit : 0u);
+    key |= strand_near4(p) ? bit : 0u;
+    // The method selects which programs a variant holds (program_table.hpp), not any
+    // shader's text: a key bit, no #define (so `shaders check` does not validate every
+    // combination twice).
+    return key | (p.method == static_cast<int>(Method::march) ? bit << 1 : 0u);
 }
 
 const char* field_type_name(FieldType type) {

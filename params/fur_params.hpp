@@ -28,11 +28,15 @@ enum class Silhouette : int { none = 0, fins = 1, background_polygon = 2 };
 enum class Blur : int { none = 0, full = 1, edges = 2 };
 enum class Pattern : int { seed = 0, strands = 1 };
 enum class Lighting : int { blinn_phong = 0, kajiya_kay = 1 };
+enum class Method : int { shells = 0, march = 1 };
 
 struct FurParams {
     // shells
     int shells = 30;            // number of shell layers above the base
     float length = 0.12f;       // fur length, in model units (model radius is 1)
+    // how the layers are drawn: one blended pass each (the report's), or one pass over
+    // the outermost shell that walks the view ray down through the same layers
+    int method = static_cast<int>(Method::shells);
     // strands
     int pattern = static_cast<int>(Pattern::seed);  // the seed's function, or one strand per jittered cell
     float frequency = 250.0f;   // f in the seed's fur function

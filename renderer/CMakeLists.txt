@@ -38,6 +38,7 @@ add_library(furlab_renderer STATIC
   renderer_silhouettes.cpp
   renderer_post.cpp
   renderer_maps.cpp
+  renderer_march.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(furlab_renderer PUBLIC furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB PkgConfig::WEBP PkgConfig::ASSIMP)

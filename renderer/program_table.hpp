@@ -14,7 +14,7 @@
 namespace furlab {
 
 // Index of a program in the table (and in the renderer's program sets).
-enum class ProgramId : size_t { shell, fin, background_polygon, blur };
+enum class ProgramId : size_t { shell, fin, background_polygon, blur, march };
 
 struct ProgramInfo {
     ProgramId id;
@@ -23,17 +23,25 @@ struct ProgramInfo {
     std::string_view frag;
     bool variants;  // compiled with the feature #defines, once per variant in use
     std::span<const std::string_view> feedback = {};  // transform-feedback outputs
+    // Built only into the variants of this `method` (params/fur_params.hpp); -1: all.
+    // The marched pass is not compiled for a shells-only session (a compile on
+    // llvmpipe is a noticeable wait).
+    int method = -1;
 };
 
-inline constexpr std::array<ProgramInfo, 4> kProgramTable{{
+inline constexpr std::array<ProgramInfo, 5> kProgramTable{{
     {ProgramId::shell, "shell", "shell.vert", "shell.frag", true},
     {ProgramId::fin, "fin", "fin.vert", "fin.frag", true},
     {ProgramId::background_polygon, "background_polygon", "background_polygon.vert", "background_polygon.frag", false},
     {ProgramId::blur, "blur", "post.vert", "blur.frag", false},
+    {ProgramId::march, "march", "march.vert", "march.frag", true, {}, 1},
 }};
 inline constexpr size_t kProgramCount = kProgramTable.size();
 
 constexpr size_t index_of(ProgramId id) { return static_cast<size_t>(id); }
+
+// Whether a variant of `method` has the program.
+constexpr bool in_method(const ProgramInfo& info, int method) { return info.method < 0 || info.method == method; }
 
 // Rows are in ProgramId order: the renderer indexes its program sets by id.
 static_assert([] {

@@ -55,7 +55,9 @@ bool Renderer::animated(const FurParams& asked) {
     const bool fins = params.silhouette != static_cast<int>(Silhouette::none);
     const bool polygon = params.silhouette == static_cast<int>(Silhouette::background_polygon);
     auto reads_time = [&](ProgramId id) { return program(*progs, id).uniform("u_time") >= 0; };
-    return reads_time(ProgramId::shell) || (fins && reads_time(ProgramId::fin)) ||
+    const bool march = params.method == static_cast<int>(Method::march);
+    return reads_time(ProgramId::shell) || (march && reads_time(ProgramId::march)) ||
+           (fins && reads_time(ProgramId::fin)) ||
            (polygon && reads_time(ProgramId::background_polygon));
 }
 
@@ -232,8 +234,11 @@ void Renderer::draw(const FurParams& asked, const Camera& camera, double time, c
         silhouette = Silhouette::fins;
     }
     // 2. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
-    //    first (GL keeps instance order, so blending composites outwards correctly).
-    if (params.shells > 0) {
+    //    first (GL keeps instance order, so blending composites outwards correctly);
+    //    or, marched, one pass over the outermost shell (renderer_march.cpp).
+    if (params.shells > 0 && params.method == static_cast<int>(Method::march)) {
+        draw_march(model, program(*progs, ProgramId::march), params, scene, view_proj, eye, model_matrix, time);
+    } else if (params.shells > 0) {
         mesh.bind_front();
         GLsizei count = mesh.select_front(eye_model, kFrontMargin);
         glUniform1i(shell.uniform("u_pass"), 1);

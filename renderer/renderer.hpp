@@ -152,6 +152,11 @@ private:
     void use(const ShaderProgram& prog, const FurParams& params, const glm::mat4& view_proj,
              const glm::vec3& eye, const glm::mat4& model_matrix, double time);
     void update_noise(const FurParams& params);
+    // method=march (renderer_march.cpp): the base depth into base_depth_ (false when
+    // that texture cannot be made), and the marched pass over the outermost shell.
+    bool copy_base_depth(const RenderTarget& scene);
+    void draw_march(Model& model, const ShaderProgram& march, const FurParams& params, const RenderTarget& scene,
+                    const glm::mat4& view_proj, const glm::vec3& eye, const glm::mat4& model_matrix, double time);
     void draw_fins(Model& m, const glm::vec3& eye_model);
     void draw_background_polygon(const ShaderProgram& polygon, const FurParams& params, const Camera& camera,
                                  const glm::mat4& model_matrix);
@@ -173,6 +178,9 @@ private:
     gl::VertexArray empty_vao_, polygon_vao_;
     gl::Buffer polygon_vbo_;
     RenderTarget scene_, half_blurred_;
+    gl::Texture base_depth_;
+    gl::Framebuffer base_depth_fbo_;
+    int base_depth_w_ = 0, base_depth_h_ = 0;
     std::vector<std::string> notes_;
     MotionLag lag_;  // this draw's, uploaded by use(); zero outside draw()
     int last_reload_kept_ = 0;

@@ -4,7 +4,7 @@
 // Renderer's code is split by pass: renderer.cpp (create, the frame),
 // renderer_programs.cpp (program variants and reload), renderer_noise.cpp (noise
 // texture), renderer_maps.cpp (the maps' files and units), renderer_silhouettes.cpp (fins, background polygon), renderer_post.cpp
-// (blur and contour filter). Internal to renderer/: not part of its interface.
+// (blur and contour filter), renderer_march.cpp (the marched method's pass). Internal to renderer/: not part of its interface.
 #pragma once
 
 #include "renderer/renderer.hpp"
@@ -20,6 +20,8 @@ namespace furlab {
 inline constexpr float kFrontMargin = 0.3f;
 // Texture unit of the noise texture.
 inline constexpr GLint kNoiseUnit = 1;
+// Texture unit of the base pass's depth, which the marched pass reads (after the maps').
+inline constexpr GLint kBaseDepthUnit = 8;
 // The contour filter of `antialias` when no blur is asked for: a Gaussian of this
 // sigma along the contour only (the shells' polygon edges alias there).
 inline constexpr float kContourSigma = 0.7f;

@@ -34,7 +34,7 @@ const Renderer::ProgramSet* Renderer::programs_for(const FurParams& params,
     if (auto it = variants_.find(key); it != variants_.end()) return &it->second;
     ProgramSet p = build_variant(params, diagnostics);
     for (const ProgramInfo& info : kProgramTable)
-        if (info.variants && !p[index_of(info.id)]) return nullptr;
+        if (info.variants && in_method(info, params.method) && !p[index_of(info.id)]) return nullptr;
     return &variants_.emplace(key, std::move(p)).first->second;
 }
 
@@ -44,7 +44,8 @@ Renderer::ProgramSet Renderer::build_variant(const FurParams& params,
     ProgramSet p;
     // Every variant program is built even after one fails: the artist sees all errors.
     for (const ProgramInfo& info : kProgramTable)
-        if (info.variants) p[index_of(info.id)] = build(info, shader_dir_, defines, diagnostics);
+        if (info.variants && in_method(info, params.method))
+            p[index_of(info.id)] = build(info, shader_dir_, defines, diagnostics);
     return p;
 }
 
@@ -77,6 +78,7 @@ bool Renderer::reload_shaders(const FurParams& asked, std::vector<ShaderDiagnost
     bool ok = true;
     for (const ProgramInfo& info : kProgramTable) {
         Slot& slot = slots[index_of(info.id)];
+        if (info.variants && !in_method(info, current.method)) continue;  // not in this variant
         const std::string& defines = info.variants ? variant : std::string();
         slot.old = info.variants ? (old_variant ? &(*old_variant)[index_of(info.id)] : nullptr) : &fixed_[index_of(info.id)];
         slot.keep = slot.old && slot.old->built_from(shader_dir_ / info.vert, shader_dir_ / info.frag, defines);

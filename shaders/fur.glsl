@@ -108,11 +108,12 @@ float fur_layer_alpha(float sum, float threshold) {
 // smoothstep by the footprint (the widened rims compound over the layers); weighting
 // each sample by the transparency of the layers above it (parallax makes the layers
 // see other places of the pattern); averaging the samples' strand normals.
-float fur_alpha(FurSample s, float threshold, float subpixel_alpha, out float footprint) {
+// fur_alpha_with: the same with the phase's screen derivatives given (the marched
+// pass, which cannot take them inside its loop: coat.glsl).
+float fur_alpha_with(FurSample s, float threshold, float subpixel_alpha, vec2 dx, vec2 dy, out float footprint) {
     float alpha = fur_layer_alpha(s.sum, threshold);
     footprint = 0.0;
 #if FURLAB_ANTIALIAS
-    vec2 dx = dFdx(s.phase), dy = dFdy(s.phase);
     footprint = max(abs(dx.x) + abs(dy.x), abs(dx.y) + abs(dy.y));
     // The taps lie within 0.375 of a pixel of the centre, so the sum moves by at most
     // 0.75 footprint across them: far below the rim (most fragments of the upper
@@ -131,6 +132,10 @@ float fur_alpha(FurSample s, float threshold, float subpixel_alpha, out float fo
     }
 #endif
     return alpha;
+}
+
+float fur_alpha(FurSample s, float threshold, float subpixel_alpha, out float footprint) {
+    return fur_alpha_with(s, threshold, subpixel_alpha, dFdx(s.phase), dFdy(s.phase), footprint);
 }
 
 // 0 while strands are resolved, 1 when so many share a pixel that their lighting

@@ -134,7 +134,8 @@ int cmd_bench_sweep(const std::string& spec, const Options& opts, std::ostream& 
         out << "]}\n";
         return kOk;
     }
-    out << gl_renderer << ", " << format_value(*find_field("model"), opts.params) << ", " << kRounds * per_round
+    out << gl_renderer << ", " << format_value(*find_field("model"), opts.params) << ", method "
+        << format_value(*find_field("method"), opts.params) << ", " << kRounds * per_round
         << " frames each in " << kRounds << " interleaved rounds\n"
         << "| " << key << " | frame ms (median) | p95 ms | fps | time vs " << points->front().label << " |\n"
         << "| --- | --- | --- | --- | --- |\n";

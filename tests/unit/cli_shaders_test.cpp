@@ -16,12 +16,12 @@ using namespace furlab;
 
 namespace {
 
-// A copy of the shader folder with shell.frag's include of fur.glsl preceded by `line`.
+// A copy of the shader folder with shell.frag's include of coat.glsl preceded by `line`.
 fs::path copy_with_include(const std::string& name, const std::string& line) {
     fs::path dir = test::fresh_dir("shaders-check-" + name);
     fs::copy(FURLAB_TEST_SHADER_DIR, dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     std::string text = test::read_all(dir / "shell.frag");
-    const size_t at = text.find("#include \"fur.glsl\"");
+    const size_t at = text.find("#include \"coat.glsl\"");
     EXPECT_NE(at, std::string::npos);
     text.insert(at, line + "\n");
     std::ofstream(dir / "shell.frag", std::ios::trunc) << text;

@@ -1,0 +1,139 @@
+#version 330 core
+// march.frag: the marched method. One fragment of the outermost shell walks its view
+// ray down through the same layer heights the shells method draws, evaluates the coat
+// there (coat.glsl: the same fur function, maps, lighting and anti-aliasing), and
+// composites front to back, stopping once the pixel is opaque, when the ray reaches
+// the skin (the base pass's depth), or when it leaves the coat without reaching it
+// (its transmittance is then the alpha over what lies behind).
+//
+// Where a ray crosses a layer: in the surface's frame at the hull point, the ray
+// descends c = cos(ray, normal) per unit of its length and runs sin along the surface,
+// which curves away by kappa (the normal curvature along that run, from the normal's
+// screen derivatives): the depth below the hull after a distance t is
+// c t - kappa (sin t)^2 / 2. A flat step (kappa 0) sends grazing rays through the
+// model; with the curvature they skim the coat and leave it, as on the shells' contour.
+// The layer's texture point is the hull's plus the run mapped through the texture
+// coordinates' derivatives, less the wind's lateral offset of the strand at that
+// height (wind.glsl's arc), so the root whose bent strand passes there is evaluated.
+// Not here: the skin (the base pass), fins and post.
+
+#define FURLAB_MARCH_PASS 1
+#include "displace.glsl"
+#include "coat.glsl"
+
+in vec3 v_hull;
+in vec3 v_normal;
+in vec4 v_tangent;
+in vec3 v_bend;
+in vec2 v_uv;
+
+uniform sampler2D u_base_depth;  // the base pass's depth (1: no skin at this pixel)
+uniform mat4 u_inv_view_proj;
+uniform vec2 u_target_size;
+
+out vec4 frag_color;
+
+vec2 wrap_safe(vec2 plain, vec2 wrapped) {
+    return vec2(abs(plain.x) <= abs(wrapped.x) ? plain.x : wrapped.x, abs(plain.y) <= abs(wrapped.y) ? plain.y : wrapped.y);
+}
+
+// The ray's distance to the depth `dep` below the hull, where the depth after a
+// distance t is c t - a_curve t^2; < 0: it never gets there. The smaller root, in the
+// form that stays exact as a_curve goes to 0.
+float ray_to_depth(float dep, float c, float a_curve) {
+    float disc = c * c - 4.0 * a_curve * dep;
+    return disc < 0.0 || c <= 0.0 ? -1.0 : 2.0 * dep / (c + sqrt(disc));
+}
+
+void main() {
+    vec3 n = normalize(v_normal);
+    vec3 d = normalize(v_hull - u_eye_pos);
+    float c = -dot(d, n);
+    // Every screen derivative before the loop (see coat.glsl).
+    vec3 e1 = dFdx(v_hull), e2 = dFdy(v_hull);
+    // Where s or t wraps from 1 to 0 (the sphere's meridian, the teapot's rings) the
+    // plain derivative spans the whole texture: the wrapped coordinate's is then the
+    // smaller, and the right one.
+    vec2 uv_dx = wrap_safe(dFdx(v_uv), dFdx(fract(v_uv + 0.5)));
+    vec2 uv_dy = wrap_safe(dFdy(v_uv), dFdy(fract(v_uv + 0.5)));
+    vec3 n_dx = dFdx(n), n_dy = dFdy(n);
+    // A vector w along the surface is a e1 + b e2 with (a, b) = inverse(G) (e1.w, e2.w),
+    // G the Gram matrix of e1, e2 projected into the tangent plane; then w changes the
+    // texture point by a uv_dx + b uv_dy and the normal by a n_dx + b n_dy.
+    e1 -= n * dot(n, e1);
+    e2 -= n * dot(n, e2);
+    float g11 = dot(e1, e1), g12 = dot(e1, e2), g22 = dot(e2, e2);
+    float det = g11 * g22 - g12 * g12;
+    mat2 g_inv = det > 1e-20 ? mat2(g22, -g12, -g12, g11) / det : mat2(0.0);
+    vec3 run = d + n * c;  // the ray's part along the surface: length sin
+    float sin_r = length(run);
+    vec3 run_dir = sin_r > 1e-6 ? run / sin_r : vec3(0.0);
+    vec2 w_run = g_inv * vec2(dot(e1, run_dir), dot(e2, run_dir));
+    vec2 uv_per_run = w_run.x * uv_dx + w_run.y * uv_dy;
+    float kappa = dot(run_dir, w_run.x * n_dx + w_run.y * n_dy);
+    float angle = length(v_bend);
+    vec3 t0 = normalize(v_tangent.xyz - n * dot(n, v_tangent.xyz));
+    vec3 bend_dir = angle > 1e-6 ? v_bend / angle : t0;
+    vec2 w_bend = g_inv * vec2(dot(e1, bend_dir), dot(e2, bend_dir));
+    // The bend offset is measured at the roots, which lie 1 / (1 - kappa length) closer
+    // together than the hull's points over a convex surface.
+    vec2 uv_per_bend = (w_bend.x * uv_dx + w_bend.y * uv_dy) / max(1.0 - kappa * u_length, 0.25);
+    float a_curve = 0.5 * kappa * sin_r * sin_r;
+
+    // The texture point's derivatives at the root depth, for the layers' anti-aliasing:
+    // between the hull's and these by depth (the parallax widens the footprint).
+    // A ray that never gets that deep: its deepest point, so that the point (and its
+    // derivatives) stays continuous across the contour where rays start to miss.
+    float t_root = ray_to_depth(u_length, c, a_curve);
+    if (t_root < 0.0) t_root = a_curve > 0.0 ? 0.5 * max(c, 0.0) / a_curve : 0.0;
+    float foot_root = 1.0 / max(1.0 - kappa * c * t_root, 0.25);
+    vec2 uv_root = v_uv + uv_per_run * (sin_r * t_root * foot_root);
+    vec2 root_dx = wrap_safe(dFdx(uv_root), dFdx(fract(uv_root + 0.5)));
+    vec2 root_dy = wrap_safe(dFdy(uv_root), dFdy(fract(uv_root + 0.5)));
+
+    if (c <= 0.0) discard;  // the hull seen from behind its own tangent plane
+    float t_skin = 1e9;
+    float base_depth = texelFetch(u_base_depth, ivec2(gl_FragCoord.xy), 0).r;
+    if (base_depth < 1.0) {
+        vec4 clip = vec4(vec3(gl_FragCoord.xy / u_target_size, base_depth) * 2.0 - 1.0, 1.0);
+        vec4 world = u_inv_view_proj * clip;
+        t_skin = dot(world.xyz / world.w - v_hull, d);
+    }
+
+    float shells = float(max(u_shells, 1));
+    vec3 l = normalize(u_light_dir);
+    vec3 hv = normalize(l - d);  // every point of the ray sees the eye along -d
+    // The strand's direction turns by angle * h (wind.glsl's arc): from the tip down,
+    // one rotation by angle / shells a layer.
+    vec2 step_turn = vec2(cos(angle / shells), sin(angle / shells));
+    vec2 turn = vec2(cos(angle), sin(angle));
+    vec3 color = vec3(0.0);
+    float transmit = 1.0;
+    for (int layer = u_shells; layer >= 1; --layer) {
+        float h = float(layer) / shells;
+        float along = angle < 1e-3 ? h : turn.y / angle;
+        float across = angle < 1e-3 ? 0.5 * angle * h * h : (1.0 - turn.x) / angle;
+        float dep = u_length * (1.0 - along);
+        float t = ray_to_depth(dep, c, a_curve);
+        if (t < 0.0 || t > t_skin) break;  // left the coat, or reached the skin
+        float foot = 1.0 / max(1.0 - kappa * c * t, 0.25);
+        vec2 uv = v_uv + uv_per_run * (sin_r * t * foot) - uv_per_bend * (u_length * across);
+        vec3 dir = turn.x * n + turn.y * bend_dir;
+        turn = vec2(turn.x * step_turn.x + turn.y * step_turn.y, turn.y * step_turn.x - turn.x * step_turn.y);
+        // The frame turned with the strand, as fur_displace() turns it.
+        vec3 tt = normalize(t0 - dir * dot(t0, dir));
+        vec3 bb = v_tangent.w * cross(dir, tt);
+        vec3 frame_light = vec3(dot(dir, l), dot(tt, l), dot(bb, l));
+        vec3 frame_half = vec3(dot(dir, hv), dot(tt, hv), dot(bb, hv));
+        float fade = dep / max(u_length, 1e-6);
+        vec2 duv_dx = mix(uv_dx, root_dx, fade), duv_dy = mix(uv_dy, root_dy, fade);
+        float threshold = fur_threshold(float(layer), shells);
+        float subpixel_alpha = fur_subpixel_alpha(float(layer), shells, dot(dir, -d));
+        vec4 coat = coat_layer(uv, float(layer), threshold, subpixel_alpha, frame_light, frame_half, true, duv_dx,
+                               duv_dy);
+        color += transmit * coat.a * coat.rgb;
+        transmit *= 1.0 - coat.a;
+        if (transmit < 1.0 / 255.0) break;
+    }
+    frag_color = vec4(color, 1.0 - transmit);
+}

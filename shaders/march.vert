@@ -1,0 +1,36 @@
+#version 330 core
+// march.vert: one vertex of the outermost shell for the marched method (march.frag):
+// the root pushed out by the full fur length along its normal, unbent, so the hull
+// encloses every strand (bending only lowers a tip). What the fragment stage needs to
+// walk the ray down to the root goes with it: the root's frame and texture point, and
+// the wind's bend at the root (wind.glsl), which varies slowly over the surface and
+// is interpolated as bend direction times angle.
+
+#include "displace.glsl"
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_tangent;   // xyz tangent along +s, w handedness
+layout(location = 3) in vec2 a_uv;
+
+uniform mat4 u_view_proj;
+
+out vec3 v_hull;     // the hull point, world space
+out vec3 v_normal;   // the root's normal, world space
+out vec4 v_tangent;  // the root's tangent, world space, and the handedness
+out vec3 v_bend;     // bend direction times the tip's turn angle
+out vec2 v_uv;
+
+void main() {
+    mat3 rot = mat3(u_model_matrix);  // rotations only, as in displace.glsl
+    vec3 root = (u_model_matrix * vec4(a_position, 1.0)).xyz;
+    v_normal = normalize(rot * a_normal);
+    v_tangent = vec4(normalize(rot * a_tangent.xyz), a_tangent.w);
+    vec3 bend_dir;
+    float angle;
+    fur_bend(root, v_normal, v_tangent.xyz, bend_dir, angle);
+    v_bend = bend_dir * angle;
+    v_uv = a_uv;
+    v_hull = root + v_normal * u_length;
+    gl_Position = u_view_proj * vec4(v_hull, 1.0);
+}
