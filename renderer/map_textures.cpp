@@ -69,7 +69,11 @@ bool MapTextures::upload(Entry& e, const std::string& name, std::string_view byt
 
 GLuint MapTextures::texture(const std::string& path, std::string& error) {
     auto it = entries_.find(path);
-    if (it != entries_.end() && it->second.embedded) return it->second.texture.get();
+    if (it != entries_.end() && it->second.embedded) {
+        // Decoded once (add_embedded); bytes that did not decode say why each time.
+        error = it->second.error;
+        return it->second.texture.get();
+    }
     const Stamp now = stamp_of(path);
     if (it != entries_.end() && it->second.stamp == now) {
         error = it->second.error;

@@ -4,10 +4,12 @@
 // the coat's reach, a colour map tints, a missing map is exit 1 naming the file (and
 // the preset it came from), a preset finds its map beside it, a map saved again
 // while the renderer runs shows at the next frame, and a model's own colour texture
-// (OBJ map_Kd) stands in for an empty color_map.
+// (OBJ map_Kd; glTF baseColorTexture, a file beside it or image bytes inside it)
+// stands in for an empty color_map, a texture that cannot be read named in a warning.
 #include "renderer/image_io.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gltf_files.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
 
@@ -240,4 +242,65 @@ TEST(Maps, ModelsOwnColourTextureStandsInForAnEmptyColorMap) {
         p.model_path = model;
         return p;
     }()), (folder / "tex" / "red.png").string());
+}
+
+// The glTF material's baseColorTexture, as a PNG beside the model and as PNG bytes in
+// its buffer (assimp's embedded "*0"), in a .gltf and in a .glb: a red texture draws
+// red fur, a green one green; an explicit color_map wins over either.
+TEST(Maps, GltfBaseColorTextureStandsInForAnEmptyColorMap) {
+    const fs::path folder = dir() / "gltf";
+    fs::create_directories(folder);
+    const fs::path red = write_map("gltf-red.png", {255, 30, 30}), green = write_map("gltf-green.png", {30, 255, 30});
+    fs::copy_file(red, folder / "red.png", fs::copy_options::overwrite_existing);
+    fs::copy_file(green, folder / "green.png", fs::copy_options::overwrite_existing);
+    const std::string red_bytes = test::read_all(red), green_bytes = test::read_all(green);
+    const std::string white = write_map("gltf-white.png", {255, 255, 255}).string();
+    struct Case {
+        const char* file;
+        test::GltfTexture tex;
+        test::GltfContainer container;
+        bool red;
+        const char* texture_key;  // what model_color_texture names, beside the model
+    };
+    using C = test::GltfContainer;
+    const Case cases[] = {{"external-red.gltf", {"red.png", ""}, C::gltf, true, "red.png"},
+                          {"embedded-green.gltf", {"", green_bytes}, C::gltf, false, "embedded-green.gltf#*0"},
+                          {"embedded-red.glb", {"", red_bytes}, C::glb, true, "embedded-red.glb#*0"},
+                          {"external-green.glb", {"green.png", ""}, C::glb, false, "green.png"}};
+    Image explicit_white;
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.file);
+        const std::string model = (folder / c.file).string();
+        test::write_bytes(model, test::textured_torus_gltf(c.tex, c.container));
+        FurParams p;
+        p.model = static_cast<int>(Model::file);
+        p.model_path = model;
+        EXPECT_EQ(test::renderer().model_color_texture(p), (folder / c.texture_key).string());
+        const double textured = green_over_red(render({"--model", model}));
+        const Image own = render({"--model", model, "--set", "color_map=" + white});
+        const double own_map = green_over_red(own);
+        if (c.red) EXPECT_LT(textured, 0.6 * own_map) << textured << " vs " << own_map;
+        else EXPECT_GT(textured, 1.5 * own_map) << textured << " vs " << own_map;
+        // The same torus with the same explicit map draws the same, whatever its texture.
+        if (explicit_white.rgba.empty()) explicit_white = own;
+        else EXPECT_TRUE(same(own, explicit_white)) << "an explicit color_map must win over the model's texture";
+    }
+}
+
+// A texture the model names that is not there, or image bytes inside it that do not
+// decode: the render goes on without it and the warning names what failed.
+TEST(Maps, AGltfTextureThatCannotBeReadIsNamedInAWarning) {
+    const fs::path folder = dir() / "gltf-bad";
+    fs::create_directories(folder);
+    const fs::path missing = folder / "missing.gltf", corrupt = folder / "corrupt.glb";
+    test::write_bytes(missing, test::textured_torus_gltf({"tex/gone.png", ""}, test::GltfContainer::gltf));
+    test::write_bytes(corrupt, test::textured_torus_gltf({"", "no image in here"}, test::GltfContainer::glb));
+    for (const auto& [model, named] : {std::pair{missing, (folder / "tex" / "gone.png").string()},
+                                       std::pair{corrupt, corrupt.string() + "#*0"}}) {
+        const fs::path out = dir() / "bad-out.png";
+        test::CliRun r = test::run_cli({"render", "--size", "80x60", "--out", out.string(), "--model", model.string()});
+        EXPECT_EQ(r.rc, 0) << r.err;
+        EXPECT_NE(r.err.find("warning: " + named + ": "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("drawing without the color_map"), std::string::npos) << r.err;
+    }
 }
