@@ -77,7 +77,12 @@ add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_u
   window/editor_help_window_test.cpp window/motion_window_test.cpp window/model_window_test.cpp
   window/export_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
-add_dependencies(furlab_window_tests furlab)
+# The test-only drag source that drops a file on the editor's window (X11 XDND).
+find_package(X11 REQUIRED)
+add_executable(furlab_xdnd_drop window/xdnd_drop.cpp)
+target_link_libraries(furlab_xdnd_drop PRIVATE X11::X11)
+add_dependencies(furlab_window_tests furlab furlab_xdnd_drop)
+target_compile_definitions(furlab_window_tests PRIVATE FURLAB_TEST_XDND_DROP="$<TARGET_FILE:furlab_xdnd_drop>")
 
 foreach(t furlab_tests furlab_gltests furlab_window_tests)
   target_compile_definitions(${t} PRIVATE

@@ -3,8 +3,10 @@
 // path of a generated OBJ loads it (the preview then differs from the sphere's, and
 // Ctrl+Z brings the sphere back: one undoable edit); a file that does not load says
 // so and the model stays (the preview as before); Escape closes the browser; a big
-// mesh loads off the frame loop (frames keep coming) and Cancel drops it. Every step
-// waits for the editor's --test-events lines (editor_session.hpp), never for a time.
+// mesh loads off the frame loop (frames keep coming) and Cancel drops it; a mesh file
+// dropped on the window (by furlab_xdnd_drop, an X11 drag source: xdotool cannot drag
+// files) loads. Every step waits for the editor's --test-events lines
+// (editor_session.hpp), never for a time.
 #include "renderer/image_io.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
@@ -126,5 +128,30 @@ wait_frames 2 || exit 1
     std::cout << "[ measured ] " << m[0].str() << "\n";
     EXPECT_EQ(log.find("model-loaded big.obj", log.find("model-cancelled")), std::string::npos)
         << "the cancelled load must not become the model";
+    fs::remove_all(dir);
+}
+
+// A file manager's drop: furlab_xdnd_drop does the XDND exchange with the window named
+// furlab and ends once the editor has taken the file (XdndFinished); the model then
+// loads as from the browser, and the drop is one undoable edit like it.
+TEST(EditorWindow, AMeshFileDroppedOnTheWindowLoadsIt) {
+    const fs::path dir = test::fresh_dir("editor-drop");
+    test::write_bytes(dir / "dropped torus.obj", test::torus_obj(64, 32, true));
+    const std::string drop = std::string("\"") + FURLAB_TEST_XDND_DROP + "\" furlab '" + (dir / "dropped torus.obj").string() + "' || exit 1\n";
+    ASSERT_EQ(session(dir, "wait_frames 2 || exit 1\n" + shot(1) + drop +
+                               R"(wait_for 'furlab-event: model-loaded dropped torus.obj' || exit 1
+wait_for 'furlab-event: model first frame' || exit 1
+)" + shot(2) + R"(xdotool key ctrl+z
+wait_frames 3 || exit 1
+)"),
+              0)
+        << test::read_all(dir / "model.out");
+    const std::string log = test::read_all(dir / "model.log");
+    const std::vector<Image> shots = pictures(dir, log);
+    ASSERT_EQ(shots.size(), 2u) << log;
+    EXPECT_NE(shots[0].rgba, shots[1].rgba) << "the dropped torus must look different from the sphere";
+    EXPECT_NE(log.find("(4096 triangles"), std::string::npos) << log;
+    EXPECT_NE(test::read_all(dir / "furlab" / "recent_models.json").find((dir / "dropped torus.obj").string()),
+              std::string::npos);
     fs::remove_all(dir);
 }
