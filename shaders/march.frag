@@ -109,6 +109,40 @@ void main() {
     vec2 turn = vec2(cos(angle), sin(angle));
     vec3 color = vec3(0.0);
     float transmit = 1.0;
+#if !FURLAB_PATTERN && !FURLAB_MAPS
+    // Skipping bare layers exactly. A seed layer is transparent where value/sqrt(f) plus
+    // the anti-aliasing taps' reach stays under its threshold (fur.glsl). Going down a
+    // layer lowers the threshold by thr_step and moves the texture point by at most
+    // uv_step, which changes value/sqrt(f) by at most `lip` (sin's slope is at most 1;
+    // the noise's own slope bounded too): so from a bare layer with `room` under its
+    // threshold, the next room / (lip + thr_step) layers are bare as well, and are not
+    // evaluated. Looking down on the coat, a ray between strands jumps to the height
+    // where the next strand can start instead of testing every layer on the way.
+    vec2 phase_scale = vec2(2.0 * u_frequency_s, u_frequency);
+    float inv_sqrt_f = inversesqrt(u_frequency);
+    // d t / d depth grows as the ray flattens towards its deepest point: its largest
+    // value over the coat is at the top (concave) or at the root depth (convex).
+    float disc_root = c * c - 4.0 * a_curve * u_length;
+    float dt_ddep = disc_root > 0.0 ? max(1.0 / max(c, 1e-4), inversesqrt(disc_root)) : 1e9;
+    float foot_max = max(foot_root, 1.0);
+    vec2 uv_step = abs(uv_per_run) * (sin_r * dt_ddep * foot_max * foot_max * u_length / shells) +
+                   abs(uv_per_bend) * (u_length * sin(min(angle, kHalfPi)) / shells);
+    float lip = dot(phase_scale, uv_step);
+#if FURLAB_NOISE
+    // The noise texture's slope: at most about 3 per cell of its lattice.
+    float noise_slope = 3.0 * float(u_noise_cells);
+    lip += noise_slope * (uv_step.x + uv_step.y) *
+           (2.0 * kPi * u_noise_distortion + 0.4 * u_noise_frequency_variation / float(u_noise_cells) * (phase_scale.x + phase_scale.y));
+#endif
+    lip *= inv_sqrt_f;
+    float thr_step = 2.0 * u_density * inv_sqrt_f / shells;
+    vec2 fp = vec2(max(abs(uv_dx.x) + abs(uv_dy.x), abs(root_dx.x) + abs(root_dy.x)),
+                   max(abs(uv_dx.y) + abs(uv_dy.y), abs(root_dx.y) + abs(root_dy.y))) * phase_scale;
+    float footprint_max = FURLAB_ANTIALIAS != 0 ? max(fp.x, fp.y) : 0.0;
+    float reach = 0.75 * footprint_max * inv_sqrt_f;
+    // Past 6 the anti-aliasing shows every layer's mean coverage: nothing is bare.
+    bool can_skip = dt_ddep < 1e8 && footprint_max <= 6.0;
+#endif
     for (int layer = u_shells; layer >= 1; --layer) {
         float h = float(layer) / shells;
         float along = angle < 1e-3 ? h : turn.y / angle;
@@ -118,6 +152,17 @@ void main() {
         if (t < 0.0 || t > t_skin) break;  // left the coat, or reached the skin
         float foot = 1.0 / max(1.0 - kappa * c * t, 0.25);
         vec2 uv = v_uv + uv_per_run * (sin_r * t * foot) - uv_per_bend * (u_length * across);
+#if !FURLAB_PATTERN && !FURLAB_MAPS
+        if (can_skip) {
+            float room = fur_threshold(float(layer), shells) - abs(fur_sample(uv).sum) * inv_sqrt_f - reach;
+            if (room >= 0.0) {
+                layer -= int(room / (lip + thr_step));  // and the loop's own step
+                float a = angle * float(layer - 1) / shells;
+                turn = vec2(cos(a), sin(a));  // where the next layer evaluated turns
+                continue;
+            }
+        }
+#endif
         vec3 dir = turn.x * n + turn.y * bend_dir;
         turn = vec2(turn.x * step_turn.x + turn.y * step_turn.y, turn.y * step_turn.x - turn.x * step_turn.y);
         // The frame turned with the strand, as fur_displace() turns it.

@@ -173,7 +173,7 @@ TEST(Cli, ShadersCheckReportsHostileNamesAndExitsOne) {
         fs::copy(FURLAB_TEST_SHADER_DIR, dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
         std::ifstream in(dir / "shell.frag");
         std::string text((std::istreambuf_iterator<char>(in)), {});
-        const size_t at = text.find("#include \"fur.glsl\"");
+        const size_t at = text.find("#include \"coat.glsl\"");
         text.replace(at, 0, "#include \"" + include + "\"\n");
         std::ofstream(dir / "shell.frag", std::ios::trunc) << text;
         return 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');

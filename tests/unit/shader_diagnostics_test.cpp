@@ -29,12 +29,12 @@ ShaderSource one_file(const std::string& name, int n = 20) {
 }
 
 // A copy of the shipped shaders in `dir` whose shell.frag includes `name` before
-// fur.glsl; returns the line of that #include.
+// coat.glsl; returns the line of that #include.
 int copy_with_include(const fs::path& dir, const std::string& name) {
     fs::create_directories(dir);
     fs::copy(FURLAB_TEST_SHADER_DIR, dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
     std::string text = test::read_all(dir / "shell.frag");
-    const size_t at = text.find("#include \"fur.glsl\"");
+    const size_t at = text.find("#include \"coat.glsl\"");
     EXPECT_NE(at, std::string::npos);
     text.insert(at, "#include \"" + name + "\"\n");
     std::ofstream(dir / "shell.frag", std::ios::trunc) << text;
