@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 using namespace furlab;
 
@@ -47,6 +50,44 @@ FurParams with_other_kajiya_kay_settings(FurParams p) {
     return p;
 }
 
+// The highlight of `lit` over `matte` (the same render without it): the brighter
+// difference of the three channels per pixel, 0 where the highlight adds nothing.
+std::vector<double> highlight(const Image& lit, const Image& matte) {
+    std::vector<double> out(static_cast<size_t>(lit.width) * lit.height, 0.0);
+    for (size_t i = 0; i < out.size(); ++i)
+        for (size_t c = 0; c < 3; ++c)
+            out[i] = std::max(out[i], static_cast<double>(lit.rgba[i * 4 + c]) - matte.rgba[i * 4 + c]);
+    return out;
+}
+
+struct Spot {
+    double x = 0, y = 0, weight = 0;
+};
+
+// Intensity-weighted centroid of a highlight.
+Spot centroid(const std::vector<double>& light, int w) {
+    Spot s;
+    for (size_t i = 0; i < light.size(); ++i) {
+        s.x += light[i] * static_cast<double>(i % static_cast<size_t>(w));
+        s.y += light[i] * static_cast<double>(i / static_cast<size_t>(w));
+        s.weight += light[i];
+    }
+    if (s.weight > 0) s.x /= s.weight, s.y /= s.weight;
+    return s;
+}
+
+// Intensity-weighted mean distance of a highlight from point `from`, in pixels.
+double mean_distance(const std::vector<double>& light, int w, Spot from) {
+    double sum = 0, weight = 0;
+    for (size_t i = 0; i < light.size(); ++i) {
+        double dx = static_cast<double>(i % static_cast<size_t>(w)) - from.x;
+        double dy = static_cast<double>(i / static_cast<size_t>(w)) - from.y;
+        sum += light[i] * std::sqrt(dx * dx + dy * dy);
+        weight += light[i];
+    }
+    return weight > 0 ? sum / weight : 0.0;
+}
+
 }  // namespace
 
 TEST(Lighting, BlinnPhongIsTheDefaultAndIgnoresTheKajiyaKaySettings) {
@@ -85,4 +126,48 @@ TEST(Lighting, EveryKajiyaKaySettingChangesThePicture) {
         p.*k.member = other.*k.member;
         EXPECT_GT(mean_abs_diff(ref, render(p, 160, 120)), 0.05) << k.name;
     }
+}
+
+// primary_shift's description (params/fur_params.cpp): on standing fur, positive moves
+// the white highlight away from where Blinn-Phong's would be, negative towards it.
+// Each highlight is a render minus the same render with its strengths at 0 (the
+// highlight alone on the default sphere is faint: its band sits where the fur turns
+// from the light, so highlight-only renders with ambient and diffuse at 0 came out
+// nearly black; the difference keeps every level it adds). Blinn-Phong's highlight
+// (its specular on minus off) gives the point the distances are measured from.
+TEST(Lighting, PrimaryShiftMovesTheHighlightAlongTheStrand) {
+    constexpr int kW = 320, kH = 240;
+    FurParams bp = calm(Lighting::blinn_phong);
+    FurParams bp_matte = bp;
+    bp_matte.specular = 0.0f;
+    const Spot blinn_phong = centroid(highlight(render(bp, kW, kH), render(bp_matte, kW, kH)), kW);
+    ASSERT_GT(blinn_phong.weight, 0.0);
+
+    // The primary alone, strong and broad, so that its band is plain at either shift.
+    FurParams kk = calm(Lighting::kajiya_kay);
+    kk.secondary_strength = 0.0f;
+    kk.primary_strength = 2.0f;
+    kk.primary_gloss = 8.0f;
+    FurParams matte = kk;
+    matte.primary_strength = 0.0f;
+    const Image matte_image = render(matte, kW, kH);
+    double distance[2];
+    const float shifts[2] = {-0.3f, 0.3f};
+    for (int i = 0; i < 2; ++i) {
+        FurParams p = kk;
+        p.primary_shift = shifts[i];
+        std::vector<double> light = highlight(render(p, kW, kH), matte_image);
+        ASSERT_GT(centroid(light, kW).weight, 0.0) << "no highlight at shift " << shifts[i];
+        distance[i] = mean_distance(light, kW, blinn_phong);
+    }
+    std::printf("[ figures  ] Blinn-Phong highlight at (%.1f, %.1f); Kajiya-Kay primary's mean distance from it: "
+                "%.1f px at shift -0.3, %.1f px at +0.3\n",
+                blinn_phong.x, blinn_phong.y, distance[0], distance[1]);
+    EXPECT_GT(distance[1], distance[0] + 5.0);
+
+    // With the strengths at 0 the shift changes nothing: what moved above is the highlight.
+    FurParams a = matte, b = matte;
+    a.primary_shift = -0.3f;
+    b.primary_shift = 0.3f;
+    EXPECT_EQ(render(a, kW, kH).rgba, render(b, kW, kH).rgba);
 }
