@@ -29,18 +29,24 @@ struct StrandSample {
     float margin;     // radius minus distance to the nearest strand's centre (< 0: outside)
     float radius;     // that strand's radius at this height (0: no strand reaches it)
     vec2 lean;        // (centre - fragment) / radius: the normal leans away from the centre
-    uint bits;        // that strand's colour bits
+    uint bits;        // that strand's hash (strand_hash): its colour and density numbers derive from it
     float footprint;  // cells per pixel (0 without anti-aliasing)
     vec2 slope;       // d centre / d h in cells: the curl's lean of the strand's tangent (Kajiya-Kay)
 };
 
-// pcg3d (Jarzynski and Olano 2020): a few integer multiplies and shifts for three
-// good 32-bit hashes; a strand needs about eight random numbers.
-uvec3 strand_hash(uvec3 v) {
-    v = v * 1664525u + 1013904223u;
-    v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+// One 32-bit hash per strand (and one per clump): the cell and a key multiplied by
+// large odd constants, then Wellons' lowbias32 finalizer (two multiplies, three
+// xor-shifts). Why not pcg3d's three words: llvmpipe runs every integer op for every
+// fragment of every cell searched, and a strand needs only 32 bits (8 each for the
+// root's two jitters, its length and its curl's start; the colour and the density's
+// numbers are mixed from them once per fragment, strand_tint, shell.frag).
+uint strand_hash(uvec2 cell, uint key) {
+    uint v = (cell.x * 0x8da6b343u) ^ (cell.y * 0xd8163841u) ^ key;
     v ^= v >> 16u;
-    v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+    v *= 0x7feb352du;
+    v ^= v >> 15u;
+    v *= 0x846ca68bu;
+    v ^= v >> 16u;
     return v;
 }
 
@@ -59,14 +65,14 @@ float strand_unit8(uint bits, uint shift) {
 float strand_at(ivec2 cell, float shift, float h, vec2 turn, float curl, vec2 p, float near, out vec2 centre,
                 out uint bits, out vec2 slope) {
     slope = vec2(0.0);
-    uvec3 r = strand_hash(uvec3(uvec2(cell), uint(u_noise_seed)));
-    bits = r.z;
+    uint r = strand_hash(uvec2(cell), uint(u_noise_seed));
+    bits = r;
     // The root: the cell's centre, moved by up to half a cell times the jitter.
-    vec2 jitter = vec2(float(r.x & 0xffffu), float(r.x >> 16u)) * (1.0 / 65535.0) - 0.5;
+    vec2 jitter = vec2(strand_unit8(r, 0u), strand_unit8(r, 8u)) - 0.5;
     vec2 root = vec2(cell) + vec2(shift, 0.0) + 0.5 + u_strand_jitter * jitter;
     // Present up to its own length (1 - v * random) of the height a curled strand may
     // reach; the radius tapers over that length.
-    float top = (1.0 - u_length_variation * strand_unit8(r.y, 0u)) * u_strand_reach;
+    float top = (1.0 - u_length_variation * strand_unit8(r, 16u)) * u_strand_reach;
     vec2 to_root = root - p;
     if (h > top || dot(to_root, to_root) > near * near) return 0.0;
     float radius = u_thickness * (1.0 - u_taper * h / top);
@@ -75,7 +81,7 @@ float strand_at(ivec2 cell, float shift, float h, vec2 turn, float curl, vec2 p,
     // random angle (a rational point on the unit circle: no trig).
     centre = root;
     if (curl > 0.0) {
-        float u = strand_unit8(r.y, 8u) * 2.0 - 1.0;
+        float u = strand_unit8(r, 24u) * 2.0 - 1.0;
         vec2 start = vec2(1.0 - u * u, 2.0 * u) / (1.0 + u * u);
         vec2 around = vec2(turn.x * start.x - turn.y * start.y, turn.y * start.x + turn.x * start.y);
         centre += curl * around;
@@ -87,7 +93,7 @@ float strand_at(ivec2 cell, float shift, float h, vec2 turn, float curl, vec2 p,
     // 0.4 cells at the tips, which keeps every strand within the 3x3 search.
     if (u_clumping > 0.0) {
         vec2 clump = floor(vec2(cell) / u_clump_size);
-        uint c = strand_hash(uvec3(uvec2(ivec2(clump) + 4096), uint(u_noise_seed) ^ 0x9e3779b9u)).x;
+        uint c = strand_hash(uvec2(ivec2(clump) + 4096), uint(u_noise_seed) ^ 0x9e3779b9u);
         vec2 offset = vec2(float(c & 0xffffu), float(c >> 16u)) * (1.0 / 65535.0) - 0.5;
         vec2 to_clump = (clump + 0.5 + 0.6 * offset) * u_clump_size + vec2(shift, 0.0) - root;
         float pull = 0.4 * u_clumping * h;
@@ -151,9 +157,11 @@ StrandSample strand_sample(vec2 uv, float h, float footprint) {
             if (radius <= 0.0) continue;
             vec2 d = centre - p;
             float margin = radius - length(d);
-            if (margin > s.margin) s = StrandSample(margin, radius, d / radius, bits, footprint, slope);
+            // The lean (d / radius) only for the nearest: one division per fragment.
+            if (margin > s.margin) s = StrandSample(margin, radius, d, bits, footprint, slope);
         }
     }
+    if (s.radius > 0.0) s.lean /= s.radius;
     return s;
 }
 
@@ -196,8 +204,11 @@ float strand_subpixel(float footprint) {
 // orthogonal to grey), each up to +-color_variation/2.
 vec3 strand_tint(StrandSample s) {
     if (s.radius <= 0.0) return vec3(1.0);
-    float value = strand_unit8(s.bits, 0u) - 0.5;
-    vec2 hue = vec2(strand_unit8(s.bits, 8u), strand_unit8(s.bits, 16u)) - 0.5;
+    // Numbers of their own, not the root's and length's: the hash mixed once more.
+    uint c = s.bits * 0x85ebca6bu;
+    c ^= c >> 15u;
+    float value = strand_unit8(c, 24u) - 0.5;
+    vec2 hue = vec2(strand_unit8(c, 16u), strand_unit8(c, 8u)) - 0.5;
     vec3 turn = hue.x * vec3(0.7071, -0.7071, 0.0) + hue.y * vec3(0.4082, 0.4082, -0.8165);
     return max(vec3(0.0), (1.0 + u_color_variation * value) * (1.0 + u_color_variation * turn));
 }

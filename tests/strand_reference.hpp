@@ -17,17 +17,14 @@
 
 namespace furlab::test {
 
-struct U3 {
-    uint32_t x, y, z;
-};
-
-inline U3 strand_hash(U3 v) {
-    v.x = v.x * 1664525u + 1013904223u;
-    v.y = v.y * 1664525u + 1013904223u;
-    v.z = v.z * 1664525u + 1013904223u;
-    v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
-    v.x ^= v.x >> 16u; v.y ^= v.y >> 16u; v.z ^= v.z >> 16u;
-    v.x += v.y * v.z; v.y += v.z * v.x; v.z += v.x * v.y;
+// strands.glsl's strand_hash: the cell and a key by odd constants, lowbias32's finalizer.
+inline uint32_t strand_hash(uint32_t x, uint32_t y, uint32_t key) {
+    uint32_t v = (x * 0x8da6b343u) ^ (y * 0xd8163841u) ^ key;
+    v ^= v >> 16u;
+    v *= 0x7feb352du;
+    v ^= v >> 15u;
+    v *= 0x846ca68bu;
+    v ^= v >> 16u;
     return v;
 }
 
@@ -44,19 +41,19 @@ struct RefStrand {
 
 inline RefStrand ref_strand(const FurParams& p, int cx, int cy, float shift) {
     const float reach = strand_grid(p).reach;
-    U3 r = strand_hash({static_cast<uint32_t>(cx), static_cast<uint32_t>(cy), static_cast<uint32_t>(p.noise_seed)});
+    uint32_t r = strand_hash(static_cast<uint32_t>(cx), static_cast<uint32_t>(cy), static_cast<uint32_t>(p.noise_seed));
     RefStrand s;
-    glm::vec2 jitter(static_cast<float>(r.x & 0xffffu) / 65535.0f - 0.5f, static_cast<float>(r.x >> 16u) / 65535.0f - 0.5f);
+    glm::vec2 jitter(unit8(r, 0u) - 0.5f, unit8(r, 8u) - 0.5f);
     s.root = glm::vec2(static_cast<float>(cx) + shift + 0.5f, static_cast<float>(cy) + 0.5f) + p.strand_jitter * jitter;
-    s.top = (1.0f - p.length_variation * unit8(r.y, 0u)) * reach;
-    float u = unit8(r.y, 8u) * 2.0f - 1.0f;
+    s.top = (1.0f - p.length_variation * unit8(r, 16u)) * reach;
+    float u = unit8(r, 24u) * 2.0f - 1.0f;
     s.start = glm::vec2(1.0f - u * u, 2.0f * u) / (1.0f + u * u);
     if (p.clumping > 0.0f) {
         glm::vec2 clump(std::floor(static_cast<float>(cx) / p.clump_size), std::floor(static_cast<float>(cy) / p.clump_size));
-        U3 c = strand_hash({static_cast<uint32_t>(static_cast<int>(clump.x) + 4096),
-                            static_cast<uint32_t>(static_cast<int>(clump.y) + 4096),
-                            static_cast<uint32_t>(p.noise_seed) ^ 0x9e3779b9u});
-        glm::vec2 offset(static_cast<float>(c.x & 0xffffu) / 65535.0f - 0.5f, static_cast<float>(c.x >> 16u) / 65535.0f - 0.5f);
+        uint32_t c = strand_hash(static_cast<uint32_t>(static_cast<int>(clump.x) + 4096),
+                                 static_cast<uint32_t>(static_cast<int>(clump.y) + 4096),
+                                 static_cast<uint32_t>(p.noise_seed) ^ 0x9e3779b9u);
+        glm::vec2 offset(static_cast<float>(c & 0xffffu) / 65535.0f - 0.5f, static_cast<float>(c >> 16u) / 65535.0f - 0.5f);
         s.to_clump = (clump + 0.5f + 0.6f * offset) * p.clump_size + glm::vec2(shift, 0.0f) - s.root;
     }
     return s;
