@@ -1,10 +1,13 @@
-// mesh.cpp: what every Mesh shares (bounds) and the tangent helper the generators use.
+// mesh.cpp: what every Mesh shares (bounds, face frames, welding by position) and the
+// tangent helper the generators use. Not here: building or importing meshes.
 #include "renderer/mesh.hpp"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <unordered_map>
 
 namespace furlab {
 
@@ -33,6 +36,49 @@ FaceFrames face_frames(const Mesh& mesh) {
         f.center.push_back((a + b + c) / 3.0f);
     }
     return f;
+}
+
+namespace {
+
+struct WeldKey {
+    int64_t x, y, z;
+    bool operator==(const WeldKey&) const = default;
+};
+struct WeldHash {
+    size_t operator()(const WeldKey& k) const {
+        return static_cast<size_t>(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
+    }
+};
+
+// One loop for both overloads; `position(i)` reads the i-th of `n` positions.
+template <class Position>
+std::vector<uint32_t> weld(size_t n, Position position, float cells_per_unit) {
+    auto coordinate = [cells_per_unit](float v) -> int64_t {
+        // In float, as the silhouette edges always welded: a point within rounding of a
+        // cell's edge falls on the same side as before, so the fins stay as they were.
+        if (cells_per_unit > 0) return std::llround(v * cells_per_unit);
+        return std::bit_cast<int32_t>(v + 0.0f);  // + 0: -0 becomes +0, equal as floats
+    };
+    std::unordered_map<WeldKey, uint32_t, WeldHash> first;
+    first.reserve(n);
+    std::vector<uint32_t> out(n);
+    for (size_t i = 0; i < n; ++i) {
+        const glm::vec3& p = position(i);
+        const WeldKey key{coordinate(p.x), coordinate(p.y), coordinate(p.z)};
+        out[i] = first.emplace(key, static_cast<uint32_t>(i)).first->second;
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<uint32_t> weld_positions(std::span<const glm::vec3> positions, float cells_per_unit) {
+    return weld(positions.size(), [&](size_t i) -> const glm::vec3& { return positions[i]; }, cells_per_unit);
+}
+
+std::vector<uint32_t> weld_positions(const Mesh& mesh, float cells_per_unit) {
+    return weld(mesh.vertices.size(), [&](size_t i) -> const glm::vec3& { return mesh.vertices[i].position; },
+                cells_per_unit);
 }
 
 glm::vec3 orthogonal_tangent(glm::vec3 n, glm::vec3 t) {

@@ -8,6 +8,7 @@
 #include <glm/vec4.hpp>
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,20 @@ struct FaceFrames {
     std::vector<glm::vec3> normal, center;
 };
 FaceFrames face_frames(const Mesh& mesh);
+
+// Welding by position: for each vertex, the index of the first vertex at the same
+// point (its own where it is the first), so two vertices are one point exactly when
+// their entries are equal, and the entries order points as they first appear.
+// `cells_per_unit` > 0 snaps each coordinate to a grid of that many cells a unit first
+// (kWeldGrid for the analyses of the mesh: silhouette edges, UV seams), so the two
+// copies of a seam vertex weld even when their generator computed them apart by
+// rounding (cos(2 pi) against cos(0)); 0 compares exactly (the importer's smooth
+// normals and degenerate test, mesh_prep.cpp, which must neither merge distinct
+// nearby points of a fine model nor drop its small triangles as degenerate; the
+// copies an importer splits are bit-equal). -0 and +0 are one point either way.
+inline constexpr float kWeldGrid = 1e5f;  // cells a unit: meshes are scaled to radius 1
+std::vector<uint32_t> weld_positions(std::span<const glm::vec3> positions, float cells_per_unit);
+std::vector<uint32_t> weld_positions(const Mesh& mesh, float cells_per_unit = kWeldGrid);
 
 // Makes `tangent` orthogonal to `normal` and unit length (Gram-Schmidt), choosing any
 // perpendicular when the two are parallel, so no tangent is ever NaN.

@@ -16,7 +16,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <unordered_map>
 
@@ -24,14 +23,6 @@ namespace furlab {
 namespace {
 
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-struct PosKey {
-    size_t operator()(const glm::vec3& p) const {
-        uint32_t b[3];
-        std::memcpy(b, &p, sizeof b);
-        return (size_t{b[0]} * 73856093u) ^ (size_t{b[1]} * 19349663u) ^ (size_t{b[2]} * 83492791u);
-    }
-};
 
 // The sphere's texture rate (mesh.hpp): s runs 1 round 2 pi, t 1 over pi.
 constexpr float kSPerUnit = 0.5f / std::numbers::pi_v<float>;
@@ -83,10 +74,8 @@ std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error) {
     }
     for (glm::vec3& p : raw.positions) p = (p - centre) / radius;
 
-    // Weld by position: one id per distinct point, for smooth normals across seams.
-    std::unordered_map<glm::vec3, uint32_t, PosKey> ids;
-    std::vector<uint32_t> weld(nv);
-    for (size_t i = 0; i < nv; ++i) weld[i] = ids.emplace(raw.positions[i], static_cast<uint32_t>(ids.size())).first->second;
+    // Weld by position, exactly (mesh.hpp says why): for smooth normals across seams.
+    const std::vector<uint32_t> weld = weld_positions(raw.positions, 0.0f);
 
     // Degenerate triangles (repeated points, zero area) out: no normal, no fur.
     std::vector<uint32_t> tris;
@@ -114,7 +103,7 @@ std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error) {
     if (file_normals) {
         for (size_t i = 0; i < nv; ++i) normals[i] = glm::normalize(raw.normals[i]);
     } else {
-        std::vector<glm::vec3> sum(ids.size(), glm::vec3(0));
+        std::vector<glm::vec3> sum(nv, glm::vec3(0));
         for (size_t f = 0; f < face_n.size(); ++f)
             for (int k = 0; k < 3; ++k) sum[weld[tris[3 * f + k]]] += face_n[f];
         for (size_t i = 0; i < nv; ++i) {

@@ -3,9 +3,6 @@
 
 #include <glm/geometric.hpp>
 
-#include <cmath>
-#include <map>
-#include <tuple>
 #include <unordered_map>
 
 namespace furlab {
@@ -19,14 +16,8 @@ SilhouetteEdges::SilhouetteEdges(const Mesh& mesh, Adjacency&& built)
 SilhouetteEdges::Adjacency SilhouetteEdges::adjacency(const Mesh& mesh) {
     Adjacency adj;
     std::vector<Edge>& edges_ = adj.edges;
-    // Weld: vertices at one position (to 1e-5) share an id.
-    std::map<std::tuple<long, long, long>, uint32_t> ids;
-    std::vector<uint32_t> weld(mesh.vertices.size());
-    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-        glm::vec3 p = mesh.vertices[i].position * 1e5f;
-        auto key = std::make_tuple(std::lround(p.x), std::lround(p.y), std::lround(p.z));
-        weld[i] = ids.emplace(key, static_cast<uint32_t>(ids.size())).first->second;
-    }
+    // Vertices at one position (to 1e-5) are one point: seams are not borders.
+    const std::vector<uint32_t> weld = weld_positions(mesh);
     FaceFrames frames = face_frames(mesh);
     adj.face_normal = std::move(frames.normal);
     adj.face_center = std::move(frames.center);

@@ -12,30 +12,12 @@
 #include <cstdint>
 #include <cmath>
 #include <map>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 namespace furlab {
 
 namespace {
-
-// Welding key: the position on a grid of 1e-5 (meshes are scaled to radius 1), so
-// the two copies of a seam vertex weld even when their generator computed them
-// apart by rounding (cos(2 pi) against cos(0)), as exact comparison would not.
-struct GridKey {
-    int64_t x, y, z;
-    bool operator==(const GridKey&) const = default;
-};
-struct GridHash {
-    size_t operator()(const GridKey& k) const {
-        return static_cast<size_t>(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
-    }
-};
-GridKey grid_key(glm::vec3 p) {
-    auto q = [](float v) { return static_cast<int64_t>(std::llround(static_cast<double>(v) * 1e5)); };
-    return {q(p.x), q(p.y), q(p.z)};
-}
 
 // The value the seed's thresholds compare: |sin(2 f_s s) + sin(f t)| / sqrt(f).
 struct FurValue {
@@ -76,10 +58,8 @@ float weighted_quantile(std::vector<std::pair<float, float>> v, float q) {
 SeamReport measure_uv_seams(const Mesh& mesh, float frequency) {
     SeamReport r;
     const FurValue value{frequency, wrapped_s_frequency(frequency)};
-    std::unordered_map<GridKey, uint32_t, GridHash> ids;
-    std::vector<uint32_t> weld(mesh.vertices.size());
-    for (size_t i = 0; i < mesh.vertices.size(); ++i)
-        weld[i] = ids.emplace(grid_key(mesh.vertices[i].position), static_cast<uint32_t>(ids.size())).first->second;
+    // On the 1e-5 grid: a generated mesh's seam copies differ by rounding.
+    const std::vector<uint32_t> weld = weld_positions(mesh);
 
     // Each welded edge: the faces' own vertex pairs, oriented by welded id.
     struct Side {

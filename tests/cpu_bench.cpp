@@ -3,8 +3,9 @@
 // frame) and the noise texture (done when frequency or size change).
 // At 1,000,000 triangles (a fine sphere standing in for an imported mesh) the two
 // per-frame costs that grow with the mesh are measured too: front-face selection and
-// the silhouette edges' fins; and preparing an imported mesh of that size. And the
-// fur's inertia simulation, once per frame at 60 and 24 fps (4 and 10 fixed steps).
+// the silhouette edges' fins (and their adjacency, built once per model); and
+// preparing an imported mesh of that size. And the fur's inertia
+// simulation, once per frame at 60 and 24 fps (4 and 10 fixed steps).
 // Run: build/tests/furlab_cpu_bench. Speed is measured here, never asserted.
 #include "renderer/front_faces.hpp"
 #include "renderer/fur_dynamics.hpp"
@@ -73,6 +74,14 @@ static void BM_SilhouetteFins1M(benchmark::State& state) {
     state.SetLabel(std::to_string(million().triangle_count()) + " triangles");
 }
 BENCHMARK(BM_SilhouetteFins1M)->Unit(benchmark::kMillisecond);
+
+// The silhouette edges' adjacency (weld, edge map, face frames): paid once per model,
+// on a worker thread for a big one, but it is what a 1M-triangle load waits for.
+static void BM_SilhouetteAdjacency1M(benchmark::State& state) {
+    for (auto _ : state) benchmark::DoNotOptimize(SilhouetteEdges::adjacency(million()).edges.size());
+    state.SetLabel(std::to_string(million().triangle_count()) + " triangles");
+}
+BENCHMARK(BM_SilhouetteAdjacency1M)->Unit(benchmark::kMillisecond);
 
 // What an imported 1M-triangle mesh without normals or UVs costs to prepare.
 static void BM_PrepareMesh1M(benchmark::State& state) {
