@@ -6,23 +6,14 @@
 #include "renderer/image_io.hpp"
 #include "renderer/webp_animation.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/gl/gl_test_files.hpp"
 #include "tests/test_files.hpp"
 
 #include <gtest/gtest.h>
 
 using namespace furlab;
+using test::png;
 namespace fs = std::filesystem;
-
-namespace {
-
-Image png(const fs::path& p) {
-    std::string err;
-    auto img = read_png(p.string(), err);
-    EXPECT_TRUE(img) << err;
-    return img ? *img : Image{};
-}
-
-}  // namespace
 
 TEST(Export, TurntableFramesLoopAndMatchTheStillRender) {
     const fs::path dir = test::fresh_dir("export-turn");

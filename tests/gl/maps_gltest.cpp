@@ -8,6 +8,7 @@
 #include "renderer/image_io.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gl/gl_test_files.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
 
@@ -25,10 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path dir() {
-    static const fs::path d = test::fresh_dir("maps-gl");
-    return d;
-}
+fs::path dir() { return test::once_dir("maps-gl"); }
 
 struct Rgb {
     uint8_t r, g, b;
@@ -55,17 +53,7 @@ fs::path write_map(const std::string& name, Rgb rgb, int stripes = 0, int w = 64
     return file;
 }
 
-Image render(const std::vector<std::string>& extra) {
-    const fs::path out = dir() / "out.png";
-    std::vector<std::string> args = {"render", "--size", "160x120", "--out", out.string()};
-    args.insert(args.end(), extra.begin(), extra.end());
-    test::CliRun r = test::run_cli(args);
-    EXPECT_EQ(r.rc, 0) << r.err;
-    std::string err;
-    std::optional<Image> img = read_png(out.string(), err);
-    EXPECT_TRUE(img) << err;
-    return img ? *img : Image{};
-}
+Image render(const std::vector<std::string>& extra) { return test::render_png(dir() / "out.png", "160x120", extra); }
 
 bool same(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
 

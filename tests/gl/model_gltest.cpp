@@ -5,6 +5,7 @@
 // `bench --model FILE` runs.
 #include "renderer/image_io.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/gl/gl_test_files.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
 
@@ -20,21 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path dir() {
-    static const fs::path d = test::fresh_dir("model-gl");
-    return d;
-}
+fs::path dir() { return test::once_dir("model-gl"); }
 
 Image render_file(const std::vector<std::string>& extra) {
-    const fs::path out = dir() / "out.png";
-    std::vector<std::string> args = {"render", "--size", "200x150", "--out", out.string()};
-    args.insert(args.end(), extra.begin(), extra.end());
-    test::CliRun r = test::run_cli(args);
-    EXPECT_EQ(r.rc, 0) << r.err;
-    std::string err;
-    std::optional<Image> img = read_png(out.string(), err);
-    EXPECT_TRUE(img) << err;
-    return img ? *img : Image{};
+    return test::render_png(dir() / "out.png", "200x150", extra);
 }
 
 // Strand detail: mean absolute luminance step between horizontal neighbours, over

@@ -12,33 +12,19 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <fstream>
 #include <regex>
 
 using namespace furlab;
 using test::fresh_dir;
 using test::read_all;
-using test::run_under_xvfb;
-using test::session_script;
+using test::editor_session;
 namespace fs = std::filesystem;
-
-namespace {
-// One session_script in `dir` (its working directory), dir as the config folder and
-// dir/data as XDG_DATA_HOME.
-int session(const fs::path& dir, const std::string& name, const std::string& args, const std::string& actions) {
-    const fs::path log = dir / (name + ".log"), script = dir / (name + ".sh");
-    std::ofstream(script) << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\"" << (dir / "data").string()
-                          << "\"\n"
-                          << session_script(log, args, actions);
-    return run_under_xvfb(dir, "bash " + script.string(), dir / (name + ".out"));
-}
-}  // namespace
 
 // F1 opens the help (Shift+F12 then shows it in the window's picture), Escape closes
 // it; the "?" button opens it again and F1 closes it.
 TEST(EditorWindow, F1AndTheQuestionMarkOpenTheHelpEscapeAndF1CloseIt) {
     const fs::path dir = fresh_dir("editor-help");
-    ASSERT_EQ(session(dir, "help", "--size 1280x800", R"(xdotool mousemove 300 300
+    ASSERT_EQ(editor_session(dir, "help", "--size 1280x800", R"(xdotool mousemove 300 300
 xdotool key F1
 wait_for 'furlab-event: help open' || exit 1
 wait_frames 2 || exit 1
@@ -80,7 +66,7 @@ bool position(const std::string& log, const std::string& name, int& x, int& y) {
 TEST(EditorWindow, TheModelIsChosenAtTheTopAndTheStatsStartClosed) {
     for (const char* size : {"1280x800", "1024x640"}) {
         const fs::path dir = fresh_dir("editor-top");
-        ASSERT_EQ(session(dir, "top", std::string("--size ") + size, R"(xdotool mousemove 200 300
+        ASSERT_EQ(editor_session(dir, "top", std::string("--size ") + size, R"(xdotool mousemove 200 300
 wait_for 'furlab-event: presets listed' || exit 1
 xdotool key F2
 wait_for 'furlab-event: stats at' || exit 1
@@ -114,7 +100,7 @@ wait_for 'furlab-event: stats at' || exit 1
 TEST(EditorWindow, APresetsTooltipAndFurPastTheView) {
     const fs::path dir = fresh_dir("editor-preset-hover");
     const std::string lib = std::string(FURLAB_TEST_SOURCE_DIR) + "/presets/library/";
-    ASSERT_EQ(session(dir, "hover", "--size 1280x800", R"(wait_for 'furlab-event: presets listed' || exit 1
+    ASSERT_EQ(editor_session(dir, "hover", "--size 1280x800", R"(wait_for 'furlab-event: presets listed' || exit 1
 at() { grep -o "furlab-event: preset $1 at [0-9]* [0-9]*" "$LOG" | awk '{print $(NF-1), $NF}'; }
 read VX VY < <(at ')" + lib + R"(short-velvet.json')
 xdotool mousemove $VX $VY
@@ -157,7 +143,7 @@ bool model_centre(const Image& img, float& cx, float& cy) {
 TEST(EditorWindow, APanMovesTheModelAsFarAsThePointer) {
     const fs::path dir = fresh_dir("editor-pan");
     // A still look: wind would move the fur, and so the picture's centre, between them.
-    ASSERT_EQ(session(dir, "pan", "--size 1280x800 --set wind_strength=0 --set gravity=0", R"(xdotool mousemove 300 400
+    ASSERT_EQ(editor_session(dir, "pan", "--size 1280x800 --set wind_strength=0 --set gravity=0", R"(xdotool mousemove 300 400
 xdotool key F12
 wait_for 'furlab-event: saved furlab-' || exit 1
 wait_editor_seconds 1.1 || exit 1

@@ -1,12 +1,14 @@
 // editor_session.hpp: running the real editor in a fresh Xvfb display for the window
-// tests: run_under_xvfb, and the bash helpers that drive it with xdotool while waiting
-// for its --test-events lines (never for a fixed time). Shared by the window test
-// files; not a test itself.
+// tests: run_under_xvfb, the bash helpers that drive it with xdotool while waiting
+// for its --test-events lines (never for a fixed time), and editor_session, a whole
+// scripted session in a test's folder. Shared by the window test files; not a test
+// itself.
 #pragma once
 
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -91,5 +93,17 @@ wait $P
 )";
 }
 
+// One session_script run in `dir`: its working directory (and $DIR in the script),
+// with `config` (dir when empty) as the config folder and dir/data as XDG_DATA_HOME
+// (where the artist's presets go). The script is dir/NAME.sh, the editor's log
+// dir/NAME.log and the script's output dir/NAME.out; returns the exit status.
+inline int editor_session(const fs::path& dir, const std::string& name, const std::string& args,
+                          const std::string& actions, const fs::path& config = {}) {
+    const fs::path log = dir / (name + ".log"), script = dir / (name + ".sh");
+    std::ofstream(script) << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\"" << (dir / "data").string()
+                          << "\"\nDIR=\"" << dir.string() << "\"\n"
+                          << session_script(log, args, actions);
+    return run_under_xvfb(config.empty() ? dir : config, "bash " + script.string(), dir / (name + ".out"));
+}
 
 }  // namespace furlab::test

@@ -19,8 +19,8 @@
 using namespace furlab;
 using test::fresh_dir;
 using test::read_all;
+using test::editor_session;
 using test::run_under_xvfb;
-using test::session_script;
 namespace fs = std::filesystem;
 
 namespace {
@@ -49,27 +49,16 @@ std::string describe(const Rect& r) {
     return s.str();
 }
 
-// Runs one session_script in `dir` (its working directory) with `config` as the
-// config folder and dir/data as XDG_DATA_HOME (where the artist's presets go).
-int session(const fs::path& dir, const fs::path& config, const std::string& name, const std::string& args,
-            const std::string& actions) {
-    const fs::path log = dir / (name + ".log"), script = dir / (name + ".sh");
-    std::ofstream(script) << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\"" << (dir / "data").string()
-                          << "\"\n"
-                          << session_script(log, args, actions);
-    return run_under_xvfb(config, "bash " + script.string(), dir / (name + ".out"));
-}
-
 }  // namespace
 
 // After a session at 1280x800 (the panel saved at x=860, 754 px tall), a start at
 // 1024x640 brings the panel back inside the window, and a resize keeps it inside.
 TEST(EditorWindow, TheLayoutOfABigSessionFitsASmallerWindow) {
     const fs::path dir = fresh_dir("editor-layout");
-    ASSERT_EQ(session(dir, dir, "big", "--size 1280x800", "wait_frames 2 || exit 1\n"), 0)
+    ASSERT_EQ(editor_session(dir, "big", "--size 1280x800", "wait_frames 2 || exit 1\n"), 0)
         << read_all(dir / "big.out");
     ASSERT_TRUE(fs::exists(dir / "furlab" / "imgui.ini"));
-    ASSERT_EQ(session(dir, dir, "small", "--size 1024x640", R"(wait_frames 2 || exit 1
+    ASSERT_EQ(editor_session(dir, "small", "--size 1024x640", R"(wait_frames 2 || exit 1
 xdotool search --name '^furlab$' windowsize 900 560
 wait_for 'in 900 x 560' || exit 1
 wait_frames 2 || exit 1
@@ -93,7 +82,7 @@ wait_frames 2 || exit 1
 // F12 and Shift+F12 say the file they wrote, on stderr (and in the status line).
 TEST(EditorWindow, F12SaysWhichFileItWrote) {
     const fs::path dir = fresh_dir("editor-f12");
-    ASSERT_EQ(session(dir, dir, "f12", "--size 640x480", R"(xdotool mousemove 300 300
+    ASSERT_EQ(editor_session(dir, "f12", "--size 640x480", R"(xdotool mousemove 300 300
 xdotool key F12
 wait_for 'furlab-event: saved furlab-' || exit 1
 xdotool key shift+F12
@@ -113,7 +102,7 @@ wait_count 'furlab-event: saved furlab-' 2 || exit 1
 // Ctrl+F, "wind": only the wind parameters are drawn.
 TEST(EditorWindow, TheSearchBoxFiltersTheParameters) {
     const fs::path dir = fresh_dir("editor-search");
-    ASSERT_EQ(session(dir, dir, "search", "--size 1280x800", R"(xdotool mousemove 300 300
+    ASSERT_EQ(editor_session(dir, "search", "--size 1280x800", R"(xdotool mousemove 300 300
 xdotool key ctrl+f
 wait_for 'furlab-event: search box focused' || exit 1
 xdotool type --delay 60 wind
@@ -135,7 +124,7 @@ wait_for 'furlab-event: search "wind" draws' || exit 1
 // Escape closes each.
 TEST(EditorWindow, EscapeClosesTheColourPickerAndAContextMenu) {
     const fs::path dir = fresh_dir("editor-escape");
-    ASSERT_EQ(session(dir, dir, "escape", "--size 1280x800", R"(
+    ASSERT_EQ(editor_session(dir, "escape", "--size 1280x800", R"(
 at() { grep -o "furlab-event: $1 [a-z_0-9]* at [0-9]* [0-9]*" "$LOG" | awk '$NF < 700 {print $(NF-1), $NF; exit}'; }
 read SX SY < <(at swatch)
 [ -n "$SY" ] || { echo "no colour square in view"; exit 1; }
@@ -159,7 +148,7 @@ wait_count 'furlab-event: popups open 0' 2 || exit 1
 TEST(EditorWindow, TheQuitDialogsSaveAndQuitSavesTheLook) {
     const fs::path dir = fresh_dir("editor-save-quit");
     const std::string preset = std::string(FURLAB_TEST_SOURCE_DIR) + "/presets/library/two-tone-fox.json";
-    ASSERT_EQ(session(dir, dir, "quit", "--size 1280x800 --preset " + preset + " --set length=0.123", R"(
+    ASSERT_EQ(editor_session(dir, "quit", "--size 1280x800 --preset " + preset + " --set length=0.123", R"(
 xdotool mousemove 300 300 key ctrl+q
 wait_for 'furlab-event: quit dialog save_and_quit at' || exit 1
 wait_frames 2 || exit 1

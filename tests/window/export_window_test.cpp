@@ -13,7 +13,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <regex>
 
 using namespace furlab;
@@ -46,11 +45,7 @@ open_dialog() {
 )sh";
 
 int session(const fs::path& dir, const std::string& name, const std::string& args, const std::string& actions) {
-    std::ofstream(dir / (name + ".sh")) << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\""
-                                        << (dir / "data").string() << "\"\nDIR=\"" << dir.string() << "\"\n"
-                                        << test::session_script(dir / (name + ".log"), args,
-                                                                kDialogHelpers + actions);
-    return test::run_under_xvfb(dir, "bash " + (dir / (name + ".sh")).string(), dir / (name + ".out"));
+    return test::editor_session(dir, name, args, kDialogHelpers + actions);
 }
 
 std::vector<std::string> screenshots(const std::string& log) {

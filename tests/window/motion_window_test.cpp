@@ -9,7 +9,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <regex>
 
 using namespace furlab;
@@ -19,9 +18,7 @@ TEST(EditorWindow, ShiftDragTurnsTheModelAndTheFurLags) {
     const fs::path dir = test::fresh_dir("editor-motion");
     // Still air (no wind) so that only the lag can change the picture.
     const std::string args = "--size 640x480 --model teapot --set inertia=1 --set wind_strength=0";
-    std::ofstream(dir / "motion.sh") << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\"" << (dir / "data").string()
-                                     << "\"\n"
-                                     << test::session_script(dir / "motion.log", args, R"(xdotool mousemove 200 240
+    ASSERT_EQ(test::editor_session(dir, "motion", args, R"(xdotool mousemove 200 240
 xdotool keydown shift mousedown 1
 for i in $(seq 1 12); do xdotool mousemove_relative 12 0; wait_frames 1 || exit 1; done
 xdotool mouseup 1 keyup shift
@@ -32,8 +29,8 @@ wait_for 'furlab-event: motion settled' || exit 1
 wait_editor_seconds 1.1 || exit 1
 xdotool key F12
 wait_count 'furlab-event: saved furlab-' 2 || exit 1
-)");
-    ASSERT_EQ(test::run_under_xvfb(dir, "bash " + (dir / "motion.sh").string(), dir / "motion.out"), 0)
+)"),
+              0)
         << test::read_all(dir / "motion.out");
     const std::string log = test::read_all(dir / "motion.log");
     // The first picture was taken while the fur lagged, the second after it settled.
