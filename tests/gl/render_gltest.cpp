@@ -1,7 +1,8 @@
 // render_gltest.cpp: whole frames through the real passes: the sphere and the teapot
 // are covered with fur that has strand-scale detail, the sphere shows no seam where
 // its s wraps, the look does not depend on the image size in analytic tilt mode, and
-// the same inputs give the same pixels.
+// the same inputs give the same pixels, also after another renderer drew in the same
+// context.
 #include "tests/gl/gl_environment.hpp"
 
 #include <glm/trigonometric.hpp>
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 using namespace furlab;
 
@@ -199,4 +201,26 @@ TEST(Render, TargetWithoutPixelsIsNotDrawnInto) {
     Image img = render(p, 64, 48);
     EXPECT_TRUE(r.notes().empty());
     EXPECT_GT(stats(img, p).coverage, 0.1);
+}
+
+// The texture units are the context's, not the renderer's: another Renderer drawing
+// in the same context between two frames (the GL tests' own, the reload fixture's)
+// binds its noise on the same unit, and deleting it unbinds it there. The next
+// frame of the first renderer is still the frame it drew before.
+TEST(Render, AnotherRendererInTheContextLeavesTheNextFrameAsItWas) {
+    FurParams p;
+    p.model = static_cast<int>(Model::teapot);
+    const Image first = render(p, 96, 72);
+    {
+        std::vector<ShaderDiagnostic> diags;
+        std::unique_ptr<Renderer> other = Renderer::create(FURLAB_TEST_SHADER_DIR, diags);
+        ASSERT_TRUE(other) << (diags.empty() ? "" : diags[0].to_string());
+        FurParams q;
+        q.noise_seed = p.noise_seed + 1;  // a noise texture of its own, on the same unit
+        RenderTarget t;
+        std::string err;
+        ASSERT_TRUE(t.create(32, 24, err)) << err;
+        other->draw(q, other->default_camera(q, 32.0f / 24), 0.0, t);
+    }
+    EXPECT_TRUE(render(p, 96, 72).rgba == first.rgba) << "the frame changed after another renderer drew";
 }
