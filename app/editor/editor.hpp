@@ -139,6 +139,7 @@ private:
     void update_view(double now);
     void update_fur_reach(const FreeSpan& free);
     void draw_preview(double now, float scale);
+    bool map_saved(double now);  // a map's file changed (looked at on a timer)
     void take_preview_screenshot(double now);
     void take_window_screenshot();
     void tell_screenshot(bool ok, const std::string& what, const std::string& error);
@@ -255,6 +256,7 @@ private:
         bool drew_full = false;  // by the last frame, at the window's size
         std::vector<std::string> notes;  // the renderer's, as last said in the status line
         bool told_scale = false;
+        double next_map_poll = 0;  // when map_saved next looks at the maps' files
     } preview_;
 
     // The model's motion: the turntable, and the inertia simulation that follows the

@@ -20,6 +20,12 @@ namespace furlab::cli {
 
 namespace {
 
+// How often the maps' files are looked at (a stat each): the paint program's save
+// shows within this, and an idle editor does not stat them every frame. The rate of
+// ShaderWatch's polling fallback (live/shader_watch.cpp), which maps have no inotify
+// beside.
+constexpr double kMapPoll = 0.1;
+
 // The window's back buffer (what is about to be shown, panel included).
 Image read_window(int width, int height) {
     Image img;
@@ -120,6 +126,12 @@ void Editor::update_fur_reach(const FreeSpan& free) {
     }
 }
 
+bool Editor::map_saved(double now) {
+    if (now < preview_.next_map_poll) return false;
+    preview_.next_map_poll = now + kMapPoll;
+    return renderer_->maps_changed(params_);
+}
+
 // The renderer draws into an offscreen target (the window's size, or smaller while
 // interacting), copied, and scaled up if smaller, to the window.
 void Editor::draw_preview(double now, float scale) {
@@ -148,12 +160,13 @@ void Editor::draw_preview(double now, float scale) {
     }
     // Drawn again only when what it shows can have changed: the look, the view, the
     // model's turn, the fur's lag, the shaders, a map saved by a paint program (its
-    // file's time and size, a stat a frame), or the time for a look that moves with
-    // it. A still look then costs one frame, and the panel answers at ImGui's speed.
+    // file's time and size, looked at every kMapPoll seconds), or the time for a look
+    // that moves with it. A still look then costs one frame, and the panel answers at
+    // ImGui's speed.
     const MotionLag lag = motion_.dynamics.lag();
     if (!p.drawn.valid || renderer_->animated(params_) || !exactly_equal(params_, p.drawn.params) ||
         !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model || !(lag == p.drawn.lag) ||
-        renderer_->maps_changed(params_)) {
+        map_saved(now)) {
         renderer_->draw(params_, view_.camera, now - t_start_, p.target, view_.model, lag);
         p.drawn = {params_, view_.camera, view_.model, lag, true};
         ++p.draws;

@@ -3,8 +3,9 @@
 // path of a generated OBJ loads it (the preview then differs from the sphere's, and
 // Ctrl+Z brings the sphere back: one undoable edit); a file that does not load says
 // so and the model stays (the preview as before); Escape closes the browser; a big
-// mesh loads off the frame loop (frames keep coming) and Cancel drops it. Every step
-// waits for the editor's --test-events lines (editor_session.hpp), never for a time.
+// mesh loads off the frame loop (frames keep coming) and Cancel drops it; a colour
+// map saved again shows with no input. Every step waits for the editor's
+// --test-events lines (editor_session.hpp), never for a time.
 #include "renderer/image_io.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
@@ -12,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
+#include <algorithm>
 #include <regex>
 
 using namespace furlab;
@@ -45,10 +46,7 @@ std::string shot(int n) {
 }
 
 int session(const fs::path& dir, const std::string& actions) {
-    std::ofstream(dir / "model.sh") << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\""
-                                    << (dir / "data").string() << "\"\n"
-                                    << test::session_script(dir / "model.log", kArgs, actions);
-    return test::run_under_xvfb(dir, "bash " + (dir / "model.sh").string(), dir / "model.out");
+    return test::editor_session(dir, "model", kArgs, actions);
 }
 
 std::vector<Image> pictures(const fs::path& dir, const std::string& log) {
@@ -127,4 +125,47 @@ wait_frames 2 || exit 1
     EXPECT_EQ(log.find("model-loaded big.obj", log.find("model-cancelled")), std::string::npos)
         << "the cancelled load must not become the model";
     fs::remove_all(dir);
+}
+
+// A colour map saved again by the paint program while the editor runs shows with no
+// input: the editor looks at the maps' files on a timer and draws again.
+TEST(EditorWindow, AColourMapSavedAgainShowsWithoutInput) {
+    const fs::path dir = test::fresh_dir("editor-map");
+    auto write_map = [&](const std::string& name, uint8_t r, uint8_t g) {
+        Image img;
+        img.width = img.height = 16;
+        img.rgba.assign(16 * 16 * 4, 255);
+        for (size_t i = 0; i < img.rgba.size(); i += 4) {
+            img.rgba[i] = r;
+            img.rgba[i + 1] = g;
+            img.rgba[i + 2] = 30;
+        }
+        std::string err;
+        EXPECT_TRUE(write_png((dir / name).string(), img, err)) << err;
+    };
+    write_map("colour.png", 255, 30);
+    write_map("green.png", 30, 255);
+    // The green one copied over the red (its time set past the red's, as a later save
+    // has, whatever the file system's clock resolution); then the editor's frames for
+    // a second of its own clock, no key or pointer.
+    ASSERT_EQ(test::editor_session(dir, "map", kArgs + " --set color_map=" + (dir / "colour.png").string(),
+                                   "wait_frames 2 || exit 1\n" + shot(1) + R"sh(T=$(stat -c %Y colour.png)
+cp green.png colour.png
+touch -d "@$((T + 2))" colour.png
+wait_editor_seconds 1 || exit 1
+)sh" + shot(2)),
+              0)
+        << test::read_all(dir / "map.out");
+    const std::vector<Image> shots = pictures(dir, test::read_all(dir / "map.log"));
+    ASSERT_EQ(shots.size(), 2u);
+    auto green_over_red = [](const Image& img) {
+        double r = 0, g = 0;
+        for (size_t i = 0; i < img.rgba.size(); i += 4) {
+            r += img.rgba[i];
+            g += img.rgba[i + 1];
+        }
+        return g / std::max(r, 1.0);
+    };
+    EXPECT_GT(green_over_red(shots[1]), 1.5 * green_over_red(shots[0]))
+        << green_over_red(shots[0]) << " -> " << green_over_red(shots[1]);
 }
