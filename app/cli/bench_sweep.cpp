@@ -88,9 +88,12 @@ std::optional<std::vector<SweepPoint>> parse_sweep(const std::string& spec, cons
 }  // namespace
 
 int cmd_bench_sweep(const std::string& spec, const Options& opts, std::ostream& out, std::ostream& err) {
+    // The context first, so that it outlives the points' targets: deleted after it,
+    // with the caller's context current again, their names would delete the caller's
+    // own objects (the GL tests' shared renderer lost textures so).
+    Headless h;
     std::optional<std::vector<SweepPoint>> points = parse_sweep(spec, opts, err);
     if (!points) return kBadInput;
-    Headless h;
     if (int rc = open_headless(opts, "bench", h, err); rc != kOk) return rc;
     for (SweepPoint& p : *points) {
         std::string error;

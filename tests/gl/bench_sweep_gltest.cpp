@@ -1,7 +1,9 @@
 // bench_sweep_gltest.cpp: `furlab bench --sweep` end to end, in-process: a row per
 // value in the order given (parameters and sizes), the JSON form, and each bad spec
-// refused with its message before any frame is drawn. Speed itself is never asserted.
+// refused with its message before any frame is drawn; the caller's GL context is
+// left as it was. Speed itself is never asserted.
 #include "tests/cli_runner.hpp"
+#include "tests/gl/gl_environment.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -58,4 +60,22 @@ TEST(CliBenchSweep, BadSpecsAreRefusedWithTheirMessage) {
         EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
         EXPECT_TRUE(r.out.empty()) << r.out;
     }
+}
+
+// The sweep's own context and targets go before the command returns, and nothing of
+// the caller's context with them: the GL tests' shared renderer draws the same frame
+// before and after a sweep ran in the same process.
+TEST(CliBenchSweep, LeavesTheCallersContextAsItWas) {
+    Renderer& renderer = test::renderer();
+    FurParams p;
+    auto draw = [&] {
+        RenderTarget t;
+        std::string err;
+        EXPECT_TRUE(t.create(96, 72, err)) << err;
+        renderer.draw(p, renderer.default_camera(p, 96.0f / 72), 0.0, t);
+        return t.read_pixels();
+    };
+    const Image before = draw();
+    ASSERT_EQ(test::run_cli({"bench", "--size", "64x48", "--frames", "3", "--sweep", "shells=4,8"}).rc, 0);
+    EXPECT_TRUE(draw().rgba == before.rgba) << "the frame changed after the sweep";
 }
