@@ -181,8 +181,10 @@ void Renderer::draw(const FurParams& asked, const Camera& camera, double time, c
     // model's coverage (cleared to 0) for the contour mask; without, straight to the
     // target, kept opaque.
     bool post = params.blur != static_cast<int>(Blur::none) || params.antialias;
-    // Anti-aliasing blends the shells in 16 bits a channel (see ColorDepth).
-    const ColorDepth depth = params.antialias ? ColorDepth::bits16 : ColorDepth::bits8;
+    // Anti-aliasing blends the shells in 16 bits a channel (see ColorDepth). The march
+    // composites its layers in the shader, in float, and writes each pixel once: 8 bits.
+    const bool march = params.method == static_cast<int>(Method::march);
+    const ColorDepth depth = params.antialias && !march ? ColorDepth::bits16 : ColorDepth::bits8;
     if (std::string err; post && !prepare_post_targets(target, depth, err)) {
         // Drawn straight into the target instead: the frame without its filter beats
         // no frame, and the note says why.
