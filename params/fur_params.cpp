@@ -27,7 +27,7 @@ const std::vector<FieldInfo> kFields = {
      "shells: one blended pass per layer (the report's method); march: one pass over the outermost shell whose "
      "pixels walk the view ray down through the same layers, front to back, stopping once opaque (much faster "
      "on many layers; its silhouettes follow the surface's curvature).",
-     {"shells", "march"}},
+     {"shells", "march"}, false},
 
     {"pattern", "Pattern", "strands", FieldType::Enum, &P::pattern, 0, 1,
      "seed: the report's function abs(sin(f*2*s) + sin(f*t)); strands: one round strand per cell of a "
