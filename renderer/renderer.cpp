@@ -81,6 +81,7 @@ bool Renderer::load_model(const FurParams& params, std::string& error) {
 void Renderer::add_model(const std::string& path, const Mesh& mesh) {
     files_[path] = std::make_unique<Model>(mesh);
     file_errors_.erase(path);
+    deferred_.erase(path);
 }
 
 Renderer::PreparedModel Renderer::prepare_model(Mesh mesh) {
@@ -91,11 +92,18 @@ Renderer::PreparedModel Renderer::prepare_model(Mesh mesh) {
 void Renderer::add_model(const std::string& path, PreparedModel&& prepared) {
     files_[path] = std::make_unique<Model>(std::move(prepared.mesh), std::move(prepared.adjacency));
     file_errors_.erase(path);
+    deferred_.erase(path);
+}
+
+void Renderer::model_failed(const std::string& path, const std::string& error) {
+    file_errors_[path] = error;
+    deferred_.erase(path);
 }
 
 Renderer::Model& Renderer::model_for(const FurParams& params) {
     // Meshes are built on first use: a render of the sphere never pays for the teapot.
-    if (params.model == static_cast<int>(furlab::Model::file)) {
+    // A deferred file (being imported on the editor's worker) is the sphere meanwhile.
+    if (params.model == static_cast<int>(furlab::Model::file) && !deferred_.count(params.model_path)) {
         std::string error;
         if (load_model(params, error)) return *files_.at(params.model_path);
         notes_.push_back(error + "; drawing the sphere");

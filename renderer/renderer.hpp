@@ -28,6 +28,7 @@
 #include <array>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <memory>
 #include <optional>
 #include <string>
@@ -114,6 +115,14 @@ public:
     };
     static PreparedModel prepare_model(Mesh mesh);
     void add_model(const std::string& path, PreparedModel&& prepared);
+    // The editor imports the model file `path` on its worker: until add_model() or
+    // model_failed() settles it, a look naming it draws the sphere (with no note)
+    // instead of loading it here, on the frame loop (a minute at a million triangles).
+    void defer_model(const std::string& path) { deferred_.insert(path); }
+    // `path` did not load (`error`: "FILE: what is wrong"): draw() says so in notes()
+    // and draws the sphere, as when load_model() fails.
+    void model_failed(const std::string& path, const std::string& error);
+    bool holds_model(const std::string& path) const { return files_.count(path) > 0; }
     const std::filesystem::path& shader_dir() const { return shader_dir_; }
 
     // Loads the map files `params` names (density_map, length_map, color_map; read as
@@ -172,6 +181,7 @@ private:
     std::unique_ptr<Model> sphere_, teapot_;
     std::map<std::string, std::unique_ptr<Model>> files_;  // imported meshes by path
     std::map<std::string, std::string> file_errors_;        // and the paths that failed
+    std::set<std::string> deferred_;                        // being imported elsewhere
     MapTextures maps_;
     gl::Texture noise_;
     int noise_size_ = 0, noise_seed_ = -1;

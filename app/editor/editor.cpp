@@ -47,6 +47,7 @@ Editor::Editor(EditorOptions options, std::filesystem::path shader_dir, std::uni
     saved_params_ = params_;
     start_presets();
     start_session();
+    start_look_model();
     if (!config_.empty()) {
         std::string e;
         models_.browser.recent = load_recent_models(config_ / "recent_models.json", e);

@@ -151,7 +151,10 @@ private:
     // window, the import on a worker thread with its progress bar and Cancel; the GL
     // upload of a finished mesh here, on the main thread.
     void draw_model_controls();
-    void start_model_load(const std::string& path);
+    // `startup`: the model the look already names (the command line, a preset, the
+    // session, a restored autosave), taken without an edit when it is in.
+    void start_model_load(const std::string& path, bool startup = false);
+    void start_look_model();
     void update_model_load();
     void cancel_model_loads();
     void report_model_frame();
@@ -278,6 +281,7 @@ private:
         std::string error;
         double started = 0;
         int start_frame = 0;
+        bool startup = false;  // the look's own model (start_look_model), drawn as the sphere meanwhile
         std::jthread worker;  // last: joined before the rest goes
     };
     struct Models {

@@ -4,8 +4,11 @@
 // the preparation, the slow part of a big mesh) with a progress bar and Cancel. The
 // model on screen keeps drawing until the new mesh is ready; then it is uploaded here
 // (GL, main thread) and becomes the look's model, one undoable edit. A file that does
-// not load is one line in the status line, and the model stays. Not here: the
-// import (renderer/mesh_import), the cache of uploaded meshes (the Renderer).
+// not load is one line in the status line, and the model stays. The model the look
+// names at start (--model, --set model_path, a preset, the session, a restored
+// autosave) loads the same way, the sphere drawn meanwhile, and is no edit: the look
+// had it already. Not here: the import (renderer/mesh_import), the cache of uploaded
+// meshes (the Renderer).
 #include "app/editor/editor.hpp"
 
 #include "renderer/mesh_import.hpp"
@@ -56,14 +59,28 @@ void Editor::draw_model_controls() {
     }
 }
 
-void Editor::start_model_load(const std::string& path) {
+// The look's model file when the renderer does not hold it yet: imported on the
+// worker (the renderer draws the sphere for it meanwhile) rather than on the first
+// frame, which kept the window blank for a minute at a million triangles.
+void Editor::start_look_model() {
+    if (!renderer_ || params_.model != static_cast<int>(furlab::Model::file) || params_.model_path.empty()) return;
+    if (renderer_->holds_model(params_.model_path)) return;
+    if (models_.loading && models_.loading->path == params_.model_path) return;
+    renderer_->defer_model(params_.model_path);
+    start_model_load(params_.model_path, true);
+}
+
+void Editor::start_model_load(const std::string& path, bool startup) {
     Models& m = models_;
     if (m.loading) {  // the newer choice wins; the older one's result is dropped
         m.loading->cancel = true;
+        // A start-up model not loaded: the sphere, said as for a file that failed.
+        if (m.loading->startup) renderer_->model_failed(m.loading->path, m.loading->path + ": loading cancelled");
         m.cancelled.push_back(std::move(m.loading));
     }
     auto l = std::make_unique<ModelLoad>();
     l->path = path;
+    l->startup = startup;
     l->started = glfwGetTime();
     l->start_frame = frame_;
     ModelLoad* raw = l.get();
@@ -98,8 +115,10 @@ void Editor::update_model_load() {
     ModelLoad* l = m.loading.get();
     if (!l) return;
     if (l->cancel) {
-        say("cancelled loading " + file_name(l->path) + "; the model stays", l->path);
+        say("cancelled loading " + file_name(l->path) + (l->startup ? "; drawing the sphere" : "; the model stays"),
+            l->path);
         test_event("model-cancelled " + file_name(l->path));
+        if (l->startup) renderer_->model_failed(l->path, l->path + ": loading cancelled");
         m.cancelled.push_back(std::move(m.loading));
         return;
     }
@@ -108,6 +127,13 @@ void Editor::update_model_load() {
     const double import_s = glfwGetTime() - l->started;
     char timing[160];
     std::snprintf(timing, sizeof timing, " in %.2f s, %d frames drawn meanwhile", import_s, frame_ - l->start_frame);
+    if (!l->mesh && l->startup) {  // said by the preview's note, as before: "FILE: ...; drawing the sphere"
+        renderer_->model_failed(l->path, l->error);
+        preview_.drawn.valid = false;
+        test_event("model-failed " + l->error);
+        m.loading.reset();
+        return;
+    }
     if (!l->mesh) {
         say(l->error + "; the model stays", l->path, 10.0);
         err_ << "furlab: " << l->error << "\n";
@@ -119,17 +145,23 @@ void Editor::update_model_load() {
     const size_t triangles = l->mesh->mesh.indices.size() / 3;
     renderer_->add_model(l->path, std::move(*l->mesh));
     const double upload_ms = 1000.0 * (glfwGetTime() - t0);
-    const FurParams before = params_;
-    params_.model = static_cast<int>(furlab::Model::file);
-    params_.model_path = l->path;
-    history_.record(before, params_);
-    panel_.committed = params_;
-    view_.framed_model = -1;  // a new mesh is framed, even after another file
-    remember_model(m.browser.recent, l->path);
-    if (!config_.empty()) {
-        std::string e;
-        if (!save_recent_models(config_ / "recent_models.json", m.browser.recent, e))
-            err_ << "furlab: warning: the recent models are not kept: " << e << "\n";
+    if (l->startup) {
+        preview_.drawn.valid = false;  // the look is as it was; what it draws is not
+        // Framed in this frame, before a restored session's camera (held until now) is put back.
+        if (params_.model == static_cast<int>(furlab::Model::file) && params_.model_path == l->path) asked_.reframe = true;
+    } else {
+        const FurParams before = params_;
+        params_.model = static_cast<int>(furlab::Model::file);
+        params_.model_path = l->path;
+        history_.record(before, params_);
+        panel_.committed = params_;
+        view_.framed_model = -1;  // a new mesh is framed, even after another file
+        remember_model(m.browser.recent, l->path);
+        if (!config_.empty()) {
+            std::string e;
+            if (!save_recent_models(config_ / "recent_models.json", m.browser.recent, e))
+                err_ << "furlab: warning: the recent models are not kept: " << e << "\n";
+        }
     }
     const std::string name = file_name(l->path);
     char detail[160];

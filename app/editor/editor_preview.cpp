@@ -81,7 +81,8 @@ void Editor::update_view(double now) {
         view_.framed_model = params_.model;
         view_.framed_length = params_.length;
     }
-    if (view_.pending_camera) {  // where the last session left it
+    // Where the last session left it; once its model is in (and framed), not on the sphere.
+    if (view_.pending_camera && !(models_.loading && models_.loading->startup)) {
         view_.camera.target = view_.pending_camera->target;
         view_.camera.yaw = view_.pending_camera->yaw;
         view_.camera.pitch = view_.pending_camera->pitch;
@@ -209,7 +210,8 @@ void Editor::take_preview_screenshot(double now) {
 void Editor::take_window_screenshot() {
     // Not before the preset list (made off the frame loop) is in the picture.
     const bool list_in = !presets_.scanning && list_.arrived >= 0 && frame_ >= list_.arrived + 2;
-    const bool run_done = !opts_.screenshot.empty() && frame_ >= opts_.cli.frames && list_in;
+    // Nor before the look's model file (imported on the worker) is.
+    const bool run_done = !opts_.screenshot.empty() && frame_ >= opts_.cli.frames && list_in && !models_.loading;
     if (!asked_.screenshot_ui && !run_done) return;
     std::string name = opts_.screenshot.empty() ? timestamped_name() : opts_.screenshot, e;
     bool ok = write_png(name, read_window(fb_w_, fb_h_), e);

@@ -67,6 +67,7 @@ void Editor::update_session(double now) {
         apply_session(*restorable_);
         say("restored the look autosaved at " + restore_.when);
         test_event("look restored");
+        start_look_model();
         break;
     case RestoreChoice::discard: {
         std::error_code ec;

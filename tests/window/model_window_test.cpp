@@ -5,7 +5,8 @@
 // so and the model stays (the preview as before); Escape closes the browser; a big
 // mesh loads off the frame loop (frames keep coming) and Cancel drops it; a mesh file
 // dropped on the window (by furlab_xdnd_drop, an X11 drag source: xdotool cannot drag
-// files) loads. Every step waits for the editor's --test-events lines
+// files) loads; a mesh named at start (--model) loads on the same worker while the
+// sphere draws. Every step waits for the editor's --test-events lines
 // (editor_session.hpp), never for a time.
 #include "renderer/image_io.hpp"
 #include "tests/mesh_files.hpp"
@@ -46,10 +47,10 @@ std::string shot(int n) {
     return "xdotool key F12\nwait_count 'furlab-event: saved furlab-' " + std::to_string(n) + " || exit 1\n";
 }
 
-int session(const fs::path& dir, const std::string& actions) {
+int session(const fs::path& dir, const std::string& actions, const std::string& args = "") {
     std::ofstream(dir / "model.sh") << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\""
                                     << (dir / "data").string() << "\"\n"
-                                    << test::session_script(dir / "model.log", kArgs, actions);
+                                    << test::session_script(dir / "model.log", kArgs + args, actions);
     return test::run_under_xvfb(dir, "bash " + (dir / "model.sh").string(), dir / "model.out");
 }
 
@@ -128,6 +129,38 @@ wait_frames 2 || exit 1
     std::cout << "[ measured ] " << m[0].str() << "\n";
     EXPECT_EQ(log.find("model-loaded big.obj", log.find("model-cancelled")), std::string::npos)
         << "the cancelled load must not become the model";
+    fs::remove_all(dir);
+}
+
+// The model named at start (--model) loads on the same worker: the window draws (the
+// sphere) from the first frame while it imports, and the mesh is the model in the end,
+// framed and drawn, with no edit to undo.
+TEST(EditorWindow, AStartUpModelLoadsOffTheFrameLoop) {
+    const fs::path dir = test::fresh_dir("editor-start-model");
+    test::write_bytes(dir / "big.obj", test::blob_obj(400, 251));  // 200,000 triangles, as above
+    ASSERT_EQ(session(dir, R"(wait_for 'furlab-event: model-loaded big.obj' || exit 1
+wait_for 'furlab-event: model first frame' || exit 1
+wait_frames 2 || exit 1
+)", " --model '" + (dir / "big.obj").string() + "'"),
+              0)
+        << test::read_all(dir / "model.out");
+    const std::string log = test::read_all(dir / "model.log");
+    const size_t loading = log.find("furlab-event: model-loading big.obj");
+    const size_t first_frame = log.find("furlab-event: frame 1 drawn");
+    const size_t second_frame = log.find("furlab-event: frame 2 drawn");
+    const size_t loaded = log.find("furlab-event: model-loaded big.obj");
+    ASSERT_NE(loading, std::string::npos) << log;
+    ASSERT_NE(loaded, std::string::npos) << log;
+    EXPECT_LT(loading, first_frame) << "the import starts before the first frame, on the worker";
+    EXPECT_LT(second_frame, loaded) << "frames must be drawn while the start-up model imports";
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(model-loaded big.obj in ([0-9.]+) s, (\d+) frames drawn meanwhile \((\d+) triangles)")))
+        << log;
+    EXPECT_EQ(m[3].str(), "200000");
+    EXPECT_GE(std::stoi(m[2].str()), 2) << log;
+    EXPECT_EQ(log.find("drawing the sphere"), std::string::npos) << "the sphere meanwhile is no failure: " << log;
+    EXPECT_NE(log.find("furlab-event: model first frame", loaded), std::string::npos) << log;
+    std::cout << "[ measured ] " << m[0].str() << "\n";
     fs::remove_all(dir);
 }
 
