@@ -114,9 +114,11 @@ bool Editor::frame() {
     report_reload();
     report_model_frame();
     auto t_now = std::chrono::steady_clock::now();
-    stats_.add(std::chrono::duration<float, std::milli>(t_now - t_prev_).count());
+    const float frame_ms = std::chrono::duration<float, std::milli>(t_now - t_prev_).count();
+    stats_.add(frame_ms);
     t_prev_ = t_now;
     if (opts_.test_events) {
+        tell_interaction_stats(frame_ms);
         char buf[96];
         std::snprintf(buf, sizeof buf, "frame %d drawn at %.3f s", frame_, glfwGetTime() - t_start_);
         test_event(buf);

@@ -140,6 +140,7 @@ private:
     void update_fur_reach(const FreeSpan& free);
     void draw_preview(double now, float scale);
     void take_preview_screenshot(double now);
+    void tell_interaction_stats(float frame_ms);
     void take_window_screenshot();
     void tell_screenshot(bool ok, const std::string& what, const std::string& error);
 
@@ -258,6 +259,12 @@ private:
         bool drew_full = false;  // by the last frame, at the window's size
         std::vector<std::string> notes;  // the renderer's, as last said in the status line
         bool told_scale = false;
+        bool interacting = false;  // this frame (update_preview_scale)
+        float scale_now = 1.0f;
+        struct {  // --test-events: frames while interacting, said about once a second
+            int frames = 0;
+            float ms = 0;
+        } told;
     } preview_;
 
     // The model's motion: the turntable, and the inertia simulation that follows the

@@ -2,7 +2,8 @@
 // drawn at this frame (smaller while the artist interacts on a slow renderer,
 // preview_scale.hpp), the camera's framing of the part of the window the panels leave
 // free, the draw into the offscreen target (only when what it shows can have changed)
-// and its blit to the window, and the F12 / Shift+F12 / --screenshot pictures.
+// and its blit to the window, the F12 / Shift+F12 / --screenshot pictures, and the
+// --test-events line on the frame rate while the artist interacts.
 #include "app/editor/editor.hpp"
 
 #include "renderer/image_io.hpp"
@@ -54,6 +55,8 @@ float Editor::update_preview_scale() {
     // look's frames draw none).
     const float scale =
         preview_.scale.update(interacting, glfwGetTime(), preview_.drew_full ? stats_.last_ms() : 0.0f);
+    preview_.interacting = interacting;
+    preview_.scale_now = scale;
     if (scale < 1.0f && !preview_.told_scale) {  // once a session: why the preview is softer while dragging
         char buf[200];
         std::snprintf(buf, sizeof buf,
@@ -64,6 +67,29 @@ float Editor::update_preview_scale() {
         preview_.told_scale = true;
     }
     return scale;
+}
+
+// --test-events: the frame rate while the artist drags, orbits or types, over about a
+// second of frames each (the Stats window's figure is a mean of the last 120 frames,
+// mostly still ones at a few fps); for measuring by hand what an interaction costs.
+// A sum and a line a second: nothing a frame would notice.
+void Editor::tell_interaction_stats(float frame_ms) {
+    auto& t = preview_.told;
+    if (!preview_.interacting) {
+        t = {};
+        return;
+    }
+    ++t.frames;
+    t.ms += frame_ms;
+    if (t.ms < 1000.0f) return;
+    const float mean = stats_.mean_ms();
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "interaction %d frames in %.0f ms: %.2f fps, %.1f ms a frame, preview at %.0f%%; stats window %.2f fps",
+                  t.frames, t.ms, 1000.0f * t.frames / t.ms, t.ms / t.frames, 100.0f * preview_.scale_now,
+                  mean > 0 ? 1000.0f / mean : 0.0f);
+    test_event(buf);
+    t = {};
 }
 
 // The model sits in the middle of the part of the window the side panels leave free,
