@@ -141,6 +141,7 @@ private:
     void draw_preview(double now, float scale);
     bool map_saved(double now);  // a map's file changed (looked at on a timer)
     void take_preview_screenshot(double now);
+    void tell_interaction_stats(float frame_ms);
     void take_window_screenshot();
     void tell_screenshot(bool ok, const std::string& what, const std::string& error);
 
@@ -152,7 +153,10 @@ private:
     // window, the import on a worker thread with its progress bar and Cancel; the GL
     // upload of a finished mesh here, on the main thread.
     void draw_model_controls();
-    void start_model_load(const std::string& path);
+    // `startup`: the model the look already names (the command line, a preset, the
+    // session, a restored autosave), taken without an edit when it is in.
+    void start_model_load(const std::string& path, bool startup = false);
+    void start_look_model();
     void update_model_load();
     void cancel_model_loads();
     void report_model_frame();
@@ -257,6 +261,12 @@ private:
         std::vector<std::string> notes;  // the renderer's, as last said in the status line
         bool told_scale = false;
         double next_map_poll = 0;  // when map_saved next looks at the maps' files
+        bool interacting = false;  // this frame (update_preview_scale)
+        float scale_now = 1.0f;
+        struct {  // --test-events: frames while interacting, said about once a second
+            int frames = 0;
+            float ms = 0;
+        } told;
     } preview_;
 
     // The model's motion: the turntable, and the inertia simulation that follows the
@@ -280,6 +290,7 @@ private:
         std::string error;
         double started = 0;
         int start_frame = 0;
+        bool startup = false;  // the look's own model (start_look_model), drawn as the sphere meanwhile
         std::jthread worker;  // last: joined before the rest goes
     };
     struct Models {
