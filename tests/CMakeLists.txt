@@ -98,6 +98,13 @@ endforeach()
 # exit after ShaderReload.AnnotatedUniformsAppear... (reproduced alone, every time);
 # the threads' stacks and TLS are still scanned, so a leak is still found.
 set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0:use_registers=0")
+if(FURLAB_SANITIZE)
+  # The same tracer crash struck Noise.InShaderMatchesTexture once under load (the
+  # test passed; the process then died in LeakSanitizer at exit). With LP_NUM_THREADS=0
+  # llvmpipe rasterises on the calling thread and starts no raster threads, so at exit
+  # there are none for the tracer to stop. Slower, and only in the sanitizer build.
+  list(APPEND test_env "LP_NUM_THREADS=0")
+endif()
 gtest_discover_tests(furlab_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 if(FURLAB_SANITIZE)
   # Under ctest (not when run by hand) LeakSanitizer's tracer still crashes after this
