@@ -98,23 +98,23 @@ endforeach()
 # exit after ShaderReload.AnnotatedUniformsAppear... (reproduced alone, every time);
 # the threads' stacks and TLS are still scanned, so a leak is still found.
 set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0:use_registers=0")
-if(FURLAB_SANITIZE)
-  # The same tracer crash struck Noise.InShaderMatchesTexture once under load (the
-  # test passed; the process then died in LeakSanitizer at exit). With LP_NUM_THREADS=0
-  # llvmpipe rasterises on the calling thread and starts no raster threads, so at exit
-  # there are none for the tracer to stop. Slower, and only in the sanitizer build.
-  list(APPEND test_env "LP_NUM_THREADS=0")
-endif()
 gtest_discover_tests(furlab_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 if(FURLAB_SANITIZE)
-  # Under ctest (not when run by hand) LeakSanitizer's tracer still crashes after this
-  # one test, even with use_registers=0; the test itself passes. It runs under ASan and
-  # UBSan with the leak check off; every other GL test keeps it.
-  set(no_lsan_test ShaderReload.AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform)
-  gtest_discover_tests(furlab_gltests TEST_FILTER "-${no_lsan_test}"
+  # Under ctest (not when run by hand) LeakSanitizer's tracer still crashes after these
+  # tests, even with use_registers=0; the tests themselves pass. The second (the noise
+  # evaluated in the shader) began to do so every time in this build on 2026-12-16,
+  # also with LP_NUM_THREADS=0 (no raster threads), so it is not the raster threads'
+  # registers there. They run under ASan and UBSan with the leak check off; every other
+  # GL test keeps it.
+  set(no_lsan_tests ShaderReload.AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform
+                    Noise.InShaderMatchesTexture)
+  list(JOIN no_lsan_tests ":" no_lsan_filter)
+  gtest_discover_tests(furlab_gltests TEST_FILTER "-${no_lsan_filter}"
     PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
-  add_test(NAME ${no_lsan_test}.NoLeakCheck COMMAND furlab_gltests --gtest_filter=${no_lsan_test})
-  set_tests_properties(${no_lsan_test}.NoLeakCheck PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  foreach(no_lsan_test IN LISTS no_lsan_tests)
+    add_test(NAME ${no_lsan_test}.NoLeakCheck COMMAND furlab_gltests --gtest_filter=${no_lsan_test})
+    set_tests_properties(${no_lsan_test}.NoLeakCheck PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endforeach()
 else()
   gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 endif()
