@@ -33,9 +33,14 @@ uniform vec2 u_target_size;
 
 out vec4 frag_color;
 
-vec2 wrap_safe(vec2 plain, vec2 wrapped) {
-    return vec2(abs(plain.x) <= abs(wrapped.x) ? plain.x : wrapped.x, abs(plain.y) <= abs(wrapped.y) ? plain.y : wrapped.y);
+// Where s or t wraps from 1 to 0 (the sphere's meridian, the teapot's rings) the plain
+// derivative spans the whole texture: the wrapped coordinate's is then the smaller,
+// and the right one.
+vec2 smaller(vec2 a, vec2 b) {
+    return vec2(abs(a.x) <= abs(b.x) ? a.x : b.x, abs(a.y) <= abs(b.y) ? a.y : b.y);
 }
+vec2 uv_dfdx(vec2 uv) { return smaller(dFdx(uv), dFdx(fract(uv + 0.5))); }
+vec2 uv_dfdy(vec2 uv) { return smaller(dFdy(uv), dFdy(fract(uv + 0.5))); }
 
 // The ray's distance to the depth `dep` below the hull, where the depth after a
 // distance t is c t - a_curve t^2; < 0: it never gets there. The smaller root, in the
@@ -51,11 +56,7 @@ void main() {
     float c = -dot(d, n);
     // Every screen derivative before the loop (see coat.glsl).
     vec3 e1 = dFdx(v_hull), e2 = dFdy(v_hull);
-    // Where s or t wraps from 1 to 0 (the sphere's meridian, the teapot's rings) the
-    // plain derivative spans the whole texture: the wrapped coordinate's is then the
-    // smaller, and the right one.
-    vec2 uv_dx = wrap_safe(dFdx(v_uv), dFdx(fract(v_uv + 0.5)));
-    vec2 uv_dy = wrap_safe(dFdy(v_uv), dFdy(fract(v_uv + 0.5)));
+    vec2 uv_dx = uv_dfdx(v_uv), uv_dy = uv_dfdy(v_uv);
     vec3 n_dx = dFdx(n), n_dy = dFdy(n);
     // A vector w along the surface is a e1 + b e2 with (a, b) = inverse(G) (e1.w, e2.w),
     // G the Gram matrix of e1, e2 projected into the tangent plane; then w changes the
@@ -88,8 +89,7 @@ void main() {
     if (t_root < 0.0) t_root = a_curve > 0.0 ? 0.5 * max(c, 0.0) / a_curve : 0.0;
     float foot_root = 1.0 / max(1.0 - kappa * c * t_root, 0.25);
     vec2 uv_root = v_uv + uv_per_run * (sin_r * t_root * foot_root);
-    vec2 root_dx = wrap_safe(dFdx(uv_root), dFdx(fract(uv_root + 0.5)));
-    vec2 root_dy = wrap_safe(dFdy(uv_root), dFdy(fract(uv_root + 0.5)));
+    vec2 root_dx = uv_dfdx(uv_root), root_dy = uv_dfdy(uv_root);
 
     if (c <= 0.0) discard;  // the hull seen from behind its own tangent plane
     float t_skin = 1e9;
@@ -152,9 +152,10 @@ void main() {
         if (t < 0.0 || t > t_skin) break;  // left the coat, or reached the skin
         float foot = 1.0 / max(1.0 - kappa * c * t, 0.25);
         vec2 uv = v_uv + uv_per_run * (sin_r * t * foot) - uv_per_bend * (u_length * across);
+        float threshold = fur_threshold(float(layer), shells);
 #if !FURLAB_PATTERN && !FURLAB_MAPS
         if (can_skip) {
-            float room = fur_threshold(float(layer), shells) - abs(fur_sample(uv).sum) * inv_sqrt_f - reach;
+            float room = threshold - abs(fur_sample(uv).sum) * inv_sqrt_f - reach;
             if (room >= 0.0) {
                 layer -= int(room / (lip + thr_step));  // and the loop's own step
                 float a = angle * float(layer - 1) / shells;
@@ -172,7 +173,6 @@ void main() {
         vec3 frame_half = vec3(dot(dir, hv), dot(tt, hv), dot(bb, hv));
         float fade = dep / max(u_length, 1e-6);
         vec2 duv_dx = mix(uv_dx, root_dx, fade), duv_dy = mix(uv_dy, root_dy, fade);
-        float threshold = fur_threshold(float(layer), shells);
         float subpixel_alpha = fur_subpixel_alpha(float(layer), shells, dot(dir, -d));
         vec4 coat = coat_layer(uv, float(layer), threshold, subpixel_alpha, frame_light, frame_half, true, duv_dx,
                                duv_dy);

@@ -7,6 +7,7 @@
 // them: it is judged on its own.
 #include "renderer/image_io.hpp"
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gl/supersample.hpp"
 
 #include <gtest/gtest.h>
 
@@ -26,22 +27,6 @@ Image render_at(const FurParams& p, int w, int h, const Camera& cam) {
     EXPECT_TRUE(target.create(w, h, err)) << err;
     test::renderer().draw(p, cam, 0.0, target);
     return target.read_pixels();
-}
-
-Image box_down(const Image& big, int scale) {
-    Image small;
-    small.width = big.width / scale;
-    small.height = big.height / scale;
-    small.rgba.resize(static_cast<size_t>(small.width) * small.height * 4);
-    for (int y = 0; y < small.height; ++y)
-        for (int x = 0; x < small.width; ++x)
-            for (int c = 0; c < 4; ++c) {
-                int sum = 0;
-                for (int j = 0; j < scale; ++j)
-                    for (int i = 0; i < scale; ++i) sum += big.at(x * scale + i, y * scale + j)[c];
-                small.at(x, y)[c] = static_cast<uint8_t>((sum + scale * scale / 2) / (scale * scale));
-            }
-    return small;
 }
 
 double mean_abs_diff(const Image& a, const Image& b) {
@@ -65,7 +50,7 @@ AaFigures measure(FurParams p) {
     FurParams off = p, on = p;
     off.antialias = false;
     on.antialias = true;
-    Image reference = box_down(render_at(off, kW * kScale, kH * kScale, cam), kScale);
+    Image reference = test::box_down(render_at(off, kW * kScale, kH * kScale, cam), kScale);
     AaFigures f;
     f.plain = mean_abs_diff(render_at(off, kW, kH, cam), reference);
     f.antialiased = mean_abs_diff(render_at(on, kW, kH, cam), reference);

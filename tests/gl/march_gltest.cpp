@@ -6,6 +6,7 @@
 // never here.
 #include "renderer/image_io.hpp"
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gl/supersample.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,22 +37,6 @@ Image render(const FurParams& p, const Camera& cam, int w = kW, int h = kH, Rend
 }
 
 Camera camera_for(const FurParams& p) { return test::renderer().default_camera(p, static_cast<float>(kW) / kH); }
-
-Image box_down(const Image& big, int scale) {
-    Image small;
-    small.width = big.width / scale;
-    small.height = big.height / scale;
-    small.rgba.resize(static_cast<size_t>(small.width) * small.height * 4);
-    for (int y = 0; y < small.height; ++y)
-        for (int x = 0; x < small.width; ++x)
-            for (int c = 0; c < 4; ++c) {
-                int sum = 0;
-                for (int j = 0; j < scale; ++j)
-                    for (int i = 0; i < scale; ++i) sum += big.at(x * scale + i, y * scale + j)[c];
-                small.at(x, y)[c] = static_cast<uint8_t>((sum + scale * scale / 2) / (scale * scale));
-            }
-    return small;
-}
 
 // Mean absolute difference over the colour channels, of the pixels `mask` keeps.
 template <class Mask>
@@ -183,7 +168,7 @@ AaRun aa_error(FurParams p) {
     FurParams off = p, on = p;
     off.antialias = false;
     on.antialias = true;
-    Image reference = box_down(render(off, cam, kAaW * 4, kAaH * 4), 4);
+    Image reference = test::box_down(render(off, cam, kAaW * 4, kAaH * 4), 4);
     const Image plain_img = render(off, cam, kAaW, kAaH), filtered_img = render(on, cam, kAaW, kAaH);
     const std::string name = p.method ? "march" : "shells";
     dump(name + "-aa-reference", reference);
@@ -205,7 +190,7 @@ AaRun shimmer(FurParams p) {
     FurParams off = p, on = p;
     off.antialias = false;
     on.antialias = true;
-    const Image ref_a = box_down(render(off, a, kAaW * 4, kAaH * 4), 4), ref_b = box_down(render(off, b, kAaW * 4, kAaH * 4), 4);
+    const Image ref_a = test::box_down(render(off, a, kAaW * 4, kAaH * 4), 4), ref_b = test::box_down(render(off, b, kAaW * 4, kAaH * 4), 4);
     auto flicker = [&](const FurParams& q) {
         const Image x = render(q, a, kAaW, kAaH), y = render(q, b, kAaW, kAaH);
         double sum = 0;
