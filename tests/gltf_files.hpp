@@ -6,26 +6,14 @@
 // triangle of mesh_files.hpp, which the import tests use.
 #pragma once
 
+#include "tests/mesh_files.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <string>
 
 namespace furlab::test {
-
-inline std::string base64(const std::string& bin) {
-    static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string enc;
-    for (size_t i = 0; i < bin.size(); i += 3) {
-        uint32_t n = uint8_t(bin[i]) << 16 | (i + 1 < bin.size() ? uint8_t(bin[i + 1]) << 8 : 0) |
-                     (i + 2 < bin.size() ? uint8_t(bin[i + 2]) : 0);
-        enc += b64[n >> 18 & 63];
-        enc += b64[n >> 12 & 63];
-        enc += i + 1 < bin.size() ? b64[n >> 6 & 63] : '=';
-        enc += i + 2 < bin.size() ? b64[n & 63] : '=';
-    }
-    return enc;
-}
 
 // Where the torus's colour texture is: `image_uri` names a file (relative to the
 // model's folder), or else `image_bytes` (PNG, JPEG) go into the buffer.

@@ -127,13 +127,8 @@ inline std::string tetra_stl() {
     return s + "endsolid t\n";
 }
 
-// One triangle as glTF 2.0; the buffer embedded as a data URI, or `uri` naming a file.
-inline std::string triangle_gltf(const std::string& uri = "") {
-    // 3 float positions (36 bytes) + 3 uint16 indices (6 bytes, padded to 8) = 44.
-    float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    uint16_t idx[4] = {0, 1, 2, 0};
-    std::string bin(reinterpret_cast<const char*>(pos), sizeof pos);
-    bin.append(reinterpret_cast<const char*>(idx), sizeof idx);
+// `bin` in base64, as a glTF data URI embeds a buffer.
+inline std::string base64(const std::string& bin) {
     static const char* b64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string enc;
     for (size_t i = 0; i < bin.size(); i += 3) {
@@ -144,7 +139,17 @@ inline std::string triangle_gltf(const std::string& uri = "") {
         enc += i + 1 < bin.size() ? b64[n >> 6 & 63] : '=';
         enc += i + 2 < bin.size() ? b64[n & 63] : '=';
     }
-    const std::string u = uri.empty() ? "data:application/octet-stream;base64," + enc : uri;
+    return enc;
+}
+
+// One triangle as glTF 2.0; the buffer embedded as a data URI, or `uri` naming a file.
+inline std::string triangle_gltf(const std::string& uri = "") {
+    // 3 float positions (36 bytes) + 3 uint16 indices (6 bytes, padded to 8) = 44.
+    float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    uint16_t idx[4] = {0, 1, 2, 0};
+    std::string bin(reinterpret_cast<const char*>(pos), sizeof pos);
+    bin.append(reinterpret_cast<const char*>(idx), sizeof idx);
+    const std::string u = uri.empty() ? "data:application/octet-stream;base64," + base64(bin) : uri;
     return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0,"translation":[5,0,0]}],
 "meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],
 "buffers":[{"byteLength":44,"uri":")" + u + R"("}],
