@@ -11,6 +11,8 @@
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
+#include <system_error>
+#include <unistd.h>
 
 namespace furlab::test {
 
@@ -26,9 +28,20 @@ inline int run(const std::string& cmd) {
 // Leak checking is off for the editor process only: glfwTerminate unloads Mesa's GLX
 // driver, after which LeakSanitizer reports two 56-byte blocks of the driver's with no
 // stack to name or suppress them by. Address and UB checks stay on.
+// The X authority file is ours (-f), in a folder of its own that we remove ignoring
+// errors: left to itself xvfb-run makes a temporary folder and exits 5 when removing
+// it fails after the command ended, which once failed a passing test in CI.
 inline int run_under_xvfb(const fs::path& config, const std::string& command, const fs::path& log) {
-    return run("ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + config.string() +
-               " xvfb-run -a -s '-screen 0 1280x800x24' " + command + " > " + log.string() + " 2>&1");
+    static int count = 0;
+    const fs::path auth = fs::temp_directory_path() /
+                          ("furlab-xauth-" + std::to_string(::getpid()) + "-" + std::to_string(++count));
+    std::error_code ec;
+    fs::create_directories(auth, ec);
+    const int status = run("ASAN_OPTIONS=detect_leaks=0 XDG_CONFIG_HOME=" + config.string() + " xvfb-run -a -f " +
+                           (auth / "Xauthority").string() + " -s '-screen 0 1280x800x24' " + command + " > " +
+                           log.string() + " 2>&1");
+    fs::remove_all(auth, ec);
+    return status;
 }
 
 inline float luma(const uint8_t* p) { return 0.299f * p[0] + 0.587f * p[1] + 0.114f * p[2]; }
