@@ -27,8 +27,11 @@
 // shell layer (`is_shell`) alpha below 1/255 returns 0 at once: the caller drops the
 // fragment, and no lighting is spent on it. The skin is opaque. `duv_dx`/`duv_dy`: the
 // derivatives of `uv` across the pixel, read only with FURLAB_MARCH_PASS.
-vec4 coat_layer(vec2 uv, float layer, float threshold, float subpixel_alpha, vec3 frame_light, vec3 frame_half,
-                bool is_shell, vec2 duv_dx, vec2 duv_dy) {
+// coat_layer_sampled: the same with the seed's fur_sample(uv) already taken (`s`,
+// read only by the seed's pattern): the march takes it once for its bare-layer test
+// and the coat.
+vec4 coat_layer_sampled(vec2 uv, FurSample s, float layer, float threshold, float subpixel_alpha, vec3 frame_light,
+                        vec3 frame_half, bool is_shell, vec2 duv_dx, vec2 duv_dy) {
     float shells = float(max(u_shells, 1));
     vec3 map_color = vec3(1.0);
     float map_density = 1.0;
@@ -57,10 +60,7 @@ vec4 coat_layer(vec2 uv, float layer, float threshold, float subpixel_alpha, vec
     StrandSample st = strand_sample(st_uv, layer / shells, footprint);
     float alpha = 1.0;
     if (is_shell) {
-        // A density map keeps a strand when its own random number is under the map's
-        // value: white keeps every strand (r < 1), black none.
-        bool kept = float((st.bits * 2654435761u) >> 8u) * (1.0 / 16777216.0) < map_density;
-        alpha = kept ? strand_alpha(st, subpixel_alpha) : 0.0;
+        alpha = strand_kept(st, map_density) ? strand_alpha(st, subpixel_alpha) : 0.0;
         if (alpha < 1.0 / 255.0) return vec4(0.0);
     }
     // Screen mode: the derivatives of the continuous margin, as the seed's of value.
@@ -78,7 +78,6 @@ vec4 coat_layer(vec2 uv, float layer, float threshold, float subpixel_alpha, vec
     // units wide (params/strand_grid.hpp), the strand rises `length` per unit of h.
     vec2 lateral = st.slope * (kPi / (u_strand_cells.y * max(u_length, 1e-6)));
 #else
-    FurSample s = fur_sample(uv);
     float alpha = 1.0, footprint = 0.0;
 #if FURLAB_MARCH_PASS
     // The phase is (2 f_s s', f t'): its derivatives, the noise's own slope left out.
@@ -115,6 +114,16 @@ vec4 coat_layer(vec2 uv, float layer, float threshold, float subpixel_alpha, vec
 #endif
     vec3 color = tint * fur_shade_strand(layer / shells, lean, lateral, frame_light, frame_half, subpixel, map_color);
     return vec4(color, alpha);
+}
+
+vec4 coat_layer(vec2 uv, float layer, float threshold, float subpixel_alpha, vec3 frame_light, vec3 frame_half,
+                bool is_shell, vec2 duv_dx, vec2 duv_dy) {
+#if FURLAB_PATTERN
+    FurSample s = FurSample(0.0, vec2(0.0));  // not read
+#else
+    FurSample s = fur_sample(uv);
+#endif
+    return coat_layer_sampled(uv, s, layer, threshold, subpixel_alpha, frame_light, frame_half, is_shell, duv_dx, duv_dy);
 }
 
 #endif

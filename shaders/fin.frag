@@ -26,7 +26,7 @@ void main() {
     vec3 map_color = vec3(1.0);
     float map_density = 1.0;
 #if FURLAB_MAPS
-    // As the shells (shell.frag): cut above the local length, sparser, tinted.
+    // As the shells (coat.glsl): cut above the local length, sparser, tinted.
     FurMaps maps = fur_maps(v_uv);
     if (v_height > maps.cut) discard;
     float shells = float(max(u_shells, 1));
@@ -51,11 +51,10 @@ void main() {
     float footprint;
     float root_fade = smoothstep(0.1, 0.4, v_height);
 #if FURLAB_PATTERN
-    // The density map keeps the same strands as on the shells (shell.frag).
-    bool kept = float((st.bits * 2654435761u) >> 8u) * (1.0 / 16777216.0) < map_density;
-    float alpha = kept ? u_fin_opacity * fade * root_fade * strand_alpha(st, subpixel_alpha) : 0.0;
+    // The density map keeps the same strands as on the shells.
+    float alpha = strand_kept(st, map_density) ? u_fin_opacity * fade * root_fade * strand_alpha(st, subpixel_alpha) : 0.0;
     vec3 tint = strand_tint(st);
-    // As the shells' (shell.frag): the curl's run along the surface, for Kajiya-Kay.
+    // As the shells' (coat.glsl): the curl's run along the surface, for Kajiya-Kay.
     vec2 lateral = st.slope * (kPi / (u_strand_cells.y * max(u_length, 1e-6)));
 #else
     float alpha = u_fin_opacity * fade * root_fade * fur_alpha(s, threshold, subpixel_alpha, footprint);

@@ -39,6 +39,10 @@ uniform float u_frequency_s;        // f rounded to a multiple of pi, for the s 
 // llvmpipe (software GL) the taps were about 20 ms of a 110 ms default frame, and
 // this took about 7 ms of it off (llvmpipe expands sin into a long polynomial with
 // range reduction); on a GPU both are a few instructions.
+#ifndef FURLAB_MARCH_PASS
+#define FURLAB_MARCH_PASS 0
+#endif
+
 float fur_fast_sin(float x) {
     float y = fract(x * (0.5 / kPi) + 0.5) * 2.0 - 1.0;
     float p = 4.0 * y * (1.0 - abs(y));
@@ -110,11 +114,55 @@ float fur_layer_alpha(float sum, float threshold) {
 // see other places of the pattern); averaging the samples' strand normals.
 // fur_alpha_with: the same with the phase's screen derivatives given (the marched
 // pass, which cannot take them inside its loop: coat.glsl).
+//
+// The marched pass evaluates ~20 layers a pixel where a shell fragment evaluates one,
+// so four taps a layer were half its frame (docs/speed.md). While strands are a few
+// pixels wide (footprint under kMarchTapsFrom) it filters in closed form instead:
+// fur_layer_alpha_filtered. Past that the value is far from quadratic across the
+// pixel and the taps stay: this split kept the march's AA error, shimmer and
+// difference from the shells as they were with taps everywhere (all-closed-form
+// raised the cube's difference from 11.6 to 19.8, of 255).
+const float kMarchTapsFrom = 1.5;
+
+// The integral of smoothstep in its own unit: 0 below 0, x - 1/2 above 1.
+float fur_step_integral(float x) {
+    x = max(x, 0.0);
+    return x < 1.0 ? x * x * x * (1.0 - 0.5 * x) : x - 0.5;
+}
+
+// fur_layer_alpha box-filtered over the pixel. Across the pixel (x, y in -1/2..1/2)
+// the value is v0 + g.(x, y) + a quadratic term, from the function's own gradient
+// and curvature in phase space mapped by the phase's derivatives. That spread is
+// stood in for by a box of the same mean and variance (linear part: |g|^2 / 12;
+// quadratic: about (sum |sin| |d phase|^2)^2 / 720), and the smoothstep's integral
+// over the box gives the filtered alpha. The quadratic part matters at a strand's
+// tip, the peak of v, where the upper layers' rims lie and the gradient vanishes.
+float fur_layer_alpha_filtered(FurSample s, float threshold, vec2 dx, vec2 dy) {
+    float inv_sqrt_f = inversesqrt(u_frequency);
+    float sign_g = s.sum >= 0.0 ? 1.0 : -1.0;
+    vec2 slope = sign_g * vec2(fur_fast_sin(s.phase.x + 0.5 * kPi), fur_fast_sin(s.phase.y + 0.5 * kPi));
+    vec2 curv = -sign_g * vec2(fur_fast_sin(s.phase.x), fur_fast_sin(s.phase.y));
+    vec2 sq = vec2(dx.x * dx.x + dy.x * dy.x, dx.y * dx.y + dy.y * dy.y);
+    vec2 g = vec2(dot(slope, dx), dot(slope, dy));
+    float spread = dot(abs(curv), sq);
+    float width = sqrt(dot(g, g) + spread * spread / 60.0) * inv_sqrt_f;
+    float v = (abs(s.sum) + dot(curv, sq) / 24.0) * inv_sqrt_f;
+    float e0 = threshold, e1 = u_sharpness * threshold;
+    if (width < 1e-5) return fur_step(e0, e1, v);
+    if (e1 <= e0) return clamp((v - e0) / width + 0.5, 0.0, 1.0);
+    float scale = 1.0 / (e1 - e0), half_w = 0.5 * width * scale, t = (v - e0) * scale;
+    return (fur_step_integral(t + half_w) - fur_step_integral(t - half_w)) / (2.0 * half_w);
+}
+
 float fur_alpha_with(FurSample s, float threshold, float subpixel_alpha, vec2 dx, vec2 dy, out float footprint) {
     float alpha = fur_layer_alpha(s.sum, threshold);
     footprint = 0.0;
 #if FURLAB_ANTIALIAS
     footprint = max(abs(dx.x) + abs(dy.x), abs(dx.y) + abs(dy.y));
+#if FURLAB_MARCH_PASS
+    if (footprint > 0.25 && footprint < kMarchTapsFrom && threshold > 0.0)
+        return mix(alpha, fur_layer_alpha_filtered(s, threshold, dx, dy), smoothstep(0.25, 0.75, footprint));
+#endif
     // The taps lie within 0.375 of a pixel of the centre, so the sum moves by at most
     // 0.75 footprint across them: far below the rim (most fragments of the upper
     // layers) they would all give 0, far above it all 1, and they are skipped.

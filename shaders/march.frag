@@ -50,12 +50,28 @@ float ray_to_depth(float dep, float c, float a_curve) {
     return disc < 0.0 || c <= 0.0 ? -1.0 : 2.0 * dep / (c + sqrt(disc));
 }
 
+// A ray's crossing of the depth `dep` below the hull: the texture point's offset from
+// the hull's, p t foot (p: its change per unit of the ray's run, foot: the roots'
+// crowding over a convex surface). A ray that never gets that deep: its deepest point,
+// so that the offset (and a neighbour's difference to it) stays continuous where rays
+// start to miss.
+struct Ray {
+    float c, a_curve, kc;
+    vec2 p;
+};
+vec2 ray_offset(Ray r, float dep) {
+    float t = ray_to_depth(dep, r.c, r.a_curve);
+    if (t < 0.0) t = r.a_curve > 0.0 ? 0.5 * max(r.c, 0.0) / r.a_curve : 0.0;
+    return r.p * (t / max(1.0 - r.kc * t, 0.25));
+}
+
 void main() {
     vec3 n = normalize(v_normal);
     vec3 d = normalize(v_hull - u_eye_pos);
     float c = -dot(d, n);
     // Every screen derivative before the loop (see coat.glsl).
-    vec3 e1 = dFdx(v_hull), e2 = dFdy(v_hull);
+    vec3 hull_dx = dFdx(v_hull), hull_dy = dFdy(v_hull);
+    vec3 e1 = hull_dx, e2 = hull_dy;
     vec2 uv_dx = uv_dfdx(v_uv), uv_dy = uv_dfdy(v_uv);
     vec3 n_dx = dFdx(n), n_dy = dFdy(n);
     // A vector w along the surface is a e1 + b e2 with (a, b) = inverse(G) (e1.w, e2.w),
@@ -80,16 +96,33 @@ void main() {
     // together than the hull's points over a convex surface.
     vec2 uv_per_bend = (w_bend.x * uv_dx + w_bend.y * uv_dy) / max(1.0 - kappa * u_length, 0.25);
     float a_curve = 0.5 * kappa * sin_r * sin_r;
+    // The rays of the next pixel across and up, from this pixel's hull point, normal
+    // and texture point moved by their screen derivatives, mapped with this pixel's
+    // frame. Each layer's texture point for them, less its own, is the layer's
+    // footprint across the pixel: what the shells' dFdx of the same layer measures.
+    // (Mixing the hull's and the root's derivatives by depth overstated it on the
+    // contour, where the root point of a grazing ray races across the texture while
+    // the upper layers, where the ray turns opaque, do not.)
+    Ray ray = Ray(c, a_curve, kappa * c, uv_per_run * sin_r);
+    Ray rays[2];
+    for (int i = 0; i < 2; ++i) {
+        vec3 hull_i = v_hull + (i == 0 ? hull_dx : hull_dy);
+        vec3 n_i = normalize(n + (i == 0 ? n_dx : n_dy));
+        vec3 d_i = normalize(hull_i - u_eye_pos);
+        float c_i = -dot(d_i, n_i);
+        vec3 run_i = d_i + n_i * c_i;
+        vec2 w_i = g_inv * vec2(dot(e1, run_i), dot(e2, run_i));
+        rays[i] = Ray(c_i, 0.5 * kappa * dot(run_i, run_i), kappa * c_i, w_i.x * uv_dx + w_i.y * uv_dy);
+    }
 
-    // The texture point's derivatives at the root depth, for the layers' anti-aliasing:
-    // between the hull's and these by depth (the parallax widens the footprint).
-    // A ray that never gets that deep: its deepest point, so that the point (and its
-    // derivatives) stays continuous across the contour where rays start to miss.
+    // The texture point's footprint at the root depth: the largest of any layer's (the
+    // parallax widens it with depth), for the bare-layer skipping's bound.
     float t_root = ray_to_depth(u_length, c, a_curve);
     if (t_root < 0.0) t_root = a_curve > 0.0 ? 0.5 * max(c, 0.0) / a_curve : 0.0;
     float foot_root = 1.0 / max(1.0 - kappa * c * t_root, 0.25);
-    vec2 uv_root = v_uv + uv_per_run * (sin_r * t_root * foot_root);
-    vec2 root_dx = uv_dfdx(uv_root), root_dy = uv_dfdy(uv_root);
+    vec2 root_off = ray_offset(ray, u_length);
+    vec2 root_dx = uv_dx + ray_offset(rays[0], u_length) - root_off;
+    vec2 root_dy = uv_dy + ray_offset(rays[1], u_length) - root_off;
 
     if (c <= 0.0) discard;  // the hull seen from behind its own tangent plane
     float t_skin = 1e9;
@@ -136,10 +169,14 @@ void main() {
 #endif
     lip *= inv_sqrt_f;
     float thr_step = 2.0 * u_density * inv_sqrt_f / shells;
-    vec2 fp = vec2(max(abs(uv_dx.x) + abs(uv_dy.x), abs(root_dx.x) + abs(root_dy.x)),
-                   max(abs(uv_dx.y) + abs(uv_dy.y), abs(root_dx.y) + abs(root_dy.y))) * phase_scale;
+    vec2 fp = max(abs(uv_dx) + abs(uv_dy), abs(root_dx) + abs(root_dy)) * phase_scale;
     float footprint_max = FURLAB_ANTIALIAS != 0 ? max(fp.x, fp.y) : 0.0;
-    float reach = 0.75 * footprint_max * inv_sqrt_f;
+    // How far the anti-aliasing reaches: the taps' 0.75 footprint, or the closed-form
+    // filter's box (fur.glsl), whose half-width is at most fp sqrt(1 + fp^2/60) and
+    // whose mean moves by at most fp^2/12 (|gradient| <= 2 fp, curvature spread <= 2 fp^2).
+    float fp_closed = min(footprint_max, kMarchTapsFrom);
+    float reach = max(0.75 * footprint_max, fp_closed * sqrt(1.0 + fp_closed * fp_closed / 60.0) +
+                                                fp_closed * fp_closed / 12.0) * inv_sqrt_f;
     // Past 6 the anti-aliasing shows every layer's mean coverage: nothing is bare.
     bool can_skip = dt_ddep < 1e8 && footprint_max <= 6.0;
 #endif
@@ -151,11 +188,17 @@ void main() {
         float t = ray_to_depth(dep, c, a_curve);
         if (t < 0.0 || t > t_skin) break;  // left the coat, or reached the skin
         float foot = 1.0 / max(1.0 - kappa * c * t, 0.25);
-        vec2 uv = v_uv + uv_per_run * (sin_r * t * foot) - uv_per_bend * (u_length * across);
+        vec2 offset = ray.p * (t * foot);
+        vec2 uv = v_uv + offset - uv_per_bend * (u_length * across);
         float threshold = fur_threshold(float(layer), shells);
+#if FURLAB_PATTERN
+        FurSample s = FurSample(0.0, vec2(0.0));  // not read
+#else
+        FurSample s = fur_sample(uv);
+#endif
 #if !FURLAB_PATTERN && !FURLAB_MAPS
         if (can_skip) {
-            float room = threshold - abs(fur_sample(uv).sum) * inv_sqrt_f - reach;
+            float room = threshold - abs(s.sum) * inv_sqrt_f - reach;
             if (room >= 0.0) {
                 layer -= int(room / (lip + thr_step));  // and the loop's own step
                 float a = angle * float(layer - 1) / shells;
@@ -171,11 +214,10 @@ void main() {
         vec3 bb = v_tangent.w * cross(dir, tt);
         vec3 frame_light = vec3(dot(dir, l), dot(tt, l), dot(bb, l));
         vec3 frame_half = vec3(dot(dir, hv), dot(tt, hv), dot(bb, hv));
-        float fade = dep / max(u_length, 1e-6);
-        vec2 duv_dx = mix(uv_dx, root_dx, fade), duv_dy = mix(uv_dy, root_dy, fade);
+        vec2 duv_dx = uv_dx + ray_offset(rays[0], dep) - offset, duv_dy = uv_dy + ray_offset(rays[1], dep) - offset;
         float subpixel_alpha = fur_subpixel_alpha(float(layer), shells, dot(dir, -d));
-        vec4 coat = coat_layer(uv, float(layer), threshold, subpixel_alpha, frame_light, frame_half, true, duv_dx,
-                               duv_dy);
+        vec4 coat = coat_layer_sampled(uv, s, float(layer), threshold, subpixel_alpha, frame_light, frame_half, true,
+                                       duv_dx, duv_dy);
         color += transmit * coat.a * coat.rgb;
         transmit *= 1.0 - coat.a;
         if (transmit < 1.0 / 255.0) break;

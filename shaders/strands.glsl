@@ -194,6 +194,13 @@ float strand_alpha(StrandSample s, float subpixel_alpha) {
 #endif
 }
 
+// Whether a density map keeps the strand: when its own random number is under the
+// map's value, so white keeps every strand (r < 1), black none, and the shells and
+// fins of a strand agree.
+bool strand_kept(StrandSample s, float map_density) {
+    return float((s.bits * 2654435761u) >> 8u) * (1.0 / 16777216.0) < map_density;
+}
+
 // 0 while strands are resolved, 1 when so many share a pixel that their lighting
 // must be averaged (lighting.glsl), as fur_subpixel() for the seed.
 float strand_subpixel(float footprint) {

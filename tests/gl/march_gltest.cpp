@@ -14,7 +14,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <memory>
+#include <vector>
+
+#include <unistd.h>
 
 using namespace furlab;
 namespace fs = std::filesystem;
@@ -151,9 +156,11 @@ TEST(March, SameCoatOnAnImportedMesh) {
 // The anti-aliasing test of tests/gl/antialias_gltest.cpp, for the marched coat, at
 // its size (640x480; at 320x240 the strands are so small that neither method halves
 // the error: shells 0.79, march 0.83), with the shells' figure beside it. The
-// issue's goal is a ratio of at most 0.5; the march reaches 0.72 (its contour: the
-// outer hull's polygon edge, where the shells have thin fringes), so the bound
-// asserted is what it reaches, and the goal stays open (docs/speed.md).
+// issue's goal is a ratio of at most 0.5; the march reaches 0.58 for both (what is
+// left sits in the outermost pixels of the contour, the outer hull's polygon edge,
+// where the shells have thin fringes), so the bound asserted is what it reaches, with
+// a margin, and the goal stays open (docs/speed.md). With each layer's footprint
+// mixed between the hull's and the root's by depth it was 0.72 and 0.70.
 namespace {
 
 constexpr int kAaW = 640, kAaH = 480;
@@ -212,33 +219,48 @@ AaRun shimmer(FurParams p) {
 TEST(March, AntialiasingLowersItsError) {
     aa_error(FurParams{});
     AaRun r = aa_error(marched());
-    EXPECT_LE(r.filtered, 0.8 * r.plain);
+    EXPECT_LE(r.filtered, 0.65 * r.plain);
 }
 
 TEST(March, AntialiasingLowersItsShimmer) {
     shimmer(FurParams{});
     AaRun r = shimmer(marched());
-    EXPECT_LE(r.filtered, 0.8 * r.plain);
+    EXPECT_LE(r.filtered, 0.65 * r.plain);
 }
 
 // An edit of the shared fur function reaches the marched pass: coat.glsl is read by
-// shell.frag and march.frag alike.
-TEST(March, AShaderEditChangesBothMethods) {
-    fs::path dir = fs::temp_directory_path() / "furlab-march-shaders";
+namespace {
+
+// A renderer on a copy of the shader folder whose `file` has the line `from` replaced
+// by `to` (in a folder of its own, `name`).
+std::unique_ptr<Renderer> edited_renderer(const std::string& name, const std::string& file, const std::string& from,
+                                          const std::string& to) {
+    fs::path dir = fs::temp_directory_path() / ("furlab-march-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::copy(FURLAB_TEST_SHADER_DIR, dir, fs::copy_options::recursive);
     std::string text;
     {
-        std::ifstream in(dir / "lighting.glsl");
+        std::ifstream in(dir / file);
         text.assign(std::istreambuf_iterator<char>(in), {});
     }
-    const std::string at = "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);";
-    ASSERT_NE(text.find(at), std::string::npos);
-    text.replace(text.find(at), at.size(), "    vec3 base_color = vec3(0.0, 1.0, 0.0) * mix(u_root_color, u_tip_color, h);");
-    std::ofstream(dir / "lighting.glsl", std::ios::trunc) << text;
+    EXPECT_NE(text.find(from), std::string::npos) << file << " no longer has: " << from;
+    if (text.find(from) == std::string::npos) return nullptr;
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(dir / file, std::ios::trunc) << text;
     std::vector<ShaderDiagnostic> diags;
     std::unique_ptr<Renderer> edited = Renderer::create(dir, diags);
-    ASSERT_TRUE(edited) << (diags.empty() ? "" : diags.front().to_string());
+    EXPECT_TRUE(edited) << (diags.empty() ? "" : diags.front().to_string());
+    return edited;
+}
+
+}  // namespace
+
+// shell.frag and march.frag alike.
+TEST(March, AShaderEditChangesBothMethods) {
+    std::unique_ptr<Renderer> edited =
+        edited_renderer("shaders", "lighting.glsl", "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);",
+                        "    vec3 base_color = vec3(0.0, 1.0, 0.0) * mix(u_root_color, u_tip_color, h);");
+    ASSERT_TRUE(edited);
     const Camera cam = camera_for(FurParams{});
     for (const FurParams& p : {FurParams{}, marched()}) {
         Image before = render(p, cam), after = render(p, cam, kW, kH, edited.get());
@@ -247,5 +269,34 @@ TEST(March, AShaderEditChangesBothMethods) {
         EXPECT_LT(px[0], 8) << (p.method ? "march" : "shells");
         EXPECT_GT(px[1], 40) << (p.method ? "march" : "shells");
         EXPECT_GT(mean_diff(before, after), 10.0);
+    }
+}
+
+// The bare-layer skipping (march.frag) is exact: with it switched off, every layer
+// evaluated, the picture is the same, with wind (which moves the pattern under the
+// ray from layer to layer) and without, anti-aliased and not. A bound that let a
+// layer with coverage go would show as missing strand tips.
+TEST(March, SkippingBareLayersChangesNoPixel) {
+    std::unique_ptr<Renderer> every_layer =
+        edited_renderer("no-skip", "march.frag", "    bool can_skip = ", "    bool can_skip = false && ");
+    ASSERT_TRUE(every_layer);
+    FurParams still = marched(), plain = marched();
+    still.wind_strength = 0.0f;
+    still.gravity = 0.0f;
+    plain.antialias = false;
+    for (const FurParams& p : {marched(), still, plain}) {
+        const Camera cam = camera_for(p);
+        const Image skipped = render(p, cam), all = render(p, cam, kW, kH, every_layer.get());
+        int worst = 0;
+        size_t off = 0;
+        for (size_t i = 0; i < all.rgba.size(); ++i) {
+            const int d = std::abs(int(all.rgba[i]) - int(skipped.rgba[i]));
+            worst = std::max(worst, d);
+            off += d > 1 ? 1 : 0;
+        }
+        // Rounding only: the skip restarts the strand's turn from cos/sin where the loop
+        // rotates it step by step.
+        EXPECT_LE(worst, 3) << "wind " << p.wind_strength << ", antialias " << p.antialias;
+        EXPECT_LT(off, all.rgba.size() / 1000) << "wind " << p.wind_strength << ", antialias " << p.antialias;
     }
 }
