@@ -7,6 +7,7 @@
 // them: it is judged on its own.
 #include "renderer/image_io.hpp"
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gl/gl_images.hpp"
 #include "tests/gl/supersample.hpp"
 
 #include <gtest/gtest.h>
@@ -21,24 +22,9 @@ namespace {
 
 constexpr int kW = 640, kH = 480, kScale = 4;
 
-Image render_at(const FurParams& p, int w, int h, const Camera& cam) {
-    RenderTarget target;
-    std::string err;
-    EXPECT_TRUE(target.create(w, h, err)) << err;
-    test::renderer().draw(p, cam, 0.0, target);
-    return target.read_pixels();
-}
+Image render_at(const FurParams& p, int w, int h, const Camera& cam) { return test::render_image(p, cam, w, h); }
 
-double mean_abs_diff(const Image& a, const Image& b) {
-    double sum = 0;
-    size_t n = 0;
-    for (size_t i = 0; i < a.rgba.size(); ++i) {
-        if (i % 4 == 3) continue;  // colour channels (alpha is 255 everywhere)
-        sum += std::abs(static_cast<int>(a.rgba[i]) - static_cast<int>(b.rgba[i]));
-        ++n;
-    }
-    return sum / static_cast<double>(n);
-}
+using test::mean_abs_diff;
 
 struct AaFigures {
     double plain, antialiased;

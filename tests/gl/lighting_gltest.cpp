@@ -3,6 +3,7 @@
 // variant compiles none of that code; the library thumbnails hold it to the looks
 // from before); kajiya_kay looks different and each of its settings changes the picture.
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gl/gl_images.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,21 +16,9 @@ using namespace furlab;
 
 namespace {
 
-Image render(const FurParams& p, int w, int h) {
-    RenderTarget target;
-    std::string err;
-    EXPECT_TRUE(target.create(w, h, err)) << err;
-    Renderer& r = test::renderer();
-    r.draw(p, r.default_camera(p, static_cast<float>(w) / h), 0.0, target);
-    return target.read_pixels();
-}
+Image render(const FurParams& p, int w, int h) { return test::render_image(p, test::default_camera(p, w, h), w, h); }
 
-double mean_abs_diff(const Image& a, const Image& b) {
-    double sum = 0;
-    for (size_t i = 0; i < a.rgba.size(); ++i)
-        if (i % 4 != 3) sum += std::abs(static_cast<int>(a.rgba[i]) - static_cast<int>(b.rgba[i]));
-    return sum / (static_cast<double>(a.rgba.size()) * 0.75);
-}
+using test::mean_abs_diff;
 
 FurParams calm(Lighting lighting) {
     FurParams p;

@@ -7,6 +7,7 @@
 #include "renderer/param_uniforms.hpp"
 #include "renderer/shader_program.hpp"
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gl/gl_images.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -21,14 +22,9 @@ using namespace furlab;
 namespace {
 
 Image render(const FurParams& p, int w, int h, double time = 0.0) {
-    RenderTarget target;
-    std::string err;
-    EXPECT_TRUE(target.create(w, h, err)) << err;
-    Renderer& r = test::renderer();
     FurParams framing = p;  // same camera for every variant of a test
     framing.length = 0.12f;
-    r.draw(p, r.default_camera(framing, static_cast<float>(w) / h), time, target);
-    return target.read_pixels();
+    return test::render_image(p, test::default_camera(framing, w, h), w, h, time);
 }
 
 // Mean absolute channel difference inside / outside a disc about the image centre.

@@ -6,6 +6,7 @@
 // never here.
 #include "renderer/image_io.hpp"
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gl/gl_images.hpp"
 #include "tests/gl/supersample.hpp"
 
 #include <gtest/gtest.h>
@@ -34,14 +35,10 @@ FurParams marched(FurParams p = {}) {
 }
 
 Image render(const FurParams& p, const Camera& cam, int w = kW, int h = kH, Renderer* r = nullptr) {
-    RenderTarget target;
-    std::string err;
-    EXPECT_TRUE(target.create(w, h, err)) << err;
-    (r ? *r : test::renderer()).draw(p, cam, 0.0, target);
-    return target.read_pixels();
+    return test::render_image(p, cam, w, h, 0.0, r);
 }
 
-Camera camera_for(const FurParams& p) { return test::renderer().default_camera(p, static_cast<float>(kW) / kH); }
+Camera camera_for(const FurParams& p) { return test::default_camera(p, kW, kH); }
 
 // Mean absolute difference over the colour channels, of the pixels `mask` keeps.
 template <class Mask>
@@ -57,9 +54,7 @@ double mean_diff(const Image& a, const Image& b, Mask mask) {
     return n ? sum / static_cast<double>(n) : 0.0;
 }
 
-double mean_diff(const Image& a, const Image& b) {
-    return mean_diff(a, b, [](int, int) { return true; });
-}
+double mean_diff(const Image& a, const Image& b) { return test::mean_abs_diff(a, b); }
 
 bool is_background(const Image& img, int x, int y, const FurParams& p) {
     const uint8_t* px = img.at(x, y);

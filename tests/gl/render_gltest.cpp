@@ -4,6 +4,7 @@
 // the same inputs give the same pixels, also after another renderer drew in the same
 // context.
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gl/gl_images.hpp"
 
 #include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
@@ -18,13 +19,7 @@ using namespace furlab;
 namespace {
 
 Image render(const FurParams& p, int w, int h, const Camera* camera = nullptr) {
-    RenderTarget target;
-    std::string err;
-    EXPECT_TRUE(target.create(w, h, err)) << err;
-    Renderer& r = test::renderer();
-    Camera cam = camera ? *camera : r.default_camera(p, static_cast<float>(w) / h);
-    r.draw(p, cam, 0.0, target);
-    return target.read_pixels();
+    return test::render_image(p, camera ? *camera : test::default_camera(p, w, h), w, h);
 }
 
 float luma(const uint8_t* px) { return 0.299f * px[0] + 0.587f * px[1] + 0.114f * px[2]; }

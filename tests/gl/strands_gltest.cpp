@@ -5,6 +5,7 @@
 // spectrum over its mean, against the seed pattern's). Timing is `furlab bench`'s
 // business, not a test's.
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gl/gl_images.hpp"
 #include "tests/strand_reference.hpp"
 
 #include <gtest/gtest.h>
@@ -84,21 +85,9 @@ Match compare(const FurParams& p, int layer, float s0, float t0, float span) {
     return m;
 }
 
-Image render(const FurParams& p, int w, int h) {
-    RenderTarget target;
-    std::string err;
-    EXPECT_TRUE(target.create(w, h, err)) << err;
-    Renderer& r = test::renderer();
-    r.draw(p, r.default_camera(p, static_cast<float>(w) / h), 0.0, target);
-    return target.read_pixels();
-}
+Image render(const FurParams& p, int w, int h) { return test::render_image(p, test::default_camera(p, w, h), w, h); }
 
-double mean_abs_diff(const Image& a, const Image& b) {
-    double sum = 0;
-    for (size_t i = 0; i < a.rgba.size(); ++i)
-        if (i % 4 != 3) sum += std::abs(static_cast<int>(a.rgba[i]) - static_cast<int>(b.rgba[i]));
-    return sum / (static_cast<double>(a.rgba.size()) * 0.75);
-}
+using test::mean_abs_diff;
 
 // Peak magnitude of the 2D DFT of `gray` (n x n, Hann-windowed, mean removed),
 // excluding the DC term and its neighbours, over the mean magnitude.
