@@ -123,6 +123,8 @@ public:
     // and draws the sphere, as when load_model() fails.
     void model_failed(const std::string& path, const std::string& error);
     bool holds_model(const std::string& path) const { return files_.count(path) > 0; }
+    // Loaded or failed: a look naming it draws without importing anything.
+    bool knows_model(const std::string& path) const { return files_.count(path) > 0 || file_errors_.count(path) > 0; }
     const std::filesystem::path& shader_dir() const { return shader_dir_; }
 
     // Loads the map files `params` names (density_map, length_map, color_map; read as

@@ -90,6 +90,7 @@ bool Editor::frame() {
     update_popups();
     update_model_load();
     update_presets(draw_panel());
+    start_look_model();  // before anything draws the look
     const float scale = update_preview_scale();
     draw_stats(scale);
     draw_help();

@@ -59,12 +59,14 @@ void Editor::draw_model_controls() {
     }
 }
 
-// The look's model file when the renderer does not hold it yet: imported on the
-// worker (the renderer draws the sphere for it meanwhile) rather than on the first
-// frame, which kept the window blank for a minute at a million triangles.
+// The look's model file when the renderer does not know it yet: imported on the
+// worker (the renderer draws the sphere for it meanwhile) rather than on the next
+// frame, which kept the window blank for a minute at a million triangles. At start-up,
+// and every frame after the panel, the presets and undo have changed the look: a
+// preset or an undo naming a mesh never loaded froze the editor for the import.
 void Editor::start_look_model() {
     if (!renderer_ || params_.model != static_cast<int>(furlab::Model::file) || params_.model_path.empty()) return;
-    if (renderer_->holds_model(params_.model_path)) return;
+    if (renderer_->knows_model(params_.model_path)) return;
     if (models_.loading && models_.loading->path == params_.model_path) return;
     renderer_->defer_model(params_.model_path);
     start_model_load(params_.model_path, true);

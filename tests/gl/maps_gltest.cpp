@@ -104,7 +104,7 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 TEST(Maps, WhiteIsNoMapAndBlackDensityOrLengthIsBareSkin) {
     const fs::path white = write_map("white.png", {255, 255, 255});
     const fs::path black = write_map("black.png", {0, 0, 0});
-    for (const std::string& model : {"sphere", "teapot"}) {
+    for (const char* model : {"sphere", "teapot"}) {
         const Image none = render({"--model", model});
         for (const char* key : {"density_map", "length_map", "color_map"})
             EXPECT_TRUE(same(none, render({"--model", model, "--set", std::string(key) + "=" + white.string()})))

@@ -153,8 +153,9 @@ TEST(Motion, StrandsKeepTheirLengthAndTheOuterSideBendsMore) {
         ASSERT_GT(outer, 0);
         ASSERT_GT(inner, 0);
         // Until the arc's quarter-turn cap evens them out (the strongest lag here).
-        if (spin / p.length < 1.0f)
+        if (spin / p.length < 1.0f) {
             EXPECT_GT(bend_outer / outer, 2.0 * bend_inner / inner) << "lag " << spin << ": the outer side must lag more";
+        }
         EXPECT_GT(bend_outer / outer, 0.1 * p.length) << "lag " << spin;
         // Never under the skin: the tip stays on the outer side of the root's tangent plane.
         for (size_t v = 0; v < nverts; ++v) {

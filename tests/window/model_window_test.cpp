@@ -6,8 +6,9 @@
 // mesh loads off the frame loop (frames keep coming) and Cancel drops it; a mesh file
 // dropped on the window (by furlab_xdnd_drop, an X11 drag source: xdotool cannot drag
 // files) loads; a colour map saved again shows with no input; a mesh named at start
-// (--model) loads on the same worker while the sphere draws. Every step waits for the
-// editor's --test-events lines (editor_session.hpp), never for a time.
+// (--model) loads on the same worker while the sphere draws, and so does one a preset
+// names. Every step waits for the editor's --test-events lines (editor_session.hpp),
+// never for a time.
 #include "renderer/image_io.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
@@ -157,6 +158,32 @@ wait_frames 2 || exit 1
     EXPECT_GE(std::stoi(m[2].str()), 2) << log;
     EXPECT_EQ(log.find("drawing the sphere"), std::string::npos) << "the sphere meanwhile is no failure: " << log;
     EXPECT_NE(log.find("furlab-event: model first frame", loaded), std::string::npos) << log;
+    std::cout << "[ measured ] " << m[0].str() << "\n";
+    fs::remove_all(dir);
+}
+
+// A preset naming a mesh the editor has not loaded (here dropped on the window; a
+// preset switch or an undo alike): the mesh imports on the worker while frames keep
+// coming, as at start-up. It used to import inside the next frame, the editor frozen.
+TEST(EditorWindow, APresetNamingANewModelLoadsItOffTheFrameLoop) {
+    const fs::path dir = test::fresh_dir("editor-preset-model");
+    test::write_bytes(dir / "big.obj", test::blob_obj(400, 251));  // 200,000 triangles
+    test::write_bytes(dir / "big look.json",
+                      R"({"format": "furlab-preset", "version": 1, "name": "big", "params": {"model": "big.obj"}})");
+    const std::string drop = std::string("\"") + FURLAB_TEST_XDND_DROP + "\" furlab '" + (dir / "big look.json").string() + "' || exit 1\n";
+    ASSERT_EQ(session(dir, "wait_frames 2 || exit 1\n" + drop + R"(wait_for 'furlab-event: model-loaded big.obj' || exit 1
+wait_for 'furlab-event: model first frame' || exit 1
+wait_frames 2 || exit 1
+)"),
+              0)
+        << test::read_all(dir / "model.out");
+    const std::string log = test::read_all(dir / "model.log");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(model-loaded big.obj in ([0-9.]+) s, (\d+) frames drawn meanwhile \((\d+) triangles)")))
+        << log;
+    EXPECT_EQ(m[3].str(), "200000");
+    EXPECT_GE(std::stoi(m[2].str()), 2) << "frames must be drawn while the preset's model imports: " << log;
+    EXPECT_EQ(log.find("drawing the sphere"), std::string::npos) << "the sphere meanwhile is no failure: " << log;
     std::cout << "[ measured ] " << m[0].str() << "\n";
     fs::remove_all(dir);
 }
