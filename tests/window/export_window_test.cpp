@@ -3,11 +3,13 @@
 // size, the file), Export writes an animated WebP that decodes with the frames and
 // size asked for, the editor says so on stderr, and its own view is the same picture
 // before and after (F12). A folder that does not exist is refused before anything is
-// drawn; a long export stopped with Cancel leaves no .webp and no temporary. The
+// drawn; a long export stopped with Cancel leaves no .webp and no temporary; an
+// export asked for while the look's mesh still imports is refused, naming it. The
 // script waits for the editor's --test-events lines ("export widgets ...", "export
 // done", "export cancelled"), never for a fixed time.
 #include "renderer/image_io.hpp"
 #include "renderer/webp_animation.hpp"
+#include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
 
@@ -128,5 +130,44 @@ wait_for 'furlab-event: export dialog closed' || exit 1
         EXPECT_EQ(name.find(".tmp-"), std::string::npos) << "left " << e.path();
     }
     EXPECT_FALSE(fs::exists(dir / "nope"));
+    fs::remove_all(dir);
+}
+
+// The mesh named at start (300,000 triangles) still importing when Export is clicked:
+// the renderer draws the sphere for it meanwhile, so the export is refused, naming the
+// file, and goes ahead once the mesh is in. Whatever the timing, no export starts
+// before the mesh has loaded (it used to, and exported the sphere).
+TEST(EditorWindow, AnExportWhileTheModelLoadsWaitsForIt) {
+    const fs::path dir = fresh_dir("editor-export-loading");
+    test::write_bytes(dir / "big.obj", test::blob_obj(400, 376));
+    // Few shells and no fins: every frame draws the whole mesh once a layer.
+    ASSERT_EQ(session(dir, "loading", "--size 640x480 --set shells=2 --set silhouette=none --model '" +
+                                          (dir / "big.obj").string() + "'",
+                      R"(
+open_dialog || exit 1
+click start
+wait_for 'furlab-event: model-loaded big.obj' || exit 1
+wait_frames 2 || exit 1
+set_field frames 2 || exit 1
+set_field width 80 || exit 1
+set_field height 60 || exit 1
+set_field path "$DIR/turn.webp" || exit 1
+click start
+wait_for 'furlab-event: export done' || exit 1
+)"),
+              0)
+        << read_all(dir / "loading.out");
+    const std::string log = read_all(dir / "loading.log");
+    const size_t loaded = log.find("furlab-event: model-loaded big.obj");
+    const size_t started = log.find("furlab-event: export started");
+    ASSERT_NE(loaded, std::string::npos) << log;
+    ASSERT_NE(started, std::string::npos) << log;
+    EXPECT_GT(started, loaded) << "an export started while the mesh was loading: " << log;
+    const size_t refused = log.find("furlab-event: export refused: big.obj is still loading: export once it is drawn");
+    if (refused != std::string::npos) {
+        EXPECT_LT(refused, loaded) << log;
+    }
+    std::cout << "[ measured ] the first Export was " << (refused != std::string::npos ? "refused" : "after the load")
+              << "\n";
     fs::remove_all(dir);
 }
