@@ -157,6 +157,9 @@ private:
     // session, a restored autosave), taken without an edit when it is in.
     void start_model_load(const std::string& path, bool startup = false);
     void start_look_model();
+    // The file name of the look's mesh while it imports (the renderer draws the sphere
+    // for it meanwhile: no export or thumbnail then), else "".
+    std::string look_model_loading() const;
     void update_model_load();
     void cancel_model_loads();
     void report_model_frame();

@@ -63,12 +63,9 @@ void Editor::start_export() {
     if (settings && !x.target.create(x.dialog.width, x.dialog.height, message))
         message = "no target at " + std::to_string(x.dialog.width) + "x" + std::to_string(x.dialog.height) + ": " +
                   message;
-    // The look's mesh still importing (at start-up, or a preset's): the renderer draws
-    // the sphere for it meanwhile, which the clip would show.
-    const ModelLoad* loading = models_.loading.get();
-    if (message.empty() && loading && loading->startup && loading->path == params_.model_path)
-        message = std::filesystem::path(loading->path).filename().string() +
-                  " is still loading: export once it is drawn";
+    // The look's mesh still importing: the clip would show the sphere drawn meanwhile.
+    if (message.empty() && !look_model_loading().empty())
+        message = look_model_loading() + " is still loading: export once it is drawn";
     if (!message.empty()) {
         x.dialog.message = message;
         test_event("export refused: " + message);

@@ -72,6 +72,11 @@ void Editor::start_look_model() {
     start_model_load(params_.model_path, true);
 }
 
+std::string Editor::look_model_loading() const {
+    const ModelLoad* l = models_.loading.get();
+    return l && l->startup && l->path == params_.model_path ? file_name(l->path) : std::string();
+}
+
 void Editor::start_model_load(const std::string& path, bool startup) {
     Models& m = models_;
     if (m.loading) {  // the newer choice wins; the older one's result is dropped

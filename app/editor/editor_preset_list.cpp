@@ -91,6 +91,10 @@ void Editor::tell_preset_list() {
 
 // The look as the library's thumbnails show theirs: framed alone, centred, 320x240.
 bool Editor::write_thumbnail(const std::string& preset_path, std::string& error) {
+    if (!look_model_loading().empty()) {
+        error = look_model_loading() + " is still loading";
+        return false;
+    }
     RenderTarget target;
     bool ok = target.create(kThumbWidth, kThumbHeight, error);
     if (ok) {
