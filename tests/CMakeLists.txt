@@ -100,21 +100,18 @@ endforeach()
 set(test_env "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0:use_registers=0")
 gtest_discover_tests(furlab_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 if(FURLAB_SANITIZE)
-  # Under ctest (not when run by hand) LeakSanitizer's tracer still crashes after these
-  # tests, even with use_registers=0; the tests themselves pass. The second (the noise
-  # evaluated in the shader) began to do so every time in this build on 2026-12-16,
-  # also with LP_NUM_THREADS=0 (no raster threads), so it is not the raster threads'
-  # registers there. They run under ASan and UBSan with the leak check off; every other
-  # GL test keeps it.
-  set(no_lsan_tests ShaderReload.AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform
-                    Noise.InShaderMatchesTexture)
-  list(JOIN no_lsan_tests ":" no_lsan_filter)
-  gtest_discover_tests(furlab_gltests TEST_FILTER "-${no_lsan_filter}"
-    PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
-  foreach(no_lsan_test IN LISTS no_lsan_tests)
-    add_test(NAME ${no_lsan_test}.NoLeakCheck COMMAND furlab_gltests --gtest_filter=${no_lsan_test})
-    set_tests_properties(${no_lsan_test}.NoLeakCheck PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-  endforeach()
+  # Under ctest LeakSanitizer's tracer crashes now and then at exit in a process that
+  # ran Mesa ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal
+  # error"), after the test itself has passed: seen after three different GL tests
+  # (ShaderReload.AnnotatedUniformsAppear..., Noise.InShaderMatchesTexture, and
+  # CliBench.ReloadLatencyIsSplitIntoItsParts on 2026-12-16), also with
+  # LP_NUM_THREADS=0 (no raster threads) and with use_registers=0. Listing the tests
+  # one by one did not hold, and a crash at random blocks CI as a failure does. So the
+  # GL tests run under ASan and UBSan with the leak check off; the unit tests, the
+  # window tests' own processes and the CPU benchmark keep it (the editor the window
+  # tests start has it off for Mesa's GLX driver: editor_session.hpp).
+  gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env};ASAN_OPTIONS=detect_leaks=0"
+    DISCOVERY_TIMEOUT 60)
 else()
   gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 endif()
