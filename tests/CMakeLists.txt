@@ -110,8 +110,10 @@ if(FURLAB_SANITIZE)
   # GL tests run under ASan and UBSan with the leak check off; the unit tests, the
   # window tests' own processes and the CPU benchmark keep it (the editor the window
   # tests start has it off for Mesa's GLX driver: editor_session.hpp).
-  gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env};ASAN_OPTIONS=detect_leaks=0"
-    DISCOVERY_TIMEOUT 60)
+  # (ENVIRONMENT_MODIFICATION: a second variable in ENVIRONMENT's list is dropped by
+  # gtest_discover_tests, which splits the list.)
+  gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env}"
+    ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=set:detect_leaks=0" DISCOVERY_TIMEOUT 60)
 else()
   gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 endif()
