@@ -116,14 +116,19 @@ vec4 coat_layer_sampled(vec2 uv, FurSample s, float layer, float threshold, floa
     return vec4(color, alpha);
 }
 
+// The sample coat_layer_sampled() reads: the seed's at `uv`; nothing for the strands.
+FurSample coat_sample(vec2 uv) {
+#if FURLAB_PATTERN
+    return FurSample(0.0, vec2(0.0));  // not read
+#else
+    return fur_sample(uv);
+#endif
+}
+
 vec4 coat_layer(vec2 uv, float layer, float threshold, float subpixel_alpha, vec3 frame_light, vec3 frame_half,
                 bool is_shell, vec2 duv_dx, vec2 duv_dy) {
-#if FURLAB_PATTERN
-    FurSample s = FurSample(0.0, vec2(0.0));  // not read
-#else
-    FurSample s = fur_sample(uv);
-#endif
-    return coat_layer_sampled(uv, s, layer, threshold, subpixel_alpha, frame_light, frame_half, is_shell, duv_dx, duv_dy);
+    return coat_layer_sampled(uv, coat_sample(uv), layer, threshold, subpixel_alpha, frame_light, frame_half, is_shell,
+                              duv_dx, duv_dy);
 }
 
 #endif

@@ -191,11 +191,7 @@ void main() {
         vec2 offset = ray.p * (t * foot);
         vec2 uv = v_uv + offset - uv_per_bend * (u_length * across);
         float threshold = fur_threshold(float(layer), shells);
-#if FURLAB_PATTERN
-        FurSample s = FurSample(0.0, vec2(0.0));  // not read
-#else
-        FurSample s = fur_sample(uv);
-#endif
+        FurSample s = coat_sample(uv);
 #if !FURLAB_PATTERN && !FURLAB_MAPS
         if (can_skip) {
             float room = threshold - abs(s.sum) * inv_sqrt_f - reach;

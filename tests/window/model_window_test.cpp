@@ -48,6 +48,15 @@ std::string shot(int n) {
     return "xdotool key F12\nwait_count 'furlab-event: saved furlab-' " + std::to_string(n) + " || exit 1\n";
 }
 
+// The editor's line for big.obj's load: its time, the frames drawn meanwhile and the
+// triangle count.
+const std::regex kBigLoaded(R"(model-loaded big.obj in ([0-9.]+) s, (\d+) frames drawn meanwhile \((\d+) triangles)");
+
+// Bash: drops FILE on the window named furlab (furlab_xdnd_drop), as a file manager does.
+std::string drop_file(const fs::path& file) {
+    return std::string("\"") + FURLAB_TEST_XDND_DROP + "\" furlab '" + file.string() + "' || exit 1\n";
+}
+
 int session(const fs::path& dir, const std::string& actions, const std::string& args = "") {
     return test::editor_session(dir, "model", kArgs + args, actions);
 }
@@ -120,7 +129,7 @@ wait_frames 2 || exit 1
         << test::read_all(dir / "model.out");
     const std::string log = test::read_all(dir / "model.log");
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(model-loaded big.obj in ([0-9.]+) s, (\d+) frames drawn meanwhile \((\d+) triangles)")))
+    ASSERT_TRUE(std::regex_search(log, m, kBigLoaded))
         << log;
     EXPECT_EQ(m[3].str(), "200000");
     EXPECT_GE(std::stoi(m[2].str()), 2) << "the frame loop must go on while the mesh loads";
@@ -152,7 +161,7 @@ wait_frames 2 || exit 1
     EXPECT_LT(loading, first_frame) << "the import starts before the first frame, on the worker";
     EXPECT_LT(second_frame, loaded) << "frames must be drawn while the start-up model imports";
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(model-loaded big.obj in ([0-9.]+) s, (\d+) frames drawn meanwhile \((\d+) triangles)")))
+    ASSERT_TRUE(std::regex_search(log, m, kBigLoaded))
         << log;
     EXPECT_EQ(m[3].str(), "200000");
     EXPECT_GE(std::stoi(m[2].str()), 2) << log;
@@ -170,7 +179,7 @@ TEST(EditorWindow, APresetNamingANewModelLoadsItOffTheFrameLoop) {
     test::write_bytes(dir / "big.obj", test::blob_obj(400, 251));  // 200,000 triangles
     test::write_bytes(dir / "big look.json",
                       R"({"format": "furlab-preset", "version": 1, "name": "big", "params": {"model": "big.obj"}})");
-    const std::string drop = std::string("\"") + FURLAB_TEST_XDND_DROP + "\" furlab '" + (dir / "big look.json").string() + "' || exit 1\n";
+    const std::string drop = drop_file(dir / "big look.json");
     ASSERT_EQ(session(dir, "wait_frames 2 || exit 1\n" + drop + R"(wait_for 'furlab-event: model-loaded big.obj' || exit 1
 wait_for 'furlab-event: model first frame' || exit 1
 wait_frames 2 || exit 1
@@ -179,7 +188,7 @@ wait_frames 2 || exit 1
         << test::read_all(dir / "model.out");
     const std::string log = test::read_all(dir / "model.log");
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(model-loaded big.obj in ([0-9.]+) s, (\d+) frames drawn meanwhile \((\d+) triangles)")))
+    ASSERT_TRUE(std::regex_search(log, m, kBigLoaded))
         << log;
     EXPECT_EQ(m[3].str(), "200000");
     EXPECT_GE(std::stoi(m[2].str()), 2) << "frames must be drawn while the preset's model imports: " << log;
@@ -194,7 +203,7 @@ wait_frames 2 || exit 1
 TEST(EditorWindow, AMeshFileDroppedOnTheWindowLoadsIt) {
     const fs::path dir = test::fresh_dir("editor-drop");
     test::write_bytes(dir / "dropped torus.obj", test::torus_obj(64, 32, true));
-    const std::string drop = std::string("\"") + FURLAB_TEST_XDND_DROP + "\" furlab '" + (dir / "dropped torus.obj").string() + "' || exit 1\n";
+    const std::string drop = drop_file(dir / "dropped torus.obj");
     ASSERT_EQ(session(dir, "wait_frames 2 || exit 1\n" + shot(1) + drop +
                                R"(wait_for 'furlab-event: model-loaded dropped torus.obj' || exit 1
 wait_for 'furlab-event: model first frame' || exit 1
