@@ -5,6 +5,11 @@ pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebpmux libwebpdemux libwebp)
 add_library(furlab_renderer STATIC
   mesh.cpp
   mesh_import.cpp
+  mesh_formats.cpp
+  model_folder_io.cpp
+  mesh_wire.cpp
+  mesh_worker.cpp
+  mesh_worker_main.cpp
   mesh_prep.cpp
   noise.cpp
   sphere.cpp

@@ -17,6 +17,7 @@
 #include "io/atomic_file.hpp"
 #include "io/file_read.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <vector>
 
@@ -28,7 +29,24 @@ void append_bytes(void* ctx, void* data, int size) {
     out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
 }
 
+int& max_side() {
+    static int side = kMaxImageSide;
+    return side;
+}
+
 }  // namespace
+
+void set_max_image_side(int side) { max_side() = std::clamp(side, 1, kMaxImageSide); }
+
+std::string image_size_refusal(int width, int height) {
+    const long long pixels = static_cast<long long>(width) * height;
+    if (width < 1 || height < 1) return "has no pixels (" + std::to_string(width) + "x" + std::to_string(height) + ")";
+    if (width > max_side() || height > max_side() || pixels > kMaxImagePixels)
+        return "is " + std::to_string(width) + "x" + std::to_string(height) + " pixels; furlab reads images of at most " +
+               std::to_string(max_side()) + "x" + std::to_string(max_side()) + " and " +
+               std::to_string(kMaxImagePixels >> 20) + " Mpixels";
+    return {};
+}
 
 bool write_png(const std::string& path, const Image& img, std::string& error) {
     std::vector<uint8_t> bytes;
@@ -59,6 +77,18 @@ std::optional<Image> decode_image(std::string_view bytes, const std::string& nam
         return std::nullopt;
     }
     int w = 0, h = 0, comp = 0;
+    // The size from the header first: a 261 KB PNG can declare 16384x16384, which
+    // decoded is a gigabyte before anyone has looked at it.
+    if (!stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &w,
+                               &h, &comp)) {
+        const char* why = stbi_failure_reason();
+        error = name + ": not a PNG or JPEG image furlab can read" + (why ? std::string(" (") + why + ")" : "");
+        return std::nullopt;
+    }
+    if (std::string why = image_size_refusal(w, h); !why.empty()) {
+        error = name + ": " + why;
+        return std::nullopt;
+    }
     unsigned char* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
                                                 static_cast<int>(bytes.size()), &w, &h, &comp, 4);
     if (!data) {

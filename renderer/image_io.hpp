@@ -13,6 +13,16 @@
 
 namespace furlab {
 
+// The largest image read (maps, model textures, thumbnails), judged from its header
+// before it is decoded: at most this on a side and kMaxImagePixels in all, and at
+// most the GL's texture size once a context has said it (set_max_image_side).
+inline constexpr int kMaxImageSide = 8192;
+inline constexpr long long kMaxImagePixels = 64ll << 20;
+void set_max_image_side(int side);
+// Why an image of that size is refused ("is 16384x16384 pixels; furlab reads ..."),
+// empty when it is not.
+std::string image_size_refusal(int width, int height);
+
 // Writes `img` as an 8-bit RGBA PNG; false with `error` ("path: reason").
 bool write_png(const std::string& path, const Image& img, std::string& error);
 

@@ -34,6 +34,10 @@ MapTextures::Stamp MapTextures::stamp_of(const std::string& path) {
 }
 
 bool MapTextures::upload(Entry& e, const std::string& name, std::string_view bytes, bool from_file) {
+    GLint gl_max = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &gl_max);
+    // The header is judged against this GL's limit too, before anything is decoded.
+    if (gl_max > 0) set_max_image_side(gl_max);
     std::optional<Image> img = from_file ? read_image(name, e.error) : decode_image(bytes, name, e.error);
     if (!img) return false;
     GLint max_size = 0;

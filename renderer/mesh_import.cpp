@@ -1,32 +1,28 @@
 // mesh_import.cpp: reading a mesh file with assimp (see mesh_import.hpp) and turning
 // assimp's failures into one readable line. The bytes come through io/file_read (the
-// regular-file check and the size cap); they are handed to assimp from memory, except
-// for a .gltf, whose buffers are separate files that assimp must find by path.
+// regular-file check and the size cap), and every other file assimp opens through
+// model_folder_io (the folder rule). This runs inside the import worker
+// (mesh_worker), where a crash or a balloon cannot take the editor down.
 // Not here: preparing the mesh (mesh_prep.cpp).
 #include "renderer/mesh_import.hpp"
 
 #include "io/file_read.hpp"
+#include "renderer/mesh_formats.hpp"
+#include "renderer/model_folder_io.hpp"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
-#include <assimp/MemoryIOWrapper.h>
 #include <assimp/ProgressHandler.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <algorithm>
 #include <cctype>
-#include <list>
+#include <sstream>
 
 namespace furlab {
 namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    if (!ext.empty()) ext.erase(0, 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return ext;
-}
 
 // assimp's messages, readable: without the name it gives a file read from memory,
 // and with the common cases said in an artist's words.
@@ -37,38 +33,27 @@ std::string readable(std::string msg) {
         msg.erase(at, (end == std::string::npos ? msg.size() : end) - at);
     }
     while (!msg.empty() && (msg.back() == '\n' || msg.back() == '.' || msg.back() == ' ')) msg.pop_back();
-    if (msg.find("No suitable reader") != std::string::npos)
-        return "not a mesh file furlab can read (the content is none of OBJ, glTF, FBX, PLY, STL or Collada)";
     if (msg.empty()) return "cannot be read as a mesh";
     return "cannot be read as a mesh: " + msg;
 }
 
-// The files a mesh names beside itself (an OBJ's .mtl) read through io/file_read too,
-// relative to the mesh's folder: assimp, reading the mesh from memory, asks for them
-// by the names the file gives.
-class FolderIO : public Assimp::IOSystem {
-public:
-    explicit FolderIO(std::filesystem::path folder) : folder_(std::move(folder)) {}
-    bool Exists(const char* name) const override { return std::filesystem::is_regular_file(resolve(name)); }
-    char getOsSeparator() const override { return '/'; }
-    Assimp::IOStream* Open(const char* name, const char* mode) override {
-        if (std::string(mode).find_first_of("wa+") != std::string::npos) return nullptr;  // reads only
-        std::string error;
-        std::optional<std::string> bytes = read_file(resolve(name), kMaxMeshBytes, error);
-        if (!bytes) return nullptr;
-        held_.push_back(std::move(*bytes));
-        return new Assimp::MemoryIOStream(reinterpret_cast<const uint8_t*>(held_.back().data()), held_.back().size());
+// Leaves only the importers whose extension list holds `ext` (assimp would otherwise
+// try every one of its forty on a file none claims, by content). A glTF goes to the
+// glTF 2.0 importer alone, as the README lists. The unregistered ones are not deleted
+// by assimp (they are ours now), so they are deleted here.
+void keep_importers_for(Assimp::Importer& importer, const std::string& ext) {
+    for (size_t i = importer.GetImporterCount(); i-- > 0;) {
+        const aiImporterDesc* d = importer.GetImporterInfo(i);
+        std::istringstream list(d && d->mFileExtensions ? d->mFileExtensions : "");
+        bool claims = false;
+        for (std::string e; list >> e;) claims |= e == ext;
+        if ((ext == "gltf" || ext == "glb") && d && d->mName && std::string(d->mName).find("glTF2") == std::string::npos)
+            claims = false;
+        if (claims) continue;
+        Assimp::BaseImporter* loader = importer.GetImporter(i);
+        if (importer.UnregisterLoader(loader) == AI_SUCCESS) delete loader;
     }
-    void Close(Assimp::IOStream* stream) override { delete stream; }
-
-private:
-    std::filesystem::path resolve(const char* name) const {
-        std::filesystem::path p(name);
-        return p.is_absolute() ? p : folder_ / p;
-    }
-    std::filesystem::path folder_;
-    std::list<std::string> held_;  // the bytes the open streams read (freed with the importer)
-};
+}
 
 // assimp's progress (reading, then its post-processing) to the caller's, scaled to
 // 0..0.8. A false from the caller is kept: assimp does not stop every reader on it,
@@ -106,7 +91,8 @@ void append(const aiMesh& am, RawMesh& raw) {
 // The first colour texture of the materials the meshes use, into `mesh` (see Mesh).
 // A texture inside the file is kept only when it is compressed (PNG, JPEG bytes):
 // raw texel arrays are rare enough not to be worth a second upload path.
-void find_color_texture(const aiScene& scene, const std::filesystem::path& file, Mesh& mesh) {
+void find_color_texture(const aiScene& scene, const std::filesystem::path& file, Mesh& mesh,
+                        std::vector<std::string>& warnings) {
     for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
         const unsigned index = scene.mMeshes[i]->mMaterialIndex;
         if (index >= scene.mNumMaterials) continue;
@@ -125,16 +111,25 @@ void find_color_texture(const aiScene& scene, const std::filesystem::path& file,
         }
         std::filesystem::path texture(name);
         if (texture.is_relative()) texture = file.parent_path() / texture;
-        mesh.color_texture = texture.lexically_normal().string();
+        texture = texture.lexically_normal();
+        // A shared model may name any file as its texture: only its own folder is read.
+        if (!lies_inside(texture, file.parent_path())) {
+            warnings.push_back(file.string() + ": its texture " + name +
+                               " lies outside the model's folder: not read");
+            return;
+        }
+        mesh.color_texture = texture.string();
         return;
     }
 }
 
 }  // namespace
 
-std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& error,
-                                const ImportProgress& progress) {
-    const std::string name = path.string();
+std::optional<Mesh> import_mesh_here(const std::filesystem::path& given, std::string& error,
+                                     const ImportProgress& progress, ImportReport* report) {
+    const std::string name = given.string();
+    ImportReport local;
+    ImportReport& rep = report ? *report : local;
     bool cancelled = false;
     // Asks the caller at a step outside assimp; true when the import is to stop.
     auto stop_at = [&](float fraction) {
@@ -143,30 +138,51 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
         return cancelled;
     };
     if (stop_at(0.0f)) return std::nullopt;
-    std::optional<std::string> bytes = read_file(path, kMaxMeshBytes, error);
+    if (std::string kind = special_file_kind(given); !kind.empty()) {
+        error = name + ": is " + kind + ", not a regular file";
+        return std::nullopt;
+    }
+    const MeshFormat* format = mesh_format_of(given);
+    if (!format) {
+        error = name + ": not a mesh format furlab reads (" + mesh_extensions_list() + ")";
+        return std::nullopt;
+    }
+    std::optional<std::string> bytes = read_file(given, kMaxMeshBytes, error);
     if (!bytes) return std::nullopt;
     if (bytes->empty()) {
         error = name + ": is empty";
         return std::nullopt;
     }
-    const std::string ext = lower_extension(path);
+    if (std::string why = check_mesh_content(*format, *bytes); !why.empty()) {
+        error = name + ": " + why;
+        return std::nullopt;
+    }
+    // Absolute, so the folder the side files must stay in is known whatever the cwd.
+    const std::filesystem::path path = std::filesystem::absolute(given).lexically_normal();
     Assimp::Importer importer;
-    // The importer owns it; a .gltf is read by path, its buffers found by assimp.
-    if (ext != "gltf") importer.SetIOHandler(new FolderIO(path.parent_path()));
+    keep_importers_for(importer, format->extension);
+    // Every file assimp opens, the model again included, comes through the folder's
+    // file system: read once, capped, and never from outside the model's folder.
+    importer.SetIOHandler(make_model_folder_io(path, std::move(*bytes), kMaxMeshBytes, &rep.files));
     if (progress) importer.SetProgressHandler(new Progress(progress, cancelled));  // owned by it too
     // Points and lines are dropped by SortByPType's removal; every mesh is merged
     // through its node transforms by PreTransformVertices.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     const unsigned flags = aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType |
                            aiProcess_ValidateDataStructure;
-    const aiScene* scene = ext == "gltf" ? importer.ReadFile(name, flags)
-                                         : importer.ReadFileFromMemory(bytes->data(), bytes->size(), flags, ext.c_str());
+    const aiScene* scene = importer.ReadFile(path.string(), flags);
     if (stop_at(0.8f)) return std::nullopt;
     if (!scene) {
         std::string msg = importer.GetErrorString();
+        const std::vector<std::string> problems = rep.files.problems();
         // SortByPType removing every primitive leaves a scene with no meshes.
-        if (msg.find("no meshes") != std::string::npos || msg.find("No meshes") != std::string::npos)
+        if (!problems.empty())
+            error = name + ": refers to " + problems.front() + ", so it cannot be read";
+        else if (msg.find("no meshes") != std::string::npos || msg.find("No meshes") != std::string::npos)
             error = name + ": has no faces (points or lines only, or nothing): no surface to grow fur on";
+        else if (msg.find("No suitable reader") != std::string::npos)
+            error = name + ": the content is not " + format->name + ", which its extension ." + format->extension +
+                    " says it is";
         else
             error = name + ": " + readable(msg);
         return std::nullopt;
@@ -188,8 +204,10 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
         error = name + ": " + error;
         return std::nullopt;
     }
-    mesh->name = path.filename().string();
-    find_color_texture(*scene, path, *mesh);
+    mesh->name = given.filename().string();
+    // Side files that were refused or missing but did not stop the import.
+    for (const std::string& p : rep.files.problems()) rep.warnings.push_back(name + ": " + p + ": not read");
+    find_color_texture(*scene, given, *mesh, rep.warnings);
     return mesh;
 }
 

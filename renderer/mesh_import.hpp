@@ -6,10 +6,14 @@
 // tangents from the UVs, centred and scaled to a bounding sphere of radius 1 (so
 // `length` means the same on every model). A file that does not load gives one
 // readable line. The material's colour texture is found (Mesh::color_texture);
-// reading it is the renderer's. Not here: drawing, caching by path (the Renderer).
+// reading it is the renderer's. This is the importer itself, run inside the import
+// worker process: everything else imports through mesh_worker's import_mesh, where a
+// crash, a memory bomb or a hang of assimp cannot take the caller down.
+// Not here: drawing, caching by path (the Renderer), the worker (mesh_worker).
 #pragma once
 
 #include "renderer/mesh.hpp"
+#include "renderer/model_folder_io.hpp"
 
 #include <cstddef>
 #include <filesystem>
@@ -26,12 +30,20 @@ inline constexpr size_t kMaxMeshBytes = size_t{1} << 30;  // 1 GiB
 // the importing thread (the editor imports on a worker, ui stays responsive).
 using ImportProgress = std::function<bool(float fraction)>;
 
-// The mesh in `path`, prepared; nullopt with `error` = "FILE: what is wrong". With
-// `progress`, told how far it has come: assimp's reading (to 0.8) then the
-// preparation; when it returns false the import stops at the next report and gives
-// nullopt with `error` = "FILE: cancelled".
-std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& error,
-                                const ImportProgress& progress = {});
+// What an import did besides the mesh: every file assimp asked for (with verdicts),
+// and the warnings (a side file or texture refused or missing: "FILE: NAME (why)").
+struct ImportReport {
+    ModelFileLog files;
+    std::vector<std::string> warnings;
+};
+
+// The mesh in `path`, prepared, imported in this process; nullopt with `error` =
+// "FILE: what is wrong". Only the formats mesh_formats lists, each by its own
+// importer. With `progress`, told how far it has come: assimp's reading (to 0.8)
+// then the preparation; when it returns false the import stops at the next report
+// and gives nullopt with `error` = "FILE: cancelled".
+std::optional<Mesh> import_mesh_here(const std::filesystem::path& path, std::string& error,
+                                     const ImportProgress& progress = {}, ImportReport* report = nullptr);
 
 // What the importer knows of a mesh before preparation: positions and triangles,
 // with normals and UVs where the file had them (empty otherwise).

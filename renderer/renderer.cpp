@@ -4,7 +4,7 @@
 // (program_table.hpp), not this file's.
 #include "renderer/renderer_parts.hpp"
 
-#include "renderer/mesh_import.hpp"
+#include "renderer/mesh_worker.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -69,7 +69,9 @@ bool Renderer::load_model(const FurParams& params, std::string& error) {
         error = failed->second;
         return false;
     }
-    std::optional<Mesh> mesh = import_mesh(path, error);
+    std::vector<std::string> warnings;
+    std::optional<Mesh> mesh = import_mesh(path, error, {}, &warnings);
+    for (std::string& w : warnings) notes_.push_back(std::move(w));
     if (!mesh) {
         file_errors_[path] = error;
         return false;

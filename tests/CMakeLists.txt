@@ -4,6 +4,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(furlab_tests
+  import_worker_setup.cpp
   unit/atomic_file_test.cpp
   unit/file_read_test.cpp
   unit/file_browser_test.cpp
@@ -12,6 +13,7 @@ add_executable(furlab_tests
   unit/param_parse_test.cpp
   unit/mesh_test.cpp
   unit/mesh_import_test.cpp
+  unit/mesh_hostile_test.cpp
   unit/uv_seams_test.cpp
   unit/mesh_fbx_test.cpp
   unit/shader_source_test.cpp
@@ -52,6 +54,7 @@ add_executable(furlab_tests
 target_link_libraries(furlab_tests PRIVATE furlab_app GTest::gtest_main PkgConfig::ASSIMP)
 
 add_executable(furlab_gltests
+  import_worker_setup.cpp
   gl/gl_environment.cpp
   gl/fur_function_gltest.cpp
   gl/render_gltest.cpp
@@ -76,13 +79,16 @@ target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 # The editor in a real window under Xvfb (installed by scripts/install-deps).
 add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp
   window/editor_help_window_test.cpp window/motion_window_test.cpp window/model_window_test.cpp
-  window/export_window_test.cpp)
+  window/export_window_test.cpp window/hostile_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 # The test-only drag source that drops a file on the editor's window (X11 XDND).
 find_package(X11 REQUIRED)
 add_executable(furlab_xdnd_drop window/xdnd_drop.cpp)
 target_link_libraries(furlab_xdnd_drop PRIVATE X11::X11)
 add_dependencies(furlab_window_tests furlab furlab_xdnd_drop)
+# The unit and GL tests import meshes through furlab itself, the import worker.
+add_dependencies(furlab_tests furlab)
+add_dependencies(furlab_gltests furlab)
 target_compile_definitions(furlab_window_tests PRIVATE FURLAB_TEST_XDND_DROP="$<TARGET_FILE:furlab_xdnd_drop>")
 
 foreach(t furlab_tests furlab_gltests furlab_window_tests)

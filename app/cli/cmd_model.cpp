@@ -5,7 +5,7 @@
 // Not here: drawing (`furlab render --model FILE`), or changing the mesh.
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
-#include "renderer/mesh_import.hpp"
+#include "renderer/mesh_worker.hpp"
 #include "renderer/uv_seams.hpp"
 
 #include <cstdio>
@@ -53,7 +53,9 @@ int cmd_model(const std::vector<std::string>& args, std::ostream& out, std::ostr
     std::string error;
     if (file == "sphere") mesh = make_sphere();
     else if (file == "teapot") mesh = make_teapot();
-    else mesh = import_mesh(file, error);
+    std::vector<std::string> warnings;
+    if (!mesh) mesh = import_mesh(file, error, {}, &warnings);
+    for (const std::string& w : warnings) err << "furlab: warning: " << w << "\n";
     if (!mesh) {
         err << error << "\n";
         return kBadInput;

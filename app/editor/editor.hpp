@@ -291,6 +291,7 @@ private:
         std::atomic<bool> cancel{false}, done{false};
         std::optional<Renderer::PreparedModel> mesh;  // imported and prepared on the worker
         std::string error;
+        std::vector<std::string> warnings;  // a texture outside the model's folder, ...
         double started = 0;
         int start_frame = 0;
         bool startup = false;  // the look's own model (start_look_model), drawn as the sphere meanwhile

@@ -11,7 +11,7 @@
 // meshes (the Renderer).
 #include "app/editor/editor.hpp"
 
-#include "renderer/mesh_import.hpp"
+#include "renderer/mesh_worker.hpp"
 
 #include <imgui.h>
 
@@ -94,10 +94,12 @@ void Editor::start_model_load(const std::string& path, bool startup) {
     l->worker = std::jthread([raw] {
         std::string error;
         try {
+            // In the import worker process: a crash or a memory bomb ends that process,
+            // not the editor, and a cancel kills it within a tenth of a second.
             std::optional<Mesh> mesh = import_mesh(raw->path, error, [raw](float f) {
                 raw->progress = f;
                 return !raw->cancel.load();
-            });
+            }, &raw->warnings);
             // The silhouette adjacency too, here: on the main thread it froze the UI for
             // 30 s at a million triangles; only the upload is left for it.
             if (mesh && !raw->cancel.load()) raw->mesh = Renderer::prepare_model(std::move(*mesh));
@@ -173,7 +175,12 @@ void Editor::update_model_load() {
     const std::string name = file_name(l->path);
     char detail[160];
     std::snprintf(detail, sizeof detail, " (%zu triangles; upload %.0f ms)", triangles, upload_ms);
-    say("loaded " + name + detail, l->path);
+    std::string warned;
+    for (const std::string& w : l->warnings) {
+        err_ << "furlab: warning: " << w << "\n";
+        warned += "; " + w;
+    }
+    say("loaded " + name + detail + warned, l->path, warned.empty() ? 4.0 : 10.0);
     test_event("model-loaded " + name + timing + detail);
     m.loaded_at = glfwGetTime();
     m.loading.reset();
