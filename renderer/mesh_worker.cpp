@@ -124,7 +124,7 @@ void set_import_worker(const std::string& executable) { worker_path() = executab
 const std::string& import_worker() { return worker_path(); }
 
 std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& error, const ImportProgress& progress,
-                                std::vector<std::string>* warnings, const ImportLimits& limits) {
+                                ImportDetails* details, const ImportLimits& limits) {
     const std::string name = path.string();
     const std::string& exe = worker_path();
     if (exe.empty()) {
@@ -171,21 +171,23 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
     ::close(out.fd);
     out.fd = -1;
 
+    // A bigger pipe: fewer wake-ups while a 100 MB mesh streams through (best effort).
+    ::fcntl(in.fd, F_SETPIPE_SZ, 1 << 20);
     const auto started = std::chrono::steady_clock::now();
-    const size_t max_mesh = limits.max_memory;
-    std::string buffer, worker_error, stream_error;
-    std::optional<std::string> mesh_bytes;
+    auto seconds_since = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+    wire::Reader reader(limits.max_memory);
+    std::string worker_error;
     std::vector<std::string> said;
-    bool hello = false, killed_by_us = false, cancelled = false;
+    bool hello = false, killed_by_us = false, cancelled = false, malformed = false;
     float fraction = 0.0f;
-    std::vector<char> chunk(size_t{1} << 20);
+    size_t received = 0;
+    double worker_s = 0;
     for (;;) {
         if (progress && !progress(fraction)) {
             cancelled = true;
             break;
         }
-        const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        if (waited > limits.timeout_s) {
+        if (seconds_since() > limits.timeout_s) {
             killed_by_us = true;
             break;
         }
@@ -193,19 +195,16 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
         const int ready = ::poll(&p, 1, 100);  // a tenth of a second: how soon a cancel is seen
         if (ready < 0 && errno != EINTR) break;
         if (ready <= 0) continue;
-        const ssize_t n = ::read(in.fd, chunk.data(), chunk.size());
+        const wire::Reader::Space space = reader.space();
+        const ssize_t n = ::read(in.fd, space.at, space.size);
         if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
         if (n <= 0) break;  // the worker closed its end: it has ended
-        buffer.append(chunk.data(), static_cast<size_t>(n));
-        std::vector<wire::Parsed> records;
-        if (!wire::take_records(buffer, max_mesh, records, stream_error)) {
-            killed_by_us = true;
-            break;
-        }
-        for (wire::Parsed& r : records) {
+        received += static_cast<size_t>(n);
+        malformed = !reader.advance(static_cast<size_t>(n));
+        for (wire::Reader::Message& r : reader.messages) {
             if (!hello) {
                 if (r.type != wire::Record::hello || !wire::is_hello(r.payload)) {
-                    stream_error = "no greeting";
+                    malformed = true;
                     break;
                 }
                 hello = true;
@@ -215,20 +214,27 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
                 said.push_back(std::move(r.payload));
             } else if (r.type == wire::Record::error) {
                 worker_error = std::move(r.payload);
-            } else if (r.type == wire::Record::mesh) {
-                mesh_bytes = std::move(r.payload);
+            } else if (r.type == wire::Record::timing) {
+                worker_s = wire::read_timing(r.payload).value_or(0.0);
             }
         }
-        if (!stream_error.empty()) break;
+        reader.messages.clear();
+        if (malformed || (!hello && reader.mesh)) break;
     }
-    if (cancelled || killed_by_us || !stream_error.empty()) child.kill_now();
+    if (cancelled || killed_by_us || malformed) child.kill_now();
     child.reap();
+    if (details) {
+        details->total_s = seconds_since();
+        details->worker_s = worker_s;
+        details->received_bytes = received;
+    }
     if (cancelled) {
         error = name + ": cancelled";
         return std::nullopt;
     }
-    if (!stream_error.empty()) {
-        error = name + ": the importer " + exe + " answered wrongly (" + stream_error + ")";
+    if (malformed || (!hello && reader.mesh)) {
+        error = name + ": the importer " + exe + " answered wrongly (" +
+                (reader.error().empty() ? std::string("no greeting") : reader.error()) + ")";
         return std::nullopt;
     }
     if (killed_by_us) {
@@ -237,15 +243,9 @@ std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& 
         return std::nullopt;
     }
     const int st = child.status;
-    if (WIFEXITED(st) && WEXITSTATUS(st) == 0 && mesh_bytes) {
-        std::string why;
-        std::optional<Mesh> mesh = wire::read_mesh(*mesh_bytes, why);
-        if (!mesh) {
-            error = name + ": the importer sent a damaged mesh (" + why + ")";
-            return std::nullopt;
-        }
-        if (warnings) warnings->insert(warnings->end(), said.begin(), said.end());
-        return mesh;
+    if (WIFEXITED(st) && WEXITSTATUS(st) == 0 && reader.mesh) {
+        if (details) details->warnings.insert(details->warnings.end(), said.begin(), said.end());
+        return std::move(reader.mesh);
     }
     if (!worker_error.empty()) error = worker_error;
     else if (WIFSIGNALED(st) && WTERMSIG(st) == SIGXCPU)

@@ -34,11 +34,19 @@ ImportLimits default_import_limits();
 void set_import_worker(const std::string& executable);
 const std::string& import_worker();
 
+// What an import said besides its mesh, and what the worker cost.
+struct ImportDetails {
+    std::vector<std::string> warnings;  // a texture outside the folder, a missing .mtl, ...
+    double total_s = 0;                 // from the spawn to the worker's end, as the caller waited
+    double worker_s = 0;                // of which the worker's own import (its start to the mesh ready)
+    size_t received_bytes = 0;          // what came over the pipe
+};
+
 // The mesh in `path`, imported by a worker under `limits`: what import_mesh_here
-// gives, with a crash, a limit or a timeout as "FILE: what happened". `warnings`
-// (may be null) gets the import's warnings (a texture outside the folder, ...).
+// gives, with a crash, a limit or a timeout as "FILE: what happened". `details`
+// (may be null) gets the warnings and the timings.
 std::optional<Mesh> import_mesh(const std::filesystem::path& path, std::string& error,
-                                const ImportProgress& progress = {}, std::vector<std::string>* warnings = nullptr,
+                                const ImportProgress& progress = {}, ImportDetails* details = nullptr,
                                 const ImportLimits& limits = default_import_limits());
 
 // The worker's side: `args` after `__import-mesh` (FILE --max-memory N --max-cpu S);

@@ -7,14 +7,16 @@
 #include "renderer/mesh_worker.hpp"
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
+#include <string_view>
 #include <sys/resource.h>
 #include <unistd.h>
 
 namespace furlab {
 namespace {
 
-void write_all(int fd, const std::string& bytes) {
+void write_all(int fd, std::string_view bytes) {
     size_t done = 0;
     while (done < bytes.size()) {
         const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -27,6 +29,12 @@ void write_all(int fd, const std::string& bytes) {
 }  // namespace
 
 int run_import_worker(const std::vector<std::string>& args) {
+    // The worker's own import is timed from here: what comes before (the spawn, the
+    // dynamic loader) and after (the pipe) is the worker's cost, reported apart.
+    const auto started = std::chrono::steady_clock::now();
+    auto seconds_since_start = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    };
     std::string file;
     size_t max_memory = ImportLimits{}.max_memory;
     long max_cpu = ImportLimits{}.max_cpu_s;
@@ -60,7 +68,15 @@ int run_import_worker(const std::vector<std::string>& args) {
         mesh = import_mesh_here(file, error, progress, &report);
         for (const std::string& w : report.warnings)
             write_all(STDOUT_FILENO, wire::record(wire::Record::warning, w.substr(0, wire::kMaxMessageBytes)));
-        if (mesh) write_all(STDOUT_FILENO, wire::mesh_record(*mesh));
+        if (mesh) {
+            // Straight from the mesh's vectors: no copy of a 100 MB mesh.
+            const wire::MeshParts parts = wire::mesh_record(*mesh);
+            write_all(STDOUT_FILENO, wire::timing_record(seconds_since_start()));
+            write_all(STDOUT_FILENO, parts.head);
+            write_all(STDOUT_FILENO, parts.vertices);
+            write_all(STDOUT_FILENO, parts.indices);
+            write_all(STDOUT_FILENO, parts.tail);
+        }
     } catch (const std::bad_alloc&) {
         write_all(STDOUT_FILENO, wire::record(wire::Record::error, import_out_of_memory(file, max_memory)));
         std::_Exit(3);

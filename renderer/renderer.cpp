@@ -69,9 +69,9 @@ bool Renderer::load_model(const FurParams& params, std::string& error) {
         error = failed->second;
         return false;
     }
-    std::vector<std::string> warnings;
-    std::optional<Mesh> mesh = import_mesh(path, error, {}, &warnings);
-    for (std::string& w : warnings) notes_.push_back(std::move(w));
+    ImportDetails details;
+    std::optional<Mesh> mesh = import_mesh(path, error, {}, &details);
+    for (std::string& w : details.warnings) notes_.push_back(std::move(w));
     if (!mesh) {
         file_errors_[path] = error;
         return false;

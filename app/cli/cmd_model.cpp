@@ -53,9 +53,9 @@ int cmd_model(const std::vector<std::string>& args, std::ostream& out, std::ostr
     std::string error;
     if (file == "sphere") mesh = make_sphere();
     else if (file == "teapot") mesh = make_teapot();
-    std::vector<std::string> warnings;
-    if (!mesh) mesh = import_mesh(file, error, {}, &warnings);
-    for (const std::string& w : warnings) err << "furlab: warning: " << w << "\n";
+    ImportDetails details;
+    if (!mesh) mesh = import_mesh(file, error, {}, &details);
+    for (const std::string& w : details.warnings) err << "furlab: warning: " << w << "\n";
     if (!mesh) {
         err << error << "\n";
         return kBadInput;

@@ -17,6 +17,7 @@
 #include "presets/preset.hpp"
 #include "renderer/gl_handles.hpp"
 #include "renderer/image_io.hpp"
+#include "renderer/mesh_worker.hpp"
 #include "renderer/renderer.hpp"
 #include "renderer/fur_dynamics.hpp"
 #include "ui/edit_history.hpp"
@@ -291,7 +292,7 @@ private:
         std::atomic<bool> cancel{false}, done{false};
         std::optional<Renderer::PreparedModel> mesh;  // imported and prepared on the worker
         std::string error;
-        std::vector<std::string> warnings;  // a texture outside the model's folder, ...
+        ImportDetails details;  // warnings (a texture outside the model's folder, ...) and timings
         double started = 0;
         int start_frame = 0;
         bool startup = false;  // the look's own model (start_look_model), drawn as the sphere meanwhile

@@ -99,7 +99,7 @@ void Editor::start_model_load(const std::string& path, bool startup) {
             std::optional<Mesh> mesh = import_mesh(raw->path, error, [raw](float f) {
                 raw->progress = f;
                 return !raw->cancel.load();
-            }, &raw->warnings);
+            }, &raw->details);
             // The silhouette adjacency too, here: on the main thread it froze the UI for
             // 30 s at a million triangles; only the upload is left for it.
             if (mesh && !raw->cancel.load()) raw->mesh = Renderer::prepare_model(std::move(*mesh));
@@ -176,7 +176,7 @@ void Editor::update_model_load() {
     char detail[160];
     std::snprintf(detail, sizeof detail, " (%zu triangles; upload %.0f ms)", triangles, upload_ms);
     std::string warned;
-    for (const std::string& w : l->warnings) {
+    for (const std::string& w : l->details.warnings) {
         err_ << "furlab: warning: " << w << "\n";
         warned += "; " + w;
     }

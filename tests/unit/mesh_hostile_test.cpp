@@ -13,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <sys/stat.h>
 
@@ -52,7 +54,8 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 // asked for and refused.
 void expect_only_inside(const ImportReport& r, const std::vector<std::string>& refused_names) {
     for (const ModelFileAccess& a : r.files.accesses) {
-        if (a.allowed) EXPECT_TRUE(lies_inside(a.file, dir())) << a.file;
+        if (!a.allowed) continue;
+        EXPECT_TRUE(lies_inside(a.file, dir())) << a.file;
     }
     for (const std::string& n : refused_names) {
         bool seen = false;
@@ -138,8 +141,9 @@ TEST(MeshHostile, MtllibAndMapKdOutsideTheFolderAreWarningsAndNotRead) {
     const fs::path f = dir() / "texture.obj";
     test::write_bytes(f, "mtllib own.mtl\nusemtl m\n" + obj);
     std::string error;
-    std::vector<std::string> warnings;
-    std::optional<Mesh> m = import_mesh(f, error, {}, &warnings);
+    ImportDetails details;
+    std::optional<Mesh> m = import_mesh(f, error, {}, &details);
+    const std::vector<std::string>& warnings = details.warnings;
     ASSERT_TRUE(m) << error;
     EXPECT_EQ(m->color_texture, "");  // not read, not drawn
     ASSERT_EQ(warnings.size(), 1u);
@@ -203,25 +207,59 @@ TEST(MeshHostile, AProgramThatIsNoWorkerIsSaidSo) {
     EXPECT_TRUE(has(e, "did not start as one")) << e;
 }
 
+// Feeds a whole mesh record to a Reader in reads of `step` bytes, as the pipe would.
+std::optional<Mesh> received(const Mesh& m, size_t step, std::string& error, size_t cut = 0) {
+    const wire::MeshParts parts = wire::mesh_record(m);
+    std::string bytes = wire::hello_record() + wire::progress_record(0.5f) + parts.head + std::string(parts.vertices) +
+                        std::string(parts.indices) + parts.tail;
+    bytes.resize(bytes.size() - cut);
+    wire::Reader reader(size_t{1} << 30);
+    for (size_t at = 0; at < bytes.size();) {
+        const wire::Reader::Space s = reader.space();
+        const size_t n = std::min({step, s.size, bytes.size() - at});
+        std::memcpy(s.at, bytes.data() + at, n);
+        at += n;
+        if (!reader.advance(n)) {
+            error = reader.error();
+            return std::nullopt;
+        }
+    }
+    EXPECT_EQ(reader.messages.size(), 2u);
+    if (!reader.mesh) error = reader.mid_record() ? "cut short" : "no mesh";
+    return std::move(reader.mesh);
+}
+
 TEST(MeshWire, TheParentAcceptsOnlyAWellFormedMesh) {
     Mesh good = make_sphere(8, 4);
+    good.name = "ball.obj";
     std::string error;
-    auto payload = [](const Mesh& m) { return wire::mesh_record(m).substr(9); };
-    ASSERT_TRUE(wire::read_mesh(payload(good), error)) << error;
+    for (size_t step : {size_t{1}, size_t{7}, size_t{1} << 20}) {
+        std::optional<Mesh> back = received(good, step, error);
+        ASSERT_TRUE(back) << error;
+        EXPECT_EQ(back->name, "ball.obj");
+        EXPECT_EQ(back->indices, good.indices);
+        EXPECT_EQ(std::memcmp(back->vertices.data(), good.vertices.data(), good.vertices.size() * sizeof(Vertex)), 0);
+    }
     Mesh bad = good;
     bad.indices[7] = static_cast<uint32_t>(bad.vertices.size());
-    EXPECT_FALSE(wire::read_mesh(payload(bad), error));
+    EXPECT_FALSE(received(bad, 64, error));
     EXPECT_TRUE(has(error, "index 7")) << error;
     bad = good;
     bad.vertices[3].position.y = std::nanf("");
-    EXPECT_FALSE(wire::read_mesh(payload(bad), error));
+    EXPECT_FALSE(received(bad, 64, error));
     EXPECT_TRUE(has(error, "vertex 3")) << error;
-    const std::string p = payload(good);
-    EXPECT_FALSE(wire::read_mesh(p.substr(0, p.size() - 4), error));
-    EXPECT_TRUE(has(error, "counts that do not fit")) << error;
-    std::string stream = wire::record(static_cast<wire::Record>('Z'), "x");
-    std::vector<wire::Parsed> out;
-    EXPECT_FALSE(wire::take_records(stream, 1 << 20, out, error));
+    EXPECT_FALSE(received(good, 64, error, 4));
+    EXPECT_EQ(error, "cut short");
+    // A length over the cap is refused from the framing, before anything is allocated.
+    wire::Reader reader(1024);
+    std::string head = wire::mesh_record(good).head;
+    std::memcpy(reader.space().at, head.data(), 9);
+    EXPECT_FALSE(reader.advance(9));
+    EXPECT_TRUE(has(reader.error(), "at most 1024")) << reader.error();
+    wire::Reader unknown(1024);
+    std::string z = wire::record(static_cast<wire::Record>('Z'), "x");
+    std::memcpy(unknown.space().at, z.data(), 9);
+    EXPECT_FALSE(unknown.advance(9));
 }
 
 TEST(ImageHeader, ASmallFileDeclaringAHugeImageIsRefusedBeforeDecoding) {
