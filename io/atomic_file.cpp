@@ -62,11 +62,13 @@ int remove_stale_temporaries(const std::string& dir) {
     return removed;
 }
 
-bool write_file_atomically(const std::string& path, std::string_view bytes, std::string& error,
-                           size_t fail_after_bytes) {
+namespace {
+
+// Where the bytes for `path` go (the file itself, or what a symlink points to) and
+// the mode they get; false with `error` when that is no place to write.
+bool resolve_target(const std::string& path, std::string& target, mode_t& mode, std::string& error) {
     namespace fs = std::filesystem;
-    // Where the bytes go: the file itself, or what a symlink points to.
-    std::string target = path;
+    target = path;
     struct stat lst {};
     if (::lstat(path.c_str(), &lst) == 0 && S_ISLNK(lst.st_mode)) {
         std::error_code ec;
@@ -77,7 +79,7 @@ bool write_file_atomically(const std::string& path, std::string_view bytes, std:
         }
         target = resolved.string();
     }
-    mode_t mode = new_file_mode();
+    mode = new_file_mode();
     struct stat st {};
     if (::stat(target.c_str(), &st) == 0) {
         if (!S_ISREG(st.st_mode)) {
@@ -85,7 +87,31 @@ bool write_file_atomically(const std::string& path, std::string_view bytes, std:
             return false;
         }
         mode = st.st_mode & 07777;
+        return true;
     }
+    const fs::path dir = fs::path(target).parent_path();
+    std::error_code ec;
+    if (!dir.empty() && !fs::is_directory(dir, ec)) {
+        error = path + ": the folder " + dir.string() + " does not exist; not written";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+bool check_write_target(const std::string& path, std::string& error) {
+    std::string target;
+    mode_t mode = 0;
+    return resolve_target(path, target, mode, error);
+}
+
+bool write_file_atomically(const std::string& path, std::string_view bytes, std::string& error,
+                           size_t fail_after_bytes) {
+    namespace fs = std::filesystem;
+    std::string target;
+    mode_t mode = 0;
+    if (!resolve_target(path, target, mode, error)) return false;
     auto fail = [&](const char* what, int fd, const std::string& tmp) {
         error = path + ": " + what + " (" + std::strerror(errno) + ")";
         if (fd >= 0) ::close(fd);

@@ -27,6 +27,12 @@ namespace furlab {
 bool write_file_atomically(const std::string& path, std::string_view bytes, std::string& error,
                            size_t fail_after_bytes = static_cast<size_t>(-1));
 
+// Whether write_file_atomically could write `path`: false with its error when the
+// target is not a regular file, a dangling symlink, or in a folder that does not
+// exist. For commands that render long before they write (a turntable to a FIFO was
+// refused only after every frame had been drawn).
+bool check_write_target(const std::string& path, std::string& error);
+
 // Removes the temporaries in `dir` whose writing process no longer runs; returns how
 // many. write_file_atomically calls it; exposed for tests.
 int remove_stale_temporaries(const std::string& dir);

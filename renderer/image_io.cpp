@@ -82,7 +82,7 @@ std::optional<Image> decode_image(std::string_view bytes, const std::string& nam
     if (!stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &w,
                                &h, &comp)) {
         const char* why = stbi_failure_reason();
-        error = name + ": not a PNG or JPEG image furlab can read" + (why ? std::string(" (") + why + ")" : "");
+        error = name + ": not a PNG or JPEG image furlab can read" + (why && *why ? std::string(" (") + why + ")" : "");
         return std::nullopt;
     }
     if (std::string why = image_size_refusal(w, h); !why.empty()) {
@@ -93,7 +93,7 @@ std::optional<Image> decode_image(std::string_view bytes, const std::string& nam
                                                 static_cast<int>(bytes.size()), &w, &h, &comp, 4);
     if (!data) {
         const char* why = stbi_failure_reason();
-        error = name + ": not a PNG or JPEG image furlab can read" + (why ? std::string(" (") + why + ")" : "");
+        error = name + ": not a PNG or JPEG image furlab can read" + (why && *why ? std::string(" (") + why + ")" : "");
         return std::nullopt;
     }
     Image img;

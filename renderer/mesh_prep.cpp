@@ -13,6 +13,7 @@
 #include "renderer/mesh_import.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -65,14 +66,16 @@ std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error) {
         lo = glm::min(lo, raw.positions[i]);
         hi = glm::max(hi, raw.positions[i]);
     }
-    const glm::vec3 centre = (lo + hi) * 0.5f;
-    float radius = 0;
-    for (uint32_t i : raw.indices) radius = std::max(radius, glm::length(raw.positions[i] - centre));
-    if (!(radius > 0) || !std::isfinite(radius)) {
-        error = "no surface to grow fur on (every triangle has zero area)";
+    // In double: coordinates near float's limit (1e38) overflow a float length, which
+    // was reported as "zero area".
+    const glm::dvec3 centre = (glm::dvec3(lo) + glm::dvec3(hi)) * 0.5;
+    double radius = 0;
+    for (uint32_t i : raw.indices) radius = std::max(radius, glm::length(glm::dvec3(raw.positions[i]) - centre));
+    if (!(radius > 0)) {
+        error = "no surface to grow fur on (every point of its faces is the same point)";
         return std::nullopt;
     }
-    for (glm::vec3& p : raw.positions) p = (p - centre) / radius;
+    for (glm::vec3& p : raw.positions) p = glm::vec3((glm::dvec3(p) - centre) / radius);
 
     // Weld by position, exactly (mesh.hpp says why): for smooth normals across seams.
     const std::vector<uint32_t> weld = weld_positions(raw.positions, 0.0f);

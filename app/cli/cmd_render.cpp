@@ -3,6 +3,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/frame_export.hpp"
 #include "app/cli/headless.hpp"
+#include "io/atomic_file.hpp"
 #include "renderer/image_io.hpp"
 
 #include <epoxy/gl.h>
@@ -57,6 +58,10 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
     ExportSettings clip{opts.frames, opts.fps, opts.turntable, opts.turntable_deg, opts.out};
     std::string error;
     if (opts.has_frames && !check_export(clip, error)) {  // said before the shaders build
+        err << "furlab render: " << error << "\n";
+        return kBadInput;
+    }
+    if (!opts.has_frames && !check_write_target(opts.out, error)) {  // and before the frame is drawn
         err << "furlab render: " << error << "\n";
         return kBadInput;
     }

@@ -2,6 +2,7 @@
 // header).
 #include "app/cli/frame_export.hpp"
 
+#include "io/atomic_file.hpp"
 #include "renderer/image_io.hpp"
 #include "renderer/webp_animation.hpp"
 
@@ -107,14 +108,21 @@ std::optional<ExportKind> check_export(const ExportSettings& s, std::string& err
         error = "--out " + s.out + ": the folder " + dir.string() + " does not exist";
         return std::nullopt;
     }
+    // The files themselves, before the first frame: a FIFO or a device as the target
+    // was refused only after every frame had been drawn.
+    if (!check_write_target(webp ? s.out : frame_file(s.out, 0), error)) return std::nullopt;
+    if (!webp && !check_write_target(frame_file(s.out, s.frames - 1), error)) return std::nullopt;
     return webp ? ExportKind::webp : ExportKind::png_sequence;
 }
 
 std::string frame_file(const std::string& pattern, int index) {
-    // The pattern is checked: one %d with at most a two-digit width, and %%.
-    std::string out(pattern.size() + 32, '\0');
-    const int n = std::snprintf(out.data(), out.size(), pattern.c_str(), index);
-    out.resize(n > 0 ? static_cast<size_t>(n) : 0);
+    // The pattern is checked: one %d with at most a two-digit width, and %%. Its
+    // length is asked first: "%99d" is longer than any fixed margin.
+    const int n = std::snprintf(nullptr, 0, pattern.c_str(), index);
+    if (n <= 0) return {};
+    std::string out(static_cast<size_t>(n) + 1, '\0');
+    std::snprintf(out.data(), out.size(), pattern.c_str(), index);
+    out.resize(static_cast<size_t>(n));
     return out;
 }
 

@@ -123,6 +123,14 @@ TEST(MeshImport, PositionsOnlyBinaryPlyStlGltfGlbAndColladaWithNodeTransforms) {
     expect_prepared(dae);
 }
 
+// Coordinates near float's limit are a model like any other: they overflowed a float
+// length and were called "zero area".
+TEST(MeshImport, CoordinatesNearFloatsLimitAreScaledLikeAnyOther) {
+    Mesh m = load_ok("huge.obj", "v 1e38 0 0\nv -1e38 0 0\nv 0 3e38 0\nf 1 2 3\n");
+    EXPECT_EQ(m.triangle_count(), 1u);
+    for (const Vertex& v : m.vertices) EXPECT_LE(glm::length(v.position), 1.0001f);
+}
+
 TEST(MeshImport, BadFilesAreOneLineNamingTheFile) {
     expect_bad("empty.obj", "", "is empty");
     expect_bad("truncated.ply", test::tetra_ply(20));
@@ -136,6 +144,7 @@ TEST(MeshImport, BadFilesAreOneLineNamingTheFile) {
     expect_bad("nan.ply", test::tetra_ply(0, true), "not finite");
     expect_bad("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
     expect_bad("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", "no surface to grow fur on");
+    expect_bad("one-point.obj", "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n", "every point of its faces is the same point");
     expect_bad("json.obj", "{\"format\": \"furlab-preset\", \"version\": 1}\n");
     expect_bad("missing-buffer.gltf", test::triangle_gltf("gone.bin"));
     std::string error;
