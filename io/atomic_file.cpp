@@ -3,6 +3,7 @@
 #include "io/atomic_file.hpp"
 
 #include "io/file_read.hpp"
+#include "io/printable.hpp"
 
 #include <cerrno>
 #include <csignal>
@@ -72,7 +73,7 @@ bool write_file_atomically(const std::string& path, std::string_view bytes, std:
         std::error_code ec;
         fs::path resolved = fs::canonical(path, ec);
         if (ec) {
-            error = path + ": is a symlink to something that does not exist; not written";
+            error = printable(path) + ": is a symlink to something that does not exist; not written";
             return false;
         }
         target = resolved.string();
@@ -81,13 +82,13 @@ bool write_file_atomically(const std::string& path, std::string_view bytes, std:
     struct stat st {};
     if (::stat(target.c_str(), &st) == 0) {
         if (!S_ISREG(st.st_mode)) {
-            error = path + ": is " + special_file_kind(target) + ", not a regular file; not written";
+            error = printable(path) + ": is " + special_file_kind(target) + ", not a regular file; not written";
             return false;
         }
         mode = st.st_mode & 07777;
     }
     auto fail = [&](const char* what, int fd, const std::string& tmp) {
-        error = path + ": " + what + " (" + std::strerror(errno) + ")";
+        error = printable(path) + ": " + what + " (" + std::strerror(errno) + ")";
         if (fd >= 0) ::close(fd);
         if (!tmp.empty()) ::unlink(tmp.c_str());
         return false;

@@ -2,7 +2,7 @@
 // and never writes where it did not mean to. The bytes go to a temporary file in the
 // same folder (named "<target>.tmp-<pid>-XXXXXX", so a leftover is recognisable), are
 // flushed and synced, and the temporary is renamed over the target. Any failure leaves
-// the previous file as it was and says why, naming the file.
+// the previous file as it was and says why, naming the file (escaped, io/printable.hpp).
 // - Only regular files are written: a FIFO, a device (/dev/null, even as root), a
 //   directory or a socket as the target is refused with a message.
 // - A symlink is followed: the file it points to is replaced atomically and the link

@@ -1,5 +1,6 @@
 // file_read.cpp: the non-blocking, size-capped, regular-files-only reader (see header).
 #include "io/file_read.hpp"
+#include "io/printable.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -36,7 +37,8 @@ std::string special_file_kind(const std::filesystem::path& path) {
 }
 
 std::optional<std::string> read_file(const std::filesystem::path& path, size_t max_bytes, std::string& error) {
-    const std::string name = path.string();
+    // Escaped: the name goes into messages that reach a terminal or the status line.
+    const std::string name = printable(path.string());
     // O_NONBLOCK: opening a FIFO with no writer would otherwise wait for one forever.
     Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY)};
     if (f.fd < 0) {
@@ -87,7 +89,7 @@ std::optional<std::string> read_text(const std::filesystem::path& path, size_t m
     auto bytes = read_file(path, max_bytes, error);
     if (!bytes) return std::nullopt;
     if (size_t nul = bytes->find('\0'); nul != std::string::npos) {
-        error = path.string() + ": contains a NUL byte (at byte " + std::to_string(nul) + "): not a text file";
+        error = printable(path.string()) + ": contains a NUL byte (at byte " + std::to_string(nul) + "): not a text file";
         return std::nullopt;
     }
     return bytes;

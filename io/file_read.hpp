@@ -2,7 +2,7 @@
 // in the shader folder or as a preset must never freeze the editor), refuses what is
 // not a regular file (FIFOs, devices, directories, with the kind named), caps the
 // size per kind of file (so /dev/zero or a huge file cannot eat the memory), and names
-// the file in every error. Symlinks are followed: what they point at must pass the
+// the file in every error (control bytes escaped, io/printable.hpp). Symlinks are followed: what they point at must pass the
 // same checks. It does not decide which files may be read (the shader folder's
 // include rule lives with the shader sources); it only makes reading safe.
 #pragma once

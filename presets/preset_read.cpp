@@ -4,6 +4,7 @@
 #include "presets/preset.hpp"
 
 #include "io/file_read.hpp"
+#include "io/printable.hpp"
 #include "params/field_visit.hpp"
 #include "params/number_format.hpp"
 #include "params/param_parse.hpp"
@@ -342,8 +343,10 @@ PresetLoad load_preset_file(const std::string& path, const FurParams& base) {
     }
     r = parse_preset(*text, base);
     if (r.ok) resolve_preset_paths(r.preset.params, base, path);
-    for (std::string& w : r.warnings) w = path + ": " + w;
-    for (std::string& e : r.errors) e = path + ": " + e;
+    // The file's name is escaped here, once, so every caller prints it safely.
+    const std::string shown = printable(path);
+    for (std::string& w : r.warnings) w = shown + ": " + w;
+    for (std::string& e : r.errors) e = shown + ": " + e;
     return r;
 }
 

@@ -43,6 +43,7 @@ add_executable(furlab_tests
   unit/shader_editor_ui_test.cpp
   unit/shader_snapshot_test.cpp
   unit/session_file_test.cpp
+  unit/printable_test.cpp
   unit/preset_library_test.cpp
   unit/window_config_test.cpp
   unit/shortcuts_test.cpp

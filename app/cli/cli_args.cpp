@@ -1,6 +1,7 @@
 // cli_args.cpp: option parsing shared by the commands (see header).
 #include "app/cli/cli_args.hpp"
 
+#include "io/printable.hpp"
 #include "presets/preset.hpp"
 #include "params/param_parse.hpp"
 
@@ -37,8 +38,9 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
             return kBadInput;
         }
         PresetLoad load = load_preset_file(o.preset, o.params);
-        for (const std::string& w : load.warnings) err << prefix << "warning: " << w << "\n";
-        for (const std::string& e : load.errors) err << prefix << e << "\n";
+        // Escaped again where printed (a no-op on the loader's own escaped names).
+        for (const std::string& w : load.warnings) err << prefix << "warning: " << printable(w) << "\n";
+        for (const std::string& e : load.errors) err << prefix << printable(e) << "\n";
         if (!load.ok) return kBadInput;
         o.params = load.preset.params;
         o.preset_files.clear();

@@ -5,6 +5,7 @@
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/headless.hpp"
+#include "io/printable.hpp"
 #include "presets/preset.hpp"
 #include "renderer/image_io.hpp"
 
@@ -57,19 +58,23 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
         int rc = kOk;
         for (const std::string& f : files) {
             PresetLoad load = load_preset_file(f);
-            for (const std::string& w : load.warnings) out << w << (strict ? "" : " (warning)") << "\n";
-            for (const std::string& e : load.errors) out << e << "\n";
+            // Every line through printable(): a file name (or a path in the preset)
+            // holding ESC or BEL must not drive the terminal. The loader's messages
+            // are escaped already; escaping again changes nothing.
+            const std::string name = printable(f);
+            for (const std::string& w : load.warnings) out << printable(w) << (strict ? "" : " (warning)") << "\n";
+            for (const std::string& e : load.errors) out << printable(e) << "\n";
             // A model or map file the preset names must be there (whether it loads
             // is render's to say: check reads no meshes or images).
             const FurParams& p = load.preset.params;
             for (const FieldInfo& field : fields()) {
                 const std::string* path = load.ok ? file_path_of(field, p) : nullptr;
                 if (!path || std::filesystem::is_regular_file(*path)) continue;
-                out << f << ": /params/" << field.key << ": " << *path << ": no such file\n";
+                out << name << ": /params/" << field.key << ": " << printable(*path) << ": no such file\n";
                 load.ok = false;
             }
             if (!load.ok || (strict && !load.warnings.empty())) rc = kBadInput;
-            else if (load.warnings.empty()) out << f << ": ok\n";
+            else if (load.warnings.empty()) out << name << ": ok\n";
         }
         return rc;
     }
@@ -80,8 +85,8 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
         for (const std::string& f : files) {
             for (const std::string& input : files) {
                 if (!same_file(thumbnail_path(f), input)) continue;
-                err << "furlab preset thumbnail: " << f << ": its thumbnail " << thumbnail_path(f)
-                    << (input == f ? " is the preset itself" : " is the input " + input)
+                err << "furlab preset thumbnail: " << printable(f) << ": its thumbnail " << printable(thumbnail_path(f))
+                    << (input == f ? " is the preset itself" : " is the input " + printable(input))
                     << "; rename the preset to end in .json\n";
                 return kBadInput;
             }
@@ -94,17 +99,17 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
         if (rc != kOk) return rc;
         for (const std::string& f : files) {
             PresetLoad load = load_preset_file(f);
-            for (const std::string& e : load.errors) err << e << "\n";
+            for (const std::string& e : load.errors) err << printable(e) << "\n";
             if (!load.ok) return kBadInput;
             const FurParams& p = load.preset.params;
             h.renderer->draw(p, h.renderer->default_camera(p, static_cast<float>(kThumbWidth) / kThumbHeight), 0.0,
                              h.target);
             std::string png = thumbnail_path(f), e;
             if (!write_png(png, h.target.read_pixels(), e)) {
-                err << "furlab preset: " << e << "\n";
+                err << "furlab preset: " << printable(e) << "\n";
                 return kBadInput;
             }
-            out << "wrote " << png << "\n";
+            out << "wrote " << printable(png) << "\n";
         }
         return kOk;
     }

@@ -1,6 +1,7 @@
 // headless.cpp: context + renderer + target set-up for the headless commands.
 #include "app/cli/headless.hpp"
 
+#include "io/printable.hpp"
 #include "renderer/shader_files.hpp"
 
 namespace furlab::cli {
@@ -33,14 +34,15 @@ int open_headless(const Options& opts, const std::string& command, Headless& h, 
         return path && it != opts.preset_files.end() && it->second == *path;
     };
     if (!h.renderer->load_model(opts.params, error)) {
-        err << prefix << error;
-        if (from_preset("model")) err << " (the model of preset " << opts.preset << ")";
+        // The renderer's messages name the model or map file as given: escaped here.
+        err << prefix << printable(error);
+        if (from_preset("model")) err << " (the model of preset " << printable(opts.preset) << ")";
         err << "\n";
         return kBadInput;
     }
     if (std::string key; !h.renderer->load_maps(opts.params, error, &key)) {
-        err << prefix << error;
-        if (from_preset(key)) err << " (the " << key << " of preset " << opts.preset << ")";
+        err << prefix << printable(error);
+        if (from_preset(key)) err << " (the " << key << " of preset " << printable(opts.preset) << ")";
         err << "\n";
         return kBadInput;
     }

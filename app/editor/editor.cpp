@@ -5,6 +5,7 @@
 
 #include "app/editor/config_dir.hpp"
 #include "app/editor/window_config.hpp"
+#include "io/printable.hpp"
 #include "ui/help_overlay.hpp"
 
 #include <epoxy/gl.h>
@@ -51,7 +52,7 @@ Editor::Editor(EditorOptions options, std::filesystem::path shader_dir, std::uni
     if (!config_.empty()) {
         std::string e;
         models_.browser.recent = load_recent_models(config_ / "recent_models.json", e);
-        if (!e.empty()) err_ << "furlab: warning: the recent models are not offered: " << e << "\n";
+        if (!e.empty()) err_ << "furlab: warning: the recent models are not offered: " << printable(e) << "\n";
     }
     t_prev_ = std::chrono::steady_clock::now();
     t_start_ = glfwGetTime();
@@ -228,7 +229,8 @@ void Editor::update_quit_dialog() {
 }
 
 void Editor::test_event(const std::string& what) {
-    if (opts_.test_events) err_ << "furlab-event: " << what << "\n" << std::flush;
+    // Events name files and presets; on a terminal too, so escaped.
+    if (opts_.test_events) err_ << "furlab-event: " << printable(what) << "\n" << std::flush;
 }
 
 }  // namespace furlab::cli

@@ -6,6 +6,8 @@
 // Not the windows' contents (ui/), nor the camera's framing (editor_preview.cpp).
 #include "app/editor/editor.hpp"
 
+#include "io/printable.hpp"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -54,8 +56,11 @@ void Editor::fit_windows() {
 }
 
 void Editor::say(const std::string& text, const std::string& detail, double seconds) {
-    status_.text = text;
-    status_.detail = detail;
+    // Escaped here, where every message passes: the file, preset and model names in
+    // it come from outside (a dropped file, a preset's name), and the line is also
+    // printed on stderr by some callers (editor_preview.cpp) from status_.text.
+    status_.text = printable(text);
+    status_.detail = printable(detail);
     status_.until = glfwGetTime() + seconds;
 }
 

@@ -8,6 +8,7 @@
 // presets/preset_library.hpp's; the panel itself is ui/preset_panel.hpp's.
 #include "app/editor/editor.hpp"
 
+#include "io/printable.hpp"
 #include "presets/preset_library.hpp"
 
 #include <imgui.h>
@@ -38,7 +39,7 @@ void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user
     const std::string shown = path == "the clipboard" ? path : file_name_of(path);
     if (!notes.empty()) {
         say((l.ok ? "loaded " + shown + ": " : "not loaded " + shown + ": ") + joined(notes), path, 10.0);
-        err_ << "furlab: " << path << ": " << joined(notes) << "\n";
+        err_ << "furlab: " << printable(path) << ": " << printable(joined(notes)) << "\n";
     }
     if (!l.ok) return;
     history_.record(params_, l.preset.params);
@@ -55,7 +56,7 @@ bool Editor::save_preset_to(const std::string& path, const std::string& name) {
     Preset p{name, "", params_};
     if (!save_preset_file(path, p, e)) {
         say("not saved: " + e, path, 10.0);
-        err_ << "furlab: not saved: " << e << "\n";
+        err_ << "furlab: not saved: " << printable(e) << "\n";
         return false;
     }
     saved_params_ = params_;
@@ -75,7 +76,7 @@ bool Editor::save_preset_to(const std::string& path, const std::string& name) {
     if (!outside.empty()) test_event("preset paths outside" + outside);
     say("saved " + file_name_of(path) + (thumb ? "" : " (no thumbnail: " + thumb_error + ")") + outside, path,
         outside.empty() ? 4.0 : 10.0);
-    err_ << "furlab: saved " << path << (thumb ? "" : " (no thumbnail: " + thumb_error + ")") << "\n";
+    err_ << "furlab: saved " << printable(path) << (thumb ? "" : " (no thumbnail: " + printable(thumb_error) + ")") << "\n";
     test_event("preset saved " + path);
     scan_preset_list();
     return true;

@@ -6,6 +6,8 @@
 // autosave. The file format is session_file.hpp's; the dialog ui/restore_dialog.hpp's.
 #include "app/editor/editor.hpp"
 
+#include "io/printable.hpp"
+
 #include <ctime>
 
 namespace furlab::cli {
@@ -32,7 +34,7 @@ void Editor::start_session() {
     const bool look_given = !opts_.cli.preset.empty() || !equal_as_saved(opts_.cli.params, default_params());
     if (!look_given) {
         if (std::optional<SessionState> s = load_session_file(f.session, e)) apply_session(*s);
-        else if (!e.empty()) err_ << "furlab: warning: the last session is not restored: " << e << "\n";
+        else if (!e.empty()) err_ << "furlab: warning: the last session is not restored: " << printable(e) << "\n";
     }
     if (std::optional<SessionState> a = load_session_file(f.autosave, e)) {
         restore_.open = true;
@@ -43,7 +45,7 @@ void Editor::start_session() {
         restore_.when = when;
         restorable_ = std::move(a);
     } else if (!e.empty()) {
-        err_ << "furlab: warning: the autosaved look cannot be offered: " << e << "\n";
+        err_ << "furlab: warning: the autosaved look cannot be offered: " << printable(e) << "\n";
     }
 }
 
@@ -89,7 +91,7 @@ void Editor::update_session(double now) {
     std::error_code ec;
     if (step == Autosaver::write && !save_session_file(f.autosave, session_state(), e)) {
         say("not autosaved: " + e, {}, 10.0);
-        err_ << "furlab: warning: not autosaved: " << e << "\n";
+        err_ << "furlab: warning: not autosaved: " << printable(e) << "\n";
     } else if (step == Autosaver::write) {
         test_event("autosaved " + f.autosave.string());
     } else if (step == Autosaver::remove) {
@@ -103,7 +105,7 @@ void Editor::end_session() {
     if (f.session.empty()) return;
     std::string e;
     if (!save_session_file(f.session, session_state(), e))
-        err_ << "furlab: warning: the session is not kept: " << e << "\n";
+        err_ << "furlab: warning: the session is not kept: " << printable(e) << "\n";
     // An offer not answered stays for the next start.
     std::error_code ec;
     if (!restorable_) std::filesystem::remove(f.autosave, ec);
