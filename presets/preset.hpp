@@ -28,11 +28,20 @@ struct Preset {
     FurParams params;
 };
 
+// A model or map path of a preset, by field (preset_paths.cpp).
+struct OutsidePath {
+    std::string key;   // the field: "model", "density_map", ...
+    std::string path;  // as written (on save: as it will be written)
+};
+
 struct PresetLoad {
     bool ok = false;
     Preset preset;                      // valid only when ok
     std::vector<std::string> warnings;  // "/params/shells: 300 is outside 1..256; clamped to 256"
     std::vector<std::string> errors;    // "/params/shells: expected an integer, got the string \"thirty\""
+    // The files it reads from outside its folder (leaving_preset_paths), each also a
+    // warning: the editor names them before it reads them.
+    std::vector<OutsidePath> outside;
 };
 
 // Parses preset JSON. `base` gives the values of keys the preset leaves out.
@@ -67,11 +76,19 @@ FurParams relative_preset_paths(const FurParams& p, const std::filesystem::path&
 // The paths of `p` (model, maps) that relative_preset_paths cannot write relative to
 // `preset_file`'s folder because they lie outside it, in field order: the editor says
 // so when it saves ("model path kept absolute: fox.obj is outside the preset's folder").
-struct OutsidePath {
-    std::string key;   // the field: "model", "density_map", ...
-    std::string path;  // as it will be written
-};
 std::vector<OutsidePath> outside_preset_paths(const FurParams& p, const std::filesystem::path& preset_file);
+// On load, the same rule for the paths a preset sets (those not kept from `base`), as
+// written, before they are resolved: an absolute path, or one that steps up out of the
+// folder ("../x.png", "maps/../../x.png"). Such a file is still read (artists keep
+// models elsewhere), but a preset from someone else could read the artist's own
+// files through it, so every load warns (preset_read.cpp), in field order.
+std::vector<OutsidePath> leaving_preset_paths(const FurParams& p, const FurParams& base);
+// The warning for one of them, by JSON path, its path escaped for printing:
+// `/params/model: "../secret/cat.glb" lies outside the preset's folder (read anyway; ...)`.
+std::string leaving_path_warning(const OutsidePath& o);
+// What the editor's status line says before it reads them, in one line:
+// `cat.json reads files outside its folder: model "../m/cat.glb", color_map "/c.png"`.
+std::string leaving_paths_note(const std::string& what, const std::vector<OutsidePath>& paths);
 
 // JSON Schema (2020-12) of the format, generated from the field table: what
 // presets/preset.schema.json holds (a test keeps the two equal).

@@ -324,6 +324,12 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         }
         r.preset.params.shader_params = values;
     }
+    // Past the cap: a hostile preset must not hide the files it reads behind twenty
+    // unknown keys. There are at most as many as path fields.
+    if (r.errors.empty()) {
+        r.outside = leaving_preset_paths(r.preset.params, base);
+        for (const OutsidePath& o : r.outside) r.warnings.push_back(leaving_path_warning(o));
+    }
     if (dropped > 0) r.warnings.push_back("and " + std::to_string(dropped) + " more warnings");
     r.ok = r.errors.empty();
     if (!r.ok) r.preset.params = base;  // a failed load changes nothing

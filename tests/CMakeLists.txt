@@ -77,7 +77,7 @@ target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 # The editor in a real window under Xvfb (installed by scripts/install-deps).
 add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp
   window/editor_help_window_test.cpp window/motion_window_test.cpp window/model_window_test.cpp
-  window/export_window_test.cpp)
+  window/export_window_test.cpp window/untrusted_files_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 # The test-only drag source that drops a file on the editor's window (X11 XDND).
 find_package(X11 REQUIRED)

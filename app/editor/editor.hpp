@@ -95,6 +95,10 @@ private:
     void update_popups();
     void fit_windows();
     void say(const std::string& text, const std::string& detail = {}, double seconds = 4.0);
+    // A warning shown ahead of whatever say() says next, until it is due: the files a
+    // preset reads from outside its folder would otherwise be covered at once by
+    // "loading fox.obj..." (its model's import starts in the same frame).
+    void say_warning(const std::string& text, double seconds = 15.0);
     void draw_status(double now);
     void tell_layout();
 
@@ -331,6 +335,8 @@ private:
     struct Status {             // the status line at the bottom of the window
         std::string text, detail;  // detail (a full path): its tooltip
         double until = 0;
+        std::string warning;  // say_warning's, drawn first
+        double warning_until = 0;
     } status_;
     bool reset_layout_ = false;  // View > Reset layout: every window to its first place
     int frame_ = 0;

@@ -64,8 +64,14 @@ void Editor::say(const std::string& text, const std::string& detail, double seco
     status_.until = glfwGetTime() + seconds;
 }
 
+void Editor::say_warning(const std::string& text, double seconds) {
+    status_.warning = printable(text);
+    status_.warning_until = glfwGetTime() + seconds;
+}
+
 void Editor::draw_status(double now) {
-    if (now >= status_.until) return;
+    const bool text = now < status_.until, warning = now < status_.warning_until;
+    if (!text && !warning) return;
     const ImVec2 d = ImGui::GetIO().DisplaySize;
     const ImVec2 at(0.0f, d.y - kStatusHeight), size(d.x, kStatusHeight);
     ImGui::SetNextWindowPos(at);
@@ -76,11 +82,17 @@ void Editor::draw_status(double now) {
     ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs |
                                           ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
                                           ImGuiWindowFlags_NoSavedSettings);
-    ImGui::TextUnformatted(status_.text.c_str());
+    if (warning) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.75f, 0.3f, 1.0f));
+        ImGui::TextUnformatted(status_.warning.c_str());
+        ImGui::PopStyleColor();
+        if (text) ImGui::SameLine(0.0f, ImGui::GetFontSize());
+    }
+    if (text) ImGui::TextUnformatted(status_.text.c_str());
     ImGui::End();
     // The window takes no input, so that a click goes through to the preview; its
     // tooltip (the full path) follows the pointer all the same.
-    if (!status_.detail.empty() && ImGui::IsMouseHoveringRect(at, ImVec2(at.x + size.x, at.y + size.y), false))
+    if (text && !status_.detail.empty() && ImGui::IsMouseHoveringRect(at, ImVec2(at.x + size.x, at.y + size.y), false))
         ImGui::SetTooltip("%s", status_.detail.c_str());
 }
 

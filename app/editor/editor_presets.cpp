@@ -4,8 +4,11 @@
 // The listing and the thumbnails' textures are editor_preset_list.cpp's.
 // Loading is one undo step; a failure changes nothing and says why. A library preset
 // is never saved over: Save becomes Save As. What happened is said in the status line
-// (files by name, the full path in its tooltip) and on stderr. Where presets live is
-// presets/preset_library.hpp's; the panel itself is ui/preset_panel.hpp's.
+// (files by name, the full path in its tooltip) and on stderr. A preset that reads
+// files outside its folder (absolute or ../ paths; one pasted or dropped on the window
+// may come from anyone) names them first, in a warning later messages do not cover.
+// Where presets live is presets/preset_library.hpp's; the panel itself is
+// ui/preset_panel.hpp's.
 #include "app/editor/editor.hpp"
 
 #include "io/printable.hpp"
@@ -37,18 +40,31 @@ void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user
     std::vector<std::string> notes = l.warnings;
     notes.insert(notes.end(), l.errors.begin(), l.errors.end());
     const std::string shown = path == "the clipboard" ? path : file_name_of(path);
-    if (!notes.empty()) {
-        say((l.ok ? "loaded " + shown + ": " : "not loaded " + shown + ": ") + joined(notes), path, 10.0);
-        err_ << "furlab: " << printable(path) << ": " << printable(joined(notes)) << "\n";
+    // The status line leaves out the warnings about files outside the preset's folder:
+    // its warning below names them all, in one place; stderr has every line.
+    std::vector<std::string> said;
+    for (const std::string& n : notes) {
+        bool outside = false;
+        for (const OutsidePath& o : l.outside) outside |= n.ends_with(leaving_path_warning(o));
+        if (!outside) said.push_back(n);
     }
+    if (!notes.empty()) err_ << "furlab: " << printable(path) << ": " << printable(joined(notes)) << "\n";
+    if (!said.empty()) say((l.ok ? "loaded " + shown + ": " : "not loaded " + shown + ": ") + joined(said), path, 10.0);
     if (!l.ok) return;
+    // Said before the look is taken: its model starts importing this frame and its
+    // maps are read when it is first drawn. Kept in front of the messages that follow.
+    if (!l.outside.empty()) {
+        const std::string note = leaving_paths_note(shown, l.outside);
+        say_warning(note);
+        test_event("preset reads outside its folder: " + note);
+    }
     history_.record(params_, l.preset.params);
     params_ = l.preset.params;
     panel_.committed = params_;
     saved_params_ = params_;
     presets_.current_name = l.preset.name.empty() ? "untitled" : l.preset.name;
     presets_.current_path = user_file ? path : "";
-    if (notes.empty()) say("loaded " + shown, path);
+    if (said.empty()) say("loaded " + shown, path);
 }
 
 bool Editor::save_preset_to(const std::string& path, const std::string& name) {

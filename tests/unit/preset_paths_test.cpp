@@ -1,8 +1,11 @@
 // preset_paths_test.cpp: the model path in presets and on the command line: a path
 // is a value of `model` like sphere and teapot, read relative to the preset's folder,
-// written relative to it when the file lies inside it and as it is otherwise.
+// written relative to it when the file lies inside it and as it is otherwise; and a
+// path a preset sets outside its folder (absolute, or ../) read with a warning that
+// `preset check --strict` fails on.
 #include "params/param_parse.hpp"
 #include "presets/preset.hpp"
+#include "tests/cli_runner.hpp"
 #include "tests/test_files.hpp"
 
 #include <gtest/gtest.h>
@@ -124,4 +127,101 @@ TEST(ModelPath, OutsidePathsAreNamedByFieldAndInsideOnesAreNot) {
     ASSERT_TRUE(apply_assignment(p, "model=teapot").ok);
     p.model_path = (dir / "fox.obj").string();  // left over, not in use
     EXPECT_TRUE(outside_preset_paths(p, preset).empty());
+}
+
+// Issue #23: a path a preset sets that is absolute or leads out of its folder is read
+// all the same, but every load warns, naming the key and the path, past the cap on
+// warnings; a path inside the folder (a step down, or up and back in) does not.
+TEST(PresetPaths, PathsLeavingTheFolderAreReadWithAWarning) {
+    const fs::path dir = test::fresh_dir("preset-leaving");
+    fs::create_directories(dir / "look");
+    const fs::path preset = dir / "look" / "cat.json";
+    std::ofstream(preset) << R"({"format": "furlab-preset", "version": 1, "params": {
+        "model": "meshes/../cat.obj", "density_map": "../x/y.png", "length_map": "maps/l.png",
+        "color_map": "/abs/c.png"}})";
+    PresetLoad load = load_preset_file(preset.string());
+    ASSERT_TRUE(load.ok) << (load.errors.empty() ? "" : load.errors[0]);
+    ASSERT_EQ(load.warnings.size(), 2u) << ::testing::PrintToString(load.warnings);
+    const std::string why = " lies outside the preset's folder (read anyway; absolute or ../ paths in a shared "
+                            "preset can read your files)";
+    EXPECT_EQ(load.warnings[0], preset.string() + ": /params/density_map: \"../x/y.png\"" + why);
+    EXPECT_EQ(load.warnings[1], preset.string() + ": /params/color_map: \"/abs/c.png\"" + why);
+    ASSERT_EQ(load.outside.size(), 2u);
+    EXPECT_EQ(load.outside[0].key, "density_map");
+    EXPECT_EQ(load.outside[0].path, "../x/y.png");
+    EXPECT_EQ(load.outside[1].key, "color_map");
+    // Read anyway: resolved as before.
+    EXPECT_EQ(load.preset.params.density_map, (dir / "x" / "y.png").string());
+    EXPECT_EQ(load.preset.params.color_map, "/abs/c.png");
+
+    // Only paths inside: no warning at all.
+    std::ofstream(preset, std::ios::trunc) << R"({"format": "furlab-preset", "version": 1, "params": {
+        "model": "cat.obj", "density_map": "maps/./d.png", "length_map": "maps/../l.png"}})";
+    load = load_preset_file(preset.string());
+    ASSERT_TRUE(load.ok);
+    EXPECT_TRUE(load.warnings.empty()) << load.warnings[0];
+    EXPECT_TRUE(load.outside.empty());
+}
+
+TEST(PresetPaths, LeavingPathsAreWarnedPastTheCapAndForPastedPresets) {
+    // Twenty unknown keys fill the warnings; the path's is there all the same.
+    std::string text = R"({"format": "furlab-preset", "version": 1, "params": {)";
+    for (int i = 0; i < 25; ++i) text += "\"junk" + std::to_string(i) + "\": 1, ";
+    text += R"("model": "maps/../../../home/me/.ssh/id.obj"}})";
+    PresetLoad pasted = parse_preset(text);  // as from the clipboard: no file, no folder
+    ASSERT_TRUE(pasted.ok);
+    ASSERT_EQ(pasted.outside.size(), 1u);
+    EXPECT_EQ(pasted.outside[0].key, "model");
+    bool named = false;
+    for (const std::string& w : pasted.warnings)
+        named |= w.rfind("/params/model: \"maps/../../../home/me/.ssh/id.obj\" lies outside", 0) == 0;
+    EXPECT_TRUE(named);
+    EXPECT_EQ(pasted.warnings.back(), "and 5 more warnings");
+
+    // A path kept from the base (the look on screen) is not the preset's: no warning.
+    FurParams base;
+    ASSERT_TRUE(apply_assignment(base, "color_map=/already/open.png").ok);
+    PresetLoad kept = parse_preset(R"({"format": "furlab-preset", "version": 1, "params": {"shells": 9}})", base);
+    ASSERT_TRUE(kept.ok);
+    EXPECT_TRUE(kept.warnings.empty()) << kept.warnings[0];
+    // A failed load warns about nothing it will not read.
+    PresetLoad failed = parse_preset(R"({"format": "furlab-preset", "version": 1, "params": {
+        "model": "/abs/m.obj", "shells": "x"}})");
+    EXPECT_FALSE(failed.ok);
+    EXPECT_TRUE(failed.outside.empty());
+}
+
+// The editor's status line (said before the files are read), escaped for printing.
+TEST(PresetPaths, TheNoteNamesEveryFileOnOneLine) {
+    const std::vector<OutsidePath> paths = {{"model", "../m/cat.glb"}, {"color_map", "/c\x1b[2J.png"}};
+    EXPECT_EQ(leaving_paths_note("cat.json", paths),
+              "cat.json reads files outside its folder: model \"../m/cat.glb\", color_map \"/c\\x1b[2J.png\"");
+    EXPECT_EQ(leaving_path_warning(paths[1]).rfind("/params/color_map: \"/c\\x1b[2J.png\" lies outside", 0), 0u);
+}
+
+// `furlab preset check`: the warning printed, "(warning)" and exit 0 without --strict,
+// exit 1 with it; a preset whose files are all inside its folder passes both.
+TEST(PresetPaths, CheckStrictFailsOnPathsLeavingTheFolder) {
+    const fs::path dir = test::fresh_dir("preset-leaving-check");
+    fs::create_directories(dir / "look" / "maps");
+    fs::create_directories(dir / "x");
+    std::ofstream(dir / "x" / "y.png") << "";  // check needs the files there, not readable
+    std::ofstream(dir / "look" / "maps" / "d.png") << "";
+    const fs::path out = dir / "look" / "out.json", in = dir / "look" / "in.json";
+    std::ofstream(out) << R"({"format": "furlab-preset", "version": 1, "params": {"density_map": "../x/y.png"}})";
+    std::ofstream(in) << R"({"format": "furlab-preset", "version": 1, "params": {"density_map": "maps/d.png"}})";
+    const std::string warning =
+        out.string() + ": /params/density_map: \"../x/y.png\" lies outside the preset's folder (read anyway; ";
+    test::CliRun r = test::run_cli({"preset", "check", out.string()});
+    EXPECT_EQ(r.rc, 0) << r.out;
+    EXPECT_NE(r.out.find(warning), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("can read your files) (warning)\n"), std::string::npos) << r.out;
+    r = test::run_cli({"preset", "check", "--strict", out.string()});
+    EXPECT_EQ(r.rc, 1) << r.out;
+    EXPECT_NE(r.out.find(warning), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("(warning)"), std::string::npos) << r.out;
+    r = test::run_cli({"preset", "check", "--strict", in.string()});
+    EXPECT_EQ(r.rc, 0) << r.out;
+    EXPECT_EQ(r.out, in.string() + ": ok\n");
+    fs::remove_all(dir);
 }
