@@ -51,8 +51,10 @@ Editor::Editor(EditorOptions options, std::filesystem::path shader_dir, std::uni
     start_look_model();
     if (!config_.empty()) {
         std::string e;
-        models_.browser.recent = load_recent_models(config_ / "recent_models.json", e);
+        std::vector<std::string> warnings;
+        models_.browser.recent = load_recent_models(config_ / "recent_models.json", e, warnings);
         if (!e.empty()) err_ << "furlab: warning: the recent models are not offered: " << printable(e) << "\n";
+        tell_file_warnings(warnings);
     }
     t_prev_ = std::chrono::steady_clock::now();
     t_start_ = glfwGetTime();

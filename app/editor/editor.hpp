@@ -129,6 +129,8 @@ private:
     void start_session();
     void update_session(double now);
     void end_session();
+    // What was refused when the session or config files were read: stderr and the status line.
+    void tell_file_warnings(const std::vector<std::string>& warnings);
 
     // editor_shaders.cpp
     void start_shaders();

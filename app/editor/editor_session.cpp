@@ -3,7 +3,9 @@
 // or this is a --screenshot run), and when the last session did not end cleanly it
 // offers the look autosaved then (autosave.json). While an unsaved look changes it is
 // autosaved every few seconds; a clean exit writes session.json and removes the
-// autosave. The file format is session_file.hpp's; the dialog ui/restore_dialog.hpp's.
+// autosave. A value those files hold that was refused when read (a camera at distance
+// 0: the default camera instead) is said on stderr and in the status line. The file
+// format and its checks are session_file.hpp's; the dialog ui/restore_dialog.hpp's.
 #include "app/editor/editor.hpp"
 
 #include "io/printable.hpp"
@@ -31,12 +33,15 @@ void Editor::start_session() {
     const SessionFiles f = session_files();
     if (f.session.empty()) return;
     std::string e;
+    std::vector<std::string> warnings;  // values refused (a camera at distance 0), the rest taken
     const bool look_given = !opts_.cli.preset.empty() || !equal_as_saved(opts_.cli.params, default_params());
     if (!look_given) {
-        if (std::optional<SessionState> s = load_session_file(f.session, e)) apply_session(*s);
+        if (std::optional<SessionState> s = load_session_file(f.session, e, warnings)) apply_session(*s);
         else if (!e.empty()) err_ << "furlab: warning: the last session is not restored: " << printable(e) << "\n";
     }
-    if (std::optional<SessionState> a = load_session_file(f.autosave, e)) {
+    tell_file_warnings(warnings);
+    warnings.clear();
+    if (std::optional<SessionState> a = load_session_file(f.autosave, e, warnings)) {
         restore_.open = true;
         restore_.look_name = a->preset_name;
         char when[32] = "?";
@@ -47,6 +52,20 @@ void Editor::start_session() {
     } else if (!e.empty()) {
         err_ << "furlab: warning: the autosaved look cannot be offered: " << printable(e) << "\n";
     }
+    tell_file_warnings(warnings);
+}
+
+// On stderr and in the status line: a start-up warning said only on stderr is missed
+// by an artist who started furlab from a menu. As a warning, so that the start-up
+// model's "loading ..." does not cover it at once.
+void Editor::tell_file_warnings(const std::vector<std::string>& warnings) {
+    if (warnings.empty()) return;
+    std::string all;
+    for (const std::string& w : warnings) {
+        err_ << "furlab: warning: " << printable(w) << "\n";
+        all += (all.empty() ? "" : "; ") + w;
+    }
+    say_warning(all);
 }
 
 SessionState Editor::session_state() const {

@@ -1,12 +1,18 @@
-// session_file.cpp: session.json and autosave.json (see header).
+// session_file.cpp: session.json, autosave.json and recent_models.json (see header),
+// and the checks of their values when read: these files are ours, but anything may
+// have written them (a crash mid-way through an older furlab, a hand edit, a copy
+// from another machine), and a camera at NaN draws nothing with no word why.
 #include "app/editor/session_file.hpp"
 
 #include "io/atomic_file.hpp"
 #include "io/file_read.hpp"
+#include "io/printable.hpp"
 #include "presets/preset.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <ctime>
 
 namespace furlab {
@@ -15,6 +21,65 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 Json look_json(const std::string& name, const FurParams& p) { return Json::parse(preset_to_json(Preset{name, "", p})); }
+
+// A value as the file has it, for a warning: short (a refused array may be huge) and
+// printable (a string may hold anything; invalid UTF-8 is replaced, not thrown about).
+std::string shown(const Json& v) {
+    std::string s = v.dump(-1, ' ', false, Json::error_handler_t::replace);
+    if (s.size() > 40) s = s.substr(0, 37) + "...";
+    return printable(s);
+}
+
+// The session's camera, or the default one with a warning naming the first value
+// refused: half a camera (a good yaw on a default distance) is no view anyone had.
+Camera read_camera(const Json& j, std::vector<std::string>& warnings) {
+    const Camera fallback;
+    auto refuse = [&](const std::string& key, const std::string& what) {
+        warnings.push_back(key + ": " + what + "; the default camera is used");
+        return fallback;
+    };
+    if (!j.contains("camera") || !j["camera"].is_object())
+        return refuse("camera", j.contains("camera") ? shown(j["camera"]) + " refused (expected an object)" : "missing");
+    const Json& c = j["camera"];
+    // Each number as a double first: 1e300 would be inf as a float and pass a check
+    // made after the conversion only as inf.
+    auto number = [&](const std::string& key, const Json& v, double lo, double hi, bool open_ends,
+                      const std::string& expected, float& out) {
+        const bool ok = v.is_number() && std::isfinite(v.get<double>()) &&
+                        (open_ends ? v.get<double>() > lo && v.get<double>() < hi
+                                   : v.get<double>() >= lo && v.get<double>() <= hi);
+        if (!ok) {
+            refuse("camera/" + key, shown(v) + " refused (expected " + expected + ")");
+            return false;
+        }
+        out = static_cast<float>(v.get<double>());
+        return true;
+    };
+    Camera cam;
+    const struct {
+        const char* key;
+        double lo, hi;
+        bool open_ends;
+        const char* expected;
+        float* out;
+    } scalars[] = {
+        {"distance", kMinCameraDistance, kMaxCameraDistance, false, "a distance of 0.001 to 10000", &cam.distance},
+        {"yaw", -kMaxCameraYaw, kMaxCameraYaw, false, "an angle of -10000 to 10000 radians", &cam.yaw},
+        {"pitch", -kMaxCameraPitch, kMaxCameraPitch, true, "an angle between -pi/2 and pi/2 radians", &cam.pitch},
+    };
+    for (const auto& s : scalars) {
+        if (!c.contains(s.key)) return refuse(std::string("camera/") + s.key, "missing");
+        if (!number(s.key, c[s.key], s.lo, s.hi, s.open_ends, s.expected, *s.out)) return fallback;
+    }
+    if (!c.contains("target")) return refuse("camera/target", "missing");
+    const Json& t = c["target"];
+    if (!t.is_array() || t.size() != 3) return refuse("camera/target", shown(t) + " refused (expected [x, y, z])");
+    for (size_t i = 0; i < 3; ++i)
+        if (!number("target/" + std::to_string(i), t[i], -kMaxCameraTarget, kMaxCameraTarget, false,
+                    "a finite number of -10000 to 10000", cam.target[static_cast<int>(i)]))
+            return fallback;
+    return cam;
+}
 }  // namespace
 
 std::string session_to_json(const SessionState& s) {
@@ -32,7 +97,8 @@ std::string session_to_json(const SessionState& s) {
     return j.dump(2) + "\n";
 }
 
-std::optional<SessionState> session_from_json(const std::string& text, std::string& error) {
+std::optional<SessionState> session_from_json(const std::string& text, std::string& error,
+                                              std::vector<std::string>& warnings) {
     const Json j = Json::parse(text, nullptr, false);
     if (j.is_discarded() || !j.is_object() || j.value("format", "") != "furlab-session") {
         error = "not a furlab session file";
@@ -43,12 +109,9 @@ std::optional<SessionState> session_from_json(const std::string& text, std::stri
         s.written_at = j.value("written_at", 0.0);
         s.preset_name = j.value("preset_name", "untitled");
         s.preset_path = j.value("preset_path", "");
-        const Json& c = j.at("camera");
-        const Json& t = c.at("target");
-        s.camera.target = glm::vec3(t.at(0).get<float>(), t.at(1).get<float>(), t.at(2).get<float>());
-        s.camera.yaw = c.at("yaw").get<float>();
-        s.camera.pitch = c.at("pitch").get<float>();
-        s.camera.distance = c.at("distance").get<float>();
+        // Warnings only once the file is taken: a file refused whole says one thing.
+        std::vector<std::string> camera_warnings;
+        s.camera = read_camera(j, camera_warnings);
         for (auto [key, into] : {std::pair{"look", &s.look}, std::pair{"saved", &s.saved}}) {
             PresetLoad l = parse_preset(j.at(key).dump());
             if (!l.ok) {
@@ -57,6 +120,7 @@ std::optional<SessionState> session_from_json(const std::string& text, std::stri
             }
             *into = l.preset.params;
         }
+        warnings.insert(warnings.end(), camera_warnings.begin(), camera_warnings.end());
         return s;
     } catch (const nlohmann::json::exception& e) {
         error = std::string("a value is missing or of the wrong type (") + e.what() + ")";
@@ -68,25 +132,31 @@ bool save_session_file(const std::filesystem::path& file, const SessionState& st
     return write_file_atomically(file.string(), session_to_json(state), error);
 }
 
-std::optional<SessionState> load_session_file(const std::filesystem::path& file, std::string& error) {
+std::optional<SessionState> load_session_file(const std::filesystem::path& file, std::string& error,
+                                              std::vector<std::string>& warnings) {
     error.clear();
     std::error_code ec;
     if (!std::filesystem::exists(file, ec)) return std::nullopt;
     std::optional<std::string> text = read_text(file, kMaxSessionBytes, error);
     if (!text) return std::nullopt;
-    std::optional<SessionState> s = session_from_json(*text, error);
-    if (!s) error = file.string() + ": " + error;
+    std::vector<std::string> found;
+    std::optional<SessionState> s = session_from_json(*text, error, found);
+    if (!s) error = printable(file.string()) + ": " + error;
+    for (const std::string& w : found) warnings.push_back(printable(file.string()) + ": " + w);
     return s;
 }
 
 std::string recent_models_to_json(const std::vector<std::string>& paths) {
     Json j;
     j["format"] = "furlab-recent-models";
-    j["models"] = paths;
+    // As many as are read back: a longer list would only be cut on the next start.
+    j["models"] = std::vector<std::string>(paths.begin(), paths.begin() + static_cast<std::ptrdiff_t>(std::min(
+                                                                             paths.size(), kMaxRecentModelFiles)));
     return j.dump(2) + "\n";
 }
 
-std::vector<std::string> recent_models_from_json(const std::string& text, std::string& error) {
+std::vector<std::string> recent_models_from_json(const std::string& text, std::string& error,
+                                                 std::vector<std::string>& warnings) {
     const Json j = Json::parse(text, nullptr, false);
     if (j.is_discarded() || !j.is_object() || j.value("format", "") != "furlab-recent-models" ||
         !j.contains("models") || !j["models"].is_array()) {
@@ -94,8 +164,17 @@ std::vector<std::string> recent_models_from_json(const std::string& text, std::s
         return {};
     }
     std::vector<std::string> out;
-    for (const Json& m : j["models"])
-        if (m.is_string() && !m.get<std::string>().empty()) out.push_back(m.get<std::string>());
+    size_t not_paths = 0, past = 0;
+    for (const Json& m : j["models"]) {
+        if (!m.is_string() || m.get<std::string>().empty()) ++not_paths;
+        else if (out.size() == kMaxRecentModelFiles) ++past;
+        else out.push_back(m.get<std::string>());
+    }
+    if (not_paths > 0)
+        warnings.push_back("models: " + std::to_string(not_paths) + " entries that are not paths left out");
+    if (past > 0)
+        warnings.push_back("models: " + std::to_string(past) + " entries past the first " +
+                           std::to_string(kMaxRecentModelFiles) + " left out");
     return out;
 }
 
@@ -103,14 +182,17 @@ bool save_recent_models(const std::filesystem::path& file, const std::vector<std
     return write_file_atomically(file.string(), recent_models_to_json(paths), error);
 }
 
-std::vector<std::string> load_recent_models(const std::filesystem::path& file, std::string& error) {
+std::vector<std::string> load_recent_models(const std::filesystem::path& file, std::string& error,
+                                            std::vector<std::string>& warnings) {
     error.clear();
     std::error_code ec;
     if (!std::filesystem::exists(file, ec)) return {};
     std::optional<std::string> text = read_text(file, kMaxConfigBytes, error);
     if (!text) return {};
-    std::vector<std::string> out = recent_models_from_json(*text, error);
-    if (!error.empty()) error = file.string() + ": " + error;
+    std::vector<std::string> found;
+    std::vector<std::string> out = recent_models_from_json(*text, error, found);
+    if (!error.empty()) error = printable(file.string()) + ": " + error;
+    for (const std::string& w : found) warnings.push_back(printable(file.string()) + ": " + w);
     return out;
 }
 

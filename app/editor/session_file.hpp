@@ -5,8 +5,10 @@
 // unsaved look changes and removed on a clean exit, so that its presence at start
 // means furlab was killed or crashed, and the look can be offered back. Writes go
 // through io/atomic_file.hpp (a crash mid-write never leaves half a file); a file that
-// cannot be used is an error message, never a crash. The look is stored as preset
-// JSON (presets/preset.hpp), so old files migrate like presets. No GLFW, no ImGui.
+// cannot be used is an error message, never a crash, and a value in it that could not
+// be used (a camera at distance 0 or NaN, a list of 10,000 models) is refused when
+// read, with a warning the editor shows. The look is stored as preset JSON
+// (presets/preset.hpp), so old files migrate like presets. No GLFW, no ImGui.
 #pragma once
 
 #include "params/fur_params.hpp"
@@ -30,22 +32,44 @@ struct SessionState {
 
 constexpr std::size_t kMaxSessionBytes = 1024 * 1024;
 
+// The camera values a session may bring back. Far wider than the editor's own limits
+// (the wheel's 0.3..50, the drag's pitch of +-1.5) and any framing, so only a broken
+// or hand-made file is refused: distance 0 or below, or 1e300 (inf as a float), would
+// put the eye inside the target or at infinity; a pitch of +-pi/2 or more turns the
+// view upside down; a yaw or target component beyond +-1e4 has lost its precision as a
+// float (and the model) long before.
+constexpr double kMinCameraDistance = 1e-3, kMaxCameraDistance = 1e4;
+constexpr double kMaxCameraPitch = 1.5707963267948966;  // exclusive
+constexpr double kMaxCameraYaw = 1e4, kMaxCameraTarget = 1e4;
+
 std::string session_to_json(const SessionState& state);
-// The state in `text`; nullopt with the reason in `error` when it is not one.
-std::optional<SessionState> session_from_json(const std::string& text, std::string& error);
+// The state in `text`; nullopt with the reason in `error` when it is not one. A camera
+// value that is missing, not a number or out of range gives the default camera, and a
+// line in `warnings` naming the key and the value ("camera/distance: 0 refused (expected
+// ...); the default camera is used").
+std::optional<SessionState> session_from_json(const std::string& text, std::string& error,
+                                              std::vector<std::string>& warnings);
 
 bool save_session_file(const std::filesystem::path& file, const SessionState& state, std::string& error);
 // nullopt with an empty `error` when `file` does not exist, else with the reason.
-std::optional<SessionState> load_session_file(const std::filesystem::path& file, std::string& error);
+// `warnings` as session_from_json's, each prefixed with the file.
+std::optional<SessionState> load_session_file(const std::filesystem::path& file, std::string& error,
+                                              std::vector<std::string>& warnings);
 
 // The models last opened in the editor (most recent first), kept as recent_models.json
 // in the config folder beside the session: written (atomically) as soon as a model
 // loads, so that a crash does not lose it. A missing file is an empty list; one that
-// is not a list of paths is an empty list with the reason in `error`.
+// is not a list of paths is an empty list with the reason in `error`. At most
+// kMaxRecentModelFiles paths are written and read (the browser shows fewer,
+// kRecentModels): entries past them, and ones that are not paths, are left out with a
+// line in `warnings`.
+constexpr std::size_t kMaxRecentModelFiles = 20;
 std::string recent_models_to_json(const std::vector<std::string>& paths);
-std::vector<std::string> recent_models_from_json(const std::string& text, std::string& error);
+std::vector<std::string> recent_models_from_json(const std::string& text, std::string& error,
+                                                 std::vector<std::string>& warnings);
 bool save_recent_models(const std::filesystem::path& file, const std::vector<std::string>& paths, std::string& error);
-std::vector<std::string> load_recent_models(const std::filesystem::path& file, std::string& error);
+std::vector<std::string> load_recent_models(const std::filesystem::path& file, std::string& error,
+                                            std::vector<std::string>& warnings);
 
 // When to write the autosave: at most every `period` seconds, only while the look
 // differs from its preset, and only when it changed since the last autosave. Once the
