@@ -4,6 +4,7 @@
 #include "presets/preset.hpp"
 
 #include "io/file_read.hpp"
+#include "io/printable.hpp"
 #include "params/field_visit.hpp"
 #include "params/number_format.hpp"
 #include "params/param_parse.hpp"
@@ -323,6 +324,12 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         }
         r.preset.params.shader_params = values;
     }
+    // Past the cap: a hostile preset must not hide the files it reads behind twenty
+    // unknown keys. There are at most as many as path fields.
+    if (r.errors.empty()) {
+        r.outside = leaving_preset_paths(r.preset.params, base);
+        for (const OutsidePath& o : r.outside) r.warnings.push_back(leaving_path_warning(o));
+    }
     if (dropped > 0) r.warnings.push_back("and " + std::to_string(dropped) + " more warnings");
     r.ok = r.errors.empty();
     if (!r.ok) r.preset.params = base;  // a failed load changes nothing
@@ -342,8 +349,10 @@ PresetLoad load_preset_file(const std::string& path, const FurParams& base) {
     }
     r = parse_preset(*text, base);
     if (r.ok) resolve_preset_paths(r.preset.params, base, path);
-    for (std::string& w : r.warnings) w = path + ": " + w;
-    for (std::string& e : r.errors) e = path + ": " + e;
+    // The file's name is escaped here, once, so every caller prints it safely.
+    const std::string shown = printable(path);
+    for (std::string& w : r.warnings) w = shown + ": " + w;
+    for (std::string& e : r.errors) e = shown + ": " + e;
     return r;
 }
 

@@ -96,6 +96,10 @@ private:
     void update_popups();
     void fit_windows();
     void say(const std::string& text, const std::string& detail = {}, double seconds = 4.0);
+    // A warning shown ahead of whatever say() says next, until it is due: the files a
+    // preset reads from outside its folder would otherwise be covered at once by
+    // "loading fox.obj..." (its model's import starts in the same frame).
+    void say_warning(const std::string& text, double seconds = 15.0);
     void draw_status(double now);
     void tell_layout();
 
@@ -126,6 +130,8 @@ private:
     void start_session();
     void update_session(double now);
     void end_session();
+    // What was refused when the session or config files were read: stderr and the status line.
+    void tell_file_warnings(const std::vector<std::string>& warnings);
 
     // editor_shaders.cpp
     void start_shaders();
@@ -333,6 +339,8 @@ private:
     struct Status {             // the status line at the bottom of the window
         std::string text, detail;  // detail (a full path): its tooltip
         double until = 0;
+        std::string warning;  // say_warning's, drawn first
+        double warning_until = 0;
     } status_;
     bool reset_layout_ = false;  // View > Reset layout: every window to its first place
     int frame_ = 0;

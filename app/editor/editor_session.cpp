@@ -3,8 +3,12 @@
 // or this is a --screenshot run), and when the last session did not end cleanly it
 // offers the look autosaved then (autosave.json). While an unsaved look changes it is
 // autosaved every few seconds; a clean exit writes session.json and removes the
-// autosave. The file format is session_file.hpp's; the dialog ui/restore_dialog.hpp's.
+// autosave. A value those files hold that was refused when read (a camera at distance
+// 0: the default camera instead) is said on stderr and in the status line. The file
+// format and its checks are session_file.hpp's; the dialog ui/restore_dialog.hpp's.
 #include "app/editor/editor.hpp"
+
+#include "io/printable.hpp"
 
 #include <ctime>
 
@@ -29,12 +33,15 @@ void Editor::start_session() {
     const SessionFiles f = session_files();
     if (f.session.empty()) return;
     std::string e;
+    std::vector<std::string> warnings;  // values refused (a camera at distance 0), the rest taken
     const bool look_given = !opts_.cli.preset.empty() || !equal_as_saved(opts_.cli.params, default_params());
     if (!look_given) {
-        if (std::optional<SessionState> s = load_session_file(f.session, e)) apply_session(*s);
-        else if (!e.empty()) err_ << "furlab: warning: the last session is not restored: " << e << "\n";
+        if (std::optional<SessionState> s = load_session_file(f.session, e, warnings)) apply_session(*s);
+        else if (!e.empty()) err_ << "furlab: warning: the last session is not restored: " << printable(e) << "\n";
     }
-    if (std::optional<SessionState> a = load_session_file(f.autosave, e)) {
+    tell_file_warnings(warnings);
+    warnings.clear();
+    if (std::optional<SessionState> a = load_session_file(f.autosave, e, warnings)) {
         restore_.open = true;
         restore_.look_name = a->preset_name;
         char when[32] = "?";
@@ -43,8 +50,22 @@ void Editor::start_session() {
         restore_.when = when;
         restorable_ = std::move(a);
     } else if (!e.empty()) {
-        err_ << "furlab: warning: the autosaved look cannot be offered: " << e << "\n";
+        err_ << "furlab: warning: the autosaved look cannot be offered: " << printable(e) << "\n";
     }
+    tell_file_warnings(warnings);
+}
+
+// On stderr and in the status line: a start-up warning said only on stderr is missed
+// by an artist who started furlab from a menu. As a warning, so that the start-up
+// model's "loading ..." does not cover it at once.
+void Editor::tell_file_warnings(const std::vector<std::string>& warnings) {
+    if (warnings.empty()) return;
+    std::string all;
+    for (const std::string& w : warnings) {
+        err_ << "furlab: warning: " << printable(w) << "\n";
+        all += (all.empty() ? "" : "; ") + w;
+    }
+    say_warning(all);
 }
 
 SessionState Editor::session_state() const {
@@ -89,7 +110,7 @@ void Editor::update_session(double now) {
     std::error_code ec;
     if (step == Autosaver::write && !save_session_file(f.autosave, session_state(), e)) {
         say("not autosaved: " + e, {}, 10.0);
-        err_ << "furlab: warning: not autosaved: " << e << "\n";
+        err_ << "furlab: warning: not autosaved: " << printable(e) << "\n";
     } else if (step == Autosaver::write) {
         test_event("autosaved " + f.autosave.string());
     } else if (step == Autosaver::remove) {
@@ -103,7 +124,7 @@ void Editor::end_session() {
     if (f.session.empty()) return;
     std::string e;
     if (!save_session_file(f.session, session_state(), e))
-        err_ << "furlab: warning: the session is not kept: " << e << "\n";
+        err_ << "furlab: warning: the session is not kept: " << printable(e) << "\n";
     // An offer not answered stays for the next start.
     std::error_code ec;
     if (!restorable_) std::filesystem::remove(f.autosave, ec);
