@@ -8,6 +8,7 @@
 #include "io/printable.hpp"
 #include "presets/preset.hpp"
 #include "renderer/image_io.hpp"
+#include "renderer/mesh_worker.hpp"
 
 #include <filesystem>
 
@@ -18,7 +19,8 @@ const char* kHelp =
     "usage: furlab preset check [--strict] FILE...\n"
     "       furlab preset thumbnail FILE...\n"
     "       furlab preset schema\n"
-    "check      load each preset and print every problem as FILE: /json/path: message;\n"
+    "check      load each preset, import its model (in the import worker) and read its\n"
+    "           maps, and print every problem as FILE: /json/path: message;\n"
     "           exit 0 when all load (warnings allowed unless --strict), 1 otherwise\n"
     "thumbnail  render each preset at 320x240 to NAME.png beside it\n"
     "schema     print the JSON Schema of the format (presets/preset.schema.json)\n";
@@ -64,13 +66,29 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
             const std::string name = printable(f);
             for (const std::string& w : load.warnings) out << printable(w) << (strict ? "" : " (warning)") << "\n";
             for (const std::string& e : load.errors) out << printable(e) << "\n";
-            // A model or map file the preset names must be there (whether it loads
-            // is render's to say: check reads no meshes or images).
+            // A model or map file the preset names must be there and load: the mesh
+            // through the import worker (a file that crashes assimp was called "ok"),
+            // an image judged from its header, then decoded.
             const FurParams& p = load.preset.params;
             for (const FieldInfo& field : fields()) {
                 const std::string* path = load.ok ? file_path_of(field, p) : nullptr;
-                if (!path || std::filesystem::is_regular_file(*path)) continue;
-                out << name << ": /params/" << field.key << ": " << printable(*path) << ": no such file\n";
+                if (!path) continue;
+                std::string why;
+                if (!std::filesystem::is_regular_file(*path)) why = printable(*path) + ": no such file";
+                else if (std::string(field.key) == "model") {
+                    ImportDetails details;
+                    if (!import_mesh(*path, why, {}, &details)) why = printable(why);
+                    for (const std::string& w : details.warnings) {
+                        out << name << ": /params/model: " << printable(w) << (strict ? "" : " (warning)") << "\n";
+                        load.warnings.push_back(w);
+                    }
+                } else if (!read_image(*path, why)) {
+                    why = printable(why);
+                } else {
+                    why.clear();
+                }
+                if (why.empty()) continue;
+                out << name << ": /params/" << field.key << ": " << why << "\n";
                 load.ok = false;
             }
             if (!load.ok || (strict && !load.warnings.empty())) rc = kBadInput;

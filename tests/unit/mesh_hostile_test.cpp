@@ -8,6 +8,7 @@
 #include "renderer/image_io.hpp"
 #include "renderer/mesh_wire.hpp"
 #include "renderer/mesh_worker.hpp"
+#include "tests/cli_runner.hpp"
 #include "tests/hostile_files.hpp"
 #include "tests/test_files.hpp"
 
@@ -270,4 +271,22 @@ TEST(ImageHeader, ASmallFileDeclaringAHugeImageIsRefusedBeforeDecoding) {
     EXPECT_TRUE(has(error, "8192x8193")) << error;
     EXPECT_FALSE(decode_image(std::string("\x89PNG\r\n\x1a\n", 8), "stub.png", error));
     EXPECT_TRUE(has(error, "stub.png: not a PNG or JPEG")) << error;
+}
+
+// `preset check` used to call a preset naming a file that crashes assimp "ok": it now
+// imports the model, in the worker, and reads the maps, header first.
+TEST(MeshHostile, PresetCheckImportsTheModelAndReadsTheMaps) {
+    const fs::path crash = dir() / "check-crash.gltf";
+    test::write_bytes(crash, test::chained_gltf(20000));
+    test::write_bytes(dir() / "huge.png", test::png_header(16384, 16384));
+    test::write_bytes(dir() / "crash.json", R"({"format": "furlab-preset", "version": 1, "name": "c",
+"params": {"model": "check-crash.gltf"}})");
+    test::write_bytes(dir() / "map.json", R"({"format": "furlab-preset", "version": 1, "name": "m",
+"params": {"color_map": "huge.png"}})");
+    test::CliRun r = test::run_cli({"preset", "check", (dir() / "crash.json").string()});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(has(r.out, "crash.json: /params/model: " + crash.string() + ": the importer crashed")) << r.out;
+    r = test::run_cli({"preset", "check", (dir() / "map.json").string()});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(has(r.out, "/params/color_map: " + (dir() / "huge.png").string() + ": is 16384x16384 pixels")) << r.out;
 }
