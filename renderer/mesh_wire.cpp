@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <sys/mman.h>
 #include <type_traits>
 
 namespace furlab::wire {
@@ -40,6 +41,14 @@ bool take_string(std::string_view& rest, std::string& s, size_t cap) {
     rest.remove_prefix(n);
     return true;
 }
+// Asks for transparent huge pages over the whole 2 MB blocks inside [at, at + bytes).
+void prefer_huge_pages(void* at, size_t bytes) {
+    constexpr uintptr_t kHuge = uintptr_t{2} << 20;
+    const uintptr_t begin = (reinterpret_cast<uintptr_t>(at) + kHuge - 1) & ~(kHuge - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(at) + bytes) & ~(kHuge - 1);
+    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
 std::string framing(Record type, uint64_t length) {
     std::string out(1, static_cast<char>(type));
     put(out, length);
@@ -148,6 +157,12 @@ bool Reader::finish_part() {
             return fail("counts that do not fit the mesh's bytes (" + std::to_string(nv) + " vertices, " +
                         std::to_string(ni) + " indices, " + std::to_string(body) + " bytes)");
         building_ = Mesh{};
+        // Reserved first, untouched, so the pages can be huge ones before resize()
+        // touches them: 108 MB in 4 KB faults cost a quarter of a second here.
+        building_.vertices.reserve(nv);
+        building_.indices.reserve(ni);
+        prefer_huge_pages(building_.vertices.data(), nv * sizeof(Vertex));
+        prefer_huge_pages(building_.indices.data(), ni * sizeof(uint32_t));
         building_.vertices.resize(nv);
         building_.indices.resize(ni);
         tail_.assign(nt, '\0');

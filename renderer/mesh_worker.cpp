@@ -63,7 +63,16 @@ namespace {
 // the same limit instead, and to fail an allocation rather than abort.
 std::vector<std::string> worker_environment(const ImportLimits& limits) {
     std::vector<std::string> env;
+    bool tunables = false;
     for (char** e = environ; e && *e; ++e) env.emplace_back(*e);
+    // glibc's malloc on transparent huge pages: an import touches hundreds of MB that
+    // a fresh process must fault in page by page (a 1M-triangle OBJ: 2.1 s -> 1.1-1.6 s).
+    for (std::string& v : env)
+        if (v.rfind("GLIBC_TUNABLES=", 0) == 0) {
+            v += ":glibc.malloc.hugetlb=1";
+            tunables = true;
+        }
+    if (!tunables) env.push_back("GLIBC_TUNABLES=glibc.malloc.hugetlb=1");
 #if defined(__SANITIZE_ADDRESS__)
     const std::string mb = std::to_string(limits.max_memory >> 20);
     const std::string add =
