@@ -83,7 +83,9 @@ TEST(MeshHostile, CrashingFilesEndTheWorkerNotTheCaller) {
     const fs::path one = dir() / "count-one.dae";
     test::write_bytes(one, test::lying_collada("1", "1 1 1 -1 -1 1 -1 1 -1"));
     std::string error;
-    if (!import_mesh(one, error)) EXPECT_EQ(error.rfind(one.string() + ": ", 0), 0u) << error;
+    if (!import_mesh(one, error)) {
+        EXPECT_EQ(error.rfind(one.string() + ": ", 0), 0u) << error;
+    }
     const std::string chain = refused("chain2.gltf", test::chained_gltf(20000));
     EXPECT_TRUE(has(chain, "crashed (SIGSEGV); the file is damaged or hostile") || has(chain, "stopped without"))
         << chain;
