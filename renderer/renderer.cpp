@@ -156,6 +156,7 @@ void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::ma
 void Renderer::draw(const FurParams& asked, const Camera& camera, double time, const RenderTarget& target,
                     const glm::mat4& model_matrix, const MotionLag& lag) {
     notes_.clear();
+    interrupted_ = false;
     // Reset on every way out, so draw_layers() and the next draw never see it.
     struct LagScope {
         MotionLag& held;
@@ -254,8 +255,21 @@ void Renderer::draw(const FurParams& asked, const Camera& camera, double time, c
         mesh.bind_front();
         GLsizei count = mesh.select_front(eye_model, kFrontMargin);
         glUniform1i(shell.uniform("u_pass"), 1);
-        glUniform1i(shell.uniform("u_first_layer"), 1);
-        glDrawElementsInstanced(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr, params.shells);
+        // With a stop check (a long render from the command line) the shells go in
+        // batches, each finished before the check, so Ctrl+C is seen within a batch
+        // at any size; the same fragments in the same order, so the same pixels.
+        const int batch = stop_ ? kStopCheckShells : params.shells;
+        for (int first = 1; first <= params.shells; first += batch) {
+            glUniform1i(shell.uniform("u_first_layer"), first);
+            glDrawElementsInstanced(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr,
+                                    std::min(batch, params.shells - first + 1));
+            if (!stop_ || first + batch > params.shells) continue;
+            glFinish();
+            if (stop_()) {
+                interrupted_ = true;
+                break;
+            }
+        }
     }
 
     // 3. The seed's background polygon (its depth is the sphere's centre plane, so the

@@ -27,6 +27,7 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 #include <memory>
@@ -85,6 +86,14 @@ public:
     // it draws with read u_time (the wind, or an artist's own animation in a shader).
     // A frame that does not can be drawn once and shown until something changes.
     bool animated(const FurParams& params);
+
+    // A check draw() makes between batches of kStopCheckShells shells (each finished
+    // first): when it says stop, the rest of the shells are left out and
+    // interrupted() is true until the next draw(). The frame is then not to be used.
+    // For Ctrl+C in a long command-line render; none by default (one draw call).
+    static constexpr int kStopCheckShells = 4;
+    void set_stop_check(std::function<bool()> stop) { stop_ = std::move(stop); }
+    bool interrupted() const { return interrupted_; }
 
     // Things the last draw() could not do as asked (e.g. the background polygon on a
     // model other than the sphere), one line each, for the caller to show.
@@ -194,6 +203,8 @@ private:
     gl::Framebuffer base_depth_fbo_;
     int base_depth_w_ = 0, base_depth_h_ = 0;
     std::vector<std::string> notes_;
+    std::function<bool()> stop_;
+    bool interrupted_ = false;
     MotionLag lag_;  // this draw's, uploaded by use(); zero outside draw()
     int last_reload_kept_ = 0;
     std::vector<ShaderParamDecl> shader_params_;

@@ -156,6 +156,7 @@ bool FrameExporter::step(Renderer& renderer, const Camera& camera, RenderTarget&
     const glm::mat4 model = turntable_pose(s_, i);
     if (i > 0) advance_dynamics(dynamics_, params_, model, s_.fps);
     renderer.draw(params_, camera, time_ + i / s_.fps, target, model, dynamics_.lag());
+    if (renderer.interrupted()) return true;  // a part of a frame: not written, not counted
     const Image img = target.read_pixels();
     if (!(webp_ ? webp_->add(img, error) : write_png(frame_file(s_.out, i), img, error))) return false;
     ++done_;
@@ -177,6 +178,12 @@ int export_frames(Headless& h, const Options& opts, const ExportSettings& s, con
         return kBadInput;
     }
     InterruptGuard guard;
+    // Looked at between batches of shells too, so a big frame stops within a batch.
+    h.renderer->set_stop_check([] { return g_interrupted != 0; });
+    struct StopCheckScope {
+        Renderer& r;
+        ~StopCheckScope() { r.set_stop_check({}); }
+    } stop_scope{*h.renderer};
     const auto start = std::chrono::steady_clock::now();
     FrameExporter exporter(s, *kind, opts.params, opts.time, opts.width, opts.height);
     while (!exporter.all_drawn()) {

@@ -4,8 +4,8 @@
 // after the last would be the first). The output is a printf-style pattern with one
 // %d (one PNG a frame) or a name ending in .webp (one animated WebP, looping
 // forever). Progress goes to stderr: one line updated in place on a terminal, plain
-// lines otherwise. Ctrl+C stops after the file being written, so only complete
-// files are left: every PNG and the WebP go through the atomic writer, and the WebP
+// lines otherwise. Ctrl+C stops within a batch of shells (renderer's stop check), or
+// after the file being written, so only complete files are left: every PNG and the WebP go through the atomic writer, and the WebP
 // is only written at the end. With inertia the fur lags behind the turn
 // (renderer/fur_dynamics.hpp), stepped 1/fps a frame. FrameExporter is the one frame
 // loop: the command runs it to the end, the editor's "Export turntable..." a frame or

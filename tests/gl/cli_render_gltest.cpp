@@ -9,9 +9,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <fstream>
 #include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
 
 using namespace furlab;
 namespace fs = std::filesystem;
@@ -186,4 +190,30 @@ TEST(CliPreset, CheckExitCodesAndStrict) {
     EXPECT_EQ(test::run_cli({"preset", "check", "/no/such.json"}).rc, 1);
     EXPECT_EQ(test::run_cli({"preset", "check"}).rc, 2);
     fs::remove(warn);
+}
+
+// Ctrl+C during a clip of big frames: the furlab executable, signalled once it has
+// written its first frame's progress line, stops within a batch of shells rather than
+// after the frame (an 8192x8192 WebP used to exit 83 s after the signal), exits 130
+// and writes no .webp. The time from the signal to the exit is printed, not asserted.
+TEST(CliRender, CtrlCStopsABigClipWithinAFrame) {
+    const fs::path dir = fs::temp_directory_path() / ("furlab-ctrlc-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string err = (dir / "err.txt").string(), out = (dir / "big.webp").string();
+    const std::string script = std::string("\"") + FURLAB_TEST_BINARY +
+        "\" render --frames 3 --size 1536x1536 --set shells=60 --out '" + out + "' 2> '" + err + R"(' > /dev/null &
+P=$!
+for i in $(seq 1 1200); do grep -q 'frame 1/3' ')" + err + R"(' && break; kill -0 $P 2> /dev/null || exit 3; sleep 0.1; done
+T0=$(date +%s.%N); kill -INT $P; wait $P; RC=$?; T1=$(date +%s.%N)
+echo "stopped $(awk -v a="$T0" -v b="$T1" 'BEGIN { printf "%.2f", b - a }') s after SIGINT" >&2
+exit $RC)";
+    std::ofstream(dir / "run.sh") << script;
+    const int status = std::system(("bash '" + (dir / "run.sh").string() + "' 2> '" + (dir / "time.txt").string() + "'").c_str());
+    std::cout << "[ measured ] " << slurp(dir / "time.txt");
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(err);
+    EXPECT_NE(slurp(err).find("interrupted after 1 of 3 frames; no .webp written"), std::string::npos) << slurp(err);
+    EXPECT_FALSE(fs::exists(out));
+    fs::remove_all(dir);
 }

@@ -219,3 +219,26 @@ TEST(Render, AnotherRendererInTheContextLeavesTheNextFrameAsItWas) {
     }
     EXPECT_TRUE(render(p, 96, 72).rgba == first.rgba) << "the frame changed after another renderer drew";
 }
+
+// Ctrl+C in a long command-line render: with a stop check the shells go in batches
+// of Renderer::kStopCheckShells, each finished before the check. Batched or not, the
+// same pixels; a check that says stop leaves the rest of the shells out and says so.
+TEST(Render, AStopCheckBatchesTheShellsWithoutChangingAPixel) {
+    FurParams p;
+    p.shells = 30;
+    const Camera cam = test::default_camera(p, 160, 120);
+    const Image whole = test::render_image(p, cam, 160, 120);
+    int checks = 0;
+    test::renderer().set_stop_check([&] { return ++checks < 0; });
+    const Image batched = test::render_image(p, cam, 160, 120);
+    EXPECT_FALSE(test::renderer().interrupted());
+    EXPECT_EQ(checks, (p.shells - 1) / Renderer::kStopCheckShells);
+    EXPECT_EQ(batched.rgba, whole.rgba);
+    test::renderer().set_stop_check([] { return true; });
+    const Image stopped = test::render_image(p, cam, 160, 120);
+    EXPECT_TRUE(test::renderer().interrupted());
+    EXPECT_GT(test::mean_abs_diff(stopped, whole), 0.1);
+    test::renderer().set_stop_check({});
+    test::render_image(p, cam, 160, 120);
+    EXPECT_FALSE(test::renderer().interrupted());
+}

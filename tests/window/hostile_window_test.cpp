@@ -2,7 +2,8 @@
 // window under Xvfb. A session.json naming a file that crashes assimp (a glTF whose
 // nodes chain 20,000 deep) used to crash the editor on every start, printing nothing;
 // the import now runs in the worker process, so the editor starts, says what happened
-// and draws the sphere. Waits for the editor's --test-events lines, never for a time.
+// and draws the sphere; quitting while a model imports kills the worker. Waits for
+// the editor's --test-events lines, never for a time.
 #include "tests/hostile_files.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
@@ -37,5 +38,26 @@ wait_frames 3 || exit 1
         << line;
     EXPECT_NE(log.find("drawing the sphere"), std::string::npos) << log;
     EXPECT_NE(log.find("furlab-event: frame ", failed), std::string::npos) << "frames after the failure: " << log;
+    fs::remove_all(dir);
+}
+
+// Quitting while a model imports: the editor ends (within the session's 60 s; it used
+// to freeze when the loader was blocked) with the import unfinished, and leaves no
+// importer running (Cancel and quitting kill the worker; none is orphaned).
+TEST(EditorWindow, QuittingDuringAnImportKillsTheWorker) {
+    const fs::path dir = test::fresh_dir("editor-quit-import");
+    // 1,000,000 triangles: seconds of import even on a fast machine, so the quit comes first.
+    test::write_bytes(dir / "big.obj", test::blob_obj(1000, 501));
+    ASSERT_EQ(test::editor_session(dir, "quit", "--size 800x600 --model '" + (dir / "big.obj").string() + "'",
+                                   "wait_for 'furlab-event: model-loading big.obj' || exit 1\n"),
+              0)
+        << test::read_all(dir / "quit.out");
+    const std::string log = test::read_all(dir / "quit.log");
+    EXPECT_EQ(log.find("furlab-event: model-loaded big.obj"), std::string::npos)
+        << "the quit came before the import ended; the test proves nothing: " << log;
+    // The worker is the editor's child: with the editor gone, none may be left.
+    // ("[_]": the shell running pgrep holds the pattern itself, but not what it matches.)
+    EXPECT_NE(test::run("pgrep -f '[_]_import-mesh " + (dir / "big.obj").string() + "' > /dev/null"), 0)
+        << "an import worker outlived the editor";
     fs::remove_all(dir);
 }
