@@ -5,6 +5,7 @@
 // `preset check --strict` fails on.
 #include "params/param_parse.hpp"
 #include "presets/preset.hpp"
+#include "renderer/image_io.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/test_files.hpp"
 
@@ -205,8 +206,13 @@ TEST(PresetPaths, CheckStrictFailsOnPathsLeavingTheFolder) {
     const fs::path dir = test::fresh_dir("preset-leaving-check");
     fs::create_directories(dir / "look" / "maps");
     fs::create_directories(dir / "x");
-    std::ofstream(dir / "x" / "y.png") << "";  // check needs the files there, not readable
-    std::ofstream(dir / "look" / "maps" / "d.png") << "";
+    // check reads the maps (header first), so they are real images.
+    Image white;
+    white.width = white.height = 2;
+    white.rgba.assign(16, 255);
+    std::string e;
+    ASSERT_TRUE(write_png((dir / "x" / "y.png").string(), white, e)) << e;
+    ASSERT_TRUE(write_png((dir / "look" / "maps" / "d.png").string(), white, e)) << e;
     const fs::path out = dir / "look" / "out.json", in = dir / "look" / "in.json";
     std::ofstream(out) << R"({"format": "furlab-preset", "version": 1, "params": {"density_map": "../x/y.png"}})";
     std::ofstream(in) << R"({"format": "furlab-preset", "version": 1, "params": {"density_map": "maps/d.png"}})";
