@@ -91,7 +91,8 @@ public:
     // first): when it says stop, the rest of the shells are left out and
     // interrupted() is true until the next draw(). The frame is then not to be used.
     // For Ctrl+C in a long command-line render; none by default (one draw call).
-    static constexpr int kStopCheckShells = 4;
+    // (The marched method, one pass, goes in bands of kStopCheckRows rows instead.)
+    static constexpr int kStopCheckShells = 4, kStopCheckRows = 128;
     void set_stop_check(std::function<bool()> stop) { stop_ = std::move(stop); }
     bool interrupted() const { return interrupted_; }
 

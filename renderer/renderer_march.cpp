@@ -68,7 +68,22 @@ void Renderer::draw_march(Model& model, const ShaderProgram& march, const FurPar
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     model.gpu.bind_full();
-    glDrawElements(GL_TRIANGLES, model.gpu.full_index_count(), GL_UNSIGNED_INT, nullptr);
+    // With a stop check, the one pass goes in bands of rows (a scissor), each finished
+    // before the check: the march has no shells to batch. Scissoring changes no
+    // fragment, so the pixels are the same.
+    const int band = stop_ ? kStopCheckRows : scene.height();
+    if (stop_) glEnable(GL_SCISSOR_TEST);
+    for (int y = 0; y < scene.height(); y += band) {
+        if (stop_) glScissor(0, y, scene.width(), band);
+        glDrawElements(GL_TRIANGLES, model.gpu.full_index_count(), GL_UNSIGNED_INT, nullptr);
+        if (!stop_ || y + band >= scene.height()) continue;
+        glFinish();
+        if (stop_()) {
+            interrupted_ = true;
+            break;
+        }
+    }
+    if (stop_) glDisable(GL_SCISSOR_TEST);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
 }

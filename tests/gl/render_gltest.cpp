@@ -223,6 +223,7 @@ TEST(Render, AnotherRendererInTheContextLeavesTheNextFrameAsItWas) {
 // Ctrl+C in a long command-line render: with a stop check the shells go in batches
 // of Renderer::kStopCheckShells, each finished before the check. Batched or not, the
 // same pixels; a check that says stop leaves the rest of the shells out and says so.
+// The marched method goes in bands of rows instead, with the same guarantees.
 TEST(Render, AStopCheckBatchesTheShellsWithoutChangingAPixel) {
     FurParams p;
     p.shells = 30;
@@ -238,6 +239,17 @@ TEST(Render, AStopCheckBatchesTheShellsWithoutChangingAPixel) {
     const Image stopped = test::render_image(p, cam, 160, 120);
     EXPECT_TRUE(test::renderer().interrupted());
     EXPECT_GT(test::mean_abs_diff(stopped, whole), 0.1);
+    // The marched method, one pass, in bands of rows.
+    p.method = static_cast<int>(Method::march);
+    test::renderer().set_stop_check({});
+    const Image marched = test::render_image(p, cam, 160, 300);
+    checks = 0;
+    test::renderer().set_stop_check([&] { return ++checks < 0; });
+    EXPECT_EQ(test::render_image(p, cam, 160, 300).rgba, marched.rgba);
+    EXPECT_EQ(checks, (300 - 1) / Renderer::kStopCheckRows);
+    test::renderer().set_stop_check([] { return true; });
+    EXPECT_GT(test::mean_abs_diff(test::render_image(p, cam, 160, 300), marched), 0.1);
+    EXPECT_TRUE(test::renderer().interrupted());
     test::renderer().set_stop_check({});
     test::render_image(p, cam, 160, 120);
     EXPECT_FALSE(test::renderer().interrupted());
