@@ -18,7 +18,6 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
-#include <cctype>
 #include <sstream>
 
 namespace furlab {

@@ -44,10 +44,7 @@ class ModelFolderIO : public Assimp::IOSystem {
 public:
     ModelFolderIO(const fs::path& model, std::string bytes, size_t max_bytes, ModelFileLog* log)
         : folder_(model.parent_path()), max_bytes_(max_bytes), log_(log) {
-        std::error_code ec;
-        model_ = fs::weakly_canonical(model, ec).string();
-        if (ec) model_ = model.lexically_normal().string();
-        files_[model_] = std::make_shared<std::string>(std::move(bytes));
+        files_[key(model)] = std::make_shared<std::string>(std::move(bytes));
     }
 
     bool Exists(const char* name) const override {
@@ -109,7 +106,6 @@ private:
     }
 
     fs::path folder_;
-    std::string model_;
     size_t max_bytes_;
     ModelFileLog* log_;
     // Canonical path -> bytes, alive as long as the importer: its streams read them.

@@ -124,7 +124,8 @@ if(FURLAB_SANITIZE)
 else()
   gtest_discover_tests(furlab_gltests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
 endif()
-gtest_discover_tests(furlab_window_tests PROPERTIES ENVIRONMENT "${test_env}" DISCOVERY_TIMEOUT 60)
+# Labelled `window`, so the whole binary runs under load with `ctest -L window`.
+gtest_discover_tests(furlab_window_tests PROPERTIES ENVIRONMENT "${test_env}" LABELS window DISCOVERY_TIMEOUT 60)
 
 # CPU benchmarks (Google Benchmark). ctest runs them once, briefly, so they keep
 # building and running; their figures come from running the binary by hand.
