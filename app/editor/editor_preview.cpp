@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 
 namespace furlab::cli {
 
@@ -42,11 +43,17 @@ Image read_window(int width, int height) {
     return img;
 }
 
+// Two F12s within one second must not overwrite the first picture: the second gets
+// "-2", the third "-3", as a file manager names copies.
 std::string timestamped_name() {
     std::time_t now = std::time(nullptr);
     char buf[64];
-    std::strftime(buf, sizeof buf, "furlab-%Y%m%d-%H%M%S.png", std::localtime(&now));
-    return buf;
+    std::strftime(buf, sizeof buf, "furlab-%Y%m%d-%H%M%S", std::localtime(&now));
+    std::string name = std::string(buf) + ".png";
+    std::error_code ec;
+    for (int n = 2; std::filesystem::exists(name, ec) && n < 1000; ++n)
+        name = std::string(buf) + "-" + std::to_string(n) + ".png";
+    return name;
 }
 
 }  // namespace

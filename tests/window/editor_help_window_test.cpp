@@ -42,7 +42,7 @@ wait_count 'furlab-event: help closed' 2 || exit 1
         << read_all(dir / "help.out");
     const std::string log = read_all(dir / "help.log");
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(furlab: saved (furlab-\d{8}-\d{6}\.png) \(with panel\))")))
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(furlab: saved (furlab-\d{8}-\d{6}(?:-\d+)?\.png) \(with panel\))")))
         << log;
     EXPECT_TRUE(fs::exists(dir / m[1].str()));
     fs::remove_all(dir);
@@ -159,7 +159,7 @@ wait_count 'furlab-event: saved furlab-' 2 || exit 1
         << read_all(dir / "pan.out");
     const std::string log = read_all(dir / "pan.log");
     std::vector<std::string> shots;
-    const std::regex re(R"(furlab-event: saved (furlab-\d{8}-\d{6}\.png))");
+    const std::regex re(R"(furlab-event: saved (furlab-\d{8}-\d{6}(?:-\d+)?\.png))");
     for (std::sregex_iterator it(log.begin(), log.end(), re), end; it != end; ++it) shots.push_back((*it)[1]);
     ASSERT_EQ(shots.size(), 2u) << log;
     ASSERT_NE(shots[0], shots[1]);

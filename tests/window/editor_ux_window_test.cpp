@@ -92,10 +92,15 @@ wait_count 'furlab-event: saved furlab-' 2 || exit 1
         << read_all(dir / "f12.out");
     const std::string log = read_all(dir / "f12.log");
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(furlab: saved (furlab-\d{8}-\d{6}\.png) \(preview\))")))
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(furlab: saved (furlab-\d{8}-\d{6}(?:-\d+)?\.png) \(preview\))")))
         << log;
     EXPECT_TRUE(fs::exists(dir / m[1].str())) << m[1];
-    EXPECT_NE(log.find(" (with panel)"), std::string::npos) << log;
+    const std::string preview = m[1].str();
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(furlab: saved (furlab-\d{8}-\d{6}(?:-\d+)?\.png) \(with panel\))")))
+        << log;
+    // Both within a second: the second picture must not have overwritten the first.
+    EXPECT_NE(m[1].str(), preview) << log;
+    EXPECT_TRUE(fs::exists(dir / m[1].str())) << m[1];
     fs::remove_all(dir);
 }
 

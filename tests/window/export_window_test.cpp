@@ -52,7 +52,7 @@ int session(const fs::path& dir, const std::string& name, const std::string& arg
 
 std::vector<std::string> screenshots(const std::string& log) {
     std::vector<std::string> shots;
-    const std::regex saved(R"(furlab-event: saved (furlab-\d{8}-\d{6}\.png))");
+    const std::regex saved(R"(furlab-event: saved (furlab-\d{8}-\d{6}(?:-\d+)?\.png))");
     for (std::sregex_iterator it(log.begin(), log.end(), saved), end; it != end; ++it) shots.push_back((*it)[1]);
     return shots;
 }

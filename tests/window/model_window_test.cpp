@@ -64,7 +64,11 @@ int session(const fs::path& dir, const std::string& actions, const std::string& 
 std::vector<Image> pictures(const fs::path& dir, const std::string& log) {
     std::vector<Image> out;
     const std::regex saved(R"(furlab-event: saved (furlab-[0-9-]+\.png))");
+    std::vector<std::string> names;
     for (std::sregex_iterator it(log.begin(), log.end(), saved), end; it != end; ++it) {
+        // Two F12s in one second once wrote one file twice, and the two pictures matched.
+        EXPECT_EQ(std::find(names.begin(), names.end(), (*it)[1].str()), names.end()) << "overwritten: " << (*it)[1];
+        names.push_back((*it)[1].str());
         std::string err;
         std::optional<Image> img = read_png((dir / (*it)[1].str()).string(), err);
         EXPECT_TRUE(img) << err;

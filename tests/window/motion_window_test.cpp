@@ -39,7 +39,7 @@ wait_count 'furlab-event: saved furlab-' 2 || exit 1
     ASSERT_NE(settled, std::string::npos);
     ASSERT_LT(first, settled) << "the fur settled before the first picture; drag further";
     std::vector<std::string> shots;
-    const std::regex saved(R"(furlab-event: saved (furlab-\d{8}-\d{6}\.png))");
+    const std::regex saved(R"(furlab-event: saved (furlab-\d{8}-\d{6}(?:-\d+)?\.png))");
     for (std::sregex_iterator it(log.begin(), log.end(), saved), end; it != end; ++it) shots.push_back((*it)[1]);
     ASSERT_EQ(shots.size(), 2u) << log;
     ASSERT_NE(shots[0], shots[1]);
