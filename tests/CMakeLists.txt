@@ -27,6 +27,7 @@ add_executable(furlab_tests
   unit/cli_test.cpp
   unit/cli_options_test.cpp
   unit/readme_test.cpp
+  unit/docs_commands_test.cpp
   unit/front_faces_test.cpp
   unit/screen_rect_test.cpp
   unit/view_area_test.cpp
