@@ -19,7 +19,8 @@ struct MeshFormat {
     std::string name;       // for messages: "OBJ", "binary glTF"
 };
 
-// In the order the README lists them: OBJ, glTF (.gltf, .glb), FBX, PLY, STL, Collada.
+// In the order docs/models-and-maps.md lists them: OBJ, glTF (.gltf, .glb), FBX, PLY,
+// STL, Collada.
 const std::vector<MeshFormat>& mesh_formats();
 
 // The format `path`'s extension names (any case); nullptr when it names none.

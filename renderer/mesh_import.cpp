@@ -38,8 +38,8 @@ std::string readable(std::string msg) {
 
 // Leaves only the importers whose extension list holds `ext` (assimp would otherwise
 // try every one of its forty on a file none claims, by content). A glTF goes to the
-// glTF 2.0 importer alone, as the README lists. The unregistered ones are not deleted
-// by assimp (they are ours now), so they are deleted here.
+// glTF 2.0 importer alone, as docs/models-and-maps.md lists. The unregistered ones are
+// not deleted by assimp (they are ours now), so they are deleted here.
 void keep_importers_for(Assimp::Importer& importer, const std::string& ext) {
     for (size_t i = importer.GetImporterCount(); i-- > 0;) {
         const aiImporterDesc* d = importer.GetImporterInfo(i);

@@ -1,7 +1,8 @@
 // cmd_model.cpp: `furlab model FILE`: what the fur sees of a mesh before it is drawn:
 // its size after import, and how visible its UV seams are (renderer/uv_seams.hpp):
 // where the strand pattern breaks and where strands change size. For an artist
-// wondering about a line across the fur, and for the seam figures in docs/models.md.
+// wondering about a line across the fur, and for the seam figures in
+// docs/models-and-maps.md.
 // Not here: drawing (`furlab render --model FILE`), or changing the mesh.
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
