@@ -19,6 +19,7 @@ add_library(furlab_app STATIC
   editor/editor.cpp
   editor/editor_command.cpp
   editor/editor_input.cpp
+  editor/editor_light.cpp
   editor/editor_motion.cpp
   editor/editor_model.cpp
   editor/editor_export.cpp

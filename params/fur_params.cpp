@@ -85,7 +85,12 @@ const std::vector<FieldInfo> kFields = {
      "analytic: texture-space gradient (same look at any resolution); screen: the seed's dFdx/dFdy.",
      {"analytic", "screen"}},
     {"light_dir", "Light direction", "lighting", FieldType::Vec3, &P::light_dir, -1, 1,
-     "Direction towards the light in world space (normalised when used)."},
+     "Direction towards the light, in world space (in the view's with light_follows_camera); normalised when "
+     "used. Ctrl+drag in the view sets it: the light then comes from the point under the cursor."},
+    {"light_follows_camera", "Light follows camera", "lighting", FieldType::Bool, &P::light_follows_camera, 0, 1,
+     "The light turns with the camera: the light direction is then taken in the view (x right, y up, z towards "
+     "you), so the side you look at stays lit while you orbit. Ctrl+drag in the view places the light either way.",
+     {}, false},
     {"lighting", "Lighting model", "lighting", FieldType::Enum, &P::lighting, 0, 1,
      "blinn_phong: the report's, from the tilted normal (ambient, diffuse, specular, shininess); kajiya_kay: "
      "along each strand's tangent (its lean, curl, wind and gravity), diffuse sin(T, L) and two highlights "
@@ -159,6 +164,14 @@ const std::vector<FieldInfo> kFields = {
     {"model", "Model", "scene", FieldType::Enum, &P::model, 0, 1,
      "Which surface grows the fur: a built-in model or the path of a mesh file (OBJ, glTF, FBX, PLY, STL, "
      "Collada).", {"sphere", "teapot"}, false, false, &P::model_path},
+    {"up_axis", "Up axis", "scene", FieldType::Enum, &P::up_axis, 0, 2,
+     "Which axis of the model file points up: file (as the file says: FBX's UpAxis, glTF and Collada are "
+     "Y-up; y where it says nothing), y, or z (what Blender's STL, PLY and older OBJ exports use).",
+     {"file", "y", "z"}, false},
+    {"model_rotation", "Model rotation", "scene", FieldType::Vec3, &P::model_rotation, -360, 360,
+     "How the model is turned once it stands up, in degrees: yaw about the up axis, pitch, roll. Shift+drag "
+     "in the view edits it. Applied before framing, and in every render and export.",
+     {}, false, false, nullptr, true},
 
     // Maps: sampled over the model's UVs by the shells and fins (renderer/map_textures).
     {"density_map", "Density map", "maps", FieldType::Path, &P::density_map, 0, 0,
@@ -244,6 +257,26 @@ bool equal_as_saved(const FurParams& a, const FurParams& b) {
         if (format_value(f, a) != format_value(f, b)) return false;
     }
     return a.shader_params == b.shader_params;
+}
+
+bool is_scene_field(const FieldInfo& field) {
+    return field.key == "model" || field.key == "up_axis" || field.key == "model_rotation";
+}
+
+bool same_look(const FurParams& a, const FurParams& b) {
+    for (const FieldInfo& f : fields()) {
+        if (!is_scene_field(f) && format_value(f, a) != format_value(f, b)) return false;
+    }
+    return a.shader_params == b.shader_params;
+}
+
+FurParams keeping_scene(FurParams preset, const FurParams& current) {
+    if (preset.model != static_cast<int>(Model::sphere)) return preset;
+    preset.model = current.model;
+    preset.model_path = current.model_path;
+    preset.up_axis = current.up_axis;
+    preset.model_rotation = current.model_rotation;
+    return preset;
 }
 
 bool exactly_equal(const FurParams& a, const FurParams& b) {

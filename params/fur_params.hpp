@@ -29,6 +29,9 @@ enum class Blur : int { none = 0, full = 1, edges = 2 };
 enum class Pattern : int { seed = 0, strands = 1 };
 enum class Lighting : int { blinn_phong = 0, kajiya_kay = 1 };
 enum class Method : int { shells = 0, march = 1 };
+// Which of the model file's axes points up: as the file says (FBX's UpAxis, glTF and
+// Collada being Y-up; y where it says nothing), or y or z whatever it says.
+enum class UpAxis : int { from_file = 0, y = 1, z = 2 };
 
 struct FurParams {
     // shells
@@ -67,6 +70,9 @@ struct FurParams {
     float normal_tilt = 0.6f;   // strength of the strand normal tilt
     int normal_tilt_mode = static_cast<int>(NormalTiltMode::analytic);
     glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the light, world space
+    // The light turns with the camera: light_dir is then in the camera's space (x
+    // right, y up, z towards the viewer), so the side in view stays lit while orbiting.
+    bool light_follows_camera = false;
     // the strand lighting model (shaders/lighting.glsl): the seed's Blinn-Phong, or
     // Kajiya-Kay along the strand's tangent with two shifted highlights (Scheuermann)
     int lighting = static_cast<int>(Lighting::blinn_phong);
@@ -102,6 +108,10 @@ struct FurParams {
     glm::vec3 background{0.10f, 0.10f, 0.12f};
     int model = static_cast<int>(Model::sphere);
     std::string model_path;  // the mesh file when model is Model::file, as given
+    // How the model stands, applied before framing (renderer/orientation.hpp): its up
+    // axis turned to +y, then turned by yaw (about +y), pitch (x) and roll (z), degrees.
+    int up_axis = static_cast<int>(UpAxis::from_file);
+    glm::vec3 model_rotation{0.0f};
     // maps: image files (PNG, JPEG) over the model's UVs, as given; empty = no map
     std::string density_map;  // black: no strands; white: `density`
     std::string length_map;   // black: no length; white: `length`
@@ -137,6 +147,8 @@ struct FieldInfo {
     // An Enum that also takes a file path (`model`): a value that is none of the
     // options is stored here, and the int holds options.size().
     std::string FurParams::* path_member = nullptr;
+    // A Vec3 of angles in degrees (model_rotation), not a direction: zero is allowed.
+    bool angles = false;
 };
 
 // The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and
@@ -176,6 +188,18 @@ bool exactly_equal(const FurParams& a, const FurParams& b);
 // formatted text, shader parameters exactly): what decides whether a look is unsaved
 // and whether an edit is an undo step. A drag below the saved precision is neither.
 bool equal_as_saved(const FurParams& a, const FurParams& b);
+
+// The scene's settings: which model grows the fur and how it stands (model, up_axis,
+// model_rotation). They are saved in presets and sessions like the rest, but they are
+// not an edit to the look: choosing or turning a model does not make a look
+// unsaved, and loading a preset that grows on the sphere keeps the model on screen.
+bool is_scene_field(const FieldInfo& field);
+// equal_as_saved, the scene's settings left out: whether the look itself is unsaved.
+bool same_look(const FurParams& a, const FurParams& b);
+// `preset` as loaded over `current`: a preset on the sphere (the library's, or one
+// saved on it) takes `current`'s model and its pose; one that names the teapot or a
+// mesh file brings its own scene.
+FurParams keeping_scene(FurParams preset, const FurParams& current);
 
 // Nearest known key by edit distance, for "did you mean" messages; empty if nothing
 // is reasonably close.

@@ -56,7 +56,9 @@ std::string expected_text(const FieldInfo& f) {
             return s;
         },
         [&](ColorCRef) { return "three numbers r,g,b in " + range; },
-        [&](Vec3CRef) { return "three numbers x,y,z in " + range; },
+        [&](Vec3CRef) {
+            return (f.angles ? "three angles yaw,pitch,roll in degrees, in " : "three numbers x,y,z in ") + range;
+        },
         [](PathCRef) { return std::string("the path of an image file (PNG or JPEG), or nothing for none"); },
     });
 }
@@ -124,7 +126,7 @@ ParseResult apply_value(FurParams& p, const FieldInfo& f, std::string_view value
             double d[3];
             if (!parse_three(f, v, d)) return fail(f, value);
             // A zero direction has no meaning; the shaders would normalise it to NaN.
-            if (d[0] == 0 && d[1] == 0 && d[2] == 0)
+            if (!f.angles && d[0] == 0 && d[1] == 0 && d[2] == 0)
                 return ParseResult{false, std::string(f.key) + ": expected a non-zero direction, got '" +
                                               std::string(value) + "'"};
             k.value = to_vec3(d);

@@ -19,6 +19,7 @@ add_library(furlab_renderer STATIC
   teapot_frame.cpp
   teapot_data.cpp
   camera.cpp
+  orientation.cpp
   egl_context.cpp
   shader_source.cpp
   shader_diagnostic.cpp

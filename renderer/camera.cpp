@@ -44,6 +44,15 @@ bool sphere_in_view(const glm::mat4& view_proj, glm::vec3 center, float radius, 
     return true;
 }
 
+Camera with_clip_planes(Camera c, glm::vec3 center, float radius) {
+    const float d = glm::length(c.eye() - center);
+    // Half the way to the nearest point of the sphere (the eye inside it: 0.01), and
+    // a radius beyond its far side: margin for the strands the wind bends.
+    c.near_plane = std::max(0.01f, 0.5f * (d - radius));
+    c.far_plane = std::max(c.near_plane * 2.0f, d + 2.0f * radius);
+    return c;
+}
+
 Camera frame_points(std::span<const glm::vec3> points, float aspect) {
     Camera c;
     if (points.empty()) return c;

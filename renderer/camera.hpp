@@ -44,6 +44,12 @@ glm::vec3 pan_offset(const Camera& camera, glm::vec2 pixels, float viewport_heig
 bool sphere_in_view(const glm::mat4& view_proj, glm::vec3 center, float radius, glm::vec2 ndc_min = glm::vec2(-1.0f),
                     glm::vec2 ndc_max = glm::vec2(1.0f));
 
+// `c` with its near and far planes around a sphere (world `center`, `radius`: the
+// model with its fur) wherever the camera is: every draw sets them so, so that a
+// zoom by hand never clips the model and two cameras at the same place (the editor's,
+// the command line's) give the same depths, whatever framing each started from.
+Camera with_clip_planes(Camera c, glm::vec3 center, float radius);
+
 // A camera at the default yaw and pitch, aimed at the centre of the points' box,
 // just far enough that every point (the model's vertices pushed out by the fur
 // length) lies inside both the vertical and the horizontal field of view, plus a

@@ -37,6 +37,9 @@ struct Mesh {
     // for a texture inside the file "FILE#*N" with its bytes (PNG or JPEG) here.
     std::string color_texture;
     std::string color_texture_bytes;
+    // The up axis the file states ("y" or "z"; FBX's UpAxis, glTF's and Collada's Y
+    // after assimp), "" where it says nothing: what up_axis "file" follows.
+    std::string up_axis;
 
     size_t triangle_count() const { return indices.size() / 3; }
     Bounds bounds() const;

@@ -90,6 +90,20 @@ void append(const aiMesh& am, RawMesh& raw) {
 // The first colour texture of the materials the meshes use, into `mesh` (see Mesh).
 // A texture inside the file is kept only when it is compressed (PNG, JPEG bytes):
 // raw texel arrays are rare enough not to be worth a second upload path.
+// The up axis the file states. FBX keeps it in its GlobalSettings (assimp's
+// metadata "UpAxis": 1 is Y, 2 is Z; a negative sign is rare and left as the axis);
+// glTF is Y-up by its specification, and assimp turns a Collada file's <up_axis> into
+// Y-up itself. OBJ, PLY and STL say nothing.
+std::string stated_up_axis(const aiScene& scene, const std::string& extension) {
+    if (extension == "gltf" || extension == "glb" || extension == "dae") return "y";
+    int32_t axis = -1;
+    if (extension == "fbx" && scene.mMetaData && scene.mMetaData->Get("UpAxis", axis)) {
+        if (axis == 1) return "y";
+        if (axis == 2) return "z";
+    }
+    return "";
+}
+
 void find_color_texture(const aiScene& scene, const std::filesystem::path& file, Mesh& mesh,
                         std::vector<std::string>& warnings) {
     for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
@@ -207,6 +221,7 @@ std::optional<Mesh> import_mesh_here(const std::filesystem::path& given, std::st
     // Side files that were refused or missing but did not stop the import.
     for (const std::string& p : rep.files.problems()) rep.warnings.push_back(name + ": " + p + ": not read");
     find_color_texture(*scene, given, *mesh, rep.warnings);
+    mesh->up_axis = stated_up_axis(*scene, format->extension);
     return mesh;
 }
 

@@ -81,6 +81,7 @@ MeshParts mesh_record(const Mesh& mesh) {
     MeshParts parts;
     put_string(parts.tail, mesh.name);
     put_string(parts.tail, mesh.color_texture);
+    put_string(parts.tail, mesh.up_axis);
     put_string(parts.tail, mesh.color_texture_bytes);
     parts.vertices = {reinterpret_cast<const char*>(mesh.vertices.data()), mesh.vertices.size() * sizeof(Vertex)};
     parts.indices = {reinterpret_cast<const char*>(mesh.indices.data()), mesh.indices.size() * sizeof(uint32_t)};
@@ -181,8 +182,11 @@ bool Reader::finish_part() {
     case Part::tail: {
         std::string_view rest = tail_;
         if (!take_string(rest, building_.name, kMaxName) || !take_string(rest, building_.color_texture, kMaxName) ||
+            !take_string(rest, building_.up_axis, 1) ||
             !take_string(rest, building_.color_texture_bytes, rest.size()) || !rest.empty())
             return fail("a mesh whose names do not fit their bytes");
+        if (!building_.up_axis.empty() && building_.up_axis != "y" && building_.up_axis != "z")
+            return fail("a mesh with an up axis that is neither y nor z");
         std::string why;
         if (!validate_mesh(building_, why)) return fail("a damaged mesh (" + why + ")");
         mesh = std::move(building_);

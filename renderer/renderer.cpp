@@ -3,6 +3,7 @@
 // lists them). Which programs exist is the program table's business
 // (program_table.hpp), not this file's.
 #include "renderer/renderer_parts.hpp"
+#include "renderer/orientation.hpp"
 
 #include "renderer/mesh_worker.hpp"
 
@@ -122,15 +123,22 @@ GpuMesh& Renderer::mesh_for(const FurParams& params) { return model_for(params).
 
 Camera Renderer::default_camera(const FurParams& params, float aspect) {
     const Mesh& m = mesh_for(params).mesh();
+    // The model as it stands (up axis, rotation): a model turned on its side is framed
+    // as it is seen.
+    const glm::mat3 turn(orientation(params));
     std::vector<glm::vec3> tips;
     tips.reserve(m.vertices.size());
-    for (const Vertex& v : m.vertices) tips.push_back(v.position + v.normal * params.length);
+    for (const Vertex& v : m.vertices) tips.push_back(turn * (v.position + v.normal * params.length));
     return frame_points(tips, aspect);
 }
 
 Renderer::Sphere Renderer::model_sphere(const FurParams& params) {
     const Model& m = model_for(params);
-    return {m.box.center(), m.radius};
+    return {glm::vec3(orientation(params) * glm::vec4(m.box.center(), 1.0f)), m.radius};
+}
+
+glm::mat4 Renderer::orientation(const FurParams& params) {
+    return model_orientation(params.up_axis, model_for(params).gpu.mesh().up_axis, params.model_rotation);
 }
 
 void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::mat4& view_proj, const glm::vec3& eye,
@@ -153,8 +161,8 @@ void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::ma
     glBindVertexArray(0);
 }
 
-void Renderer::draw(const FurParams& asked, const Camera& camera, double time, const RenderTarget& target,
-                    const glm::mat4& model_matrix, const MotionLag& lag) {
+void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double time, const RenderTarget& target,
+                    const glm::mat4& turn, const MotionLag& lag) {
     notes_.clear();
     interrupted_ = false;
     // Reset on every way out, so draw_layers() and the next draw never see it.
@@ -172,7 +180,15 @@ void Renderer::draw(const FurParams& asked, const Camera& camera, double time, c
     // The model first: its colour texture can stand in for color_map, which selects
     // the variant.
     Model& model = model_for(asked);
-    const std::optional<FurParams> patched = with_model_maps(asked, model);
+    // The look's own orientation (up axis, rotation) first, then the caller's turn.
+    const glm::mat4 model_matrix = turn * orientation(asked);
+    const Camera camera = with_clip_planes(asked_camera, glm::vec3(model_matrix * glm::vec4(model.box.center(), 1.0f)),
+                                           model.radius + asked.length);
+    std::optional<FurParams> patched = with_model_maps(asked, model);
+    if (asked.light_follows_camera) {  // light_dir is in the view's space: turned to the world's
+        if (!patched) patched = asked;
+        patched->light_dir = glm::mat3(glm::inverse(camera.view())) * asked.light_dir;
+    }
     const FurParams& params = patched ? *patched : asked;
     std::vector<ShaderDiagnostic> diags;
     const ProgramSet* progs = programs_for(params, diags);

@@ -62,16 +62,19 @@ public:
 
     // The camera that frames `model` with its fur at `aspect`.
     Camera default_camera(const FurParams& params, float aspect);
-    // The bounding sphere of `model` without its fur, in model space (the fur reaches
-    // at most `length` further).
+    // The bounding sphere of `model` without its fur, turned as it stands (orientation())
+    // but before any turn passed to draw() (the fur reaches at most `length` further).
     struct Sphere {
         glm::vec3 center{0.0f};
         float radius = 0.0f;
     };
     Sphere model_sphere(const FurParams& params);
+    // How `params`' model stands: its up axis (as its file states, or as the look
+    // says) and model_rotation, as a rotation (renderer/orientation.hpp).
+    glm::mat4 orientation(const FurParams& params);
 
     // One frame at `time` seconds (the wind's clock). `model_matrix` turns the model
-    // (a rotation: the editor's Shift-drag). `lag`: the fur's lag behind the model's
+    // after its own orientation() (a rotation about the origin: the turntable). `lag`: the fur's lag behind the model's
     // motion (FurDynamics::lag()), bending the strands by params.inertia; none by default.
     void draw(const FurParams& params, const Camera& camera, double time, const RenderTarget& target,
               const glm::mat4& model_matrix = glm::mat4(1.0f), const MotionLag& lag = {});

@@ -51,6 +51,7 @@ add_executable(furlab_tests
   unit/window_config_test.cpp
   unit/shortcuts_test.cpp
   unit/camera_test.cpp
+  unit/orientation_test.cpp
   unit/fur_dynamics_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_app GTest::gtest_main PkgConfig::ASSIMP)
@@ -69,6 +70,7 @@ add_executable(furlab_gltests
   gl/maps_gltest.cpp
   gl/library_gltest.cpp
   gl/lighting_gltest.cpp
+  gl/scene_gltest.cpp
   gl/reload_gltest.cpp
   gl/export_gltest.cpp
   gl/bench_sweep_gltest.cpp
@@ -81,7 +83,8 @@ target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 # The editor in a real window under Xvfb (installed by scripts/install-deps).
 add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp
   window/editor_help_window_test.cpp window/motion_window_test.cpp window/model_window_test.cpp
-  window/export_window_test.cpp window/hostile_window_test.cpp window/untrusted_files_window_test.cpp)
+  window/export_window_test.cpp window/hostile_window_test.cpp window/untrusted_files_window_test.cpp
+  window/scene_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 # The test-only drag source that drops a file on the editor's window (X11 XDND).
 find_package(X11 REQUIRED)

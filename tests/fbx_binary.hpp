@@ -74,7 +74,8 @@ private:
 
 // Tori (radii 1 and 0.4, `seg` x `ring` quads, UVs in [0, 1]) as a binary FBX 7400,
 // one model per entry of `offsets_x`, each moved that far along x by its transform.
-inline std::string torus_fbx(int seg, int ring, const std::vector<double>& offsets_x) {
+// `up_axis` >= 0: GlobalSettings say so (1 is Y, 2 is Z), as Blender's and Max's do.
+inline std::string torus_fbx(int seg, int ring, const std::vector<double>& offsets_x, int up_axis = -1) {
     using W = FbxWriter;
     const double pi = std::numbers::pi;
     std::vector<double> verts, uv;
@@ -127,7 +128,12 @@ inline std::string torus_fbx(int seg, int ring, const std::vector<double>& offse
         connections.children.push_back({"C", {W::str("OO"), W::i64(geometry_id), W::i64(model_id)}, {}});
         connections.children.push_back({"C", {W::str("OO"), W::i64(model_id), W::i64(0)}, {}});
     }
-    return W::file({header, objects, connections});
+    if (up_axis < 0) return W::file({header, objects, connections});
+    W::Node settings{"GlobalSettings", {}, {
+        {"Version", {W::i32(1000)}, {}},
+        {"Properties70", {}, {{"P", {W::str("UpAxis"), W::str("int"), W::str("Integer"), W::str(""), W::i32(up_axis)}, {}}}},
+    }};
+    return W::file({header, settings, objects, connections});
 }
 
 }  // namespace furlab::test

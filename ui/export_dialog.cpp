@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace furlab {
@@ -97,6 +98,20 @@ ExportDialogChoice draw_export_dialog(ExportDialogState& s) {
         return choice;
     }
     const bool running = s.progress.running;
+    // The first frame in a box of fixed size, so that the fields below stay where they
+    // are while a size is typed (the frame's aspect changes with every digit).
+    const ImVec2 box(ExportDialogState::kFirstFrameWidth, ExportDialogState::kFirstFrameHeight), at = ImGui::GetCursorPos();
+    if (s.first_frame.texture && s.first_frame.width > 0 && s.first_frame.height > 0) {
+        const float k = std::min(box.x / static_cast<float>(s.first_frame.width),
+                                 box.y / static_cast<float>(s.first_frame.height));
+        const ImVec2 size(static_cast<float>(s.first_frame.width) * k, static_cast<float>(s.first_frame.height) * k);
+        ImGui::SetCursorPos(ImVec2(at.x + (box.x - size.x) * 0.5f, at.y + (box.y - size.y) * 0.5f));
+        ImGui::Image(s.first_frame.texture, size);
+        record(s, "first frame");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("The clip's first frame, framed as it will be exported");
+    }
+    ImGui::SetCursorPos(at);
+    ImGui::Dummy(box);
     ImGui::BeginDisabled(running);
     draw_fields(s);
     ImGui::EndDisabled();
@@ -118,6 +133,20 @@ ExportDialogChoice draw_export_dialog(ExportDialogState& s) {
         ImGui::SameLine();
         if (ImGui::Button("Close") || escape_pressed()) choice = ExportDialogChoice::close;
         record(s, "close");
+        if (!s.command.empty()) {
+            ImGui::SameLine();
+            if (ImGui::Button("Copy command line")) ImGui::SetClipboardText(s.command.c_str());
+            record(s, "copy command");
+            if (ImGui::IsItemHovered()) {
+                ImGui::BeginTooltip();
+                ImGui::PushTextWrapPos(ImGui::GetFontSize() * 36.0f);
+                ImGui::TextUnformatted("The same frames from the command line:");
+                ImGui::TextUnformatted(s.command.c_str());
+                if (!s.command_note.empty()) ImGui::TextUnformatted(s.command_note.c_str());
+                ImGui::PopTextWrapPos();
+                ImGui::EndTooltip();
+            }
+        }
     }
     if (choice == ExportDialogChoice::close) {
         s.open = false;

@@ -2,7 +2,8 @@
 // modal sized to its content that asks for the clip (frames, degrees of turn, fps),
 // its size, its format (a PNG sequence or one animated WebP) and where to write it,
 // and, once started, shows the export's progress ("frame 12/24, 3.1 s left") with a
-// Cancel button. Escape is its Cancel: it stops a running export, or closes the
+// Cancel button, above them the clip's first frame as it will be framed and the
+// command line that makes the same frames. Escape is its Cancel: it stops a running export, or closes the
 // dialog. Choosing a format moves the path's ending with it (turn.webp <->
 // turn-%03d.png). It only draws and reports the choice; the app checks the settings
 // (app/editor/export_settings.hpp), renders and writes. No GL, no files.
@@ -32,6 +33,17 @@ struct ExportDialogState {
         std::string text;  // "frame 12/24, 3.1 s left"
     } progress;
     std::map<std::string, WidgetRect> rects;  // fields and buttons, for tests
+    // Set by the app while the dialog is open: the clip's first frame, small, as it
+    // will be framed (no texture: none yet), and the `furlab render` command line that
+    // draws the same frames (Copy puts it on the clipboard).
+    // The box the first frame is shown in; the app draws it to fit.
+    static constexpr int kFirstFrameWidth = 240, kFirstFrameHeight = 180;
+    struct FirstFrame {
+        ImTextureID texture = nullptr;
+        int width = 0, height = 0;
+    } first_frame;
+    std::string command;
+    std::string command_note;  // what the command leaves out, if anything
 };
 
 enum class ExportDialogChoice {

@@ -78,6 +78,10 @@ bool field_widget(P& p, const FieldInfo& f, WidgetRect& swatch) {
             return ImGui::ColorEdit3(label.c_str(), &k.value.x, ImGuiColorEditFlags_Float);
         },
         [&](Vec3Ref k) {
+            // Angles (model_rotation): a drag of about a degree a pixel, zero allowed.
+            if (f.angles)
+                return ImGui::DragFloat3(label.c_str(), &k.value.x, 0.5f, static_cast<float>(f.min),
+                                         static_cast<float>(f.max), "%.1f deg", clamp);
             // A direction: three components in the range; a zero vector has no direction,
             // so an edit that reaches it is undone.
             glm::vec3& d = k.value;

@@ -33,8 +33,14 @@ QuitChoice draw_quit_dialog(QuitDialogState& s) {
         if (s.look_unsaved && s.look_has_file)
             ImGui::TextWrapped("The look has changes not saved to its preset, %s.", s.look_name.c_str());
         if (s.look_unsaved && !s.look_has_file) {
-            ImGui::TextWrapped("The look (%s) is not saved to a preset of yours. To save it, name it:",
-                               s.look_name.c_str());
+            // Say what is true: changes to a library preset (kept as it is, so they need
+            // a preset of the artist's own), or a look that was never saved at all.
+            if (s.look_name.empty() || s.look_name == "untitled")
+                ImGui::TextWrapped("The look has never been saved to a preset. To save it, name it:");
+            else
+                ImGui::TextWrapped("The look has changes to the library preset %s, which stays as it is. To keep "
+                                   "them, save them as a preset of yours; name it:",
+                                   s.look_name.c_str());
             ImGui::SetNextItemWidth(260.0f);
             if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
             ImGui::InputTextWithHint("##look-name", "name", s.new_name, sizeof s.new_name);

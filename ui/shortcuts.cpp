@@ -27,7 +27,8 @@ constexpr Shortcut kKeys[] = {
 
 constexpr Shortcut kMouse[] = {
     {"Left-drag in the view", "orbit the camera around the model"},
-    {"Shift+left-drag", "turn the model itself (for motion-driven effects)"},
+    {"Shift+left-drag", "turn the model itself (its Model rotation; one undo step a drag)"},
+    {"Ctrl+left-drag", "place the light: it comes from the point of the model under the cursor"},
     {"Middle/right-drag", "pan: the point under the cursor stays under it"},
     {"Wheel", "zoom"},
     {"Ctrl+click a slider", "type a value"},

@@ -7,6 +7,7 @@
 
 #include <charconv>
 #include <filesystem>
+#include <algorithm>
 #include <cmath>
 
 namespace furlab::cli {
@@ -23,6 +24,22 @@ bool parse_size(const std::string& s, int& w, int& h) {
     return parse_int(s.substr(0, x), w) && parse_int(s.substr(x + 1), h);
 }
 
+// "1.5,-2,3" as numbers, each finite; false on anything else (an empty part, a word).
+bool parse_number_list(const std::string& value, std::vector<double>& out) {
+    out.clear();
+    size_t at = 0;
+    while (true) {
+        const size_t comma = std::min(value.find(',', at), value.size());
+        double d = 0;
+        const char* first = value.data() + at;
+        while (first < value.data() + comma && *first == ' ') ++first;
+        auto [end, ec] = std::from_chars(first, value.data() + comma, d);
+        if (ec != std::errc() || end != value.data() + comma || !std::isfinite(d)) return false;
+        out.push_back(d);
+        if (comma == value.size()) return true;
+        at = comma + 1;
+    }
+}
 }  // namespace
 
 int parse_options(const std::vector<std::string>& args, const std::set<std::string>& allowed,
@@ -142,23 +159,28 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
                 o.turntable_deg = v;
             }
         } else if (a == "--view") {
-            size_t comma = value.find(',');
-            float yaw = 0, pitch = 0;
-            bool ok = comma != std::string::npos;
-            if (ok) {
-                auto [e1, c1] = std::from_chars(value.data(), value.data() + comma, yaw);
-                auto [e2, c2] = std::from_chars(value.data() + comma + 1, value.data() + value.size(), pitch);
-                ok = c1 == std::errc() && e1 == value.data() + comma && c2 == std::errc() &&
-                     e2 == value.data() + value.size() && std::isfinite(yaw) && pitch >= -89.0f && pitch <= 89.0f;
-            }
+            std::vector<double> v;
+            const bool ok = parse_number_list(value, v) && (v.size() == 2 || v.size() == 3) && v[1] >= -89.0 &&
+                            v[1] <= 89.0 && std::abs(v[0]) <= 1e6 && (v.size() == 2 || (v[2] >= 0.01 && v[2] <= 1e4));
             if (!ok) {
-                err << prefix << "--view: expected YAW,PITCH in degrees with pitch in -89..89, got '" << value
-                    << "'\n";
+                err << prefix << "--view: expected YAW,PITCH[,DISTANCE] in degrees with pitch in -89..89 (and a distance "
+                    << "in 0.01..10000), got '" << value << "'\n";
                 return kBadInput;
             }
             o.has_view = true;
-            o.view_yaw_deg = yaw;
-            o.view_pitch_deg = pitch;
+            o.view_yaw_deg = static_cast<float>(v[0]);
+            o.view_pitch_deg = static_cast<float>(v[1]);
+            o.view_distance = v.size() == 3 ? static_cast<float>(v[2]) : 0.0f;
+        } else if (a == "--target") {
+            std::vector<double> v;
+            if (!parse_number_list(value, v) || v.size() != 3 || std::abs(v[0]) > 1e4 || std::abs(v[1]) > 1e4 ||
+                std::abs(v[2]) > 1e4) {
+                err << prefix << "--target: expected X,Y,Z (the point the camera looks at), each in -10000..10000, got '"
+                    << value << "'\n";
+                return kBadInput;
+            }
+            o.has_target = true;
+            o.view_target = glm::vec3(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]));
         } else if (a == "--shaders") {
             o.shader_dir = value;
         } else if (a == "--out") {

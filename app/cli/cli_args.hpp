@@ -1,5 +1,5 @@
 // cli_args.hpp: the options the furlab commands share (--model, --size, --time,
-// --set, --shaders, --out, --frames, --fps, --turntable, --json, --reload, --view), parsed into one struct. Each command
+// --set, --shaders, --out, --frames, --fps, --turntable, --json, --reload, --view, --target), parsed into one struct. Each command
 // names the options it accepts; anything else is a usage error. Values go through
 // the field table, so `--set` accepts exactly what presets and the panel accept.
 #pragma once
@@ -39,11 +39,16 @@ struct Options {
     // The files the preset named (model, maps; resolved), by key: a failure to load one
     // that no --model or --set replaced says whose it is.
     std::map<std::string, std::string> preset_files;
-    // --view YAW,PITCH in degrees: where the camera looks from (render only); the
-    // default camera's framing distance is kept.
+    // --view YAW,PITCH[,DISTANCE] in degrees (and model units): where the camera looks
+    // from (render only); without a distance the framing's is kept. --target X,Y,Z:
+    // the point it looks at (default: the middle of the model's box). The editor's
+    // export says these of its view, so the command line draws the same frames.
     bool has_view = false;
     float view_yaw_deg = 0.0f;
     float view_pitch_deg = 0.0f;
+    float view_distance = 0.0f;  // 0: the framing's
+    bool has_target = false;
+    glm::vec3 view_target{0.0f};
 };
 
 // Parses `args` (after the command name). Returns kOk, or kUsage / kBadInput after

@@ -17,7 +17,7 @@ namespace {
 const char* kHelp =
     "usage: furlab render [--model sphere|teapot|FILE] [--size WxH] [--time SECONDS]\n"
     "                     [--preset FILE] [--set key=value ...] [--shaders DIR]\n"
-    "                     [--view YAW,PITCH] --out FILE.png\n"
+    "                     [--view YAW,PITCH[,DISTANCE]] [--target X,Y,Z] --out FILE.png\n"
     "       furlab render --frames N [--fps F] [--turntable DEGREES] --out PATTERN [options above]\n"
     "Renders one frame of fur headless (EGL, no window) and writes it as PNG; with\n"
     "--frames, N frames: a turntable or a clip.\n"
@@ -28,7 +28,11 @@ const char* kHelp =
     "  --preset FILE    start from a preset (presets/library/*.json)\n"
     "  --set key=value  set a parameter, on top of the preset; 'furlab params' lists them\n"
     "  --shaders DIR    read shell.vert/shell.frag from DIR instead of the built-in folder\n"
-    "  --view YAW,PITCH camera direction in degrees (default 20,14); pitch 89 looks down\n"
+    "  --view YAW,PITCH[,DISTANCE]\n"
+    "                   camera direction in degrees (default 20,14; pitch 89 looks down)\n"
+    "                   and distance from the target (default: the model framed)\n"
+    "  --target X,Y,Z   the point the camera looks at (default: the model's middle);\n"
+    "                   the editor's export says the --view and --target of its view\n"
     "  --out FILE.png   where to write the image (required)\n"
     "  --frames N       render N frames, following time at --fps (wind, animation)\n"
     "  --fps F          frames per second of the clip (default 24)\n"
@@ -40,8 +44,8 @@ const char* kHelp =
 
 int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
-    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--preset", "--shaders", "--view", "--out", "--frames", "--fps",
-                                  "--turntable"}, "render", opts, err);
+    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--preset", "--shaders", "--view", "--target", "--out",
+                                  "--frames", "--fps", "--turntable"}, "render", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;
@@ -72,7 +76,9 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
     if (opts.has_view) {
         camera.yaw = glm::radians(opts.view_yaw_deg);
         camera.pitch = glm::radians(opts.view_pitch_deg);
+        if (opts.view_distance > 0) camera.distance = opts.view_distance;
     }
+    if (opts.has_target) camera.target = opts.view_target;
     if (opts.has_frames) return export_frames(h, opts, clip, camera, out, err, ::isatty(STDERR_FILENO) != 0);
     h.renderer->draw(opts.params, camera, opts.time, h.target);
     for (const std::string& note : h.renderer->notes()) err << "furlab render: warning: " << note << "\n";

@@ -152,6 +152,11 @@ private:
     void take_window_screenshot();
     void tell_screenshot(bool ok, const std::string& what, const std::string& error);
 
+    // editor_light.cpp: Ctrl+drag places the light; its handle drawn while dragging.
+    void place_light(float mouse_x, float mouse_y);
+    void finish_light_drag();
+    void draw_light_handle();
+
     // editor_motion.cpp: the turntable, and the fur's lag behind the model's motion.
     void update_motion(double now);
     void draw_motion();
@@ -178,6 +183,9 @@ private:
     void step_export();
     void end_export(const std::string& why);
     void tell_export();
+    void update_export_preview();
+    FurParams export_look() const;
+    Camera export_camera() const;
 
     // --test-events: one "furlab-event: WHAT" line on stderr, for tests to wait on.
     void test_event(const std::string& what);
@@ -253,6 +261,12 @@ private:
         bool fur_past_view = false;  // said in the status line (update_fur_reach)
         double shift_time = 0;  // when the shift last moved towards the free span
         std::optional<Camera> pending_camera;  // a restored session's, taken after the first framing
+        std::optional<FurParams> turn_from;    // the look when a Shift+drag began (one undoable edit)
+        std::optional<FurParams> light_from;   // ... and a Ctrl+drag of the light (editor_light.cpp)
+        struct {  // the light's drag as drawn: the model's outline (centre, radius) and the cursor
+            bool shown = false;
+            float cx = 0, cy = 0, radius = 0, mouse_x = 0, mouse_y = 0;
+        } light_handle;
     } view_;
     struct Preview {
         RenderTarget target;
@@ -324,6 +338,14 @@ private:
         Camera camera;
         std::chrono::steady_clock::time_point start;
         std::string told;  // the dialog's widgets as last said by --test-events
+        std::string command;  // the running export's `furlab render` line
+        struct {  // the dialog's first frame, and what it was drawn of
+            RenderTarget target;
+            FurParams look;
+            Camera camera;
+            int width = 0, height = 0;
+            bool valid = false;
+        } first;
     } export_;
 
     // The frame.

@@ -4,17 +4,23 @@
 // line's own frame loop (cli::FrameExporter), run a slice at a time between UI
 // frames: as many frames as fit in a thirtieth of a second, at least one, into the
 // export's own target at the clip's size, so the window keeps answering and the
-// progress bar moves. The model turns as the turntable says, from its rest pose,
-// whatever the view's model was turned to, and the view itself is not touched.
+// progress bar moves. The clip is what the view shows: the view's camera (centred)
+// and the model's pose, the turntable's turn so far folded into the look's
+// model_rotation, so that the command line the dialog offers (export_command) draws
+// the same frames; the view itself is not touched. While the dialog is open it shows
+// the clip's first frame, drawn again when the look, the view or the size changes.
 // Cancel drops the job: a WebP is only written (atomically) at the end, and each PNG
 // written is whole. Not the dialog's drawing (ui/), nor the frames (frame_export).
 #include "app/editor/editor.hpp"
 
 #include "app/editor/export_settings.hpp"
+#include "renderer/orientation.hpp"
 
 #include <epoxy/gl.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace furlab::cli {
@@ -27,9 +33,66 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
+// The look the clip draws: the turntable's turn so far (view_.model, a turn about the
+// scene's up axis) folded into model_rotation, so the clip's pose is the view's.
+FurParams Editor::export_look() const {
+    FurParams look = params_;
+    const glm::mat4 turned = view_.model * model_orientation(static_cast<int>(UpAxis::y), "", params_.model_rotation);
+    if (view_.model != glm::mat4(1.0f)) look.model_rotation = rotation_degrees(turned);
+    return look;
+}
+
+// The view's camera, centred: the model in the middle of the clip, not beside where
+// the panels are.
+Camera Editor::export_camera() const {
+    Camera c = view_.camera;
+    c.shift = glm::vec2(0.0f);
+    return c;
+}
+
+// While the dialog asks: the command line of its settings, and the first frame
+// (the clip's aspect in the dialog's 240x180 box), drawn when something it shows changed.
+void Editor::update_export_preview() {
+    Export& x = export_;
+    ExportKind kind{};
+    std::string message;
+    const auto settings = export_settings_from(x.dialog, kind, message);
+    const FurParams look = export_look();
+    const Camera camera = export_camera();
+    bool left_out = false;
+    x.dialog.command = settings ? export_command(*settings, look, camera, x.dialog.width, x.dialog.height,
+                                                 opts_.cli.shader_dir, left_out)
+                                : std::string();
+    x.dialog.command_note = left_out ? "(the shaders' own parameters are not on it: they are drawn at their defaults)"
+                                     : "";
+    if (x.dialog.width < 1 || x.dialog.height < 1 || x.dialog.width > kMaxExportSize ||
+        x.dialog.height > kMaxExportSize || !look_model_loading().empty())
+        return;
+    // The clip's aspect, fitted in the dialog's box.
+    const float bw = ExportDialogState::kFirstFrameWidth, bh = ExportDialogState::kFirstFrameHeight;
+    const float k = std::min(bw / static_cast<float>(x.dialog.width), bh / static_cast<float>(x.dialog.height));
+    const int w = std::max(4, static_cast<int>(std::lround(x.dialog.width * k)));
+    const int h = std::max(4, static_cast<int>(std::lround(x.dialog.height * k)));
+    auto& f = x.first;
+    if (f.valid && exactly_equal(look, f.look) && camera == f.camera && f.width == w && f.height == h) return;
+    std::string error;
+    if (!f.target.create(w, h, error)) return;
+    renderer_->draw(look, camera, 0.0, f.target);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb_w_, fb_h_);
+    f.look = look;
+    f.camera = camera;
+    f.width = w;
+    f.height = h;
+    f.valid = true;
+    x.dialog.first_frame = {reinterpret_cast<ImTextureID>(static_cast<intptr_t>(f.target.color_texture())), w, h};
+    test_event("export first frame " + std::to_string(w) + "x" + std::to_string(h));
+}
+
 void Editor::update_export() {
     Export& x = export_;
     if (asked_.export_dialog && !x.dialog.open) open_export_dialog();
+    if (x.dialog.open && !x.job) update_export_preview();
     step_export();
     switch (draw_export_dialog(x.dialog)) {
     case ExportDialogChoice::start: start_export(); break;
@@ -71,11 +134,14 @@ void Editor::start_export() {
         test_event("export refused: " + message);
         return;
     }
-    // The view's camera, centred (the model in the middle of the clip, not beside
-    // where the panels are), from frame 0 of the clip's time, as `furlab render` is.
-    x.camera = view_.camera;
-    x.camera.shift = glm::vec2(0.0f);
-    x.job = std::make_unique<FrameExporter>(*settings, kind, params_, 0.0, x.dialog.width, x.dialog.height);
+    // The view's camera and pose, from frame 0 of the clip's time, as `furlab render` is.
+    x.camera = export_camera();
+    const FurParams look = export_look();
+    x.job = std::make_unique<FrameExporter>(*settings, kind, look, 0.0, x.dialog.width, x.dialog.height);
+    bool left_out = false;
+    x.command = export_command(*settings, look, x.camera, x.dialog.width, x.dialog.height, opts_.cli.shader_dir,
+                               left_out);
+    test_event("export command " + x.command);
     x.start = std::chrono::steady_clock::now();
     x.dialog.message.clear();
     x.dialog.progress = {true, 0.0f, progress_text(0, settings->frames, 0.0)};
@@ -116,7 +182,7 @@ void Editor::step_export() {
         name += " .. " + std::filesystem::path(written.substr(dots + 4)).filename().string();
     say("exported " + name + " (" + std::to_string(frames) + " frames)", written, 6.0);
     err_ << "furlab: exported " << written << " (" << frames << " frames, " << x.dialog.width << "x"
-         << x.dialog.height << ", " << rate << ")\n";
+         << x.dialog.height << ", " << rate << "); the same frames from the command line:\n  " << x.command << "\n";
     test_event("export done " + written + " (" + std::to_string(frames) + " frames, " + rate + ")");
     x.job.reset();
     x.dialog.progress = {};

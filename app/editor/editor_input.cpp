@@ -4,6 +4,7 @@
 // the close that waits for the quit dialog. Not the actions the shortcuts start:
 // those are read from asked_ by the other updates.
 #include "app/editor/editor.hpp"
+#include "renderer/orientation.hpp"
 
 #include <imgui.h>
 
@@ -47,10 +48,16 @@ void Editor::update_input() {
     if (!io.WantCaptureMouse) {
         ImVec2 d = io.MouseDelta;
         if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift) {
-            // Turn the model itself, so motion-driven effects have something to follow.
+            // Turn the model itself (the look's model_rotation, so renders, exports and
+            // presets see the same pose), about the scene's up and x axes; one drag is
+            // one undoable edit (recorded on release, below).
+            if (!view_.turn_from) view_.turn_from = params_;
             glm::mat4 turn = glm::rotate(glm::mat4(1.0f), d.x * 0.01f, glm::vec3(0, 1, 0));
             turn = glm::rotate(turn, d.y * 0.01f, glm::vec3(1, 0, 0));
-            view_.model = turn * view_.model;
+            const glm::mat4 before = model_orientation(static_cast<int>(UpAxis::y), "", params_.model_rotation);
+            params_.model_rotation = rotation_degrees(turn * before);
+        } else if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyCtrl) {
+            place_light(io.MousePos.x, io.MousePos.y);
         } else if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
             view_.camera.yaw -= d.x * 0.008f;
             view_.camera.pitch = std::clamp(view_.camera.pitch + d.y * 0.008f, -1.5f, 1.5f);
@@ -62,6 +69,13 @@ void Editor::update_input() {
         if (io.MouseWheel != 0.0f)
             view_.camera.distance = std::clamp(view_.camera.distance * std::pow(0.9f, io.MouseWheel), 0.3f, 50.0f);
     }
+    if (view_.turn_from && !(ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift)) {
+        history_.record(*view_.turn_from, params_);
+        view_.turn_from.reset();
+        test_event("model turned to " + format_value(*find_field("model_rotation"), params_));
+    }
+    if (view_.light_from && !(ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyCtrl)) finish_light_drag();
+    draw_light_handle();
     asked_.keys = !key_presses_.empty();
     for (const KeyPress& k : key_presses_) {
         const bool ctrl = k.mods & GLFW_MOD_CONTROL, shift = k.mods & GLFW_MOD_SHIFT;
@@ -89,7 +103,7 @@ bool Editor::hold_close() {
     quit_.shader_files.clear();
     for (const ShaderDocument& d : shaders_.editor.docs)
         if (d.dirty()) quit_.shader_files.push_back(d.name);
-    quit_.look_unsaved = !equal_as_saved(params_, saved_params_);
+    quit_.look_unsaved = !same_look(params_, saved_params_);
     quit_.look_name = presets_.current_name;
     quit_.look_has_file = !presets_.current_path.empty();
     if (quit_.shader_files.empty() && !quit_.look_unsaved) return false;

@@ -1,6 +1,7 @@
 // editor_motion.cpp: the Editor's motion: the turntable spins the model (Shift+drag,
-// in editor_input.cpp, turns it by hand), and the fur's inertia simulation
-// (renderer/fur_dynamics.hpp) follows the model's pose from frame to frame, timed
+// in editor_input.cpp, turns it by hand through model_rotation), and the fur's inertia
+// simulation (renderer/fur_dynamics.hpp) follows the model's whole pose (the
+// turntable's turn and the look's orientation) from frame to frame, timed
 // with a steady clock for the stats window. Not the drawing: draw_preview passes the
 // simulation's lag to the renderer.
 #include "app/editor/editor.hpp"
@@ -19,9 +20,10 @@ void Editor::update_motion(double now) {
         const float turn = glm::radians(m.panel.degrees_per_second) * static_cast<float>(dt);
         view_.model = glm::rotate(glm::mat4(1.0f), turn, glm::vec3(0.0f, 1.0f, 0.0f)) * view_.model;
     }
+    const glm::mat4 pose = view_.model * renderer_->orientation(params_);
     if (params_.inertia <= 0 || params_.model != m.model) {
         // Off, or another model: the fur sits on the model, ready to lag from here.
-        m.dynamics.reset(view_.model);
+        m.dynamics.reset(pose);
         m.model = params_.model;
         m.cost = MotionCost{};
         if (m.lagging) test_event("motion settled");
@@ -29,7 +31,7 @@ void Editor::update_motion(double now) {
         if (params_.inertia <= 0) return;
     }
     const auto start = std::chrono::steady_clock::now();
-    m.dynamics.advance(view_.model, dt, params_.stiffness, params_.damping);
+    m.dynamics.advance(pose, dt, params_.stiffness, params_.damping);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     m.cost.mean_us = running_mean(m.cost.mean_us, us, m.cost.steps == 0 && m.cost.last_us == 0);
     m.cost.last_us = us;

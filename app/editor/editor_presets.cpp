@@ -58,13 +58,16 @@ void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user
         say_warning(note);
         test_event("preset reads outside its folder: " + note);
     }
-    history_.record(params_, l.preset.params);
-    params_ = l.preset.params;
+    // The artist's model stays unless the preset brings its own (keeping_scene).
+    const FurParams next = keeping_scene(l.preset.params, params_);
+    history_.record(params_, next);
+    params_ = next;
     panel_.committed = params_;
     saved_params_ = params_;
     presets_.current_name = l.preset.name.empty() ? "untitled" : l.preset.name;
     presets_.current_path = user_file ? path : "";
     if (said.empty()) say("loaded " + shown, path);
+    test_event("preset loaded " + shown);
 }
 
 bool Editor::save_preset_to(const std::string& path, const std::string& name) {

@@ -1,6 +1,12 @@
 // export_settings.cpp: checking the export dialog's settings (see header).
 #include "app/editor/export_settings.hpp"
 
+#include "params/field_visit.hpp"
+#include "params/number_format.hpp"
+
+#include <glm/trigonometric.hpp>
+
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -78,6 +84,58 @@ std::optional<ExportSettings> export_settings_from(const ExportDialogState& d, E
     }
     kind = *checked;
     return s;
+}
+
+std::string shell_word(const std::string& text) {
+    const bool plain = !text.empty() && text.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                               "0123456789_./,=:%+-") == std::string::npos;
+    if (plain) return text;
+    std::string out = "'";
+    for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string export_command(const ExportSettings& s, const FurParams& look, const Camera& camera, int width,
+                           int height, const std::string& shader_dir, bool& left_out) {
+    // %.17g: a double that reads back as itself; the camera's float angles go through
+    // degrees in double, and come back to the same float.
+    auto num = [](double v) {
+        char buf[40];
+        std::snprintf(buf, sizeof buf, "%.17g", v);
+        return std::string(buf);
+    };
+    auto flt = [](float v) {
+        char buf[40];
+        std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(v));
+        return std::string(buf);
+    };
+    std::string cmd = "furlab render --size " + std::to_string(width) + "x" + std::to_string(height) +
+                      " --frames " + std::to_string(s.frames) + " --fps " + num(s.fps);
+    if (s.turntable) cmd += " --turntable " + num(s.degrees);
+    cmd += " --view " + num(glm::degrees(static_cast<double>(camera.yaw))) + "," +
+           num(glm::degrees(static_cast<double>(camera.pitch))) + "," + flt(camera.distance);
+    cmd += " --target " + flt(camera.target.x) + "," + flt(camera.target.y) + "," + flt(camera.target.z);
+    if (!shader_dir.empty()) cmd += " --shaders " + shell_word(shader_dir);
+    // Numbers as exact as a preset's (format_value's brief %g would round them).
+    auto exact = [](const FieldInfo& f, const FurParams& p) {
+        auto three = [](const glm::vec3& v) {
+            return format_number(v.x, NumberStyle::exact_float) + "," + format_number(v.y, NumberStyle::exact_float) +
+                   "," + format_number(v.z, NumberStyle::exact_float);
+        };
+        return visit_field(f, p, overloaded{
+            [](FloatCRef k) { return format_number(k.value, NumberStyle::exact_float); },
+            [&](ColorCRef k) { return three(k.value); },
+            [&](Vec3CRef k) { return three(k.value); },
+            [&](auto) { return format_value(f, p); },
+        });
+    };
+    const FurParams defaults;
+    for (const FieldInfo& f : fields()) {
+        const std::string v = exact(f, look);
+        if (v != exact(f, defaults)) cmd += " --set " + shell_word(std::string(f.key) + "=" + v);
+    }
+    left_out = !look.shader_params.empty();
+    return cmd + " --out " + shell_word(s.out);
 }
 
 }  // namespace furlab::cli

@@ -4,10 +4,12 @@
 // range, a name whose ending is not the chosen format's, a folder that does not exist
 // or is not a folder. "~/" stands for the home folder. The last word is
 // check_export's, the command line's own check, so the two accept the same patterns.
-// Also the dialog's default path. No GL, no ImGui.
+// Also the dialog's default path, and the command line that makes the same frames.
+// No GL, no ImGui.
 #pragma once
 
 #include "app/cli/frame_export.hpp"
+#include "renderer/camera.hpp"
 #include "ui/export_dialog.hpp"
 
 #include <optional>
@@ -27,5 +29,18 @@ std::string expand_home(const std::string& path);
 // Where a turntable goes by default: next to the artist's preset file (its name and
 // "-turntable"), or ~/furlab-turntable, with the format's ending.
 std::string default_export_path(const std::string& preset_path, ExportFormat format);
+
+// The `furlab render` command line that draws the same frames as an export of `look`
+// with `s` at `width`x`height` from `camera` (its shift ignored): every parameter
+// that differs from its default as a --set, the camera as --view YAW,PITCH,DISTANCE
+// and --target X,Y,Z, written exactly enough to come back bit for bit, and quoted for
+// a POSIX shell. The shaders' own parameters cannot be set there: `left_out` says
+// when the look sets any (the command then draws them at their defaults).
+std::string export_command(const ExportSettings& s, const FurParams& look, const Camera& camera, int width,
+                           int height, const std::string& shader_dir, bool& left_out);
+
+// `text` as one word for a POSIX shell: as it is when it is plain, else in single
+// quotes.
+std::string shell_word(const std::string& text);
 
 }  // namespace furlab::cli

@@ -46,10 +46,15 @@ TEST(Cli, BadSizeTimeFramesModel) {
     EXPECT_EQ(test::run_cli({"render", "--time", "soon", "--out", "x.png"}).rc, 1);
     EXPECT_EQ(test::run_cli({"render", "--time", "inf", "--out", "x.png"}).rc, 1);
     EXPECT_EQ(test::run_cli({"bench", "--frames", "0"}).rc, 1);
-    for (const char* v : {"30", "30,", ",10", "a,b", "10,90", "10,-95", "inf,0", "1,2,3"}) {
+    for (const char* v : {"30", "30,", ",10", "a,b", "10,90", "10,-95", "inf,0", "1,2,0", "1,2,-3", "1,2,3,4", "1,2,nan"}) {
         test::CliRun rv = test::run_cli({"render", "--view", v, "--out", "x.png"});
         EXPECT_EQ(rv.rc, 1) << v;
-        EXPECT_TRUE(contains(rv.err, "--view: expected YAW,PITCH in degrees")) << rv.err;
+        EXPECT_TRUE(contains(rv.err, "--view: expected YAW,PITCH[,DISTANCE] in degrees")) << rv.err;
+    }
+    for (const char* v : {"1,2", "1,2,3,4", "a,0,0", "0,0,1e5", "0,,0"}) {
+        test::CliRun rv = test::run_cli({"render", "--target", v, "--out", "x.png"});
+        EXPECT_EQ(rv.rc, 1) << v;
+        EXPECT_TRUE(contains(rv.err, "--target: expected X,Y,Z")) << rv.err;
     }
     test::CliRun r = test::run_cli({"render", "--model", "", "--out", "x.png"});
     EXPECT_EQ(r.rc, 1);

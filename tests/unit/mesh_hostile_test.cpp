@@ -241,11 +241,13 @@ std::optional<Mesh> received(const Mesh& m, size_t step, std::string& error, siz
 TEST(MeshWire, TheParentAcceptsOnlyAWellFormedMesh) {
     Mesh good = make_sphere(8, 4);
     good.name = "ball.obj";
+    good.up_axis = "z";
     std::string error;
     for (size_t step : {size_t{1}, size_t{7}, size_t{1} << 20}) {
         std::optional<Mesh> back = received(good, step, error);
         ASSERT_TRUE(back) << error;
         EXPECT_EQ(back->name, "ball.obj");
+        EXPECT_EQ(back->up_axis, "z");
         EXPECT_EQ(back->indices, good.indices);
         EXPECT_EQ(std::memcmp(back->vertices.data(), good.vertices.data(), good.vertices.size() * sizeof(Vertex)), 0);
     }
@@ -257,6 +259,10 @@ TEST(MeshWire, TheParentAcceptsOnlyAWellFormedMesh) {
     bad.vertices[3].position.y = std::nanf("");
     EXPECT_FALSE(received(bad, 64, error));
     EXPECT_TRUE(has(error, "vertex 3")) << error;
+    bad = good;
+    bad.up_axis = "x";
+    EXPECT_FALSE(received(bad, 64, error));
+    EXPECT_TRUE(has(error, "up axis")) << error;
     EXPECT_FALSE(received(good, 64, error, 4));
     EXPECT_EQ(error, "cut short");
     // A length over the cap is refused from the framing, before anything is allocated.

@@ -171,3 +171,51 @@ wait_for 'furlab-event: export done' || exit 1
               << "\n";
     fs::remove_all(dir);
 }
+
+// The artist's view is the clip: the camera orbited by a drag and the model turned by
+// Shift+drag (the look's model_rotation) reach the export, and the command line the
+// editor gives for it (`export command ...`, also the dialog's Copy) draws the same
+// frames: the two WebP files are byte for byte the same (one encoder, one input).
+// The dialog shows the first frame before Export is clicked.
+TEST(EditorWindow, TheExportIsTheViewAndTheCommandLineMakesTheSameFrames) {
+    const fs::path dir = fresh_dir("editor-export-same");
+    const std::string cli = std::string("\"") + FURLAB_TEST_BINARY + "\"";
+    // At 640x480 the panel starts at x 220: the drags are left of it, over the model.
+    ASSERT_EQ(session(dir, "same", "--size 640x480 --set model=teapot", R"(
+xdotool mousemove 100 300 mousedown 1
+wait_frames 1 || exit 1
+xdotool mousemove 150 330
+wait_frames 2 || exit 1
+xdotool mouseup 1
+wait_frames 1 || exit 1
+xdotool mousemove 100 250 keydown shift mousedown 1
+wait_frames 1 || exit 1
+xdotool mousemove 180 250
+wait_frames 2 || exit 1
+xdotool mouseup 1 keyup shift
+wait_for 'furlab-event: model turned to' || exit 1
+open_dialog || exit 1
+set_field frames 3 || exit 1
+set_field width 96 || exit 1
+set_field height 72 || exit 1
+set_field path "$DIR/view.webp" || exit 1
+wait_for 'furlab-event: export first frame 240x180' || exit 1
+click start
+wait_for 'furlab-event: export done' || exit 1
+CMD=$(grep -o 'furlab-event: export command furlab render .*' "$LOG" | tail -n 1 | sed -e 's/^furlab-event: export command furlab //' -e 's/ --out .*$//')
+echo "$CMD" > "$DIR/command.txt"
+eval ")" + cli + R"( $CMD --out '$DIR/cli.webp'" > "$DIR/cli.out" 2>&1 || { cat "$DIR/cli.out"; exit 1; }
+)"),
+              0)
+        << read_all(dir / "same.out");
+    const std::string log = read_all(dir / "same.log");
+    const std::string command = read_all(dir / "command.txt");
+    // The turn by hand is in the look, the orbit in the view.
+    EXPECT_NE(command.find("--set model_rotation="), std::string::npos) << command;
+    EXPECT_EQ(command.find("--view 20.0"), std::string::npos) << "the camera was orbited: " << command;
+    const std::string editor = read_all(dir / "view.webp"), line = read_all(dir / "cli.webp");
+    ASSERT_FALSE(editor.empty()) << log;
+    ASSERT_FALSE(line.empty()) << read_all(dir / "cli.out");
+    EXPECT_TRUE(editor == line) << "the editor's export and `furlab render " << command << "` differ";
+    fs::remove_all(dir);
+}
