@@ -52,6 +52,7 @@ add_executable(furlab_tests
   unit/shortcuts_test.cpp
   unit/camera_test.cpp
   unit/orientation_test.cpp
+  unit/param_search_test.cpp
   unit/fur_dynamics_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_app GTest::gtest_main PkgConfig::ASSIMP)

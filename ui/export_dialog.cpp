@@ -23,9 +23,12 @@ void record(ExportDialogState& s, const std::string& name) { s.rects[name] = Wid
 
 // A field's label on the left, in one column, so that each field's rect (for tests
 // and tools) is the field alone, without its label.
+// The column starts past the longest label, whatever the font (a fixed column cut
+// "frames per second" to "frames per secon").
 void label(const char* text) {
+    const float column = ImGui::CalcTextSize("frames per second").x + ImGui::GetStyle().ItemSpacing.x * 2.0f;
     ImGui::TextUnformatted(text);
-    ImGui::SameLine(ImGui::GetFontSize() * 9.0f);
+    ImGui::SameLine(ImGui::GetStyle().WindowPadding.x + column);
 }
 
 // The fields, greyed out while an export runs (they are what it was started with).

@@ -174,10 +174,11 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
             ImGui::EndPopup();
         }
     }
-    // Said once, after the last part, and only when no part has a match.
-    if (searching && !any && part.which != ParamPart::only) {
-        for (const FieldInfo& f : fields()) any |= field_matches(f, s.search);
-        if (!any) ImGui::TextDisabled("no parameter matches \"%s\"", s.search);
+    // Whether any field matches at all: draw_search_outcome says so once, after the
+    // shaders' own parameters, which may match where no field does.
+    if (searching && part.which != ParamPart::only) {
+        s.fields_match = false;
+        for (const FieldInfo& f : fields()) s.fields_match |= field_matches(f, s.search);
     }
     return changed;
 }
@@ -186,8 +187,16 @@ void draw_param_search(PanelState& s) {
     if (s.focus_search) ImGui::SetKeyboardFocusHere();
     s.focus_search = false;
     ImGui::SetNextItemWidth(-FLT_MIN);
+    const bool was_active = s.search_active;
     ImGui::InputTextWithHint("##search", "search parameters (Ctrl+F)", s.search, sizeof s.search);
     s.search_rect = WidgetRect::of_last_item();
+    // Escape clears the search (ImGui's own Escape would put back the text from before
+    // the box was clicked); Enter, like Escape, gives the keyboard back to the view, so
+    // that F frames and the other keys work again.
+    if (was_active && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) s.search[0] = '\0';
+    if (ImGui::IsItemActive() &&
+        (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter), false)))
+        ImGui::SetWindowFocus(nullptr);
     s.search_active = ImGui::IsItemActive();
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Shows only the parameters whose label, key, group or description\nhas every word typed here");
@@ -202,11 +211,15 @@ bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, 
         f.key = d.name;
         f.label = d.label;
         f.group = "shader parameters";
+        // What the widget is, as the built-in fields' descriptions say it: "colour"
+        // finds a shader's Tint.
+        f.description = d.kind == ShaderParamKind::Color ? "colour" : d.kind == ShaderParamKind::Toggle ? "toggle switch" : "";
         return field_matches(f, s.search);
     };
     if (searching) {
         bool any = false;
         for (const ShaderParamDecl& d : decls) any |= matches(d);
+        s.shader_params_match = any;
         if (!any) return false;
         ImGui::TextDisabled("shader parameters");
     } else {
@@ -252,6 +265,12 @@ bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, 
     }
     for (const std::string& issue : issues) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", issue.c_str());
     return changed;
+}
+
+void draw_search_outcome(PanelState& s) {
+    if (!blank(s.search) && !s.fields_match && !s.shader_params_match)
+        ImGui::TextDisabled("no parameter matches \"%s\"", s.search);
+    s.shader_params_match = false;  // set again by the next frame's shader parameters
 }
 
 void commit_edits(const P& p, PanelState& s, EditHistory& history) {

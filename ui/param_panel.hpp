@@ -39,6 +39,7 @@ struct PanelState {
     bool focus_search = false;  // Ctrl+F: the keyboard goes to the box next frame
     WidgetRect search_rect;
     bool search_active = false;  // the box has the keyboard
+    bool fields_match = false, shader_params_match = false;  // this frame's search has a match
 };
 
 // The search box, for the top of the panel.
@@ -61,6 +62,9 @@ bool draw_param_widgets(FurParams& params, PanelState& state, const ParamPart& p
 // params.shader_params. Returns true if a value changed.
 bool draw_shader_param_widgets(FurParams& params, const std::vector<ShaderParamDecl>& decls,
                                const std::vector<std::string>& issues, PanelState& state);
+// After the fields and the shaders' own parameters: "no parameter matches ..." when
+// the search finds none of either.
+void draw_search_outcome(PanelState& s);
 
 // After the widgets: turns a finished edit (no widget active any more, values differ
 // from the last step) into one undo step. Call once per frame.

@@ -3,16 +3,26 @@
 
 #include <algorithm>
 #include <cctype>
+#include <string>
+#include <utility>
 
 namespace furlab {
 namespace {
 
-char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
-
-bool contains(std::string_view text, std::string_view word) {
-    return std::search(text.begin(), text.end(), word.begin(), word.end(),
-                       [](char a, char b) { return lower(a) == lower(b); }) != text.end();
+// Lower case, with British spellings made American, so that "colour" finds "color_map"
+// and "Tint"'s "colour" and "grey" finds "gray" (and the other way round).
+std::string folded(std::string_view text) {
+    std::string s(text);
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    static const std::pair<std::string_view, std::string_view> kSpellings[] = {
+        {"colour", "color"}, {"grey", "gray"}, {"normalis", "normaliz"}, {"centre", "center"}};
+    for (const auto& [british, american] : kSpellings)
+        for (size_t at = s.find(british); at != std::string::npos; at = s.find(british, at + american.size()))
+            s.replace(at, british.size(), american);
+    return s;
 }
+
+bool contains(std::string_view text, std::string_view word) { return folded(text).find(folded(word)) != std::string::npos; }
 
 }  // namespace
 

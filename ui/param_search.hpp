@@ -1,6 +1,7 @@
 // param_search.hpp: the panel's search box. An artist types "wind" and sees the wind
 // group; "tip col" finds the tip colour. A field matches when every word of the query
-// is found, ignoring case, in its label, key, group or description. Pure text matching
+// is found, ignoring case and British or American spelling (colour/color, grey/gray),
+// in its label, key, group or description. Pure text matching
 // on the field table (no ImGui), unit-tested; the panel hides what does not match.
 #pragma once
 

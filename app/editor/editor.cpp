@@ -178,6 +178,7 @@ PresetAction Editor::draw_panel() {
     ImGui::PushItemWidth(item_width);
     draw_param_widgets(params_, panel_, {ParamPart::all_but, "scene"});
     draw_shader_param_widgets(params_, renderer_->shader_params(), renderer_->shader_param_issues(), panel_);
+    draw_search_outcome(panel_);
     ImGui::PopItemWidth();
     ImGui::End();
     commit_edits(params_, panel_, history_);

@@ -363,6 +363,7 @@ private:
         double until = 0;
         std::string warning;  // say_warning's, drawn first
         double warning_until = 0;
+        std::string told_cut;  // --test-events: the message last said to be cut
     } status_;
     bool reset_layout_ = false;  // View > Reset layout: every window to its first place
     int frame_ = 0;

@@ -88,12 +88,42 @@ void Editor::draw_status(double now) {
         ImGui::PopStyleColor();
         if (text) ImGui::SameLine(0.0f, ImGui::GetFontSize());
     }
-    if (text) ImGui::TextUnformatted(status_.text.c_str());
+    // A message wider than the window is cut at a character boundary with "...",
+    // never at the window's edge, and the tooltip has all of it.
+    std::string shown = status_.text;
+    if (text) {
+        const float room = ImGui::GetContentRegionAvail().x;
+        if (ImGui::CalcTextSize(shown.c_str()).x > room) {
+            // The longest prefix that fits with the dots: a binary search on its length.
+            size_t lo = 0, hi = shown.size();
+            while (lo < hi) {
+                const size_t mid = (lo + hi + 1) / 2;
+                if (ImGui::CalcTextSize((shown.substr(0, mid) + "...").c_str()).x <= room) lo = mid;
+                else hi = mid - 1;
+            }
+            size_t n = lo;
+            while (n > 0 && (static_cast<unsigned char>(shown[n]) & 0xC0) == 0x80) --n;  // not inside a UTF-8 character
+            shown = shown.substr(0, n) + "...";
+            if (status_.told_cut != status_.text) {
+                status_.told_cut = status_.text;
+                test_event("status cut to " + std::to_string(n) + " of " + std::to_string(status_.text.size()) + " bytes");
+            }
+        }
+        ImGui::TextUnformatted(shown.c_str());
+    }
     ImGui::End();
     // The window takes no input, so that a click goes through to the preview; its
-    // tooltip (the full path) follows the pointer all the same.
-    if (text && !status_.detail.empty() && ImGui::IsMouseHoveringRect(at, ImVec2(at.x + size.x, at.y + size.y), false))
-        ImGui::SetTooltip("%s", status_.detail.c_str());
+    // tooltip (the whole message, the full path) follows the pointer all the same.
+    const bool cut = shown != status_.text;
+    if (text && (cut || !status_.detail.empty()) &&
+        ImGui::IsMouseHoveringRect(at, ImVec2(at.x + size.x, at.y + size.y), false)) {
+        ImGui::BeginTooltip();
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
+        if (cut) ImGui::TextUnformatted(status_.text.c_str());
+        if (!status_.detail.empty()) ImGui::TextUnformatted(status_.detail.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::EndTooltip();
+    }
 }
 
 // --test-events: the panel's place when it changes, open popups when their number

@@ -119,6 +119,7 @@ void Editor::update_view(double now) {
         view_.camera.shift.x = shift_goal;
         view_.framed_model = params_.model;
         view_.framed_length = params_.length;
+        test_event("view framed");
     }
     // Where the last session left it; once its model is in (and framed), not on the sphere.
     if (view_.pending_camera && !(models_.loading && models_.loading->startup)) {

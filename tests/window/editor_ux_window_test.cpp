@@ -125,6 +125,38 @@ wait_for 'furlab-event: search "wind" draws' || exit 1
     fs::remove_all(dir);
 }
 
+// The search takes either spelling and the shaders' own parameters ("colour" finds the
+// colours, the colour map and the shader's Tint); Enter gives the keyboard back, so F
+// frames again; Escape in the box clears it (ImGui's own put the old text back).
+TEST(EditorWindow, TheSearchFindsEitherSpellingAndEnterAndEscapeLeaveIt) {
+    const fs::path dir = fresh_dir("editor-search-keys");
+    ASSERT_EQ(editor_session(dir, "keys", "--size 1280x800", R"(xdotool mousemove 300 300
+xdotool key ctrl+f
+wait_for 'furlab-event: search box focused' || exit 1
+xdotool type --delay 60 colour
+wait_for 'furlab-event: search "colour" draws' || exit 1
+xdotool key Return
+wait_for 'furlab-event: search box unfocused' || exit 1
+N=$(grep -cF 'furlab-event: view framed' "$LOG")
+xdotool key f
+wait_count 'furlab-event: view framed' $((N + 1)) || exit 1
+xdotool key ctrl+f
+wait_count 'furlab-event: search box focused' 2 || exit 1
+xdotool key Escape
+wait_for 'furlab-event: search "" draws' || exit 1
+)"),
+              0)
+        << read_all(dir / "keys.out");
+    const std::string log = read_all(dir / "keys.log");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex("furlab-event: search \"colour\" draws([^\n]*)"))) << log;
+    const std::string drawn = m[1].str() + " ";
+    for (const char* key : {" root_color ", " tip_color ", " color_map ", " u_tint "})
+        EXPECT_NE(drawn.find(key), std::string::npos) << key << " not found by \"colour\":" << drawn;
+    EXPECT_EQ(drawn.find(" shells "), std::string::npos) << drawn;
+    fs::remove_all(dir);
+}
+
 // A click on a colour square opens the picker and a right-click on a slider its menu;
 // Escape closes each.
 TEST(EditorWindow, EscapeClosesTheColourPickerAndAContextMenu) {

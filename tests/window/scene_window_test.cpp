@@ -122,3 +122,25 @@ wait_frames 2 || exit 1
     EXPECT_NE(session.find("Short velvet"), std::string::npos) << session;
     fs::remove_all(dir);
 }
+
+// A status message wider than the window (here the error of a dropped file with a
+// long name) is cut with "..." inside the window, not at its edge; the tooltip has
+// the whole of it.
+TEST(EditorWindow, AStatusMessageTooLongForTheWindowIsCut) {
+    const fs::path dir = test::fresh_dir("editor-status");
+    const fs::path bad = dir / (std::string(120, 'x') + " broken.obj");
+    test::write_bytes(bad, "v 0 0 0\nf 1 2 3\n");
+    ASSERT_EQ(test::editor_session(dir, "status", "--size 640x480", std::string("wait_frames 2 || exit 1\n\"") +
+                                                                        FURLAB_TEST_XDND_DROP + "\" furlab '" +
+                                                                        bad.string() + R"(' || exit 1
+wait_for 'furlab-event: status cut to' || exit 1
+)"),
+              0)
+        << test::read_all(dir / "status.out");
+    const std::string log = test::read_all(dir / "status.log");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(status cut to (\d+) of (\d+) bytes)"))) << log;
+    EXPECT_LT(std::stoi(m[1].str()), std::stoi(m[2].str()));
+    EXPECT_GT(std::stoi(m[1].str()), 40) << "640 pixels hold more than 40 characters";
+    fs::remove_all(dir);
+}
