@@ -9,6 +9,7 @@ add_library(furlab_live STATIC
   shader_validate.cpp
   shader_reload.cpp
   shader_snapshot.cpp
+  shader_folders.cpp
 )
 # Debian builds glslang without RTTI, so UBSan's vptr check (which needs its typeinfo)
 # cannot be used on the file that calls it.

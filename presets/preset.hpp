@@ -26,6 +26,9 @@ struct Preset {
     std::string name;
     std::string description;
     FurParams params;
+    // The shader folder it was made with, by name (live/shader_folders.hpp: "shipped",
+    // or a folder of the artist's); empty: not recorded (a library look, an older file).
+    std::string shaders;
 };
 
 // A model or map path of a preset, by field (preset_paths.cpp).

@@ -258,13 +258,14 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         steps[static_cast<size_t>(v - 1)](doc);
     }
 
-    for (const char* key : {"name", "description"}) {
+    for (const char* key : {"name", "description", "shaders"}) {
         if (!doc.contains(key)) continue;
         if (!doc[key].is_string()) return fail(std::string("/") + key + ": expected a string, got " + describe(doc[key]));
-        (key[0] == 'n' ? r.preset.name : r.preset.description) = doc[key].get<std::string>();
+        const std::string value = doc[key].get<std::string>();
+        (key[0] == 'n' ? r.preset.name : key[0] == 'd' ? r.preset.description : r.preset.shaders) = value;
     }
     for (auto it = doc.begin(); it != doc.end(); ++it) {
-        static const char* known[] = {"format", "version", "name", "description", "params", "shader_params"};
+        static const char* known[] = {"format", "version", "name", "description", "shaders", "params", "shader_params"};
         bool ok = false;
         for (const char* k : known) ok |= it.key() == k;
         if (!ok) warn(r, dropped, [&] { return "/" + pointer_key(it.key()) + ": unknown key; ignored"; });

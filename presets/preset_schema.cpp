@@ -55,6 +55,8 @@ std::string preset_schema_json() {
           {"version", {{"type", "integer"}, {"minimum", 1}, {"maximum", kPresetVersion}}},
           {"name", {{"type", "string"}}},
           {"description", {{"type", "string"}}},
+          {"shaders", {{"type", "string"}, {"description", "The shader folder the look was made with: shipped, or the "
+                                                            "name of a folder of the artist's."}}},
           {"params", {{"type", "object"}, {"properties", props}, {"additionalProperties", false}}},
           {"shader_params",
            {{"description", "Values of the shaders' own @param/@color/@toggle uniforms, by uniform name."},

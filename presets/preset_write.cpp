@@ -55,7 +55,9 @@ std::string preset_to_json(const Preset& preset) {
       << "  \"format\": \"furlab-preset\",\n"
       << "  \"version\": " << kPresetVersion << ",\n"
       << "  \"name\": " << string_text(preset.name) << ",\n"
-      << "  \"description\": " << string_text(preset.description) << ",\n"
+      << "  \"description\": " << string_text(preset.description) << ",\n";
+    if (!preset.shaders.empty()) o << "  \"shaders\": " << string_text(preset.shaders) << ",\n";
+    o
       << "  \"params\": {\n";
     const auto all = fields();
     for (size_t i = 0; i < all.size(); ++i) {

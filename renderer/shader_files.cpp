@@ -40,6 +40,27 @@ std::optional<std::filesystem::path> find_shader_dir(const std::string& override
     return std::nullopt;
 }
 
+std::optional<std::filesystem::path> shipped_shader_dir() {
+    std::error_code ec;
+    for (const char* candidate : {FURLAB_SOURCE_SHADER_DIR, FURLAB_INSTALL_SHADER_DIR}) {
+        std::filesystem::path p(candidate);
+        if (std::filesystem::exists(p / kProgramTable.front().vert, ec)) return p;
+    }
+    return std::nullopt;
+}
+
+bool is_shipped_shader_dir(const std::filesystem::path& dir) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path mine = fs::weakly_canonical(dir, ec);
+    if (ec) return false;
+    for (const char* candidate : {FURLAB_SOURCE_SHADER_DIR, FURLAB_INSTALL_SHADER_DIR}) {
+        const fs::path shipped = fs::weakly_canonical(candidate, ec);
+        if (!ec && shipped == mine) return true;
+    }
+    return false;
+}
+
 std::optional<std::string> read_text_file(const std::filesystem::path& path, std::string& error) {
     return read_text(path, kMaxShaderBytes, error);
 }

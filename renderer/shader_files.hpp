@@ -15,6 +15,13 @@ namespace furlab {
 // nullopt and sets `error` when the folder (or its shell.vert) is missing.
 std::optional<std::filesystem::path> find_shader_dir(const std::string& override_dir, std::string& error);
 
+// The program's own shader folder (the source tree's shaders/, else the installed
+// one), whatever FURLAB_SHADERS says; nullopt when neither exists. Edits in the
+// editor never go there (live/shader_folders.hpp makes a copy).
+std::optional<std::filesystem::path> shipped_shader_dir();
+// Whether `dir` is that folder (compared after resolving links and dots).
+bool is_shipped_shader_dir(const std::filesystem::path& dir);
+
 // Whether a file of the shader folder is a shader source (.vert, .frag, .glsl): what
 // the hot reload watches, the annotation scan reads, the shader editor lists and the
 // last good copy keeps.

@@ -53,6 +53,7 @@ add_executable(furlab_tests
   unit/camera_test.cpp
   unit/orientation_test.cpp
   unit/param_search_test.cpp
+  unit/shader_folders_test.cpp
   unit/fur_dynamics_test.cpp
 )
 target_link_libraries(furlab_tests PRIVATE furlab_app GTest::gtest_main PkgConfig::ASSIMP)
@@ -85,7 +86,7 @@ target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp
   window/editor_help_window_test.cpp window/motion_window_test.cpp window/model_window_test.cpp
   window/export_window_test.cpp window/hostile_window_test.cpp window/untrusted_files_window_test.cpp
-  window/scene_window_test.cpp)
+  window/scene_window_test.cpp window/shader_folder_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 # The test-only drag source that drops a file on the editor's window (X11 XDND).
 find_package(X11 REQUIRED)

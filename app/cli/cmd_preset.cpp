@@ -6,6 +6,7 @@
 #include "app/cli/commands.hpp"
 #include "app/cli/headless.hpp"
 #include "io/printable.hpp"
+#include "live/shader_folders.hpp"
 #include "presets/preset.hpp"
 #include "renderer/image_io.hpp"
 #include "renderer/mesh_worker.hpp"
@@ -64,6 +65,10 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
             // holding ESC or BEL must not drive the terminal. The loader's messages
             // are escaped already; escaping again changes nothing.
             const std::string name = printable(f);
+            if (load.ok && !shader_folder_exists(load.preset.shaders, user_shader_root()))
+                load.warnings.push_back(f + ": /shaders: the shader folder \"" + load.preset.shaders +
+                                        "\" it was made with is not here (" + user_shader_root().string() +
+                                        "); it draws with the shaders in use");
             for (const std::string& w : load.warnings) out << printable(w) << (strict ? "" : " (warning)") << "\n";
             for (const std::string& e : load.errors) out << printable(e) << "\n";
             // A model or map file the preset names must be there and load: the mesh

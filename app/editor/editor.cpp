@@ -6,6 +6,8 @@
 #include "app/editor/config_dir.hpp"
 #include "app/editor/window_config.hpp"
 #include "io/printable.hpp"
+#include "live/shader_folders.hpp"
+#include "renderer/shader_files.hpp"
 #include "ui/help_overlay.hpp"
 
 #include <epoxy/gl.h>
@@ -142,6 +144,17 @@ PresetAction Editor::draw_panel() {
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every window back to where it was on the first start");
             ImGui::MenuItem("Stats", "F2", &show_stats_);
             ImGui::MenuItem("Shader editor", "F3", &shaders_.show_editor);
+            // Which shader folder is drawn with and edited: the program's own (edits
+            // then go to a copy), or one of the artist's copies.
+            const std::optional<std::filesystem::path> shipped = shipped_shader_dir();
+            const bool on_shipped = is_shipped_shader_dir(shader_dir_);
+            if (ImGui::MenuItem("Use shipped shaders", nullptr, on_shipped, shipped && !on_shipped))
+                shaders_.switch_to = *shipped;
+            for (const std::string& name : user_shader_folders(user_shader_root())) {
+                const std::filesystem::path dir = user_shader_root() / name;
+                const bool here = !on_shipped && shader_folder_name(shader_dir_, user_shader_root()) == name;
+                if (ImGui::MenuItem(("Use my shaders: " + name).c_str(), nullptr, here, !here)) shaders_.switch_to = dir;
+            }
             ImGui::MenuItem("Help", "F1", &show_help_);
             ImGui::EndMenu();
         }

@@ -136,6 +136,10 @@ private:
     // editor_shaders.cpp
     void start_shaders();
     void keep_good_copy();
+    // The first save on the shipped shaders copies them (live/shader_folders.hpp) and
+    // edits the copy; use_shader_dir moves the editor onto another folder.
+    bool shaders_editable(std::string& error);
+    void use_shader_dir(const std::filesystem::path& dir);
     void update_shaders(double now);
     void reload_shaders();
     void draw_shader_errors();
@@ -186,12 +190,14 @@ private:
     void update_export_preview();
     FurParams export_look() const;
     Camera export_camera() const;
+    std::string export_shader_dir() const;
 
     // --test-events: one "furlab-event: WHAT" line on stderr, for tests to wait on.
     void test_event(const std::string& what);
 
     EditorOptions opts_;
-    const std::filesystem::path shader_dir_, config_;
+    std::filesystem::path shader_dir_;  // the folder drawn with and edited (use_shader_dir moves it)
+    const std::filesystem::path config_;
     std::ostream& out_;
     std::ostream& err_;
     // First, so that it goes last: everything below may hold GL objects.
@@ -250,6 +256,7 @@ private:
         bool show_editor = false;
         PendingReload pending;
         bool reload_now = false;
+        std::filesystem::path switch_to;  // View > Use shipped shaders / Use my shaders: next frame
     } shaders_;
 
     // The view and the preview.

@@ -15,6 +15,7 @@
 
 #include "app/editor/export_settings.hpp"
 #include "renderer/orientation.hpp"
+#include "renderer/shader_files.hpp"
 
 #include <epoxy/gl.h>
 #include <imgui.h>
@@ -42,6 +43,11 @@ FurParams Editor::export_look() const {
     return look;
 }
 
+// The --shaders of the command line: none for the program's own folder.
+std::string Editor::export_shader_dir() const {
+    return is_shipped_shader_dir(shader_dir_) ? std::string() : shader_dir_.string();
+}
+
 // The view's camera, centred: the model in the middle of the clip, not beside where
 // the panels are.
 Camera Editor::export_camera() const {
@@ -61,7 +67,7 @@ void Editor::update_export_preview() {
     const Camera camera = export_camera();
     bool left_out = false;
     x.dialog.command = settings ? export_command(*settings, look, camera, x.dialog.width, x.dialog.height,
-                                                 opts_.cli.shader_dir, left_out)
+                                                 export_shader_dir(), left_out)
                                 : std::string();
     x.dialog.command_note = left_out ? "(the shaders' own parameters are not on it: they are drawn at their defaults)"
                                      : "";
@@ -139,7 +145,7 @@ void Editor::start_export() {
     const FurParams look = export_look();
     x.job = std::make_unique<FrameExporter>(*settings, kind, look, 0.0, x.dialog.width, x.dialog.height);
     bool left_out = false;
-    x.command = export_command(*settings, look, x.camera, x.dialog.width, x.dialog.height, opts_.cli.shader_dir,
+    x.command = export_command(*settings, look, x.camera, x.dialog.width, x.dialog.height, export_shader_dir(),
                                left_out);
     test_event("export command " + x.command);
     x.start = std::chrono::steady_clock::now();

@@ -12,6 +12,7 @@
 #include "app/editor/editor.hpp"
 
 #include "io/printable.hpp"
+#include "live/shader_folders.hpp"
 #include "presets/preset_library.hpp"
 
 #include <imgui.h>
@@ -67,12 +68,22 @@ void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user
     presets_.current_name = l.preset.name.empty() ? "untitled" : l.preset.name;
     presets_.current_path = user_file ? path : "";
     if (said.empty()) say("loaded " + shown, path);
+    // Made with other shaders than these: said, not switched (the artist's edits in
+    // the shader editor belong to the folder in use).
+    const std::string here = shader_folder_name(shader_dir_, user_shader_root());
+    if (!l.preset.shaders.empty() && l.preset.shaders != here) {
+        const bool there = shader_folder_exists(l.preset.shaders, user_shader_root());
+        say_warning(shown + " was made with the shaders \"" + l.preset.shaders + "\"" +
+                    (!there                             ? ", which are not here"
+                     : l.preset.shaders == "shipped" ? " (View > Use shipped shaders)"
+                                                     : " (View > Use my shaders: " + l.preset.shaders + ")") + "; drawing with \"" + here + "\"");
+    }
     test_event("preset loaded " + shown);
 }
 
 bool Editor::save_preset_to(const std::string& path, const std::string& name) {
     std::string e;
-    Preset p{name, "", params_};
+    Preset p{name, "", params_, shader_folder_name(shader_dir_, user_shader_root())};
     if (!save_preset_file(path, p, e)) {
         say("not saved: " + e, path, 10.0);
         err_ << "furlab: not saved: " << printable(e) << "\n";

@@ -6,13 +6,16 @@
 #include "app/editor/editor.hpp"
 
 #include "live/shader_documents.hpp"
+#include "live/shader_folders.hpp"
 #include "live/shader_reload.hpp"
 #include "live/shader_snapshot.hpp"
+#include "renderer/shader_files.hpp"
 
 #include <epoxy/gl.h>
 #include <imgui.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 namespace furlab::cli {
 
@@ -67,6 +70,38 @@ void Editor::start_shaders() {
     }
 }
 
+// The program's own shaders (found by default, not named with --shaders or
+// FURLAB_SHADERS) are never written: the first save copies them to the artist's
+// folder and moves the editor onto the copy, saying so once.
+bool Editor::shaders_editable(std::string& error) {
+    const char* env = std::getenv("FURLAB_SHADERS");
+    if (!opts_.cli.shader_dir.empty() || (env && *env) || !is_shipped_shader_dir(shader_dir_)) return true;
+    const std::optional<std::filesystem::path> copy = copy_shader_folder(shader_dir_, user_shader_root(), error);
+    if (!copy) return false;
+    use_shader_dir(*copy);
+    const std::string text = "your shader edits go to a copy of the shaders: " + copy->string() +
+                             " (View > Use shipped shaders goes back)";
+    say(text, copy->string(), 12.0);
+    err_ << "furlab: " << text << "\n";
+    test_event("shaders copied to " + copy->string());
+    return true;
+}
+
+void Editor::use_shader_dir(const std::filesystem::path& dir) {
+    Shaders& s = shaders_;
+    // The open documents keep their text and edits; they now read from and save to
+    // the same names in `dir`.
+    for (ShaderDocument& d : s.editor.docs) d.path = (dir / d.name).string();
+    shader_dir_ = dir;
+    s.watch = std::make_unique<ShaderWatch>(dir);
+    refresh_documents(s.editor, dir);
+    if (!config_.empty()) s.snapshot = shader_snapshot_dir(config_, dir);
+    s.reload_now = true;
+    s.pending.event = glfwGetTime();
+    s.pending.from_save = false;
+    test_event("shader folder " + dir.string());
+}
+
 void Editor::keep_good_copy() {
     std::string e;
     if (!shaders_.snapshot.empty() && !save_shader_snapshot(shader_dir_, shaders_.snapshot, e))
@@ -89,6 +124,11 @@ void Editor::update_shaders(double now) {
             if (!open_document(*doc, e)) s.editor.messages = {"not opened: " + e};
             break;
         case ShaderEditorAction::save:
+            if (!shaders_editable(e)) {
+                s.editor.messages = {"not saved (the shipped shaders are never written): " + e};
+                break;
+            }
+            doc = &s.editor.docs[static_cast<size_t>(act.doc)];  // its path may have moved to the copy
             if (save_document(*doc, s.watch.get(), e)) {
                 s.editor.messages = {"saved " + doc->name};
                 s.reload_now = true;
@@ -112,6 +152,11 @@ void Editor::update_shaders(double now) {
             break;
         case ShaderEditorAction::none: break;
         }
+    }
+    if (!s.switch_to.empty()) {
+        use_shader_dir(s.switch_to);
+        s.switch_to.clear();
+        say("drawing with the shaders in " + shader_dir_.string(), shader_dir_.string());
     }
     if (opts_.test_events) {
         if (s.editor.text_active != told_.text_active) {
