@@ -54,7 +54,14 @@ Camera with_clip_planes(Camera c, glm::vec3 center, float radius) {
 }
 
 Camera frame_points(std::span<const glm::vec3> points, float aspect) {
+    const Camera c;
+    return frame_points(points, aspect, c.yaw, c.pitch);
+}
+
+Camera frame_points(std::span<const glm::vec3> points, float aspect, float yaw, float pitch) {
     Camera c;
+    c.yaw = yaw;
+    c.pitch = pitch;
     if (points.empty()) return c;
     glm::vec3 lo = points.front(), hi = points.front();
     for (const glm::vec3& p : points) {
@@ -64,7 +71,7 @@ Camera frame_points(std::span<const glm::vec3> points, float aspect) {
     c.target = (lo + hi) * 0.5f;
     const float tan_y = std::tan(c.fov_y * 0.5f);
     const float tan_x = tan_y * aspect;
-    // Camera axes at the default orientation (the distance does not change them).
+    // Camera axes at this orientation (the distance does not change them).
     c.distance = 1.0f;
     const glm::mat4 view = c.view();
     const glm::vec3 right(view[0][0], view[1][0], view[2][0]);

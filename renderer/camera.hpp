@@ -55,5 +55,7 @@ Camera with_clip_planes(Camera c, glm::vec3 center, float radius);
 // length) lies inside both the vertical and the horizontal field of view, plus a
 // small margin. Exact for the points, so round and flat models both fill the frame.
 Camera frame_points(std::span<const glm::vec3> points, float aspect);
+// The same from the direction `yaw`, `pitch` (radians) instead of the default one.
+Camera frame_points(std::span<const glm::vec3> points, float aspect, float yaw, float pitch);
 
 }  // namespace furlab

@@ -122,14 +122,19 @@ Renderer::Model& Renderer::model_for(const FurParams& params) {
 GpuMesh& Renderer::mesh_for(const FurParams& params) { return model_for(params).gpu; }
 
 Camera Renderer::default_camera(const FurParams& params, float aspect) {
+    const Camera c;
+    return framed_camera(params, aspect, c.yaw, c.pitch, glm::mat4(1.0f));
+}
+
+Camera Renderer::framed_camera(const FurParams& params, float aspect, float yaw, float pitch, const glm::mat4& turn) {
     const Mesh& m = mesh_for(params).mesh();
     // The model as it stands (up axis, rotation): a model turned on its side is framed
     // as it is seen.
-    const glm::mat3 turn(orientation(params));
+    const glm::mat3 pose(turn * orientation(params));
     std::vector<glm::vec3> tips;
     tips.reserve(m.vertices.size());
-    for (const Vertex& v : m.vertices) tips.push_back(turn * (v.position + v.normal * params.length));
-    return frame_points(tips, aspect);
+    for (const Vertex& v : m.vertices) tips.push_back(pose * (v.position + v.normal * params.length));
+    return frame_points(tips, aspect, yaw, pitch);
 }
 
 Renderer::Sphere Renderer::model_sphere(const FurParams& params) {

@@ -62,6 +62,9 @@ public:
 
     // The camera that frames `model` with its fur at `aspect`.
     Camera default_camera(const FurParams& params, float aspect);
+    // The same from the direction `yaw`, `pitch` (radians), the model turned by `turn`
+    // after its orientation (the editor's turntable): a thumbnail of the view.
+    Camera framed_camera(const FurParams& params, float aspect, float yaw, float pitch, const glm::mat4& turn);
     // The bounding sphere of `model` without its fur, turned as it stands (orientation())
     // but before any turn passed to draw() (the fur reaches at most `length` further).
     struct Sphere {

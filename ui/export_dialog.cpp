@@ -109,7 +109,8 @@ ExportDialogChoice draw_export_dialog(ExportDialogState& s) {
                                  box.y / static_cast<float>(s.first_frame.height));
         const ImVec2 size(static_cast<float>(s.first_frame.width) * k, static_cast<float>(s.first_frame.height) * k);
         ImGui::SetCursorPos(ImVec2(at.x + (box.x - size.x) * 0.5f, at.y + (box.y - size.y) * 0.5f));
-        ImGui::Image(s.first_frame.texture, size);
+        // A render target's texture: its first row is the bottom of the picture.
+        ImGui::Image(s.first_frame.texture, size, ImVec2(0.0f, 1.0f), ImVec2(1.0f, 0.0f));
         record(s, "first frame");
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("The clip's first frame, framed as it will be exported");
     }

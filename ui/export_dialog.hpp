@@ -36,7 +36,8 @@ struct ExportDialogState {
     // Set by the app while the dialog is open: the clip's first frame, small, as it
     // will be framed (no texture: none yet), and the `furlab render` command line that
     // draws the same frames (Copy puts it on the clipboard).
-    // The box the first frame is shown in; the app draws it to fit.
+    // The box the first frame is shown in; the app draws it to fit, into a texture
+    // whose first row is the picture's bottom (a GL render target's).
     static constexpr int kFirstFrameWidth = 240, kFirstFrameHeight = 180;
     struct FirstFrame {
         ImTextureID texture = nullptr;

@@ -166,6 +166,10 @@ PresetAction draw_preset_panel(PresetPanelState& s) {
     ImGui::InputTextWithHint("##save-as-name", "new name", s.save_as_name, sizeof s.save_as_name);
     ImGui::SameLine();
     if (ImGui::Button("Save As") && s.save_as_name[0]) action = {PresetAction::save_as, {}, s.save_as_name};
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    ImGui::InputTextWithHint("##description", "description (shown in the tooltip)",
+                             s.description, sizeof s.description);
+    s.rects["description"] = WidgetRect::of_last_item();
     if (ImGui::Button("Copy look")) action = {PresetAction::copy, {}, {}};
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Copy the look to the clipboard as preset JSON, to paste in a chat");
     ImGui::SameLine();

@@ -35,6 +35,9 @@ struct PresetPanelState {
     std::string current_path;          // empty until saved or loaded from a user preset
     bool unsaved = false;              // the look differs from what was loaded or saved
     char save_as_name[128] = "";
+    // What Save and Save As write as the description (the list's tooltip shows it);
+    // set by the app to the loaded preset's.
+    char description[512] = "";
     char name[128] = "";               // the name asked for by a dialog
     std::string pending_load;          // waiting for the discard confirmation
     bool asking_name = false;          // Save on a look with no file: the name dialog

@@ -45,6 +45,8 @@ bool parse_number_list(const std::string& value, std::vector<double>& out) {
 int parse_options(const std::vector<std::string>& args, const std::set<std::string>& allowed,
                   const std::string& command, Options& o, std::ostream& err) {
     const std::string prefix = "furlab " + command + ": ";
+    // The editor is furlab with no command: its help is `furlab --help-editor`.
+    const std::string help = command == "editor" ? "furlab --help-editor" : "furlab " + command + " --help";
     for (size_t i = 0; i < args.size() && allowed.count("--preset"); ++i) {
         // Both spellings: "--preset FILE" and "--preset=FILE".
         if (args[i] == "--preset" && i + 1 < args.size()) o.preset = args[i + 1];
@@ -78,8 +80,7 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
         const bool flag = a == "--help" || a == "-h" || a == "--json" || a == "--reload";
         if (flag && has_inline) {
             // A flag has no value; "--json=false" must not silently mean --json.
-            err << prefix << "option '" << a << "' takes no value, got '" << args[i] << "'; see 'furlab " << command
-                << " --help'\n";
+            err << prefix << "option '" << a << "' takes no value, got '" << args[i] << "'; see '" << help << "'\n";
             return kUsage;
         }
         if (a == "--help" || a == "-h") {
@@ -87,7 +88,7 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
             continue;
         }
         if (!allowed.count(a)) {
-            err << prefix << "unknown option '" << args[i] << "'; see 'furlab " << command << " --help'\n";
+            err << prefix << "unknown option '" << args[i] << "'; see '" << help << "'\n";
             return kUsage;
         }
         if (a == "--json" || a == "--reload") {
@@ -96,7 +97,7 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
         }
         if (!has_inline) {
             if (i + 1 >= args.size()) {
-                err << prefix << "option '" << a << "' needs a value; see 'furlab " << command << " --help'\n";
+                err << prefix << "option '" << a << "' needs a value; see '" << help << "'\n";
                 return kUsage;
             }
             value = args[++i];

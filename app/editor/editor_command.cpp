@@ -11,7 +11,7 @@ namespace furlab::cli {
 namespace {
 
 const char* kEditorUsage =
-    "usage: furlab [--model sphere|teapot] [--preset FILE] [--set key=value ...] [--shaders DIR] [--size WxH]\n"
+    "usage: furlab [--model sphere|teapot|FILE] [--preset FILE] [--set key=value ...] [--shaders DIR] [--size WxH]\n"
     "              [--edit SHADER] [--screenshot FILE.png [--frames N]] [--test-events]\n"
     "Opens the editor: the fur preview with a panel of every parameter.\n";
 const char* kEditorOptions =
@@ -29,13 +29,22 @@ int cmd_editor(const std::vector<std::string>& args, std::ostream& out, std::ost
     EditorOptions opts;
     std::vector<std::string> rest;
     for (size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "--screenshot" || args[i] == "--edit") {
-            if (i + 1 >= args.size()) {
-                err << "furlab: option '" << args[i] << "' needs a file name\n";
+        // "--edit x" and "--edit=x" alike, as the shared options take both.
+        const std::string& a = args[i];
+        const size_t eq = a.find('=');
+        const std::string name = a.substr(0, eq);
+        if (name == "--screenshot" || name == "--edit") {
+            std::string value;
+            if (eq != std::string::npos) {
+                value = a.substr(eq + 1);
+            } else if (i + 1 < args.size()) {
+                value = args[++i];
+            }
+            if (value.empty()) {
+                err << "furlab: option '" << name << "' needs a file name\n";
                 return kUsage;
             }
-            (args[i] == "--edit" ? opts.edit : opts.screenshot) = args[i + 1];
-            ++i;
+            (name == "--edit" ? opts.edit : opts.screenshot) = value;
         } else if (args[i] == "--test-events") {
             opts.test_events = true;
         } else {

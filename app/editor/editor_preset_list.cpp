@@ -89,7 +89,9 @@ void Editor::tell_preset_list() {
     test_event("presets listed " + std::to_string(presets_.entries.size()));
 }
 
-// The look as the library's thumbnails show theirs: framed alone, centred, 320x240.
+// The look from the current view's direction (as the artist sees it, so lit as they
+// lit it), the whole model and its fur framed, centred, 320x240: the camera framed at
+// the view's yaw and pitch for the model as it stands now, turntable turn included.
 bool Editor::write_thumbnail(const std::string& preset_path, std::string& error) {
     if (!look_model_loading().empty()) {
         error = look_model_loading() + " is still loading";
@@ -98,7 +100,8 @@ bool Editor::write_thumbnail(const std::string& preset_path, std::string& error)
     RenderTarget target;
     bool ok = target.create(kThumbWidth, kThumbHeight, error);
     if (ok) {
-        const Camera c = renderer_->default_camera(params_, static_cast<float>(kThumbWidth) / kThumbHeight);
+        const Camera c = renderer_->framed_camera(params_, static_cast<float>(kThumbWidth) / kThumbHeight,
+                                                  view_.camera.yaw, view_.camera.pitch, view_.model);
         renderer_->draw(params_, c, glfwGetTime() - t_start_, target, view_.model);
         ok = write_png(thumbnail_path(preset_path).string(), target.read_pixels(), error);
     }

@@ -13,6 +13,8 @@
 
 #include "io/printable.hpp"
 #include "live/shader_folders.hpp"
+
+#include <cstdio>
 #include "presets/preset_library.hpp"
 
 #include <imgui.h>
@@ -67,6 +69,7 @@ void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user
     saved_params_ = params_;
     presets_.current_name = l.preset.name.empty() ? "untitled" : l.preset.name;
     presets_.current_path = user_file ? path : "";
+    std::snprintf(presets_.description, sizeof presets_.description, "%s", l.preset.description.c_str());
     if (said.empty()) say("loaded " + shown, path);
     // Made with other shaders than these: said, not switched (the artist's edits in
     // the shader editor belong to the folder in use).
@@ -83,7 +86,7 @@ void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user
 
 bool Editor::save_preset_to(const std::string& path, const std::string& name) {
     std::string e;
-    Preset p{name, "", params_, shader_folder_name(shader_dir_, user_shader_root())};
+    Preset p{name, presets_.description, params_, shader_folder_name(shader_dir_, user_shader_root())};
     if (!save_preset_file(path, p, e)) {
         say("not saved: " + e, path, 10.0);
         err_ << "furlab: not saved: " << printable(e) << "\n";

@@ -184,3 +184,19 @@ TEST(CliOptions, UnsaveableFloatIsRefusedOnCheck) {
     EXPECT_EQ(r.rc, 1) << r.out;
     EXPECT_TRUE(contains(r.out, "/shader_params/u_gain: 3.5e+38 is beyond the range of a float")) << r.out;
 }
+
+// The editor's own options take "--edit=x" as the shared ones do, and its usage
+// errors point at its help, `furlab --help-editor` (there is no `furlab editor`).
+TEST(CliOptions, TheEditorsOptionsTakeEitherFormAndPointAtItsHelp) {
+    test::CliRun r = test::run_cli({"--edit="});
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_TRUE(contains(r.err, "option '--edit' needs a file name")) << r.err;
+    r = test::run_cli({"--screenshot"});
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_TRUE(contains(r.err, "option '--screenshot' needs a file name")) << r.err;
+    r = test::run_cli({"--edit=lighting.glsl", "--bogus"});
+    EXPECT_EQ(r.rc, 2);
+    EXPECT_TRUE(contains(r.err, "unknown option '--bogus'; see 'furlab --help-editor'")) << r.err;
+    r = test::run_cli({"--help-editor"});
+    EXPECT_TRUE(contains(r.out, "--model sphere|teapot|FILE")) << r.out;
+}

@@ -90,7 +90,7 @@ TEST(Cli, HelpEditorPrintsTheEditorsOptions) {
     test::CliRun r = test::run_cli({"--help-editor"});
     EXPECT_EQ(r.rc, 0) << r.err;
     EXPECT_EQ(r.err, "");
-    EXPECT_TRUE(contains(r.out, "usage: furlab [--model sphere|teapot]")) << r.out;
+    EXPECT_TRUE(contains(r.out, "usage: furlab [--model sphere|teapot|FILE]")) << r.out;
     EXPECT_TRUE(contains(r.out, "--screenshot FILE")) << r.out;
     EXPECT_TRUE(contains(r.out, "--test-events")) << r.out;
     EXPECT_EQ(r.out, test::run_cli({"--model", "sphere", "--help"}).out);
