@@ -15,6 +15,17 @@ void record(QuitDialogState& s, const std::string& name) {
 }
 }  // namespace
 
+std::string unsaved_look_text(const QuitDialogState& s) {
+    if (!s.look_unsaved) return "";
+    if (s.look_has_file) return "The look has changes not saved to its preset, " + s.look_name + ".";
+    // A library preset is kept as it is, so its changes need a preset of the artist's
+    // own; an untitled look was never saved at all.
+    if (s.look_name.empty() || s.look_name == "untitled")
+        return "The look has never been saved to a preset. To save it, name it:";
+    return "The look has changes to the library preset " + s.look_name +
+           ", which stays as it is. To keep them, save them as a preset of yours; name it:";
+}
+
 QuitChoice draw_quit_dialog(QuitDialogState& s) {
     QuitChoice choice = QuitChoice::none;
     s.rects.clear();
@@ -30,17 +41,8 @@ QuitChoice draw_quit_dialog(QuitDialogState& s) {
         // A fixed wrap width: wrapped text in a window sized to its content would
         // otherwise make a tall, narrow dialog.
         ImGui::PushTextWrapPos(420.0f);
-        if (s.look_unsaved && s.look_has_file)
-            ImGui::TextWrapped("The look has changes not saved to its preset, %s.", s.look_name.c_str());
+        if (s.look_unsaved) ImGui::TextWrapped("%s", unsaved_look_text(s).c_str());
         if (s.look_unsaved && !s.look_has_file) {
-            // Say what is true: changes to a library preset (kept as it is, so they need
-            // a preset of the artist's own), or a look that was never saved at all.
-            if (s.look_name.empty() || s.look_name == "untitled")
-                ImGui::TextWrapped("The look has never been saved to a preset. To save it, name it:");
-            else
-                ImGui::TextWrapped("The look has changes to the library preset %s, which stays as it is. To keep "
-                                   "them, save them as a preset of yours; name it:",
-                                   s.look_name.c_str());
             ImGui::SetNextItemWidth(260.0f);
             if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
             ImGui::InputTextWithHint("##look-name", "name", s.new_name, sizeof s.new_name);

@@ -36,4 +36,9 @@ enum class QuitChoice {
 // Opens the modal when state.open is set; returns the choice once made.
 QuitChoice draw_quit_dialog(QuitDialogState& state);
 
+// What the dialog says of the look, true to where it came from: changes to the
+// artist's preset, changes to a library preset (which stays as it is), or a look
+// never saved; empty when the look has nothing unsaved.
+std::string unsaved_look_text(const QuitDialogState& state);
+
 }  // namespace furlab

@@ -34,12 +34,21 @@ constexpr ImU32 kNumber = IM_COL32(120, 120, 130, 255);
 
 struct Caret {
     int line = 1;
-    float x = 0;  // pixels from the start of its line
+    float x = 0;        // pixels from the start of its line
+    bool enter = false;  // Enter was pressed this frame: indent the new line
 };
 
-// Where the field's caret is, read while the field is active.
+// Where the field's caret is, read while the field is active; after an Enter, the
+// new line gets the indentation of the one before.
 int on_text_callback(ImGuiInputTextCallbackData* data) {
     Caret* caret = static_cast<Caret*>(data->UserData);
+    if (caret->enter && data->CursorPos > 0 && data->Buf[data->CursorPos - 1] == '\n') {
+        const std::string indent =
+            indent_after_newline(std::string_view(data->Buf, static_cast<size_t>(data->BufTextLen)),
+                                 static_cast<size_t>(data->CursorPos));
+        if (!indent.empty()) data->InsertChars(data->CursorPos, indent.data(), indent.data() + indent.size());
+        caret->enter = false;
+    }
     const char* begin = data->Buf;
     const char* at = data->Buf + data->CursorPos;
     caret->line = 1 + static_cast<int>(std::count(begin, at, '\n'));
@@ -94,6 +103,8 @@ void draw_code(ShaderEditorState& s, ShaderDocument& d, float height) {
             dl->AddRectFilled(ImVec2(origin.x, line_y(line)), ImVec2(origin.x + field.x, line_y(line) + line_h), kMarkBand);
 
     Caret caret;
+    caret.enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), true) ||
+                  ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter), true);
     ImGui::PushStyleColor(ImGuiCol_FrameBg, IM_COL32(0, 0, 0, 0));
     ImGui::InputTextMultiline("##text", &d.text, field,
                               ImGuiInputTextFlags_AllowTabInput | ImGuiInputTextFlags_CallbackAlways,
@@ -278,6 +289,20 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
     s.shown = s.current;
     ImGui::End();
     return action;
+}
+
+std::string indent_after_newline(std::string_view text, size_t cursor) {
+    if (cursor == 0 || cursor > text.size() || text[cursor - 1] != '\n') return "";
+    const size_t end = cursor - 1;  // the newline that ended the line
+    size_t start = end;
+    while (start > 0 && text[start - 1] != '\n') --start;
+    size_t i = start;
+    while (i < end && (text[i] == ' ' || text[i] == '\t')) ++i;
+    std::string indent(text.substr(start, i - start));
+    size_t last = end;
+    while (last > start && (text[last - 1] == ' ' || text[last - 1] == '\t' || text[last - 1] == '\r')) --last;
+    if (last > start && text[last - 1] == '{') indent += "    ";
+    return indent;
 }
 
 }  // namespace furlab

@@ -14,6 +14,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace furlab {
@@ -53,5 +54,10 @@ std::vector<int> marked_lines(const std::vector<ShaderLineMark>& marks, const st
 // queue, so that a short tap is not lost), taken when this window has the focus.
 // Returns at most one action a frame.
 ShaderEditorAction draw_shader_editor(ShaderEditorState& state, bool save_shortcut, bool* open);
+
+// Auto-indent: what Enter adds after the newline just typed at `cursor` - 1 in
+// `text`: the leading spaces and tabs of the line it ended, four spaces more when
+// that line ends with "{".
+std::string indent_after_newline(std::string_view text, size_t cursor);
 
 }  // namespace furlab

@@ -281,3 +281,14 @@ TEST_F(QuitTest, EscapeCancelsAndTheDialogFitsItsText) {
     io.KeysDown[io.KeyMap[ImGuiKey_Escape]] = false;
     EXPECT_FALSE(state.open);
 }
+
+// Enter keeps the indentation of the line it ends, one level more after a "{".
+TEST(ShaderEditorIndent, EnterKeepsTheLinesIndentation) {
+    EXPECT_EQ(indent_after_newline("void main() {\n", 14), "    ");
+    EXPECT_EQ(indent_after_newline("    float x = 1.0;\n", 19), "    ");
+    EXPECT_EQ(indent_after_newline("\tif (a) {  \n", 12), "\t    ");
+    EXPECT_EQ(indent_after_newline("x;\n", 3), "");
+    EXPECT_EQ(indent_after_newline("a\n    b\n", 8), "    ");
+    EXPECT_EQ(indent_after_newline("no newline", 4), "") << "only right after a newline";
+    EXPECT_EQ(indent_after_newline("", 0), "");
+}

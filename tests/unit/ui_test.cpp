@@ -4,6 +4,7 @@
 // reset restores the default; undo and redo walk the history one edit at a time.
 #include "ui/edit_history.hpp"
 #include "ui/param_panel.hpp"
+#include "ui/quit_dialog.hpp"
 
 #include "tests/imgui_context.hpp"
 
@@ -228,4 +229,20 @@ TEST(PanelParts, TheSceneGroupFirstThenTheRestDrawEveryFieldOnce) {
     }
     EXPECT_LT(lowest_scene, highest_other) << "the scene group is not above the others";
     ImGui::DestroyContext();
+}
+
+// The quit dialog says what is true of the look: it used to tell a library look with
+// changes that it "is not saved to a preset of yours".
+TEST(QuitDialogText, SaysWhereTheLookCameFrom) {
+    QuitDialogState s;
+    EXPECT_EQ(unsaved_look_text(s), "");
+    s.look_unsaved = true;
+    s.look_name = "untitled";
+    EXPECT_EQ(unsaved_look_text(s), "The look has never been saved to a preset. To save it, name it:");
+    s.look_name = "Short tabby";
+    EXPECT_EQ(unsaved_look_text(s), "The look has changes to the library preset Short tabby, which stays as it is. To "
+                                    "keep them, save them as a preset of yours; name it:");
+    s.look_has_file = true;
+    s.look_name = "my cat";
+    EXPECT_EQ(unsaved_look_text(s), "The look has changes not saved to its preset, my cat.");
 }

@@ -52,3 +52,25 @@ wait_for 'shaders reloaded' || exit 1
     EXPECT_NE(log.find("furlab-event: saved " + (copy / "lighting.glsl").string()), std::string::npos) << log;
     fs::remove_all(dir);
 }
+
+// Enter in the shader editor keeps the indentation, one level more after a "{".
+TEST(EditorWindow, EnterInTheShaderEditorIndentsTheNewLine) {
+    const fs::path dir = test::fresh_dir("editor-shader-indent");
+    ASSERT_EQ(test::editor_session(dir, "indent", "--edit lighting.glsl --size 1000x700", R"(
+xdotool mousemove 400 300 click 1
+wait_for 'furlab-event: shader editor focused' || exit 1
+xdotool key ctrl+End Return
+xdotool type --delay 40 'void furlab_indent() {'
+xdotool key Return
+xdotool type --delay 40 'float a = 1.0;'
+xdotool key Return
+xdotool type --delay 40 '}'
+xdotool key ctrl+s
+wait_for 'furlab-event: saved ' || exit 1
+)"),
+              0)
+        << test::read_all(dir / "indent.out");
+    const std::string text = test::read_all(dir / "data" / "furlab" / "shaders" / "my-shaders" / "lighting.glsl");
+    EXPECT_NE(text.find("void furlab_indent() {\n    float a = 1.0;\n    }"), std::string::npos)
+        << text.substr(text.size() > 200 ? text.size() - 200 : 0);
+}
