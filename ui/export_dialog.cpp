@@ -103,7 +103,11 @@ ExportDialogChoice draw_export_dialog(ExportDialogState& s) {
     const bool running = s.progress.running;
     // The first frame in a box of fixed size, so that the fields below stay where they
     // are while a size is typed (the frame's aspect changes with every digit).
-    const ImVec2 box(ExportDialogState::kFirstFrameWidth, ExportDialogState::kFirstFrameHeight), at = ImGui::GetCursorPos();
+    // Smaller in a small window, so that the dialog (and a refusal's line) stays inside
+    // it: a dialog pushed back in by the window's edge moved under the pointer.
+    const float fit = std::clamp((ImGui::GetIO().DisplaySize.y - 340.0f) / ExportDialogState::kFirstFrameHeight, 0.5f, 1.0f);
+    const ImVec2 box(ExportDialogState::kFirstFrameWidth * fit, ExportDialogState::kFirstFrameHeight * fit),
+        at = ImGui::GetCursorPos();
     if (s.first_frame.texture && s.first_frame.width > 0 && s.first_frame.height > 0) {
         const float k = std::min(box.x / static_cast<float>(s.first_frame.width),
                                  box.y / static_cast<float>(s.first_frame.height));

@@ -107,6 +107,7 @@ set_field height 120 || exit 1
 set_field path "$DIR/nope/turn.webp" || exit 1
 click start
 wait_for 'furlab-event: export refused: file: the folder' || exit 1
+wait_frames 3 || exit 1
 set_field path "$DIR/turn.webp" || exit 1
 click start
 wait_for 'furlab-event: export progress 2/1000' || exit 1
