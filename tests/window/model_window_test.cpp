@@ -13,6 +13,7 @@
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
+#include "tests/window/window_pictures.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,6 +21,8 @@
 #include <regex>
 
 using namespace furlab;
+using test::pictures;
+using test::shot;
 namespace fs = std::filesystem;
 
 namespace {
@@ -43,11 +46,6 @@ std::string type_path(const fs::path& file) {
     return "xdotool type --delay 30 '" + file.string() + "'\nxdotool key Return\n";
 }
 
-// Bash: F12, waits for its Nth picture.
-std::string shot(int n) {
-    return "xdotool key F12\nwait_count 'furlab-event: saved furlab-' " + std::to_string(n) + " || exit 1\n";
-}
-
 // The editor's line for big.obj's load: its time, the frames drawn meanwhile and the
 // triangle count.
 const std::regex kBigLoaded(R"(model-loaded big.obj in ([0-9.]+) s, (\d+) frames drawn meanwhile \((\d+) triangles)");
@@ -59,22 +57,6 @@ std::string drop_file(const fs::path& file) {
 
 int session(const fs::path& dir, const std::string& actions, const std::string& args = "") {
     return test::editor_session(dir, "model", kArgs + args, actions);
-}
-
-std::vector<Image> pictures(const fs::path& dir, const std::string& log) {
-    std::vector<Image> out;
-    const std::regex saved(R"(furlab-event: saved (furlab-[0-9-]+\.png))");
-    std::vector<std::string> names;
-    for (std::sregex_iterator it(log.begin(), log.end(), saved), end; it != end; ++it) {
-        // Two F12s in one second once wrote one file twice, and the two pictures matched.
-        EXPECT_EQ(std::find(names.begin(), names.end(), (*it)[1].str()), names.end()) << "overwritten: " << (*it)[1];
-        names.push_back((*it)[1].str());
-        std::string err;
-        std::optional<Image> img = read_png((dir / (*it)[1].str()).string(), err);
-        EXPECT_TRUE(img) << err;
-        if (img) out.push_back(std::move(*img));
-    }
-    return out;
 }
 
 }  // namespace

@@ -9,12 +9,15 @@
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
+#include "tests/window/window_pictures.hpp"
 
 #include <gtest/gtest.h>
 
 #include <regex>
 
 using namespace furlab;
+using test::pictures;
+using test::shot;
 namespace fs = std::filesystem;
 
 namespace {
@@ -23,27 +26,11 @@ namespace {
 // the panel starts at x 220: the drags are left of it, over the model.
 const std::string kArgs = "--size 640x480 --model teapot --set wind_strength=0 --set gravity=0";
 
-std::string shot(int n) {
-    return "xdotool key F12\nwait_count 'furlab-event: saved furlab-' " + std::to_string(n) + " || exit 1\n";
-}
-
 // Bash: a drag with MODIFIER held from (100, 300) by DX, DY in a few steps, a frame each.
 std::string drag(const std::string& modifier, int dx, int dy) {
     return "xdotool mousemove 100 300 keydown " + modifier + " mousedown 1\nwait_frames 1 || exit 1\n" +
            "for i in 1 2 3 4; do xdotool mousemove_relative -- " + std::to_string(dx / 4) + " " + std::to_string(dy / 4) +
            "; wait_frames 1 || exit 1; done\nxdotool mouseup 1 keyup " + modifier + "\n";
-}
-
-std::vector<Image> pictures(const fs::path& dir, const std::string& log) {
-    std::vector<Image> out;
-    const std::regex saved(R"(furlab-event: saved (furlab-[0-9-]+\.png))");
-    for (std::sregex_iterator it(log.begin(), log.end(), saved), end; it != end; ++it) {
-        std::string err;
-        std::optional<Image> img = read_png((dir / (*it)[1].str()).string(), err);
-        EXPECT_TRUE(img) << err;
-        if (img) out.push_back(std::move(*img));
-    }
-    return out;
 }
 
 // Before the drag, after it, after Ctrl+Z: the first and last alike, the middle not.
