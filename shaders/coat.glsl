@@ -20,6 +20,7 @@
 #include "fur.glsl"
 #include "lighting.glsl"
 #include "maps.glsl"
+#include "markings.glsl"
 
 // Colour and alpha of layer `layer` (0 the skin, 1..shells) at texture point `uv` (the
 // strand's root). `threshold` and `subpixel_alpha` as fur_threshold() and
@@ -33,11 +34,11 @@
 vec4 coat_layer_sampled(vec2 uv, FurSample s, float layer, float threshold, float subpixel_alpha, vec3 frame_light,
                         vec3 frame_half, bool is_shell, vec2 duv_dx, vec2 duv_dy) {
     float shells = float(max(u_shells, 1));
-    vec3 map_color = vec3(1.0);
+    vec3 map_color = coat_markings(uv);
     float map_density = 1.0;
 #if FURLAB_MAPS
     FurMaps maps = fur_maps(uv);
-    map_color = maps.color;
+    map_color *= maps.color;
     map_density = maps.density;
     if (is_shell) {
         if (layer > maps.cut * shells) return vec4(0.0);

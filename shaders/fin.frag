@@ -8,6 +8,7 @@
 #include "fur.glsl"
 #include "lighting.glsl"
 #include "maps.glsl"
+#include "markings.glsl"
 
 in vec2 v_uv;
 in float v_height;
@@ -23,7 +24,7 @@ out vec4 frag_color;
 
 void main() {
     float threshold = v_threshold, subpixel_alpha = v_subpixel_alpha;
-    vec3 map_color = vec3(1.0);
+    vec3 map_color = coat_markings(v_uv);
     float map_density = 1.0;
 #if FURLAB_MAPS
     // As the shells (coat.glsl): cut above the local length, sparser, tinted.
@@ -32,7 +33,7 @@ void main() {
     float shells = float(max(u_shells, 1));
     threshold = fur_mapped_threshold(threshold, 1.0 + v_height * (shells - 1.0), shells, maps.density);
     subpixel_alpha *= maps.density;
-    map_color = maps.color;
+    map_color *= maps.color;
     map_density = maps.density;
 #endif
 #if FURLAB_PATTERN

@@ -137,6 +137,7 @@ void draw_code(ShaderEditorState& s, ShaderDocument& d, float height) {
     s.code_view_height = view_h;
     const bool code_hovered = ImGui::IsWindowHovered(ImGuiHoveredFlags_ChildWindows);  // the field is a child
     ImGui::EndChild();
+    record(s, "code_area");
     const ImVec2 after = ImGui::GetCursorScreenPos();
 
     // The gutter, level with the text's lines.
@@ -153,7 +154,11 @@ void draw_code(ShaderEditorState& s, ShaderDocument& d, float height) {
     }
     const bool gutter_hovered = ImGui::IsWindowHovered();
     ImGui::EndChild();
-    ImGui::SetCursorScreenPos(after);
+    // Back below the code. SetCursorScreenPos alone would count the spacing after the
+    // code as content, 4 px past the window's bottom: a scrollbar whenever the window
+    // was focused. An empty item there advances the cursor as a real one does.
+    ImGui::SetCursorScreenPos(ImVec2(after.x, after.y - ImGui::GetStyle().ItemSpacing.y));
+    ImGui::Dummy(ImVec2(0.0f, 0.0f));
 
     // The messages of a marked line, on hover anywhere on it.
     if (code_hovered || gutter_hovered) {
@@ -166,6 +171,49 @@ void draw_code(ShaderEditorState& s, ShaderDocument& d, float height) {
             ImGui::EndTooltip();
         }
     }
+}
+
+// The bar between the file list and the code: dragged, it sets the list's width;
+// double-clicked, it fits the list to the names again.
+void draw_splitter(ShaderEditorState& s, float files_w) {
+    const float w = ImGui::GetStyle().ItemSpacing.x + 2.0f;
+    // As tall as the list (just drawn): a taller bar would make the window scroll.
+    const float h = std::max(1.0f, ImGui::GetItemRectSize().y);
+    ImGui::InvisibleButton("##split", ImVec2(w, h));
+    record(s, "splitter");
+    const bool hot = ImGui::IsItemHovered() || ImGui::IsItemActive();
+    if (hot) {
+        ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+        ImGui::SetTooltip("Drag to widen the code; double-click to fit the file names");
+    }
+    if (ImGui::IsItemActive()) s.files_width = files_w + ImGui::GetIO().MouseDelta.x;
+    if (hot && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) s.files_width = 0;
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    const float x = (a.x + b.x) * 0.5f;
+    ImGui::GetWindowDrawList()->AddLine(ImVec2(x, a.y), ImVec2(x, b.y),
+                                        ImGui::GetColorU32(hot ? ImGuiCol_SeparatorActive : ImGuiCol_Separator),
+                                        hot ? 2.0f : 1.0f);
+}
+
+// After Save and Revert: the caret's line, and the file's name with "(unsaved)", cut
+// from the front with "..." when the row is too narrow (the full path in a tooltip),
+// so that nothing on the row is lost past the window's edge.
+void draw_file_line(ShaderEditorState& s, const ShaderDocument& d) {
+    const std::string where = "line " + std::to_string(s.caret_line) + "   ";
+    const std::string tail = d.dirty() ? "  (unsaved)" : "";
+    const float room = ImGui::GetContentRegionAvail().x;
+    std::string shown = d.path + tail;
+    if (ImGui::CalcTextSize((where + shown).c_str()).x > room) {
+        shown = d.name + tail;
+        std::string path = d.path;
+        while (path.size() > d.name.size() &&
+               ImGui::CalcTextSize((where + "..." + path + tail).c_str()).x > room)
+            path.erase(0, 1);
+        if (path.size() > d.name.size()) shown = "..." + path + tail;
+    }
+    ImGui::TextDisabled("%s%s", where.c_str(), shown.c_str());
+    record(s, "file_line");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.path.c_str());
 }
 
 }  // namespace
@@ -195,10 +243,14 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
         if (!s.docs[static_cast<size_t>(index)].loaded) action = {ShaderEditorAction::open, index};
     };
 
-    // The files, in a column as wide as the longest name.
+    // The files, in a column as wide as the longest name or as the artist dragged it;
+    // at least a few letters, and never so wide that the code has no room.
     float names_w = ImGui::CalcTextSize("no shader files").x;
     for (const ShaderDocument& d : s.docs) names_w = std::max(names_w, ImGui::CalcTextSize((d.name + " *").c_str()).x);
-    ImGui::BeginChild("##files", ImVec2(names_w + 3 * ImGui::GetStyle().WindowPadding.x, 0.0f), true);
+    const float fit_w = names_w + 3 * ImGui::GetStyle().WindowPadding.x;
+    const float room = ImGui::GetContentRegionAvail().x;
+    const float files_w = std::clamp(s.files_width > 0 ? s.files_width : fit_w, 40.0f, std::max(40.0f, room - 160.0f));
+    ImGui::BeginChild("##files", ImVec2(files_w, 0.0f), true);
     for (size_t i = 0; i < s.docs.size(); ++i) {
         const ShaderDocument& d = s.docs[i];
         const bool bad = !marked_lines(s.marks, d.path).empty();
@@ -211,7 +263,10 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
     }
     if (s.docs.empty()) ImGui::TextDisabled("no shader files");
     ImGui::EndChild();
-    ImGui::SameLine();
+    record(s, "files");
+    ImGui::SameLine(0.0f, 0.0f);
+    draw_splitter(s, files_w);
+    ImGui::SameLine(0.0f, 0.0f);
 
     ImGui::BeginGroup();
     if (s.current < 0 || s.current >= static_cast<int>(s.docs.size()) || !s.docs[static_cast<size_t>(s.current)].loaded) {
@@ -230,7 +285,7 @@ ShaderEditorAction draw_shader_editor(ShaderEditorState& s, bool save_shortcut, 
         record(s, "revert");
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("Replace the text with the file on disk");
         ImGui::SameLine();
-        ImGui::TextDisabled("%s%s   line %d", d.path.c_str(), d.dirty() ? "  (unsaved)" : "", s.caret_line);
+        draw_file_line(s, d);
         if (s.confirm_revert) {
             // The question wraps and the answers go below it: a narrow editor window
             // must not clip them.

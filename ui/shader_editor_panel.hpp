@@ -1,5 +1,6 @@
 // shader_editor_panel.hpp: furlab's own shader editor window: the files of the shader
-// folder on the left (a '*' on those with unsaved edits), the open file in a
+// folder on the left (a '*' on those with unsaved edits; a bar beside them drags to
+// give the code more room), the open file in a
 // multiline editor with line numbers, the lines that have diagnostics marked in red
 // with their messages on hover and listed below, Save (Ctrl+S) and Revert (asks first
 // when it would drop edits). When a file that has unsaved edits changes on disk, it
@@ -31,6 +32,9 @@ struct ShaderEditorState : ShaderDocumentSet {
     int caret_line = 1;
     int first_visible_line = 1, last_visible_line = 1;  // of the code area, this frame
     float code_view_height = 0;  // the caret is kept in view when this changes too
+    // The file list's width, set by dragging the bar between it and the code (0: as
+    // wide as the longest name; double-click the bar to go back to that).
+    float files_width = 0;
     std::map<std::string, WidgetRect> rects;
     WidgetRect window{};  // the window's rectangle this frame (zero when collapsed or closed)
 };

@@ -3,7 +3,7 @@
 // with transform feedback), wind follows --time, fins act only near the silhouette,
 // the edge blur leaves the interior alone, the background polygon is sphere-only,
 // noise in the shader matches the noise texture, and the noise texture follows the
-// frequency.
+// frequency, and tabby stripes band the coat.
 #include "renderer/param_uniforms.hpp"
 #include "renderer/shader_program.hpp"
 #include "tests/gl/gl_environment.hpp"
@@ -13,7 +13,10 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <string>
 #include <filesystem>
 #include <fstream>
 
@@ -233,4 +236,40 @@ TEST(Noise, TextureFollowsFrequencyAndSize) {
     FurParams q = calm(), r = calm();
     r.noise_seed = 99;
     EXPECT_NE(render(q, 160, 120).rgba, render(r, 160, 120).rgba);
+}
+
+// Tabby stripes (shaders/markings.glsl, shader parameters): at 0 the coat is drawn
+// exactly as without them; on, dark bands cross the sphere, in the shells and in the
+// march alike: some columns of the coat much darker than without, others nearly as
+// bright.
+TEST(Look, TabbyStripesBandTheCoatAndAtZeroChangeNothing) {
+    const int w = 160, h = 120;
+    for (const char* method : {"shells", "march"}) {
+        FurParams plain;
+        plain.wind_strength = 0;
+        plain.gravity = 0;
+        plain.method = static_cast<int>(std::string(method) == "march" ? Method::march : Method::shells);
+        FurParams zero = plain, striped = plain;
+        zero.shader_params["u_stripes"] = ShaderParamValue{{0.0f}};
+        striped.shader_params["u_stripes"] = ShaderParamValue{{1.0f}};
+        striped.shader_params["u_stripe_count"] = ShaderParamValue{{6.0f}};
+        const Image a = render(plain, w, h), b = render(zero, w, h), c = render(striped, w, h);
+        EXPECT_EQ(test::mean_abs_diff(a, b), 0.0) << method << ": stripes at 0 changed the picture";
+        // Brightness of each column of the middle band, striped over plain.
+        double lo = 1e9, hi = 0;
+        for (int x = w / 2 - 30; x < w / 2 + 30; ++x) {
+            double sa = 0, sc = 0;
+            for (int y = h / 2 - 15; y < h / 2 + 15; ++y)
+                for (int k = 0; k < 3; ++k) {
+                    sa += a.rgba[(static_cast<size_t>(y) * w + x) * 4 + k];
+                    sc += c.rgba[(static_cast<size_t>(y) * w + x) * 4 + k];
+                }
+            const double ratio = sc / std::max(sa, 1.0);
+            lo = std::min(lo, ratio);
+            hi = std::max(hi, ratio);
+        }
+        std::cout << "[ measured ] " << method << ": striped over plain, by column: " << lo << " to " << hi << "\n";
+        EXPECT_LT(lo, 0.6) << method << ": no dark band";
+        EXPECT_GT(hi, 0.85) << method << ": no light band between the dark ones";
+    }
 }

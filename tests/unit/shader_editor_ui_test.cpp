@@ -183,6 +183,64 @@ TEST_F(EditorPanel, TheViewFollowsTheCaret) {
     EXPECT_GE(state.last_visible_line, 120);
 }
 
+// The bar between the files and the code drags: the code gets the room the list
+// gives up, and a double-click fits the list to the names again.
+TEST_F(EditorPanel, TheBarBesideTheFilesGivesTheCodeMoreRoom) {
+    open_doc(0, "vec3 light() { return vec3(1); }\n");
+    ASSERT_TRUE(state.rects.count("splitter") && state.rects.count("code_area") && state.rects.count("files"));
+    const float files_before = state.rects["files"].max.x - state.rects["files"].min.x;
+    const float code_before = state.rects["code_area"].max.x - state.rects["code_area"].min.x;
+    ImGuiIO& io = ImGui::GetIO();
+    click("file_line");  // focused, the window must not need a scrollbar
+    frame();
+    EXPECT_TRUE(state.focused);
+    EXPECT_FALSE(ImGui::FindWindowByName("Shader editor")->ScrollbarY) << "the window scrolls for nothing";
+    const ImVec2 from = state.rects["splitter"].center();
+    io.MousePos = from;
+    frame();
+    io.MouseDown[0] = true;
+    frame();
+    for (int step = 1; step <= 4; ++step) {  // dragged 80 px to the left
+        io.MousePos = ImVec2(from.x - 20.0f * static_cast<float>(step), from.y);
+        frame();
+    }
+    io.MouseDown[0] = false;
+    frame();
+    frame();
+    const float files_after = state.rects["files"].max.x - state.rects["files"].min.x;
+    const float code_after = state.rects["code_area"].max.x - state.rects["code_area"].min.x;
+    EXPECT_NEAR(files_after, std::max(40.0f, files_before - 80.0f), 2.0f);
+    EXPECT_NEAR(code_after - code_before, files_before - files_after, 2.0f) << "the code takes the room";
+    // Double-click: back to the names' width.
+    const ImVec2 bar = state.rects["splitter"].center();
+    for (int i = 0; i < 2; ++i) {
+        io.MousePos = bar;
+        io.MouseDown[0] = true;
+        frame();
+        io.MouseDown[0] = false;
+        frame();
+    }
+    frame();
+    EXPECT_NEAR(state.rects["files"].max.x - state.rects["files"].min.x, files_before, 1.0f);
+}
+
+// In a narrow window the file's row keeps the caret's line and cuts the path from the
+// front: nothing of it runs past the window's edge.
+TEST_F(EditorPanel, TheFileRowFitsANarrowWindow) {
+    state.docs[0].path = "/home/artist/.local/share/furlab/shaders/my-shaders/a/long/way/down/lighting.glsl";
+    open_doc(0, "x\n");
+    state.docs[0].text += "y";  // unsaved
+    ImGui::SetNextWindowSize(ImVec2(380, 400), ImGuiCond_Always);
+    frame();
+    frame();
+    ASSERT_TRUE(state.rects.count("file_line"));
+    EXPECT_LE(state.rects["file_line"].max.x, state.window.max.x) << "the row runs past the window";
+    ImGui::SetNextWindowSize(ImVec2(1100, 400), ImGuiCond_Always);
+    frame();
+    frame();
+    EXPECT_LE(state.rects["file_line"].max.x, state.window.max.x);
+}
+
 namespace {
 
 class QuitTest : public ::testing::Test {
