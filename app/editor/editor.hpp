@@ -340,6 +340,7 @@ private:
     struct Export {
         ExportDialogState dialog;
         bool opened_once = false;  // the fields keep the artist's values after the first
+        std::string folder;        // where the last export went (kept in the session)
         std::unique_ptr<FrameExporter> job;
         RenderTarget target;
         Camera camera;

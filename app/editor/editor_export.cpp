@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 namespace furlab::cli {
 
@@ -117,7 +118,7 @@ void Editor::open_export_dialog() {
             d.width = fb_w_;
             d.height = fb_h_;
         }
-        std::snprintf(d.path, sizeof d.path, "%s", default_export_path(presets_.current_path, d.format).c_str());
+        std::snprintf(d.path, sizeof d.path, "%s", default_export_path(presets_.current_path, d.format, export_.folder).c_str());
     }
     d.open = true;
     d.message.clear();
@@ -152,6 +153,10 @@ void Editor::start_export() {
     x.dialog.message.clear();
     x.dialog.progress = {true, 0.0f, progress_text(0, settings->frames, 0.0)};
     test_event("export started " + settings->out);
+    // The next session's dialog starts in this folder.
+    std::error_code ec;
+    export_.folder =
+        std::filesystem::absolute(std::filesystem::path(settings->out).parent_path(), ec).lexically_normal().string();
 }
 
 void Editor::step_export() {

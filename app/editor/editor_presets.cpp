@@ -186,7 +186,10 @@ void Editor::update_presets(PresetAction action) {
         break;
     }
     case PresetAction::copy:
-        ImGui::SetClipboardText(preset_to_json(Preset{presets_.current_name, "", params_}).c_str());
+        // As Save writes it: with its description and the shader folder's name.
+        ImGui::SetClipboardText(preset_to_json(Preset{presets_.current_name, presets_.description, params_,
+                                                      shader_folder_name(shader_dir_, user_shader_root())})
+                                    .c_str());
         say("copied the look to the clipboard");
         break;
     case PresetAction::save: save_preset_to(presets_.current_path, presets_.current_name); break;

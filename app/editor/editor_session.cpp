@@ -27,6 +27,7 @@ void Editor::apply_session(const SessionState& s) {
     presets_.current_name = s.preset_name;
     presets_.current_path = s.preset_path;
     view_.pending_camera = s.camera;
+    if (!s.export_folder.empty()) export_.folder = s.export_folder;
 }
 
 void Editor::start_session() {
@@ -38,6 +39,12 @@ void Editor::start_session() {
     if (!look_given) {
         if (std::optional<SessionState> s = load_session_file(f.session, e, warnings)) apply_session(*s);
         else if (!e.empty()) err_ << "furlab: warning: the last session is not restored: " << printable(e) << "\n";
+    } else {
+        // A look given on the command line replaces the session's, but the folder the
+        // last export went to still comes back (apply_session takes it otherwise).
+        std::vector<std::string> ignored;
+        if (std::optional<SessionState> s = load_session_file(f.session, e, ignored)) export_.folder = s->export_folder;
+        e.clear();
     }
     tell_file_warnings(warnings);
     warnings.clear();
@@ -75,6 +82,7 @@ SessionState Editor::session_state() const {
     s.preset_name = presets_.current_name;
     s.preset_path = presets_.current_path;
     s.camera = view_.camera;
+    s.export_folder = export_.folder;
     s.written_at = static_cast<double>(std::time(nullptr));
     return s;
 }

@@ -20,12 +20,15 @@ std::string expand_home(const std::string& path) {
     return std::string(home) + path.substr(1);
 }
 
-std::string default_export_path(const std::string& preset_path, ExportFormat format) {
-    std::string stem = "~/furlab-turntable";
-    if (!preset_path.empty()) {
-        const fs::path p(preset_path);
-        stem = (p.parent_path() / (p.stem().string() + "-turntable")).string();
-    }
+std::string default_export_path(const std::string& preset_path, ExportFormat format,
+                                const std::string& last_folder) {
+    const std::string name = preset_path.empty() ? "furlab-turntable" : fs::path(preset_path).stem().string() + "-turntable";
+    std::string stem = "~/" + name;
+    std::error_code ec;
+    if (!last_folder.empty() && fs::is_directory(expand_home(last_folder), ec))
+        stem = (fs::path(last_folder) / name).string();
+    else if (!preset_path.empty())
+        stem = (fs::path(preset_path).parent_path() / name).string();
     return path_for_format(stem, format);
 }
 

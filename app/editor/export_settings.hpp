@@ -26,9 +26,12 @@ std::optional<ExportSettings> export_settings_from(const ExportDialogState& dial
 // "~/x" with $HOME for "~" (unchanged without a HOME or a leading "~/").
 std::string expand_home(const std::string& path);
 
-// Where a turntable goes by default: next to the artist's preset file (its name and
-// "-turntable"), or ~/furlab-turntable, with the format's ending.
-std::string default_export_path(const std::string& preset_path, ExportFormat format);
+// Where a turntable goes by default, named after the artist's preset (its name and
+// "-turntable", else furlab-turntable) with the format's ending: into the folder the
+// last export went to (kept across sessions) while it is a folder, else next to the
+// preset file, else into the home folder.
+std::string default_export_path(const std::string& preset_path, ExportFormat format,
+                                const std::string& last_folder = "");
 
 // The `furlab render` command line that draws the same frames as an export of `look`
 // with `s` at `width`x`height` from `camera` (its shift ignored): every parameter

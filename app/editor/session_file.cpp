@@ -20,7 +20,7 @@ namespace furlab {
 namespace {
 using Json = nlohmann::ordered_json;
 
-Json look_json(const std::string& name, const FurParams& p) { return Json::parse(preset_to_json(Preset{name, "", p})); }
+Json look_json(const std::string& name, const FurParams& p) { return Json::parse(preset_to_json(Preset{name, "", p, ""})); }
 
 // A value as the file has it, for a warning: short (a refused array may be huge) and
 // printable (a string may hold anything; invalid UTF-8 is replaced, not thrown about).
@@ -88,6 +88,7 @@ std::string session_to_json(const SessionState& s) {
     j["written_at"] = s.written_at != 0 ? s.written_at : static_cast<double>(std::time(nullptr));
     j["preset_name"] = s.preset_name;
     j["preset_path"] = s.preset_path;
+    j["export_folder"] = s.export_folder;
     j["camera"] = {{"target", {s.camera.target.x, s.camera.target.y, s.camera.target.z}},
                    {"yaw", s.camera.yaw},
                    {"pitch", s.camera.pitch},
@@ -109,6 +110,7 @@ std::optional<SessionState> session_from_json(const std::string& text, std::stri
         s.written_at = j.value("written_at", 0.0);
         s.preset_name = j.value("preset_name", "untitled");
         s.preset_path = j.value("preset_path", "");
+        s.export_folder = j.value("export_folder", "");
         // Warnings only once the file is taken: a file refused whole says one thing.
         std::vector<std::string> camera_warnings;
         s.camera = read_camera(j, camera_warnings);

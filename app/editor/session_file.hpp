@@ -28,6 +28,7 @@ struct SessionState {
     std::string preset_path;  // the artist's preset file; empty for none or a library one
     Camera camera;            // target, yaw, pitch and distance are kept
     double written_at = 0;    // seconds since the epoch, for "from 14:02"
+    std::string export_folder;  // where the last export went: the export dialog's next default
 };
 
 constexpr std::size_t kMaxSessionBytes = 1024 * 1024;

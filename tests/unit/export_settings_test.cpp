@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cstdio>
 #include <fstream>
 
@@ -98,6 +100,13 @@ TEST(ExportSettings, HomeAndDefaultPaths) {
     EXPECT_EQ(default_export_path("", ExportFormat::webp), "~/furlab-turntable.webp");
     EXPECT_EQ(default_export_path("", ExportFormat::png_sequence), "~/furlab-turntable-%03d.png");
     EXPECT_EQ(default_export_path("/p/q/red-fox.json", ExportFormat::webp), "/p/q/red-fox-turntable.webp");
+    // The folder the last export went to comes first while it is a folder.
+    const std::string tmp = ::testing::TempDir();
+    EXPECT_EQ(default_export_path("/p/q/red-fox.json", ExportFormat::webp, tmp),
+              (std::filesystem::path(tmp) / "red-fox-turntable.webp").string());
+    EXPECT_EQ(default_export_path("", ExportFormat::webp, tmp), (std::filesystem::path(tmp) / "furlab-turntable.webp").string());
+    EXPECT_EQ(default_export_path("/p/q/red-fox.json", ExportFormat::webp, "/no/such/folder/furlab"),
+              "/p/q/red-fox-turntable.webp") << "a folder gone since is not offered";
 }
 
 TEST(ExportSettings, ChoosingAFormatMovesThePathsEnding) {

@@ -28,6 +28,7 @@ SessionState sample() {
     s.saved = default_params();
     s.preset_name = "My fox";
     s.preset_path = "/somewhere/my-fox.json";
+    s.export_folder = "/somewhere/renders";
     s.camera.yaw = 1.25f;
     s.camera.pitch = -0.5f;
     s.camera.distance = 4.5f;
@@ -49,6 +50,7 @@ TEST(SessionFile, WhatIsWrittenIsRead) {
     EXPECT_FALSE(equal_as_saved(s->look, s->saved));
     EXPECT_EQ(s->preset_name, "My fox");
     EXPECT_EQ(s->preset_path, "/somewhere/my-fox.json");
+    EXPECT_EQ(s->export_folder, "/somewhere/renders");
     EXPECT_FLOAT_EQ(s->camera.yaw, 1.25f);
     EXPECT_FLOAT_EQ(s->camera.pitch, -0.5f);
     EXPECT_FLOAT_EQ(s->camera.distance, 4.5f);
