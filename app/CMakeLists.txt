@@ -22,6 +22,7 @@ add_library(furlab_app STATIC
   editor/editor_light.cpp
   editor/editor_motion.cpp
   editor/editor_model.cpp
+  editor/map_browser.cpp
   editor/editor_export.cpp
   editor/export_settings.cpp
   editor/editor_layout.cpp

@@ -14,6 +14,7 @@ add_executable(furlab_tests
   unit/mesh_test.cpp
   unit/mesh_import_test.cpp
   unit/mesh_hostile_test.cpp
+  unit/uv_layout_test.cpp
   unit/uv_seams_test.cpp
   unit/mesh_fbx_test.cpp
   unit/shader_source_test.cpp
@@ -86,7 +87,8 @@ target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp
   window/editor_help_window_test.cpp window/motion_window_test.cpp window/model_window_test.cpp
   window/export_window_test.cpp window/hostile_window_test.cpp window/untrusted_files_window_test.cpp
-  window/scene_window_test.cpp window/shader_folder_window_test.cpp)
+  window/scene_window_test.cpp window/shader_folder_window_test.cpp
+  window/maps_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 # The test-only drag source that drops a file on the editor's window (X11 XDND).
 find_package(X11 REQUIRED)

@@ -130,14 +130,12 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
     std::string_view group;
     bool open = false;
     const bool searching = !blank(s.search);
-    bool any = false;
     for (const FieldInfo& f : fields()) {
         if ((part.which == ParamPart::only && f.group != part.group) ||
             (part.which == ParamPart::all_but && f.group == part.group))
             continue;
         if (searching) {
             if (!field_matches(f, s.search)) continue;
-            any = true;
             if (f.group != group) {
                 group = f.group;
                 ImGui::TextDisabled("%s", std::string(group).c_str());
@@ -172,6 +170,13 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
                 changed = true;
             }
             ImGui::EndPopup();
+        }
+        if (f.type == FieldType::Path) {
+            // A file field's browser, with a preview of the image.
+            ImGui::SameLine();
+            if (ImGui::SmallButton(("...##browse-" + key).c_str())) s.browse_field = key;
+            s.rects["browse " + key] = WidgetRect::of_last_item();
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("Choose the image in a browser that shows it");
         }
     }
     // Whether any field matches at all: draw_search_outcome says so once, after the

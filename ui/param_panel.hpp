@@ -40,6 +40,9 @@ struct PanelState {
     WidgetRect search_rect;
     bool search_active = false;  // the box has the keyboard
     bool fields_match = false, shader_params_match = false;  // this frame's search has a match
+    // The "..." beside a file field (a map) was clicked: its key, for the app to open
+    // its file browser (ui/file_browser.hpp); the app clears it.
+    std::string browse_field;
 };
 
 // The search box, for the top of the panel.

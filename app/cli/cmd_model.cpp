@@ -3,12 +3,17 @@
 // where the strand pattern breaks and where strands change size. For an artist
 // wondering about a line across the fur, and for the seam figures in
 // docs/models-and-maps.md.
+// With --out, it also writes the mesh's UV layout as a PNG (renderer/uv_layout.hpp),
+// to paint maps on in another program.
 // Not here: drawing (`furlab render --model FILE`), or changing the mesh.
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
+#include "renderer/image_io.hpp"
 #include "renderer/mesh_worker.hpp"
+#include "renderer/uv_layout.hpp"
 #include "renderer/uv_seams.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -18,11 +23,15 @@ namespace furlab::cli {
 namespace {
 const char* kHelp =
     "usage: furlab model FILE|sphere|teapot [--preset FILE] [--set frequency=F]\n"
+    "                    [--out LAYOUT.png [--size WxH]]\n"
     "Imports a mesh as the fur does and says how its UV seams show in the fur:\n"
     "  seams     shared edges whose two faces have different texture coordinates\n"
     "  pattern   how much the strand pattern breaks across them: 0 runs on, 1 as\n"
     "            unrelated as two random places (at the preset's or --set frequency)\n"
     "  size      how much strands change size across them, and over the surface\n"
+    "  --out     also write the UV layout (every face outlined over the texture,\n"
+    "            t = 0 at the bottom as the maps are read) as a PNG: at --size, else\n"
+    "            the size of the look's first map, else 2048x2048\n"
     "Exit 1 with 'FILE: what is wrong' when the file does not load.\n";
 
 std::string fixed(double v, int digits) {
@@ -30,6 +39,35 @@ std::string fixed(double v, int digits) {
     std::snprintf(buf, sizeof buf, "%.*f", digits, v);
     return buf;
 }
+// The UV layout at the size asked for (`sized`: --size was given), else the look's
+// first map's.
+int write_layout(const Mesh& mesh, const std::string& name, const Options& opts, bool sized, std::ostream& out,
+                 std::ostream& err) {
+    int map_w = 0, map_h = 0;
+    std::string from = "no map";
+    for (const std::string* map : {&opts.params.density_map, &opts.params.length_map, &opts.params.color_map}) {
+        if (sized || map->empty() || map_w > 0) continue;
+        std::string error;
+        if (std::optional<Image> img = read_image(*map, error)) {
+            map_w = img->width;
+            map_h = img->height;
+            from = "the size of " + std::filesystem::path(*map).filename().string();
+        } else {
+            err << "furlab model: warning: " << error << "; the layout takes the default size\n";
+        }
+    }
+    int w = opts.width, h = opts.height;
+    if (!sized) uv_layout_size(map_w, map_h, w, h);
+    else from = "--size";
+    std::string error;
+    if (!write_png(opts.out, uv_layout_image(mesh, w, h), error)) {
+        err << "furlab model: " << error << "\n";
+        return kBadInput;
+    }
+    out << "wrote " << opts.out << " (" << w << "x" << h << ", " << from << "): the UV layout of " << name << "\n";
+    return kOk;
+}
+
 }  // namespace
 
 int cmd_model(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -40,7 +78,7 @@ int cmd_model(const std::vector<std::string>& args, std::ostream& out, std::ostr
         else rest.push_back(a);
     }
     Options opts;
-    int rc = parse_options(rest, {"--preset", "--set"}, "model", opts, err);
+    int rc = parse_options(rest, {"--preset", "--set", "--out", "--size"}, "model", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;
@@ -76,6 +114,8 @@ int cmd_model(const std::vector<std::string>& args, std::ostream& out, std::ostr
     }
     out << "  strand size over the surface: " << fixed(s.size_spread, 2)
         << "x from the 10th to the 90th percentile (by area)\n";
+    if (!opts.out.empty()) return write_layout(*mesh, name, opts, std::find(rest.begin(), rest.end(), "--size") != rest.end(),
+                                               out, err);
     return kOk;
 }
 

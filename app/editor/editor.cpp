@@ -140,6 +140,9 @@ PresetAction Editor::draw_panel() {
     if (ImGui::BeginMenuBar()) {
         if (ImGui::BeginMenu("View")) {
             if (ImGui::MenuItem("Export turntable...", "Ctrl+E")) asked_.export_dialog = true;
+            if (ImGui::MenuItem("Export UV layout")) map_browser_.ask_uv_layout();
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("A PNG of the model's faces over its texture, at the map's size, to paint a map on");
             if (ImGui::MenuItem("Reset layout")) reset_layout_ = true;
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every window back to where it was on the first start");
             ImGui::MenuItem("Stats", "F2", &show_stats_);
@@ -194,6 +197,7 @@ PresetAction Editor::draw_panel() {
     draw_search_outcome(panel_);
     ImGui::PopItemWidth();
     ImGui::End();
+    update_map_browser();
     commit_edits(params_, panel_, history_);
     return action;
 }

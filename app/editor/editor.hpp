@@ -12,6 +12,7 @@
 #include "app/cli/frame_export.hpp"
 #include "app/editor/editor_window.hpp"
 #include "app/editor/input_queue.hpp"
+#include "app/editor/map_browser.hpp"
 #include "app/editor/preview_scale.hpp"
 #include "live/shader_watch.hpp"
 #include "presets/preset.hpp"
@@ -96,9 +97,8 @@ private:
     void update_popups();
     void fit_windows();
     void say(const std::string& text, const std::string& detail = {}, double seconds = 4.0);
-    // A warning shown ahead of whatever say() says next, until it is due: the files a
-    // preset reads from outside its folder would otherwise be covered at once by
-    // "loading fox.obj..." (its model's import starts in the same frame).
+    // A warning shown ahead of whatever say() says next, until it is due (else a preset's
+    // warning is covered at once by "loading fox.obj...", its model's import).
     void say_warning(const std::string& text, double seconds = 15.0);
     void draw_status(double now);
     void tell_layout();
@@ -169,6 +169,9 @@ private:
     // window, the import on a worker thread with its progress bar and Cancel; the GL
     // upload of a finished mesh here, on the main thread.
     void draw_model_controls();
+    // The "..." beside a map field: its browser with a preview; the file chosen is
+    // set as one edit (then an undo step). And File > Export UV layout.
+    void update_map_browser();
     // `startup`: the model the look already names (the command line, a preset, the
     // session, a restored autosave), taken without an edit when it is in.
     void start_model_load(const std::string& path, bool startup = false);
@@ -335,6 +338,7 @@ private:
         bool told_open = false;                        // --test-events: what was last said
         std::string told_open_button, told_cancel;
     } models_;
+    MapBrowser map_browser_;
     // The turntable export: the dialog, and the export under way (its own target, at
     // the clip's size; never the preview's).
     struct Export {

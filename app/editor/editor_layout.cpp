@@ -41,11 +41,12 @@ void Editor::place_next_window(const char* name) {
 
 // At the start of the frame, before any window is drawn: Escape closes the topmost
 // popup that is not a modal (modals take it as their Cancel, ui/quit_dialog.cpp);
-// with none open, the model browser (ui/file_browser.hpp), else the help.
+// with none open, the model browser (ui/file_browser.hpp), the map browser, else the help.
 void Editor::update_popups() {
     if (!asked_.escape) return;
     if (open_popup_count() > 0) close_top_popup();
     else if (models_.browser.open) models_.browser.open = false;
+    else if (map_browser_.is_open()) map_browser_.close();
     else show_help_ = false;
 }
 
@@ -127,7 +128,8 @@ void Editor::draw_status(double now) {
 }
 
 // --test-events: the panel's place when it changes, open popups when their number
-// changes, what the search box shows, and at "ready" where the widgets are.
+// changes, what the search box shows (and where the widgets it leaves are), and at
+// "ready" where the widgets are.
 void Editor::tell_layout() {
     if (!opts_.test_events) return;
     char buf[160];
@@ -142,6 +144,11 @@ void Editor::tell_layout() {
         std::string drawn;
         for (const std::string& k : panel_.drawn) drawn += " " + k;
         test_event("search \"" + told_.search + "\" draws" + drawn);
+        // Where they are now, past the ones the search hides.
+        for (const auto& [key, r] : panel_.rects) {
+            std::snprintf(buf, sizeof buf, "widget %s at %.0f %.0f", key.c_str(), r.center().x, r.center().y);
+            test_event(buf);
+        }
     }
     std::string stats = "stats closed";
     if (show_stats_) {

@@ -7,10 +7,12 @@
 // not load is one line in the status line, and the model stays. The model the look
 // names at start (--model, --set model_path, a preset, the session, a restored
 // autosave) loads the same way, the sphere drawn meanwhile, and is no edit: the look
-// had it already. Not here: the import (renderer/mesh_import), the cache of uploaded
-// meshes (the Renderer).
+// had it already. Also the maps' side of the model: a map field's browser
+// (map_browser.hpp), its choice one edit, and View > Export UV layout. Not here: the
+// import (renderer/mesh_import), the cache of uploaded meshes (the Renderer).
 #include "app/editor/editor.hpp"
 
+#include "params/param_parse.hpp"
 #include "renderer/mesh_worker.hpp"
 
 #include <imgui.h>
@@ -198,6 +200,37 @@ void Editor::report_model_frame() {
 void Editor::cancel_model_loads() {
     if (models_.loading) models_.loading->cancel = true;
     for (auto& l : models_.cancelled) l->cancel = true;
+}
+
+void Editor::update_map_browser() {
+    if (!panel_.browse_field.empty()) {
+        const FieldInfo* f = find_field(panel_.browse_field);
+        const std::string* current = f ? file_path_of(*f, params_) : nullptr;
+        const bool file_model = params_.model == static_cast<int>(furlab::Model::file);
+        map_browser_.open(panel_.browse_field, current ? *current : "", file_model ? params_.model_path : "");
+        panel_.browse_field.clear();
+    }
+    if (std::optional<std::string> chosen = map_browser_.draw([this](const std::string& e) { test_event(e); })) {
+        // Set as if typed into the field: commit_edits makes it one undo step.
+        if (const FieldInfo* f = find_field(map_browser_.field())) {
+            apply_value(params_, *f, *chosen);
+            say(chosen->empty() ? std::string(f->label) + ": no map" : std::string(f->label) + ": " + file_name(*chosen),
+                *chosen);
+        }
+    }
+    if (map_browser_.take_uv_layout_request()) {
+        const std::string loading = look_model_loading();
+        std::string e;
+        if (!loading.empty()) {
+            say(loading + " is still loading: export its UV layout once it is drawn");
+        } else if (std::string path = write_uv_layout(renderer_->mesh_for(params_).mesh(), params_, export_.folder, e);
+                   !path.empty()) {
+            say("wrote the UV layout " + path, path, 8.0);
+            test_event("uv layout written " + path);
+        } else {
+            say("the UV layout was not written: " + e, e, 8.0);
+        }
+    }
 }
 
 }  // namespace furlab::cli

@@ -1,8 +1,10 @@
 // cli_test.cpp: the command line without GL: exit codes and messages for bad keys,
-// values, sizes, options and commands; `params` output; the real binary's exit codes.
+// values, sizes, options and commands; `params` output; the real binary's exit codes;
+// `model --out`'s UV layout, at the map's size.
 #include "app/cli/commands.hpp"
 #include "tests/cli_runner.hpp"
 #include "params/fur_params.hpp"
+#include "renderer/image_io.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -202,4 +204,32 @@ TEST(Cli, ShadersCheckReportsHostileNamesAndExitsOne) {
     EXPECT_EQ(r.rc, 1);
     EXPECT_TRUE(contains(r.out, "missing.glsl: cannot open")) << r.out;
     fs::remove_all(root);
+}
+
+TEST(Cli, ModelOutWritesTheUvLayoutAtTheMapsSize) {
+    const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "furlab-uv-layout";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    Image map;
+    map.width = 96;
+    map.height = 48;
+    map.rgba.assign(96 * 48 * 4, 255);
+    std::string err;
+    ASSERT_TRUE(write_png((dir / "colour.png").string(), map, err)) << err;
+    const std::string out = (dir / "layout.png").string();
+    test::CliRun r = test::run_cli({"model", "sphere", "--set", "color_map=" + (dir / "colour.png").string(), "--out", out});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "wrote " + out + " (96x48, the size of colour.png)")) << r.out;
+    std::optional<Image> img = read_png(out, err);
+    ASSERT_TRUE(img) << err;
+    EXPECT_EQ(img->width, 96);
+    EXPECT_EQ(img->height, 48);
+    r = test::run_cli({"model", "sphere", "--out", out, "--size", "40x20"});
+    ASSERT_EQ(r.rc, 0) << r.err;
+    EXPECT_EQ(read_png(out, err)->width, 40);
+    // A folder that is not there: a clear line, exit 1.
+    r = test::run_cli({"model", "sphere", "--out", (dir / "no" / "such" / "layout.png").string()});
+    EXPECT_EQ(r.rc, 1);
+    EXPECT_TRUE(contains(r.err, "layout.png")) << r.err;
+    std::filesystem::remove_all(dir);
 }

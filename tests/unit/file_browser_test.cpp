@@ -108,3 +108,26 @@ TEST(FileBrowser, RecentModelsAreMostRecentFirstOnceEachAndFew) {
     EXPECT_EQ(recent.front(), "/m9.obj");
     EXPECT_EQ(recent.back(), "/m" + std::to_string(10 - kRecentModels) + ".obj");
 }
+
+// For a map: the images (PNG, JPEG in any case) instead of the meshes, and a typed
+// mesh is refused in a map's words.
+TEST(FileBrowser, AMapsBrowserListsImagesAndChoosesThem) {
+    const fs::path d = test::fresh_dir("file-browser-maps");
+    for (const char* n : {"fur.PNG", "a.jpg", "b.jpeg", "fox.obj", "notes.txt", ".hidden.png"}) std::ofstream(d / n) << "x";
+    fs::create_directories(d / "maps");
+    for (const char* n : {"a.png", "a.JPG", "a.jpeg"}) EXPECT_TRUE(is_image_file_name(n)) << n;
+    for (const char* n : {"a.obj", "a.tga", "png", "a.png.txt", ""}) EXPECT_FALSE(is_image_file_name(n)) << n;
+    std::string error;
+    EXPECT_EQ(names(list_folder(d, error, BrowseFor::map)),
+              (std::vector<std::string>{"../", "maps/", "a.jpg", "b.jpeg", "fur.PNG"}));
+    FileBrowserState s;
+    open_file_browser(s, d, BrowseFor::map);
+    EXPECT_EQ(s.what, BrowseFor::map);
+    EXPECT_EQ(names(s.entries), (std::vector<std::string>{"../", "maps/", "a.jpg", "b.jpeg", "fur.PNG"}));
+    std::optional<std::string> chosen = enter_path(s, "fur.PNG");
+    ASSERT_TRUE(chosen);
+    EXPECT_EQ(*chosen, (d / "fur.PNG").lexically_normal().string());
+    EXPECT_FALSE(enter_path(s, "fox.obj"));
+    EXPECT_NE(s.error.find("fox.obj: not an image furlab reads as a map (PNG or JPEG)"), std::string::npos) << s.error;
+    fs::remove_all(d);
+}
