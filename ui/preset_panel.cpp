@@ -164,8 +164,10 @@ PresetAction draw_preset_panel(PresetPanelState& s) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(140);
     ImGui::InputTextWithHint("##save-as-name", "new name", s.save_as_name, sizeof s.save_as_name);
+    s.rects["save_as_name"] = WidgetRect::of_last_item();
     ImGui::SameLine();
     if (ImGui::Button("Save As") && s.save_as_name[0]) action = {PresetAction::save_as, {}, s.save_as_name};
+    s.rects["save_as"] = WidgetRect::of_last_item();
     ImGui::SetNextItemWidth(-FLT_MIN);
     ImGui::InputTextWithHint("##description", "description (shown in the tooltip)",
                              s.description, sizeof s.description);

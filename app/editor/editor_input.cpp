@@ -37,6 +37,8 @@ void Editor::deliver_input() {
             window_->imgui_key(key, scancode, action, mods);
         },
         [&](unsigned int c) { window_->imgui_char(c); });
+    ImGuiIO& io = ImGui::GetIO();
+    for (int b = 0; b < 3; ++b) io.MouseDown[b] = input_.mouse_down(b, io.MouseDown[b]);
 }
 
 void Editor::update_input() {

@@ -86,6 +86,12 @@ void Editor::tell_preset_list() {
         std::snprintf(buf, sizeof buf, " at %.0f %.0f", c.x, c.y);
         test_event("preset " + e.path + buf);
     }
+    for (const char* key : {"save_as_name", "save_as", "description"}) {
+        if (!presets_.rects.count(key)) continue;
+        const ImVec2 c = presets_.rects[key].center();
+        std::snprintf(buf, sizeof buf, " at %.0f %.0f", c.x, c.y);
+        test_event(std::string("preset widget ") + key + buf);
+    }
     test_event("presets listed " + std::to_string(presets_.entries.size()));
 }
 

@@ -13,9 +13,24 @@ void InputQueue::key(int key, int scancode, Action action, int mods) {
 
 void InputQueue::character(unsigned int codepoint) { events_.push_back({true, 0, 0, 0, 0, codepoint}); }
 
+bool InputQueue::mouse_down(int button, bool down) {
+    if (button < 0 || button > 2) return down;
+    bool shown = down;
+    if (held_[button]) {
+        shown = true;  // the press held back last frame, seen now
+        held_[button] = false;
+    } else if (down && !was_down_[button] && (typed_ || !events_.empty())) {
+        shown = false;
+        held_[button] = true;
+    }
+    was_down_[button] = shown;
+    return shown;
+}
+
 int InputQueue::deliver(const KeySink& on_key, const CharSink& on_char) {
     std::vector<int> pressed;
-    bool typed = false;
+    bool& typed = typed_;
+    typed = false;
     int delivered = 0;
     while (!events_.empty()) {
         const Event& e = events_.front();

@@ -11,7 +11,10 @@
 // Ctrl, Alt or Super does nothing in a text field (its character does), so it is not
 // held to a frame. Key repeats are dropped: ImGui repeats held keys itself. The
 // app's own shortcuts are read from the delivered presses, so they keep their place
-// in the order too (Ctrl+S after typing saves what was typed).
+// in the order too (Ctrl+S after typing saves what was typed). Mouse presses are
+// paced too (mouse_down): a click in the frame that types characters would take the
+// text field's focus before the field reads them, and the last letters typed before
+// a quick click on Save were lost.
 // No GLFW or ImGui here: the app passes the sinks (the backend's callbacks).
 #pragma once
 
@@ -32,6 +35,11 @@ public:
     // Delivers what this frame can see; returns the number of events delivered.
     int deliver(const KeySink& on_key, const CharSink& on_char);
     size_t pending() const { return events_.size(); }
+    // What mouse button `button` (0..2) should look like to ImGui this frame, given the
+    // backend's `down`, after deliver(): a press while this frame delivered characters
+    // (or some still wait) is held for a frame, and is seen then even if the button was
+    // let go meanwhile (xdotool's clicks are that short).
+    bool mouse_down(int button, bool down);
 
 private:
     struct Event {
@@ -40,6 +48,8 @@ private:
         unsigned int codepoint;
     };
     std::deque<Event> events_;
+    bool typed_ = false;  // the last deliver() gave characters
+    bool held_[3] = {}, was_down_[3] = {};
 };
 
 }  // namespace furlab

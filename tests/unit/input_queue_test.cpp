@@ -90,3 +90,28 @@ TEST(InputQueue, RepeatsAreDroppedAndHeldKeysPassThrough) {
     q.key(kEnd, 0, InputQueue::release, 0);  // released in a later frame: delivered at once
     EXPECT_EQ(frame(q), "-End ");
 }
+
+// A click in the frame that types the last letters waits a frame, so the text field
+// reads them before the click takes its focus; it is seen then, even though the
+// button (an xdotool click) was let go before that frame.
+TEST(InputQueue, AClickAfterTypingWaitsForTheLettersAndIsNotLost) {
+    InputQueue q;
+    q.character('s');
+    EXPECT_EQ(frame(q), "'s' ");
+    EXPECT_FALSE(q.mouse_down(0, true)) << "pressed in the frame of the letter: held";
+    EXPECT_EQ(frame(q), "");
+    EXPECT_TRUE(q.mouse_down(0, false)) << "the held press is seen, though the button is up again";
+    EXPECT_EQ(frame(q), "");
+    EXPECT_FALSE(q.mouse_down(0, false));
+    // Without typing, a press is seen at once, and held down as long as it is.
+    EXPECT_TRUE(q.mouse_down(0, true));
+    EXPECT_TRUE(q.mouse_down(0, true));
+    EXPECT_FALSE(q.mouse_down(0, false));
+    // Letters still waiting in the queue hold a press too.
+    tap(q, kBackspace);
+    q.character('x');
+    EXPECT_EQ(frame(q), "+BS ");
+    EXPECT_FALSE(q.mouse_down(1, true));
+    EXPECT_EQ(frame(q), "-BS 'x' ");
+    EXPECT_TRUE(q.mouse_down(1, true));
+}

@@ -2,8 +2,9 @@
 // under Xvfb driven with xdotool (the usability issue's later items): F1 and the
 // panel's "?" open the help and Escape and F1 close it; the model is chosen at the top
 // of the panel and the Stats window starts closed; a preset's tooltip; fur grown past
-// the view is said; a pan moves the model as far as the pointer. Every step waits for the
-// editor's --test-events lines (tests/window/editor_session.hpp), never a fixed time.
+// the view is said; Save As keeps a typed description; a pan moves the model as far as
+// the pointer. Every step waits for the editor's --test-events lines
+// (tests/window/editor_session.hpp), never a fixed time.
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
 
@@ -115,6 +116,35 @@ wait_for 'furlab-event: fur inside view' || exit 1
         << read_all(dir / "hover.out");
     const std::string log = read_all(dir / "hover.log");
     EXPECT_LT(log.find("fur past view"), log.find("fur inside view")) << log;
+    fs::remove_all(dir);
+}
+
+// Save As with a name and a description typed into the panel: the preset file keeps
+// the description, the list shows the new preset, and its tooltip opens on it.
+TEST(EditorWindow, SaveAsKeepsTheDescriptionTypedForTheTooltip) {
+    const fs::path dir = fresh_dir("editor-description");
+    const std::string file = (dir / "data" / "furlab" / "presets" / "russet-fox.json").string();
+    ASSERT_EQ(editor_session(dir, "describe", "--size 1280x800", R"(wait_for 'furlab-event: presets listed' || exit 1
+at() { grep -o "furlab-event: preset $1 at [0-9]* [0-9]*" "$LOG" | tail -n 1 | awk '{print $(NF-1), $NF}'; }
+read NX NY < <(at 'widget save_as_name')
+xdotool mousemove $NX $NY click 1
+xdotool type --delay 30 'Russet fox'
+read DX DY < <(at 'widget description')
+xdotool mousemove $DX $DY click 1
+xdotool type --delay 30 'Dense russet coat, dark roots'
+read SX SY < <(at 'widget save_as')
+xdotool mousemove $SX $SY click 1
+wait_for 'furlab-event: preset saved )" + file + R"(' || exit 1
+wait_for 'furlab-event: preset )" + file + R"( at' || exit 1
+read PX PY < <(at ')" + file + R"(')
+xdotool mousemove $PX $PY
+wait_for 'furlab-event: preset tooltip )" + file + R"(' || exit 1
+)"),
+              0)
+        << read_all(dir / "describe.out");
+    const std::string saved = read_all(file);
+    EXPECT_NE(saved.find("\"description\": \"Dense russet coat, dark roots\""), std::string::npos) << saved;
+    EXPECT_NE(saved.find("\"name\": \"Russet fox\""), std::string::npos) << saved;
     fs::remove_all(dir);
 }
 
