@@ -5,7 +5,7 @@
 // the fins alike. Declared here as shader parameters, so the panel, presets and the
 // library's "Short tabby" set them with no C++ change. Not here: markings that follow
 // the body rather than the UVs (paint a colour map for those, on the layout that
-// File > Export UV layout writes).
+// View > Export UV layout writes).
 #ifndef FURLAB_MARKINGS_GLSL
 #define FURLAB_MARKINGS_GLSL
 

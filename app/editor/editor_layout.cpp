@@ -29,10 +29,12 @@ void Editor::place_next_window(const char* name) {
         ImGui::SetNextWindowPos(ImVec2(d.x - 420.0f, 10.0f), cond);
         ImGui::SetNextWindowSize(ImVec2(410.0f, h - 20.0f), cond);
     } else if (n == "Shader editor") {
-        // Along the left side, leaving the middle of a 1280-wide window to the preview
-        // (the editor centres the model between its side panels, ui/view_area.hpp).
+        // Along the left side, leaving the middle to the preview (the editor centres the
+        // model between its side panels, ui/view_area.hpp): at least 300 pixels of it,
+        // so that at 1024 wide the model still shows beside the code.
+        const float w = std::clamp(d.x - 430.0f - 20.0f - 300.0f, 380.0f, 560.0f);
         ImGui::SetNextWindowPos(ImVec2(20.0f, 40.0f), cond);
-        ImGui::SetNextWindowSize(ImVec2(560.0f, std::min(600.0f, h - 50.0f)), cond);
+        ImGui::SetNextWindowSize(ImVec2(w, std::min(600.0f, h - 50.0f)), cond);
     } else if (n == "Stats (F2)") {
         // The bottom left corner: the model is framed in the middle of the free part.
         ImGui::SetNextWindowPos(ImVec2(10.0f, h - 10.0f), cond, ImVec2(0.0f, 1.0f));

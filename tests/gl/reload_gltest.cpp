@@ -235,8 +235,13 @@ TEST(ShaderReload, AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform) {
         for (const ShaderParamDecl& d : r->shader_params()) n.push_back(d.name);
         return n;
     };
-    // The shipped shaders declare two (lighting.glsl).
-    EXPECT_EQ(names(), (std::vector<std::string>{"u_tint", "u_tip_gloss"}));
+    // The shipped shaders declare five: two in lighting.glsl, the stripes in markings.glsl.
+    const std::vector<std::string> stripes = {"u_stripes", "u_stripe_count", "u_stripe_waviness"};
+    auto with_stripes = [&](std::vector<std::string> n) {
+        n.insert(n.end(), stripes.begin(), stripes.end());
+        return n;
+    };
+    EXPECT_EQ(names(), with_stripes({"u_tint", "u_tip_gloss"}));
     EXPECT_TRUE(r->shader_param_issues().empty());
     FurParams p;
     p.silhouette = static_cast<int>(Silhouette::none);
@@ -254,7 +259,7 @@ TEST(ShaderReload, AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform) {
     replace_in(dir / "lighting.glsl", "    vec3 base_color = u_tint *", "    vec3 base_color = (u_tint + u_glow) *");
     diags.clear();
     ASSERT_TRUE(r->reload_shaders(p, diags)) << (diags.empty() ? "" : diags[0].to_string());
-    EXPECT_EQ(names(), (std::vector<std::string>{"u_glow", "u_tip_gloss"}));
+    EXPECT_EQ(names(), with_stripes({"u_glow", "u_tip_gloss"}));
     ASSERT_EQ(r->shader_param_issues().size(), 1u);
     EXPECT_NE(r->shader_param_issues()[0].find("lighting.glsl:"), std::string::npos) << r->shader_param_issues()[0];
     EXPECT_NE(r->shader_param_issues()[0].find("min must be below max"), std::string::npos);
