@@ -32,6 +32,7 @@ add_library(furlab_renderer STATIC
   front_faces.cpp
   screen_rect.cpp
   silhouette_edges.cpp
+  pass_timer.cpp
   uv_layout.cpp
   uv_seams.cpp
   coverage.cpp

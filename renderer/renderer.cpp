@@ -197,6 +197,12 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     const FurParams& params = patched ? *patched : asked;
     std::vector<ShaderDiagnostic> diags;
     const ProgramSet* progs = programs_for(params, diags);
+    // Every way out of here ends the frame's timing (its open pass).
+    timer_.begin_frame();
+    struct FrameScope {
+        PassTimer& timer;
+        ~FrameScope() { timer.end_frame(); }
+    } frame_scope{timer_};
     if (!progs) {
         for (const ShaderDiagnostic& d : diags) notes_.push_back(d.to_string());
         target.bind();
@@ -246,6 +252,7 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     // 1. Base surface: opaque, writes the depth that rejects every shell fragment
     //    hidden behind the model before it is shaded.
     glDisable(GL_BLEND);
+    timer_.begin("base");
     glUniform1i(shell.uniform("u_pass"), 0);
     glUniform1i(shell.uniform("u_first_layer"), 0);
     mesh.bind_full();
@@ -271,8 +278,10 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     //    first (GL keeps instance order, so blending composites outwards correctly);
     //    or, marched, one pass over the outermost shell (renderer_march.cpp).
     if (params.shells > 0 && params.method == static_cast<int>(Method::march)) {
+        timer_.begin("march");
         draw_march(model, program(*progs, ProgramId::march), params, scene, view_proj, eye, model_matrix, time);
     } else if (params.shells > 0) {
+        timer_.begin("shells");
         mesh.bind_front();
         GLsizei count = mesh.select_front(eye_model, kFrontMargin);
         glUniform1i(shell.uniform("u_pass"), 1);
@@ -297,11 +306,13 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     //    base hides it except around the contour, where it blends into the shells'
     //    fringe as the fins do), or fins on the silhouette edges.
     if (silhouette == Silhouette::background_polygon) {
+        timer_.begin("background polygon");
         const ShaderProgram& polygon = program(*progs, ProgramId::background_polygon);
         use(polygon, params, view_proj, eye, model_matrix, time);
         draw_background_polygon(polygon, params, camera, model_matrix);
     }
     if (silhouette == Silhouette::fins) {
+        timer_.begin("fins");
         use(program(*progs, ProgramId::fin), params, view_proj, eye, model_matrix, time);
         draw_fins(model, eye_model);
     }
@@ -312,6 +323,7 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     // 4. Post, inside the rectangle the model with its fur (strands bend, they never
     //    reach further than their length) can cover.
     if (post) {
+        timer_.begin("post");
         const int w = target.width(), h = target.height();
         const glm::vec3 reach(params.length);
         const PixelRect box = projected_box(model.box.min - reach, model.box.max + reach, view_proj * model_matrix, w, h);

@@ -20,7 +20,7 @@
 #include "renderer/render_target.hpp"
 #include "renderer/screen_rect.hpp"
 #include "renderer/shader_program.hpp"
-#include "renderer/silhouette_edges.hpp"
+#include "renderer/pass_timer.hpp"
 #include "renderer/silhouette_edges.hpp"
 
 #include <glm/mat4x4.hpp>
@@ -105,6 +105,14 @@ public:
     // Things the last draw() could not do as asked (e.g. the background polygon on a
     // model other than the sphere), one line each, for the caller to show.
     const std::vector<std::string>& notes() const { return notes_; }
+
+    // GPU time of each pass of a frame ("base", "shells" or "march", "fins" or
+    // "background polygon", "post"), when timing is on (off by default: then no query
+    // is issued). pass_times() is the newest frame that has finished, a frame or two
+    // behind the one drawn; wait_for_pass_times() waits for the frame just drawn.
+    void set_pass_timing(bool on) { timer_.set_enabled(on); }
+    const std::vector<PassTime>& pass_times() { return timer_.last(); }
+    const std::vector<PassTime>& wait_for_pass_times() { return timer_.wait_for_last(); }
 
     // The shaders' own annotated uniforms (@param/@color/@toggle) that the programs in
     // use read, in file order, and the malformed annotations (file:line messages),
@@ -210,6 +218,7 @@ private:
     gl::Framebuffer base_depth_fbo_;
     int base_depth_w_ = 0, base_depth_h_ = 0;
     std::vector<std::string> notes_;
+    PassTimer timer_;
     std::function<bool()> stop_;
     bool interrupted_ = false;
     MotionLag lag_;  // this draw's, uploaded by use(); zero outside draw()

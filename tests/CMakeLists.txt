@@ -69,6 +69,7 @@ add_executable(furlab_gltests
   gl/antialias_gltest.cpp
   gl/strands_gltest.cpp
   gl/look_gltest.cpp
+  gl/passes_gltest.cpp
   gl/model_gltest.cpp
   gl/maps_gltest.cpp
   gl/library_gltest.cpp

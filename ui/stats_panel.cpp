@@ -19,7 +19,8 @@ float FrameStats::mean_ms() const {
 }
 
 void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, int shells,
-                       const std::string& preview_note, bool* adaptive, bool* open, WidgetRect* rect) {
+                       const std::string& preview_note, bool* adaptive, bool* open, WidgetRect* rect,
+                       const PassMs& passes) {
     // Where it goes is the editor's (a corner the model does not use).
     ImGui::SetNextWindowBgAlpha(0.6f);
     const bool shown = ImGui::Begin("Stats (F2)", open, ImGuiWindowFlags_AlwaysAutoResize);
@@ -32,6 +33,17 @@ void draw_stats_window(const FrameStats& stats, const std::string& gl_renderer, 
     ImGui::Text("%.1f fps   %.1f ms / frame", mean > 0 ? 1000.0f / mean : 0.0f, mean);
     ImGui::PlotLines("##frame-ms", stats.history(), FrameStats::size(), stats.offset(), "frame ms", 0.0f,
                      mean * 2.5f + 1.0f, ImVec2(240, 48));
+    if (!passes.empty()) {
+        // What each pass costs, as a share of their sum: where a look's time goes.
+        float total = 0;
+        for (const auto& [name, ms] : passes) total += ms;
+        ImGui::TextDisabled("time by pass (one frame in eight, each pass finished)");
+        for (const auto& [name, ms] : passes) {
+            ImGui::Text("  %-18s %6.2f ms", name.c_str(), ms);
+            ImGui::SameLine();
+            ImGui::ProgressBar(total > 0 ? ms / total : 0.0f, ImVec2(80, 0), "");
+        }
+    }
     ImGui::Text("%s", gl_renderer.c_str());
     ImGui::Text("%d shells", shells);
     ImGui::Checkbox("smaller preview while interacting", adaptive);

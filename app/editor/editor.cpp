@@ -35,7 +35,11 @@ std::unique_ptr<Editor> Editor::open(EditorOptions options, const std::filesyste
         return nullptr;
     }
     std::unique_ptr<Editor> e(new Editor(std::move(options), shader_dir, std::move(window), out, err));
-    e->window_->route_input(e.get(), on_key, on_char, on_drop);
+    // The mouse's buttons join the keys' queue (a lambda here has the Editor's access).
+    auto on_mouse = [](GLFWwindow* w, int button, int action, int) {
+        static_cast<Editor*>(glfwGetWindowUserPointer(w))->input_.mouse_button(button, static_cast<InputQueue::Action>(action));
+    };
+    e->window_->route_input(e.get(), on_key, on_char, on_mouse, on_drop);
     rc = e->exit_code_;
     return e;
 }
@@ -209,10 +213,15 @@ void Editor::draw_stats(float scale) {
         std::snprintf(buf, sizeof buf, "preview drawn at %.0f%% now", 100.0f * scale);
         preview_note = buf;
     }
+    // The passes are timed only while the window shows them, one frame in eight: a
+    // timed frame finishes each pass before the next, which slows it (pass_timer.hpp).
+    renderer_->set_pass_timing(show_stats_ && frame_ % 8 == 0);
     if (!show_stats_) return;
+    PassMs passes;
+    for (const PassTime& p : renderer_->pass_times()) passes.emplace_back(p.name, static_cast<float>(p.ms));
     place_next_window("Stats (F2)");
     draw_stats_window(stats_, gl_renderer_, params_.shells, preview_note, &preview_.scale.enabled, &show_stats_,
-                      &stats_rect_);
+                      &stats_rect_, passes);
 }
 
 void Editor::draw_help() { draw_help_window(&show_help_); }

@@ -38,7 +38,7 @@ void Editor::deliver_input() {
         },
         [&](unsigned int c) { window_->imgui_char(c); });
     ImGuiIO& io = ImGui::GetIO();
-    for (int b = 0; b < 3; ++b) io.MouseDown[b] = input_.mouse_down(b, io.MouseDown[b]);
+    for (int b = 0; b < 5; ++b) io.MouseDown[b] = input_.mouse_down(b, io.MouseDown[b]);
 }
 
 void Editor::update_input() {

@@ -171,6 +171,8 @@ void Editor::tell_layout() {
         test_event(buf);
     };
     tell("search box", panel_.search_rect);
+    if (shaders_.show_editor && shaders_.editor.rects.count("code_area"))
+        tell("shader code", shaders_.editor.rects.at("code_area"));
     tell("help button", help_button_);
     for (const auto& [key, r] : panel_.rects) tell("widget " + key, r);
     for (const auto& [key, r] : panel_.swatches) tell("swatch " + key, r);

@@ -52,11 +52,15 @@ EditorWindow::~EditorWindow() {
     if (glfw_) glfwTerminate();
 }
 
-void EditorWindow::route_input(void* owner, GLFWkeyfun on_key, GLFWcharfun on_char, GLFWdropfun on_drop) {
+void EditorWindow::route_input(void* owner, GLFWkeyfun on_key, GLFWcharfun on_char, GLFWmousebuttonfun on_mouse,
+                               GLFWdropfun on_drop) {
     glfwSetWindowUserPointer(window_, owner);
     // The back-end installed its callbacks in open(); ours go in front of them.
     imgui_on_key_ = glfwSetKeyCallback(window_, on_key);
     imgui_on_char_ = glfwSetCharCallback(window_, on_char);
+    // In place of the back-end's: it only notes a press for its next frame, which the
+    // owner's queue does in the keys' order (app/editor/input_queue.hpp).
+    glfwSetMouseButtonCallback(window_, on_mouse);
     glfwSetDropCallback(window_, on_drop);
 }
 

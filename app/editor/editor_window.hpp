@@ -28,9 +28,11 @@ public:
     GLFWwindow* handle() const { return window_; }
 
     // Routes the window's input to `owner` (glfwGetWindowUserPointer gives it back in
-    // the callbacks): keys and characters to the given callbacks instead of straight
-    // to ImGui, dropped files to `on_drop`.
-    void route_input(void* owner, GLFWkeyfun on_key, GLFWcharfun on_char, GLFWdropfun on_drop);
+    // the callbacks): keys, characters and mouse buttons to the given callbacks instead
+    // of straight to ImGui, dropped files to `on_drop`. The owner then sets ImGui's
+    // mouse buttons itself (ImGui's own button callback is not called).
+    void route_input(void* owner, GLFWkeyfun on_key, GLFWcharfun on_char, GLFWmousebuttonfun on_mouse,
+                     GLFWdropfun on_drop);
     // ImGui's own key and character callbacks, for the owner to feed.
     void imgui_key(int key, int scancode, int action, int mods) const;
     void imgui_char(unsigned int codepoint) const;

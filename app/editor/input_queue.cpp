@@ -8,34 +8,41 @@ namespace furlab {
 
 void InputQueue::key(int key, int scancode, Action action, int mods) {
     if (action == repeat) return;
-    events_.push_back({false, key, scancode, action, mods, 0});
+    events_.push_back({key_event, key, scancode, action, mods, 0});
 }
 
-void InputQueue::character(unsigned int codepoint) { events_.push_back({true, 0, 0, 0, 0, codepoint}); }
+void InputQueue::character(unsigned int codepoint) { events_.push_back({char_event, 0, 0, 0, 0, codepoint}); }
 
-bool InputQueue::mouse_down(int button, bool down) {
-    if (button < 0 || button > 2) return down;
-    bool shown = down;
-    if (held_[button]) {
-        shown = true;  // the press held back last frame, seen now
-        held_[button] = false;
-    } else if (down && !was_down_[button] && (typed_ || !events_.empty())) {
-        shown = false;
-        held_[button] = true;
-    }
-    was_down_[button] = shown;
-    return shown;
+void InputQueue::mouse_button(int button, Action action) {
+    if (button < 0 || button >= kButtons || action == repeat) return;
+    events_.push_back({mouse_event, button, 0, action, 0, 0});
+}
+
+bool InputQueue::mouse_down(int button, bool polled) {
+    if (button < 0 || button >= kButtons) return polled;
+    const bool waiting = std::any_of(events_.begin(), events_.end(),
+                                     [&](const Event& e) { return e.kind == mouse_event && e.key == button; });
+    if (!waiting && down_[button] && !polled) down_[button] = false;
+    return down_[button];
 }
 
 int InputQueue::deliver(const KeySink& on_key, const CharSink& on_char) {
-    std::vector<int> pressed;
-    bool& typed = typed_;
-    typed = false;
+    std::vector<int> pressed;    // keys pressed in this batch
+    std::vector<int> buttons;    // mouse buttons pressed or let go in this batch
+    bool typed = false, clicked = false;
     int delivered = 0;
     while (!events_.empty()) {
         const Event& e = events_.front();
-        if (e.is_char) {
-            if (!pressed.empty()) break;
+        if (e.kind == mouse_event) {
+            // One change of a button a frame, and never in the frame of characters or
+            // an editing key: each must be seen in its own order.
+            if (typed || !pressed.empty()) break;
+            if (std::find(buttons.begin(), buttons.end(), e.key) != buttons.end()) break;
+            buttons.push_back(e.key);
+            down_[e.key] = e.action == press;
+            clicked = clicked || e.action == press;
+        } else if (e.kind == char_event) {
+            if (!pressed.empty() || clicked) break;
             on_char(e.codepoint);
             typed = true;
         } else {
@@ -44,8 +51,9 @@ int InputQueue::deliver(const KeySink& on_key, const CharSink& on_char) {
             const bool typing = e.key >= 32 && e.key <= 96 && !(e.mods & (kModCtrl | kModAlt | kModSuper));
             if (e.action == press && !typing) {
                 // A text field drops a frame's characters while Ctrl is down, and
-                // handles them before its keys: a key after characters waits.
-                if (typed) break;
+                // handles them before its keys: a key after characters waits, and
+                // after a click (which may move the keyboard to another field).
+                if (typed || clicked) break;
                 pressed.push_back(e.key);
             }
             on_key(e.key, e.scancode, e.action, e.mods);

@@ -11,10 +11,14 @@
 // Ctrl, Alt or Super does nothing in a text field (its character does), so it is not
 // held to a frame. Key repeats are dropped: ImGui repeats held keys itself. The
 // app's own shortcuts are read from the delivered presses, so they keep their place
-// in the order too (Ctrl+S after typing saves what was typed). Mouse presses are
-// paced too (mouse_down): a click in the frame that types characters would take the
-// text field's focus before the field reads them, and the last letters typed before
-// a quick click on Save were lost.
+// in the order too (Ctrl+S after typing saves what was typed). Mouse buttons go
+// through it too, in their place among the keys: a click and the characters typed
+// after it in one frame would reach a text field before the click activates it (the
+// first letters of a name lost, an "f" framing the view), and characters typed before
+// a click in one frame would be dropped by the field the click leaves (the last
+// letters lost); each waits for the next frame instead. ImGui then reads the buttons
+// as this queue says (mouse_down), not as the backend polled them, so a click shorter
+// than a frame is seen down for one.
 // No GLFW or ImGui here: the app passes the sinks (the backend's callbacks).
 #pragma once
 
@@ -29,27 +33,28 @@ public:
     static constexpr int kModCtrl = 0x2, kModAlt = 0x4, kModSuper = 0x8;  // GLFW's bits
     void key(int key, int scancode, Action action, int mods);
     void character(unsigned int codepoint);
+    void mouse_button(int button, Action action);
 
     using KeySink = std::function<void(int key, int scancode, int action, int mods)>;
     using CharSink = std::function<void(unsigned int codepoint)>;
     // Delivers what this frame can see; returns the number of events delivered.
     int deliver(const KeySink& on_key, const CharSink& on_char);
     size_t pending() const { return events_.size(); }
-    // What mouse button `button` (0..2) should look like to ImGui this frame, given the
-    // backend's `down`, after deliver(): a press while this frame delivered characters
-    // (or some still wait) is held for a frame, and is seen then even if the button was
-    // let go meanwhile (xdotool's clicks are that short).
-    bool mouse_down(int button, bool down);
+    // Whether mouse button `button` (0..4) is down as the events delivered so far say;
+    // `polled` (the backend's state) is taken instead when no event of that button
+    // waits, so that a release lost with the window's focus cannot hold it down.
+    bool mouse_down(int button, bool polled);
 
 private:
+    enum Kind { key_event, char_event, mouse_event };
     struct Event {
-        bool is_char;
-        int key, scancode, action, mods;
+        Kind kind;
+        int key, scancode, action, mods;  // a mouse event's button is `key`
         unsigned int codepoint;
     };
+    static constexpr int kButtons = 5;
     std::deque<Event> events_;
-    bool typed_ = false;  // the last deliver() gave characters
-    bool held_[3] = {}, was_down_[3] = {};
+    bool down_[kButtons] = {};
 };
 
 }  // namespace furlab

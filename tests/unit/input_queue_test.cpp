@@ -91,27 +91,36 @@ TEST(InputQueue, RepeatsAreDroppedAndHeldKeysPassThrough) {
     EXPECT_EQ(frame(q), "-End ");
 }
 
-// A click in the frame that types the last letters waits a frame, so the text field
-// reads them before the click takes its focus; it is seen then, even though the
-// button (an xdotool click) was let go before that frame.
-TEST(InputQueue, AClickAfterTypingWaitsForTheLettersAndIsNotLost) {
+// Clicks keep their place among the letters: a click and the name typed after it in
+// one frame take two (the click activates the field, then the letters come); letters
+// and a click after them take two (the field reads them before the click leaves it).
+// A click shorter than a frame is seen down for one.
+TEST(InputQueue, ClicksKeepTheirPlaceAmongTheLetters) {
     InputQueue q;
+    q.mouse_button(0, InputQueue::press);
+    q.mouse_button(0, InputQueue::release);
+    q.character('R');
+    q.character('u');
+    EXPECT_EQ(frame(q), "");
+    EXPECT_TRUE(q.mouse_down(0, false)) << "the click is seen, though the button is already up";
+    EXPECT_EQ(frame(q), "'R' 'u' ") << "the release, then the letters (after the click's frame)";
+    EXPECT_FALSE(q.mouse_down(0, false));
+    // Letters, then a click on Save: the letters first.
     q.character('s');
+    q.mouse_button(0, InputQueue::press);
+    q.mouse_button(0, InputQueue::release);
     EXPECT_EQ(frame(q), "'s' ");
-    EXPECT_FALSE(q.mouse_down(0, true)) << "pressed in the frame of the letter: held";
+    EXPECT_FALSE(q.mouse_down(0, false)) << "the click waits for the next frame";
     EXPECT_EQ(frame(q), "");
-    EXPECT_TRUE(q.mouse_down(0, false)) << "the held press is seen, though the button is up again";
+    EXPECT_TRUE(q.mouse_down(0, false));
     EXPECT_EQ(frame(q), "");
     EXPECT_FALSE(q.mouse_down(0, false));
-    // Without typing, a press is seen at once, and held down as long as it is.
-    EXPECT_TRUE(q.mouse_down(0, true));
-    EXPECT_TRUE(q.mouse_down(0, true));
-    EXPECT_FALSE(q.mouse_down(0, false));
-    // Letters still waiting in the queue hold a press too.
-    tap(q, kBackspace);
-    q.character('x');
-    EXPECT_EQ(frame(q), "+BS ");
-    EXPECT_FALSE(q.mouse_down(1, true));
-    EXPECT_EQ(frame(q), "-BS 'x' ");
+    // A drag: down as long as it is held; a release lost (the focus went) is taken
+    // from the polled state once no event of that button waits.
+    q.mouse_button(1, InputQueue::press);
+    frame(q);
     EXPECT_TRUE(q.mouse_down(1, true));
+    frame(q);
+    EXPECT_TRUE(q.mouse_down(1, true));
+    EXPECT_FALSE(q.mouse_down(1, false));
 }

@@ -112,7 +112,8 @@ TEST(EditorWindow, InAppShaderEditorSavesThroughTheReloadOnce) {
 P=$!
 wait_for 'furlab-event: ready' || { kill $P; exit 1; }
 # Into the code area (no window manager: the keyboard follows the pointer).
-xdotool mousemove 400 300 click 1
+C=$(grep -m1 'furlab-event: shader code at' "$LOG" | sed 's/.* at //')
+xdotool mousemove $C click 1
 wait_for 'furlab-event: shader editor focused' || { kill $P; exit 1; }
 xdotool key ctrl+End
 xdotool type --delay 40 'float furlab_typed = ;'

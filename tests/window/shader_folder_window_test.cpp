@@ -33,7 +33,8 @@ TEST(EditorWindow, AShaderEditSavesToACopyAndNeverTouchesTheShippedShaders) {
     ASSERT_FALSE(before.empty());
     const fs::path dir = test::fresh_dir("editor-shader-copy");
     ASSERT_EQ(test::editor_session(dir, "copy", "--edit lighting.glsl --size 1000x700", R"(
-xdotool mousemove 400 300 click 1
+C=$(grep -m1 'furlab-event: shader code at' "$LOG" | sed 's/.* at //')
+xdotool mousemove $C click 1
 wait_for 'furlab-event: shader editor focused' || exit 1
 xdotool key ctrl+End
 xdotool type --delay 40 '// an artist was here'
@@ -57,7 +58,8 @@ wait_for 'shaders reloaded' || exit 1
 TEST(EditorWindow, EnterInTheShaderEditorIndentsTheNewLine) {
     const fs::path dir = test::fresh_dir("editor-shader-indent");
     ASSERT_EQ(test::editor_session(dir, "indent", "--edit lighting.glsl --size 1000x700", R"(
-xdotool mousemove 400 300 click 1
+C=$(grep -m1 'furlab-event: shader code at' "$LOG" | sed 's/.* at //')
+xdotool mousemove $C click 1
 wait_for 'furlab-event: shader editor focused' || exit 1
 xdotool key ctrl+End Return
 xdotool type --delay 40 'void furlab_indent() {'
