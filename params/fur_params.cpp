@@ -240,6 +240,11 @@ std::string format_value(const FieldInfo& field, const FurParams& p) {
     });
 }
 
+std::string model_key(const FurParams& p) {
+    if (p.model == static_cast<int>(Model::file)) return "file:" + p.model_path;
+    return p.model == static_cast<int>(Model::teapot) ? "teapot" : "sphere";
+}
+
 const std::string* file_path_of(const FieldInfo& field, const FurParams& p) {
     const std::string* path = nullptr;
     if (field.type == FieldType::Path) path = &(p.*std::get<std::string P::*>(field.member));

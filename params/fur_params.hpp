@@ -168,6 +168,12 @@ std::vector<std::string> variant_define_names();
 std::string* file_path_of(const FieldInfo& field, FurParams& p);
 const std::string* file_path_of(const FieldInfo& field, const FurParams& p);
 
+// Which model `p` grows on, as one name: "sphere", "teapot", or "file:" and the mesh
+// file's path (so that a file called "sphere" is not the sphere).
+// Two files are two models (the int `model` says only "a file"): what reframing and
+// the fur's motion compare to see that the model changed.
+std::string model_key(const FurParams& p);
+
 // The table, in display (and preset) order.
 std::span<const FieldInfo> fields();
 const FieldInfo* find_field(std::string_view key);

@@ -37,9 +37,19 @@ std::unique_ptr<Editor> Editor::open(EditorOptions options, const std::filesyste
     std::unique_ptr<Editor> e(new Editor(std::move(options), shader_dir, std::move(window), out, err));
     // The mouse's buttons join the keys' queue (a lambda here has the Editor's access).
     auto on_mouse = [](GLFWwindow* w, int button, int action, int) {
-        static_cast<Editor*>(glfwGetWindowUserPointer(w))->input_.mouse_button(button, static_cast<InputQueue::Action>(action));
+        InputQueue& q = static_cast<Editor*>(glfwGetWindowUserPointer(w))->input_;
+        if (!q.knows_pointer()) {  // no move seen yet: where it is now is the best known
+            double x = 0, y = 0;
+            glfwGetCursorPos(w, &x, &y);
+            q.pointer_at(x, y);
+        }
+        q.mouse_button(button, static_cast<InputQueue::Action>(action));
     };
     e->window_->route_input(e.get(), on_key, on_char, on_mouse, on_drop);
+    // The pointer's moves, in order with the clicks (ImGui's back-end has no callback here).
+    glfwSetCursorPosCallback(e->window_->handle(), [](GLFWwindow* w, double x, double y) {
+        static_cast<Editor*>(glfwGetWindowUserPointer(w))->input_.pointer_at(x, y);
+    });
     rc = e->exit_code_;
     return e;
 }

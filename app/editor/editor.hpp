@@ -266,7 +266,7 @@ private:
     struct View {
         Camera camera;
         glm::mat4 model{1.0f};
-        int framed_model = -1;
+        std::string framed_model;  // model_key of the model framed ("": frame it)
         float framed_length = 0;    // the fur length at the last framing
         bool fur_past_view = false;  // said in the status line (update_fur_reach)
         double shift_time = 0;  // when the shift last moved towards the free span
@@ -310,7 +310,7 @@ private:
         FurDynamics dynamics;
         MotionCost cost;
         double last_time = -1;  // of the previous update_motion
-        int model = -1;         // what the simulation follows; another model starts at rest
+        std::string model;      // model_key the simulation follows; another model starts at rest
         bool lagging = false;   // as last told by --test-events
     } motion_;
 

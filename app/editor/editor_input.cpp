@@ -39,6 +39,8 @@ void Editor::deliver_input() {
         [&](unsigned int c) { window_->imgui_char(c); });
     ImGuiIO& io = ImGui::GetIO();
     for (int b = 0; b < 5; ++b) io.MouseDown[b] = input_.mouse_down(b, io.MouseDown[b]);
+    // A click is seen where it was made, not where the pointer has gone since.
+    if (double x = 0, y = 0; input_.mouse_position(x, y)) io.MousePos = ImVec2(static_cast<float>(x), static_cast<float>(y));
 }
 
 void Editor::update_input() {
@@ -46,7 +48,7 @@ void Editor::update_input() {
     // The camera frames the model when it changes (and on F), once this frame's
     // panels say how much of the window is free (update_view).
     asked_ = Requests{};
-    asked_.reframe = params_.model != view_.framed_model;
+    asked_.reframe = model_key(params_) != view_.framed_model;
     if (!io.WantCaptureMouse) {
         ImVec2 d = io.MouseDelta;
         if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift) {

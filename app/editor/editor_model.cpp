@@ -166,7 +166,7 @@ void Editor::update_model_load() {
         params_.model_path = l->path;
         history_.record(before, params_);
         panel_.committed = params_;
-        view_.framed_model = -1;  // a new mesh is framed, even after another file
+        view_.framed_model.clear();  // a new mesh is framed, even the same file read again
         remember_model(m.browser.recent, l->path);
         if (!config_.empty()) {
             std::string e;

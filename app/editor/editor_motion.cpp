@@ -21,10 +21,10 @@ void Editor::update_motion(double now) {
         view_.model = glm::rotate(glm::mat4(1.0f), turn, glm::vec3(0.0f, 1.0f, 0.0f)) * view_.model;
     }
     const glm::mat4 pose = view_.model * renderer_->orientation(params_);
-    if (params_.inertia <= 0 || params_.model != m.model) {
+    if (params_.inertia <= 0 || model_key(params_) != m.model) {
         // Off, or another model: the fur sits on the model, ready to lag from here.
         m.dynamics.reset(pose);
-        m.model = params_.model;
+        m.model = model_key(params_);
         m.cost = MotionCost{};
         if (m.lagging) test_event("motion settled");
         m.lagging = false;

@@ -117,7 +117,7 @@ void Editor::update_view(double now) {
     if (asked_.reframe) {
         view_.camera = renderer_->default_camera(params_, free.width() / static_cast<float>(fb_h_));
         view_.camera.shift.x = shift_goal;
-        view_.framed_model = params_.model;
+        view_.framed_model = model_key(params_);
         view_.framed_length = params_.length;
         test_event("view framed");
     }

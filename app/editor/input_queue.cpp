@@ -13,9 +13,22 @@ void InputQueue::key(int key, int scancode, Action action, int mods) {
 
 void InputQueue::character(unsigned int codepoint) { events_.push_back({char_event, 0, 0, 0, 0, codepoint}); }
 
+void InputQueue::pointer_at(double x, double y) {
+    pointer_known_ = true;
+    pointer_x_ = x;
+    pointer_y_ = y;
+}
+
 void InputQueue::mouse_button(int button, Action action) {
     if (button < 0 || button >= kButtons || action == repeat) return;
-    events_.push_back({mouse_event, button, 0, action, 0, 0});
+    events_.push_back({mouse_event, button, 0, action, 0, 0, pointer_x_, pointer_y_});
+}
+
+bool InputQueue::mouse_position(double& x, double& y) const {
+    if (!placed_) return false;
+    x = place_x_;
+    y = place_y_;
+    return true;
 }
 
 bool InputQueue::mouse_down(int button, bool polled) {
@@ -31,6 +44,7 @@ int InputQueue::deliver(const KeySink& on_key, const CharSink& on_char) {
     std::vector<int> buttons;    // mouse buttons pressed or let go in this batch
     bool typed = false, clicked = false;
     int delivered = 0;
+    placed_ = false;
     while (!events_.empty()) {
         const Event& e = events_.front();
         if (e.kind == mouse_event) {
@@ -40,6 +54,9 @@ int InputQueue::deliver(const KeySink& on_key, const CharSink& on_char) {
             if (std::find(buttons.begin(), buttons.end(), e.key) != buttons.end()) break;
             buttons.push_back(e.key);
             down_[e.key] = e.action == press;
+            placed_ = true;
+            place_x_ = e.x;
+            place_y_ = e.y;
             clicked = clicked || e.action == press;
         } else if (e.kind == char_event) {
             if (!pressed.empty() || clicked) break;

@@ -18,7 +18,9 @@
 // a click in one frame would be dropped by the field the click leaves (the last
 // letters lost); each waits for the next frame instead. ImGui then reads the buttons
 // as this queue says (mouse_down), not as the backend polled them, so a click shorter
-// than a frame is seen down for one.
+// than a frame is seen down for one, and at the place it was made (mouse_position):
+// a click held back a frame while the pointer moved on would otherwise land where the
+// pointer is now (a name typed into the description field below it).
 // No GLFW or ImGui here: the app passes the sinks (the backend's callbacks).
 #pragma once
 
@@ -33,6 +35,11 @@ public:
     static constexpr int kModCtrl = 0x2, kModAlt = 0x4, kModSuper = 0x8;  // GLFW's bits
     void key(int key, int scancode, Action action, int mods);
     void character(unsigned int codepoint);
+    // The pointer's moves, in the events' order (the place a button event is given),
+    // and the buttons. X11's glfwGetCursorPos asks the server where the pointer is
+    // now, which is past a click still waiting in the event queue.
+    void pointer_at(double x, double y);
+    bool knows_pointer() const { return pointer_known_; }
     void mouse_button(int button, Action action);
 
     using KeySink = std::function<void(int key, int scancode, int action, int mods)>;
@@ -44,6 +51,9 @@ public:
     // `polled` (the backend's state) is taken instead when no event of that button
     // waits, so that a release lost with the window's focus cannot hold it down.
     bool mouse_down(int button, bool polled);
+    // Where the last mouse event the last deliver() gave was made; false when it gave
+    // none (the pointer's own position is then the one to use).
+    bool mouse_position(double& x, double& y) const;
 
 private:
     enum Kind { key_event, char_event, mouse_event };
@@ -51,10 +61,15 @@ private:
         Kind kind;
         int key, scancode, action, mods;  // a mouse event's button is `key`
         unsigned int codepoint;
+        double x = 0, y = 0;  // a mouse event's place
     };
     static constexpr int kButtons = 5;
     std::deque<Event> events_;
     bool down_[kButtons] = {};
+    bool placed_ = false;  // the last deliver() gave a mouse event, at place_x_, place_y_
+    double place_x_ = 0, place_y_ = 0;
+    bool pointer_known_ = false;
+    double pointer_x_ = 0, pointer_y_ = 0;
 };
 
 }  // namespace furlab

@@ -138,3 +138,18 @@ TEST(FieldTable, SameValuesIsExactWhereTheTextIsNot) {
     EXPECT_FALSE(exactly_equal(a, b));
     EXPECT_FALSE(equal_as_saved(a, b));
 }
+
+// Two files are two models, and a file called "sphere" is not the sphere.
+TEST(FurParams, ModelKeyNamesTheModelNotOnlyItsKind) {
+    FurParams p;
+    EXPECT_EQ(model_key(p), "sphere");
+    p.model = static_cast<int>(Model::teapot);
+    EXPECT_EQ(model_key(p), "teapot");
+    p.model = static_cast<int>(Model::file);
+    p.model_path = "/m/a.obj";
+    FurParams q = p;
+    q.model_path = "/m/b.obj";
+    EXPECT_NE(model_key(p), model_key(q));
+    q.model_path = "sphere";
+    EXPECT_NE(model_key(q), "sphere");
+}

@@ -97,7 +97,9 @@ TEST(InputQueue, RepeatsAreDroppedAndHeldKeysPassThrough) {
 // A click shorter than a frame is seen down for one.
 TEST(InputQueue, ClicksKeepTheirPlaceAmongTheLetters) {
     InputQueue q;
+    q.pointer_at(10, 20);
     q.mouse_button(0, InputQueue::press);
+    q.pointer_at(10, 20);
     q.mouse_button(0, InputQueue::release);
     q.character('R');
     q.character('u');
@@ -107,7 +109,9 @@ TEST(InputQueue, ClicksKeepTheirPlaceAmongTheLetters) {
     EXPECT_FALSE(q.mouse_down(0, false));
     // Letters, then a click on Save: the letters first.
     q.character('s');
+    q.pointer_at(10, 20);
     q.mouse_button(0, InputQueue::press);
+    q.pointer_at(10, 20);
     q.mouse_button(0, InputQueue::release);
     EXPECT_EQ(frame(q), "'s' ");
     EXPECT_FALSE(q.mouse_down(0, false)) << "the click waits for the next frame";
@@ -117,10 +121,36 @@ TEST(InputQueue, ClicksKeepTheirPlaceAmongTheLetters) {
     EXPECT_FALSE(q.mouse_down(0, false));
     // A drag: down as long as it is held; a release lost (the focus went) is taken
     // from the polled state once no event of that button waits.
+    q.pointer_at(5, 5);
     q.mouse_button(1, InputQueue::press);
     frame(q);
     EXPECT_TRUE(q.mouse_down(1, true));
     frame(q);
     EXPECT_TRUE(q.mouse_down(1, true));
     EXPECT_FALSE(q.mouse_down(1, false));
+}
+
+// A click held back a frame is seen where it was made, though the pointer has moved
+// on to the next field; frames without a mouse event leave the pointer's own place.
+TEST(InputQueue, AClickIsSeenWhereItWasMade) {
+    InputQueue q;
+    q.pointer_at(982, 284);
+    q.mouse_button(0, InputQueue::press);
+    q.pointer_at(982, 284);
+    q.mouse_button(0, InputQueue::release);
+    q.pointer_at(1058, 306);
+    q.mouse_button(0, InputQueue::press);
+    double x = 0, y = 0;
+    frame(q);
+    ASSERT_TRUE(q.mouse_position(x, y));
+    EXPECT_EQ(x, 982);
+    EXPECT_EQ(y, 284);
+    frame(q);  // the release, still at the first place
+    ASSERT_TRUE(q.mouse_position(x, y));
+    EXPECT_EQ(y, 284);
+    frame(q);  // the second click, at its own
+    ASSERT_TRUE(q.mouse_position(x, y));
+    EXPECT_EQ(y, 306);
+    frame(q);
+    EXPECT_FALSE(q.mouse_position(x, y));
 }

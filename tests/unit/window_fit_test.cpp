@@ -51,8 +51,11 @@ TEST(ParamSearch, WindFindsTheWindGroupAndTwoWordsNarrowIt) {
         EXPECT_TRUE(field_matches(f, "   "));
         EXPECT_FALSE(field_matches(f, "zebra"));
     }
-    for (const FieldInfo& f : fields())
-        if (f.group == "wind and gravity") EXPECT_TRUE(wind.count(std::string(f.key))) << f.key;
+    for (const FieldInfo& f : fields()) {
+        if (f.group == "wind and gravity") {
+            EXPECT_TRUE(wind.count(std::string(f.key))) << f.key;
+        }
+    }
     EXPECT_FALSE(wind.count("shells"));
     EXPECT_EQ(tip, std::set<std::string>{"tip_color"});
 }

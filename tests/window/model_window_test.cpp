@@ -208,6 +208,25 @@ wait_frames 3 || exit 1
     fs::remove_all(dir);
 }
 
+// Two mesh files are two models: Ctrl+Z from the second back to the first (already
+// loaded, so nothing imports) frames the first again, as choosing it did.
+TEST(EditorWindow, UndoingBackToAnotherMeshFileFramesIt) {
+    const fs::path dir = test::fresh_dir("editor-two-files");
+    test::write_bytes(dir / "a.obj", test::torus_obj(32, 16, true));
+    test::write_bytes(dir / "b.obj", test::torus_obj(48, 24, true));
+    ASSERT_EQ(session(dir, "wait_frames 2 || exit 1\n" + drop_file(dir / "a.obj") +
+                               "wait_for 'furlab-event: model first frame' || exit 1\n"
+                               "wait_count 'furlab-event: view framed' 2 || exit 1\n" +
+                               drop_file(dir / "b.obj") +
+                               "wait_count 'furlab-event: model first frame' 2 || exit 1\n"
+                               "wait_count 'furlab-event: view framed' 3 || exit 1\n"
+                               "xdotool key ctrl+z\n"
+                               "wait_count 'furlab-event: view framed' 4 || exit 1\n"),
+              0)
+        << test::read_all(dir / "model.out");
+    fs::remove_all(dir);
+}
+
 // A colour map saved again by the paint program while the editor runs shows with no
 // input: the editor looks at the maps' files on a timer and draws again.
 TEST(EditorWindow, AColourMapSavedAgainShowsWithoutInput) {
