@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 
 using namespace furlab;
@@ -170,15 +171,25 @@ TEST(MeshImport, ProgressRisesToOneAndFalseCancels) {
     EXPECT_EQ(seen.front(), 0.0f);
     EXPECT_EQ(seen.back(), 1.0f);
     for (size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i], seen[i - 1]) << "report " << i;
-    // Cancelled at the first report, at one in the middle (inside assimp's reading),
-    // and at the last: nullopt, the one line, every time.
-    for (size_t at : {size_t{0}, seen.size() / 2, seen.size() - 1}) {
-        size_t calls = 0;
+    // Cancelled at the first report, at the first past 0 (inside the reading), and at
+    // the last (1): nullopt, the one line, every time. Chosen by the fraction, not by
+    // the report's number: how many reports an import makes depends on how the
+    // worker's records meet the parent's reads (the sanitizer build under load once
+    // made fewer than the run before, and the cancel "at the last" never came).
+    const std::function<bool(float)> go_on[] = {[](float) { return false; }, [](float p) { return p <= 0.0f; },
+                                                [](float p) { return p < 1.0f; }};
+    for (size_t at = 0; at < 3; ++at) {
+        size_t after = 0;
+        bool stopped = false;
         error.clear();
-        std::optional<Mesh> c = import_mesh(f, error, [&](float) { return calls++ < at; });
-        EXPECT_FALSE(c) << "cancelled at report " << at;
-        EXPECT_EQ(error, f.string() + ": cancelled") << "cancelled at report " << at;
-        EXPECT_LE(calls, seen.size()) << "asked again after the cancel";
+        std::optional<Mesh> c = import_mesh(f, error, [&](float p) {
+            if (stopped) ++after;
+            stopped = stopped || !go_on[at](p);
+            return !stopped;
+        });
+        EXPECT_FALSE(c) << "cancel " << at;
+        EXPECT_EQ(error, f.string() + ": cancelled") << "cancel " << at;
+        EXPECT_EQ(after, 0u) << "asked again after the cancel";
     }
     // Without a callback the old signature still imports.
     EXPECT_TRUE(import_mesh(f, error));
