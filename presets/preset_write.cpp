@@ -21,7 +21,11 @@ using P = FurParams;
 // The shortest text that reads back as the same float ("0.36", not 0.3600000143).
 // JSON has no inf or nan: like nlohmann's dump(), they are written as null, so the
 // text stays JSON; save_preset_file refuses such a preset before writing it.
+// Minus zero is written as 0: a reader takes "-0" as the integer 0 (nlohmann does), so
+// its sign would not come back, and a second save would differ from the first (the
+// preset fuzzer found "secondary_shift": -0.0).
 std::string float_text(float v) {
+    if (v == 0.0f) v = 0.0f;
     return std::isfinite(v) ? format_number(v, NumberStyle::exact_float) : "null";
 }
 

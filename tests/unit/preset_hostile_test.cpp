@@ -1,6 +1,7 @@
 // preset_hostile_test.cpp: presets made to hurt (issue #18): duplicate keys, numbers
 // beyond a float or beyond long long, thousands of warnings, and parameters that JSON
-// cannot carry on save. Each gets a message naming its JSON path, in linear time.
+// cannot carry on save. Each gets a message naming its JSON path, in linear time. And
+// what the fuzzer found: minus zero, which two saves wrote differently.
 #include "presets/preset.hpp"
 #include "tests/test_files.hpp"
 
@@ -118,4 +119,16 @@ TEST(PresetHostile, WarningsAreCappedAtTwentyAndCounted) {
     EXPECT_EQ(r.warnings[0], "/top0: unknown key; ignored");
     EXPECT_EQ(r.warnings[19], "/top19: unknown key; ignored");
     EXPECT_EQ(r.warnings[20], "and 5010 more warnings");
+}
+
+// Found by the preset fuzzer: minus zero. Saved as "-0", it came back as the integer
+// 0, and the second save differed from the first. It is written as 0 now.
+TEST(PresetHostile, MinusZeroSavesAsZeroAndTwoSavesAgree) {
+    PresetLoad r = parse_preset(preset(R"(, "params": {"secondary_shift": -0.0, "primary_shift": -0})"));
+    ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors.front());
+    const std::string saved = preset_to_json(r.preset);
+    EXPECT_EQ(saved.find("-0"), std::string::npos) << saved;
+    PresetLoad again = parse_preset(saved);
+    ASSERT_TRUE(again.ok);
+    EXPECT_EQ(preset_to_json(again.preset), saved);
 }
