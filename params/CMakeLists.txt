@@ -2,6 +2,7 @@
 # the parameters a shader declares. No GL, no JSON, no UI.
 add_library(furlab_params STATIC
   fur_params.cpp
+  coats.cpp
   strand_grid.cpp
   number_format.cpp
   param_parse.cpp

@@ -17,18 +17,42 @@ namespace {
 
 using P = FurParams;
 
+// The look-level rows, by key: every row not named here is a coat's (Scope::coat),
+// so a new setting differs between coats unless it is listed. The noise field is the
+// skin's (one texture, shared): each coat says only how strongly it distorts.
+const std::pair<std::string_view, Scope> kLookScopes[] = {
+    {"shells", Scope::view}, {"method", Scope::view}, {"antialias", Scope::view},
+    {"light_dir", Scope::scene}, {"light_follows_camera", Scope::scene},
+    {"noise_seed", Scope::view}, {"noise_size", Scope::view}, {"noise_in_shader", Scope::view},
+    {"wind_strength", Scope::motion}, {"wind_direction", Scope::motion}, {"wind_speed", Scope::motion},
+    {"wind_turbulence", Scope::motion}, {"gravity", Scope::motion}, {"inertia", Scope::motion},
+    {"stiffness", Scope::motion}, {"damping", Scope::motion},
+    {"silhouette", Scope::view}, {"fin_opacity", Scope::view}, {"blur", Scope::view}, {"blur_radius", Scope::view},
+    {"background", Scope::scene}, {"model", Scope::scene}, {"up_axis", Scope::scene}, {"model_rotation", Scope::scene},
+};
+
+std::vector<FieldInfo> with_scopes(std::vector<FieldInfo> rows) {
+    for (FieldInfo& f : rows)
+        for (const auto& [key, scope] : kLookScopes)
+            if (f.key == key) f.scope = scope;
+    return rows;
+}
+
 // Keep rows in panel order; groups appear in the order of their first row.
-const std::vector<FieldInfo> kFields = {
+const std::vector<FieldInfo> kFields = with_scopes({
     {"shells", "Shells", "shells", FieldType::Int, &P::shells, 1, 256,
      "Number of transparent shell layers drawn above the base surface."},
-    {"length", "Fur length", "shells", FieldType::Float, &P::length, 0.0, 0.5,
-     "Height of the outermost shell above the surface, in model units (model radius 1)."},
     {"method", "Method", "shells", FieldType::Enum, &P::method, 0, 1,
      "shells: one blended pass per layer (the report's method); march: one pass over the outermost shell whose "
      "pixels walk the view ray down through the same layers, front to back, stopping once opaque (much faster "
      "on many layers; its silhouettes follow the surface's curvature).",
      {"shells", "march"}, false},
+    {"antialias", "Anti-aliasing", "shells", FieldType::Bool, &P::antialias, 0, 1,
+     "Band-limit the fur function by each pixel's footprint (sub-pixel strands fade to their mean "
+     "coverage) and smooth the contour.", {}, false, true},
 
+    {"length", "Fur length", "strands", FieldType::Float, &P::length, 0.0, 0.5,
+     "Height of the outermost shell above the surface, in model units (model radius 1)."},
     {"pattern", "Pattern", "strands", FieldType::Enum, &P::pattern, 0, 1,
      "seed: the report's function abs(sin(f*2*s) + sin(f*t)); strands: one round strand per cell of a "
      "jittered grid (about as many as the seed's), with the strand settings below.",
@@ -40,9 +64,6 @@ const std::vector<FieldInfo> kFields = {
      "Upper smoothstep edge as a multiple of the threshold (seed: 1.4); lower is sharper."},
     {"density", "Density", "strands", FieldType::Float, &P::density, 0.05, 1.0,
      "How much of each shell is strand: 1 is the seed's coverage, lower gives sparser, thinner strands."},
-    {"antialias", "Anti-aliasing", "strands", FieldType::Bool, &P::antialias, 0, 1,
-     "Band-limit the fur function by each pixel's footprint (sub-pixel strands fade to their mean "
-     "coverage) and smooth the contour.", {}, false, true},
     {"strand_jitter", "Root jitter", "strands", FieldType::Float, &P::strand_jitter, 0, 1,
      "strands: how far a root lies from its grid cell's centre, as a fraction of the cell (0: a square lattice)."},
     {"length_variation", "Length variation", "strands", FieldType::Float, &P::length_variation, 0, 1,
@@ -84,13 +105,6 @@ const std::vector<FieldInfo> kFields = {
     {"normal_tilt_mode", "Tilt mode", "lighting", FieldType::Enum, &P::normal_tilt_mode, 0, 1,
      "analytic: texture-space gradient (same look at any resolution); screen: the seed's dFdx/dFdy.",
      {"analytic", "screen"}},
-    {"light_dir", "Light direction", "lighting", FieldType::Vec3, &P::light_dir, -1, 1,
-     "Direction towards the light, in world space (in the view's with light_follows_camera); normalised when "
-     "used. Ctrl+drag in the view sets it: the light then comes from the point under the cursor."},
-    {"light_follows_camera", "Light follows camera", "lighting", FieldType::Bool, &P::light_follows_camera, 0, 1,
-     "The light turns with the camera: the light direction is then taken in the view (x right, y up, z towards "
-     "you), so the side you look at stays lit while you orbit. Ctrl+drag in the view places the light either way.",
-     {}, false},
     {"lighting", "Lighting model", "lighting", FieldType::Enum, &P::lighting, 0, 1,
      "blinn_phong: the report's, from the tilted normal (ambient, diffuse, specular, shininess); kajiya_kay: "
      "along each strand's tangent (its lean, curl, wind and gravity), diffuse sin(T, L) and two highlights "
@@ -112,16 +126,24 @@ const std::vector<FieldInfo> kFields = {
     {"secondary_strength", "Secondary strength", "lighting", FieldType::Float, &P::secondary_strength, 0, 2,
      "kajiya_kay: strength of the highlight tinted by the coat's colour (falls off towards the inner shells)."},
 
-    {"noise_seed", "Seed", "noise", FieldType::Int, &P::noise_seed, 0, 1000000,
-     "Seed of the Perlin noise: the same seed gives the same irregularity."},
+    {"light_dir", "Light direction", "light", FieldType::Vec3, &P::light_dir, -1, 1,
+     "Direction towards the light, in world space (in the view's with light_follows_camera); normalised when "
+     "used. Ctrl+drag in the view sets it: the light then comes from the point under the cursor."},
+    {"light_follows_camera", "Light follows camera", "light", FieldType::Bool, &P::light_follows_camera, 0, 1,
+     "The light turns with the camera: the light direction is then taken in the view (x right, y up, z towards "
+     "you), so the side you look at stays lit while you orbit. Ctrl+drag in the view places the light either way.",
+     {}, false},
+
     {"noise_distortion", "Distortion", "noise", FieldType::Float, &P::noise_distortion, 0, 2,
      "How far the noise displaces the texture coordinates of the fur function, in strand periods."},
     {"noise_frequency_variation", "Frequency variation", "noise", FieldType::Float,
      &P::noise_frequency_variation, 0, 0.9, "How much the noise varies the frequency across the surface (0.25: +-25%)."},
-    {"noise_size", "Texture size", "noise", FieldType::Int, &P::noise_size, 0, 2048,
+    {"noise_seed", "Seed", "noise field", FieldType::Int, &P::noise_seed, 0, 1000000,
+     "Seed of the Perlin noise: the same seed gives the same irregularity."},
+    {"noise_size", "Texture size", "noise field", FieldType::Int, &P::noise_size, 0, 2048,
      "Side of the noise texture in texels; 0 chooses it from the frequency as the seed did "
      "(larger for higher frequencies); 1..15 count as 16.", {}, false},
-    {"noise_in_shader", "Noise in shader", "noise", FieldType::Bool, &P::noise_in_shader, 0, 1,
+    {"noise_in_shader", "Noise in shader", "noise field", FieldType::Bool, &P::noise_in_shader, 0, 1,
      "Compute Perlin noise per fragment instead of reading the precomputed texture (the seed's future work).",
      {}, false, true},
 
@@ -183,7 +205,7 @@ const std::vector<FieldInfo> kFields = {
     {"color_map", "Colour map", "maps", FieldType::Path, &P::color_map, 0, 0,
      "Image file (PNG or JPEG) over the model's UVs by which the coat's colours are scaled, from the "
      "roots to the ends of the strands. Empty: the model's own colour texture if its material has one, else none."},
-};
+});
 
 // Whether anything bends the strands: wind, gravity, or the lag of inertia (which
 // adds to the same force in wind.glsl, so FURLAB_WIND compiles it in).
@@ -255,41 +277,6 @@ const std::string* file_path_of(const FieldInfo& field, const FurParams& p) {
 
 std::string* file_path_of(const FieldInfo& field, FurParams& p) {
     return const_cast<std::string*>(file_path_of(field, static_cast<const FurParams&>(p)));
-}
-
-bool equal_as_saved(const FurParams& a, const FurParams& b) {
-    for (const FieldInfo& f : fields()) {
-        if (format_value(f, a) != format_value(f, b)) return false;
-    }
-    return a.shader_params == b.shader_params;
-}
-
-bool is_scene_field(const FieldInfo& field) {
-    return field.key == "model" || field.key == "up_axis" || field.key == "model_rotation";
-}
-
-bool same_look(const FurParams& a, const FurParams& b) {
-    for (const FieldInfo& f : fields()) {
-        if (!is_scene_field(f) && format_value(f, a) != format_value(f, b)) return false;
-    }
-    return a.shader_params == b.shader_params;
-}
-
-FurParams keeping_scene(FurParams preset, const FurParams& current) {
-    if (preset.model != static_cast<int>(Model::sphere)) return preset;
-    preset.model = current.model;
-    preset.model_path = current.model_path;
-    preset.up_axis = current.up_axis;
-    preset.model_rotation = current.model_rotation;
-    return preset;
-}
-
-bool exactly_equal(const FurParams& a, const FurParams& b) {
-    for (const FieldInfo& f : kFields) {
-        if (!visit_field_pair(f, a, b, [](auto ka, auto kb) { return ka.value == kb.value; })) return false;
-        if (f.path_member && a.*f.path_member != b.*f.path_member) return false;
-    }
-    return a.shader_params == b.shader_params;
 }
 
 std::string_view nearest_key(std::string_view unknown) {
@@ -369,6 +356,16 @@ unsigned variant_key(const FurParams& p) {
     // shader's text: a key bit, no #define (so `shaders check` does not validate every
     // combination twice).
     return key | (p.method == static_cast<int>(Method::march) ? bit << 1 : 0u);
+}
+
+const char* scope_name(Scope scope) {
+    switch (scope) {
+    case Scope::scene: return "scene";
+    case Scope::coat: return "coat";
+    case Scope::motion: return "motion";
+    case Scope::view: return "view";
+    }
+    return "?";
 }
 
 const char* field_type_name(FieldType type) {

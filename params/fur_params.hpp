@@ -119,9 +119,26 @@ struct FurParams {
     // Not in the field table: the values of the shaders' own @param/@color/@toggle
     // uniforms (params/shader_params.hpp), by uniform name.
     ShaderParamValues shader_params;
+
+    // Coats (params/coats.hpp). The members above whose field has Scope::coat are the
+    // first coat's; these two name it and show or hide it.
+    std::string coat_name = "coat";
+    bool coat_visible = true;
+    // The coats above the first, bottom up (an undercoat first, guard hairs after
+    // it): of each, only the Scope::coat fields, coat_name and coat_visible count;
+    // the rest of it is the look's (scene, motion, view) and is not read. At most
+    // kMaxCoats - 1. Empty: a one-coat look, which draws exactly as before coats.
+    std::vector<FurParams> extra_coats;
 };
 
 enum class FieldType { Int, Float, Bool, Enum, Color, Vec3, Path };
+
+// What a setting belongs to (docs/parameters.md): the scene (model, pose, background,
+// light), a coat (what can differ between an undercoat and its guard hairs), the
+// motion (wind, gravity, inertia: one for the whole look), or the view (how the frame
+// is drawn: shells, method, anti-aliasing, silhouettes, blur, the noise field).
+enum class Scope { scene, coat, motion, view };
+const char* scope_name(Scope scope);
 
 // Pointer to the member the field describes; the alternative matches FieldType
 // (Int and Enum use int, Color and Vec3 use glm::vec3, Path a string: a file path,
@@ -149,6 +166,9 @@ struct FieldInfo {
     std::string FurParams::* path_member = nullptr;
     // A Vec3 of angles in degrees (model_rotation), not a direction: zero is allowed.
     bool angles = false;
+    // Set from the table of look-level keys in fur_params.cpp (every other row is a
+    // coat's), not per row.
+    Scope scope = Scope::coat;
 };
 
 // The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and

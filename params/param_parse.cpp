@@ -1,6 +1,7 @@
 // param_parse.cpp: strict parsing of parameter values from text (see header).
 #include "params/param_parse.hpp"
 
+#include "params/coats.hpp"
 #include "params/field_visit.hpp"
 #include "params/number_format.hpp"
 
@@ -152,15 +153,43 @@ ParseResult apply_assignment(FurParams& p, std::string_view assignment) {
     if (eq == std::string_view::npos)
         return {false, "--set '" + std::string(assignment) + "': expected key=value"};
     std::string_view key = trim(assignment.substr(0, eq));
-    const FieldInfo* f = find_field(key);
+    int coat = -1;
+    std::string error;
+    // A coat's name and visibility are not fields of the table: coats.N.name, coats.N.visible.
+    for (std::string_view own : {".name", ".visible"}) {
+        if (key.size() <= own.size() || key.substr(key.size() - own.size()) != own || key.substr(0, 6) != "coats.") continue;
+        const std::string probe = std::string(key.substr(0, key.size() - own.size())) + ".length";
+        if (!find_setting(p, probe, coat, error)) return {false, error};
+        FurParams& holder = coat_holder(p, coat);
+        const std::string_view v = trim(assignment.substr(eq + 1));
+        if (own == ".name") {
+            holder.coat_name = std::string(v);
+        } else if (v == "true" || v == "false") {
+            holder.coat_visible = v == "true";
+        } else {
+            return {false, std::string(key) + ": expected true or false, got '" + std::string(v) + "'"};
+        }
+        return {};
+    }
+    const FieldInfo* f = find_setting(p, key, coat, error);
+    if (!f && !error.empty()) return {false, error};
     if (!f) {
         std::string msg = "unknown parameter '" + std::string(key) + "'";
-        std::string_view near = nearest_key(key);
-        if (!near.empty()) msg += " (did you mean '" + std::string(near) + "'?)";
+        const std::string_view bare = key.substr(key.rfind('.') == std::string_view::npos ? 0 : key.rfind('.') + 1);
+        std::string_view near = nearest_key(bare);
+        if (!near.empty() && near != bare) msg += " (did you mean '" + std::string(near) + "'?)";
         msg += "; 'furlab params' lists them all";
         return {false, msg};
     }
-    return apply_value(p, *f, assignment.substr(eq + 1));
+    const std::string_view value = assignment.substr(eq + 1);
+    if (coat >= 0) return apply_value(coat_holder(p, coat), *f, value);
+    // A coat's setting without a coat: every coat's, all or none (the first failure
+    // leaves the look as it was).
+    FurParams out = p;
+    for (int i = 0; i < (f->scope == Scope::coat ? coat_count(p) : 1); ++i)
+        if (ParseResult r = apply_value(coat_holder(out, i), *f, value); !r.ok) return r;
+    p = std::move(out);
+    return {};
 }
 
 }  // namespace furlab

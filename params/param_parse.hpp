@@ -15,7 +15,9 @@ struct ParseResult {
     std::string error;  // one line: names the key, the value and what was expected
 };
 
-// Parses "key=value" and stores the value in `p`; `p` is untouched on error.
+// Parses "key=value" and stores the value in `p`; `p` is untouched on error. The key
+// is a setting path (params/coats.hpp): "coats.1.length" sets coat 1's, "length" every
+// coat's, a look-level key ("shells", "model") the look's.
 ParseResult apply_assignment(FurParams& p, std::string_view assignment);
 
 // Parses `value` for `field` and stores it in `p`; `p` is untouched on error.

@@ -17,7 +17,9 @@
 
 namespace furlab {
 
-constexpr int kPresetVersion = 1;
+// 2: the look's settings in /scene, /view and /motion, the coats' in /coats (1 holds
+// one coat, every setting in /params; it still loads, as that one coat).
+constexpr int kPresetVersion = 2;
 // The document type migrations edit (key order kept as in the file).
 using nlohmann_json_document = nlohmann::ordered_json;
 constexpr size_t kPresetMaxBytes = 1024 * 1024;
@@ -33,8 +35,9 @@ struct Preset {
 
 // A model or map path of a preset, by field (preset_paths.cpp).
 struct OutsidePath {
-    std::string key;   // the field: "model", "density_map", ...
+    std::string key;   // the setting: "model", "density_map", "coats.1.length_map", ...
     std::string path;  // as written (on save: as it will be written)
+    std::string pointer;  // its JSON path: "/scene/model", "/coats/1/length_map" ("/params/model" in version 1)
 };
 
 struct PresetLoad {
@@ -45,6 +48,7 @@ struct PresetLoad {
     // The files it reads from outside its folder (leaving_preset_paths), each also a
     // warning: the editor names them before it reads them.
     std::vector<OutsidePath> outside;
+    int version = 0;  // the file's, as written (1 or kPresetVersion); 0 when it has none that loads
 };
 
 // Parses preset JSON. `base` gives the values of keys the preset leaves out.
@@ -85,9 +89,12 @@ std::vector<OutsidePath> outside_preset_paths(const FurParams& p, const std::fil
 // folder ("../x.png", "maps/../../x.png"). Such a file is still read (artists keep
 // models elsewhere), but a preset from someone else could read the artist's own
 // files through it, so every load warns (preset_read.cpp), in field order.
-std::vector<OutsidePath> leaving_preset_paths(const FurParams& p, const FurParams& base);
+std::vector<OutsidePath> leaving_preset_paths(const FurParams& p, const FurParams& base, bool version_1 = false);
+// Every model and map path of `p`, inside its folder or not, by setting and JSON path:
+// what `preset check` makes sure exists and loads.
+std::vector<OutsidePath> all_preset_paths(const FurParams& p);
 // The warning for one of them, by JSON path, its path escaped for printing:
-// `/params/model: "../secret/cat.glb" lies outside the preset's folder (read anyway; ...)`.
+// `/scene/model: "../secret/cat.glb" lies outside the preset's folder (read anyway; ...)`.
 std::string leaving_path_warning(const OutsidePath& o);
 // What the editor's status line says before it reads them, in one line:
 // `cat.json reads files outside its folder: model "../m/cat.glb", color_map "/c.png"`.

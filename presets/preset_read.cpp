@@ -5,10 +5,11 @@
 
 #include "io/file_read.hpp"
 #include "io/printable.hpp"
-#include "params/field_visit.hpp"
+#include "params/coats.hpp"
 #include "params/number_format.hpp"
 #include "params/param_parse.hpp"
 #include "presets/preset_document.hpp"
+#include "presets/preset_fields.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -23,34 +24,12 @@ namespace {
 using json = nlohmann::ordered_json;
 using P = FurParams;
 
-std::string num(double v) { return format_number(v, NumberStyle::exact_double); }
-
-std::string describe(const json& v) {
-    switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return v.get<bool>() ? "true" : "false";
-    // replace: a string with invalid UTF-8 is described, not thrown about.
-    case json::value_t::string: return "the string " + v.dump(-1, ' ', false, json::error_handler_t::replace);
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-    case json::value_t::number_float: return "the number " + v.dump();
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    default: return "something else";
-    }
-}
-
+using preset_detail::describe;
 using preset_detail::pointer_key;
-
-// Warnings kept in full; beyond them only a count, so a hostile preset with 100,000
-// unknown keys costs neither time (no "did you mean" search) nor a screenful each.
-constexpr size_t kMaxWarnings = 20;
-
-// Adds the warning `make()` builds, or only counts it once the cap is reached.
-template <class Make> void warn(PresetLoad& r, size_t& dropped, Make&& make) {
-    if (r.warnings.size() < kMaxWarnings) r.warnings.push_back(make());
-    else ++dropped;
-}
+using preset_detail::read_coats;
+using preset_detail::read_settings;
+using preset_detail::warn;
+using preset_detail::kMaxWarnings;
 
 // A shader parameter's number as a float: a value a float cannot hold (beyond
 // +-3.4e38) would become inf, which a preset cannot save. The bound is where rounding
@@ -61,105 +40,15 @@ bool fits_float(double v) {
     return std::isfinite(v) && std::fabs(v) < limit;
 }
 
-// Migrations: entry v turns a version-v document into version v+1. Version 1 is the
-// first format, so the list is empty; a v2 adds its step here.
-const std::vector<PresetMigration>& migrations() {
-    static const std::vector<PresetMigration> list = {};
-    return list;
-}
+// Migrations: entry v turns a version-v document into version v+1.
+// 1 -> 2 rewrites nothing: a version 1 file keeps every setting in /params and is
+// read as one coat from there (so its messages name its own paths, /params/length),
+// where version 2 has /scene, /view, /motion and /coats.
+void version_1_is_read_as_one_coat(nlohmann_json_document&) {}
 
-void read_field(const FieldInfo& f, const json& v, const std::string& path, P& p, PresetLoad& r, size_t& dropped) {
-    auto clamp_warn = [&](double value, double lo, double hi, double& out) {
-        out = value;
-        if (value < lo || value > hi) {
-            out = std::min(std::max(value, lo), hi);
-            warn(r, dropped, [&] {
-                return path + ": " + num(value) + " is outside " + num(lo) + ".." + num(hi) + "; clamped to " +
-                       num(out);
-            });
-        }
-    };
-    auto three = [&](glm::vec3& target, const char* what, bool direction) {
-        if (!v.is_array()) {
-            r.errors.push_back(path + ": expected " + std::string(what) + ", got " + describe(v));
-            return;
-        }
-        if (v.size() != 3) {
-            r.errors.push_back(path + ": expected " + std::string(what) + " of 3 numbers, got " +
-                               std::to_string(v.size()));
-            return;
-        }
-        glm::vec3 out;
-        for (size_t i = 0; i < 3; ++i) {
-            if (!v[i].is_number()) {
-                r.errors.push_back(path + "/" + std::to_string(i) + ": expected a number, got " + describe(v[i]));
-                return;
-            }
-            double c;
-            clamp_warn(v[i].get<double>(), f.min, f.max, c);
-            out[static_cast<int>(i)] = static_cast<float>(c);
-        }
-        if (direction && out == glm::vec3(0)) {
-            r.errors.push_back(path + ": expected a direction, got the zero vector");
-            return;
-        }
-        target = out;
-    };
-    visit_field(f, p, overloaded{
-        [&](IntRef k) {
-            bool integral = v.is_number_integer() || v.is_number_unsigned() ||
-                            (v.is_number_float() && std::isfinite(v.get<double>()) &&
-                             v.get<double>() == std::floor(v.get<double>()));
-            if (!integral) {
-                r.errors.push_back(path + ": expected an integer, got " + describe(v));
-                return;
-            }
-            double out;
-            clamp_warn(v.get<double>(), f.min, f.max, out);
-            k.value = static_cast<int>(out);
-        },
-        [&](FloatRef k) {
-            if (!v.is_number()) {
-                r.errors.push_back(path + ": expected a number, got " + describe(v));
-                return;
-            }
-            double out;
-            clamp_warn(v.get<double>(), f.min, f.max, out);
-            k.value = static_cast<float>(out);
-        },
-        [&](BoolRef k) {
-            if (!v.is_boolean()) {
-                r.errors.push_back(path + ": expected true or false, got " + describe(v));
-                return;
-            }
-            k.value = v.get<bool>();
-        },
-        [&](EnumRef k) {
-            if (v.is_string()) {
-                for (size_t i = 0; i < k.options.size(); ++i)
-                    if (k.options[i] == v.get<std::string>()) {
-                        k.value = static_cast<int>(i);
-                        return;
-                    }
-                // A path (`model`); load_preset_file resolves it against the preset's folder.
-                if (f.path_member && !v.get<std::string>().empty()) {
-                    apply_path(p, f, v.get<std::string>());
-                    return;
-                }
-            }
-            r.errors.push_back(path + ": expected " + expected_text(f) + ", got " + describe(v));
-        },
-        [&](ColorRef k) { three(k.value, "a colour [r, g, b]", false); },
-        [&](Vec3Ref k) { three(k.value, f.angles ? "angles [yaw, pitch, roll]" : "a vector [x, y, z]", !f.angles); },
-        [&](PathRef k) {
-            // A map's path ("" for none); load_preset_file resolves it against the preset's folder.
-            if (!v.is_string()) {
-                r.errors.push_back(path + ": expected " + expected_text(f) + ", got " + describe(v));
-                return;
-            }
-            k.value = v.get<std::string>();
-        },
-    });
+const std::vector<PresetMigration>& migrations() {
+    static const std::vector<PresetMigration> list = {version_1_is_read_as_one_coat};
+    return list;
 }
 
 }  // namespace
@@ -193,7 +82,14 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         if (dropped > 0) r.warnings.push_back("and " + std::to_string(dropped) + " more warnings");
         r.errors.push_back(std::move(msg));
         r.ok = false;
+        r.preset.params = base;  // a failed load changes nothing
         return r;
+    };
+    // The same for an error a reader has already added.
+    auto fail_with_last = [&] {
+        std::string msg = std::move(r.errors.back());
+        r.errors.pop_back();
+        return fail(std::move(msg));
     };
     if (text.empty()) return fail("empty file; expected a furlab preset (JSON)");
     if (text.size() > kPresetMaxBytes)
@@ -264,29 +160,32 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
         const std::string value = doc[key].get<std::string>();
         (key[0] == 'n' ? r.preset.name : key[0] == 'd' ? r.preset.description : r.preset.shaders) = value;
     }
+    // Version 1 holds every setting in /params (one coat); version 2 the look's in
+    // /scene, /view and /motion and the coats' in /coats.
+    const bool v1 = version == 1;
+    r.version = static_cast<int>(version);
     for (auto it = doc.begin(); it != doc.end(); ++it) {
-        static const char* known[] = {"format", "version", "name", "description", "shaders", "params", "shader_params"};
+        static const char* common[] = {"format", "version", "name", "description", "shaders", "shader_params"};
+        static const char* v1_keys[] = {"params"};
+        static const char* v2_keys[] = {"scene", "view", "motion", "coats"};
         bool ok = false;
-        for (const char* k : known) ok |= it.key() == k;
+        for (const char* k : common) ok |= it.key() == k;
+        for (const char* k : v1_keys) ok |= v1 && it.key() == k;
+        for (const char* k : v2_keys) ok |= !v1 && it.key() == k;
         if (!ok) warn(r, dropped, [&] { return "/" + pointer_key(it.key()) + ": unknown key; ignored"; });
     }
-    if (doc.contains("params")) {
-        const json& params = doc["params"];
-        if (!params.is_object()) return fail("/params: expected an object, got " + describe(params));
-        for (auto it = params.begin(); it != params.end(); ++it) {
-            const std::string path = "/params/" + pointer_key(it.key());
-            const FieldInfo* f = find_field(it.key());
-            if (!f) {
-                warn(r, dropped, [&] {
-                    std::string msg = path + ": unknown parameter";
-                    std::string_view near = nearest_key(it.key());
-                    if (!near.empty()) msg += " (did you mean \"" + std::string(near) + "\"?)";
-                    return msg + "; ignored";
-                });
-                continue;
-            }
-            read_field(*f, it.value(), path, r.preset.params, r, dropped);
+    if (v1) {
+        // One coat: the stack `base` may have is replaced by the file's one coat.
+        r.preset.params.extra_coats.clear();
+        if (doc.contains("params") && !read_settings(doc["params"], "/params", Scope::coat, true, r.preset.params, r, dropped))
+            return fail_with_last();
+    } else {
+        for (Scope scope : {Scope::scene, Scope::view, Scope::motion}) {
+            const std::string key = scope_name(scope);
+            if (doc.contains(key) && !read_settings(doc[key], "/" + key, scope, false, r.preset.params, r, dropped))
+                return fail_with_last();
         }
+        if (doc.contains("coats") && !read_coats(doc["coats"], r.preset.params, r, dropped)) return fail_with_last();
     }
     if (doc.contains("shader_params")) {
         // The shaders' own parameters: kept whether or not a shader declares them now,
@@ -328,7 +227,7 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
     // Past the cap: a hostile preset must not hide the files it reads behind twenty
     // unknown keys. There are at most as many as path fields.
     if (r.errors.empty()) {
-        r.outside = leaving_preset_paths(r.preset.params, base);
+        r.outside = leaving_preset_paths(r.preset.params, base, v1);
         for (const OutsidePath& o : r.outside) r.warnings.push_back(leaving_path_warning(o));
     }
     if (dropped > 0) r.warnings.push_back("and " + std::to_string(dropped) + " more warnings");

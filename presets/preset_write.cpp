@@ -4,6 +4,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/file_read.hpp"
+#include "params/coats.hpp"
 #include "params/field_visit.hpp"
 #include "params/number_format.hpp"
 
@@ -11,6 +12,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 namespace furlab {
 namespace {
@@ -36,19 +38,47 @@ std::string string_text(const std::string& s) { return json(s).dump(-1, ' ', fal
 // or empty when every value is finite.
 std::string first_non_finite(const Preset& preset) {
     auto finite3 = [](const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
-    for (const FieldInfo& f : fields()) {
-        bool finite = visit_field(f, preset.params, overloaded{
-            [](FloatCRef k) { return std::isfinite(k.value); },
-            [&](ColorCRef k) { return finite3(k.value); },
-            [&](Vec3CRef k) { return finite3(k.value); },
-            [](auto) { return true; },  // ints, booleans and enums are always finite
-        });
-        if (!finite) return "/params/" + std::string(f.key);
+    for (int c = 0; c < coat_count(preset.params); ++c) {
+        for (const FieldInfo& f : fields()) {
+            if (c > 0 && f.scope != Scope::coat) continue;
+            bool finite = visit_field(f, coat_holder(preset.params, c), overloaded{
+                [](FloatCRef k) { return std::isfinite(k.value); },
+                [&](ColorCRef k) { return finite3(k.value); },
+                [&](Vec3CRef k) { return finite3(k.value); },
+                [](auto) { return true; },  // ints, booleans and enums are always finite
+            });
+            if (!finite) return json_pointer(f, c);
+        }
     }
     for (const auto& [name, v] : preset.params.shader_params)
         for (float x : v.numbers)
             if (!std::isfinite(x)) return "/shader_params/" + name;
     return {};
+}
+
+// The value of `f` in `p` as JSON text.
+std::string value_text(const FieldInfo& f, const P& p) {
+    auto vec = [](const glm::vec3& v) {
+        return "[" + float_text(v.x) + ", " + float_text(v.y) + ", " + float_text(v.z) + "]";
+    };
+    return visit_field(f, p, overloaded{
+        [](IntCRef k) { return std::to_string(k.value); },
+        [](FloatCRef k) { return float_text(k.value); },
+        [](BoolCRef k) { return std::string(k.value ? "true" : "false"); },
+        [&](EnumCRef) { return json(format_value(f, p)).dump(); },
+        [&](ColorCRef k) { return vec(k.value); },
+        [&](Vec3CRef k) { return vec(k.value); },
+        [](PathCRef k) { return string_text(k.value); },
+    });
+}
+
+// The fields of `scope` of `p`, one per line at `indent`, with `lead` lines before them
+// (a coat's name and visibility), comma-separated.
+void write_settings(std::ostringstream& o, const P& p, Scope scope, const std::string& indent,
+                    std::vector<std::string> lines) {
+    for (const FieldInfo& f : fields())
+        if (f.scope == scope) lines.push_back("\"" + std::string(f.key) + "\": " + value_text(f, p));
+    for (size_t i = 0; i < lines.size(); ++i) o << indent << lines[i] << (i + 1 < lines.size() ? ",\n" : "\n");
 }
 
 }  // namespace
@@ -61,28 +91,22 @@ std::string preset_to_json(const Preset& preset) {
       << "  \"name\": " << string_text(preset.name) << ",\n"
       << "  \"description\": " << string_text(preset.description) << ",\n";
     if (!preset.shaders.empty()) o << "  \"shaders\": " << string_text(preset.shaders) << ",\n";
-    o
-      << "  \"params\": {\n";
-    const auto all = fields();
-    for (size_t i = 0; i < all.size(); ++i) {
-        const FieldInfo& f = all[i];
-        o << "    \"" << f.key << "\": ";
-        const P& p = preset.params;
-        auto vec = [](const glm::vec3& v) {
-            return "[" + float_text(v.x) + ", " + float_text(v.y) + ", " + float_text(v.z) + "]";
-        };
-        o << visit_field(f, p, overloaded{
-            [](IntCRef k) { return std::to_string(k.value); },
-            [](FloatCRef k) { return float_text(k.value); },
-            [](BoolCRef k) { return std::string(k.value ? "true" : "false"); },
-            [&](EnumCRef) { return json(format_value(f, p)).dump(); },
-            [&](ColorCRef k) { return vec(k.value); },
-            [&](Vec3CRef k) { return vec(k.value); },
-            [](PathCRef k) { return string_text(k.value); },
-        });
-        o << (i + 1 < all.size() ? ",\n" : "\n");
+    // The look's settings by what they belong to, then the coats bottom up.
+    for (Scope scope : {Scope::scene, Scope::view, Scope::motion}) {
+        o << "  \"" << scope_name(scope) << "\": {\n";
+        write_settings(o, preset.params, scope, "    ", {});
+        o << "  },\n";
     }
-    o << "  }";
+    o << "  \"coats\": [\n";
+    for (int c = 0; c < coat_count(preset.params); ++c) {
+        const P& coat = coat_holder(preset.params, c);
+        o << "    {\n";
+        write_settings(o, coat, Scope::coat, "      ",
+                       {"\"name\": " + string_text(coat.coat_name),
+                        std::string("\"visible\": ") + (coat.coat_visible ? "true" : "false")});
+        o << (c + 1 < coat_count(preset.params) ? "    },\n" : "    }\n");
+    }
+    o << "  ]";
     const ShaderParamValues& sp = preset.params.shader_params;
     if (!sp.empty()) {
         o << ",\n  \"shader_params\": {\n";

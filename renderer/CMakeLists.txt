@@ -47,6 +47,7 @@ add_library(furlab_renderer STATIC
   renderer_post.cpp
   renderer_maps.cpp
   renderer_march.cpp
+  renderer_coats.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(furlab_renderer PUBLIC furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB PkgConfig::WEBP PkgConfig::ASSIMP)

@@ -55,11 +55,18 @@ bool Renderer::animated(const FurParams& asked) {
     // Fins are drawn for fins, and for the polygon on a model other than the sphere.
     const bool fins = params.silhouette != static_cast<int>(Silhouette::none);
     const bool polygon = params.silhouette == static_cast<int>(Silhouette::background_polygon);
-    auto reads_time = [&](ProgramId id) { return program(*progs, id).uniform("u_time") >= 0; };
-    const bool march = params.method == static_cast<int>(Method::march);
-    return reads_time(ProgramId::shell) || (march && reads_time(ProgramId::march)) ||
-           (fins && reads_time(ProgramId::fin)) ||
-           (polygon && reads_time(ProgramId::background_polygon));
+    const bool march = params.method == static_cast<int>(Method::march) && coat_count(params) == 1;
+    auto reads_time_in = [&](const ProgramSet& set) {
+        auto reads_time = [&](ProgramId id) { return program(set, id).uniform("u_time") >= 0; };
+        return reads_time(ProgramId::shell) || (march && reads_time(ProgramId::march)) ||
+               (fins && reads_time(ProgramId::fin)) || (polygon && reads_time(ProgramId::background_polygon));
+    };
+    if (reads_time_in(*progs)) return true;
+    // Each further coat has its own variant, which may read the time where the first's does not.
+    for (int c = 1; c < coat_count(params); ++c)
+        if (const ProgramSet* coat = programs_for(coat_params(params, c), diags); coat && reads_time_in(*coat))
+            return true;
+    return false;
 }
 
 bool Renderer::load_model(const FurParams& params, std::string& error) {
@@ -133,7 +140,8 @@ Camera Renderer::framed_camera(const FurParams& params, float aspect, float yaw,
     const glm::mat3 pose(turn * orientation(params));
     std::vector<glm::vec3> tips;
     tips.reserve(m.vertices.size());
-    for (const Vertex& v : m.vertices) tips.push_back(pose * (v.position + v.normal * params.length));
+    const float reach = fur_reach(params);
+    for (const Vertex& v : m.vertices) tips.push_back(pose * (v.position + v.normal * reach));
     return frame_points(tips, aspect, yaw, pitch);
 }
 
@@ -188,13 +196,16 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     // The look's own orientation (up axis, rotation) first, then the caller's turn.
     const glm::mat4 model_matrix = turn * orientation(asked);
     const Camera camera = with_clip_planes(asked_camera, glm::vec3(model_matrix * glm::vec4(model.box.center(), 1.0f)),
-                                           model.radius + asked.length);
+                                           model.radius + fur_reach(asked));
     std::optional<FurParams> patched = with_model_maps(asked, model);
     if (asked.light_follows_camera) {  // light_dir is in the view's space: turned to the world's
         if (!patched) patched = asked;
         patched->light_dir = glm::mat3(glm::inverse(camera.view())) * asked.light_dir;
     }
     const FurParams& params = patched ? *patched : asked;
+    // Several coats, or the one hidden: drawn layer by layer (renderer_coats.cpp). A
+    // one-coat look draws as it did before coats.
+    const bool stacked = coat_count(params) > 1 || !params.coat_visible;
     std::vector<ShaderDiagnostic> diags;
     const ProgramSet* progs = programs_for(params, diags);
     // Every way out of here ends the frame's timing (its open pass).
@@ -221,7 +232,10 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     bool post = params.blur != static_cast<int>(Blur::none) || params.antialias;
     // Anti-aliasing blends the shells in 16 bits a channel (see ColorDepth). The march
     // composites its layers in the shader, in float, and writes each pixel once: 8 bits.
-    const bool march = params.method == static_cast<int>(Method::march);
+    const bool march = params.method == static_cast<int>(Method::march) && !stacked;
+    if (stacked && params.method == static_cast<int>(Method::march))
+        notes_.push_back("method=march composites one coat; this look's " + std::to_string(coat_count(params)) +
+                         " coats are drawn as shells");
     const ColorDepth depth = params.antialias && !march ? ColorDepth::bits16 : ColorDepth::bits8;
     if (std::string err; post && !prepare_post_targets(target, depth, err)) {
         // Drawn straight into the target instead: the frame without its filter beats
@@ -277,9 +291,16 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     // 2. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
     //    first (GL keeps instance order, so blending composites outwards correctly);
     //    or, marched, one pass over the outermost shell (renderer_march.cpp).
-    if (params.shells > 0 && params.method == static_cast<int>(Method::march)) {
+    std::vector<CoatPass> coats;
+    if (params.shells > 0 && march) {
         timer_.begin("march");
         draw_march(model, program(*progs, ProgramId::march), params, scene, view_proj, eye, model_matrix, time);
+    } else if (params.shells > 0 && stacked) {
+        timer_.begin("shells");
+        coats = coat_passes(params, model);
+        mesh.bind_front();
+        const GLsizei count = mesh.select_front(eye_model, kFrontMargin);
+        draw_coat_shells(mesh, coats, count, view_proj, eye, model_matrix, time);
     } else if (params.shells > 0) {
         timer_.begin("shells");
         mesh.bind_front();
@@ -307,14 +328,34 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     //    fringe as the fins do), or fins on the silhouette edges.
     if (silhouette == Silhouette::background_polygon) {
         timer_.begin("background polygon");
-        const ShaderProgram& polygon = program(*progs, ProgramId::background_polygon);
-        use(polygon, params, view_proj, eye, model_matrix, time);
-        draw_background_polygon(polygon, params, camera, model_matrix);
+        // Of several coats, the longest's: the polygon stands for the contour's fur.
+        const CoatPass* longest = nullptr;
+        for (const CoatPass& c : coats)
+            if (!longest || c.params.length > longest->params.length) longest = &c;
+        const FurParams& with = longest ? longest->params : params;
+        const ShaderProgram& polygon = program(longest ? *longest->programs : *progs, ProgramId::background_polygon);
+        use(polygon, with, view_proj, eye, model_matrix, time);
+        if (longest) bind_maps(with);
+        draw_background_polygon(polygon, with, camera, model_matrix);
     }
-    if (silhouette == Silhouette::fins) {
+    if (silhouette == Silhouette::fins && !stacked) {
         timer_.begin("fins");
         use(program(*progs, ProgramId::fin), params, view_proj, eye, model_matrix, time);
         draw_fins(model, eye_model);
+    } else if (silhouette == Silhouette::fins) {
+        // Each coat's fins, shortest first, so the longer coat's stand over them; the
+        // silhouette edges are found once.
+        timer_.begin("fins");
+        std::vector<const CoatPass*> by_length;
+        for (const CoatPass& c : coats) by_length.push_back(&c);
+        std::stable_sort(by_length.begin(), by_length.end(),
+                         [](const CoatPass* a, const CoatPass* b) { return a->params.length < b->params.length; });
+        for (size_t i = 0; i < by_length.size(); ++i) {
+            use(program(*by_length[i]->programs, ProgramId::fin), by_length[i]->params, view_proj, eye, model_matrix,
+                time);
+            bind_maps(by_length[i]->params);
+            draw_fins(model, eye_model, i == 0);
+        }
     }
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
@@ -325,10 +366,10 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     if (post) {
         timer_.begin("post");
         const int w = target.width(), h = target.height();
-        const glm::vec3 reach(params.length);
+        const glm::vec3 reach(fur_reach(params));
         const PixelRect box = projected_box(model.box.min - reach, model.box.max + reach, view_proj * model_matrix, w, h);
         const glm::vec3 center_view = glm::vec3(view * model_matrix * glm::vec4(model.box.center(), 1.0f));
-        const PixelRect ball = projected_ball(center_view, model.radius + params.length, projection, w, h);
+        const PixelRect ball = projected_ball(center_view, model.radius + fur_reach(params), projection, w, h);
         post_process(params, scene, target, intersect(box, ball));
     }
 }

@@ -192,7 +192,18 @@ private:
     bool copy_base_depth(const RenderTarget& scene);
     void draw_march(Model& model, const ShaderProgram& march, const FurParams& params, const RenderTarget& scene,
                     const glm::mat4& view_proj, const glm::vec3& eye, const glm::mat4& model_matrix, double time);
-    void draw_fins(Model& m, const glm::vec3& eye_model);
+    // `build`: find the silhouette edges for `eye_model` first (false: draw the fins the
+    // last call found again, for the next coat).
+    void draw_fins(Model& m, const glm::vec3& eye_model, bool build = true);
+    // A look of several coats (renderer_coats.cpp): each drawn coat's settings and
+    // programs, bottom up; and their shells, every coat's layers in order of height.
+    struct CoatPass {
+        FurParams params;  // coat_params() with `shells` this coat's layer count
+        const ProgramSet* programs = nullptr;
+    };
+    std::vector<CoatPass> coat_passes(const FurParams& look, Model& model);
+    void draw_coat_shells(GpuMesh& mesh, const std::vector<CoatPass>& coats, GLsizei front_count,
+                          const glm::mat4& view_proj, const glm::vec3& eye, const glm::mat4& model_matrix, double time);
     void draw_background_polygon(const ShaderProgram& polygon, const FurParams& params, const Camera& camera,
                                  const glm::mat4& model_matrix);
     // Sizes the post passes' two targets like `target`; false with `error` when one
@@ -227,8 +238,8 @@ private:
     std::vector<std::string> shader_param_issues_;
     void scan_shader_params(const ProgramSet& variant);
     void upload_shader_params(const ShaderProgram& prog, const FurParams& p) const;
-    SubpixelTables subpixel_;
-    std::array<float, 10> subpixel_key_{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1};
+    // By the parameters they depend on (see use()).
+    std::map<std::array<float, 10>, SubpixelTables> subpixel_;
 };
 
 }  // namespace furlab

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "renderer/renderer.hpp"
+#include "params/coats.hpp"
 
 #include <algorithm>
 #include <cstddef>

@@ -133,11 +133,13 @@ void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat
     const std::array<float, 10> key{static_cast<float>(p.shells), p.sharpness, p.density, p.normal_tilt,
                                     static_cast<float>(p.pattern), p.thickness, p.taper, p.length_variation,
                                     p.strand_jitter, grid.reach};
-    if (key != subpixel_key_) {
-        subpixel_ = subpixel_tables(p);
-        subpixel_key_ = key;
+    // A few kept: the coats of a look take turns layer by layer (renderer_coats.cpp).
+    auto found = subpixel_.find(key);
+    if (found == subpixel_.end()) {
+        if (subpixel_.size() >= 2 * kMaxCoats) subpixel_.clear();
+        found = subpixel_.emplace(key, subpixel_tables(p)).first;
     }
-    const SubpixelTables& sub = subpixel_;
+    const SubpixelTables& sub = found->second;
     glUniform1fv(prog.uniform("u_subpixel_alpha"), static_cast<GLsizei>(sub.layer_alpha.size()), sub.layer_alpha.data());
     glUniform1fv(prog.uniform("u_subpixel_mean"), static_cast<GLsizei>(sub.layer_mean.size()), sub.layer_mean.data());
     glUniform1f(prog.uniform("u_tilt_spread"), sub.tilt_spread);

@@ -11,13 +11,14 @@
 
 namespace furlab {
 
-void Renderer::draw_fins(Model& m, const glm::vec3& eye_model) {
-    m.edges.build_fins(eye_model, m.fins);
+void Renderer::draw_fins(Model& m, const glm::vec3& eye_model, bool build) {
+    if (build) m.edges.build_fins(eye_model, m.fins);
     if (m.fins.empty()) return;
     glBindVertexArray(m.vao.get());
     glBindBuffer(GL_ARRAY_BUFFER, m.vbo.get());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.fins.size() * sizeof(FinVertex)), m.fins.data(),
-                 GL_STREAM_DRAW);
+    if (build)
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(m.fins.size() * sizeof(FinVertex)), m.fins.data(),
+                     GL_STREAM_DRAW);
     // Fins are seen from both sides.
     glDisable(GL_CULL_FACE);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.fins.size()));

@@ -9,6 +9,7 @@ add_executable(furlab_tests
   unit/file_read_test.cpp
   unit/file_browser_test.cpp
   unit/fur_params_test.cpp
+  unit/coats_test.cpp
   unit/field_visit_test.cpp
   unit/param_parse_test.cpp
   unit/mesh_test.cpp
@@ -64,6 +65,7 @@ add_executable(furlab_gltests
   gl/gl_environment.cpp
   gl/fur_function_gltest.cpp
   gl/render_gltest.cpp
+  gl/coats_gltest.cpp
   gl/shader_build_gltest.cpp
   gl/cli_render_gltest.cpp
   gl/antialias_gltest.cpp

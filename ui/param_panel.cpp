@@ -130,9 +130,13 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
     std::string_view group;
     bool open = false;
     const bool searching = !blank(s.search);
+    if (!part.key_prefix.empty()) ImGui::PushID(part.key_prefix.c_str());
     for (const FieldInfo& f : fields()) {
         if ((part.which == ParamPart::only && f.group != part.group) ||
             (part.which == ParamPart::all_but && f.group == part.group))
+            continue;
+        if ((part.scopes == ParamPart::look && f.scope == Scope::coat) ||
+            (part.scopes == ParamPart::coat && f.scope != Scope::coat))
             continue;
         if (searching) {
             if (!field_matches(f, s.search)) continue;
@@ -158,7 +162,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         if (!open) continue;
         WidgetRect swatch{};
         changed |= field_widget(p, f, swatch);
-        const std::string key(f.key);
+        const std::string key = part.key_prefix + std::string(f.key);
         if (f.type == FieldType::Color) s.swatches[key] = swatch;
         s.drawn.push_back(key);
         s.rects[key] = WidgetRect::of_last_item();
@@ -179,6 +183,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("Choose the image in a browser that shows it");
         }
     }
+    if (!part.key_prefix.empty()) ImGui::PopID();
     // Whether any field matches at all: draw_search_outcome says so once, after the
     // shaders' own parameters, which may match where no field does.
     if (searching && part.which != ParamPart::only) {

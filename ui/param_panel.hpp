@@ -55,6 +55,12 @@ void draw_param_search(PanelState& state);
 struct ParamPart {
     enum Which { all, only, all_but } which = all;
     std::string_view group;
+    // And of those, which settings: all, the look's (scene, motion, view), or a coat's
+    // (params/coats.hpp), the params passed being that coat's holder.
+    enum Scopes { any, look, coat } scopes = any;
+    // A coat's part: put before each key in the state's lists ("coats.1.length") and
+    // the ImGui ID scope of its widgets, so that two coats' widgets never share an ID.
+    std::string key_prefix;
 };
 
 // Draws the fields' widgets into the current window. Returns true if a value changed.

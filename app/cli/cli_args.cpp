@@ -2,6 +2,7 @@
 #include "app/cli/cli_args.hpp"
 
 #include "io/printable.hpp"
+#include "params/coats.hpp"
 #include "presets/preset.hpp"
 #include "params/param_parse.hpp"
 
@@ -109,6 +110,21 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
             if (!r.ok) {
                 err << prefix << r.error << "\n";
                 return kBadInput;
+            }
+        } else if (a == "--coats") {
+            // The look as N coats: coats it lacks are added as default coats (named by
+            // their place), coats beyond N removed; --set coats.N.key=... then tunes them.
+            int n = 0;
+            auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+            if (ec != std::errc() || end != value.data() + value.size() || n < 1 || n > kMaxCoats) {
+                err << prefix << "--coats: expected a number of coats in 1.." << kMaxCoats << ", got '" << value << "'\n";
+                return kBadInput;
+            }
+            while (coat_count(o.params) > n) remove_coat(o.params, coat_count(o.params) - 1);
+            while (coat_count(o.params) < n) {
+                FurParams coat = coat_params(default_params(), 0);
+                coat.coat_name = "coat " + std::to_string(coat_count(o.params) + 1);
+                insert_coat(o.params, coat_count(o.params), coat);
             }
         } else if (a == "--model") {
             ParseResult r = apply_value(o.params, *find_field("model"), value);

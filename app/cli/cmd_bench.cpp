@@ -17,7 +17,8 @@ namespace furlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: furlab bench [--model sphere|teapot|FILE] [--size WxH] [--frames N] [--preset FILE] [--set key=value ...]\n"
+    "usage: furlab bench [--model sphere|teapot|FILE] [--size WxH] [--frames N] [--preset FILE] [--coats N]\n"
+    "                    [--set key=value ...]\n"
     "                    [--shaders DIR] [--reload | --sweep KEY=V1,V2,...] [--json] [--no-passes]\n"
     "Renders N frames headless (after a warm-up), each ended with glFinish, and prints\n"
     "the median and 95th-percentile frame time and the fps; then, in up to 10 frames of\n"
@@ -52,7 +53,7 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
             return kUsage;
         } else rest.push_back(args[i]);
     }
-    int rc = parse_options(rest, {"--model", "--size", "--frames", "--set", "--preset", "--shaders", "--reload", "--json"},
+    int rc = parse_options(rest, {"--model", "--size", "--frames", "--set", "--coats", "--preset", "--shaders", "--reload", "--json"},
                            "bench", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {

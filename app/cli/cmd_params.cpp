@@ -15,8 +15,9 @@ namespace furlab::cli {
 namespace {
 const char* kHelp =
     "usage: furlab params [--json | --markdown]\n"
-    "Lists every parameter: key, group, type, range, default and description.\n"
-    "  --json       one JSON array of objects with key, label, group, type, min, max,\n"
+    "Lists every parameter: key, what it belongs to (scene, coat, motion, view), group,\n"
+    "type, range, default and description. A coat's setting is each coat's own.\n"
+    "  --json       one JSON array of objects with key, label, scope, group, type, min, max,\n"
     "               default, options (enums) and description\n"
     "  --markdown   the table docs/parameters.md shows (a test keeps the two equal)\n";
 
@@ -53,7 +54,7 @@ int cmd_params(const std::vector<std::string>& args, std::ostream& out, std::ost
     if (opts.json) {
         nlohmann::json list = nlohmann::json::array();
         for (const FieldInfo& f : fields()) {
-            nlohmann::json o{{"key", f.key},   {"label", f.label}, {"group", f.group},
+            nlohmann::json o{{"key", f.key},   {"label", f.label}, {"scope", scope_name(f.scope)}, {"group", f.group},
                              {"type", field_type_name(f.type)}, {"min", f.min}, {"max", f.max},
                              {"default", default_json(f)}, {"description", f.description}};
             if (f.type == FieldType::Enum) o["options"] = f.options;
@@ -68,22 +69,23 @@ int cmd_params(const std::vector<std::string>& args, std::ostream& out, std::ost
             for (size_t i = s.find('|'); i != std::string::npos; i = s.find('|', i + 2)) s.replace(i, 1, "\\|");
             return s;
         };
-        out << "| key | group | type | default | accepts | description |\n";
-        out << "| --- | --- | --- | --- | --- | --- |\n";
+        out << "| key | of | group | type | default | accepts | description |\n";
+        out << "| --- | --- | --- | --- | --- | --- | --- |\n";
         for (const FieldInfo& f : fields()) {
             // An empty default (a map: none) as words: an empty code span shows as two backticks.
             const std::string def = format_value(f, default_params());
-            out << "| `" << f.key << "` | " << f.group << " | " << field_type_name(f.type) << " | "
+            out << "| `" << f.key << "` | " << scope_name(f.scope) << " | " << f.group << " | " << field_type_name(f.type) << " | "
                 << (def.empty() ? std::string("(none)") : "`" + def + "`") << " | " << cell(expected_text(f)) << " | "
                 << cell(std::string(f.description)) << " |\n";
         }
         return kOk;
     }
     char line[512];
-    std::snprintf(line, sizeof line, "%-18s %-9s %-8s %-22s %s\n", "key", "group", "type", "default", "expected");
+    std::snprintf(line, sizeof line, "%-18s %-6s %-9s %-8s %-22s %s\n", "key", "of", "group", "type", "default",
+                  "expected");
     out << line;
     for (const FieldInfo& f : fields()) {
-        std::snprintf(line, sizeof line, "%-18s %-9s %-8s %-22s %s\n", std::string(f.key).c_str(),
+        std::snprintf(line, sizeof line, "%-18s %-6s %-9s %-8s %-22s %s\n", std::string(f.key).c_str(), scope_name(f.scope),
                       std::string(f.group).c_str(), field_type_name(f.type),
                       format_value(f, default_params()).c_str(), expected_text(f).c_str());
         out << line << "    " << f.description << "\n";

@@ -1,7 +1,8 @@
 // cmd_preset.cpp: `furlab preset check FILE...` (every problem as FILE: /json/path:
 // message; exit 0 when every file loads, warnings included, unless --strict) and
 // `furlab preset thumbnail FILE...` (re-renders NAME.png beside each preset, the
-// picture the look-regression test compares with).
+// picture the look-regression test compares with) and `furlab preset upgrade FILE...`
+// (rewrites older presets in the current version, atomically).
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/headless.hpp"
@@ -19,11 +20,15 @@ namespace {
 const char* kHelp =
     "usage: furlab preset check [--strict] FILE...\n"
     "       furlab preset thumbnail FILE...\n"
+    "       furlab preset upgrade FILE...\n"
     "       furlab preset schema\n"
     "check      load each preset, import its model (in the import worker) and read its\n"
     "           maps, and print every problem as FILE: /json/path: message;\n"
     "           exit 0 when all load (warnings allowed unless --strict), 1 otherwise\n"
     "thumbnail  render each preset at 320x240 to NAME.png beside it\n"
+    "upgrade    rewrite each preset of an older version (1: one coat, every setting in\n"
+    "           /params) as the current one, in place and atomically; files that do not\n"
+    "           load, or are current already, are left as they are\n"
     "schema     print the JSON Schema of the format (presets/preset.schema.json)\n";
 }
 
@@ -74,17 +79,16 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
             // A model or map file the preset names must be there and load: the mesh
             // through the import worker (a file that crashes assimp was called "ok"),
             // an image judged from its header, then decoded.
-            const FurParams& p = load.preset.params;
-            for (const FieldInfo& field : fields()) {
-                const std::string* path = load.ok ? file_path_of(field, p) : nullptr;
-                if (!path) continue;
+            const std::vector<OutsidePath> paths = load.ok ? all_preset_paths(load.preset.params) : std::vector<OutsidePath>{};
+            for (const OutsidePath& file : paths) {
+                const std::string* path = &file.path;
                 std::string why;
                 if (!std::filesystem::is_regular_file(*path)) why = printable(*path) + ": no such file";
-                else if (std::string(field.key) == "model") {
+                else if (file.key == "model") {
                     ImportDetails details;
                     if (!import_mesh(*path, why, {}, &details)) why = printable(why);
                     for (const std::string& w : details.warnings) {
-                        out << name << ": /params/model: " << printable(w) << (strict ? "" : " (warning)") << "\n";
+                        out << name << ": " << file.pointer << ": " << printable(w) << (strict ? "" : " (warning)") << "\n";
                         load.warnings.push_back(w);
                     }
                 } else if (!read_image(*path, why)) {
@@ -93,11 +97,37 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
                     why.clear();
                 }
                 if (why.empty()) continue;
-                out << name << ": /params/" << field.key << ": " << why << "\n";
+                out << name << ": " << (load.version == 1 ? "/params/" + file.key : file.pointer) << ": " << why << "\n";
                 load.ok = false;
             }
             if (!load.ok || (strict && !load.warnings.empty())) rc = kBadInput;
             else if (load.warnings.empty()) out << name << ": ok\n";
+        }
+        return rc;
+    }
+    if (sub == "upgrade") {
+        int rc = kOk;
+        for (const std::string& f : files) {
+            const std::string name = printable(f);
+            PresetLoad load = load_preset_file(f);
+            for (const std::string& e : load.errors) err << printable(e) << "\n";
+            if (!load.ok) {
+                rc = kBadInput;
+                continue;
+            }
+            if (load.version >= kPresetVersion) {
+                out << name << ": already version " << load.version << "\n";
+                continue;
+            }
+            // What the old file held and the new one cannot (unknown keys) is said, not kept.
+            for (const std::string& w : load.warnings) out << printable(w) << " (not kept)\n";
+            std::string error;
+            if (!save_preset_file(f, load.preset, error)) {
+                err << "furlab preset upgrade: " << printable(error) << "\n";
+                rc = kBadInput;
+                continue;
+            }
+            out << name << ": version " << load.version << " -> " << kPresetVersion << "\n";
         }
         return rc;
     }

@@ -16,7 +16,7 @@ namespace furlab::cli {
 namespace {
 const char* kHelp =
     "usage: furlab render [--model sphere|teapot|FILE] [--size WxH] [--time SECONDS]\n"
-    "                     [--preset FILE] [--set key=value ...] [--shaders DIR]\n"
+    "                     [--preset FILE] [--coats N] [--set key=value ...] [--shaders DIR]\n"
     "                     [--view YAW,PITCH[,DISTANCE]] [--target X,Y,Z] --out FILE.png\n"
     "       furlab render --frames N [--fps F] [--turntable DEGREES] --out PATTERN [options above]\n"
     "Renders one frame of fur headless (EGL, no window) and writes it as PNG; with\n"
@@ -26,7 +26,10 @@ const char* kHelp =
     "  --size WxH       image size in pixels (default 640x480)\n"
     "  --time SECONDS   the moment of the animation to render (default 0)\n"
     "  --preset FILE    start from a preset (presets/library/*.json)\n"
-    "  --set key=value  set a parameter, on top of the preset; 'furlab params' lists them\n"
+    "  --set key=value  set a parameter, on top of the preset; 'furlab params' lists them;\n"
+    "                   a coat's setting sets every coat's, coats.N.key only coat N's\n"
+    "  --coats N        make the look N coats (1..4): the coats it lacks are added at\n"
+    "                   their defaults, for --set coats.N.key=value to tune\n"
     "  --shaders DIR    read shell.vert/shell.frag from DIR instead of the built-in folder\n"
     "  --view YAW,PITCH[,DISTANCE]\n"
     "                   camera direction in degrees (default 20,14; pitch 89 looks down)\n"
@@ -44,7 +47,7 @@ const char* kHelp =
 
 int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
-    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--preset", "--shaders", "--view", "--target", "--out",
+    int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--coats", "--preset", "--shaders", "--view", "--target", "--out",
                                   "--frames", "--fps", "--turntable"}, "render", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {

@@ -206,7 +206,9 @@ PresetAction Editor::draw_panel() {
     dropped_.clear();
     ImGui::Checkbox("shader editor (F3)", &shaders_.show_editor);
     ImGui::PushItemWidth(item_width);
-    draw_param_widgets(params_, panel_, {ParamPart::all_but, "scene"});
+    // The coats first: what an artist tunes most; then the light, motion and view.
+    draw_coat_settings();
+    draw_param_widgets(params_, panel_, {ParamPart::all_but, "scene", ParamPart::look});
     draw_shader_param_widgets(params_, renderer_->shader_params(), renderer_->shader_param_issues(), panel_);
     draw_search_outcome(panel_);
     ImGui::PopItemWidth();

@@ -20,12 +20,10 @@
 #include "renderer/image_io.hpp"
 #include "renderer/mesh_worker.hpp"
 #include "renderer/renderer.hpp"
-#include "renderer/fur_dynamics.hpp"
-#include "ui/edit_history.hpp"
 #include "ui/file_browser.hpp"
 #include "ui/export_dialog.hpp"
 #include "ui/motion_panel.hpp"
-#include "ui/param_panel.hpp"
+#include "ui/coat_tabs.hpp"
 #include "ui/preset_panel.hpp"
 #include "ui/quit_dialog.hpp"
 #include "ui/shader_editor_panel.hpp"
@@ -160,10 +158,12 @@ private:
     void place_light(float mouse_x, float mouse_y);
     void finish_light_drag();
     void draw_light_handle();
-
     // editor_motion.cpp: the turntable, and the fur's lag behind the model's motion.
     void update_motion(double now);
     void draw_motion();
+    // editor_coats.cpp: the coat tabs and the chosen coat's settings (while searching:
+    // every coat's that match, under its name).
+    void draw_coat_settings();
 
     // editor_model.cpp: "Open model..." (the browser), mesh files dropped on the
     // window, the import on a worker thread with its progress bar and Cancel; the GL
@@ -220,8 +220,7 @@ private:
     std::vector<std::string> dropped_;  // files dropped on the window: meshes are the model, others presets
     struct Requests {                   // what this frame's keys asked for
         bool screenshot_preview = false, screenshot_ui = false, save_shortcut = false;
-        bool reframe = false, keys = false;
-        bool escape = false, find = false;  // Escape; Ctrl+F (to the search box)
+        bool reframe = false, keys = false, escape = false, find = false;  // Escape; Ctrl+F (to the search box)
         bool export_dialog = false;         // Ctrl+E, View > Export turntable...
     } asked_;
 
@@ -229,6 +228,7 @@ private:
     FurParams params_;
     EditHistory history_;
     PanelState panel_;
+    CoatTabsState coats_;  // which coat the panel shows, and the view's solo
     PresetPanelState presets_;
     bool presets_shown_ = false;  // this frame (their header is open)
     FurParams saved_params_;  // what the unsaved marker compares with

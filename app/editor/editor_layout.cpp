@@ -151,6 +151,8 @@ void Editor::tell_layout() {
             std::snprintf(buf, sizeof buf, "widget %s at %.0f %.0f", key.c_str(), r.center().x, r.center().y);
             test_event(buf);
         }
+        // The end of the list: a test that waits for this reads every position above.
+        test_event("search \"" + told_.search + "\" widgets told");
     }
     std::string stats = "stats closed";
     if (show_stats_) {

@@ -203,17 +203,26 @@ void Editor::cancel_model_loads() {
 }
 
 void Editor::update_map_browser() {
+    // The field by its setting path: a coat's map is "coats.1.density_map" (the panel's key).
+    auto holder_of = [this](const std::string& key, const FieldInfo*& f) -> FurParams& {
+        int coat = -1;
+        std::string error;
+        f = find_setting(params_, key, coat, error);
+        return coat_holder(params_, std::max(coat, 0));
+    };
     if (!panel_.browse_field.empty()) {
-        const FieldInfo* f = find_field(panel_.browse_field);
-        const std::string* current = f ? file_path_of(*f, params_) : nullptr;
+        const FieldInfo* f = nullptr;
+        FurParams& holder = holder_of(panel_.browse_field, f);
+        const std::string* current = f ? file_path_of(*f, holder) : nullptr;
         const bool file_model = params_.model == static_cast<int>(furlab::Model::file);
         map_browser_.open(panel_.browse_field, current ? *current : "", file_model ? params_.model_path : "");
         panel_.browse_field.clear();
     }
     if (std::optional<std::string> chosen = map_browser_.draw([this](const std::string& e) { test_event(e); })) {
         // Set as if typed into the field: commit_edits makes it one undo step.
-        if (const FieldInfo* f = find_field(map_browser_.field())) {
-            apply_value(params_, *f, *chosen);
+        const FieldInfo* f = nullptr;
+        if (FurParams& holder = holder_of(map_browser_.field(), f); f) {
+            apply_value(holder, *f, *chosen);
             say(chosen->empty() ? std::string(f->label) + ": no map" : std::string(f->label) + ": " + file_name(*chosen),
                 *chosen);
         }

@@ -199,11 +199,12 @@ void Editor::draw_preview(double now, float scale) {
     // that moves with it. A still look then costs one frame, and the panel answers at
     // ImGui's speed.
     const MotionLag lag = motion_.dynamics.lag();
-    if (!p.drawn.valid || renderer_->animated(params_) || !exactly_equal(params_, p.drawn.params) ||
+    const FurParams shown = shown_look(params_, coats_);  // a soloed coat alone
+    if (!p.drawn.valid || renderer_->animated(shown) || !exactly_equal(shown, p.drawn.params) ||
         !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model || !(lag == p.drawn.lag) ||
         map_saved(now)) {
-        renderer_->draw(params_, view_.camera, now - t_start_, p.target, view_.model, lag);
-        p.drawn = {params_, view_.camera, view_.model, lag, true};
+        renderer_->draw(shown, view_.camera, now - t_start_, p.target, view_.model, lag);
+        p.drawn = {shown, view_.camera, view_.model, lag, true};
         ++p.draws;
         p.drew_full = scale >= 1.0f;
         // What the frame could not do (a model or map that does not load: the rest
@@ -245,7 +246,7 @@ void Editor::take_preview_screenshot(double now) {
     std::string name = timestamped_name(), e;
     bool ok = full.create(fb_w_, fb_h_, e);
     if (ok) {
-        renderer_->draw(params_, centred, now - t_start_, full, view_.model, motion_.dynamics.lag());
+        renderer_->draw(shown_look(params_, coats_), centred, now - t_start_, full, view_.model, motion_.dynamics.lag());
         ok = write_png(name, full.read_pixels(), e);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -1,6 +1,7 @@
 // export_settings.cpp: checking the export dialog's settings (see header).
 #include "app/editor/export_settings.hpp"
 
+#include "params/coats.hpp"
 #include "params/field_visit.hpp"
 #include "params/number_format.hpp"
 
@@ -133,9 +134,21 @@ std::string export_command(const ExportSettings& s, const FurParams& look, const
         });
     };
     const FurParams defaults;
-    for (const FieldInfo& f : fields()) {
-        const std::string v = exact(f, look);
-        if (v != exact(f, defaults)) cmd += " --set " + shell_word(std::string(f.key) + "=" + v);
+    // A look of several coats: that many coats at their defaults, then each coat's own
+    // differences (coats.N.key); one coat keeps the bare keys.
+    const int coats = coat_count(look);
+    if (coats > 1) cmd += " --coats " + std::to_string(coats);
+    for (int c = 0; c < coats; ++c) {
+        const FurParams& coat = coat_holder(look, c);
+        const std::string at = coats > 1 ? "coats." + std::to_string(c) + "." : "";
+        for (const FieldInfo& f : fields()) {
+            if (c > 0 && f.scope != Scope::coat) continue;
+            const std::string v = exact(f, coat);
+            const std::string key = f.scope == Scope::coat ? at + std::string(f.key) : std::string(f.key);
+            if (v != exact(f, defaults)) cmd += " --set " + shell_word(key + "=" + v);
+        }
+        if (coats > 1 && coat.coat_visible != defaults.coat_visible)
+            cmd += " --set " + shell_word(at + "visible=" + (coat.coat_visible ? "true" : "false"));
     }
     left_out = !look.shader_params.empty();
     return cmd + " --out " + shell_word(s.out);

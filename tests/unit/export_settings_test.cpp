@@ -116,3 +116,28 @@ TEST(ExportSettings, ChoosingAFormatMovesThePathsEnding) {
     EXPECT_EQ(path_for_format("/a/turn", ExportFormat::webp), "/a/turn.webp");
     EXPECT_EQ(path_for_format("/a/turn.webp", ExportFormat::webp), "/a/turn.webp");
 }
+
+TEST(ExportSettings, TheCommandLineOfSeveralCoatsSetsEachCoat) {
+    // `--coats N`, then each coat's own differences by its path; one coat keeps bare keys.
+    ExportKind kind{};
+    std::string message;
+    const auto s = export_settings_from(dialog((test::fresh_dir("export-coats") / "t.webp").string()), kind, message);
+    ASSERT_TRUE(s) << message;
+    FurParams look;
+    look.length = 0.05f;
+    FurParams guard = look;
+    guard.length = 0.2f;
+    guard.coat_visible = false;
+    look.extra_coats.push_back(guard);
+    bool left_out = true;
+    const std::string cmd = export_command(*s, look, Camera{}, 64, 48, "", left_out);
+    EXPECT_FALSE(left_out);
+    EXPECT_NE(cmd.find(" --coats 2 "), std::string::npos) << cmd;
+    EXPECT_NE(cmd.find(" --set coats.0.length=0.05 "), std::string::npos) << cmd;
+    EXPECT_NE(cmd.find(" --set coats.1.length=0.2 "), std::string::npos) << cmd;
+    EXPECT_NE(cmd.find(" --set coats.1.visible=false "), std::string::npos) << cmd;
+    look.extra_coats.clear();
+    const std::string one = export_command(*s, look, Camera{}, 64, 48, "", left_out);
+    EXPECT_EQ(one.find("--coats"), std::string::npos) << one;
+    EXPECT_NE(one.find(" --set length=0.05 "), std::string::npos) << one;
+}

@@ -48,10 +48,10 @@ TEST(PresetHostile, DuplicateKeysWarnWithTheirPathAndTheLastWins) {
 TEST(PresetHostile, HugeVersionIsReportedAsWritten) {
     PresetLoad r = parse_preset("{\"format\": \"furlab-preset\", \"version\": 18446744073709551615}");
     ASSERT_EQ(r.errors.size(), 1u);
-    EXPECT_EQ(r.errors[0], "/version: 18446744073709551615 is newer than this furlab reads (up to 1); update furlab");
+    EXPECT_EQ(r.errors[0], "/version: 18446744073709551615 is newer than this furlab reads (up to 2); update furlab");
     r = parse_preset("{\"format\": \"furlab-preset\", \"version\": 9223372036854775807}");
     ASSERT_EQ(r.errors.size(), 1u);
-    EXPECT_EQ(r.errors[0], "/version: 9223372036854775807 is newer than this furlab reads (up to 1); update furlab");
+    EXPECT_EQ(r.errors[0], "/version: 9223372036854775807 is newer than this furlab reads (up to 2); update furlab");
     r = parse_preset("{\"format\": \"furlab-preset\", \"version\": -9223372036854775808}");
     ASSERT_EQ(r.errors.size(), 1u);
     EXPECT_EQ(r.errors[0], "/version: expected 1 or later, got -9223372036854775808");
@@ -95,11 +95,11 @@ TEST(PresetHostile, NonFiniteValuesAreNeverWritten) {
     Preset q;
     q.params.length = std::nanf("");
     EXPECT_FALSE(save_preset_file((dir / "y.json").string(), q, err));
-    EXPECT_NE(err.find("/params/length is not a finite number"), std::string::npos) << err;
+    EXPECT_NE(err.find("/coats/0/length is not a finite number"), std::string::npos) << err;
     q.params.length = 0.2f;
     q.params.light_dir.y = -std::numeric_limits<float>::infinity();
     EXPECT_FALSE(save_preset_file((dir / "y.json").string(), q, err));
-    EXPECT_NE(err.find("/params/light_dir is not a finite number"), std::string::npos) << err;
+    EXPECT_NE(err.find("/scene/light_dir is not a finite number"), std::string::npos) << err;
 
     // Invalid UTF-8 in a name cannot make the writer throw either.
     Preset n;

@@ -194,10 +194,10 @@ TEST(PresetPaths, LeavingPathsAreWarnedPastTheCapAndForPastedPresets) {
 
 // The editor's status line (said before the files are read), escaped for printing.
 TEST(PresetPaths, TheNoteNamesEveryFileOnOneLine) {
-    const std::vector<OutsidePath> paths = {{"model", "../m/cat.glb"}, {"color_map", "/c\x1b[2J.png"}};
+    const std::vector<OutsidePath> paths = {{"model", "../m/cat.glb", "/scene/model"}, {"color_map", "/c\x1b[2J.png", "/coats/0/color_map"}};
     EXPECT_EQ(leaving_paths_note("cat.json", paths),
               "cat.json reads files outside its folder: model \"../m/cat.glb\", color_map \"/c\\x1b[2J.png\"");
-    EXPECT_EQ(leaving_path_warning(paths[1]).rfind("/params/color_map: \"/c\\x1b[2J.png\" lies outside", 0), 0u);
+    EXPECT_EQ(leaving_path_warning(paths[1]).rfind("/coats/0/color_map: \"/c\\x1b[2J.png\" lies outside", 0), 0u);
 }
 
 // `furlab preset check`: the warning printed, "(warning)" and exit 0 without --strict,

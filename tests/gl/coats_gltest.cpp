@@ -1,0 +1,158 @@
+// coats_gltest.cpp: looks of several coats drawn through the real pipeline: the
+// library's looks draw exactly the same from their version 2 text (the migration), a
+// coat that is hidden draws nothing (the stacked path equals the one-coat path), both
+// coats of each two-coat library look show, guard hairs stand over the undercoat
+// which shows between them, and `render --coats N --set coats.N.key=...` makes the
+// same frame as the preset it describes.
+#include "params/coats.hpp"
+#include "presets/preset.hpp"
+#include "renderer/image_io.hpp"
+#include "tests/cli_runner.hpp"
+#include "tests/gl/gl_images.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using namespace furlab;
+namespace fs = std::filesystem;
+
+namespace {
+const fs::path kLibrary = fs::path(FURLAB_TEST_SOURCE_DIR) / "presets" / "library";
+constexpr int kW = 240, kH = 180;
+
+Image draw(const FurParams& p) { return test::render_image(p, test::default_camera(p, kW, kH), kW, kH); }
+
+// Whether the two frames are the same, byte for byte.
+bool identical(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
+}  // namespace
+
+TEST(Coats, EveryLibraryLookDrawsTheSameFromItsVersion2Text) {
+    int count = 0, version_1 = 0;
+    for (const auto& e : fs::directory_iterator(kLibrary)) {
+        if (e.path().extension() != ".json") continue;
+        PresetLoad file = load_preset_file(e.path().string());
+        ASSERT_TRUE(file.ok) << e.path();
+        version_1 += file.version == 1;
+        PresetLoad again = parse_preset(preset_to_json(file.preset));
+        ASSERT_TRUE(again.ok) << e.path();
+        EXPECT_EQ(again.version, 2);
+        EXPECT_TRUE(identical(draw(file.preset.params), draw(again.preset.params))) << e.path();
+        ++count;
+    }
+    EXPECT_GE(count, 19);
+    EXPECT_GE(version_1, 15);  // the looks from before coats are read as version 1 files
+}
+
+TEST(Coats, AHiddenCoatDrawsNothing) {
+    // The stacked path (two coats, one hidden) against the one-coat path, for both
+    // patterns, with fins and the march's fallback note.
+    for (const char* pattern : {"seed", "strands"}) {
+        FurParams one;
+        one.pattern = std::string(pattern) == "seed" ? static_cast<int>(Pattern::seed) : static_cast<int>(Pattern::strands);
+        FurParams two = one;
+        FurParams hidden = coat_template(two, 0, CoatTemplate::guard_hairs);
+        hidden.coat_visible = false;
+        ASSERT_TRUE(insert_coat(two, 1, hidden));
+        EXPECT_TRUE(identical(draw(one), draw(two))) << pattern;
+    }
+}
+
+TEST(Coats, BothCoatsOfEachTwoCoatLibraryLookShow) {
+    for (const char* name : {"husky", "red-fox-winter", "otter", "tabby-guard-hairs"}) {
+        PresetLoad load = load_preset_file((kLibrary / (std::string(name) + ".json")).string());
+        ASSERT_TRUE(load.ok) << name;
+        const FurParams& look = load.preset.params;
+        ASSERT_EQ(coat_count(look), 2) << name;
+        FurParams guard_alone = look, under_alone = look;
+        guard_alone.coat_visible = false;
+        under_alone.extra_coats[0].coat_visible = false;
+        const Image both = draw(look);
+        const double without_under = test::mean_abs_diff(both, draw(guard_alone));
+        const double without_guard = test::mean_abs_diff(both, draw(under_alone));
+        EXPECT_GT(without_under, 1.0) << name << ": the undercoat does not show";
+        EXPECT_GT(without_guard, 1.0) << name << ": the guard hairs do not show";
+        std::cout << name << ": mean difference without the undercoat " << without_under
+                  << ", without the guard hairs " << without_guard << "\n";
+    }
+}
+
+TEST(Coats, GuardHairsStandOverTheUndercoatWhichShowsBetweenThem) {
+    // A green undercoat and sparse red guard hairs three times as long, unlit colours.
+    FurParams look;
+    look.blur = static_cast<int>(Blur::none);
+    look.silhouette = static_cast<int>(Silhouette::none);
+    look.ambient = 1.0f;
+    look.diffuse = look.specular = look.inner_shadow = 0.0f;
+    look.wind_strength = look.gravity = 0.0f;
+    look.length = 0.05f;
+    look.root_color = look.tip_color = glm::vec3(0.0f, 1.0f, 0.0f);
+    FurParams guard = look;
+    guard.length = 0.15f;
+    guard.pattern = static_cast<int>(Pattern::strands);
+    guard.density = 0.3f;
+    guard.root_color = guard.tip_color = glm::vec3(1.0f, 0.0f, 0.0f);
+    ASSERT_TRUE(insert_coat(look, 1, guard));
+    look.background = glm::vec3(0.0f);
+    const Image img = draw(look);
+    // Green shows through (the undercoat between the guard hairs), red covers part of it.
+    size_t green = 0, red = 0, pixels = 0;
+    for (size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
+        const int r = img.rgba[i], g = img.rgba[i + 1];
+        if (r + g < 40) continue;  // background
+        ++pixels;
+        green += g > 2 * r;
+        red += r > 2 * g;
+    }
+    ASSERT_GT(pixels, 1000u);
+    EXPECT_GT(green, pixels / 10) << "the undercoat does not show between the guard hairs";
+    EXPECT_GT(red, pixels / 10) << "the guard hairs do not cover the undercoat";
+    // Above the undercoat's tips only guard hairs: along the top of the contour (the
+    // fringe the undercoat cannot reach), no pixel is green.
+    const Camera cam = test::default_camera(look, kW, kH);
+    FurParams bare = look;
+    bare.coat_visible = false;
+    bare.extra_coats[0].coat_visible = false;
+    const Image skin = test::render_image(bare, cam, kW, kH);
+    int top = -1;  // the first row of the skin from the top, in the middle column
+    for (int y = kH - 1; y >= 0 && top < 0; --y)
+        if (skin.rgba[(static_cast<size_t>(y) * kW + kW / 2) * 4 + 1] + skin.rgba[(static_cast<size_t>(y) * kW + kW / 2) * 4] > 0) top = y;
+    ASSERT_GT(top, 0);
+    size_t green_above = 0;
+    for (int y = top + 6; y < kH; ++y)
+        for (int x = kW / 2 - 20; x < kW / 2 + 20; ++x) {
+            const size_t i = (static_cast<size_t>(y) * kW + x) * 4;
+            green_above += img.rgba[i + 1] > 2 * img.rgba[i] && img.rgba[i + 1] > 20;
+        }
+    EXPECT_EQ(green_above, 0u) << "undercoat above its own length";
+}
+
+TEST(Coats, TheCommandLineMakesTheSameFrameAsThePresetItDescribes) {
+    const fs::path dir = fs::temp_directory_path() / "furlab-coats-cli";
+    fs::create_directories(dir);
+    const std::string preset = (kLibrary / "red-fox-winter.json").string();
+    PresetLoad load = load_preset_file(preset);
+    ASSERT_TRUE(load.ok);
+    // Each coat's settings as coats.N.key on top of --coats 2.
+    std::vector<std::string> args{"render", "--size", "160x120", "--coats", "2"};
+    for (int c = 0; c < 2; ++c)
+        for (const FieldInfo& f : fields())
+            if (f.scope == Scope::coat || c == 0)
+                args.insert(args.end(), {"--set", (f.scope == Scope::coat ? "coats." + std::to_string(c) + "." : "") +
+                                                      std::string(f.key) + "=" +
+                                                      format_value(f, coat_holder(load.preset.params, c))});
+    args.insert(args.end(), {"--out", (dir / "cli.png").string()});
+    test::CliRun cli = test::run_cli(args);
+    ASSERT_EQ(cli.rc, 0) << cli.err;
+    test::CliRun from_preset =
+        test::run_cli({"render", "--size", "160x120", "--preset", preset, "--out", (dir / "preset.png").string()});
+    ASSERT_EQ(from_preset.rc, 0) << from_preset.err;
+    std::string e;
+    auto a = read_png((dir / "cli.png").string(), e), b = read_png((dir / "preset.png").string(), e);
+    ASSERT_TRUE(a && b) << e;
+    // format_value rounds (%g); the frames agree within rounding, not bit for bit.
+    EXPECT_LT(test::mean_abs_diff(*a, *b), 0.5);
+    fs::remove_all(dir);
+}
