@@ -50,35 +50,8 @@ bool draw_coat_tabs(FurParams& look, CoatTabsState& s) {
             }
         }
         s.select = -1;
-        if (n < kMaxCoats) {
-            if (ImGui::TabItemButton("+", ImGuiTabItemFlags_Trailing | ImGuiTabItemFlags_NoTooltip))
-                ImGui::OpenPopup("add-coat");
-            remember(s, "coat add");
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("Add a coat (at most %d)", kMaxCoats);
-        }
         ImGui::EndTabBar();
     }
-    if (ImGui::BeginPopup("add-coat")) {
-        auto add = [&](const char* label, const char* rect, auto make) {
-            const bool picked = ImGui::MenuItem(label);
-            remember(s, rect);
-            if (!picked) return;
-            insert_coat(look, n, make());
-            choose(s, n);
-            changed = true;
-        };
-        add("Undercoat: short, dense, soft", "coat add undercoat",
-            [&] { return coat_template(look, s.active, CoatTemplate::undercoat); });
-        add("Guard hairs: long, sparse, glossy", "coat add guard hairs",
-            [&] { return coat_template(look, s.active, CoatTemplate::guard_hairs); });
-        add("Copy of this coat", "coat add copy", [&] {
-            FurParams copy = coat_params(look, s.active);
-            copy.coat_name = unused_coat_name(look, copy.coat_name);
-            return copy;
-        });
-        ImGui::EndPopup();
-    }
-
     FurParams& coat = coat_holder(look, s.active);
     if (s.name_of != s.active) {
         std::snprintf(s.name, sizeof s.name, "%s", coat.coat_name.c_str());
@@ -111,6 +84,35 @@ bool draw_coat_tabs(FurParams& look, CoatTabsState& s) {
         ImGui::SameLine();
         return pressed && enabled;
     };
+    // "+ coat" first in the row of stack edits (a popup opened from the tab bar's own
+    // TabItemButton never showed in ImGui 1.86: opened and begun in the bar's ID scope).
+    if (n >= kMaxCoats) ImGui::BeginDisabled();
+    if (ImGui::SmallButton("+ coat")) ImGui::OpenPopup("add-coat");
+    if (n >= kMaxCoats) ImGui::EndDisabled();
+    remember(s, "coat add");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Add a coat (at most %d)", kMaxCoats);
+    ImGui::SameLine();
+    if (ImGui::BeginPopup("add-coat")) {
+        auto add = [&](const char* label, const char* rect, auto make) {
+            const bool picked = ImGui::MenuItem(label);
+            // Not on the popup's first frame: it is measured then, and placed after.
+            if (!ImGui::IsWindowAppearing()) remember(s, rect);
+            if (!picked) return;
+            insert_coat(look, n, make());
+            choose(s, n);
+            changed = true;
+        };
+        add("Undercoat: short, dense, soft", "coat add undercoat",
+            [&] { return coat_template(look, s.active, CoatTemplate::undercoat); });
+        add("Guard hairs: long, sparse, glossy", "coat add guard hairs",
+            [&] { return coat_template(look, s.active, CoatTemplate::guard_hairs); });
+        add("Copy of this coat", "coat add copy", [&] {
+            FurParams copy = coat_params(look, s.active);
+            copy.coat_name = unused_coat_name(look, copy.coat_name);
+            return copy;
+        });
+        ImGui::EndPopup();
+    }
     if (button("down", "coat down", s.active > 0, "Move this coat one down the stack (its tab to the left)")) {
         move_coat(look, s.active, s.active - 1);
         choose(s, s.active - 1);

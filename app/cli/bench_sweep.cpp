@@ -8,6 +8,7 @@
 #include "app/cli/bench_report.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/headless.hpp"
+#include "params/coats.hpp"
 #include "params/param_parse.hpp"
 
 #include <epoxy/gl.h>
@@ -46,11 +47,11 @@ std::optional<std::vector<SweepPoint>> parse_sweep(const std::string& spec, cons
         return std::nullopt;
     }
     const std::string key = spec.substr(0, eq);
-    const FieldInfo* field = key == "size" ? nullptr : find_field(key);
-    if (key != "size" && !field) {
-        err << prefix << "unknown key '" << key << "' (size, or a parameter: 'furlab params' lists them)\n";
-        return std::nullopt;
-    }
+    // A setting path: "length" (every coat's), "coats.1.length", "coats.0.visible";
+    // apply_assignment below says what is wrong with one that is not.
+    int coat = -1;
+    std::string why;
+    const FieldInfo* field = key == "size" ? nullptr : find_setting(opts.params, key, coat, why);
     if (field && (field->type == FieldType::Color || field->type == FieldType::Vec3)) {
         err << prefix << key << " cannot be swept: its values have commas\n";
         return std::nullopt;
@@ -58,7 +59,7 @@ std::optional<std::vector<SweepPoint>> parse_sweep(const std::string& spec, cons
     std::vector<SweepPoint> points;
     for (const std::string& v : split(spec.substr(eq + 1), ',')) {
         SweepPoint p{v, opts.params, opts.width, opts.height, {}, {}};
-        if (!field) {
+        if (key == "size") {
             const size_t x = v.find('x');
             bool ok = x != std::string::npos;
             try {
@@ -72,7 +73,7 @@ std::optional<std::vector<SweepPoint>> parse_sweep(const std::string& spec, cons
                 err << prefix << "size: expected WIDTHxHEIGHT with each in 1..8192, got '" << v << "'\n";
                 return std::nullopt;
             }
-        } else if (ParseResult r = apply_value(p.params, *field, v); !r.ok) {
+        } else if (ParseResult r = apply_assignment(p.params, key + "=" + v); !r.ok) {
             err << prefix << r.error << "\n";
             return std::nullopt;
         }

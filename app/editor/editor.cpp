@@ -197,6 +197,7 @@ PresetAction Editor::draw_panel() {
     draw_model_controls();
     PresetAction action;
     presets_shown_ = ImGui::CollapsingHeader("presets", ImGuiTreeNodeFlags_DefaultOpen);
+    panel_.group_rects["presets"] = WidgetRect::of_last_item();
     if (presets_shown_) action = draw_preset_panel(presets_);
     for (const std::string& path : dropped_) {
         // A mesh is the model; anything else is offered to the presets (a .json).

@@ -393,7 +393,7 @@ private:
         std::set<std::string> unsaved_shaders;
         int popups = 0;
         bool restore = false, search_active = false, help = false, ready = false;
-        std::string panel, search, quit_button, stats, preset_hovered;
+        std::string panel, search, quit_button, stats, preset_hovered, coats, coat_widgets;
     } told_;
 };
 

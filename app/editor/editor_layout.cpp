@@ -162,6 +162,21 @@ void Editor::tell_layout() {
     }
     if (told_.stats != stats) test_event(told_.stats = stats);
     tell_preset_list();
+    // The coat stack, and where its controls are whenever they move or appear (the
+    // "+" menu's items once it opens).
+    std::snprintf(buf, sizeof buf, "coats %d active %d solo %d", coat_count(params_), coats_.active, coats_.solo);
+    if (told_.coats != buf) test_event(told_.coats = buf);
+    std::string coat_widgets;
+    for (const auto& [name, r] : coats_.rects) {
+        std::snprintf(buf, sizeof buf, "coat widget %s at %.0f %.0f", name.c_str(), r.center().x, r.center().y);
+        coat_widgets += std::string(buf) + "\n";
+    }
+    if (told_.coat_widgets != coat_widgets) {
+        told_.coat_widgets = coat_widgets;
+        for (size_t at = 0, nl; (nl = coat_widgets.find('\n', at)) != std::string::npos; at = nl + 1)
+            test_event(coat_widgets.substr(at, nl - at));
+        test_event("coat widgets told");
+    }
     if (told_.help != show_help_) test_event((told_.help = show_help_) ? "help open" : "help closed");
     // Ready for input once every window has been laid out (by the second frame shown)
     // and the preset list, made off the frame loop, is in: its arrival moves the
@@ -178,6 +193,7 @@ void Editor::tell_layout() {
     tell("help button", help_button_);
     for (const auto& [key, r] : panel_.rects) tell("widget " + key, r);
     for (const auto& [key, r] : panel_.swatches) tell("swatch " + key, r);
+    for (const auto& [key, r] : panel_.group_rects) tell("group " + key, r);
     test_event("ready");
 }
 

@@ -41,7 +41,7 @@ xdotool mousemove $S click 1
 wait_for 'furlab-event: search box focused' || exit 1
 xdotool type --delay 30 'colour map'
 xdotool key Return
-wait_for 'furlab-event: search "colour map" draws' || exit 1
+wait_for 'furlab-event: search "colour map" widgets told' || exit 1
 B=$(grep 'furlab-event: widget browse color_map at' "$LOG" | tail -n 1 | sed 's/.* at //')
 xdotool mousemove $B click 1
 wait_for 'furlab-event: map browser open in' || exit 1
