@@ -32,6 +32,7 @@ set(FURLAB_INSTALL_SHADER_DIR "${CMAKE_INSTALL_FULL_DATADIR}/furlab/shaders")
 
 add_subdirectory(io)
 add_subdirectory(params)
+add_subdirectory(geometry)
 add_subdirectory(renderer)
 add_subdirectory(live)
 add_subdirectory(ui)

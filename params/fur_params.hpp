@@ -94,7 +94,7 @@ struct FurParams {
     float wind_speed = 1.2f;                 // sway frequency, Hz
     float wind_turbulence = 0.5f;            // gusts varying over the surface and in time
     float gravity = 0.25f;                   // droop towards -y, growing towards the tips
-    // motion (renderer/fur_dynamics.hpp): tips lag behind when the model turns or moves
+    // motion (geometry/fur_dynamics.hpp): tips lag behind when the model turns or moves
     float inertia = 0.0f;                    // 0: rigid fur (every render as before), 1: full lag
     float stiffness = 120.0f;                // spring pulling the tips back, 1/s^2
     float damping = 6.0f;                    // drag that stops the swing, 1/s
@@ -108,7 +108,7 @@ struct FurParams {
     glm::vec3 background{0.10f, 0.10f, 0.12f};
     int model = static_cast<int>(Model::sphere);
     std::string model_path;  // the mesh file when model is Model::file, as given
-    // How the model stands, applied before framing (renderer/orientation.hpp): its up
+    // How the model stands, applied before framing (geometry/orientation.hpp): its up
     // axis turned to +y, then turned by yaw (about +y), pitch (x) and roll (z), degrees.
     int up_axis = static_cast<int>(UpAxis::from_file);
     glm::vec3 model_rotation{0.0f};

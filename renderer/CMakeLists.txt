@@ -1,25 +1,9 @@
-# renderer: GL only. No GLFW, no ImGui, no JSON: meshes, the shader program table,
-# passes, headless EGL and PNG out.
+# renderer: GL only. No GLFW, no ImGui, no JSON: the shader program table, GPU
+# meshes, passes, headless EGL and PNG out. The CPU side of meshes is geometry/'s.
 # Animated WebP for turntables and clips (Debian libwebp-dev).
 pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET libwebpmux libwebpdemux libwebp)
 add_library(furlab_renderer STATIC
-  mesh.cpp
-  mesh_import.cpp
-  mesh_formats.cpp
-  model_folder_io.cpp
-  mesh_wire.cpp
-  mesh_worker.cpp
-  mesh_worker_main.cpp
-  mesh_prep.cpp
-  noise.cpp
-  sphere.cpp
-  teapot.cpp
-  teapot_patches.cpp
-  teapot_uv.cpp
-  teapot_frame.cpp
-  teapot_data.cpp
   camera.cpp
-  orientation.cpp
   egl_context.cpp
   shader_source.cpp
   shader_diagnostic.cpp
@@ -29,17 +13,12 @@ add_library(furlab_renderer STATIC
   render_target.cpp
   image_io.cpp
   webp_animation.cpp
-  front_faces.cpp
   screen_rect.cpp
-  silhouette_edges.cpp
   pass_timer.cpp
   uv_layout.cpp
-  uv_seams.cpp
-  coverage.cpp
   gpu_mesh.cpp
   param_uniforms.cpp
   map_textures.cpp
-  fur_dynamics.cpp
   renderer.cpp
   renderer_programs.cpp
   renderer_noise.cpp
@@ -50,7 +29,8 @@ add_library(furlab_renderer STATIC
   renderer_coats.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(furlab_renderer PUBLIC furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm PRIVATE PkgConfig::STB PkgConfig::WEBP PkgConfig::ASSIMP)
+target_link_libraries(furlab_renderer PUBLIC furlab_geometry furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm
+  PRIVATE PkgConfig::STB PkgConfig::WEBP)
 target_compile_definitions(furlab_renderer PRIVATE
   FURLAB_SOURCE_SHADER_DIR="${FURLAB_SOURCE_SHADER_DIR}"
   FURLAB_INSTALL_SHADER_DIR="${FURLAB_INSTALL_SHADER_DIR}")

@@ -5,9 +5,9 @@
 // choosing the front half once on the CPU halves the geometry work of every shell.
 #pragma once
 
-#include "renderer/front_faces.hpp"
+#include "geometry/front_faces.hpp"
 #include "renderer/gl_handles.hpp"
-#include "renderer/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 #include <glm/mat4x4.hpp>
 

@@ -3,9 +3,9 @@
 // lists them). Which programs exist is the program table's business
 // (program_table.hpp), not this file's.
 #include "renderer/renderer_parts.hpp"
-#include "renderer/orientation.hpp"
+#include "geometry/orientation.hpp"
 
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 

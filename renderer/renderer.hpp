@@ -11,8 +11,8 @@
 #pragma once
 
 #include "renderer/camera.hpp"
-#include "renderer/coverage.hpp"
-#include "renderer/fur_dynamics.hpp"
+#include "geometry/coverage.hpp"
+#include "geometry/fur_dynamics.hpp"
 #include "params/fur_params.hpp"
 #include "renderer/gpu_mesh.hpp"
 #include "renderer/map_textures.hpp"
@@ -21,7 +21,7 @@
 #include "renderer/screen_rect.hpp"
 #include "renderer/shader_program.hpp"
 #include "renderer/pass_timer.hpp"
-#include "renderer/silhouette_edges.hpp"
+#include "geometry/silhouette_edges.hpp"
 
 #include <glm/mat4x4.hpp>
 
@@ -73,7 +73,7 @@ public:
     };
     Sphere model_sphere(const FurParams& params);
     // How `params`' model stands: its up axis (as its file states, or as the look
-    // says) and model_rotation, as a rotation (renderer/orientation.hpp).
+    // says) and model_rotation, as a rotation (geometry/orientation.hpp).
     glm::mat4 orientation(const FurParams& params);
 
     // One frame at `time` seconds (the wind's clock). `model_matrix` turns the model

@@ -4,7 +4,7 @@
 // (noise_in_shader), which needs no texture.
 #include "renderer/renderer_parts.hpp"
 
-#include "renderer/noise.hpp"
+#include "geometry/noise.hpp"
 
 #include <cmath>
 #include <cstdint>

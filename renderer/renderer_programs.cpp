@@ -4,7 +4,7 @@
 // annotated parameters. The passes that draw with them are elsewhere (renderer.cpp).
 #include "renderer/renderer_parts.hpp"
 
-#include "renderer/noise.hpp"
+#include "geometry/noise.hpp"
 #include "renderer/param_uniforms.hpp"
 #include "renderer/shader_files.hpp"
 #include "params/strand_grid.hpp"

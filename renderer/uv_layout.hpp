@@ -6,7 +6,7 @@
 // files (image_io.hpp writes the PNG), and it never changes the mesh.
 #pragma once
 
-#include "renderer/mesh.hpp"
+#include "geometry/mesh.hpp"
 #include "renderer/render_target.hpp"
 
 namespace furlab {

@@ -7,12 +7,12 @@
 // preparing an imported mesh of that size. And the fur's inertia
 // simulation, once per frame at 60 and 24 fps (4 and 10 fixed steps).
 // Run: build/tests/furlab_cpu_bench. Speed is measured here, never asserted.
-#include "renderer/front_faces.hpp"
-#include "renderer/fur_dynamics.hpp"
-#include "renderer/mesh.hpp"
-#include "renderer/mesh_import.hpp"
-#include "renderer/silhouette_edges.hpp"
-#include "renderer/noise.hpp"
+#include "geometry/front_faces.hpp"
+#include "geometry/fur_dynamics.hpp"
+#include "geometry/mesh.hpp"
+#include "geometry/mesh_import.hpp"
+#include "geometry/silhouette_edges.hpp"
+#include "geometry/noise.hpp"
 
 #include <benchmark/benchmark.h>
 

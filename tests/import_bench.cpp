@@ -5,7 +5,7 @@
 // The mesh is FURLAB_BENCH_MESH when set (a 1M-triangle file by hand:
 // `build/tests/furlab_make_mesh blob 1000 501 > /tmp/blob.obj`), else a generated
 // 20,000-triangle blob (what ctest runs, briefly). Speed is measured here, never asserted.
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
 

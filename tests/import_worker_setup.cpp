@@ -1,7 +1,7 @@
 // import_worker_setup.cpp: the test programs import meshes as furlab does, through the
-// import worker (renderer/mesh_worker.hpp); the worker they start is the furlab
+// import worker (geometry/mesh_worker.hpp); the worker they start is the furlab
 // executable built beside them, since a test program cannot run `__import-mesh`.
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 
 namespace {
 const bool kWorkerSet = [] {

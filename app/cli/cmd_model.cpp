@@ -1,5 +1,5 @@
 // cmd_model.cpp: `furlab model FILE`: what the fur sees of a mesh before it is drawn:
-// its size after import, and how visible its UV seams are (renderer/uv_seams.hpp):
+// its size after import, and how visible its UV seams are (geometry/uv_seams.hpp):
 // where the strand pattern breaks and where strands change size. For an artist
 // wondering about a line across the fur, and for the seam figures in
 // docs/models-and-maps.md.
@@ -9,9 +9,9 @@
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
 #include "renderer/image_io.hpp"
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 #include "renderer/uv_layout.hpp"
-#include "renderer/uv_seams.hpp"
+#include "geometry/uv_seams.hpp"
 
 #include <algorithm>
 #include <cstdio>

@@ -10,7 +10,7 @@
 #include "live/shader_folders.hpp"
 #include "presets/preset.hpp"
 #include "renderer/image_io.hpp"
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 
 #include <filesystem>
 

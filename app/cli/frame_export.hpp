@@ -7,14 +7,14 @@
 // lines otherwise. Ctrl+C stops within a batch of shells (renderer's stop check), or
 // after the file being written, so only complete files are left: every PNG and the WebP go through the atomic writer, and the WebP
 // is only written at the end. With inertia the fur lags behind the turn
-// (renderer/fur_dynamics.hpp), stepped 1/fps a frame. FrameExporter is the one frame
+// (geometry/fur_dynamics.hpp), stepped 1/fps a frame. FrameExporter is the one frame
 // loop: the command runs it to the end, the editor's "Export turntable..." a frame or
 // a few per UI frame, so both give the same frames and files. Not the renderer
 // (renderer/) nor the option parsing.
 #pragma once
 
 #include "app/cli/headless.hpp"
-#include "renderer/fur_dynamics.hpp"
+#include "geometry/fur_dynamics.hpp"
 
 #include <glm/mat4x4.hpp>
 

@@ -1,9 +1,9 @@
 // main.cpp: furlab's entry point: hands argv to the command dispatcher. The hidden
-// command `__import-mesh` is the import worker (renderer/mesh_worker.hpp): furlab
+// command `__import-mesh` is the import worker (geometry/mesh_worker.hpp): furlab
 // starts itself as its own mesh importer, so that command is taken here, before
 // anything else starts, and is never seen by the dispatcher or listed in help.
 #include "app/cli/commands.hpp"
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 
 #include <iostream>
 

@@ -18,7 +18,7 @@
 #include "presets/preset.hpp"
 #include "renderer/gl_handles.hpp"
 #include "renderer/image_io.hpp"
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 #include "renderer/renderer.hpp"
 #include "ui/file_browser.hpp"
 #include "ui/export_dialog.hpp"

@@ -14,7 +14,7 @@
 #include "app/editor/editor.hpp"
 
 #include "app/editor/export_settings.hpp"
-#include "renderer/orientation.hpp"
+#include "geometry/orientation.hpp"
 #include "renderer/shader_files.hpp"
 
 #include <epoxy/gl.h>

@@ -4,7 +4,7 @@
 // the close that waits for the quit dialog. Not the actions the shortcuts start:
 // those are read from asked_ by the other updates.
 #include "app/editor/editor.hpp"
-#include "renderer/orientation.hpp"
+#include "geometry/orientation.hpp"
 
 #include <imgui.h>
 

@@ -9,11 +9,11 @@
 // autosave) loads the same way, the sphere drawn meanwhile, and is no edit: the look
 // had it already. Also the maps' side of the model: a map field's browser
 // (map_browser.hpp), its choice one edit, and View > Export UV layout. Not here: the
-// import (renderer/mesh_import), the cache of uploaded meshes (the Renderer).
+// import (geometry/mesh_import), the cache of uploaded meshes (the Renderer).
 #include "app/editor/editor.hpp"
 
 #include "params/param_parse.hpp"
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 
 #include <imgui.h>
 

@@ -1,6 +1,6 @@
 // editor_motion.cpp: the Editor's motion: the turntable spins the model (Shift+drag,
 // in editor_input.cpp, turns it by hand through model_rotation), and the fur's inertia
-// simulation (renderer/fur_dynamics.hpp) follows the model's whole pose (the
+// simulation (geometry/fur_dynamics.hpp) follows the model's whole pose (the
 // turntable's turn and the look's orientation) from frame to frame, timed
 // with a steady clock for the stats window. Not the drawing: draw_preview passes the
 // simulation's lag to the renderer.

@@ -10,7 +10,7 @@
 
 #include "params/fur_params.hpp"
 #include "renderer/gl_handles.hpp"
-#include "renderer/mesh.hpp"
+#include "geometry/mesh.hpp"
 #include "renderer/render_target.hpp"
 #include "ui/file_browser.hpp"
 

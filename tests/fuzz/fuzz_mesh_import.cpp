@@ -1,11 +1,11 @@
 // fuzz_mesh_import.cpp: libFuzzer target for the mesh path as furlab takes it: the
 // bytes (the first one picks the format's extension) written to a file and imported
-// through the import worker (renderer/mesh_worker.hpp), the real furlab executable
+// through the import worker (geometry/mesh_worker.hpp), the real furlab executable
 // named by FURLAB_FUZZ_WORKER. Whatever the worker does with them (a mesh, an error,
 // a crash, a memory bomb, a hang), this process must get a validated mesh or one line
 // naming the file, and never crash itself. Built and run by scripts/fuzz-meshes,
 // seeded with the files tests/fuzz/mesh_seeds.cpp writes.
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 
 #include <cstdint>
 #include <cstdlib>

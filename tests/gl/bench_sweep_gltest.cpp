@@ -44,7 +44,8 @@ TEST(CliBenchSweep, BadSpecsAreRefusedWithTheirMessage) {
         std::string says;
     };
     for (const Case& c : std::vector<Case>{
-             {{"--sweep", "nope=1,2"}, 1, "unknown key 'nope'"},
+             {{"--sweep", "nope=1,2"}, 1, "unknown parameter 'nope'"},
+             {{"--sweep", "coats.3.length=0.1,0.2"}, 1, "there is no coat 3"},
              {{"--sweep", "shells=8,999"}, 1, "shells: expected an integer in 1..256, got '999'"},
              {{"--sweep", "shells=8"}, 1, "at least two values"},
              {{"--sweep", "root_color=1,2"}, 1, "cannot be swept"},

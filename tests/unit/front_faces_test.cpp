@@ -1,6 +1,6 @@
 // front_faces_test.cpp: the CPU's choice of triangles for the shells keeps every
 // triangle that faces the eye and drops those clearly turned away.
-#include "renderer/front_faces.hpp"
+#include "geometry/front_faces.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // and more on the outer side, a move trails its direction, the lag swings back and is
 // exactly zero within a bounded number of steps after the motion stops, and the same
 // poses give bit-identical states.
-#include "renderer/fur_dynamics.hpp"
+#include "geometry/fur_dynamics.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>

@@ -3,7 +3,7 @@
 // the test generates with a second node that draws it again elsewhere. Either way the
 // importer must merge both copies through their transforms, triangulate them, and
 // keep the torus's UVs; a truncated file is one line. No FBX file is shipped.
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 #include "tests/fbx_binary.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"

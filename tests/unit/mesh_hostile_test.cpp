@@ -6,8 +6,8 @@
 // give one line naming the file, from the import worker, with the test process alive;
 // the files assimp was asked for are checked from the folder file system's log.
 #include "renderer/image_io.hpp"
-#include "renderer/mesh_wire.hpp"
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_wire.hpp"
+#include "geometry/mesh_worker.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/hostile_files.hpp"
 #include "tests/test_files.hpp"

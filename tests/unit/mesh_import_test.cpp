@@ -2,7 +2,7 @@
 // generates loads into a well-formed, centred, radius-1 mesh (quads and n-gons
 // triangulated, node transforms applied, normals and tangents sound, UV-less models
 // given automatic UVs), and every class of bad file is one line naming the file.
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
 

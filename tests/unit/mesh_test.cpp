@@ -3,8 +3,8 @@
 // teapot's extent as Newell's control points imply, and the texture coordinates the
 // fur function needs: no seam (the pattern runs on wherever two patches meet
 // smoothly, and where the sphere's s wraps) and strands of the sphere's size.
-#include "renderer/mesh.hpp"
-#include "renderer/teapot_data.hpp"
+#include "geometry/mesh.hpp"
+#include "geometry/teapot_data.hpp"
 #include "tests/fur_reference.hpp"
 
 #include <glm/geometric.hpp>

@@ -28,11 +28,12 @@ const std::map<std::string, Rule>& rules() {
     static const std::map<std::string, Rule> r = {
         {"io", {{}, {"epoxy/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
         {"params", {{}, {"epoxy/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
-        {"renderer", {{"params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
-        {"live", {{"renderer", "params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
+        {"geometry", {{"params", "io"}, {"epoxy/", "EGL/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
+        {"renderer", {{"geometry", "params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
+        {"live", {{"renderer", "geometry", "params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
         {"presets", {{"params", "io"}, {"epoxy/", "GLFW/", "imgui", "backends/"}}},
         {"ui", {{"live", "presets", "params"}, {"epoxy/", "GLFW/", "backends/", "EGL/"}}},
-        {"app", {{"ui", "live", "presets", "renderer", "params", "io"}, {}}},
+        {"app", {{"ui", "live", "presets", "renderer", "geometry", "params", "io"}, {}}},
     };
     return r;
 }

@@ -1,6 +1,6 @@
 // noise_test.cpp: the CPU Perlin noise: deterministic for a seed, tileable, sized by
 // the seed's rule, and equal to the point function the shader version mirrors.
-#include "renderer/noise.hpp"
+#include "geometry/noise.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-// orientation_test.cpp: how a model stands (renderer/orientation.hpp): a Z-up file's
+// orientation_test.cpp: how a model stands (geometry/orientation.hpp): a Z-up file's
 // up turns to +y and its front to the camera, model_rotation's yaw turns about the
 // up axis, the angles come back from the matrix Shift+drag makes, and the importer
 // says which axis a file states (FBX's GlobalSettings, glTF) and none for OBJ. Not
 // the pictures (the GL tests render a turned model).
 #include "params/param_parse.hpp"
-#include "renderer/mesh_worker.hpp"
-#include "renderer/orientation.hpp"
+#include "geometry/mesh_worker.hpp"
+#include "geometry/orientation.hpp"
 #include "tests/fbx_binary.hpp"
 #include "tests/gltf_files.hpp"
 #include "tests/mesh_files.hpp"

@@ -5,8 +5,8 @@
 // frequency closes; and the command's output and errors.
 #include "app/cli/commands.hpp"
 #include "params/fur_params.hpp"
-#include "renderer/mesh.hpp"
-#include "renderer/uv_seams.hpp"
+#include "geometry/mesh.hpp"
+#include "geometry/uv_seams.hpp"
 
 #include <gtest/gtest.h>
 

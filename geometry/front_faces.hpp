@@ -3,7 +3,7 @@
 // Pure CPU code: no GL, so it is unit-tested and benchmarked on its own.
 #pragma once
 
-#include "renderer/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 #include <vector>
 

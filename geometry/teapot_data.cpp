@@ -6,7 +6,7 @@
 // Patches come in the usual order (rim 0-3, body 4-11, handle 12-15, spout 16-19,
 // lid 20-27, bottom 28-31) and each lists its 4x4 control net row by row, so the
 // corners are entries 0, 3, 12 and 15.
-#include "renderer/teapot_data.hpp"
+#include "geometry/teapot_data.hpp"
 
 namespace furlab::teapot_data {
 

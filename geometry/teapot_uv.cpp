@@ -2,7 +2,7 @@
 // (teapot.cpp's opening says what each map is for): a surface of revolution (rim,
 // body, bottom), a disc (lid and knob) and two tubes (handle, spout). Only the
 // coordinates: positions, normals and tangents are made elsewhere.
-#include "renderer/teapot_parts.hpp"
+#include "geometry/teapot_parts.hpp"
 
 #include <glm/geometric.hpp>
 

@@ -12,8 +12,8 @@
 // Not here: drawing, caching by path (the Renderer), the worker (mesh_worker).
 #pragma once
 
-#include "renderer/mesh.hpp"
-#include "renderer/model_folder_io.hpp"
+#include "geometry/mesh.hpp"
+#include "geometry/model_folder_io.hpp"
 
 #include <cstddef>
 #include <filesystem>

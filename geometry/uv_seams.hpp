@@ -6,7 +6,7 @@
 // does not change the mesh (reducing seams is the importer's or the shader's work).
 #pragma once
 
-#include "renderer/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 #include <cstddef>
 

@@ -4,11 +4,11 @@
 // model_folder_io (the folder rule). This runs inside the import worker
 // (mesh_worker), where a crash or a balloon cannot take the editor down.
 // Not here: preparing the mesh (mesh_prep.cpp).
-#include "renderer/mesh_import.hpp"
+#include "geometry/mesh_import.hpp"
 
 #include "io/file_read.hpp"
-#include "renderer/mesh_formats.hpp"
-#include "renderer/model_folder_io.hpp"
+#include "geometry/mesh_formats.hpp"
+#include "geometry/model_folder_io.hpp"
 
 #include <assimp/BaseImporter.h>
 #include <assimp/IOSystem.hpp>

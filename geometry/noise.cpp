@@ -1,7 +1,7 @@
 // noise.cpp: tileable Perlin noise (see header). Written for speed because it is
 // regenerated whenever the artist drags the frequency: gradients are looked up once
 // per lattice cell and the inner loop is plain arithmetic along a row.
-#include "renderer/noise.hpp"
+#include "geometry/noise.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // mesh_wire.cpp: the worker's records, written and read (see the header). Both ends
 // are the same executable on the same machine, so numbers travel in native order.
-#include "renderer/mesh_wire.hpp"
+#include "geometry/mesh_wire.hpp"
 
 #include <cmath>
 #include <cstring>

@@ -1,11 +1,11 @@
 // teapot_parts.hpp: the steps of make_teapot (teapot.cpp says why each is as it is),
 // shared by its files: the patch groups and Bezier evaluation (teapot_patches.cpp),
 // the texture coordinates of each group (teapot_uv.cpp), and the triangles, tangent
-// frames and seam weld (teapot_frame.cpp). Internal to renderer/: make_teapot
+// frames and seam weld (teapot_frame.cpp). Internal to geometry/: make_teapot
 // (mesh.hpp) is the interface.
 #pragma once
 
-#include "renderer/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>

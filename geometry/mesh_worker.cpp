@@ -2,9 +2,9 @@
 // with its standard output on a pipe, reads records while asking the caller's
 // progress callback (a false kills the worker), and turns how the worker ended into
 // one line. It links no assimp: the worker's side is mesh_worker_main.cpp.
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_worker.hpp"
 
-#include "renderer/mesh_wire.hpp"
+#include "geometry/mesh_wire.hpp"
 
 #include <cerrno>
 #include <chrono>

@@ -5,7 +5,7 @@
 // turned into fin quads. Pure CPU: no GL.
 #pragma once
 
-#include "renderer/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 #include <vector>
 

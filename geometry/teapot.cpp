@@ -21,9 +21,9 @@
 // each vertex and across smooth seams.
 // The steps live in their own files (teapot_parts.hpp lists them); this one puts
 // them in order.
-#include "renderer/mesh.hpp"
-#include "renderer/teapot_data.hpp"
-#include "renderer/teapot_parts.hpp"
+#include "geometry/mesh.hpp"
+#include "geometry/teapot_data.hpp"
+#include "geometry/teapot_parts.hpp"
 
 #include <glm/geometric.hpp>
 

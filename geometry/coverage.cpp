@@ -1,5 +1,5 @@
 // coverage.cpp: sub-pixel tables (see header).
-#include "renderer/coverage.hpp"
+#include "geometry/coverage.hpp"
 
 #include "params/strand_grid.hpp"
 

@@ -2,7 +2,7 @@
 // derivatives, also where a row collapses to a point) and measuring a group's
 // profile. The grouping itself and the texture coordinates are elsewhere
 // (teapot_parts.hpp, teapot_uv.cpp).
-#include "renderer/teapot_parts.hpp"
+#include "geometry/teapot_parts.hpp"
 
 #include <glm/geometric.hpp>
 

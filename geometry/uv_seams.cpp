@@ -2,7 +2,7 @@
 // positions (the importer splits vertices wherever (s, t) differ), so an edge whose
 // two faces reach it through different vertices with different (s, t) is a seam.
 // Not here: any change to the mesh, or the renderer's own sampling.
-#include "renderer/uv_seams.hpp"
+#include "geometry/uv_seams.hpp"
 
 #include "params/fur_params.hpp"
 

@@ -10,7 +10,7 @@
 // needs a tangent frame along +s) works on it unchanged. The price: the pattern breaks
 // where two projection charts meet, and strands stretch up to 1.7x where the surface
 // is tilted 55 degrees from its chart's axis.
-#include "renderer/mesh_import.hpp"
+#include "geometry/mesh_import.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>

@@ -1,7 +1,7 @@
 // orientation.cpp: the model's up axis and rotation as one matrix, and back (see the
 // header). Yaw, pitch and roll are glm's Y-X-Z Euler angles: yaw outermost, so a
 // change of yaw always turns the model about the scene's up axis, like a turntable.
-#include "renderer/orientation.hpp"
+#include "geometry/orientation.hpp"
 
 // glm keeps its Euler angle helpers in gtx, behind this switch.
 #define GLM_ENABLE_EXPERIMENTAL

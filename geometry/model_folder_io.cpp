@@ -1,7 +1,7 @@
 // model_folder_io.cpp: the model's folder as assimp's file system (see the header):
 // names resolved against the folder, refused when they lead out of it, read once
 // through io/file_read and served from memory.
-#include "renderer/model_folder_io.hpp"
+#include "geometry/model_folder_io.hpp"
 
 #include "io/file_read.hpp"
 

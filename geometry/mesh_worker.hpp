@@ -9,7 +9,7 @@
 // Not here: the importer itself (mesh_import, which the worker runs).
 #pragma once
 
-#include "renderer/mesh_import.hpp"
+#include "geometry/mesh_import.hpp"
 
 #include <cstddef>
 #include <filesystem>

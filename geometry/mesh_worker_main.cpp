@@ -3,8 +3,8 @@
 // greets, imports through import_mesh_here with progress records, and writes the
 // warnings and the mesh, or the error, to its standard output. It ends with _Exit:
 // nothing of the importer's is worth tearing down, and the parent waits for EOF.
-#include "renderer/mesh_wire.hpp"
-#include "renderer/mesh_worker.hpp"
+#include "geometry/mesh_wire.hpp"
+#include "geometry/mesh_worker.hpp"
 
 #include <cerrno>
 #include <chrono>

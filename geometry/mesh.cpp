@@ -1,6 +1,6 @@
 // mesh.cpp: what every Mesh shares (bounds, face frames, welding by position) and the
 // tangent helper the generators use. Not here: building or importing meshes.
-#include "renderer/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 #include <glm/geometric.hpp>
 

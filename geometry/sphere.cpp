@@ -3,7 +3,7 @@
 // pixel of a circle (sagitta r(1 - cos(pi/48)) = 0.4 px at r = 200 px), while every
 // triangle costs setup time in each of the N shells: 48x24 measured about 1.3x the
 // fps of 64x32 on llvmpipe with no visible difference.
-#include "renderer/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 #include <glm/geometric.hpp>
 

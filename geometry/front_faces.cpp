@@ -1,5 +1,5 @@
 // front_faces.cpp: front-facing triangle selection (see header).
-#include "renderer/front_faces.hpp"
+#include "geometry/front_faces.hpp"
 
 #include <glm/geometric.hpp>
 

@@ -2,7 +2,7 @@
 // and d t summed per vertex over its triangles (so the frame follows the texture,
 // whichever way a group's coordinates run), then normals and texture directions
 // welded across patch seams. Positions and texture coordinates come in made.
-#include "renderer/teapot_parts.hpp"
+#include "geometry/teapot_parts.hpp"
 
 #include <glm/geometric.hpp>
 

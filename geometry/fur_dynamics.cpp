@@ -1,5 +1,5 @@
 // fur_dynamics.cpp: the lagging frame's fixed-step integration (see header).
-#include "renderer/fur_dynamics.hpp"
+#include "geometry/fur_dynamics.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>

@@ -1,7 +1,7 @@
 // mesh_formats.cpp: the formats by extension and the content checks (see the header).
 // The checks are cheap looks at headers, not parsers: what they cannot judge (an
 // OBJ's or a Collada file's body) is left to assimp, inside the import worker.
-#include "renderer/mesh_formats.hpp"
+#include "geometry/mesh_formats.hpp"
 
 #include <algorithm>
 #include <cctype>

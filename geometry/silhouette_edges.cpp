@@ -1,5 +1,5 @@
 // silhouette_edges.cpp: edge adjacency and per-frame fin generation (see header).
-#include "renderer/silhouette_edges.hpp"
+#include "geometry/silhouette_edges.hpp"
 
 #include <glm/geometric.hpp>
 

@@ -12,7 +12,7 @@
 // something it would read out of bounds. Not here: spawning the worker (mesh_worker).
 #pragma once
 
-#include "renderer/mesh.hpp"
+#include "geometry/mesh.hpp"
 
 #include <cstdint>
 #include <optional>
