@@ -233,7 +233,7 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     // Anti-aliasing blends the shells in 16 bits a channel (see ColorDepth). The march
     // composites its layers in the shader, in float, and writes each pixel once: 8 bits.
     const bool march = params.method == static_cast<int>(Method::march) && !stacked;
-    if (stacked && params.method == static_cast<int>(Method::march))
+    if (coat_count(params) > 1 && params.method == static_cast<int>(Method::march))
         notes_.push_back("method=march composites one coat; this look's " + std::to_string(coat_count(params)) +
                          " coats are drawn as shells");
     const ColorDepth depth = params.antialias && !march ? ColorDepth::bits16 : ColorDepth::bits8;

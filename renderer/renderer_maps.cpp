@@ -55,10 +55,12 @@ void Renderer::bind_maps(const FurParams& params) {
 bool Renderer::maps_changed(const FurParams& asked) {
     const std::optional<FurParams> patched = with_model_maps(asked, model_for(asked));
     const FurParams& params = patched ? *patched : asked;
+    // Every coat's maps: a coat's map saved again by a paint program redraws as well.
     std::vector<std::string> paths;
-    for (const FieldInfo& f : fields())
-        if (const std::string* path = f.type == FieldType::Path ? file_path_of(f, params) : nullptr)
-            paths.push_back(*path);
+    for (int c = 0; c < coat_count(params); ++c)
+        for (const FieldInfo& f : fields())
+            if (const std::string* path = f.type == FieldType::Path ? file_path_of(f, coat_holder(params, c)) : nullptr)
+                paths.push_back(*path);
     return maps_.changed(paths);
 }
 
