@@ -14,6 +14,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace furlab {
@@ -61,6 +62,10 @@ struct ParamPart {
     // A coat's part: put before each key in the state's lists ("coats.1.length") and
     // the ImGui ID scope of its widgets, so that two coats' widgets never share an ID.
     std::string key_prefix;
+
+    ParamPart() = default;
+    ParamPart(Which w, std::string_view g, Scopes s = any, std::string prefix = {})
+        : which(w), group(g), scopes(s), key_prefix(std::move(prefix)) {}
 };
 
 // Draws the fields' widgets into the current window. Returns true if a value changed.

@@ -90,8 +90,9 @@ TEST(ModuleRules, FilesAreShortAndSayWhatTheyAreFor) {
         auto text = furlab::read_text(file, 1 << 20, error);
         ASSERT_TRUE(text) << error;
         const auto lines = std::count(text->begin(), text->end(), '\n');
-        if (file.filename() != "teapot_data.cpp")  // a data table: Newell's patches
+        if (file.filename() != "teapot_data.cpp") {  // a data table: Newell's patches
             EXPECT_LE(lines, 400) << file << " has " << lines << " lines";
+        }
         const std::string opening = "// " + file.filename().string() + ":";
         EXPECT_EQ(text->rfind(opening, 0), 0u) << file << " does not open with \"" << opening << " what it is for\"";
     }
