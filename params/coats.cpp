@@ -130,34 +130,42 @@ float fur_reach(const FurParams& look) {
     return reach < 0.0f ? look.length : reach;
 }
 
-const FieldInfo* find_setting(const FurParams& look, std::string_view path, int& coat, std::string& error) {
+bool split_coat_path(const FurParams& look, std::string_view path, int& coat, std::string_view& rest,
+                     std::string& error) {
     coat = -1;
-    if (path.substr(0, 6) == "coats.") {
-        std::string_view rest = path.substr(6);
-        const size_t dot = rest.find('.');
-        int index = -1;
-        const std::string_view number = rest.substr(0, dot);
-        auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), index);
-        if (dot == std::string_view::npos || ec != std::errc() || end != number.data() + number.size() || index < 0) {
-            error = std::string(path) + ": expected coats.N.key, N a coat's number from 0";
-            return nullptr;
-        }
-        if (index >= coat_count(look)) {
-            error = std::string(path) + ": there is no coat " + std::to_string(index) + " (the look has " +
-                    std::to_string(coat_count(look)) + (coat_count(look) == 1 ? " coat, 0)" : " coats, 0.." +
-                    std::to_string(coat_count(look) - 1) + ")");
-            return nullptr;
-        }
-        const FieldInfo* f = find_field(rest.substr(dot + 1));
-        if (f && f->scope != Scope::coat) {
-            error = std::string(path) + ": " + std::string(f->key) + " is the look's (" + scope_name(f->scope) +
-                    "), not a coat's; set it as " + std::string(f->key) + "=...";
-            return nullptr;
-        }
-        coat = index;
-        return f;
+    rest = path;
+    if (path.substr(0, 6) != "coats.") return true;
+    const std::string_view tail = path.substr(6);
+    const size_t dot = tail.find('.');
+    int index = -1;
+    const std::string_view number = tail.substr(0, dot);
+    auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), index);
+    if (dot == std::string_view::npos || ec != std::errc() || end != number.data() + number.size() || index < 0) {
+        error = std::string(path) + ": expected coats.N.key, N a coat's number from 0";
+        return false;
     }
-    return find_field(path);
+    if (index >= coat_count(look)) {
+        error = std::string(path) + ": there is no coat " + std::to_string(index) + " (the look has " +
+                std::to_string(coat_count(look)) + (coat_count(look) == 1 ? " coat, 0)" : " coats, 0.." +
+                std::to_string(coat_count(look) - 1) + ")");
+        return false;
+    }
+    coat = index;
+    rest = tail.substr(dot + 1);
+    return true;
+}
+
+const FieldInfo* find_setting(const FurParams& look, std::string_view path, int& coat, std::string& error) {
+    std::string_view key;
+    if (!split_coat_path(look, path, coat, key, error)) return nullptr;
+    const FieldInfo* f = find_field(key);
+    if (f && coat >= 0 && f->scope != Scope::coat) {
+        error = std::string(path) + ": " + std::string(f->key) + " is the look's (" + scope_name(f->scope) +
+                "), not a coat's; set it as " + std::string(f->key) + "=...";
+        coat = -1;
+        return nullptr;
+    }
+    return f;
 }
 
 std::string json_pointer(const FieldInfo& field, int coat) {

@@ -52,6 +52,11 @@ bool coat_draws(const FurParams& look, int i);
 // or a look-level key. `coat` is set to the coat index for a coats.N. path, else -1.
 // nullptr when the key is unknown; `error` then says why ("coats.7: there are 2 coats").
 const FieldInfo* find_setting(const FurParams& look, std::string_view path, int& coat, std::string& error);
+// The coat part of a setting path: "coats.1.x" gives coat 1 and `rest` "x"; a path
+// without it gives coat -1 and `rest` the whole path. False, with `error`, when it
+// names no coat of `look`.
+bool split_coat_path(const FurParams& look, std::string_view path, int& coat, std::string_view& rest,
+                     std::string& error);
 // The JSON pointer of a field in a version 2 preset: "/coats/1/length", "/view/shells".
 std::string json_pointer(const FieldInfo& field, int coat);
 

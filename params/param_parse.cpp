@@ -156,13 +156,12 @@ ParseResult apply_assignment(FurParams& p, std::string_view assignment) {
     int coat = -1;
     std::string error;
     // A coat's name and visibility are not fields of the table: coats.N.name, coats.N.visible.
-    for (std::string_view own : {".name", ".visible"}) {
-        if (key.size() <= own.size() || key.substr(key.size() - own.size()) != own || key.substr(0, 6) != "coats.") continue;
-        const std::string probe = std::string(key.substr(0, key.size() - own.size())) + ".length";
-        if (!find_setting(p, probe, coat, error)) return {false, error};
+    std::string_view rest;
+    if (!split_coat_path(p, key, coat, rest, error)) return {false, error};
+    if (coat >= 0 && (rest == "name" || rest == "visible")) {
         FurParams& holder = coat_holder(p, coat);
         const std::string_view v = trim(assignment.substr(eq + 1));
-        if (own == ".name") {
+        if (rest == "name") {
             holder.coat_name = std::string(v);
         } else if (v == "true" || v == "false") {
             holder.coat_visible = v == "true";
