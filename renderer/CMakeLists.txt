@@ -17,7 +17,8 @@ add_library(furlab_renderer STATIC
   pass_timer.cpp
   uv_layout.cpp
   gpu_mesh.cpp
-  param_uniforms.cpp
+  block_layout.cpp
+  uniform_blocks.cpp
   map_textures.cpp
   renderer.cpp
   renderer_programs.cpp

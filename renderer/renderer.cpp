@@ -24,9 +24,8 @@ std::unique_ptr<Renderer> Renderer::create(const std::filesystem::path& dir,
     bool ok = r->programs_for(FurParams{}, diagnostics) != nullptr;
     for (const ProgramInfo& info : kProgramTable) {
         if (info.variants) continue;
-        const std::vector<std::string> feedback(info.feedback.begin(), info.feedback.end());
         ShaderProgram& p = r->fixed_[index_of(info.id)];
-        p = ShaderProgram::from_files(dir / info.vert, dir / info.frag, diagnostics, feedback);
+        p = build_program(info, dir, {}, diagnostics);
         ok &= static_cast<bool>(p);
     }
     if (!ok) return nullptr;
@@ -162,7 +161,10 @@ void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::ma
     if (!progs) return;
     bind_maps(params);
     const ShaderProgram& shell = program(*progs, ProgramId::shell);
-    use(shell, params, view_proj, eye, glm::mat4(1.0f), 0.0);
+    upload_frame_block(shell, params, view_proj, eye, glm::mat4(1.0f));
+    add_coat_block(shell, params);
+    blocks_.upload_coats();
+    use(shell, 0, params, 0.0);
     glUniform1i(shell.uniform("u_pass"), first_layer == 0 ? 0 : 1);
     glUniform1i(shell.uniform("u_first_layer"), first_layer);
     glDisable(GL_CULL_FACE);
@@ -256,7 +258,17 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     const glm::vec3 eye = camera.eye();
     const glm::vec3 eye_model = glm::vec3(glm::inverse(model_matrix) * glm::vec4(eye, 1.0f));
 
-    use(shell, params, view_proj, eye, model_matrix, time);
+    // The frame's blocks: the look's frame block, coat block 0 the look as one coat
+    // (its skin, and everything of a one-coat look), then one per coat drawn.
+    std::vector<CoatPass> coats;
+    upload_frame_block(shell, params, view_proj, eye, model_matrix);
+    add_coat_block(shell, params);
+    if (stacked) {
+        coats = coat_passes(params, model);
+        for (const CoatPass& c : coats) add_coat_block(program(*c.programs, ProgramId::shell), c.params);
+    }
+    blocks_.upload_coats();
+    use(shell, 0, params, time);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     glEnable(GL_CULL_FACE);
@@ -291,16 +303,14 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     // 2. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
     //    first (GL keeps instance order, so blending composites outwards correctly);
     //    or, marched, one pass over the outermost shell (renderer_march.cpp).
-    std::vector<CoatPass> coats;
     if (params.shells > 0 && march) {
         timer_.begin("march");
-        draw_march(model, program(*progs, ProgramId::march), params, scene, view_proj, eye, model_matrix, time);
+        draw_march(model, program(*progs, ProgramId::march), params, scene, view_proj, time);
     } else if (params.shells > 0 && stacked) {
         timer_.begin("shells");
-        coats = coat_passes(params, model);
         mesh.bind_front();
         const GLsizei count = mesh.select_front(eye_model, kFrontMargin);
-        draw_coat_shells(mesh, coats, count, view_proj, eye, model_matrix, time);
+        draw_coat_shells(mesh, coats, count, time);
     } else if (params.shells > 0) {
         timer_.begin("shells");
         mesh.bind_front();
@@ -330,30 +340,34 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
         timer_.begin("background polygon");
         // Of several coats, the longest's: the polygon stands for the contour's fur.
         const CoatPass* longest = nullptr;
-        for (const CoatPass& c : coats)
-            if (!longest || c.params.length > longest->params.length) longest = &c;
+        size_t longest_coat = 0;
+        for (size_t c = 0; c < coats.size(); ++c)
+            if (!longest || coats[c].params.length > longest->params.length) {
+                longest = &coats[c];
+                longest_coat = 1 + c;
+            }
         const FurParams& with = longest ? longest->params : params;
         const ShaderProgram& polygon = program(longest ? *longest->programs : *progs, ProgramId::background_polygon);
-        use(polygon, with, view_proj, eye, model_matrix, time);
+        use(polygon, longest_coat, with, time);
         if (longest) bind_maps(with);
         draw_background_polygon(polygon, with, camera, model_matrix);
     }
     if (silhouette == Silhouette::fins && !stacked) {
         timer_.begin("fins");
-        use(program(*progs, ProgramId::fin), params, view_proj, eye, model_matrix, time);
+        use(program(*progs, ProgramId::fin), 0, params, time);
         draw_fins(model, eye_model);
     } else if (silhouette == Silhouette::fins) {
         // Each coat's fins, shortest first, so the longer coat's stand over them; the
         // silhouette edges are found once.
         timer_.begin("fins");
-        std::vector<const CoatPass*> by_length;
-        for (const CoatPass& c : coats) by_length.push_back(&c);
+        std::vector<size_t> by_length;
+        for (size_t c = 0; c < coats.size(); ++c) by_length.push_back(c);
         std::stable_sort(by_length.begin(), by_length.end(),
-                         [](const CoatPass* a, const CoatPass* b) { return a->params.length < b->params.length; });
+                         [&](size_t a, size_t b) { return coats[a].params.length < coats[b].params.length; });
         for (size_t i = 0; i < by_length.size(); ++i) {
-            use(program(*by_length[i]->programs, ProgramId::fin), by_length[i]->params, view_proj, eye, model_matrix,
-                time);
-            bind_maps(by_length[i]->params);
+            const CoatPass& c = coats[by_length[i]];
+            use(program(*c.programs, ProgramId::fin), 1 + by_length[i], c.params, time);
+            bind_maps(c.params);
             draw_fins(model, eye_model, i == 0);
         }
     }

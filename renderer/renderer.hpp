@@ -6,8 +6,9 @@
 //      (sphere only),
 //   4. post: the Gaussian blur of the whole frame or of its contour only, and the
 //      contour filter of `antialias`.
-// Every shading field of the table is uploaded as u_<key> by a loop over the table,
-// so a new parameter needs no code here. Knows GL only: no window, no UI, no JSON.
+// Every shading field of the table reaches the shaders as the member u_<key> of a
+// uniform block (uniform_blocks.hpp), filled by name, so a new parameter needs no
+// code here. Knows GL only: no window, no UI, no JSON.
 #pragma once
 
 #include "renderer/camera.hpp"
@@ -21,6 +22,7 @@
 #include "renderer/screen_rect.hpp"
 #include "renderer/shader_program.hpp"
 #include "renderer/pass_timer.hpp"
+#include "renderer/uniform_blocks.hpp"
 #include "geometry/silhouette_edges.hpp"
 
 #include <glm/mat4x4.hpp>
@@ -184,14 +186,20 @@ private:
     std::optional<FurParams> with_model_maps(const FurParams& params, Model& model);
     // Binds every map field's texture (white for none) to its unit, noting what fails.
     void bind_maps(const FurParams& params);
-    void use(const ShaderProgram& prog, const FurParams& params, const glm::mat4& view_proj,
-             const glm::vec3& eye, const glm::mat4& model_matrix, double time);
+    // The frame's uniform blocks (renderer/uniform_blocks.hpp): the frame block of
+    // `look`, then one coat block per coat drawn, in the layouts of the programs given.
+    void upload_frame_block(const ShaderProgram& prog, const FurParams& look, const glm::mat4& view_proj,
+                            const glm::vec3& eye, const glm::mat4& model_matrix);
+    void add_coat_block(const ShaderProgram& prog, const FurParams& coat);
+    // Binds `prog` to draw coat block `coat` (its index in this frame's), with the
+    // shaders' @param values of `params` and the time.
+    void use(const ShaderProgram& prog, size_t coat, const FurParams& params, double time);
     void update_noise(const FurParams& params);
     // method=march (renderer_march.cpp): the base depth into base_depth_ (false when
     // that texture cannot be made), and the marched pass over the outermost shell.
     bool copy_base_depth(const RenderTarget& scene);
     void draw_march(Model& model, const ShaderProgram& march, const FurParams& params, const RenderTarget& scene,
-                    const glm::mat4& view_proj, const glm::vec3& eye, const glm::mat4& model_matrix, double time);
+                    const glm::mat4& view_proj, double time);
     // `build`: find the silhouette edges for `eye_model` first (false: draw the fins the
     // last call found again, for the next coat).
     void draw_fins(Model& m, const glm::vec3& eye_model, bool build = true);
@@ -202,8 +210,8 @@ private:
         const ProgramSet* programs = nullptr;
     };
     std::vector<CoatPass> coat_passes(const FurParams& look, Model& model);
-    void draw_coat_shells(GpuMesh& mesh, const std::vector<CoatPass>& coats, GLsizei front_count,
-                          const glm::mat4& view_proj, const glm::vec3& eye, const glm::mat4& model_matrix, double time);
+    // The coat blocks of `coats` are this frame's from index 1 (0 is the look's own).
+    void draw_coat_shells(GpuMesh& mesh, const std::vector<CoatPass>& coats, GLsizei front_count, double time);
     void draw_background_polygon(const ShaderProgram& polygon, const FurParams& params, const Camera& camera,
                                  const glm::mat4& model_matrix);
     // Sizes the post passes' two targets like `target`; false with `error` when one
@@ -232,13 +240,14 @@ private:
     PassTimer timer_;
     std::function<bool()> stop_;
     bool interrupted_ = false;
-    MotionLag lag_;  // this draw's, uploaded by use(); zero outside draw()
+    MotionLag lag_;  // this draw's, in its blocks; zero outside draw()
+    UniformBlocks blocks_;
     int last_reload_kept_ = 0;
     std::vector<ShaderParamDecl> shader_params_;
     std::vector<std::string> shader_param_issues_;
     void scan_shader_params(const ProgramSet& variant);
     void upload_shader_params(const ShaderProgram& prog, const FurParams& p) const;
-    // By the parameters they depend on (see use()).
+    // By the parameters they depend on (see add_coat_block()).
     std::map<std::array<float, 10>, SubpixelTables> subpixel_;
 };
 

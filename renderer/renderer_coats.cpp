@@ -37,7 +37,6 @@ std::vector<Renderer::CoatPass> Renderer::coat_passes(const FurParams& look, Mod
 }
 
 void Renderer::draw_coat_shells(GpuMesh& mesh, const std::vector<CoatPass>& coats, GLsizei front_count,
-                                const glm::mat4& view_proj, const glm::vec3& eye, const glm::mat4& model_matrix,
                                 double time) {
     // Every layer of every coat, by height; at equal heights the lower coat first.
     struct Layer {
@@ -64,7 +63,7 @@ void Renderer::draw_coat_shells(GpuMesh& mesh, const std::vector<CoatPass>& coat
         const CoatPass& coat = coats[layers[i].coat];
         const ShaderProgram& shell = program(*coat.programs, ProgramId::shell);
         if (bound != layers[i].coat) {
-            use(shell, coat.params, view_proj, eye, model_matrix, time);
+            use(shell, 1 + layers[i].coat, coat.params, time);
             bind_maps(coat.params);
             glUniform1i(shell.uniform("u_pass"), 1);
             bound = layers[i].coat;

@@ -44,16 +44,15 @@ bool Renderer::copy_base_depth(const RenderTarget& scene) {
 }
 
 void Renderer::draw_march(Model& model, const ShaderProgram& march, const FurParams& params, const RenderTarget& scene,
-                          const glm::mat4& view_proj, const glm::vec3& eye, const glm::mat4& model_matrix, double time) {
+                          const glm::mat4& view_proj, double time) {
     if (!copy_base_depth(scene)) {
         notes_.push_back("method=march: cannot make the depth texture it reads; drawing no fur");
         return;
     }
-    use(march, params, view_proj, eye, model_matrix, time);
+    use(march, 0, params, time);
     glActiveTexture(GL_TEXTURE0 + kBaseDepthUnit);
     glBindTexture(GL_TEXTURE_2D, base_depth_.get());
     glActiveTexture(GL_TEXTURE0);
-    glUniform1i(march.uniform("u_base_depth"), kBaseDepthUnit);
     const glm::mat4 inverse = glm::inverse(view_proj);
     glUniformMatrix4fv(march.uniform("u_inv_view_proj"), 1, GL_FALSE, glm::value_ptr(inverse));
     glUniform2f(march.uniform("u_target_size"), static_cast<float>(scene.width()), static_cast<float>(scene.height()));

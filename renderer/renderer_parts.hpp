@@ -19,13 +19,14 @@ namespace furlab {
 // Triangles this far (cosine) past edge-on are still submitted for the shells: the
 // shell offset can turn a silhouette triangle towards the camera.
 inline constexpr float kFrontMargin = 0.3f;
-// Texture unit of the noise texture.
-inline constexpr GLint kNoiseUnit = 1;
-// Texture unit of the base pass's depth, which the marched pass reads (after the maps').
-inline constexpr GLint kBaseDepthUnit = 8;
 // The contour filter of `antialias` when no blur is asked for: a Gaussian of this
 // sigma along the contour only (the shells' polygon edges alias there).
 inline constexpr float kContourSigma = 0.7f;
+
+// A row of the program table built from `dir` with `defines`, its blocks checked and
+// bound, its samplers set (renderer_programs.cpp); empty with diagnostics on failure.
+ShaderProgram build_program(const ProgramInfo& info, const std::filesystem::path& dir, const std::string& defines,
+                            std::vector<ShaderDiagnostic>& diagnostics);
 
 struct Renderer::Model {
     explicit Model(const Mesh& mesh) : Model(Mesh(mesh), SilhouetteEdges::adjacency(mesh)) {}

@@ -5,8 +5,8 @@
 #include "renderer/renderer_parts.hpp"
 
 #include "geometry/noise.hpp"
-#include "renderer/param_uniforms.hpp"
 #include "renderer/shader_files.hpp"
+#include "renderer/uniform_blocks.hpp"
 #include "params/strand_grid.hpp"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -16,10 +16,51 @@
 namespace furlab {
 namespace {
 
+}  // namespace
+
+ShaderProgram build_program(const ProgramInfo& info, const std::filesystem::path& dir, const std::string& defines,
+                            std::vector<ShaderDiagnostic>& diagnostics) {
+    const std::vector<std::string> feedback(info.feedback.begin(), info.feedback.end());
+    ShaderProgram prog = ShaderProgram::from_files(dir / info.vert, dir / info.frag, diagnostics, feedback, defines);
+    if (!prog) return prog;
+    // A block member furlab writes nothing to would read zero: refused like a compile
+    // error, naming the member, so the last good programs keep drawing.
+    // (The blur is no fur program: it reads its own uniforms, set by the post pass.)
+    const std::vector<std::string> problems =
+        info.id == ProgramId::blur ? std::vector<std::string>{} : block_problems(prog);
+    for (const std::string& p : problems)
+        diagnostics.push_back(make_diagnostic((dir / "blocks.glsl").string(), 0, "error",
+                                              std::string(info.name) + ": " + p));
+    if (!problems.empty()) return {};
+    prepare_program(prog);
+    return prog;
+}
+
+namespace {
+
 ShaderProgram build(const ProgramInfo& info, const std::filesystem::path& dir, const std::string& defines,
                     std::vector<ShaderDiagnostic>& diagnostics) {
-    const std::vector<std::string> feedback(info.feedback.begin(), info.feedback.end());
-    return ShaderProgram::from_files(dir / info.vert, dir / info.frag, diagnostics, feedback, defines);
+    return build_program(info, dir, defines, diagnostics);
+}
+
+// One frame block serves every program of a frame, and a coat's block its shells,
+// fins and polygon: each program must lay both out as `ref` does. False with the
+// error when one does not (an `#if` in blocks.glsl, or a block declared elsewhere).
+bool blocks_agree(std::span<const ShaderProgram* const> programs, const ShaderProgram& ref,
+                  const std::filesystem::path& dir, std::vector<ShaderDiagnostic>& diagnostics) {
+    for (const ShaderProgram* prog : programs) {
+        if (!prog || !*prog || !ref) continue;
+        for (const char* name : {kFrameBlock, kCoatBlock}) {
+            const BlockLayout &a = prog->block(name), &b = ref.block(name);
+            if (!a || !b || a == b) continue;
+            diagnostics.push_back(make_diagnostic((dir / "blocks.glsl").string(), 0, "error",
+                                                  std::string("the block ") + name +
+                                                      " is laid out differently in two programs: declare it in "
+                                                      "blocks.glsl only, without #if"));
+            return false;
+        }
+    }
+    return true;
 }
 
 }  // namespace
@@ -35,6 +76,11 @@ const Renderer::ProgramSet* Renderer::programs_for(const FurParams& params,
     ProgramSet p = build_variant(params, diagnostics);
     for (const ProgramInfo& info : kProgramTable)
         if (info.variants && in_method(info, params.method) && !p[index_of(info.id)]) return nullptr;
+    std::vector<const ShaderProgram*> all;
+    for (const ShaderProgram& prog : p) all.push_back(&prog);
+    all.push_back(&fixed_[index_of(ProgramId::background_polygon)]);
+    if (!variants_.empty()) all.push_back(&variants_.begin()->second[index_of(ProgramId::shell)]);
+    if (!blocks_agree(all, p[index_of(ProgramId::shell)], shader_dir_, diagnostics)) return nullptr;
     return &variants_.emplace(key, std::move(p)).first->second;
 }
 
@@ -87,6 +133,17 @@ bool Renderer::reload_shaders(const FurParams& asked, std::vector<ShaderDiagnost
         ok &= static_cast<bool>(slot.fresh);
     }
     if (!ok) return false;  // the programs in use stay as they are
+    {
+        std::vector<const ShaderProgram*> all;
+        const ShaderProgram* shell = nullptr;
+        for (const ProgramInfo& info : kProgramTable) {
+            const Slot& slot = slots[index_of(info.id)];
+            const ShaderProgram* now = slot.keep ? slot.old : &slot.fresh;
+            all.push_back(now);
+            if (info.id == ProgramId::shell) shell = now;
+        }
+        if (shell && !blocks_agree(all, *shell, shader_dir_, diagnostics)) return false;
+    }
     ProgramSet fresh;
     last_reload_kept_ = 0;
     for (const ProgramInfo& info : kProgramTable) {
@@ -101,48 +158,49 @@ bool Renderer::reload_shaders(const FurParams& asked, std::vector<ShaderDiagnost
     return true;
 }
 
-void Renderer::use(const ShaderProgram& prog, const FurParams& p, const glm::mat4& view_proj, const glm::vec3& eye,
-                   const glm::mat4& model_matrix, double time) {
-    glUseProgram(prog.id());
-    upload_field_uniforms(prog, p);
-    upload_shader_params(prog, p);
-    // The s term's frequency, rounded so the pattern closes where s wraps (fur.glsl).
-    glUniform1f(prog.uniform("u_frequency_s"), wrapped_s_frequency(p.frequency));
-    glUniformMatrix4fv(prog.uniform("u_model_matrix"), 1, GL_FALSE, glm::value_ptr(model_matrix));
-    glUniformMatrix4fv(prog.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
-    glUniform3fv(prog.uniform("u_eye_pos"), 1, glm::value_ptr(eye));
-    // Seconds wrap every hour: float time loses the wind's sub-frame precision past that.
-    glUniform1f(prog.uniform("u_time"), static_cast<float>(std::fmod(time, 3600.0)));
+void Renderer::upload_frame_block(const ShaderProgram& prog, const FurParams& look, const glm::mat4& view_proj,
+                                  const glm::vec3& eye, const glm::mat4& model_matrix) {
+    FrameValues v;
+    v.view_proj = view_proj;
+    v.model_matrix = model_matrix;
+    v.eye = eye;
+    v.lag_center = lag_.center;
+    v.noise_cells = noise_cells(noise_size_ > 0 ? noise_size_ : 16);
+    blocks_.upload_frame(prog.block(kFrameBlock), look, v);
+    blocks_.clear_coats();
+}
+
+void Renderer::add_coat_block(const ShaderProgram& prog, const FurParams& p) {
+    CoatValues v;
     // The lag's drag in the units of wind.glsl's force: lag / length, so a lag of one
     // fur length bends a tip by the arc's full quarter turn. Exactly zero without
     // inertia, so such frames are the ones drawn before inertia existed.
     const float lag_scale = p.inertia > 0 ? p.inertia / std::max(p.length, 1e-3f) : 0.0f;
-    const glm::vec3 lag_rotation = lag_scale > 0 ? lag_.rotation * lag_scale : glm::vec3(0.0f);
-    const glm::vec3 lag_offset = lag_scale > 0 ? lag_.offset * lag_scale : glm::vec3(0.0f);
-    glUniform3fv(prog.uniform("u_lag_rotation"), 1, glm::value_ptr(lag_rotation));
-    glUniform3fv(prog.uniform("u_lag_offset"), 1, glm::value_ptr(lag_offset));
-    glUniform3fv(prog.uniform("u_lag_center"), 1, glm::value_ptr(lag_.center));
-    glUniform1i(prog.uniform("u_noise_texture"), kNoiseUnit);
-    glUniform1i(prog.uniform("u_noise_cells"), noise_cells(noise_size_ > 0 ? noise_size_ : 16));
-    // The strands pattern's grid and reach (params/strand_grid.hpp).
-    const StrandGrid grid = strand_grid(p);
-    glUniform2f(prog.uniform("u_strand_cells"), grid.cells_s, grid.cells_t);
-    glUniform1f(prog.uniform("u_strand_reach"), grid.reach);
+    v.lag_rotation = lag_scale > 0 ? lag_.rotation * lag_scale : glm::vec3(0.0f);
+    v.lag_offset = lag_scale > 0 ? lag_.offset * lag_scale : glm::vec3(0.0f);
     // The tables depend on these parameters only: rebuilt when one of them changes, not
-    // for every program every frame.
+    // every frame.
+    const StrandGrid grid = strand_grid(p);
     const std::array<float, 10> key{static_cast<float>(p.shells), p.sharpness, p.density, p.normal_tilt,
                                     static_cast<float>(p.pattern), p.thickness, p.taper, p.length_variation,
                                     p.strand_jitter, grid.reach};
     // A few kept: the coats of a look take turns layer by layer (renderer_coats.cpp).
+    // The block is packed at once, so a table cleared later is not read.
     auto found = subpixel_.find(key);
     if (found == subpixel_.end()) {
         if (subpixel_.size() >= 2 * kMaxCoats) subpixel_.clear();
         found = subpixel_.emplace(key, subpixel_tables(p)).first;
     }
-    const SubpixelTables& sub = found->second;
-    glUniform1fv(prog.uniform("u_subpixel_alpha"), static_cast<GLsizei>(sub.layer_alpha.size()), sub.layer_alpha.data());
-    glUniform1fv(prog.uniform("u_subpixel_mean"), static_cast<GLsizei>(sub.layer_mean.size()), sub.layer_mean.data());
-    glUniform1f(prog.uniform("u_tilt_spread"), sub.tilt_spread);
+    v.subpixel = &found->second;
+    blocks_.add_coat(prog.block(kCoatBlock), p, v);
+}
+
+void Renderer::use(const ShaderProgram& prog, size_t coat, const FurParams& p, double time) {
+    glUseProgram(prog.id());
+    blocks_.bind_coat(coat);
+    upload_shader_params(prog, p);
+    // Seconds wrap every hour: float time loses the wind's sub-frame precision past that.
+    glUniform1f(prog.uniform("u_time"), static_cast<float>(std::fmod(time, 3600.0)));
 }
 
 void Renderer::scan_shader_params(const ProgramSet& variant) {

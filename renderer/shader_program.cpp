@@ -51,6 +51,12 @@ GLint ShaderProgram::uniform(std::string_view name) const {
     return loc;
 }
 
+const BlockLayout& ShaderProgram::block(const char* name) const {
+    auto it = blocks_.find(name);
+    if (it == blocks_.end()) it = blocks_.emplace(name, query_block_layout(program_.get(), name)).first;
+    return it->second;
+}
+
 ShaderProgram ShaderProgram::from_files(const std::filesystem::path& vert, const std::filesystem::path& frag,
                                         std::vector<ShaderDiagnostic>& diags,
                                         const std::vector<std::string>& feedback, const std::string& defines) {

@@ -3,6 +3,7 @@
 // the artist edits. A failed build returns no program; the caller keeps its old one.
 #pragma once
 
+#include "renderer/block_layout.hpp"
 #include "renderer/gl_handles.hpp"
 #include "renderer/shader_diagnostic.hpp"
 #include "renderer/shader_log.hpp"  // parse_info_log
@@ -22,6 +23,8 @@ public:
     explicit operator bool() const { return static_cast<bool>(program_); }
     // Uniform location by name, cached; -1 when the program has no such active uniform.
     GLint uniform(std::string_view name) const;
+    // The layout of uniform block `name`, as linked (empty when it has none), cached.
+    const BlockLayout& block(const char* name) const;
 
     // Builds from a vertex and a fragment shader file (with their #includes). On
     // failure the returned program is empty and `diagnostics` holds at least one
@@ -43,6 +46,7 @@ private:
     gl::Program program_;
     std::string source_key_;  // both stages' final text
     mutable std::unordered_map<std::string, GLint> locations_;
+    mutable std::unordered_map<std::string, BlockLayout> blocks_;
 };
 
 }  // namespace furlab

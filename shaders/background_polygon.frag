@@ -10,8 +10,6 @@
 #include "layers.glsl"
 #include "lighting.glsl"
 
-uniform float u_sharpness;
-uniform float u_fin_opacity;
 uniform float u_polygon_phase;     // model rotation about the view axis, radians
 uniform float u_polygon_radius;    // sphere radius in the same units as v_local
 uniform vec3 u_view_light;         // light direction in view space

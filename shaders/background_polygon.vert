@@ -3,9 +3,10 @@
 // through the centre of the sphere, a little larger than the furred sphere. The
 // corners come from the square's centre and the camera's right and up vectors.
 
+#include "blocks.glsl"  // u_view_proj
+
 layout(location = 0) in vec2 a_corner;   // (-1,-1) .. (1,1)
 
-uniform mat4 u_view_proj;
 uniform vec3 u_polygon_center;
 uniform vec3 u_polygon_right;   // scaled by the half-size
 uniform vec3 u_polygon_up;

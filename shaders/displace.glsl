@@ -9,9 +9,7 @@
 #include "wind.glsl"
 #include "layers.glsl"
 
-uniform mat4 u_model_matrix;
-uniform vec3 u_eye_pos;
-uniform vec3 u_light_dir;    // towards the light, world space
+// u_model_matrix, u_eye_pos and u_light_dir are in blocks.glsl's frame block.
 
 struct FurPoint {
     vec3 root;     // the strand's root, world space

@@ -18,7 +18,6 @@ in float v_facing;
 in float v_threshold;
 in float v_subpixel_alpha;
 
-uniform float u_fin_opacity;
 
 out vec4 frag_color;
 

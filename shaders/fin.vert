@@ -11,7 +11,6 @@ layout(location = 2) in vec4 a_tangent;
 layout(location = 3) in vec2 a_uv;
 layout(location = 4) in float a_height;
 
-uniform mat4 u_view_proj;
 
 out vec2 v_uv;
 out float v_height;

@@ -20,13 +20,8 @@
 #include "noise.glsl"
 #endif
 
-uniform float u_sharpness;
-uniform float u_noise_distortion;
-uniform float u_noise_frequency_variation;
-uniform int u_noise_seed;
+// The settings are in blocks.glsl (through layers.glsl).
 uniform sampler2D u_noise_texture;  // RGB: two displacement channels, one frequency potential
-uniform int u_noise_cells;          // lattice cells per texture tile
-uniform float u_frequency_s;        // f rounded to a multiple of pi, for the s term
 
 #if FURLAB_PATTERN
 #include "strands.glsl"

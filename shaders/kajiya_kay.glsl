@@ -14,12 +14,7 @@
 #ifndef FURLAB_KAJIYA_KAY_GLSL
 #define FURLAB_KAJIYA_KAY_GLSL
 
-uniform float u_primary_shift;
-uniform float u_secondary_shift;
-uniform float u_primary_gloss;
-uniform float u_secondary_gloss;
-uniform float u_primary_strength;
-uniform float u_secondary_strength;
+#include "blocks.glsl"  // u_primary_shift ... u_secondary_strength
 
 // One highlight lobe from c = T.H. A standing strand has no card whose normal could
 // be N, so N is the unit vector normal to T in the plane of T and H: the shift then

@@ -4,15 +4,7 @@
 #ifndef FURLAB_LAYERS_GLSL
 #define FURLAB_LAYERS_GLSL
 
-uniform float u_frequency;
-uniform float u_density;
-uniform float u_length;
-uniform int u_shells;
-// Alpha of shell k (index k-1) for a pixel holding many sub-pixel strands, such that
-// the blended stack shows the pattern's average, and each layer's mean coverage
-// alone, for oblique views (renderer/coverage.cpp).
-uniform float u_subpixel_alpha[256];
-uniform float u_subpixel_mean[256];
+#include "blocks.glsl"
 
 const float kPi = 3.14159265;
 

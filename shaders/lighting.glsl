@@ -9,16 +9,7 @@
 #ifndef FURLAB_LIGHTING_GLSL
 #define FURLAB_LIGHTING_GLSL
 
-uniform vec3 u_root_color;
-uniform vec3 u_tip_color;
-uniform float u_ambient;
-uniform float u_diffuse;
-uniform float u_specular;
-uniform float u_shininess;
-uniform float u_inner_shadow;
-uniform float u_normal_tilt;
-uniform int u_normal_tilt_mode;   // 0: analytic, 1: screen-space (seed)
-uniform float u_tilt_spread;      // mean length of the tilted normals over the pattern
+#include "blocks.glsl"  // the colours and the lighting settings
 // Declared by the shader, not by the field table: the panel shows them from these
 // annotations and presets keep them under "shader_params" (params/shader_params.hpp).
 uniform vec3 u_tint;        // @color default=1,1,1 label="Tint"

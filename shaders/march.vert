@@ -13,7 +13,6 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_tangent;   // xyz tangent along +s, w handedness
 layout(location = 3) in vec2 a_uv;
 
-uniform mat4 u_view_proj;
 
 out vec3 v_hull;     // the hull point, world space
 out vec3 v_normal;   // the root's normal, world space

@@ -13,7 +13,6 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_tangent;   // xyz tangent along +s, w handedness
 layout(location = 3) in vec2 a_uv;
 
-uniform mat4 u_view_proj;
 uniform int u_pass;          // 0: base surface, 1: shells
 uniform int u_first_layer;   // layer of instance 0
 

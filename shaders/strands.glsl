@@ -12,17 +12,8 @@
 
 #include "layers.glsl"
 
-uniform vec2 u_strand_cells;   // cells per texture unit along (s, t); s whole (wraps)
-uniform float u_strand_reach;  // height fraction a full-length strand reaches
-uniform float u_strand_jitter;
-uniform float u_length_variation;
-uniform float u_thickness;
-uniform float u_taper;
-uniform float u_clumping;
-uniform float u_clump_size;
-uniform float u_curl;
-uniform float u_curl_radius;
-uniform float u_color_variation;
+// The strand settings and the grid (u_strand_cells, u_strand_reach) are in
+// blocks.glsl (through layers.glsl).
 // u_noise_seed (fur.glsl, which includes this file after it) seeds the strands too.
 
 struct StrandSample {

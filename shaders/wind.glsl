@@ -5,17 +5,10 @@
 // at arc length h*L from the root, and consecutive shells stay L/N apart. The lag of
 // the fur's inertia (renderer/fur_dynamics.hpp) is one more force on the same arc.
 
+#include "blocks.glsl"  // the wind, gravity and the lag
+// Not in a block: a program that never reads the time draws a frame that can be shown
+// until something changes (the renderer asks the program whether it is active).
 uniform float u_time;
-uniform float u_wind_strength;
-uniform vec3 u_wind_direction;
-uniform float u_wind_speed;
-uniform float u_wind_turbulence;
-uniform float u_gravity;
-// The lagging frame's drag, already times inertia / length (zero without inertia or
-// motion): at a root r it is u_lag_rotation x (r - u_lag_center) + u_lag_offset.
-uniform vec3 u_lag_rotation;
-uniform vec3 u_lag_offset;
-uniform vec3 u_lag_center;
 
 const float kHalfPi = 1.57079633;
 

@@ -66,6 +66,7 @@ add_executable(furlab_gltests
   gl/fur_function_gltest.cpp
   gl/render_gltest.cpp
   gl/coats_gltest.cpp
+  gl/blocks_gltest.cpp
   gl/shader_build_gltest.cpp
   gl/cli_render_gltest.cpp
   gl/antialias_gltest.cpp

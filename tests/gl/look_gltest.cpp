@@ -4,7 +4,7 @@
 // the edge blur leaves the interior alone, the background polygon is sphere-only,
 // noise in the shader matches the noise texture, and the noise texture follows the
 // frequency, and tabby stripes band the coat.
-#include "renderer/param_uniforms.hpp"
+#include "renderer/uniform_blocks.hpp"
 #include "renderer/shader_program.hpp"
 #include "tests/gl/gl_environment.hpp"
 #include "tests/gl/gl_images.hpp"
@@ -95,12 +95,12 @@ TEST(Wind, StrandsBendWithoutStretching) {
                 ShaderProgram prog = ShaderProgram::from_files(test::renderer().shader_dir() / "shell.vert", frag, diags,
                                                                {"gl_Position"}, variant_defines(p));
                 ASSERT_TRUE(prog) << (diags.empty() ? "" : diags[0].to_string());
+                prepare_program(prog);
+                UniformBlocks blocks;  // identity matrices, the eye at z 5
+                blocks.upload_frame(prog.block(kFrameBlock), p, {});
+                blocks.add_coat(prog.block(kCoatBlock), p, {});
+                blocks.upload_coats();
                 glUseProgram(prog.id());
-                upload_field_uniforms(prog, p);
-                glm::mat4 identity(1.0f);
-                glUniformMatrix4fv(prog.uniform("u_model_matrix"), 1, GL_FALSE, glm::value_ptr(identity));
-                glUniformMatrix4fv(prog.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(identity));
-                glUniform3f(prog.uniform("u_eye_pos"), 0, 0, 5);
                 glUniform1i(prog.uniform("u_pass"), 1);
                 glUniform1i(prog.uniform("u_first_layer"), 0);
                 glUniform1f(prog.uniform("u_time"), static_cast<float>(time));

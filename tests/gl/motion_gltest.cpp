@@ -6,7 +6,7 @@
 // `render --frames --turntable` with inertia shows the lag and writes identical files
 // when run twice.
 #include "renderer/image_io.hpp"
-#include "renderer/param_uniforms.hpp"
+#include "renderer/uniform_blocks.hpp"
 #include "renderer/shader_program.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/gl/gl_environment.hpp"
@@ -106,19 +106,21 @@ TEST(Motion, StrandsKeepTheirLengthAndTheOuterSideBendsMore) {
         ShaderProgram prog = ShaderProgram::from_files(test::renderer().shader_dir() / "shell.vert", frag, diags,
                                                        {"gl_Position"}, variant_defines(p));
         ASSERT_TRUE(prog) << (diags.empty() ? "" : diags[0].to_string());
-        glUseProgram(prog.id());
-        upload_field_uniforms(prog, p);
+        prepare_program(prog);
         // A model turned about y and moved, lagging about y: the lag the renderer
-        // uploads (lag / length) for a frame that trails by `spin` radians.
-        const glm::mat4 model = glm::translate(glm::mat4(1.0f), glm::vec3(0.2f, 0.0f, 0.0f)) * turned(0.8);
-        const glm::mat4 identity(1.0f);
-        const glm::vec3 rotation = glm::vec3(0.0f, -spin, 0.0f) / p.length, center(0.2f, 0.0f, 0.0f);
-        glUniformMatrix4fv(prog.uniform("u_model_matrix"), 1, GL_FALSE, glm::value_ptr(model));
-        glUniformMatrix4fv(prog.uniform("u_view_proj"), 1, GL_FALSE, glm::value_ptr(identity));
-        glUniform3f(prog.uniform("u_eye_pos"), 0, 0, 5);
-        glUniform3fv(prog.uniform("u_lag_rotation"), 1, glm::value_ptr(rotation));
-        glUniform3f(prog.uniform("u_lag_offset"), 0.0f, 0.0f, 0.0f);
-        glUniform3fv(prog.uniform("u_lag_center"), 1, glm::value_ptr(center));
+        // writes (lag / length) for a frame that trails by `spin` radians.
+        FrameValues frame;
+        frame.model_matrix = glm::translate(glm::mat4(1.0f), glm::vec3(0.2f, 0.0f, 0.0f)) * turned(0.8);
+        frame.lag_center = glm::vec3(0.2f, 0.0f, 0.0f);
+        CoatValues coat;
+        coat.lag_rotation = glm::vec3(0.0f, -spin, 0.0f) / p.length;
+        UniformBlocks blocks;
+        blocks.upload_frame(prog.block(kFrameBlock), p, frame);
+        blocks.add_coat(prog.block(kCoatBlock), p, coat);
+        blocks.upload_coats();
+        glUseProgram(prog.id());
+        const glm::mat4& model = frame.model_matrix;
+        const glm::vec3 center = frame.lag_center;
         glUniform1i(prog.uniform("u_pass"), 1);
         glUniform1i(prog.uniform("u_first_layer"), 0);
         const int layers = p.shells + 1;

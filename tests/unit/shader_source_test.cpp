@@ -1,5 +1,6 @@
 // shader_source_test.cpp: every field of the table that shades has its u_<key>
-// uniform declared in the shaders, and no field marked as not shading has one.
+// declared in the shaders (a member of a block in blocks.glsl, or a plain uniform:
+// the maps' samplers, the blur's radius), and no field marked as not shading has one.
 #include "params/fur_params.hpp"
 #include "renderer/shader_files.hpp"
 
@@ -18,7 +19,8 @@ TEST(ShaderSources, EveryShadingFieldHasItsUniform) {
         all += *text;
     }
     for (const FieldInfo& f : fields()) {
-        std::regex decl("uniform\\s+\\w+\\s+u_" + std::string(f.key) + "\\s*;");
+        std::regex decl("(^|\\n)[ \\t]*(uniform[ \\t]+)?(float|int|bool|vec[234]|mat4|sampler2D)[ \\t]+u_" +
+                        std::string(f.key) + "[ \\t]*;");
         bool declared = std::regex_search(all, decl);
         if (f.shades) EXPECT_TRUE(declared) << "u_" << f.key << " is not declared in any shader";
         else EXPECT_FALSE(declared) << "u_" << f.key << " is declared but the field is marked as not shading";
