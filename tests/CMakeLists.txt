@@ -10,6 +10,7 @@ add_executable(furlab_tests
   unit/file_browser_test.cpp
   unit/fur_params_test.cpp
   unit/coats_test.cpp
+  unit/look_revision_test.cpp
   unit/field_visit_test.cpp
   unit/param_parse_test.cpp
   unit/mesh_test.cpp

@@ -286,7 +286,9 @@ void draw_search_outcome(PanelState& s) {
 void commit_edits(const P& p, PanelState& s, EditHistory& history) {
     // A drag in progress is not a step yet; its end is.
     if (ImGui::IsAnyItemActive()) return;
-    if (equal_as_saved(s.committed, p)) return;
+    // Formatted (as saved) only when the look or the last step changed since.
+    const uint64_t now = s.edited_revision.observe(p), then = s.committed_revision.observe(s.committed);
+    if (s.edit_unchanged.get(now, then, [&] { return equal_as_saved(s.committed, p); })) return;
     history.record(s.committed, p);
     s.committed = p;
 }

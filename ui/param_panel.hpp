@@ -8,6 +8,7 @@
 #pragma once
 
 #include "params/fur_params.hpp"
+#include "params/look_revision.hpp"
 #include "ui/edit_history.hpp"
 
 #include <imgui.h>
@@ -28,6 +29,9 @@ struct WidgetRect {
 
 struct PanelState {
     FurParams committed;                  // the look as of the last recorded undo step
+    // Whether the look reads as `committed` (commit_edits), kept until either changes.
+    LookRevision edited_revision, committed_revision;
+    KeptComparison edit_unchanged;
     bool initialised = false;
     // Filled each frame, for tests and tools: which fields got a widget and where.
     std::vector<std::string> drawn;

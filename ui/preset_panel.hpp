@@ -34,6 +34,9 @@ struct PresetPanelState {
     std::string current_name = "untitled";
     std::string current_path;          // empty until saved or loaded from a user preset
     bool unsaved = false;              // the look differs from what was loaded or saved
+    // The app's comparison behind `unsaved`, kept until either look changes.
+    LookRevision look_revision, saved_revision;
+    KeptComparison look_as_saved;
     char save_as_name[128] = "";
     // What Save and Save As write as the description (the list's tooltip shows it);
     // set by the app to the loaded preset's.

@@ -186,7 +186,10 @@ PresetAction Editor::draw_panel() {
     if (asked_.find) panel_.focus_search = true;
     draw_param_search(panel_);
     ImGui::TextDisabled("undo %zu / %zu   (Ctrl+Z, Ctrl+Shift+Z)", history_.position(), history_.size());
-    presets_.unsaved = !same_look(params_, saved_params_);
+    // Formatted (as saved) only when the look or what it was saved as changed since.
+    presets_.unsaved = !presets_.look_as_saved.get(presets_.look_revision.observe(params_),
+                                                   presets_.saved_revision.observe(saved_params_),
+                                                   [&] { return same_look(params_, saved_params_); });
     // Room for the longest label ("Frequency variation") beside the widgets.
     const float item_width = -ImGui::GetFontSize() * 10.5f;
     // The model (the table's "scene" group) first, beside the presets: it is the first

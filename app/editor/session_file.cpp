@@ -199,9 +199,12 @@ std::vector<std::string> load_recent_models(const std::filesystem::path& file, s
 }
 
 Autosaver::Step Autosaver::step(double now, const FurParams& look, const FurParams& saved) {
-    if (equal_as_saved(look, saved)) return written_ ? remove : nothing;
+    const uint64_t l = look_.observe(look), s = saved_.observe(saved);
+    if (as_saved_.get(l, s, [&] { return equal_as_saved(look, saved); })) return written_ ? remove : nothing;
     if (now - last_ < period_) return nothing;
-    if (written_ && equal_as_saved(look, last_look_)) return nothing;
+    if (written_ && as_written_.get(l, written_look_.observe(last_look_),
+                                    [&] { return equal_as_saved(look, last_look_); }))
+        return nothing;
     return write;
 }
 

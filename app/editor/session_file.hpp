@@ -12,6 +12,7 @@
 #pragma once
 
 #include "params/fur_params.hpp"
+#include "params/look_revision.hpp"
 #include "renderer/camera.hpp"
 
 #include <filesystem>
@@ -88,6 +89,9 @@ private:
     double period_, last_ = -1e300;
     bool written_ = false;  // an autosave file is there (ours)
     FurParams last_look_;
+    // The comparisons as saved, kept until a look's revision changes (look_revision.hpp).
+    LookRevision look_, saved_, written_look_;
+    KeptComparison as_saved_, as_written_;
 };
 
 }  // namespace furlab
