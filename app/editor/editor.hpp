@@ -28,6 +28,7 @@
 #include "ui/quit_dialog.hpp"
 #include "ui/shader_editor_panel.hpp"
 #include "app/editor/session_file.hpp"
+#include "app/editor/told_events.hpp"
 #include "ui/restore_dialog.hpp"
 #include "ui/stats_panel.hpp"
 #include "ui/view_area.hpp"
@@ -43,7 +44,6 @@
 #include <memory>
 #include <optional>
 #include <ostream>
-#include <set>
 #include <string>
 #include <thread>
 #include <vector>
@@ -293,14 +293,10 @@ private:
         int draws = 0;
         bool drew_full = false;  // by the last frame, at the window's size
         std::vector<std::string> notes;  // the renderer's, as last said in the status line
-        bool told_scale = false;
+        bool told_scale = false;  // the note on the softer preview, said once a session
         double next_map_poll = 0;  // when map_saved next looks at the maps' files
         bool interacting = false;  // this frame (update_preview_scale)
         float scale_now = 1.0f;
-        struct {  // --test-events: frames while interacting, said about once a second
-            int frames = 0;
-            float ms = 0;
-        } told;
     } preview_;
 
     // The model's motion: the turntable, and the inertia simulation that follows the
@@ -311,7 +307,6 @@ private:
         MotionCost cost;
         double last_time = -1;  // of the previous update_motion
         std::string model;      // model_key the simulation follows; another model starts at rest
-        bool lagging = false;   // as last told by --test-events
     } motion_;
 
     // A model file being imported off the frame loop. The worker writes `mesh` or
@@ -333,10 +328,6 @@ private:
         std::unique_ptr<ModelLoad> loading;            // the one in progress, drawn as a bar
         std::vector<std::unique_ptr<ModelLoad>> cancelled;  // let go, their workers finishing
         WidgetRect open_button{}, cancel_button{};     // for tests
-        double loaded_at = -1;                         // a model uploaded, its first frame not yet told
-        int loads = 0;                                 // started, for the tests' events
-        bool told_open = false;                        // --test-events: what was last said
-        std::string told_open_button, told_cancel;
     } models_;
     MapBrowser map_browser_;
     // The turntable export: the dialog, and the export under way (its own target, at
@@ -349,7 +340,6 @@ private:
         RenderTarget target;
         Camera camera;
         std::chrono::steady_clock::time_point start;
-        std::string told;  // the dialog's widgets as last said by --test-events
         std::string command;  // the running export's `furlab render` line
         struct {  // the dialog's first frame, and what it was drawn of
             RenderTarget target;
@@ -375,7 +365,6 @@ private:
         double until = 0;
         std::string warning;  // say_warning's, drawn first
         double warning_until = 0;
-        std::string told_cut;  // --test-events: the message last said to be cut
     } status_;
     bool reset_layout_ = false;  // View > Reset layout: every window to its first place
     int frame_ = 0;
@@ -387,14 +376,9 @@ private:
     RestoreDialogState restore_;
     bool quit_confirmed_ = false;
 
-    // --test-events: what was last said, so that changes are said once.
-    struct Told {
-        bool text_active = false;
-        std::set<std::string> unsaved_shaders;
-        int popups = 0;
-        bool restore = false, search_active = false, help = false, ready = false;
-        std::string panel, search, quit_button, stats, preset_hovered, coats, coat_widgets;
-    } told_;
+    // --test-events: what was last said (app/editor/told_events.hpp), apart from the
+    // product's state above.
+    ToldEvents told_;
 };
 
 }  // namespace furlab::cli

@@ -225,8 +225,8 @@ void Editor::tell_export() {
         std::snprintf(buf, sizeof buf, " %s %.0f %.0f", name.c_str(), r.center().x, r.center().y);
         line += buf;
     }
-    if (line == x.told) return;
-    x.told = line;
+    if (line == told_.export_widgets) return;
+    told_.export_widgets = line;
     if (!line.empty()) test_event("export widgets" + line);
 }
 

@@ -107,8 +107,8 @@ void Editor::draw_status(double now) {
             size_t n = lo;
             while (n > 0 && (static_cast<unsigned char>(shown[n]) & 0xC0) == 0x80) --n;  // not inside a UTF-8 character
             shown = shown.substr(0, n) + "...";
-            if (status_.told_cut != status_.text) {
-                status_.told_cut = status_.text;
+            if (told_.status_cut != status_.text) {
+                told_.status_cut = status_.text;
                 test_event("status cut to " + std::to_string(n) + " of " + std::to_string(status_.text.size()) + " bytes");
             }
         }

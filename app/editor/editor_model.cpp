@@ -47,17 +47,17 @@ void Editor::draw_model_controls() {
         m.cancel_button = WidgetRect::of_last_item();
         const ImVec2 c = m.cancel_button.center();
         char buf[96];
-        std::snprintf(buf, sizeof buf, "model cancel button at %.0f %.0f for load %d", c.x, c.y, m.loads);
-        if (m.told_cancel != buf) test_event(m.told_cancel = buf);
+        std::snprintf(buf, sizeof buf, "model cancel button at %.0f %.0f for load %d", c.x, c.y, told_.model_loads);
+        if (told_.model_cancel != buf) test_event(told_.model_cancel = buf);
     }
     const ImVec2 c = m.open_button.center();
     char buf[96];
     std::snprintf(buf, sizeof buf, "model open button at %.0f %.0f", c.x, c.y);
-    if (m.told_open_button != buf) test_event(m.told_open_button = buf);
+    if (told_.model_open_button != buf) test_event(told_.model_open_button = buf);
     if (std::optional<std::string> chosen = draw_file_browser(m.browser)) start_model_load(*chosen);
-    if (m.browser.open != m.told_open) {  // said once the frame with it (and the keyboard in its path box) is drawn
-        m.told_open = m.browser.open;
-        test_event(m.told_open ? "model browser open in " + m.browser.folder.string() : "model browser closed");
+    if (m.browser.open != told_.model_browser_open) {  // said once the frame with it (and the keyboard in its path box) is drawn
+        told_.model_browser_open = m.browser.open;
+        test_event(told_.model_browser_open ? "model browser open in " + m.browser.folder.string() : "model browser closed");
     }
 }
 
@@ -113,7 +113,7 @@ void Editor::start_model_load(const std::string& path, bool startup) {
         raw->done = true;
     });
     m.loading = std::move(l);
-    ++m.loads;
+    ++told_.model_loads;
     say("loading " + file_name(path) + "...", path, 600.0);
     test_event("model-loading " + file_name(path));
 }
@@ -184,17 +184,17 @@ void Editor::update_model_load() {
     }
     say("loaded " + name + detail + warned, l->path, warned.empty() ? 4.0 : 10.0);
     test_event("model-loaded " + name + timing + detail);
-    m.loaded_at = glfwGetTime();
+    told_.model_loaded_at = glfwGetTime();
     m.loading.reset();
 }
 
 // After the swap of the first frame drawn with a newly loaded model.
 void Editor::report_model_frame() {
-    if (models_.loaded_at < 0) return;
+    if (told_.model_loaded_at < 0) return;
     char buf[96];
-    std::snprintf(buf, sizeof buf, "model first frame %.0f ms after the upload", 1000.0 * (glfwGetTime() - models_.loaded_at));
+    std::snprintf(buf, sizeof buf, "model first frame %.0f ms after the upload", 1000.0 * (glfwGetTime() - told_.model_loaded_at));
     test_event(buf);
-    models_.loaded_at = -1;
+    told_.model_loaded_at = -1;
 }
 
 void Editor::cancel_model_loads() {

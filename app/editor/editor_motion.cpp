@@ -26,8 +26,8 @@ void Editor::update_motion(double now) {
         m.dynamics.reset(pose);
         m.model = model_key(params_);
         m.cost = MotionCost{};
-        if (m.lagging) test_event("motion settled");
-        m.lagging = false;
+        if (told_.motion_lagging) test_event("motion settled");
+        told_.motion_lagging = false;
         if (params_.inertia <= 0) return;
     }
     const auto start = std::chrono::steady_clock::now();
@@ -37,9 +37,9 @@ void Editor::update_motion(double now) {
     m.cost.last_us = us;
     m.cost.steps = m.dynamics.last_steps();
     // For the window tests: the fur starts to lag, and is back on the model.
-    if (m.dynamics.at_rest() == m.lagging) {
-        m.lagging = !m.lagging;
-        test_event(m.lagging ? "motion lagging" : "motion settled");
+    if (m.dynamics.at_rest() == told_.motion_lagging) {
+        told_.motion_lagging = !told_.motion_lagging;
+        test_event(told_.motion_lagging ? "motion lagging" : "motion settled");
     }
 }
 

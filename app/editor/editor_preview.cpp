@@ -87,7 +87,7 @@ float Editor::update_preview_scale() {
 // mostly still ones at a few fps); for measuring by hand what an interaction costs.
 // A sum and a line a second: nothing a frame would notice.
 void Editor::tell_interaction_stats(float frame_ms) {
-    auto& t = preview_.told;
+    auto& t = told_.interaction;
     if (!preview_.interacting) {
         t = {};
         return;
