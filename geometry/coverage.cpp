@@ -76,7 +76,7 @@ SubpixelTables strand_tables(const FurParams& p) {
 }  // namespace
 
 SubpixelTables subpixel_tables(const FurParams& p) {
-    if (p.pattern == static_cast<int>(Pattern::strands)) return strand_tables(p);
+    if (p.pattern == Pattern::strands) return strand_tables(p);
     const std::vector<float>& dist = value_distribution();
     const int n = std::max(1, p.shells);
     SubpixelTables t;

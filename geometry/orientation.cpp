@@ -11,13 +11,13 @@
 
 namespace furlab {
 
-char resolved_up_axis(int up_axis, std::string_view stated) {
-    if (up_axis == static_cast<int>(UpAxis::y)) return 'y';
-    if (up_axis == static_cast<int>(UpAxis::z)) return 'z';
+char resolved_up_axis(UpAxis up_axis, std::string_view stated) {
+    if (up_axis == UpAxis::y) return 'y';
+    if (up_axis == UpAxis::z) return 'z';
     return stated == "z" ? 'z' : 'y';
 }
 
-glm::mat4 model_orientation(int up_axis, std::string_view stated, glm::vec3 rotation_degrees) {
+glm::mat4 model_orientation(UpAxis up_axis, std::string_view stated, glm::vec3 rotation_degrees) {
     const glm::vec3 r = glm::radians(rotation_degrees);
     const glm::mat4 turn = glm::eulerAngleYXZ(r.x, r.y, r.z);
     // Z-up to Y-up: -90 degrees about x takes +z to +y and +y to -z (a Z-up file's

@@ -16,11 +16,11 @@ namespace furlab {
 
 // The axis that points up: "y" or "z", `up_axis` resolved against what the file
 // states (`stated`: "y", "z" or "" for nothing; "file" with nothing is y).
-char resolved_up_axis(int up_axis, std::string_view stated);
+char resolved_up_axis(UpAxis up_axis, std::string_view stated);
 
 // The model's matrix before the editor's turn: a rotation only (the shaders turn
 // normals with its upper 3x3).
-glm::mat4 model_orientation(int up_axis, std::string_view stated, glm::vec3 rotation_degrees);
+glm::mat4 model_orientation(UpAxis up_axis, std::string_view stated, glm::vec3 rotation_degrees);
 
 // The yaw, pitch and roll, in degrees, of the rotation `m` (the inverse of the
 // rotation part of model_orientation with up y): what Shift+drag stores after turning

@@ -94,12 +94,12 @@ FurParams coat_template(const FurParams& look, int like, CoatTemplate kind) {
         // Guard hairs: longer, sparse thin strands that taper, with a strand's highlight.
         c.coat_name = "guard hairs";
         c.length = std::min(0.5f, c.length * 1.5f);
-        c.pattern = static_cast<int>(Pattern::strands);
+        c.pattern = Pattern::strands;
         c.density = 0.35f;
         c.thickness = 0.16f;
         c.taper = 0.9f;
         c.length_variation = 0.4f;
-        c.lighting = static_cast<int>(Lighting::kajiya_kay);
+        c.lighting = Lighting::kajiya_kay;
         c.tip_color = glm::min(glm::vec3(1.0f), c.tip_color * 1.1f);
     }
     c.coat_name = unused_coat_name(look, c.coat_name);
@@ -209,7 +209,7 @@ bool same_look(const FurParams& a, const FurParams& b) {
 }
 
 FurParams keeping_scene(FurParams preset, const FurParams& current) {
-    if (preset.model != static_cast<int>(Model::sphere)) return preset;
+    if (preset.model != Model::sphere) return preset;
     preset.model = current.model;
     preset.model_path = current.model_path;
     preset.up_axis = current.up_axis;

@@ -11,7 +11,10 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <cstdlib>
 #include <type_traits>
+#include <utility>
+#include <variant>
 
 namespace furlab {
 
@@ -23,7 +26,7 @@ template <class T> struct Int { T& value; };
 template <class T> struct Float { T& value; };
 template <class T> struct Bool { T& value; };
 template <class T> struct Enum {
-    T& value;  // index into options
+    T value;  // EnumIndex or EnumCIndex: the member seen as its index into options
     std::span<const std::string_view> options;
 };
 template <class T> struct Color { T& value; };  // r, g, b in the field's range
@@ -31,17 +34,56 @@ template <class T> struct Vec3 { T& value; };   // a direction (never zero)
 template <class T> struct Path { T& value; };   // a file path, empty for none
 }  // namespace field_kind
 
+// An enumeration member (an enum class of FurParams) seen as its index into the
+// field's options, which the table's consumers read and write as an int: parsing,
+// formatting, presets, the panel's combo. Only this view converts; code that knows
+// the field uses the enum itself.
+class EnumIndex {
+public:
+    template <class E>
+        requires std::is_enum_v<E>
+    explicit EnumIndex(E& member)
+        : member_(&member),
+          get_([](const void* m) { return static_cast<int>(*static_cast<const E*>(m)); }),
+          set_([](void* m, int v) { *static_cast<E*>(m) = static_cast<E>(v); }) {}
+    operator int() const { return get_(member_); }
+    EnumIndex& operator=(int v) {
+        set_(member_, v);
+        return *this;
+    }
+    // Assigns the other's value (a copy of the view would otherwise re-point it).
+    EnumIndex& operator=(const EnumIndex& other) { return *this = static_cast<int>(other); }
+    EnumIndex(const EnumIndex&) = default;
+
+private:
+    void* member_;
+    int (*get_)(const void*);
+    void (*set_)(void*, int);
+};
+class EnumCIndex {
+public:
+    template <class E>
+        requires std::is_enum_v<E>
+    explicit EnumCIndex(const E& member)
+        : member_(&member), get_([](const void* m) { return static_cast<int>(*static_cast<const E*>(m)); }) {}
+    operator int() const { return get_(member_); }
+
+private:
+    const void* member_;
+    int (*get_)(const void*);
+};
+
 using IntRef = field_kind::Int<int>;
 using FloatRef = field_kind::Float<float>;
 using BoolRef = field_kind::Bool<bool>;
-using EnumRef = field_kind::Enum<int>;
+using EnumRef = field_kind::Enum<EnumIndex>;
 using ColorRef = field_kind::Color<glm::vec3>;
 using Vec3Ref = field_kind::Vec3<glm::vec3>;
 using PathRef = field_kind::Path<std::string>;
 using IntCRef = field_kind::Int<const int>;
 using FloatCRef = field_kind::Float<const float>;
 using BoolCRef = field_kind::Bool<const bool>;
-using EnumCRef = field_kind::Enum<const int>;
+using EnumCRef = field_kind::Enum<EnumCIndex>;
 using ColorCRef = field_kind::Color<const glm::vec3>;
 using Vec3CRef = field_kind::Vec3<const glm::vec3>;
 using PathCRef = field_kind::Path<const std::string>;
@@ -64,8 +106,18 @@ decltype(auto) visit_field_impl(const FieldInfo& f, Params& p, Vis&& vis) {
     case FieldType::Int: return vis(field_kind::Int<I>{p.*std::get<int FurParams::*>(f.member)});
     case FieldType::Float: return vis(field_kind::Float<F>{p.*std::get<float FurParams::*>(f.member)});
     case FieldType::Bool: return vis(field_kind::Bool<B>{p.*std::get<bool FurParams::*>(f.member)});
-    case FieldType::Enum:
-        return vis(field_kind::Enum<I>{p.*std::get<int FurParams::*>(f.member), f.options});
+    case FieldType::Enum: {
+        using Index = std::conditional_t<is_const, EnumCIndex, EnumIndex>;
+        // The one enum alternative of the member (every enum of FurParams is one).
+        using R = decltype(vis(std::declval<field_kind::Enum<Index>>()));
+        return std::visit(
+            [&](auto member) -> R {
+                using M = std::remove_cvref_t<decltype(p.*member)>;
+                if constexpr (std::is_enum_v<M>) return vis(field_kind::Enum<Index>{Index(p.*member), f.options});
+                else std::abort();  // an Enum row whose member is no enum (the table's test catches it)
+            },
+            f.member);
+    }
     case FieldType::Color: return vis(field_kind::Color<V>{p.*std::get<glm::vec3 FurParams::*>(f.member)});
     case FieldType::Path: return vis(field_kind::Path<S>{p.*std::get<std::string FurParams::*>(f.member)});
     case FieldType::Vec3: break;

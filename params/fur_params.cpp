@@ -263,14 +263,16 @@ std::string format_value(const FieldInfo& field, const FurParams& p) {
 }
 
 std::string model_key(const FurParams& p) {
-    if (p.model == static_cast<int>(Model::file)) return "file:" + p.model_path;
-    return p.model == static_cast<int>(Model::teapot) ? "teapot" : "sphere";
+    if (p.model == Model::file) return "file:" + p.model_path;
+    return p.model == Model::teapot ? "teapot" : "sphere";
 }
 
 const std::string* file_path_of(const FieldInfo& field, const FurParams& p) {
     const std::string* path = nullptr;
     if (field.type == FieldType::Path) path = &(p.*std::get<std::string P::*>(field.member));
-    else if (field.path_member && p.*std::get<int P::*>(field.member) == static_cast<int>(field.options.size()))
+    else if (field.path_member &&
+             visit_field(field, p, overloaded{[&](EnumCRef k) { return k.value == static_cast<int>(field.options.size()); },
+                                              [](auto) { return false; }}))
         path = &(p.*field.path_member);
     return path && !path->empty() ? path : nullptr;
 }
@@ -305,14 +307,15 @@ static bool any_map(const FurParams& p) {
 
 // The 0 or 1 of a variant field: a Bool, or a two-option Enum's index.
 static int variant_value(const FieldInfo& f, const FurParams& p) {
-    if (const auto* b = std::get_if<bool P::*>(&f.member)) return (p.**b) ? 1 : 0;
-    return p.*std::get<int P::*>(f.member) != 0 ? 1 : 0;
+    return visit_field(f, p, overloaded{[](BoolCRef k) { return k.value ? 1 : 0; },
+                                        [](EnumCRef k) { return k.value != 0 ? 1 : 0; },
+                                        [](auto) { return 0; }});
 }
 
 // The strands pattern's smaller search (params/strand_grid.hpp), never for the seed:
 // its programs stay the ones they were.
 static bool strand_near4(const FurParams& p) {
-    return p.pattern == static_cast<int>(Pattern::strands) && strand_grid(p).near4;
+    return p.pattern == Pattern::strands && strand_grid(p).near4;
 }
 
 std::string variant_defines(const FurParams& p) {
@@ -355,7 +358,7 @@ unsigned variant_key(const FurParams& p) {
     // The method selects which programs a variant holds (program_table.hpp), not any
     // shader's text: a key bit, no #define (so `shaders check` does not validate every
     // combination twice).
-    return key | (p.method == static_cast<int>(Method::march) ? bit << 1 : 0u);
+    return key | (p.method == Method::march ? bit << 1 : 0u);
 }
 
 const char* scope_name(Scope scope) {

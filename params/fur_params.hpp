@@ -18,8 +18,9 @@
 
 namespace furlab {
 
-// Enumerations are stored as ints so the table can treat them uniformly; their
-// spelling lives in the field's `options`.
+// Enumerations are typed (enum class): code compares them by name, never as ints.
+// Their spelling lives in the field's `options`, index = value (the table sees them
+// as that index through field_visit.hpp's EnumIndex).
 // `file`: the mesh file in FurParams::model_path (the field's options list only the
 // built-ins; a value that is none of them is taken as a path).
 enum class Model : int { sphere = 0, teapot = 1, file = 2 };
@@ -39,9 +40,9 @@ struct FurParams {
     float length = 0.12f;       // fur length, in model units (model radius is 1)
     // how the layers are drawn: one blended pass each (the report's), or one pass over
     // the outermost shell that walks the view ray down through the same layers
-    int method = static_cast<int>(Method::shells);
+    Method method = Method::shells;
     // strands
-    int pattern = static_cast<int>(Pattern::seed);  // the seed's function, or one strand per jittered cell
+    Pattern pattern = Pattern::seed;  // the seed's function, or one strand per jittered cell
     float frequency = 250.0f;   // f in the seed's fur function
     float sharpness = 1.4f;     // the seed's smoothstep factor
     float density = 1.0f;       // 1 = the seed's coverage; lower = fewer, thinner strands
@@ -68,14 +69,14 @@ struct FurParams {
     float shininess = 24.0f;
     float inner_shadow = 0.7f;  // how much darker the innermost shell is than the tips
     float normal_tilt = 0.6f;   // strength of the strand normal tilt
-    int normal_tilt_mode = static_cast<int>(NormalTiltMode::analytic);
+    NormalTiltMode normal_tilt_mode = NormalTiltMode::analytic;
     glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the light, world space
     // The light turns with the camera: light_dir is then in the camera's space (x
     // right, y up, z towards the viewer), so the side in view stays lit while orbiting.
     bool light_follows_camera = false;
     // the strand lighting model (shaders/lighting.glsl): the seed's Blinn-Phong, or
     // Kajiya-Kay along the strand's tangent with two shifted highlights (Scheuermann)
-    int lighting = static_cast<int>(Lighting::blinn_phong);
+    Lighting lighting = Lighting::blinn_phong;
     float primary_shift = 0.1f;      // tangent turned by atan(shift) for the white highlight
     float secondary_shift = -0.25f;  // ... and for the coloured one
     float primary_gloss = 80.0f;     // exponent of sin(T', H): higher is a narrower band
@@ -99,18 +100,18 @@ struct FurParams {
     float stiffness = 120.0f;                // spring pulling the tips back, 1/s^2
     float damping = 6.0f;                    // drag that stops the swing, 1/s
     // silhouette
-    int silhouette = static_cast<int>(Silhouette::fins);
+    Silhouette silhouette = Silhouette::fins;
     float fin_opacity = 0.8f;
     // post
-    int blur = static_cast<int>(Blur::edges);  // the seed blurred its final look; edges keeps the interior
+    Blur blur = Blur::edges;  // the seed blurred its final look; edges keeps the interior
     float blur_radius = 1.5f;                // Gaussian sigma in pixels
     // scene
     glm::vec3 background{0.10f, 0.10f, 0.12f};
-    int model = static_cast<int>(Model::sphere);
+    Model model = Model::sphere;
     std::string model_path;  // the mesh file when model is Model::file, as given
     // How the model stands, applied before framing (geometry/orientation.hpp): its up
     // axis turned to +y, then turned by yaw (about +y), pitch (x) and roll (z), degrees.
-    int up_axis = static_cast<int>(UpAxis::from_file);
+    UpAxis up_axis = UpAxis::from_file;
     glm::vec3 model_rotation{0.0f};
     // maps: image files (PNG, JPEG) over the model's UVs, as given; empty = no map
     std::string density_map;  // black: no strands; white: `density`
@@ -141,10 +142,12 @@ enum class Scope { scene, coat, motion, view };
 const char* scope_name(Scope scope);
 
 // Pointer to the member the field describes; the alternative matches FieldType
-// (Int and Enum use int, Color and Vec3 use glm::vec3, Path a string: a file path,
-// empty for none).
-using MemberPtr = std::variant<int FurParams::*, float FurParams::*, bool FurParams::*,
-                               glm::vec3 FurParams::*, std::string FurParams::*>;
+// (Int uses int, Enum its own enum class, Color and Vec3 glm::vec3, Path a string: a
+// file path, empty for none).
+using MemberPtr = std::variant<int FurParams::*, float FurParams::*, bool FurParams::*, glm::vec3 FurParams::*,
+                               std::string FurParams::*, Model FurParams::*, NormalTiltMode FurParams::*,
+                               Silhouette FurParams::*, Blur FurParams::*, Pattern FurParams::*,
+                               Lighting FurParams::*, Method FurParams::*, UpAxis FurParams::*>;
 
 struct FieldInfo {
     std::string_view key;        // stable name: presets, --set, uniform u_<key>
@@ -162,7 +165,7 @@ struct FieldInfo {
     // (a software rasteriser pays for both sides of a branch it cannot skip).
     bool variant = false;
     // An Enum that also takes a file path (`model`): a value that is none of the
-    // options is stored here, and the int holds options.size().
+    // options is stored here, and the enum holds the value past them (Model::file).
     std::string FurParams::* path_member = nullptr;
     // A Vec3 of angles in degrees (model_rotation), not a direction: zero is allowed.
     bool angles = false;
@@ -190,7 +193,7 @@ const std::string* file_path_of(const FieldInfo& field, const FurParams& p);
 
 // Which model `p` grows on, as one name: "sphere", "teapot", or "file:" and the mesh
 // file's path (so that a file called "sphere" is not the sphere).
-// Two files are two models (the int `model` says only "a file"): what reframing and
+// Two files are two models (`model` itself says only Model::file): what reframing and
 // the fur's motion compare to see that the model changed.
 std::string model_key(const FurParams& p);
 

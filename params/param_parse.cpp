@@ -143,7 +143,8 @@ ParseResult apply_value(FurParams& p, const FieldInfo& f, std::string_view value
 
 ParseResult apply_path(FurParams& p, const FieldInfo& f, std::string_view path) {
     if (!f.path_member || f.type != FieldType::Enum || path.empty()) return fail(f, path);
-    p.*std::get<int FurParams::*>(f.member) = static_cast<int>(f.options.size());
+    // The index past the options: "a file" (Model::file for `model`).
+    visit_field(f, p, overloaded{[&](EnumRef k) { k.value = static_cast<int>(f.options.size()); }, [](auto) {}});
     p.*f.path_member = std::string(path);
     return {};
 }

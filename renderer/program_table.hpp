@@ -6,8 +6,11 @@
 // new program is one row here. Plain data: no GL calls, no file access.
 #pragma once
 
+#include "params/fur_params.hpp"
+
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -23,10 +26,10 @@ struct ProgramInfo {
     std::string_view frag;
     bool variants;  // compiled with the feature #defines, once per variant in use
     std::span<const std::string_view> feedback = {};  // transform-feedback outputs
-    // Built only into the variants of this `method` (params/fur_params.hpp); -1: all.
+    // Built only into the variants of this `method` (params/fur_params.hpp); none: all.
     // The marched pass is not compiled for a shells-only session (a compile on
     // llvmpipe is a noticeable wait).
-    int method = -1;
+    std::optional<Method> method = std::nullopt;
 };
 
 inline constexpr std::array<ProgramInfo, 5> kProgramTable{{
@@ -34,14 +37,14 @@ inline constexpr std::array<ProgramInfo, 5> kProgramTable{{
     {ProgramId::fin, "fin", "fin.vert", "fin.frag", true},
     {ProgramId::background_polygon, "background_polygon", "background_polygon.vert", "background_polygon.frag", false},
     {ProgramId::blur, "blur", "post.vert", "blur.frag", false},
-    {ProgramId::march, "march", "march.vert", "march.frag", true, {}, 1},
+    {ProgramId::march, "march", "march.vert", "march.frag", true, {}, Method::march},
 }};
 inline constexpr size_t kProgramCount = kProgramTable.size();
 
 constexpr size_t index_of(ProgramId id) { return static_cast<size_t>(id); }
 
 // Whether a variant of `method` has the program.
-constexpr bool in_method(const ProgramInfo& info, int method) { return info.method < 0 || info.method == method; }
+constexpr bool in_method(const ProgramInfo& info, Method method) { return !info.method || *info.method == method; }
 
 // Rows are in ProgramId order: the renderer indexes its program sets by id.
 static_assert([] {

@@ -52,9 +52,9 @@ bool Renderer::animated(const FurParams& asked) {
     const ProgramSet* progs = programs_for(params, diags);
     if (!progs) return false;
     // Fins are drawn for fins, and for the polygon on a model other than the sphere.
-    const bool fins = params.silhouette != static_cast<int>(Silhouette::none);
-    const bool polygon = params.silhouette == static_cast<int>(Silhouette::background_polygon);
-    const bool march = params.method == static_cast<int>(Method::march) && coat_count(params) == 1;
+    const bool fins = params.silhouette != Silhouette::none;
+    const bool polygon = params.silhouette == Silhouette::background_polygon;
+    const bool march = params.method == Method::march && coat_count(params) == 1;
     auto reads_time_in = [&](const ProgramSet& set) {
         auto reads_time = [&](ProgramId id) { return program(set, id).uniform("u_time") >= 0; };
         return reads_time(ProgramId::shell) || (march && reads_time(ProgramId::march)) ||
@@ -69,7 +69,7 @@ bool Renderer::animated(const FurParams& asked) {
 }
 
 bool Renderer::load_model(const FurParams& params, std::string& error) {
-    if (params.model != static_cast<int>(furlab::Model::file)) return true;
+    if (params.model != furlab::Model::file) return true;
     const std::string& path = params.model_path;
     if (files_.count(path)) return true;
     if (auto failed = file_errors_.find(path); failed != file_errors_.end()) {
@@ -112,12 +112,12 @@ void Renderer::model_failed(const std::string& path, const std::string& error) {
 Renderer::Model& Renderer::model_for(const FurParams& params) {
     // Meshes are built on first use: a render of the sphere never pays for the teapot.
     // A deferred file (being imported on the editor's worker) is the sphere meanwhile.
-    if (params.model == static_cast<int>(furlab::Model::file) && !deferred_.count(params.model_path)) {
+    if (params.model == furlab::Model::file && !deferred_.count(params.model_path)) {
         std::string error;
         if (load_model(params, error)) return *files_.at(params.model_path);
         notes_.push_back(error + "; drawing the sphere");
     }
-    if (params.model == static_cast<int>(furlab::Model::teapot)) {
+    if (params.model == furlab::Model::teapot) {
         if (!teapot_) teapot_ = std::make_unique<Model>(make_teapot());
         return *teapot_;
     }
@@ -231,11 +231,11 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     // With post-processing the scene goes to an offscreen target whose alpha keeps the
     // model's coverage (cleared to 0) for the contour mask; without, straight to the
     // target, kept opaque.
-    bool post = params.blur != static_cast<int>(Blur::none) || params.antialias;
+    bool post = params.blur != Blur::none || params.antialias;
     // Anti-aliasing blends the shells in 16 bits a channel (see ColorDepth). The march
     // composites its layers in the shader, in float, and writes each pixel once: 8 bits.
-    const bool march = params.method == static_cast<int>(Method::march) && !stacked;
-    if (coat_count(params) > 1 && params.method == static_cast<int>(Method::march))
+    const bool march = params.method == Method::march && !stacked;
+    if (coat_count(params) > 1 && params.method == Method::march)
         notes_.push_back("method=march composites one coat; this look's " + std::to_string(coat_count(params)) +
                          " coats are drawn as shells");
     const ColorDepth depth = params.antialias && !march ? ColorDepth::bits16 : ColorDepth::bits8;
@@ -295,7 +295,7 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     glDepthMask(GL_FALSE);
 
     Silhouette silhouette = static_cast<Silhouette>(params.silhouette);
-    if (silhouette == Silhouette::background_polygon && params.model != static_cast<int>(furlab::Model::sphere)) {
+    if (silhouette == Silhouette::background_polygon && params.model != furlab::Model::sphere) {
         notes_.push_back("silhouette=background_polygon works on the sphere only (as in the report); "
                          "drawing fins for the " + format_value(*find_field("model"), params));
         silhouette = Silhouette::fins;

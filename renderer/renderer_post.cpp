@@ -28,8 +28,8 @@ bool Renderer::prepare_post_targets(const RenderTarget& target, ColorDepth depth
 
 void Renderer::post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out,
                             const PixelRect& model_rect) {
-    const bool full = params.blur == static_cast<int>(Blur::full);
-    const float sigma = params.blur == static_cast<int>(Blur::none) ? kContourSigma : params.blur_radius;
+    const bool full = params.blur == Blur::full;
+    const float sigma = params.blur == Blur::none ? kContourSigma : params.blur_radius;
     // Outside the model's rectangle the scene is background, and so is its blur: a
     // clear writes it. The filter runs where its kernel (blur.frag's tap count, and a
     // pixel of bilinear reach) can see the model; the horizontal pass also covers

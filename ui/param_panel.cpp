@@ -51,7 +51,7 @@ bool field_widget(P& p, const FieldInfo& f, WidgetRect& swatch) {
         },
         [&](BoolRef k) { return ImGui::Checkbox(label.c_str(), &k.value); },
         [&](EnumRef k) {
-            int& v = k.value;
+            int v = k.value;
             bool changed = false;
             // Past the options, a field with a path (the model's file) shows the file's name.
             const std::string* path = file_path_of(f, static_cast<const P&>(p));
@@ -68,6 +68,7 @@ bool field_widget(P& p, const FieldInfo& f, WidgetRect& swatch) {
                 }
                 ImGui::EndCombo();
             }
+            if (changed) k.value = v;
             return changed;
         },
         [&](ColorRef k) {

@@ -39,7 +39,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 // scene's up axis) folded into model_rotation, so the clip's pose is the view's.
 FurParams Editor::export_look() const {
     FurParams look = params_;
-    const glm::mat4 turned = view_.model * model_orientation(static_cast<int>(UpAxis::y), "", params_.model_rotation);
+    const glm::mat4 turned = view_.model * model_orientation(UpAxis::y, "", params_.model_rotation);
     if (view_.model != glm::mat4(1.0f)) look.model_rotation = rotation_degrees(turned);
     return look;
 }

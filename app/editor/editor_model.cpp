@@ -32,7 +32,7 @@ std::string file_name(const std::string& path) { return fs::path(path).filename(
 void Editor::draw_model_controls() {
     Models& m = models_;
     if (ImGui::Button("Open model...")) {
-        const bool file_model = params_.model == static_cast<int>(furlab::Model::file);
+        const bool file_model = params_.model == furlab::Model::file;
         open_file_browser(m.browser, file_model ? fs::path(params_.model_path).parent_path() : fs::path());
     }
     m.open_button = WidgetRect::of_last_item();
@@ -67,7 +67,7 @@ void Editor::draw_model_controls() {
 // and every frame after the panel, the presets and undo have changed the look: a
 // preset or an undo naming a mesh never loaded froze the editor for the import.
 void Editor::start_look_model() {
-    if (!renderer_ || params_.model != static_cast<int>(furlab::Model::file) || params_.model_path.empty()) return;
+    if (!renderer_ || params_.model != furlab::Model::file || params_.model_path.empty()) return;
     if (renderer_->knows_model(params_.model_path)) return;
     if (models_.loading && models_.loading->path == params_.model_path) return;
     renderer_->defer_model(params_.model_path);
@@ -159,10 +159,10 @@ void Editor::update_model_load() {
     if (l->startup) {
         preview_.drawn.valid = false;  // the look is as it was; what it draws is not
         // Framed in this frame, before a restored session's camera (held until now) is put back.
-        if (params_.model == static_cast<int>(furlab::Model::file) && params_.model_path == l->path) asked_.reframe = true;
+        if (params_.model == furlab::Model::file && params_.model_path == l->path) asked_.reframe = true;
     } else {
         const FurParams before = params_;
-        params_.model = static_cast<int>(furlab::Model::file);
+        params_.model = furlab::Model::file;
         params_.model_path = l->path;
         history_.record(before, params_);
         panel_.committed = params_;
@@ -214,7 +214,7 @@ void Editor::update_map_browser() {
         const FieldInfo* f = nullptr;
         FurParams& holder = holder_of(panel_.browse_field, f);
         const std::string* current = f ? file_path_of(*f, holder) : nullptr;
-        const bool file_model = params_.model == static_cast<int>(furlab::Model::file);
+        const bool file_model = params_.model == furlab::Model::file;
         map_browser_.open(panel_.browse_field, current ? *current : "", file_model ? params_.model_path : "");
         panel_.browse_field.clear();
     }

@@ -52,11 +52,11 @@ std::string write_uv_layout(const Mesh& mesh, const FurParams& look, const std::
         }
         folder = fs::path(*map).parent_path();
     }
-    const bool file_model = look.model == static_cast<int>(Model::file);
+    const bool file_model = look.model == Model::file;
     if (folder.empty() && file_model) folder = fs::path(look.model_path).parent_path();
     if (folder.empty()) folder = fallback_folder.empty() ? fs::path(".") : fs::path(fallback_folder);
     const std::string stem =
-        (file_model ? fs::path(look.model_path).stem().string() : look.model == static_cast<int>(Model::teapot) ? "teapot" : "sphere") +
+        (file_model ? fs::path(look.model_path).stem().string() : look.model == Model::teapot ? "teapot" : "sphere") +
         "-uv-layout";
     fs::path out = folder / (stem + ".png");
     std::error_code ec;

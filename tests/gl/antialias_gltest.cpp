@@ -34,7 +34,7 @@ struct AaFigures {
 };
 
 AaFigures measure(FurParams p) {
-    p.blur = static_cast<int>(Blur::none);
+    p.blur = Blur::none;
     Camera cam = test::renderer().default_camera(p, static_cast<float>(kW) / kH);
     FurParams off = p, on = p;
     off.antialias = false;
@@ -44,12 +44,12 @@ AaFigures measure(FurParams p) {
     f.plain = mean_abs_diff(render_at(off, kW, kH, cam), reference);
     f.antialiased = mean_abs_diff(render_at(on, kW, kH, cam), reference);
     if (const char* dir = std::getenv("FURLAB_AA_DUMP")) {
-        std::string e, base = std::string(dir) + (p.pattern ? "/strands-f" : "/f") + std::to_string(static_cast<int>(p.frequency));
+        std::string e, base = std::string(dir) + (p.pattern == Pattern::strands ? "/strands-f" : "/f") + std::to_string(static_cast<int>(p.frequency));
         write_png(base + "-reference.png", reference, e);
         write_png(base + "-plain.png", render_at(off, kW, kH, cam), e);
         write_png(base + "-aa.png", render_at(on, kW, kH, cam), e);
     }
-    std::printf("[ figures  ] %s, frequency %g: error plain %.3f, antialiased %.3f, ratio %.3f\n", p.pattern ? "strands" : "seed", p.frequency, f.plain,
+    std::printf("[ figures  ] %s, frequency %g: error plain %.3f, antialiased %.3f, ratio %.3f\n", p.pattern == Pattern::strands ? "strands" : "seed", p.frequency, f.plain,
                 f.antialiased, f.antialiased / f.plain);
     return f;
 }
@@ -73,14 +73,14 @@ TEST(Antialias, HalvesTheErrorWithSubPixelStrands) {
 // pixel footprint, fading to the mean coverage), measured the same way.
 TEST(Antialias, HalvesTheErrorOfStrandsAtTheDefaultLook) {
     FurParams p;
-    p.pattern = static_cast<int>(Pattern::strands);
+    p.pattern = Pattern::strands;
     AaFigures f = measure(p);
     EXPECT_LE(f.antialiased, 0.5 * f.plain);
 }
 
 TEST(Antialias, HalvesTheErrorOfSubPixelStrands) {
     FurParams p;
-    p.pattern = static_cast<int>(Pattern::strands);
+    p.pattern = Pattern::strands;
     p.frequency *= 4.0f;
     AaFigures f = measure(p);
     EXPECT_LE(f.antialiased, 0.5 * f.plain);
@@ -97,7 +97,7 @@ TEST(Antialias, HalvesTheErrorOfEachPatternAsACoat) {
     p.length = 0.07f;
     FurParams guard = p;
     guard.length = 0.12f;
-    guard.pattern = static_cast<int>(Pattern::strands);
+    guard.pattern = Pattern::strands;
     ASSERT_TRUE(insert_coat(p, 1, guard));
     for (int alone = 0; alone < 2; ++alone) {
         FurParams one = p;

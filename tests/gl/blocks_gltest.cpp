@@ -50,8 +50,8 @@ template <class T> T read_at(const std::vector<std::byte>& bytes, GLint offset) 
 TEST(UniformBlocks, EveryShadingSettingIsAMemberOfABlock) {
     // Both patterns and both lighting models: between them every setting is read.
     FurParams strands;
-    strands.pattern = static_cast<int>(Pattern::strands);
-    strands.lighting = static_cast<int>(Lighting::kajiya_kay);
+    strands.pattern = Pattern::strands;
+    strands.lighting = Lighting::kajiya_kay;
     const ShaderProgram prog = shell_program(test::renderer().shader_dir(), strands);
     const BlockLayout& frame = prog.block(kFrameBlock);
     const BlockLayout& coat = prog.block(kCoatBlock);

@@ -51,7 +51,7 @@ TEST(Coats, AHiddenCoatDrawsNothing) {
     // patterns, with fins and the march's fallback note.
     for (const char* pattern : {"seed", "strands"}) {
         FurParams one;
-        one.pattern = std::string(pattern) == "seed" ? static_cast<int>(Pattern::seed) : static_cast<int>(Pattern::strands);
+        one.pattern = std::string(pattern) == "seed" ? Pattern::seed : Pattern::strands;
         FurParams two = one;
         FurParams hidden = coat_template(two, 0, CoatTemplate::guard_hairs);
         hidden.coat_visible = false;
@@ -82,8 +82,8 @@ TEST(Coats, BothCoatsOfEachTwoCoatLibraryLookShow) {
 TEST(Coats, GuardHairsStandOverTheUndercoatWhichShowsBetweenThem) {
     // A green undercoat and sparse red guard hairs three times as long, unlit colours.
     FurParams look;
-    look.blur = static_cast<int>(Blur::none);
-    look.silhouette = static_cast<int>(Silhouette::none);
+    look.blur = Blur::none;
+    look.silhouette = Silhouette::none;
     look.ambient = 1.0f;
     look.diffuse = look.specular = look.inner_shadow = 0.0f;
     look.wind_strength = look.gravity = 0.0f;
@@ -91,7 +91,7 @@ TEST(Coats, GuardHairsStandOverTheUndercoatWhichShowsBetweenThem) {
     look.root_color = look.tip_color = glm::vec3(0.0f, 1.0f, 0.0f);
     FurParams guard = look;
     guard.length = 0.15f;
-    guard.pattern = static_cast<int>(Pattern::strands);
+    guard.pattern = Pattern::strands;
     guard.density = 0.3f;
     guard.root_color = guard.tip_color = glm::vec3(1.0f, 0.0f, 0.0f);
     ASSERT_TRUE(insert_coat(look, 1, guard));

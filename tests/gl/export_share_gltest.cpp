@@ -28,7 +28,7 @@ TEST(ExportShare, FramesDrivenOneByOneEqualTheCommandsFrames) {
     ASSERT_EQ(r.rc, 0) << r.err;
 
     FurParams p;
-    p.model = static_cast<int>(Model::teapot);
+    p.model = Model::teapot;
     p.inertia = 1.0f;
     const ExportSettings s{kFrames, 12.0, true, 360.0, (dir / "own-%02d.png").string()};
     std::string error;

@@ -24,7 +24,7 @@ FurParams calm(Lighting lighting) {
     FurParams p;
     p.wind_strength = 0;
     p.gravity = 0;
-    p.lighting = static_cast<int>(lighting);
+    p.lighting = lighting;
     return p;
 }
 
@@ -80,11 +80,11 @@ double mean_distance(const std::vector<double>& light, int w, Spot from) {
 }  // namespace
 
 TEST(Lighting, BlinnPhongIsTheDefaultAndIgnoresTheKajiyaKaySettings) {
-    EXPECT_EQ(FurParams{}.lighting, static_cast<int>(Lighting::blinn_phong));
+    EXPECT_EQ(FurParams{}.lighting, Lighting::blinn_phong);
     EXPECT_NE(variant_defines(FurParams{}).find("#define FURLAB_LIGHTING 0\n"), std::string::npos);
     for (Pattern pattern : {Pattern::seed, Pattern::strands}) {
         FurParams p = calm(Lighting::blinn_phong);
-        p.pattern = static_cast<int>(pattern);
+        p.pattern = pattern;
         EXPECT_EQ(render(p, 160, 120).rgba, render(with_other_kajiya_kay_settings(p), 160, 120).rgba)
             << "pattern " << static_cast<int>(pattern);
     }
@@ -93,7 +93,7 @@ TEST(Lighting, BlinnPhongIsTheDefaultAndIgnoresTheKajiyaKaySettings) {
 TEST(Lighting, KajiyaKayLooksDifferent) {
     for (Pattern pattern : {Pattern::seed, Pattern::strands}) {
         FurParams bp = calm(Lighting::blinn_phong), kk = calm(Lighting::kajiya_kay);
-        bp.pattern = kk.pattern = static_cast<int>(pattern);
+        bp.pattern = kk.pattern = pattern;
         // Measured 3.9 (seed) and 3.4 (strands) levels of 255.
         EXPECT_GT(mean_abs_diff(render(bp, 160, 120), render(kk, 160, 120)), 1.0) << static_cast<int>(pattern);
     }

@@ -158,8 +158,8 @@ TEST(Wind, OffIsStillAndOnMovesWithTime) {
 
 TEST(Silhouette, FinsChangeTheContourAndLeaveTheInteriorAlone) {
     FurParams none = calm(), fins = calm();
-    none.silhouette = static_cast<int>(Silhouette::none);
-    fins.silhouette = static_cast<int>(Silhouette::fins);
+    none.silhouette = Silhouette::none;
+    fins.silhouette = Silhouette::fins;
     Image a = render(none, 320, 240), b = render(fins, 320, 240);
     // The sphere's disc is about 100 px in radius here; its inner 70% shows no fin.
     Split s = diff(a, b, 70);
@@ -172,25 +172,25 @@ TEST(Silhouette, FinsChangeTheContourAndLeaveTheInteriorAlone) {
 
 TEST(Silhouette, FinsWorkOnTheTeapot) {
     FurParams none = calm(), fins = calm();
-    none.model = fins.model = static_cast<int>(Model::teapot);
-    none.silhouette = static_cast<int>(Silhouette::none);
-    fins.silhouette = static_cast<int>(Silhouette::fins);
+    none.model = fins.model = Model::teapot;
+    none.silhouette = Silhouette::none;
+    fins.silhouette = Silhouette::fins;
     EXPECT_NE(render(none, 320, 240).rgba, render(fins, 320, 240).rgba);
 }
 
 TEST(Silhouette, BackgroundPolygonIsSphereOnly) {
     FurParams none = calm(), poly = calm();
-    none.silhouette = static_cast<int>(Silhouette::none);
-    poly.silhouette = static_cast<int>(Silhouette::background_polygon);
+    none.silhouette = Silhouette::none;
+    poly.silhouette = Silhouette::background_polygon;
     Image a = render(none, 320, 240), b = render(poly, 320, 240);
     Split s = diff(a, b, 70);
     EXPECT_EQ(s.changed_inside, 0);
     EXPECT_GT(s.outside, 0.05);  // a soft fringe in a ring a few pixels wide
     EXPECT_TRUE(test::renderer().notes().empty());
     // On the teapot: fins instead, and a note saying so.
-    poly.model = static_cast<int>(Model::teapot);
+    poly.model = Model::teapot;
     FurParams fins = poly;
-    fins.silhouette = static_cast<int>(Silhouette::fins);
+    fins.silhouette = Silhouette::fins;
     Image c = render(poly, 160, 120);
     ASSERT_EQ(test::renderer().notes().size(), 1u);
     EXPECT_NE(test::renderer().notes()[0].find("sphere only"), std::string::npos);
@@ -199,9 +199,9 @@ TEST(Silhouette, BackgroundPolygonIsSphereOnly) {
 
 TEST(Blur, EdgesLeaveTheInteriorAndFullBlursIt) {
     FurParams none = calm(), edges = calm(), full = calm();
-    none.blur = static_cast<int>(Blur::none);
-    edges.blur = static_cast<int>(Blur::edges);
-    full.blur = static_cast<int>(Blur::full);
+    none.blur = Blur::none;
+    edges.blur = Blur::edges;
+    full.blur = Blur::full;
     Image a = render(none, 320, 240), b = render(edges, 320, 240), c = render(full, 320, 240);
     Split se = diff(a, b, 80), sf = diff(a, c, 80);
     EXPECT_EQ(se.changed_inside, 0) << "blur=edges must leave the interior within 1/255";
@@ -248,7 +248,7 @@ TEST(Look, TabbyStripesBandTheCoatAndAtZeroChangeNothing) {
         FurParams plain;
         plain.wind_strength = 0;
         plain.gravity = 0;
-        plain.method = static_cast<int>(std::string(method) == "march" ? Method::march : Method::shells);
+        plain.method = std::string(method) == "march" ? Method::march : Method::shells;
         FurParams zero = plain, striped = plain;
         zero.shader_params["u_stripes"] = ShaderParamValue{{0.0f}};
         striped.shader_params["u_stripes"] = ShaderParamValue{{1.0f}};

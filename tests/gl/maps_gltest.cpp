@@ -226,7 +226,7 @@ TEST(Maps, ModelsOwnColourTextureStandsInForAnEmptyColorMap) {
     EXPECT_LT(textured, 0.6 * own_map) << textured << " vs " << own_map;
     EXPECT_EQ(test::renderer().model_color_texture([&] {
         FurParams p;
-        p.model = static_cast<int>(Model::file);
+        p.model = Model::file;
         p.model_path = model;
         return p;
     }()), (folder / "tex" / "red.png").string());
@@ -261,7 +261,7 @@ TEST(Maps, GltfBaseColorTextureStandsInForAnEmptyColorMap) {
         const std::string model = (folder / c.file).string();
         test::write_bytes(model, test::textured_torus_gltf(c.tex, c.container));
         FurParams p;
-        p.model = static_cast<int>(Model::file);
+        p.model = Model::file;
         p.model_path = model;
         EXPECT_EQ(test::renderer().model_color_texture(p), (folder / c.texture_key).string());
         const double textured = green_over_red(render({"--model", model}));

@@ -30,7 +30,7 @@ namespace {
 constexpr int kW = 320, kH = 240;
 
 FurParams marched(FurParams p = {}) {
-    p.method = static_cast<int>(Method::march);
+    p.method = Method::march;
     return p;
 }
 
@@ -103,14 +103,14 @@ TEST(March, SameCoatAsTheShellsOnTheSphere) {
 
 TEST(March, SameCoatAsTheShellsOnTheTeapot) {
     FurParams p;
-    p.model = static_cast<int>(Model::teapot);
+    p.model = Model::teapot;
     EXPECT_LT(fur_region_difference(p, "teapot"), 16.0);
 }
 
 TEST(March, SameCoatWithTheStrandsPatternAndKajiyaKay) {
     FurParams p;
-    p.pattern = static_cast<int>(Pattern::strands);
-    p.lighting = static_cast<int>(Lighting::kajiya_kay);
+    p.pattern = Pattern::strands;
+    p.lighting = Lighting::kajiya_kay;
     EXPECT_LT(fur_region_difference(p, "strands-kk"), 14.0);
 }
 
@@ -143,7 +143,7 @@ TEST(March, SameCoatOnAnImportedMesh) {
             }
     }
     FurParams p;
-    p.model = static_cast<int>(Model::file);
+    p.model = Model::file;
     p.model_path = obj.string();
     EXPECT_LT(fur_region_difference(p, "cube"), 16.0);
 }
@@ -165,14 +165,14 @@ struct AaRun {
 };
 
 AaRun aa_error(FurParams p) {
-    p.blur = static_cast<int>(Blur::none);
+    p.blur = Blur::none;
     const Camera cam = test::renderer().default_camera(p, static_cast<float>(kAaW) / kAaH);
     FurParams off = p, on = p;
     off.antialias = false;
     on.antialias = true;
     Image reference = test::box_down(render(off, cam, kAaW * 4, kAaH * 4), 4);
     const Image plain_img = render(off, cam, kAaW, kAaH), filtered_img = render(on, cam, kAaW, kAaH);
-    const std::string name = p.method ? "march" : "shells";
+    const std::string name = p.method == Method::march ? "march" : "shells";
     dump(name + "-aa-reference", reference);
     dump(name + "-aa-plain", plain_img);
     dump(name + "-aa-filtered", filtered_img);
@@ -186,7 +186,7 @@ AaRun aa_error(FurParams p) {
 // model turns by a quarter degree: the flicker of strands popping on and off, the
 // true motion taken out.
 AaRun shimmer(FurParams p) {
-    p.blur = static_cast<int>(Blur::none);
+    p.blur = Blur::none;
     Camera a = test::renderer().default_camera(p, static_cast<float>(kAaW) / kAaH), b = a;
     b.yaw += 0.25f * 3.14159265f / 180.0f;
     FurParams off = p, on = p;
@@ -205,7 +205,7 @@ AaRun shimmer(FurParams p) {
     };
     AaRun r{flicker(off), flicker(on)};
     std::printf("[ figures  ] %s: shimmer at 0.25 degrees plain %.3f, antialiased %.3f, ratio %.3f\n",
-                p.method ? "march" : "shells", r.plain, r.filtered, r.filtered / r.plain);
+                p.method == Method::march ? "march" : "shells", r.plain, r.filtered, r.filtered / r.plain);
     return r;
 }
 
@@ -261,8 +261,8 @@ TEST(March, AShaderEditChangesBothMethods) {
         Image before = render(p, cam), after = render(p, cam, kW, kH, edited.get());
         // Red and blue gone from the coat: the centre pixel is green only.
         const uint8_t* px = after.at(kW / 2, kH / 2);
-        EXPECT_LT(px[0], 8) << (p.method ? "march" : "shells");
-        EXPECT_GT(px[1], 40) << (p.method ? "march" : "shells");
+        EXPECT_LT(px[0], 8) << (p.method == Method::march ? "march" : "shells");
+        EXPECT_GT(px[1], 40) << (p.method == Method::march ? "march" : "shells");
         EXPECT_GT(mean_diff(before, after), 10.0);
     }
 }

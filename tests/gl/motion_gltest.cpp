@@ -28,7 +28,7 @@ namespace {
 
 FurParams teapot(float inertia) {
     FurParams p;
-    p.model = static_cast<int>(Model::teapot);
+    p.model = Model::teapot;
     p.inertia = inertia;
     return p;
 }

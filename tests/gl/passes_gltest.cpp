@@ -59,11 +59,11 @@ TEST(Passes, EachPassOfTheFrameIsTimedInItsOrder) {
     EXPECT_LE(sum, wall * 1.05 + 1.0) << "the passes took longer than the frame";
 
     FurParams march = p;
-    march.method = static_cast<int>(Method::march);
+    march.method = Method::march;
     EXPECT_EQ(names(timed_frame(march, wall)), (std::vector<std::string>{"base", "march", "fins", "post"}));
     FurParams bare = p;
-    bare.silhouette = static_cast<int>(Silhouette::none);
-    bare.blur = static_cast<int>(Blur::none);
+    bare.silhouette = Silhouette::none;
+    bare.blur = Blur::none;
     bare.antialias = false;
     EXPECT_EQ(names(timed_frame(bare, wall)), (std::vector<std::string>{"base", "shells"}));
 }

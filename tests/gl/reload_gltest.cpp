@@ -61,7 +61,7 @@ TEST(ShaderReload, SwapsProgramsKeepsTheLastGoodOneAndReportsErrors) {
     ASSERT_NE(r, nullptr);
     std::vector<ShaderDiagnostic> diags;
     FurParams p;
-    p.silhouette = static_cast<int>(Silhouette::none);
+    p.silhouette = Silhouette::none;
     Image before = draw(*r, p);
 
     // An edit that compiles: every fragment magenta.
@@ -120,7 +120,7 @@ TEST(ShaderReload, FromAnotherFolderSwitchesOnlyIfItBuilds) {
     Renderer* r = good.renderer.get();
     ASSERT_NE(r, nullptr);
     FurParams p;
-    p.silhouette = static_cast<int>(Silhouette::none);
+    p.silhouette = Silhouette::none;
     std::vector<ShaderDiagnostic> diags;
     replace_in(other.dir / "shell.frag", "    frag_color = vec4(color, alpha);", "    frag_color = vec4(color, alpha) oops;");
     EXPECT_FALSE(r->reload_shaders(p, diags, other.dir));
@@ -244,7 +244,7 @@ TEST(ShaderReload, AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform) {
     EXPECT_EQ(names(), with_stripes({"u_tint", "u_tip_gloss"}));
     EXPECT_TRUE(r->shader_param_issues().empty());
     FurParams p;
-    p.silhouette = static_cast<int>(Silhouette::none);
+    p.silhouette = Silhouette::none;
     Image neutral = draw(*r, p);
     p.shader_params["u_tint"] = {{0.2f, 1.0f, 0.2f}, false};
     Image green = draw(*r, p);

@@ -73,8 +73,8 @@ TEST(Render, SphereIsCoveredWithStrands) {
     FurParams bald = p;
     bald.shells = 1;
     bald.normal_tilt = 0;
-    bald.silhouette = static_cast<int>(Silhouette::none);
-    bald.blur = static_cast<int>(Blur::none);
+    bald.silhouette = Silhouette::none;
+    bald.blur = Blur::none;
     Stats smooth = stats(render(bald, 640, 480), bald);
     EXPECT_GT(s.detail, 4.0);
     EXPECT_GT(s.detail, 3.0 * smooth.detail) << "fur " << s.detail << " vs smooth " << smooth.detail;
@@ -82,7 +82,7 @@ TEST(Render, SphereIsCoveredWithStrands) {
 
 TEST(Render, TeapotIsCoveredWithStrands) {
     FurParams p;
-    p.model = static_cast<int>(Model::teapot);
+    p.model = Model::teapot;
     Stats s = stats(render(p, 640, 480), p);
     EXPECT_GT(s.coverage, 0.15);
     // Wider than tall, like a teapot (spout and handle).
@@ -98,7 +98,7 @@ TEST(Render, SphereShowsNoSeamAtItsMeridian) {
     // meridian's difference was 1.8 times the largest elsewhere); the rounded s
     // frequency closes the pattern.
     FurParams p;
-    p.blur = static_cast<int>(Blur::none);
+    p.blur = Blur::none;
     const int w = 640, h = 480;
     Camera cam = test::renderer().default_camera(p, static_cast<float>(w) / h);
     cam.yaw = glm::radians(90.0f);
@@ -142,7 +142,7 @@ TEST(Render, LongerFurReachesFurther) {
 
 TEST(Render, SameInputsGiveSamePixels) {
     FurParams p;
-    p.model = static_cast<int>(Model::teapot);
+    p.model = Model::teapot;
     Image a = render(p, 200, 150);
     Image b = render(p, 200, 150);
     EXPECT_EQ(a.rgba, b.rgba);
@@ -172,10 +172,10 @@ TEST(Render, AnalyticTiltLookIsIndependentOfResolution) {
     FurParams p;
     p.normal_tilt = 1.5f;
     p.antialias = false;
-    p.blur = static_cast<int>(Blur::none);
-    p.silhouette = static_cast<int>(Silhouette::none);
+    p.blur = Blur::none;
+    p.silhouette = Silhouette::none;
     double a1 = mean_luma_at(p, 1), a3 = mean_luma_at(p, 3);
-    p.normal_tilt_mode = static_cast<int>(NormalTiltMode::screen);
+    p.normal_tilt_mode = NormalTiltMode::screen;
     double s1 = mean_luma_at(p, 1), s3 = mean_luma_at(p, 3);
     EXPECT_LT(std::abs(a1 - a3), 0.5 * std::abs(s1 - s3))
         << "analytic " << a1 << " vs " << a3 << ", screen " << s1 << " vs " << s3;
@@ -204,7 +204,7 @@ TEST(Render, TargetWithoutPixelsIsNotDrawnInto) {
 // frame of the first renderer is still the frame it drew before.
 TEST(Render, AnotherRendererInTheContextLeavesTheNextFrameAsItWas) {
     FurParams p;
-    p.model = static_cast<int>(Model::teapot);
+    p.model = Model::teapot;
     const Image first = render(p, 96, 72);
     {
         std::vector<ShaderDiagnostic> diags;
@@ -240,7 +240,7 @@ TEST(Render, AStopCheckBatchesTheShellsWithoutChangingAPixel) {
     EXPECT_TRUE(test::renderer().interrupted());
     EXPECT_GT(test::mean_abs_diff(stopped, whole), 0.1);
     // The marched method, one pass, in bands of rows.
-    p.method = static_cast<int>(Method::march);
+    p.method = Method::march;
     test::renderer().set_stop_check({});
     const Image marched = test::render_image(p, cam, 160, 300);
     checks = 0;

@@ -63,11 +63,11 @@ TEST(Scene, AZUpModelStandsUpWithUpAxisZ) {
     // Z-up: the Y-up teapot's up (+y) written as +z, its front (+z) as -y.
     test::write_bytes(d / "z-up.obj", teapot_obj([](glm::vec3 p) { return glm::vec3(p.x, -p.z, p.y); }));
     FurParams y = still();
-    y.model = static_cast<int>(Model::file);
+    y.model = Model::file;
     y.model_path = (d / "y-up.obj").string();
     FurParams z = y, z_stood = y;
     z.model_path = z_stood.model_path = (d / "z-up.obj").string();
-    z_stood.up_axis = static_cast<int>(UpAxis::z);
+    z_stood.up_axis = UpAxis::z;
     const int w = 200, h = 150;
     const Camera cam = test::default_camera(y, w, h);
     const Image upright = test::render_image(y, cam, w, h);

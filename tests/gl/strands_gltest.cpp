@@ -39,7 +39,7 @@ Mesh uv_quad(float s0, float t0, float span) {
 // a curled strand could not rise at all.
 FurParams strands_only() {
     FurParams p;
-    p.pattern = static_cast<int>(Pattern::strands);
+    p.pattern = Pattern::strands;
     p.wind_strength = 0.0f;
     p.gravity = 0.0f;
     p.noise_distortion = 0.0f;
@@ -188,7 +188,7 @@ TEST(Strands, NoStrandAboveTheReachOfItsCurledPath) {
 
 TEST(Strands, EveryStrandSettingChangesTheImage) {
     FurParams base;
-    base.pattern = static_cast<int>(Pattern::strands);
+    base.pattern = Pattern::strands;
     base.curl = 1.5f;  // so that curl_radius has turns to widen
     const Image reference = render(base, 320, 240);
     struct Move {
@@ -211,7 +211,7 @@ TEST(Strands, EveryStrandSettingChangesTheImage) {
         EXPECT_GT(d, 0.3) << m.key;
     }
     FurParams seed = base;
-    seed.pattern = static_cast<int>(Pattern::seed);
+    seed.pattern = Pattern::seed;
     EXPECT_GT(mean_abs_diff(render(seed, 320, 240), reference), 1.0) << "pattern";
 }
 
@@ -219,7 +219,7 @@ TEST(Strands, FormNoLattice) {
     constexpr int n = 128;
     auto ratio = [&](Pattern pattern) {
         FurParams p;  // the default look's noise and settings, unbent
-        p.pattern = static_cast<int>(pattern);
+        p.pattern = pattern;
         p.wind_strength = 0.0f;
         p.gravity = 0.0f;
         // Twenty seed periods across the square, a middle layer.

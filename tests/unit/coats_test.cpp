@@ -88,7 +88,7 @@ TEST(Coats, TheStackKeepsOneToFourCoatsAndEachItsOwnValues) {
     const FurParams guard = coat_params(two, 1);
     EXPECT_EQ(guard.shells, 40);
     EXPECT_TRUE(guard.extra_coats.empty());
-    EXPECT_EQ(guard.pattern, static_cast<int>(Pattern::strands));
+    EXPECT_EQ(guard.pattern, Pattern::strands);
     EXPECT_FLOAT_EQ(fur_reach(two), guard.length);
     two.extra_coats[0].coat_visible = false;
     EXPECT_FLOAT_EQ(fur_reach(two), 0.06f);

@@ -64,7 +64,7 @@ TEST(FieldVisit, ReferencesAreTheMembers) {
         EXPECT_EQ(k.options[1], "teapot");
         k.value = 1;
     }, [](auto) {}});
-    EXPECT_EQ(p.model, static_cast<int>(Model::teapot));
+    EXPECT_EQ(p.model, Model::teapot);
     visit_field(*find_field("tip_color"), p, overloaded{[](ColorRef k) { k.value = glm::vec3(0.5f); }, [](auto) {}});
     EXPECT_EQ(p.tip_color, glm::vec3(0.5f));
     visit_field(*find_field("light_dir"), p, overloaded{[](Vec3Ref k) { k.value.x = -1; }, [](auto) {}});
@@ -103,4 +103,25 @@ TEST(NumberFormat, StylesKeepTheirTexts) {
     EXPECT_EQ(format_number(0.36f, NumberStyle::exact_double), "0.36000001430511475");
     EXPECT_EQ(format_number(300, NumberStyle::exact_double), "300");
     EXPECT_EQ(format_number(std::numeric_limits<double>::infinity(), NumberStyle::exact_float), "inf");
+}
+
+TEST(FieldVisit, AnEnumIsItsIndexToTheTableAndTypedToTheCode) {
+    FurParams p, q;
+    q.method = Method::march;
+    EnumIndex a(p.method);
+    const EnumIndex b(q.method);
+    EXPECT_EQ(static_cast<int>(a), 0);
+    a = b;  // assigns the value: `a` still views p.method
+    EXPECT_EQ(p.method, Method::march);
+    a = 0;
+    EXPECT_EQ(p.method, Method::shells);
+    EXPECT_EQ(q.method, Method::march);
+    // The table's visit gives every Enum row its index.
+    for (const FieldInfo& f : fields())
+        if (f.type == FieldType::Enum) {
+            const int index = visit_field(f, default_params(), overloaded{[](EnumCRef k) { return static_cast<int>(k.value); },
+                                                                          [](auto) { return -1; }});
+            EXPECT_GE(index, 0) << f.key;
+            EXPECT_LT(index, static_cast<int>(f.options.size()) + (f.path_member ? 1 : 0)) << f.key;
+        }
 }

@@ -104,7 +104,7 @@ TEST(FieldTable, VariantSwitchesAreTwoWay) {
     }
     FurParams p;
     EXPECT_NE(variant_defines(p).find("#define FURLAB_PATTERN 0\n"), std::string::npos);
-    p.pattern = static_cast<int>(Pattern::strands);
+    p.pattern = Pattern::strands;
     EXPECT_NE(variant_defines(p).find("#define FURLAB_PATTERN 1\n"), std::string::npos);
     EXPECT_NE(variant_key(p), variant_key(FurParams{}));
     EXPECT_EQ(format_value(*find_field("pattern"), FurParams{}), "seed");
@@ -128,7 +128,7 @@ TEST(FieldTable, SameValuesIsExactWhereTheTextIsNot) {
     b.tip_color.z += 0.01f;
     EXPECT_FALSE(exactly_equal(a, b));
     b = a;
-    b.silhouette = static_cast<int>(Silhouette::none);
+    b.silhouette = Silhouette::none;
     EXPECT_FALSE(exactly_equal(a, b));
     b = a;
     b.shader_params["u_tint"] = ShaderParamValue{{0.5f, 0.5f, 0.5f}, false};
@@ -143,9 +143,9 @@ TEST(FieldTable, SameValuesIsExactWhereTheTextIsNot) {
 TEST(FurParams, ModelKeyNamesTheModelNotOnlyItsKind) {
     FurParams p;
     EXPECT_EQ(model_key(p), "sphere");
-    p.model = static_cast<int>(Model::teapot);
+    p.model = Model::teapot;
     EXPECT_EQ(model_key(p), "teapot");
-    p.model = static_cast<int>(Model::file);
+    p.model = Model::file;
     p.model_path = "/m/a.obj";
     FurParams q = p;
     q.model_path = "/m/b.obj";

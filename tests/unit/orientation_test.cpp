@@ -29,37 +29,37 @@ void expect_near(glm::vec3 a, glm::vec3 b) {
 }  // namespace
 
 TEST(Orientation, AZUpModelStandsUpFacingTheCamera) {
-    const glm::mat4 m = model_orientation(static_cast<int>(UpAxis::z), "", glm::vec3(0));
+    const glm::mat4 m = model_orientation(UpAxis::z, "", glm::vec3(0));
     expect_near(turned(m, {0, 0, 1}), {0, 1, 0});
     expect_near(turned(m, {0, -1, 0}), {0, 0, 1});  // Blender's front (-y) towards +z
     // "file": as the file says, y where it says nothing.
-    expect_near(turned(model_orientation(0, "z", glm::vec3(0)), {0, 0, 1}), {0, 1, 0});
-    expect_near(turned(model_orientation(0, "", glm::vec3(0)), {0, 1, 0}), {0, 1, 0});
-    expect_near(turned(model_orientation(static_cast<int>(UpAxis::y), "z", glm::vec3(0)), {0, 1, 0}), {0, 1, 0});
-    EXPECT_EQ(resolved_up_axis(0, "y"), 'y');
-    EXPECT_EQ(resolved_up_axis(0, "z"), 'z');
+    expect_near(turned(model_orientation(UpAxis::from_file, "z", glm::vec3(0)), {0, 0, 1}), {0, 1, 0});
+    expect_near(turned(model_orientation(UpAxis::from_file, "", glm::vec3(0)), {0, 1, 0}), {0, 1, 0});
+    expect_near(turned(model_orientation(UpAxis::y, "z", glm::vec3(0)), {0, 1, 0}), {0, 1, 0});
+    EXPECT_EQ(resolved_up_axis(UpAxis::from_file, "y"), 'y');
+    EXPECT_EQ(resolved_up_axis(UpAxis::from_file, "z"), 'z');
 }
 
 TEST(Orientation, YawTurnsAboutTheUpAxisAfterItStandsUp) {
     // A Z-up model turned 90 degrees: up stays up, its front goes from +z to +x.
-    const glm::mat4 m = model_orientation(static_cast<int>(UpAxis::z), "", glm::vec3(90, 0, 0));
+    const glm::mat4 m = model_orientation(UpAxis::z, "", glm::vec3(90, 0, 0));
     expect_near(turned(m, {0, 0, 1}), {0, 1, 0});
     expect_near(turned(m, {0, -1, 0}), {1, 0, 0});
     // Pitch tips the top towards the camera (+z), roll towards -x.
-    expect_near(turned(model_orientation(1, "", glm::vec3(0, 90, 0)), {0, 1, 0}), {0, 0, 1});
-    expect_near(turned(model_orientation(1, "", glm::vec3(0, 0, 90)), {0, 1, 0}), {-1, 0, 0});
+    expect_near(turned(model_orientation(UpAxis::y, "", glm::vec3(0, 90, 0)), {0, 1, 0}), {0, 0, 1});
+    expect_near(turned(model_orientation(UpAxis::y, "", glm::vec3(0, 0, 90)), {0, 1, 0}), {-1, 0, 0});
 }
 
 TEST(Orientation, TheAnglesComeBackFromTheMatrix) {
     for (glm::vec3 r : {glm::vec3(0), glm::vec3(30, -20, 10), glm::vec3(-170, 80, 120), glm::vec3(45, 0, -179)}) {
-        const glm::vec3 back = rotation_degrees(model_orientation(1, "", r));
-        const glm::mat4 a = model_orientation(1, "", r), b = model_orientation(1, "", back);
+        const glm::vec3 back = rotation_degrees(model_orientation(UpAxis::y, "", r));
+        const glm::mat4 a = model_orientation(UpAxis::y, "", r), b = model_orientation(UpAxis::y, "", back);
         for (int c = 0; c < 3; ++c) expect_near(glm::vec3(a[c]), glm::vec3(b[c]));
     }
     // A drag about the world's x after a yaw: the same matrix as the product.
     const glm::mat4 drag = glm::rotate(glm::mat4(1.0f), 0.3f, glm::vec3(1, 0, 0));
-    const glm::mat4 before = model_orientation(1, "", glm::vec3(40, 0, 0));
-    const glm::mat4 after = model_orientation(1, "", rotation_degrees(drag * before));
+    const glm::mat4 before = model_orientation(UpAxis::y, "", glm::vec3(40, 0, 0));
+    const glm::mat4 after = model_orientation(UpAxis::y, "", rotation_degrees(drag * before));
     for (int c = 0; c < 3; ++c) expect_near(glm::vec3(after[c]), glm::vec3((drag * before)[c]));
 }
 
@@ -69,7 +69,7 @@ TEST(Orientation, ModelRotationTakesZeroAndTheUpAxisItsNames) {
     EXPECT_TRUE(apply_assignment(p, "model_rotation=90,-30,5").ok);
     EXPECT_EQ(p.model_rotation, glm::vec3(90, -30, 5));
     EXPECT_TRUE(apply_assignment(p, "up_axis=z").ok);
-    EXPECT_EQ(p.up_axis, static_cast<int>(UpAxis::z));
+    EXPECT_EQ(p.up_axis, UpAxis::z);
     const ParseResult bad = apply_assignment(p, "up_axis=x");
     EXPECT_FALSE(bad.ok);
     EXPECT_NE(bad.error.find("file|y|z"), std::string::npos) << bad.error;

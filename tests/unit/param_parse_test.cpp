@@ -13,13 +13,13 @@ TEST(ParamParse, SetsEachType) {
     EXPECT_TRUE(apply_assignment(p, "sharpness=2.5").ok);
     EXPECT_FLOAT_EQ(p.sharpness, 2.5f);
     EXPECT_TRUE(apply_assignment(p, "model=teapot").ok);
-    EXPECT_EQ(p.model, static_cast<int>(Model::teapot));
+    EXPECT_EQ(p.model, Model::teapot);
     EXPECT_TRUE(apply_assignment(p, "root_color=0.1,0.2,0.3").ok);
     EXPECT_FLOAT_EQ(p.root_color.g, 0.2f);
     EXPECT_TRUE(apply_assignment(p, "light_dir=-1, 0.5 ,0").ok);
     EXPECT_FLOAT_EQ(p.light_dir.x, -1.0f);
     EXPECT_TRUE(apply_assignment(p, "normal_tilt_mode=screen").ok);
-    EXPECT_EQ(p.normal_tilt_mode, static_cast<int>(NormalTiltMode::screen));
+    EXPECT_EQ(p.normal_tilt_mode, NormalTiltMode::screen);
 }
 
 TEST(ParamParse, AcceptsRangeEnds) {
@@ -80,7 +80,7 @@ TEST(ParamParse, FormatRoundTripsEveryField) {
     changed.shells = 77;
     changed.frequency = 123.5f;
     changed.tip_color = {0.25f, 0.5f, 0.75f};
-    changed.model = 1;
+    changed.model = Model::teapot;
     for (const FieldInfo& f : fields()) {
         FurParams q;
         std::string text = format_value(f, changed);

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 TEST(ModelPath, SetTakesBuiltInsOrAPathAndFormatsItBack) {
     FurParams p;
     ASSERT_TRUE(apply_assignment(p, "model=meshes/fox.glb").ok);
-    EXPECT_EQ(p.model, static_cast<int>(Model::file));
+    EXPECT_EQ(p.model, Model::file);
     EXPECT_EQ(p.model_path, "meshes/fox.glb");
     EXPECT_EQ(format_value(*find_field("model"), p), "meshes/fox.glb");
     EXPECT_FALSE(exactly_equal(p, default_params()));

@@ -127,7 +127,7 @@ TEST(Preset, RoundTripKeepsValuesAndBytes) {
     p.params.shells = 47;
     p.params.frequency = 333.3f;
     p.params.tip_color = {0.123f, 0.456f, 0.789f};
-    p.params.model = 1;
+    p.params.model = Model::teapot;
     p.params.antialias = true;
     std::string first = preset_to_json(p);
     PresetLoad r = parse_preset(first);

@@ -36,7 +36,7 @@ double path_length(const FurParams& p, int cx, int cy) {
 
 TEST(StrandLength, NeverPastLengthWhateverVariationCurlAndClumping) {
     FurParams p;
-    p.pattern = static_cast<int>(Pattern::strands);
+    p.pattern = Pattern::strands;
     int checked = 0;
     for (float length : {0.02f, 0.12f, 0.5f})
         for (float frequency : {10.0f, 250.0f, 2000.0f})
@@ -86,7 +86,7 @@ TEST(StrandLength, GridHasTheSeedsDensityAndWraps) {
 // 2x2) and at the widest settings (which must not).
 TEST(StrandLength, CellReachBoundsEveryDisc) {
     FurParams wide;
-    wide.pattern = static_cast<int>(Pattern::strands);
+    wide.pattern = Pattern::strands;
     wide.strand_jitter = 1.0f;
     wide.thickness = 0.35f;
     wide.taper = 0.3f;
@@ -95,7 +95,7 @@ TEST(StrandLength, CellReachBoundsEveryDisc) {
     wide.curl = 2.0f;
     wide.curl_radius = 0.25f;
     FurParams def;
-    def.pattern = static_cast<int>(Pattern::strands);
+    def.pattern = Pattern::strands;
     EXPECT_TRUE(strand_grid(def).near4) << strand_grid(def).cell_reach;
     EXPECT_FALSE(strand_grid(wide).near4);
     for (const FurParams& p : {def, wide}) {
