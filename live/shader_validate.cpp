@@ -5,10 +5,12 @@
 #include "renderer/program_table.hpp"
 #include "renderer/shader_log.hpp"
 #include "renderer/shader_source.hpp"
+#include "renderer/uniform_blocks.hpp"
 
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 
+#include <algorithm>
 #include <mutex>
 #include <set>
 #include <utility>
@@ -31,6 +33,60 @@ bool check_stage(EShLanguage stage, ShaderSource src, const std::string& defines
         if (seen.insert(d.to_string()).second) diagnostics.push_back(d);
     }
     return ok;
+}
+
+// The fur program `info`'s uniform blocks as glslang lays them out (std140, as the
+// driver must), checked as the renderer checks the driver's: a member furlab writes
+// nothing to, a mistyped one, a setting left a plain uniform (renderer/uniform_blocks.hpp).
+// Linked once, with `defines`: blocks.glsl has no #if, so one variant tells.
+void check_blocks(const ProgramInfo& info, const std::filesystem::path& dir, const std::string& defines,
+                  std::set<std::string>& seen, std::vector<ShaderDiagnostic>& diagnostics) {
+    ShaderSourceError error;
+    auto vs = load_shader_source(dir / info.vert, error);
+    auto fs = vs ? load_shader_source(dir / info.frag, error) : std::nullopt;
+    if (!vs || !fs) return;  // said by the stages' own check
+    vs->insert_after_first_line(defines);
+    fs->insert_after_first_line(defines);
+    glslang::TShader vert(EShLangVertex), frag(EShLangFragment);
+    const char* vt = vs->text.c_str();
+    const char* ft = fs->text.c_str();
+    vert.setStrings(&vt, 1);
+    frag.setStrings(&ft, 1);
+    if (!vert.parse(GetDefaultResources(), 330, ECoreProfile, false, false, EShMsgDefault) ||
+        !frag.parse(GetDefaultResources(), 330, ECoreProfile, false, false, EShMsgDefault))
+        return;  // said by the stages' own check
+    glslang::TProgram program;
+    program.addShader(&vert);
+    program.addShader(&frag);
+    if (!program.link(EShMsgDefault) ||
+        !program.buildReflection(EShReflectionAllBlockVariables | EShReflectionBasicArraySuffix))
+        return;
+    BlockLayout frame, coat;
+    std::vector<std::string> plain;
+    for (int b = 0; b < program.getNumUniformBlocks(); ++b) {
+        const glslang::TObjectReflection& block = program.getUniformBlock(b);
+        if (block.name == kFrameBlock) frame.size = block.size;
+        if (block.name == kCoatBlock) coat.size = block.size;
+    }
+    for (int i = 0; i < program.getNumUniformVariables(); ++i) {
+        const glslang::TObjectReflection& u = program.getUniform(i);
+        std::string name = u.name;
+        if (name.ends_with("[0]")) name.resize(name.size() - 3);
+        if (u.index < 0) {
+            plain.push_back(name);
+            continue;
+        }
+        const std::string& block = program.getUniformBlock(u.index).name;
+        BlockLayout* layout = block == kFrameBlock ? &frame : block == kCoatBlock ? &coat : nullptr;
+        if (!layout) continue;
+        // std140 puts a mat4's columns 16 bytes apart; glslang does not say it.
+        layout->members.push_back({name, u.offset, u.glDefineType, std::max(u.size, 1), u.arrayStride,
+                                   u.glDefineType == GL_FLOAT_MAT4 ? 16 : 0});
+    }
+    for (const std::string& p : block_problems(frame, coat, plain)) {
+        ShaderDiagnostic d = make_diagnostic((dir / "blocks.glsl").string(), 0, "error", std::string(info.name) + ": " + p);
+        if (seen.insert(d.to_string()).second) diagnostics.push_back(std::move(d));
+    }
 }
 
 }  // namespace
@@ -68,6 +124,13 @@ bool validate_shader_dir(const std::filesystem::path& dir, const std::vector<std
             }
             for (const std::string& defines : program.variants ? variants : std::vector<std::string>{""})
                 all_ok &= check_stage(stage, *src, defines, seen, diagnostics);
+        }
+        // The blur is no fur program: it reads no blocks.
+        if (all_ok && program.id != ProgramId::blur) {
+            const size_t before = diagnostics.size();
+            check_blocks(program, dir, program.variants && !variants.empty() ? variants.front() : "", seen,
+                         diagnostics);
+            all_ok &= diagnostics.size() == before;
         }
     }
     return all_ok;

@@ -158,17 +158,29 @@ std::vector<std::byte> pack_coat_block(const BlockLayout& layout, const FurParam
     return pack(kCoatBlock, layout, coat, coat_values(coat, values), true, problems);
 }
 
-std::vector<std::string> block_problems(const ShaderProgram& program) {
+std::vector<std::string> block_problems(const BlockLayout& frame, const BlockLayout& coat,
+                                        const std::vector<std::string>& plain_uniforms) {
     std::vector<std::string> problems;
     const FurParams defaults;
-    pack_frame_block(program.block(kFrameBlock), defaults, {}, &problems);
-    pack_coat_block(program.block(kCoatBlock), defaults, {}, &problems);
-    if (!program.block(kCoatBlock))
+    pack_frame_block(frame, defaults, {}, &problems);
+    pack_coat_block(coat, defaults, {}, &problems);
+    if (!coat)
         problems.push_back(std::string("reads no ") + kCoatBlock +
                            " block: the coat's settings reach the shaders only through the blocks of blocks.glsl "
                            "(a shader folder copied before furlab had them needs that file, included where the "
                            "settings are read)");
     // A setting declared as a plain uniform (as before the blocks) is never set.
+    for (const std::string& name : plain_uniforms) {
+        const FieldInfo* f = name.starts_with("u_") ? find_field(std::string_view(name).substr(2)) : nullptr;
+        if (f && f->shades && f->type != FieldType::Path)
+            problems.push_back("uniform " + name + " is a setting: declare it in a block of blocks.glsl "
+                               "(as a plain uniform furlab never sets it)");
+    }
+    return problems;
+}
+
+std::vector<std::string> block_problems(const ShaderProgram& program) {
+    std::vector<std::string> plain;
     GLint count = 0;
     glGetProgramiv(program.id(), GL_ACTIVE_UNIFORMS, &count);
     for (GLuint i = 0; i < static_cast<GLuint>(count); ++i) {
@@ -178,13 +190,9 @@ std::vector<std::string> block_problems(const ShaderProgram& program) {
         char buf[256] = {};
         GLsizei len = 0;
         glGetActiveUniformName(program.id(), i, sizeof buf, &len, buf);
-        const std::string_view name(buf, static_cast<size_t>(len));
-        const FieldInfo* f = name.starts_with("u_") ? find_field(name.substr(2)) : nullptr;
-        if (f && f->shades && f->type != FieldType::Path)
-            problems.push_back("uniform " + std::string(name) + " is a setting: declare it in a block of blocks.glsl "
-                               "(as a plain uniform furlab never sets it)");
+        plain.emplace_back(buf, static_cast<size_t>(len));
     }
-    return problems;
+    return block_problems(program.block(kFrameBlock), program.block(kCoatBlock), plain);
 }
 
 void prepare_program(const ShaderProgram& program) {

@@ -65,6 +65,10 @@ std::vector<std::byte> pack_coat_block(const BlockLayout& layout, const FurParam
 // a coat's setting in the frame block (it would be the first coat's for every coat),
 // no coat block at all, or a setting declared as a plain uniform (an old folder).
 std::vector<std::string> block_problems(const ShaderProgram& program);
+// The same from the layouts and the names of the plain (blockless) uniforms, however
+// they were found: the driver's (above), or glslang's reflection (`shaders check`).
+std::vector<std::string> block_problems(const BlockLayout& frame, const BlockLayout& coat,
+                                        const std::vector<std::string>& plain_uniforms);
 
 // Binds a freshly linked program's blocks to their binding points and its samplers
 // (maps, noise, base depth) to their units: once, at build.

@@ -64,3 +64,20 @@ TEST(CliShaders, IncludesOutsideTheFolderOrOfSpecialFilesAreRefused) {
     EXPECT_EQ(r.rc, 1);
     EXPECT_NE((r.out + r.err).find("a link that leaves the shader folder"), std::string::npos) << r.out << r.err;
 }
+
+TEST(CliShaders, BlockMembersAreJudgedAsTheRendererJudgesThem) {
+    // What the renderer refuses at build (uniform_blocks.hpp), `shaders check` refuses
+    // too, without GL: glslang's std140 reflection gives the same layout.
+    fs::path dir = copy_with_include("blocks", "");
+    std::string text = test::read_all(dir / "blocks.glsl");
+    const size_t at = text.find("    float u_density;\n");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, std::string("    float u_density;\n").size(), "    int u_density;\n    float u_densty;\n");
+    std::ofstream(dir / "blocks.glsl", std::ios::trunc) << text;
+    test::CliRun r = test::run_cli({"shaders", "check", dir.string()});
+    EXPECT_EQ(r.rc, 1) << r.out << r.err;
+    const std::string all = r.out + r.err;
+    EXPECT_NE(all.find("blocks.glsl: error: shell: FurCoat member u_densty: furlab writes no value"), std::string::npos)
+        << all;
+    EXPECT_NE(all.find("FurCoat member u_density: declared as int, furlab writes float"), std::string::npos) << all;
+}
