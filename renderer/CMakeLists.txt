@@ -11,7 +11,6 @@ add_library(furlab_renderer STATIC
   shader_program.cpp
   shader_files.cpp
   render_target.cpp
-  image_io.cpp
   webp_animation.cpp
   screen_rect.cpp
   pass_timer.cpp
@@ -30,8 +29,8 @@ add_library(furlab_renderer STATIC
   renderer_coats.cpp
 )
 target_include_directories(furlab_renderer PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(furlab_renderer PUBLIC furlab_geometry furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm
-  PRIVATE PkgConfig::STB PkgConfig::WEBP)
+target_link_libraries(furlab_renderer PUBLIC furlab_assets furlab_geometry furlab_params furlab_io PkgConfig::EPOXY PkgConfig::EGL glm::glm
+  PRIVATE PkgConfig::WEBP)
 target_compile_definitions(furlab_renderer PRIVATE
   FURLAB_SOURCE_SHADER_DIR="${FURLAB_SOURCE_SHADER_DIR}"
   FURLAB_INSTALL_SHADER_DIR="${FURLAB_INSTALL_SHADER_DIR}")

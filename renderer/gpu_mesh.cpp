@@ -7,15 +7,17 @@ namespace furlab {
 
 GpuMesh::GpuMesh(const Mesh& mesh) : GpuMesh(Mesh(mesh)) {}
 
-GpuMesh::GpuMesh(Mesh&& mesh) : mesh_(std::move(mesh)), front_(mesh_) {
+GpuMesh::GpuMesh(Mesh&& mesh) : GpuMesh(std::make_shared<const Mesh>(std::move(mesh))) {}
+
+GpuMesh::GpuMesh(std::shared_ptr<const Mesh> mesh) : mesh_(std::move(mesh)), front_(*mesh_) {
     vao_ = gl::make_vertex_array();
     vbo_ = gl::make_buffer();
     ebo_full_ = gl::make_buffer();
     ebo_front_ = gl::make_buffer();
     glBindVertexArray(vao_.get());
     glBindBuffer(GL_ARRAY_BUFFER, vbo_.get());
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh_.vertices.size() * sizeof(Vertex)),
-                 mesh_.vertices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh_->vertices.size() * sizeof(Vertex)),
+                 mesh_->vertices.data(), GL_STATIC_DRAW);
     const auto stride = static_cast<GLsizei>(sizeof(Vertex));
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, position)));
@@ -26,11 +28,11 @@ GpuMesh::GpuMesh(Mesh&& mesh) : mesh_(std::move(mesh)), front_(mesh_) {
     glEnableVertexAttribArray(3);
     glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, uv)));
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_front_.get());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh_.indices.size() * sizeof(uint32_t)),
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh_->indices.size() * sizeof(uint32_t)),
                  nullptr, GL_STREAM_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_full_.get());
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh_.indices.size() * sizeof(uint32_t)),
-                 mesh_.indices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh_->indices.size() * sizeof(uint32_t)),
+                 mesh_->indices.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
 }
 

@@ -11,6 +11,7 @@
 
 #include <glm/mat4x4.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace furlab {
@@ -19,12 +20,14 @@ class GpuMesh {
 public:
     explicit GpuMesh(const Mesh& mesh);
     explicit GpuMesh(Mesh&& mesh);  // taken, not copied (a big model's 100 MB)
-    // Not movable: front_ refers to mesh_.
+    // Shared with its owner (the asset cache's model): one copy of a big mesh.
+    explicit GpuMesh(std::shared_ptr<const Mesh> mesh);
+    // Not movable: front_ refers to *mesh_.
     GpuMesh(GpuMesh&&) = delete;
 
-    const Mesh& mesh() const { return mesh_; }
+    const Mesh& mesh() const { return *mesh_; }
     GLuint vertex_array() const { return vao_.get(); }
-    GLsizei full_index_count() const { return static_cast<GLsizei>(mesh_.indices.size()); }
+    GLsizei full_index_count() const { return static_cast<GLsizei>(mesh_->indices.size()); }
 
     // Fills the front index buffer with the triangles whose face normal is within
     // `margin` (a cosine) of facing `eye_model` (the eye in model space); the margin
@@ -35,7 +38,7 @@ public:
     void bind_front() const;
 
 private:
-    Mesh mesh_;
+    std::shared_ptr<const Mesh> mesh_;
     FrontFaces front_;
     std::vector<uint32_t> scratch_;
     gl::VertexArray vao_;

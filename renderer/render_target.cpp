@@ -43,13 +43,6 @@ void RenderTarget::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
-void flip_rows(Image& img) {
-    const size_t stride = static_cast<size_t>(img.width) * 4;
-    for (int y = 0; y < img.height / 2; ++y)
-        std::swap_ranges(img.rgba.begin() + y * stride, img.rgba.begin() + (y + 1) * stride,
-                         img.rgba.begin() + (img.height - 1 - y) * stride);
-}
-
 Image RenderTarget::read_pixels() const {
     Image img;
     img.width = width_;

@@ -3,6 +3,7 @@
 // serves headless rendering, the tests, and later the editor's preview.
 #pragma once
 
+#include "assets/image.hpp"
 #include "renderer/gl_handles.hpp"
 
 #include <cstdint>
@@ -10,18 +11,6 @@
 #include <vector>
 
 namespace furlab {
-
-// 8-bit RGBA pixels, top row first (as image files store them).
-struct Image {
-    int width = 0;
-    int height = 0;
-    std::vector<uint8_t> rgba;
-    uint8_t* at(int x, int y) { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
-    const uint8_t* at(int x, int y) const { return &rgba[(static_cast<size_t>(y) * width + x) * 4]; }
-};
-
-// Reverses the row order in place (GL's first row is the bottom one; files want the top).
-void flip_rows(Image& img);
 
 // Bits per colour channel. 16 keeps the rounding of many blended layers out of the
 // image (the anti-aliased scene: 30 shells rounded to 8 bits each add a noise that

@@ -5,7 +5,7 @@
 #include "renderer/renderer_parts.hpp"
 #include "geometry/orientation.hpp"
 
-#include "geometry/mesh_worker.hpp"
+#include "assets/image_io.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -14,11 +14,19 @@
 
 namespace furlab {
 
+Renderer::Renderer(const AssetCache& assets) : assets_(&assets) {}
 Renderer::~Renderer() = default;
+Renderer::FileModel::FileModel() = default;
+Renderer::FileModel::~FileModel() = default;
 
 std::unique_ptr<Renderer> Renderer::create(const std::filesystem::path& dir,
-                                           std::vector<ShaderDiagnostic>& diagnostics) {
-    std::unique_ptr<Renderer> r(new Renderer());
+                                           std::vector<ShaderDiagnostic>& diagnostics, const AssetCache& assets) {
+    // An image's header is judged against this GL's texture size too, before the
+    // cache decodes it.
+    GLint gl_max = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &gl_max);
+    if (gl_max > 0) set_max_image_side(gl_max);
+    std::unique_ptr<Renderer> r(new Renderer(assets));
     r->shader_dir_ = dir;
     // Build the default variant now, so a broken shader is reported at once.
     bool ok = r->programs_for(FurParams{}, diagnostics) != nullptr;
@@ -68,54 +76,21 @@ bool Renderer::animated(const FurParams& asked) {
     return false;
 }
 
-bool Renderer::load_model(const FurParams& params, std::string& error) {
-    if (params.model != furlab::Model::file) return true;
-    const std::string& path = params.model_path;
-    if (files_.count(path)) return true;
-    if (auto failed = file_errors_.find(path); failed != file_errors_.end()) {
-        error = failed->second;
-        return false;
-    }
-    ImportDetails details;
-    std::optional<Mesh> mesh = import_mesh(path, error, {}, &details);
-    for (std::string& w : details.warnings) notes_.push_back(std::move(w));
-    if (!mesh) {
-        file_errors_[path] = error;
-        return false;
-    }
-    files_[path] = std::make_unique<Model>(*mesh);
-    return true;
-}
-
-void Renderer::add_model(const std::string& path, const Mesh& mesh) {
-    files_[path] = std::make_unique<Model>(mesh);
-    file_errors_.erase(path);
-    deferred_.erase(path);
-}
-
-Renderer::PreparedModel Renderer::prepare_model(Mesh mesh) {
-    SilhouetteEdges::Adjacency adjacency = SilhouetteEdges::adjacency(mesh);
-    return {std::move(mesh), std::move(adjacency)};
-}
-
-void Renderer::add_model(const std::string& path, PreparedModel&& prepared) {
-    files_[path] = std::make_unique<Model>(std::move(prepared.mesh), std::move(prepared.adjacency));
-    file_errors_.erase(path);
-    deferred_.erase(path);
-}
-
-void Renderer::model_failed(const std::string& path, const std::string& error) {
-    file_errors_[path] = error;
-    deferred_.erase(path);
-}
-
 Renderer::Model& Renderer::model_for(const FurParams& params) {
     // Meshes are built on first use: a render of the sphere never pays for the teapot.
     // A deferred file (being imported on the editor's worker) is the sphere meanwhile.
-    if (params.model == furlab::Model::file && !deferred_.count(params.model_path)) {
-        std::string error;
-        if (load_model(params, error)) return *files_.at(params.model_path);
-        notes_.push_back(error + "; drawing the sphere");
+    const std::string& path = params.model_path;
+    if (params.model == furlab::Model::file && !assets_->deferred(path)) {
+        if (const ModelAsset* asset = assets_->model(path)) {
+            FileModel& slot = files_[path];
+            if (!slot.model || slot.id != asset->id) {
+                slot.model = std::make_unique<Model>(asset->mesh, SilhouetteEdges::Adjacency(asset->adjacency));
+                slot.id = asset->id;
+            }
+            return *slot.model;
+        }
+        const std::string* error = assets_->model_error(path);
+        notes_.push_back((error ? *error : path + ": not loaded") + "; drawing the sphere");
     }
     if (params.model == furlab::Model::teapot) {
         if (!teapot_) teapot_ = std::make_unique<Model>(make_teapot());

@@ -11,6 +11,7 @@
 // code here. Knows GL only: no window, no UI, no JSON.
 #pragma once
 
+#include "assets/asset_cache.hpp"
 #include "renderer/camera.hpp"
 #include "geometry/coverage.hpp"
 #include "geometry/fur_dynamics.hpp"
@@ -42,9 +43,11 @@ namespace furlab {
 class Renderer {
 public:
     // Loads every program from `shader_dir`. nullptr on failure, with the file:line
-    // diagnostics in `diagnostics`.
+    // diagnostics in `diagnostics`. The models and maps a look names are read from
+    // `assets`, which must outlive the renderer; it never loads a file itself (the
+    // owner prepares the cache, AssetCache::prepare) and draws what it finds there.
     static std::unique_ptr<Renderer> create(const std::filesystem::path& shader_dir,
-                                            std::vector<ShaderDiagnostic>& diagnostics);
+                                            std::vector<ShaderDiagnostic>& diagnostics, const AssetCache& assets);
     ~Renderer();
 
     // Rebuilds every program from the shader folder (after the artist saved a file).
@@ -122,48 +125,12 @@ public:
     const std::vector<ShaderParamDecl>& shader_params() const { return shader_params_; }
     const std::vector<std::string>& shader_param_issues() const { return shader_param_issues_; }
 
+    // The GPU mesh a frame of `params` draws: a built-in, or the model file's as the
+    // asset cache holds it (uploaded on first use, again when the cache reloaded it);
+    // the sphere, with a note, when the cache has none (not loaded, or failed), and
+    // the sphere without one while the file is being imported (AssetCache::defer_model).
     GpuMesh& mesh_for(const FurParams& params);
-    // Loads (once per path; later calls reuse it) the mesh file `params` names when
-    // its model is a file; true for the built-ins. False with `error` ("FILE: what is
-    // wrong") when the file does not load: draw() then draws the sphere and says so
-    // in notes(). A path is read as given (relative to the working directory).
-    bool load_model(const FurParams& params, std::string& error);
-    // Takes `mesh`, imported elsewhere (the editor's worker thread), as the model file
-    // `path` names, in place of what was loaded from it before; the upload is GL, so
-    // it happens here, on the thread of the context.
-    void add_model(const std::string& path, const Mesh& mesh);
-    // A model file's mesh with everything but the upload done (the silhouette edges'
-    // adjacency: seconds at a million triangles), by prepare_model() on any thread;
-    // add_model() then only uploads, so the frame loop never waits for the CPU work.
-    struct PreparedModel {
-        Mesh mesh;
-        SilhouetteEdges::Adjacency adjacency;
-    };
-    static PreparedModel prepare_model(Mesh mesh);
-    void add_model(const std::string& path, PreparedModel&& prepared);
-    // The editor imports the model file `path` on its worker: until add_model() or
-    // model_failed() settles it, a look naming it draws the sphere (with no note)
-    // instead of loading it here, on the frame loop (a minute at a million triangles).
-    void defer_model(const std::string& path) { deferred_.insert(path); }
-    // `path` did not load (`error`: "FILE: what is wrong"): draw() says so in notes()
-    // and draws the sphere, as when load_model() fails.
-    void model_failed(const std::string& path, const std::string& error);
-    bool holds_model(const std::string& path) const { return files_.count(path) > 0; }
-    // Loaded or failed: a look naming it draws without importing anything.
-    bool knows_model(const std::string& path) const { return files_.count(path) > 0 || file_errors_.count(path) > 0; }
     const std::filesystem::path& shader_dir() const { return shader_dir_; }
-
-    // Loads the map files `params` names (density_map, length_map, color_map; read as
-    // given), again when they changed on disk. False with `error` ("FILE: what is
-    // wrong") and the failing field's key in `failed_key` at the first that does not
-    // load: draw() then draws without that map and says so in notes().
-    bool load_maps(const FurParams& params, std::string& error, std::string* failed_key = nullptr);
-    // Whether a map the last frame of `params` used (its own, or the model's colour
-    // texture standing in for color_map) changed on disk since: the editor draws again.
-    bool maps_changed(const FurParams& params);
-    // The colour texture the model's material names, which draws as color_map when
-    // that is empty; empty when it has none.
-    std::string model_color_texture(const FurParams& params);
 
     // Side of the noise texture in use (after the auto rule), for tests and stats.
     int noise_texture_size() const { return noise_size_; }
@@ -173,7 +140,7 @@ private:
     // One program per row of the program table (program_table.hpp). A variant's set
     // holds the programs that take the feature #defines; fixed_ holds the others.
     using ProgramSet = std::array<ShaderProgram, kProgramCount>;
-    Renderer() = default;
+    explicit Renderer(const AssetCache& assets);
     // The variant programs `params` selects, compiled on first use; nullptr (with the
     // diagnostics in `diagnostics`) if that variant fails.
     const ProgramSet* programs_for(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics);
@@ -183,7 +150,7 @@ private:
     Model& model_for(const FurParams& params);
     // `params` with color_map set to the model's colour texture when it is empty and
     // the model has one (nullopt when nothing changes): what a frame draws with.
-    std::optional<FurParams> with_model_maps(const FurParams& params, Model& model);
+    std::optional<FurParams> with_model_maps(const FurParams& params, Model& model) const;
     // Binds every map field's texture (white for none) to its unit, noting what fails.
     void bind_maps(const FurParams& params);
     // The frame's uniform blocks (renderer/uniform_blocks.hpp): the frame block of
@@ -223,10 +190,16 @@ private:
     std::filesystem::path shader_dir_;
     std::map<unsigned, ProgramSet> variants_;
     ProgramSet fixed_;
+    const AssetCache* assets_;
     std::unique_ptr<Model> sphere_, teapot_;
-    std::map<std::string, std::unique_ptr<Model>> files_;  // imported meshes by path
-    std::map<std::string, std::string> file_errors_;        // and the paths that failed
-    std::set<std::string> deferred_;                        // being imported elsewhere
+    // The model files' uploads, by path, with the id of the cache's model uploaded.
+    struct FileModel {
+        FileModel();
+        ~FileModel();  // where Model is complete (renderer.cpp)
+        uint64_t id = 0;
+        std::unique_ptr<Model> model;
+    };
+    std::map<std::string, FileModel> files_;
     MapTextures maps_;
     gl::Texture noise_;
     int noise_size_ = 0, noise_seed_ = -1;

@@ -29,9 +29,11 @@ ShaderProgram build_program(const ProgramInfo& info, const std::filesystem::path
                             std::vector<ShaderDiagnostic>& diagnostics);
 
 struct Renderer::Model {
-    explicit Model(const Mesh& mesh) : Model(Mesh(mesh), SilhouetteEdges::adjacency(mesh)) {}
-    // What a worker prepared (Renderer::prepare_model): only the GL part is left.
-    Model(Mesh&& mesh, SilhouetteEdges::Adjacency&& adjacency) : gpu(std::move(mesh)), edges(gpu.mesh(), std::move(adjacency)) {
+    explicit Model(const Mesh& mesh)
+        : Model(std::make_shared<const Mesh>(mesh), SilhouetteEdges::adjacency(mesh)) {}
+    // A model the asset cache holds, prepared there: only the GL part is left.
+    Model(std::shared_ptr<const Mesh> mesh, SilhouetteEdges::Adjacency&& adjacency)
+        : gpu(std::move(mesh)), edges(gpu.mesh(), std::move(adjacency)) {
         const Mesh& m = gpu.mesh();
         vao = gl::make_vertex_array();
         vbo = gl::make_buffer();
@@ -59,7 +61,6 @@ struct Renderer::Model {
     // The mesh's box and a ball round it, for the post passes' scissor.
     Bounds box;
     float radius = 0.0f;  // of the ball round the box's centre
-    bool embedded_loaded = false;  // its embedded colour texture handed to the maps
 };
 
 }  // namespace furlab

@@ -98,7 +98,7 @@ int cmd_bench_sweep(const std::string& spec, const Options& opts, std::ostream& 
     if (int rc = open_headless(opts, "bench", h, err); rc != kOk) return rc;
     for (SweepPoint& p : *points) {
         std::string error;
-        if (!h.renderer->load_model(p.params, error) || !p.target.create(p.width, p.height, error)) {
+        if (error = h.assets.prepare(p.params); !error.empty() || !p.target.create(p.width, p.height, error)) {
             err << "furlab bench: " << p.label << ": " << error << "\n";
             return kBadInput;
         }

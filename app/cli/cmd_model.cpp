@@ -8,7 +8,7 @@
 // Not here: drawing (`furlab render --model FILE`), or changing the mesh.
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "geometry/mesh_worker.hpp"
 #include "renderer/uv_layout.hpp"
 #include "geometry/uv_seams.hpp"

@@ -9,7 +9,7 @@
 #include "io/printable.hpp"
 #include "live/shader_folders.hpp"
 #include "presets/preset.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "geometry/mesh_worker.hpp"
 
 #include <filesystem>

@@ -4,7 +4,7 @@
 #include "app/cli/frame_export.hpp"
 #include "app/cli/headless.hpp"
 #include "io/atomic_file.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 
 #include <epoxy/gl.h>
 #include <glm/trigonometric.hpp>

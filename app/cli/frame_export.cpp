@@ -3,7 +3,7 @@
 #include "app/cli/frame_export.hpp"
 
 #include "io/atomic_file.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "renderer/webp_animation.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>

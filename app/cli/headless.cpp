@@ -20,7 +20,7 @@ int open_headless(const Options& opts, const std::string& command, Headless& h, 
         return kBadInput;
     }
     std::vector<ShaderDiagnostic> diags;
-    h.renderer = Renderer::create(*dir, diags);
+    h.renderer = Renderer::create(*dir, diags, h.assets);
     for (const ShaderDiagnostic& d : unique_diagnostics(diags)) err << d.to_string() << "\n";
     if (!h.renderer) {
         err << prefix << "the shaders in " << dir->string() << " do not build (see above)\n";
@@ -33,14 +33,12 @@ int open_headless(const Options& opts, const std::string& command, Headless& h, 
         auto it = opts.preset_files.find(key);
         return path && it != opts.preset_files.end() && it->second == *path;
     };
-    if (!h.renderer->load_model(opts.params, error)) {
-        // The renderer's messages name the model or map file as given: escaped here.
-        err << prefix << printable(error);
-        if (from_preset("model")) err << " (the model of preset " << printable(opts.preset) << ")";
-        err << "\n";
-        return kBadInput;
-    }
-    if (std::string key; !h.renderer->load_maps(opts.params, error, &key)) {
+    std::vector<std::string> warnings;
+    std::string key;
+    error = h.assets.prepare(opts.params, &warnings, &key);
+    for (const std::string& w : warnings) err << prefix << "warning: " << printable(w) << "\n";
+    if (!error.empty()) {
+        // The cache's messages name the model or map file as given: escaped here.
         err << prefix << printable(error);
         if (from_preset(key)) err << " (the " << key << " of preset " << printable(opts.preset) << ")";
         err << "\n";

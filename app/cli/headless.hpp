@@ -15,11 +15,13 @@ namespace furlab::cli {
 
 struct Headless {
     std::unique_ptr<HeadlessContext> context;
+    AssetCache assets;  // before the renderer, which reads it
     std::unique_ptr<Renderer> renderer;
     RenderTarget target;
 };
 
 // kOk, or kBadInput after writing the reason (shader diagnostics one per line) to `err`.
+// The look's model and maps are loaded into `h.assets` (their import's warnings said).
 int open_headless(const Options& opts, const std::string& command, Headless& h, std::ostream& err);
 
 }  // namespace furlab::cli

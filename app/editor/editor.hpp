@@ -17,7 +17,7 @@
 #include "live/shader_watch.hpp"
 #include "presets/preset.hpp"
 #include "renderer/gl_handles.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "geometry/mesh_worker.hpp"
 #include "renderer/renderer.hpp"
 #include "ui/file_browser.hpp"
@@ -205,6 +205,7 @@ private:
     std::ostream& err_;
     // First, so that it goes last: everything below may hold GL objects.
     std::unique_ptr<EditorWindow> window_;
+    AssetCache assets_;  // the models and maps the looks name; the renderer reads it
     std::unique_ptr<Renderer> renderer_;
     int exit_code_ = kOk;
     std::string gl_renderer_;
@@ -315,7 +316,7 @@ private:
         std::string path;
         std::atomic<float> progress{0.0f};
         std::atomic<bool> cancel{false}, done{false};
-        std::optional<Renderer::PreparedModel> mesh;  // imported and prepared on the worker
+        std::optional<ModelAsset> mesh;  // imported and prepared on the worker
         std::string error;
         ImportDetails details;  // warnings (a texture outside the model's folder, ...) and timings
         double started = 0;

@@ -84,6 +84,7 @@ void Editor::update_export_preview() {
     if (f.valid && exactly_equal(look, f.look) && camera == f.camera && f.width == w && f.height == h) return;
     std::string error;
     if (!f.target.create(w, h, error)) return;
+    assets_.prepare(look, nullptr, nullptr, false);
     renderer_->draw(look, camera, 0.0, f.target);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb_w_, fb_h_);

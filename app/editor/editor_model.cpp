@@ -68,9 +68,9 @@ void Editor::draw_model_controls() {
 // preset or an undo naming a mesh never loaded froze the editor for the import.
 void Editor::start_look_model() {
     if (!renderer_ || params_.model != furlab::Model::file || params_.model_path.empty()) return;
-    if (renderer_->knows_model(params_.model_path)) return;
+    if (assets_.knows_model(params_.model_path)) return;
     if (models_.loading && models_.loading->path == params_.model_path) return;
-    renderer_->defer_model(params_.model_path);
+    assets_.defer_model(params_.model_path);
     start_model_load(params_.model_path, true);
 }
 
@@ -84,7 +84,7 @@ void Editor::start_model_load(const std::string& path, bool startup) {
     if (m.loading) {  // the newer choice wins; the older one's result is dropped
         m.loading->cancel = true;
         // A start-up model not loaded: the sphere, said as for a file that failed.
-        if (m.loading->startup) renderer_->model_failed(m.loading->path, m.loading->path + ": loading cancelled");
+        if (m.loading->startup) assets_.model_failed(m.loading->path, m.loading->path + ": loading cancelled");
         m.cancelled.push_back(std::move(m.loading));
     }
     auto l = std::make_unique<ModelLoad>();
@@ -104,7 +104,7 @@ void Editor::start_model_load(const std::string& path, bool startup) {
             }, &raw->details);
             // The silhouette adjacency too, here: on the main thread it froze the UI for
             // 30 s at a million triangles; only the upload is left for it.
-            if (mesh && !raw->cancel.load()) raw->mesh = Renderer::prepare_model(std::move(*mesh));
+            if (mesh && !raw->cancel.load()) raw->mesh = AssetCache::prepare_model(std::move(*mesh));
         } catch (const std::exception& e) {  // out of memory on a huge file: a message, not an abort
             raw->mesh.reset();
             error = raw->path + ": cannot be read as a mesh: " + e.what();
@@ -129,7 +129,7 @@ void Editor::update_model_load() {
         say("cancelled loading " + file_name(l->path) + (l->startup ? "; drawing the sphere" : "; the model stays"),
             l->path);
         test_event("model-cancelled " + file_name(l->path));
-        if (l->startup) renderer_->model_failed(l->path, l->path + ": loading cancelled");
+        if (l->startup) assets_.model_failed(l->path, l->path + ": loading cancelled");
         m.cancelled.push_back(std::move(m.loading));
         return;
     }
@@ -139,7 +139,7 @@ void Editor::update_model_load() {
     char timing[160];
     std::snprintf(timing, sizeof timing, " in %.2f s, %d frames drawn meanwhile", import_s, frame_ - l->start_frame);
     if (!l->mesh && l->startup) {  // said by the preview's note, as before: "FILE: ...; drawing the sphere"
-        renderer_->model_failed(l->path, l->error);
+        assets_.model_failed(l->path, l->error);
         preview_.drawn.valid = false;
         test_event("model-failed " + l->error);
         m.loading.reset();
@@ -153,8 +153,14 @@ void Editor::update_model_load() {
         return;
     }
     const double t0 = glfwGetTime();
-    const size_t triangles = l->mesh->mesh.indices.size() / 3;
-    renderer_->add_model(l->path, std::move(*l->mesh));
+    const size_t triangles = l->mesh->mesh->indices.size() / 3;
+    assets_.add_model(l->path, std::move(*l->mesh));
+    {  // The GL upload now, on the thread of the context, so the first frame does not wait for it.
+        FurParams uploading;
+        uploading.model = furlab::Model::file;
+        uploading.model_path = l->path;
+        renderer_->mesh_for(uploading);
+    }
     const double upload_ms = 1000.0 * (glfwGetTime() - t0);
     if (l->startup) {
         preview_.drawn.valid = false;  // the look is as it was; what it draws is not

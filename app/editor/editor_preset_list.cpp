@@ -7,7 +7,7 @@
 // preset actions themselves (editor_presets.cpp).
 #include "app/editor/editor.hpp"
 
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 
 #include <epoxy/gl.h>
 
@@ -108,6 +108,7 @@ bool Editor::write_thumbnail(const std::string& preset_path, std::string& error)
     if (ok) {
         const Camera c = renderer_->framed_camera(params_, static_cast<float>(kThumbWidth) / kThumbHeight,
                                                   view_.camera.yaw, view_.camera.pitch, view_.model);
+        assets_.prepare(params_, nullptr, nullptr, false);
         renderer_->draw(params_, c, glfwGetTime() - t_start_, target, view_.model);
         ok = write_png(thumbnail_path(preset_path).string(), target.read_pixels(), error);
     }

@@ -6,7 +6,7 @@
 // --test-events line on the frame rate while the artist interacts.
 #include "app/editor/editor.hpp"
 
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "ui/view_area.hpp"
 
 #include <epoxy/gl.h>
@@ -164,7 +164,7 @@ void Editor::update_fur_reach(const FreeSpan& free) {
 bool Editor::map_saved(double now) {
     if (now < preview_.next_map_poll) return false;
     preview_.next_map_poll = now + kMapPoll;
-    return renderer_->maps_changed(params_);
+    return assets_.maps_changed(params_);
 }
 
 // The renderer draws into an offscreen target (the window's size, or smaller while
@@ -203,6 +203,7 @@ void Editor::draw_preview(double now, float scale) {
     if (!p.drawn.valid || renderer_->animated(shown) || !exactly_equal(shown, p.drawn.params) ||
         !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model || !(lag == p.drawn.lag) ||
         map_saved(now)) {
+        assets_.prepare(shown, nullptr, nullptr, false);  // its maps, again if saved since; never the model
         renderer_->draw(shown, view_.camera, now - t_start_, p.target, view_.model, lag);
         p.drawn = {shown, view_.camera, view_.model, lag, true};
         ++p.draws;
@@ -246,7 +247,9 @@ void Editor::take_preview_screenshot(double now) {
     std::string name = timestamped_name(), e;
     bool ok = full.create(fb_w_, fb_h_, e);
     if (ok) {
-        renderer_->draw(shown_look(params_, coats_), centred, now - t_start_, full, view_.model, motion_.dynamics.lag());
+        const FurParams shown = shown_look(params_, coats_);
+        assets_.prepare(shown, nullptr, nullptr, false);
+        renderer_->draw(shown, centred, now - t_start_, full, view_.model, motion_.dynamics.lag());
         ok = write_png(name, full.read_pixels(), e);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

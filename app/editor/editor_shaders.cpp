@@ -22,7 +22,7 @@ namespace furlab::cli {
 void Editor::start_shaders() {
     Shaders& s = shaders_;
     std::vector<ShaderDiagnostic> diags;
-    renderer_ = Renderer::create(shader_dir_, diags);
+    renderer_ = Renderer::create(shader_dir_, diags, assets_);
     if (!renderer_) s.start_errors = unique_diagnostics(diags);
     for (const ShaderDiagnostic& d : s.start_errors) err_ << d.to_string() << "\n";
     // A folder that does not build: draw with its last good copy (shader_snapshot.hpp)
@@ -31,7 +31,7 @@ void Editor::start_shaders() {
     if (!renderer_ && !s.snapshot.empty()) {
         if (auto copy = find_shader_snapshot(s.snapshot)) {
             std::vector<ShaderDiagnostic> copy_diags;
-            renderer_ = Renderer::create(*copy, copy_diags);
+            renderer_ = Renderer::create(*copy, copy_diags, assets_);
             s.on_snapshot = renderer_ != nullptr;
             if (s.on_snapshot)
                 err_ << "furlab: the shaders in " << shader_dir_.string()

@@ -1,7 +1,7 @@
 // map_browser.cpp: the map field's browser and its preview (see map_browser.hpp).
 #include "app/editor/map_browser.hpp"
 
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "renderer/uv_layout.hpp"
 
 #include <epoxy/gl.h>

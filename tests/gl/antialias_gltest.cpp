@@ -8,7 +8,7 @@
 // them: it is judged on its own.
 #include "params/coats.hpp"
 #include "presets/preset.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/gl/gl_environment.hpp"
 #include "tests/gl/gl_images.hpp"
 #include "tests/gl/supersample.hpp"

@@ -130,7 +130,7 @@ TEST(UniformBlocks, AMemberFurlabDoesNotWriteIsAnErrorThatNamesIt) {
         std::ofstream(dir / "blocks.glsl", std::ios::trunc) << text;
     };
     std::vector<ShaderDiagnostic> diags;
-    std::unique_ptr<Renderer> r = Renderer::create(dir, diags);
+    std::unique_ptr<Renderer> r = Renderer::create(dir, diags, test::assets());
     ASSERT_TRUE(r);
     // A misspelt setting, used so that the driver keeps it.
     edit("    float u_length;\n", "    float u_length;\n    float u_lenght;\n");
@@ -147,14 +147,14 @@ TEST(UniformBlocks, AMemberFurlabDoesNotWriteIsAnErrorThatNamesIt) {
     };
     EXPECT_TRUE(names_it()) << (diags.empty() ? "no diagnostics" : diags.front().to_string());
     diags.clear();
-    EXPECT_FALSE(Renderer::create(dir, diags));
+    EXPECT_FALSE(Renderer::create(dir, diags, test::assets()));
     EXPECT_TRUE(names_it());
     // A setting declared as another type than furlab writes.
     fs::remove_all(dir);
     fs::copy(FURLAB_TEST_SHADER_DIR, dir);
     edit("    float u_density;\n", "    int u_density;\n");
     diags.clear();
-    EXPECT_FALSE(Renderer::create(dir, diags));
+    EXPECT_FALSE(Renderer::create(dir, diags, test::assets()));
     EXPECT_TRUE(std::any_of(diags.begin(), diags.end(), [](const ShaderDiagnostic& d) {
         return d.to_string().find("u_density: declared as int, furlab writes float") != std::string::npos;
     })) << (diags.empty() ? "no diagnostics" : diags.front().to_string());
@@ -189,7 +189,7 @@ TEST(UniformBlocks, AFolderFromBeforeTheBlocksIsRefusedWithWhy) {
            "uniform float u_secondary_strength;\nuniform float u_subpixel_alpha[256];\n"
            "uniform float u_subpixel_mean[256];\n#endif\n";
     std::vector<ShaderDiagnostic> diags;
-    EXPECT_FALSE(Renderer::create(dir, diags));
+    EXPECT_FALSE(Renderer::create(dir, diags, test::assets()));
     auto says = [&](const std::string& what) {
         return std::any_of(diags.begin(), diags.end(),
                            [&](const ShaderDiagnostic& d) { return d.to_string().find(what) != std::string::npos; });

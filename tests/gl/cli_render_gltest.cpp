@@ -3,7 +3,7 @@
 // unwritable paths and broken shader folders, bench's JSON.
 #include "app/cli/commands.hpp"
 #include "tests/cli_runner.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/cli_runner.hpp"
 
 #include <gtest/gtest.h>

@@ -6,7 +6,7 @@
 // same frame as the preset it describes.
 #include "params/coats.hpp"
 #include "presets/preset.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/gl/gl_images.hpp"
 

@@ -3,7 +3,7 @@
 // frame 2k of a 2N-frame one, and frame 0 is the still render); the animated WebP,
 // decoded with libwebp's demux API, has the frame count, size and endless loop asked
 // for, with no temporary left; a bad pattern fails before any rendering.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "renderer/webp_animation.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/gl/gl_test_files.hpp"

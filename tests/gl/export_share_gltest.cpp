@@ -5,7 +5,7 @@
 // inertia, so that the fur's lag and its pre-rolled loop are in it too, and wind, so
 // that the clip's time is), and its WebP has the frames asked for.
 #include "app/cli/frame_export.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "renderer/webp_animation.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/gl/gl_environment.hpp"

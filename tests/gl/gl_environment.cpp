@@ -10,10 +10,12 @@
 namespace furlab::test {
 namespace {
 std::unique_ptr<HeadlessContext> g_context;
+AssetCache g_assets;
 std::unique_ptr<Renderer> g_renderer;
 }  // namespace
 
 Renderer& renderer() { return *g_renderer; }
+AssetCache& assets() { return g_assets; }
 
 }  // namespace furlab::test
 
@@ -31,7 +33,8 @@ int main(int argc, char** argv) {
     // FURLAB_TEST_SHADERS runs the GL tests against another shader folder (an
     // artist's edited copy, or an experiment).
     const char* dir = std::getenv("FURLAB_TEST_SHADERS");
-    furlab::test::g_renderer = furlab::Renderer::create(dir && *dir ? dir : FURLAB_TEST_SHADER_DIR, diags);
+    furlab::test::g_renderer = furlab::Renderer::create(dir && *dir ? dir : FURLAB_TEST_SHADER_DIR, diags,
+                                                        furlab::test::g_assets);
     if (!furlab::test::g_renderer) {
         for (auto& d : diags) std::fprintf(stderr, "%s\n", d.to_string().c_str());
         return 1;

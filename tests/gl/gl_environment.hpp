@@ -9,5 +9,8 @@
 namespace furlab::test {
 
 Renderer& renderer();
+// The models and maps the tests' looks name, which the shared renderer reads (and
+// every other renderer a test makes): prepare() it before a frame of a look with files.
+AssetCache& assets();
 
 }  // namespace furlab::test

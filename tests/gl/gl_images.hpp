@@ -15,6 +15,7 @@
 namespace furlab::test {
 
 inline Camera default_camera(const FurParams& p, int w, int h) {
+    assets().prepare(p);
     return renderer().default_camera(p, static_cast<float>(w) / static_cast<float>(h));
 }
 
@@ -25,6 +26,7 @@ inline Image render_image(const FurParams& p, const Camera& cam, int w, int h, d
     RenderTarget target;
     std::string err;
     EXPECT_TRUE(target.create(w, h, err)) << err;
+    assets().prepare(p);  // its model and maps, as the editor and the commands do
     (r ? *r : renderer()).draw(p, cam, time, target);
     return target.read_pixels();
 }

@@ -4,7 +4,7 @@
 // own (the commands make theirs).
 #pragma once
 
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/test_files.hpp"
 

@@ -4,7 +4,7 @@
 // re-rendered on purpose (build/furlab preset thumbnail presets/library/*.json).
 #include "app/cli/commands.hpp"
 #include "presets/preset.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/gl/gl_environment.hpp"
 
 #include <gtest/gtest.h>

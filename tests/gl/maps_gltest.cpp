@@ -6,7 +6,7 @@
 // while the renderer runs shows at the next frame, and a model's own colour texture
 // (OBJ map_Kd; glTF baseColorTexture, a file beside it or image bytes inside it)
 // stands in for an empty color_map, a texture that cannot be read named in a warning.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/gl/gl_environment.hpp"
 #include "tests/gl/gl_test_files.hpp"
@@ -188,24 +188,25 @@ TEST(Maps, AMapSavedAgainShowsAtTheNextFrame) {
         RenderTarget t;
         std::string err;
         EXPECT_TRUE(t.create(80, 60, err)) << err;
+        test::assets().prepare(p);  // as the editor does before a frame
         r.draw(p, r.default_camera(p, 80.0f / 60), 0.0, t);
         return t.read_pixels();
     };
     const double before = green_over_red(draw());
-    EXPECT_FALSE(r.maps_changed(p));
+    EXPECT_FALSE(test::assets().maps_changed(p));
     // The paint program saves a green version (its time set past the first's, as a
     // later save has, whatever the file system's clock resolution).
     const auto first = fs::last_write_time(map);
     fs::copy_file(write_map("live-green.png", {30, 255, 30}), map, fs::copy_options::overwrite_existing);
     fs::last_write_time(map, first + std::chrono::seconds(1));
-    EXPECT_TRUE(r.maps_changed(p));
+    EXPECT_TRUE(test::assets().maps_changed(p));
     const double after = green_over_red(draw());
-    EXPECT_FALSE(r.maps_changed(p));
+    EXPECT_FALSE(test::assets().maps_changed(p));
     EXPECT_GT(after, 2.0 * before) << before << " -> " << after;
     EXPECT_TRUE(r.notes().empty());
     // Removed: drawn without it, and said.
     fs::remove(map);
-    EXPECT_TRUE(r.maps_changed(p));
+    EXPECT_TRUE(test::assets().maps_changed(p));
     draw();
     ASSERT_FALSE(r.notes().empty());
     EXPECT_NE(r.notes()[0].find(map.string()), std::string::npos) << r.notes()[0];
@@ -224,12 +225,11 @@ TEST(Maps, ModelsOwnColourTextureStandsInForAnEmptyColorMap) {
     const double own_map = green_over_red(render({"--model", model, "--set", "color_map=" +
                                                   write_map("white-c.png", {255, 255, 255}).string()}));
     EXPECT_LT(textured, 0.6 * own_map) << textured << " vs " << own_map;
-    EXPECT_EQ(test::renderer().model_color_texture([&] {
-        FurParams p;
-        p.model = Model::file;
-        p.model_path = model;
-        return p;
-    }()), (folder / "tex" / "red.png").string());
+    FurParams p;
+    p.model = Model::file;
+    p.model_path = model;
+    EXPECT_EQ(test::assets().prepare(p), "");
+    EXPECT_EQ(test::assets().model_color_texture(p), (folder / "tex" / "red.png").string());
 }
 
 // The glTF material's baseColorTexture, as a PNG beside the model and as PNG bytes in
@@ -263,7 +263,8 @@ TEST(Maps, GltfBaseColorTextureStandsInForAnEmptyColorMap) {
         FurParams p;
         p.model = Model::file;
         p.model_path = model;
-        EXPECT_EQ(test::renderer().model_color_texture(p), (folder / c.texture_key).string());
+        EXPECT_EQ(test::assets().prepare(p), "");
+        EXPECT_EQ(test::assets().model_color_texture(p), (folder / c.texture_key).string());
         const double textured = green_over_red(render({"--model", model}));
         const Image own = render({"--model", model, "--set", "color_map=" + white});
         const double own_map = green_over_red(own);

@@ -4,7 +4,7 @@
 // anti-aliasing's error and shimmer halved as for the shells; a shader edit reaching
 // both methods; the ray stopping at the skin. Speed is measured by `furlab bench`,
 // never here.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/gl/gl_environment.hpp"
 #include "tests/gl/gl_images.hpp"
 #include "tests/gl/supersample.hpp"
@@ -243,7 +243,7 @@ std::unique_ptr<Renderer> edited_renderer(const std::string& name, const std::st
     text.replace(text.find(from), from.size(), to);
     std::ofstream(dir / file, std::ios::trunc) << text;
     std::vector<ShaderDiagnostic> diags;
-    std::unique_ptr<Renderer> edited = Renderer::create(dir, diags);
+    std::unique_ptr<Renderer> edited = Renderer::create(dir, diags, test::assets());
     EXPECT_TRUE(edited) << (diags.empty() ? "" : diags.front().to_string());
     return edited;
 }

@@ -3,7 +3,7 @@
 // pattern as well as the file's own UVs do), a bad file is exit 1 with one line, a
 // preset finds its model beside it and names both when the model is gone, and
 // `bench --model FILE` runs.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/gl/gl_test_files.hpp"
 #include "tests/mesh_files.hpp"

@@ -5,7 +5,7 @@
 // look_gltest.cpp's wind test) and the side far from the turn's axis bends more; and
 // `render --frames --turntable` with inertia shows the lag and writes identical files
 // when run twice.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "renderer/uniform_blocks.hpp"
 #include "renderer/shader_program.hpp"
 #include "tests/cli_runner.hpp"

@@ -3,6 +3,7 @@
 // reports the right file and line; fixing it reloads again.
 #include "renderer/renderer.hpp"
 #include "renderer/shader_files.hpp"
+#include "tests/gl/gl_environment.hpp"
 
 #include <gtest/gtest.h>
 
@@ -45,7 +46,7 @@ struct ShaderCopy {
         fs::remove_all(dir);
         fs::copy(FURLAB_TEST_SHADER_DIR, dir);
         std::vector<ShaderDiagnostic> diags;
-        renderer = Renderer::create(dir, diags);
+        renderer = Renderer::create(dir, diags, test::assets());
     }
     ~ShaderCopy() { fs::remove_all(dir); }
     fs::path dir;

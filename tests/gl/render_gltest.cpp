@@ -208,7 +208,7 @@ TEST(Render, AnotherRendererInTheContextLeavesTheNextFrameAsItWas) {
     const Image first = render(p, 96, 72);
     {
         std::vector<ShaderDiagnostic> diags;
-        std::unique_ptr<Renderer> other = Renderer::create(FURLAB_TEST_SHADER_DIR, diags);
+        std::unique_ptr<Renderer> other = Renderer::create(FURLAB_TEST_SHADER_DIR, diags, test::assets());
         ASSERT_TRUE(other) << (diags.empty() ? "" : diags[0].to_string());
         FurParams q;
         q.noise_seed = p.noise_seed + 1;  // a noise texture of its own, on the same unit

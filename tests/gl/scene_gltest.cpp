@@ -5,7 +5,7 @@
 // near plane follows the camera); with light_follows_camera the side in view is lit
 // from any side, without it the far side is dark. Not the editor's handles (the
 // window tests drag them).
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/gl/gl_environment.hpp"
 #include "tests/gl/gl_images.hpp"
 #include "tests/mesh_files.hpp"

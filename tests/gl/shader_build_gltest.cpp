@@ -1,7 +1,8 @@
 // shader_build_gltest.cpp: shader files are read at run time; a broken one is reported
 // as file:line and builds no renderer; a working replacement is what gets drawn.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "renderer/renderer.hpp"
+#include "tests/gl/gl_environment.hpp"
 #include "renderer/shader_files.hpp"
 
 #include <gtest/gtest.h>
@@ -51,7 +52,7 @@ TEST(ShaderBuild, CompileErrorNamesFileAndLine) {
     write(dir / "shell.frag", broken);
 
     std::vector<ShaderDiagnostic> diags;
-    auto r = Renderer::create(dir, diags);
+    auto r = Renderer::create(dir, diags, test::assets());
     EXPECT_EQ(r, nullptr);
     ASSERT_FALSE(diags.empty());
     bool found = false;
@@ -68,7 +69,7 @@ TEST(ShaderBuild, MissingFileIsReported) {
     fs::path dir = copy_shaders("missing");
     fs::remove(dir / "shell.vert");
     std::vector<ShaderDiagnostic> diags;
-    EXPECT_EQ(Renderer::create(dir, diags), nullptr);
+    EXPECT_EQ(Renderer::create(dir, diags, test::assets()), nullptr);
     ASSERT_EQ(diags.size(), 1u);
     EXPECT_NE(diags[0].to_string().find("shell.vert: cannot open"), std::string::npos) << diags[0].to_string();
     fs::remove_all(dir);
@@ -78,7 +79,7 @@ TEST(ShaderBuild, ReplacementShaderIsWhatRenders) {
     fs::path dir = copy_shaders("magenta");
     write(dir / "shell.frag", "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0, 0.0, 1.0, 1.0); }\n");
     std::vector<ShaderDiagnostic> diags;
-    auto r = Renderer::create(dir, diags);
+    auto r = Renderer::create(dir, diags, test::assets());
     ASSERT_NE(r, nullptr);
     RenderTarget target;
     std::string err;

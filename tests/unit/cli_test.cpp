@@ -4,7 +4,7 @@
 #include "app/cli/commands.hpp"
 #include "tests/cli_runner.hpp"
 #include "params/fur_params.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

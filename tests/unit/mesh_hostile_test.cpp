@@ -5,7 +5,7 @@
 // map_Kd, a symlink leading out), and formats the extension does not name. Each must
 // give one line naming the file, from the import worker, with the test process alive;
 // the files assimp was asked for are checked from the folder file system's log.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "geometry/mesh_wire.hpp"
 #include "geometry/mesh_worker.hpp"
 #include "tests/cli_runner.hpp"

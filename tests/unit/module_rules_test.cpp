@@ -29,11 +29,12 @@ const std::map<std::string, Rule>& rules() {
         {"io", {{}, {"epoxy/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
         {"params", {{}, {"epoxy/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
         {"geometry", {{"params", "io"}, {"epoxy/", "EGL/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
-        {"renderer", {{"geometry", "params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
-        {"live", {{"renderer", "geometry", "params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
+        {"assets", {{"geometry", "params", "io"}, {"epoxy/", "EGL/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
+        {"renderer", {{"assets", "geometry", "params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
+        {"live", {{"renderer", "assets", "geometry", "params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
         {"presets", {{"params", "io"}, {"epoxy/", "GLFW/", "imgui", "backends/"}}},
         {"ui", {{"live", "presets", "params"}, {"epoxy/", "GLFW/", "backends/", "EGL/"}}},
-        {"app", {{"ui", "live", "presets", "renderer", "geometry", "params", "io"}, {}}},
+        {"app", {{"ui", "live", "presets", "renderer", "assets", "geometry", "params", "io"}, {}}},
     };
     return r;
 }

@@ -5,7 +5,7 @@
 // `preset check --strict` fails on.
 #include "params/param_parse.hpp"
 #include "presets/preset.hpp"
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/test_files.hpp"
 

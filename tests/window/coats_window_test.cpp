@@ -4,7 +4,7 @@
 // the coat away and Ctrl+Shift+Z brings it back, and the autosaved session holds
 // both coats by name. The script waits for the editor's --test-events lines (the
 // coat widgets' positions are said whenever they move), never for a fixed time.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
 #include "tests/window/window_pictures.hpp"

@@ -8,7 +8,7 @@
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
 
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 
 #include <gtest/gtest.h>
 

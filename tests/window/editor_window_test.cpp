@@ -4,7 +4,7 @@
 // the in-app shader editor, driven with real key presses, saves and reloads once.
 // Scripts that drive the window wait for the editor's --test-events lines before each
 // step, never for a fixed time, so a loaded machine makes them slower, not flaky.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
 

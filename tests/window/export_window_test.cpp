@@ -7,7 +7,7 @@
 // export asked for while the look's mesh still imports is refused, naming it. The
 // script waits for the editor's --test-events lines ("export widgets ...", "export
 // done", "export cancelled"), never for a fixed time.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "renderer/webp_animation.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"

@@ -4,7 +4,7 @@
 // a click sets it (the coat turns its colour) as one undoable edit, and the browser's
 // Export UV layout writes the model's layout at the map's size beside it. The script
 // waits for the editor's --test-events lines, never for a fixed time.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
 #include "tests/window/window_pictures.hpp"

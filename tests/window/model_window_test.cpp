@@ -9,7 +9,7 @@
 // (--model) loads on the same worker while the sphere draws, and so does one a preset
 // names. Every step waits for the editor's --test-events lines (editor_session.hpp),
 // never for a time.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"

@@ -3,7 +3,7 @@
 // from the same view once the lag has settled (which is the rigid fur's frame). The
 // editor says "motion lagging" and "motion settled" with --test-events; the script
 // waits for those, never for a fixed time.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
 

@@ -5,7 +5,7 @@
 // undo. A model dropped on the window and then a library preset clicked: no "Discard
 // unsaved changes?", and the model stays under the preset's look. The script waits
 // for the editor's --test-events lines, never for a fixed time.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"

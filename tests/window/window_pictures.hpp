@@ -5,7 +5,7 @@
 // not a test itself.
 #pragma once
 
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 
 #include <gtest/gtest.h>
 

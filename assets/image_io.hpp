@@ -5,7 +5,7 @@
 // stb_image, whose one implementation is compiled in image_io.cpp.
 #pragma once
 
-#include "renderer/render_target.hpp"
+#include "assets/image.hpp"
 
 #include <optional>
 #include <string>

@@ -1,7 +1,7 @@
 // image_io.cpp: PNG encode and PNG/JPEG decode through stb (the one place stb's
 // implementation is compiled), with an atomic file write. stb never opens a file
 // here: the bytes come through io/file_read.
-#include "renderer/image_io.hpp"
+#include "assets/image_io.hpp"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_IMAGE_IMPLEMENTATION
