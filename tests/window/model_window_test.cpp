@@ -130,7 +130,10 @@ wait_frames 2 || exit 1
 // framed and drawn, with no edit to undo.
 TEST(EditorWindow, AStartUpModelLoadsOffTheFrameLoop) {
     const fs::path dir = test::fresh_dir("editor-start-model");
-    test::write_bytes(dir / "big.obj", test::blob_obj(400, 251));  // 200,000 triangles, as above
+    // 400,000 triangles: twice the other tests' mesh, so that the import outlasts the
+    // first frames' shader builds even on a loaded machine (at 200,000 it once took
+    // 0.82 s, under two busy cores, while the first two frames took longer).
+    test::write_bytes(dir / "big.obj", test::blob_obj(800, 251));
     ASSERT_EQ(session(dir, R"(wait_for 'furlab-event: model-loaded big.obj' || exit 1
 wait_for 'furlab-event: model first frame' || exit 1
 wait_frames 2 || exit 1
@@ -149,7 +152,7 @@ wait_frames 2 || exit 1
     std::smatch m;
     ASSERT_TRUE(std::regex_search(log, m, kBigLoaded))
         << log;
-    EXPECT_EQ(m[3].str(), "200000");
+    EXPECT_EQ(m[3].str(), "400000");
     EXPECT_GE(std::stoi(m[2].str()), 2) << log;
     EXPECT_EQ(log.find("drawing the sphere"), std::string::npos) << "the sphere meanwhile is no failure: " << log;
     EXPECT_NE(log.find("furlab-event: model first frame", loaded), std::string::npos) << log;
