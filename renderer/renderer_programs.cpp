@@ -38,11 +38,6 @@ ShaderProgram build_program(const ProgramInfo& info, const std::filesystem::path
 
 namespace {
 
-ShaderProgram build(const ProgramInfo& info, const std::filesystem::path& dir, const std::string& defines,
-                    std::vector<ShaderDiagnostic>& diagnostics) {
-    return build_program(info, dir, defines, diagnostics);
-}
-
 // One frame block serves every program of a frame, and a coat's block its shells,
 // fins and polygon: each program must lay both out as `ref` does. False with the
 // error when one does not (an `#if` in blocks.glsl, or a block declared elsewhere).
@@ -91,7 +86,7 @@ Renderer::ProgramSet Renderer::build_variant(const FurParams& params,
     // Every variant program is built even after one fails: the artist sees all errors.
     for (const ProgramInfo& info : kProgramTable)
         if (info.variants && in_method(info, params.method))
-            p[index_of(info.id)] = build(info, shader_dir_, defines, diagnostics);
+            p[index_of(info.id)] = build_program(info, shader_dir_, defines, diagnostics);
     return p;
 }
 
@@ -129,7 +124,7 @@ bool Renderer::reload_shaders(const FurParams& asked, std::vector<ShaderDiagnost
         slot.old = info.variants ? (old_variant ? &(*old_variant)[index_of(info.id)] : nullptr) : &fixed_[index_of(info.id)];
         slot.keep = slot.old && slot.old->built_from(shader_dir_ / info.vert, shader_dir_ / info.frag, defines);
         if (slot.keep) continue;
-        slot.fresh = build(info, shader_dir_, defines, diagnostics);
+        slot.fresh = build_program(info, shader_dir_, defines, diagnostics);
         ok &= static_cast<bool>(slot.fresh);
     }
     if (!ok) return false;  // the programs in use stay as they are

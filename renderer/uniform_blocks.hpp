@@ -88,7 +88,6 @@ public:
     void add_coat(const BlockLayout& layout, const FurParams& coat, const CoatValues& values);
     void upload_coats();
     void bind_coat(size_t index) const;
-    size_t coat_count() const { return ranges_.size(); }
 
 private:
     gl::Buffer frame_, coats_;
