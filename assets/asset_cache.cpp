@@ -122,25 +122,25 @@ bool AssetCache::maps_changed(const std::vector<std::string>& paths) const {
     return false;
 }
 
-FurParams AssetCache::with_model_maps(const FurParams& look) const {
+Look AssetCache::with_model_maps(const Look& look) const {
     const std::string texture = model_color_texture(look);
-    if (!look.color_map.empty() || texture.empty()) return look;
-    FurParams out = look;
-    out.color_map = texture;
+    if (!look.coats[0].color_map.empty() || texture.empty()) return look;
+    Look out = look;
+    out.coats[0].color_map = texture;
     return out;
 }
 
-std::string AssetCache::model_color_texture(const FurParams& look) const {
-    if (look.model != Model::file) return {};
-    const ModelAsset* m = model(look.model_path);
+std::string AssetCache::model_color_texture(const Look& look) const {
+    if (look.scene.model != Model::file) return {};
+    const ModelAsset* m = model(look.scene.model_path);
     return m ? m->mesh->color_texture : std::string();
 }
 
-std::vector<std::string> AssetCache::map_paths(const FurParams& look) const {
+std::vector<std::string> AssetCache::map_paths(const Look& look) const {
     // Each coat's, the model's texture standing in for each empty color_map.
     std::vector<std::string> paths;
     for (int c = 0; c < coat_count(look); ++c) {
-        const FurParams coat = with_model_maps(coat_params(look, c));
+        const Look coat = with_model_maps(coat_params(look, c));
         for (const FieldInfo& f : fields())
             if (const std::string* path = f.type == FieldType::Path && f.shades ? file_path_of(f, coat) : nullptr)
                 paths.push_back(*path);
@@ -148,7 +148,7 @@ std::vector<std::string> AssetCache::map_paths(const FurParams& look) const {
     return paths;
 }
 
-std::string AssetCache::prepare(const FurParams& look, std::vector<std::string>* notes, std::string* failed_key,
+std::string AssetCache::prepare(const Look& look, std::vector<std::string>* notes, std::string* failed_key,
                                 bool import_models) {
     std::string first;
     auto failed = [&](const std::string& error, std::string_view key) {
@@ -156,25 +156,25 @@ std::string AssetCache::prepare(const FurParams& look, std::vector<std::string>*
         first = error;
         if (failed_key) *failed_key = std::string(key);
     };
-    if (import_models && look.model == Model::file && !deferred(look.model_path)) {
+    if (import_models && look.scene.model == Model::file && !deferred(look.scene.model_path)) {
         std::string error;
-        if (!load_model(look.model_path, error, notes)) failed(error, "model");
+        if (!load_model(look.scene.model_path, error, notes)) failed(error, "model");
     }
     // A texture inside the model file is decoded once, under its "FILE#*N" key.
-    if (const ModelAsset* m = look.model == Model::file ? model(look.model_path) : nullptr;
-        m && !m->mesh->color_texture_bytes.empty() && !embedded_done_.count(look.model_path)) {
+    if (const ModelAsset* m = look.scene.model == Model::file ? model(look.scene.model_path) : nullptr;
+        m && !m->mesh->color_texture_bytes.empty() && !embedded_done_.count(look.scene.model_path)) {
         add_embedded(m->mesh->color_texture, m->mesh->color_texture_bytes);
-        embedded_done_.insert(look.model_path);
+        embedded_done_.insert(look.scene.model_path);
     }
     for (int c = 0; c < coat_count(look); ++c) {
-        const FurParams coat = with_model_maps(coat_params(look, c));
+        const Look coat = with_model_maps(coat_params(look, c));
         for (const FieldInfo& f : fields()) {
             if (f.type != FieldType::Path || !f.shades) continue;
             const std::string* path = file_path_of(f, coat);
             std::string error;
             // The model's own texture that does not read is no failure of the look:
             // the frame draws without it and says so.
-            const bool own = file_path_of(f, coat_holder(look, c)) != nullptr;
+            const bool own = file_path_of(f, look, c) != nullptr;
             if (path && !load_map(*path, error) && own) failed(error, f.key);
         }
     }

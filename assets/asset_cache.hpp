@@ -77,16 +77,16 @@ public:
     // loaded): a stat each, for the editor's decision to draw again.
     bool maps_changed(const std::vector<std::string>& paths) const;
     // The same for every map a frame of `look` draws (map_paths).
-    bool maps_changed(const FurParams& look) const { return maps_changed(map_paths(look)); }
+    bool maps_changed(const Look& look) const { return maps_changed(map_paths(look)); }
 
     // `look` with color_map set to its model's colour texture when it has none and the
     // model has one (as loaded now; `look` itself when nothing changes).
-    FurParams with_model_maps(const FurParams& look) const;
+    Look with_model_maps(const Look& look) const;
     // The colour texture the look's model names ("" for none, or a built-in model).
-    std::string model_color_texture(const FurParams& look) const;
+    std::string model_color_texture(const Look& look) const;
     // Every path whose map a frame of `look` draws (every coat's, the model's texture
     // standing in for an empty color_map).
-    std::vector<std::string> map_paths(const FurParams& look) const;
+    std::vector<std::string> map_paths(const Look& look) const;
 
     // What a frame of `look` needs, loaded now: its model file (unless deferred, or
     // `import_models` is false: the editor imports on its worker), the model's
@@ -95,7 +95,7 @@ public:
     // import's warnings. The first failure of a file the look names, as "FILE: what is
     // wrong", is returned with its field's key in `failed_key` (a map's, or "model");
     // empty when all loaded (a model's own texture that does not read is no failure).
-    std::string prepare(const FurParams& look, std::vector<std::string>* notes = nullptr,
+    std::string prepare(const Look& look, std::vector<std::string>* notes = nullptr,
                         std::string* failed_key = nullptr, bool import_models = true);
 
 private:

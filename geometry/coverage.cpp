@@ -45,8 +45,9 @@ namespace {
 // scattered at random), the area itself on a lattice (no overlap below radius 0.5).
 // The strands of a layer lie (nearly) over those of the layer below, so the stack
 // from layer k up is as opaque as layer k alone.
-SubpixelTables strand_tables(const FurParams& p) {
-    const int n = std::max(1, p.shells);
+SubpixelTables strand_tables(const Look& p) {
+    const Coat& c = p.coats[0];
+    const int n = std::max(1, p.view.shells);
     const float reach = strand_grid(p).reach;
     SubpixelTables t;
     t.layer_alpha.assign(static_cast<size_t>(n), 0.0f);
@@ -56,29 +57,30 @@ SubpixelTables strand_tables(const FurParams& p) {
     for (int k = n; k >= 1; --k) {
         float h = static_cast<float>(k) / static_cast<float>(n), area = 0.0f;
         for (int i = 0; i < kLengths; ++i) {
-            float top = (1.0f - p.length_variation * (static_cast<float>(i) + 0.5f) / kLengths) * reach;
+            float top = (1.0f - c.length_variation * (static_cast<float>(i) + 0.5f) / kLengths) * reach;
             if (h > top) continue;
-            float r = p.thickness * (1.0f - p.taper * h / top);
+            float r = c.thickness * (1.0f - c.taper * h / top);
             area += std::numbers::pi_v<float> * r * r / kLengths;
         }
-        float cover = p.strand_jitter * (1.0f - std::exp(-area)) + (1.0f - p.strand_jitter) * std::min(area, 1.0f);
+        float cover = c.strand_jitter * (1.0f - std::exp(-area)) + (1.0f - c.strand_jitter) * std::min(area, 1.0f);
         t.layer_mean[static_cast<size_t>(k - 1)] = cover;
         t.layer_alpha[static_cast<size_t>(k - 1)] = std::clamp((cover - above) / std::max(1.0f - above, 1e-4f), 0.0f, 1.0f);
         above = std::max(above, cover);
     }
     // Mean of 1 / |N - k lean| over a disc, lean = offset / radius (strands.glsl):
     // 2 (sqrt(1 + k^2) - 1) / k^2.
-    const float k2 = p.normal_tilt * p.normal_tilt;
+    const float k2 = c.normal_tilt * c.normal_tilt;
     t.tilt_spread = k2 > 1e-6f ? 2.0f * (std::sqrt(1.0f + k2) - 1.0f) / k2 : 1.0f;
     return t;
 }
 
 }  // namespace
 
-SubpixelTables subpixel_tables(const FurParams& p) {
-    if (p.pattern == Pattern::strands) return strand_tables(p);
+SubpixelTables subpixel_tables(const Look& p) {
+    const Coat& c = p.coats[0];
+    if (c.pattern == Pattern::strands) return strand_tables(p);
     const std::vector<float>& dist = value_distribution();
-    const int n = std::max(1, p.shells);
+    const int n = std::max(1, p.view.shells);
     SubpixelTables t;
     t.layer_alpha.assign(static_cast<size_t>(n), 0.0f);
     t.layer_mean.assign(static_cast<size_t>(n), 0.0f);
@@ -87,11 +89,11 @@ SubpixelTables subpixel_tables(const FurParams& p) {
     float stack_above = 0.0f;  // T_k+1
     for (int k = n; k >= 1; --k) {
         float h = static_cast<float>(k - 1) / static_cast<float>(n);
-        float tau = 1.0f - p.density * (1.0f - h);  // as fur_threshold() in fur.glsl
+        float tau = 1.0f - c.density * (1.0f - h);  // as fur_threshold() in fur.glsl
         float stack = 0.0f, mean = 0.0f;
         for (int b = 0; b < kBins; ++b) {
             float u = (static_cast<float>(b) + 0.5f) / kBins;
-            float alpha = smoothstep_safe(tau, p.sharpness * tau, u);
+            float alpha = smoothstep_safe(tau, c.sharpness * tau, u);
             transparency[static_cast<size_t>(b)] *= 1.0f - alpha;
             stack += dist[static_cast<size_t>(b)] * (1.0f - transparency[static_cast<size_t>(b)]);
             mean += dist[static_cast<size_t>(b)] * alpha;
@@ -107,7 +109,7 @@ SubpixelTables subpixel_tables(const FurParams& p) {
     for (int i = 0; i < kGrid; ++i)
         for (int j = 0; j < kGrid; ++j) {
             double a = 2 * std::numbers::pi * (i + 0.5) / kGrid, b = 2 * std::numbers::pi * (j + 0.5) / kGrid;
-            double lx = p.normal_tilt * std::cos(a), ly = p.normal_tilt * 0.5 * std::cos(b);
+            double lx = c.normal_tilt * std::cos(a), ly = c.normal_tilt * 0.5 * std::cos(b);
             sum += 1.0 / std::sqrt(1.0 + lx * lx + ly * ly);
         }
     t.tilt_spread = static_cast<float>(sum / (kGrid * kGrid));

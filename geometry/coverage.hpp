@@ -32,7 +32,8 @@ struct SubpixelTables {
 };
 
 // For the shells, sharpness, density and normal tilt of `p` (seed), or its shells,
-// strand shape and normal tilt (strands).
-SubpixelTables subpixel_tables(const FurParams& p);
+// strand shape and normal tilt (strands): of its first coat, a look as one coat
+// draws it (coat_params).
+SubpixelTables subpixel_tables(const Look& p);
 
 }  // namespace furlab

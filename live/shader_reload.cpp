@@ -13,7 +13,7 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-ReloadResult reload_shader_dir(Renderer& renderer, const FurParams& params, const std::filesystem::path& dir) {
+ReloadResult reload_shader_dir(Renderer& renderer, const Look& params, const std::filesystem::path& dir) {
     ReloadResult r;
     std::vector<ShaderDiagnostic> diags;
     auto t0 = std::chrono::steady_clock::now();

@@ -20,6 +20,6 @@ struct ReloadResult {
     double validate_ms = 0, build_ms = 0;
 };
 
-ReloadResult reload_shader_dir(Renderer& renderer, const FurParams& params, const std::filesystem::path& dir);
+ReloadResult reload_shader_dir(Renderer& renderer, const Look& params, const std::filesystem::path& dir);
 
 }  // namespace furlab

@@ -7,81 +7,57 @@
 #include <glm/common.hpp>
 
 #include <algorithm>
+#include <stdexcept>
 #include <charconv>
 #include <variant>
 
 namespace furlab {
 
-int coat_count(const FurParams& look) { return 1 + static_cast<int>(look.extra_coats.size()); }
+int coat_count(const Look& look) { return static_cast<int>(look.coats.size()); }
 
-FurParams& coat_holder(FurParams& look, int i) {
-    return i <= 0 ? look : look.extra_coats.at(static_cast<size_t>(i - 1));
-}
-const FurParams& coat_holder(const FurParams& look, int i) {
-    return i <= 0 ? look : look.extra_coats.at(static_cast<size_t>(i - 1));
-}
+Coat& coat_holder(Look& look, int i) { return look.coats.at(static_cast<size_t>(std::max(i, 0))); }
+const Coat& coat_holder(const Look& look, int i) { return look.coats.at(static_cast<size_t>(std::max(i, 0))); }
 
-void copy_coat_fields(FurParams& to, const FurParams& from) {
-    for (const FieldInfo& f : fields()) {
-        if (f.scope != Scope::coat) continue;
-        std::visit([&](auto member) { to.*member = from.*member; }, f.member);
-        if (f.path_member) to.*f.path_member = from.*f.path_member;
-    }
-    to.coat_name = from.coat_name;
-    to.coat_visible = from.coat_visible;
-}
-
-FurParams coat_params(const FurParams& look, int i) {
-    FurParams out = look;
-    out.extra_coats.clear();
-    if (i > 0) copy_coat_fields(out, coat_holder(look, i));
+Look coat_params(const Look& look, int i) {
+    Look out;
+    out.scene = look.scene;
+    out.coats = {coat_holder(look, i)};
+    out.motion = look.motion;
+    out.view = look.view;
+    out.shader_params = look.shader_params;
     return out;
 }
 
-void store_coat(FurParams& look, int i, const FurParams& coat) { copy_coat_fields(coat_holder(look, i), coat); }
+void store_coat(Look& look, int i, const Coat& coat) { coat_holder(look, i) = coat; }
 
-bool insert_coat(FurParams& look, int at, const FurParams& coat) {
+bool insert_coat(Look& look, int at, const Coat& coat) {
     const int n = coat_count(look);
     if (n >= kMaxCoats || at < 0 || at > n) return false;
-    // Coat 0 lives in the look itself: inserting below it moves it up into the list.
-    FurParams held;
-    copy_coat_fields(held, coat);
-    if (at == 0) {
-        FurParams old_first;
-        copy_coat_fields(old_first, look);
-        look.extra_coats.insert(look.extra_coats.begin(), old_first);
-        copy_coat_fields(look, held);
-    } else {
-        look.extra_coats.insert(look.extra_coats.begin() + (at - 1), held);
-    }
+    const Coat copy = coat;  // `coat` may be one of look's own
+    look.coats.insert(look.coats.begin() + at, copy);
     return true;
 }
 
-bool remove_coat(FurParams& look, int i) {
+bool remove_coat(Look& look, int i) {
     const int n = coat_count(look);
     if (n <= 1 || i < 0 || i >= n) return false;
-    if (i == 0) {
-        copy_coat_fields(look, look.extra_coats.front());
-        look.extra_coats.erase(look.extra_coats.begin());
-    } else {
-        look.extra_coats.erase(look.extra_coats.begin() + (i - 1));
-    }
+    look.coats.erase(look.coats.begin() + i);
     return true;
 }
 
-bool move_coat(FurParams& look, int from, int to) {
+bool move_coat(Look& look, int from, int to) {
     const int n = coat_count(look);
     if (from < 0 || from >= n || to < 0 || to >= n || from == to) return false;
-    FurParams moving = coat_params(look, from);
+    const Coat moving = look.coats[static_cast<size_t>(from)];
     remove_coat(look, from);
     return insert_coat(look, to, moving);
 }
 
-FurParams coat_template(const FurParams& look, int like, CoatTemplate kind) {
-    FurParams c = coat_params(look, like);
+Coat coat_template(const Look& look, int like, CoatTemplate kind) {
+    Coat c = coat_holder(look, like);
     if (kind == CoatTemplate::undercoat) {
         // Wool: half as long, dense and fine, little shine, a shade darker.
-        c.coat_name = "undercoat";
+        c.name = "undercoat";
         c.length = std::max(0.01f, c.length * 0.55f);
         c.frequency = std::min(2000.0f, c.frequency * 1.5f);
         c.density = 1.0f;
@@ -92,7 +68,7 @@ FurParams coat_template(const FurParams& look, int like, CoatTemplate kind) {
         c.tip_color *= 0.85f;
     } else {
         // Guard hairs: longer, sparse thin strands that taper, with a strand's highlight.
-        c.coat_name = "guard hairs";
+        c.name = "guard hairs";
         c.length = std::min(0.5f, c.length * 1.5f);
         c.pattern = Pattern::strands;
         c.density = 0.35f;
@@ -102,15 +78,15 @@ FurParams coat_template(const FurParams& look, int like, CoatTemplate kind) {
         c.lighting = Lighting::kajiya_kay;
         c.tip_color = glm::min(glm::vec3(1.0f), c.tip_color * 1.1f);
     }
-    c.coat_name = unused_coat_name(look, c.coat_name);
-    c.coat_visible = true;
+    c.name = unused_coat_name(look, c.name);
+    c.visible = true;
     return c;
 }
 
-std::string unused_coat_name(const FurParams& look, std::string_view wanted) {
+std::string unused_coat_name(const Look& look, std::string_view wanted) {
     auto taken = [&](const std::string& name) {
         for (int i = 0; i < coat_count(look); ++i)
-            if (coat_holder(look, i).coat_name == name) return true;
+            if (coat_holder(look, i).name == name) return true;
         return false;
     };
     std::string name(wanted.empty() ? "coat" : wanted);
@@ -118,19 +94,19 @@ std::string unused_coat_name(const FurParams& look, std::string_view wanted) {
     return name;
 }
 
-bool coat_draws(const FurParams& look, int i) {
-    const FurParams& c = coat_holder(look, i);
-    return c.coat_visible && c.length > 0.0f;
+bool coat_draws(const Look& look, int i) {
+    const Coat& c = coat_holder(look, i);
+    return c.visible && c.length > 0.0f;
 }
 
-float fur_reach(const FurParams& look) {
+float fur_reach(const Look& look) {
     float reach = -1.0f;
     for (int i = 0; i < coat_count(look); ++i)
-        if (coat_holder(look, i).coat_visible) reach = std::max(reach, coat_holder(look, i).length);
-    return reach < 0.0f ? look.length : reach;
+        if (coat_holder(look, i).visible) reach = std::max(reach, coat_holder(look, i).length);
+    return reach < 0.0f ? look.coats[0].length : reach;
 }
 
-bool split_coat_path(const FurParams& look, std::string_view path, int& coat, std::string_view& rest,
+bool split_coat_path(const Look& look, std::string_view path, int& coat, std::string_view& rest,
                      std::string& error) {
     coat = -1;
     rest = path;
@@ -155,7 +131,7 @@ bool split_coat_path(const FurParams& look, std::string_view path, int& coat, st
     return true;
 }
 
-const FieldInfo* find_setting(const FurParams& look, std::string_view path, int& coat, std::string& error) {
+const FieldInfo* find_setting(const Look& look, std::string_view path, int& coat, std::string& error) {
     std::string_view key;
     if (!split_coat_path(look, path, coat, key, error)) return nullptr;
     const FieldInfo* f = find_field(key);
@@ -173,28 +149,27 @@ std::string json_pointer(const FieldInfo& field, int coat) {
     return "/" + std::string(scope_name(field.scope)) + "/" + std::string(field.key);
 }
 
-// Comparisons: the look's fields (the first coat's among them), then each further
-// coat's coat fields, names and visibility.
+// Comparisons: the look's own fields, then each coat's fields, name and visibility.
 
 namespace {
-template <class SameField> bool same_over_coats(const FurParams& a, const FurParams& b, SameField same) {
+// `same(f, a, b, coat)` on every look-level field once, then on every coat's fields.
+template <class SameField> bool same_over_coats(const Look& a, const Look& b, SameField same) {
+    if (a.coats.size() != b.coats.size()) return false;
     for (const FieldInfo& f : fields())
-        if (!same(f, a, b)) return false;
-    if (a.coat_name != b.coat_name || a.coat_visible != b.coat_visible) return false;
-    if (a.extra_coats.size() != b.extra_coats.size()) return false;
-    for (size_t i = 0; i < a.extra_coats.size(); ++i) {
-        const FurParams &ca = a.extra_coats[i], &cb = b.extra_coats[i];
-        if (ca.coat_name != cb.coat_name || ca.coat_visible != cb.coat_visible) return false;
-        for (const FieldInfo& f : fields())
-            if (f.scope == Scope::coat && !same(f, ca, cb)) return false;
+        if (f.scope != Scope::coat && !same(f, a, b, 0)) return false;
+    for (int i = 0; i < coat_count(a); ++i) {
+        const Coat &ca = coat_holder(a, i), &cb = coat_holder(b, i);
+        if (ca.name != cb.name || ca.visible != cb.visible) return false;
+        for (const FieldInfo* f : field_table<Coat>())
+            if (!same(*f, a, b, i)) return false;
     }
     return a.shader_params == b.shader_params;
 }
 }  // namespace
 
-bool equal_as_saved(const FurParams& a, const FurParams& b) {
-    return same_over_coats(a, b, [](const FieldInfo& f, const FurParams& x, const FurParams& y) {
-        return format_value(f, x) == format_value(f, y);
+bool equal_as_saved(const Look& a, const Look& b) {
+    return same_over_coats(a, b, [](const FieldInfo& f, const Look& x, const Look& y, int c) {
+        return format_value(f, x, c) == format_value(f, y, c);
     });
 }
 
@@ -202,25 +177,28 @@ bool is_scene_field(const FieldInfo& field) {
     return field.key == "model" || field.key == "up_axis" || field.key == "model_rotation";
 }
 
-bool same_look(const FurParams& a, const FurParams& b) {
-    return same_over_coats(a, b, [](const FieldInfo& f, const FurParams& x, const FurParams& y) {
-        return is_scene_field(f) || format_value(f, x) == format_value(f, y);
+bool same_look(const Look& a, const Look& b) {
+    return same_over_coats(a, b, [](const FieldInfo& f, const Look& x, const Look& y, int c) {
+        return is_scene_field(f) || format_value(f, x, c) == format_value(f, y, c);
     });
 }
 
-FurParams keeping_scene(FurParams preset, const FurParams& current) {
-    if (preset.model != Model::sphere) return preset;
-    preset.model = current.model;
-    preset.model_path = current.model_path;
-    preset.up_axis = current.up_axis;
-    preset.model_rotation = current.model_rotation;
+Look keeping_scene(Look preset, const Look& current) {
+    if (preset.scene.model != Model::sphere) return preset;
+    preset.scene.model = current.scene.model;
+    preset.scene.model_path = current.scene.model_path;
+    preset.scene.up_axis = current.scene.up_axis;
+    preset.scene.model_rotation = current.scene.model_rotation;
     return preset;
 }
 
-bool exactly_equal(const FurParams& a, const FurParams& b) {
-    return same_over_coats(a, b, [](const FieldInfo& f, const FurParams& x, const FurParams& y) {
+bool exactly_equal(const Look& a, const Look& b) {
+    return same_over_coats(a, b, [](const FieldInfo& f, const Look& x, const Look& y, int c) {
+        if (f.scope == Scope::coat)
+            return visit_field_pair(f, coat_holder(x, c), coat_holder(y, c),
+                                    [](auto ka, auto kb) { return ka.value == kb.value; });
         if (!visit_field_pair(f, x, y, [](auto ka, auto kb) { return ka.value == kb.value; })) return false;
-        return !f.path_member || x.*f.path_member == y.*f.path_member;
+        return !f.path_member || x.scene.*f.path_member == y.scene.*f.path_member;
     });
 }
 

@@ -8,6 +8,7 @@
 
 #include "params/fur_params.hpp"
 
+#include <algorithm>
 #include <span>
 #include <string>
 #include <string_view>
@@ -20,7 +21,7 @@ namespace furlab {
 
 // One small struct per kind, so that Int and Enum (both int) and Color and Vec3 (both
 // glm::vec3) stay distinguishable to overload resolution. T is the member's type,
-// const-qualified when visiting a const FurParams.
+// const-qualified when visiting a const Look.
 namespace field_kind {
 template <class T> struct Int { T& value; };
 template <class T> struct Float { T& value; };
@@ -34,7 +35,7 @@ template <class T> struct Vec3 { T& value; };   // a direction (never zero)
 template <class T> struct Path { T& value; };   // a file path, empty for none
 }  // namespace field_kind
 
-// An enumeration member (an enum class of FurParams) seen as its index into the
+// An enumeration member (an enum class of Look) seen as its index into the
 // field's options, which the table's consumers read and write as an int: parsing,
 // formatting, presets, the panel's combo. Only this view converts; code that knows
 // the field uses the enum itself.
@@ -93,53 +94,80 @@ template <class... Fs> struct overloaded : Fs... { using Fs::operator()...; };
 template <class... Fs> overloaded(Fs...) -> overloaded<Fs...>;
 
 namespace detail {
-template <class Params, class Vis>
-decltype(auto) visit_field_impl(const FieldInfo& f, Params& p, Vis&& vis) {
-    // Params is FurParams or const FurParams; the references carry its constness.
-    constexpr bool is_const = std::is_const_v<Params>;
+// The typed reference to member `m` of `holder` (a Coat, Scene, Motion or View, or
+// its const), whose constness the references carry.
+template <class Holder, class S, class Vis>
+decltype(auto) visit_member(const FieldInfo& f, const MemberPtr<S>& m, Holder& holder, Vis&& vis) {
+    constexpr bool is_const = std::is_const_v<Holder>;
     using I = std::conditional_t<is_const, const int, int>;
     using F = std::conditional_t<is_const, const float, float>;
     using B = std::conditional_t<is_const, const bool, bool>;
     using V = std::conditional_t<is_const, const glm::vec3, glm::vec3>;
-    using S = std::conditional_t<is_const, const std::string, std::string>;
+    using T = std::conditional_t<is_const, const std::string, std::string>;
     switch (f.type) {
-    case FieldType::Int: return vis(field_kind::Int<I>{p.*std::get<int FurParams::*>(f.member)});
-    case FieldType::Float: return vis(field_kind::Float<F>{p.*std::get<float FurParams::*>(f.member)});
-    case FieldType::Bool: return vis(field_kind::Bool<B>{p.*std::get<bool FurParams::*>(f.member)});
+    case FieldType::Int: return vis(field_kind::Int<I>{holder.*std::get<int S::*>(m)});
+    case FieldType::Float: return vis(field_kind::Float<F>{holder.*std::get<float S::*>(m)});
+    case FieldType::Bool: return vis(field_kind::Bool<B>{holder.*std::get<bool S::*>(m)});
     case FieldType::Enum: {
         using Index = std::conditional_t<is_const, EnumCIndex, EnumIndex>;
-        // The one enum alternative of the member (every enum of FurParams is one).
+        // The one enum alternative of the member (every enum of the look is one).
         using R = decltype(vis(std::declval<field_kind::Enum<Index>>()));
         return std::visit(
             [&](auto member) -> R {
-                using M = std::remove_cvref_t<decltype(p.*member)>;
-                if constexpr (std::is_enum_v<M>) return vis(field_kind::Enum<Index>{Index(p.*member), f.options});
+                using M = std::remove_cvref_t<decltype(holder.*member)>;
+                if constexpr (std::is_enum_v<M>) return vis(field_kind::Enum<Index>{Index(holder.*member), f.options});
                 else std::abort();  // an Enum row whose member is no enum (the table's test catches it)
             },
-            f.member);
+            m);
     }
-    case FieldType::Color: return vis(field_kind::Color<V>{p.*std::get<glm::vec3 FurParams::*>(f.member)});
-    case FieldType::Path: return vis(field_kind::Path<S>{p.*std::get<std::string FurParams::*>(f.member)});
+    case FieldType::Color: return vis(field_kind::Color<V>{holder.*std::get<glm::vec3 S::*>(m)});
+    case FieldType::Path: return vis(field_kind::Path<T>{holder.*std::get<std::string S::*>(m)});
     case FieldType::Vec3: break;
     }
     // Vec3, the last kind, outside the switch so every path returns.
-    return vis(field_kind::Vec3<V>{p.*std::get<glm::vec3 FurParams::*>(f.member)});
+    return vis(field_kind::Vec3<V>{holder.*std::get<glm::vec3 S::*>(m)});
+}
+
+template <class L, class Vis> decltype(auto) visit_in_look(const FieldInfo& f, L& look, int coat, Vis&& vis) {
+    switch (f.scope) {
+    case Scope::coat:
+        return visit_member(f, std::get<MemberPtr<Coat>>(f.member), look.coats.at(static_cast<size_t>(std::max(coat, 0))),
+                            vis);
+    case Scope::scene: return visit_member(f, std::get<MemberPtr<Scene>>(f.member), look.scene, vis);
+    case Scope::motion: return visit_member(f, std::get<MemberPtr<Motion>>(f.member), look.motion, vis);
+    case Scope::view: break;
+    }
+    return visit_member(f, std::get<MemberPtr<View>>(f.member), look.view, vis);
 }
 }  // namespace detail
 
-// Calls `vis` with the typed reference to `f`'s member of `p`; every overload of
-// `vis` must return the same type, which visit_field returns.
-template <class Vis> decltype(auto) visit_field(const FieldInfo& f, FurParams& p, Vis&& vis) {
-    return detail::visit_field_impl(f, p, std::forward<Vis>(vis));
+// Calls `vis` with the typed reference to `f`'s member in `look`: for a coat's
+// setting, coat `coat`'s (0, the first, when negative); every overload of `vis`
+// must return the same type, which visit_field returns.
+template <class Vis> decltype(auto) visit_field(const FieldInfo& f, Look& look, int coat, Vis&& vis) {
+    return detail::visit_in_look(f, look, coat, std::forward<Vis>(vis));
 }
-template <class Vis> decltype(auto) visit_field(const FieldInfo& f, const FurParams& p, Vis&& vis) {
-    return detail::visit_field_impl(f, p, std::forward<Vis>(vis));
+template <class Vis> decltype(auto) visit_field(const FieldInfo& f, const Look& look, int coat, Vis&& vis) {
+    return detail::visit_in_look(f, look, coat, std::forward<Vis>(vis));
+}
+template <class Vis> decltype(auto) visit_field(const FieldInfo& f, Look& look, Vis&& vis) {
+    return detail::visit_in_look(f, look, 0, std::forward<Vis>(vis));
+}
+template <class Vis> decltype(auto) visit_field(const FieldInfo& f, const Look& look, Vis&& vis) {
+    return detail::visit_in_look(f, look, 0, std::forward<Vis>(vis));
+}
+// visit_field<S>: `f`'s member in one struct of the look (a Coat, Scene, Motion or
+// View); `f` must be one of S's rows (f.scope == scope_of<S>()).
+template <class S, class Vis>
+    requires(!std::is_same_v<std::remove_const_t<S>, Look>)
+decltype(auto) visit_field(const FieldInfo& f, S& holder, Vis&& vis) {
+    return detail::visit_member(f, std::get<MemberPtr<std::remove_const_t<S>>>(f.member), holder,
+                                std::forward<Vis>(vis));
 }
 
 // The same field of two parameter sets at once (comparisons): `vis(a_ref, b_ref)`,
 // both references of the same kind.
-template <class Vis>
-decltype(auto) visit_field_pair(const FieldInfo& f, const FurParams& a, const FurParams& b, Vis&& vis) {
+template <class H, class Vis> decltype(auto) visit_field_pair(const FieldInfo& f, const H& a, const H& b, Vis&& vis) {
     // Named template parameters, not decltype of a captured parameter: GCC 12 gets the
     // latter wrong inside a nested generic lambda.
     return visit_field(f, a, [&]<class KA>(KA ka) {

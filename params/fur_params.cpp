@@ -1,4 +1,4 @@
-// fur_params.cpp: the field table (one row per FurParams member) and the small
+// fur_params.cpp: the field table (one row per Look member) and the small
 // helpers every consumer of the table shares: defaults, formatting, key lookup, and
 // the s term's wrapped frequency derived from `frequency`.
 #include "params/fur_params.hpp"
@@ -15,201 +15,185 @@
 namespace furlab {
 namespace {
 
-using P = FurParams;
-
-// The look-level rows, by key: every row not named here is a coat's (Scope::coat),
-// so a new setting differs between coats unless it is listed. The noise field is the
-// skin's (one texture, shared): each coat says only how strongly it distorts.
-const std::pair<std::string_view, Scope> kLookScopes[] = {
-    {"shells", Scope::view}, {"method", Scope::view}, {"antialias", Scope::view},
-    {"light_dir", Scope::scene}, {"light_follows_camera", Scope::scene},
-    {"noise_seed", Scope::view}, {"noise_size", Scope::view}, {"noise_in_shader", Scope::view},
-    {"wind_strength", Scope::motion}, {"wind_direction", Scope::motion}, {"wind_speed", Scope::motion},
-    {"wind_turbulence", Scope::motion}, {"gravity", Scope::motion}, {"inertia", Scope::motion},
-    {"stiffness", Scope::motion}, {"damping", Scope::motion},
-    {"silhouette", Scope::view}, {"fin_opacity", Scope::view}, {"blur", Scope::view}, {"blur_radius", Scope::view},
-    {"background", Scope::scene}, {"model", Scope::scene}, {"up_axis", Scope::scene}, {"model_rotation", Scope::scene},
-};
-
+// Each row's scope is the struct its member is of (FieldMember's alternatives are in
+// the order of Scope), so no row says it and none can say it wrongly.
 std::vector<FieldInfo> with_scopes(std::vector<FieldInfo> rows) {
-    for (FieldInfo& f : rows)
-        for (const auto& [key, scope] : kLookScopes)
-            if (f.key == key) f.scope = scope;
+    for (FieldInfo& f : rows) f.scope = static_cast<Scope>(f.member.index());
     return rows;
 }
 
 // Keep rows in panel order; groups appear in the order of their first row.
 const std::vector<FieldInfo> kFields = with_scopes({
-    {"shells", "Shells", "shells", FieldType::Int, &P::shells, 1, 256,
+    {"shells", "Shells", "shells", FieldType::Int, &View::shells, 1, 256,
      "Number of transparent shell layers drawn above the base surface."},
-    {"method", "Method", "shells", FieldType::Enum, &P::method, 0, 1,
+    {"method", "Method", "shells", FieldType::Enum, &View::method, 0, 1,
      "shells: one blended pass per layer (the report's method); march: one pass over the outermost shell whose "
      "pixels walk the view ray down through the same layers, front to back, stopping once opaque (much faster "
      "on many layers; its silhouettes follow the surface's curvature).",
      {"shells", "march"}, false},
-    {"antialias", "Anti-aliasing", "shells", FieldType::Bool, &P::antialias, 0, 1,
+    {"antialias", "Anti-aliasing", "shells", FieldType::Bool, &View::antialias, 0, 1,
      "Band-limit the fur function by each pixel's footprint (sub-pixel strands fade to their mean "
      "coverage) and smooth the contour.", {}, false, true},
 
-    {"length", "Fur length", "strands", FieldType::Float, &P::length, 0.0, 0.5,
+    {"length", "Fur length", "strands", FieldType::Float, &Coat::length, 0.0, 0.5,
      "Height of the outermost shell above the surface, in model units (model radius 1)."},
-    {"pattern", "Pattern", "strands", FieldType::Enum, &P::pattern, 0, 1,
+    {"pattern", "Pattern", "strands", FieldType::Enum, &Coat::pattern, 0, 1,
      "seed: the report's function abs(sin(f*2*s) + sin(f*t)); strands: one round strand per cell of a "
      "jittered grid (about as many as the seed's), with the strand settings below.",
      {"seed", "strands"}, false, true},
-    {"frequency", "Frequency", "strands", FieldType::Float, &P::frequency, 10, 2000,
+    {"frequency", "Frequency", "strands", FieldType::Float, &Coat::frequency, 10, 2000,
      "f in the fur function abs(sin(f*2*s) + sin(f*t)): strands per unit of texture space "
      "(the s term's f rounded to a multiple of pi, so the pattern closes where s wraps round)."},
-    {"sharpness", "Sharpness", "strands", FieldType::Float, &P::sharpness, 1.01, 4.0,
+    {"sharpness", "Sharpness", "strands", FieldType::Float, &Coat::sharpness, 1.01, 4.0,
      "Upper smoothstep edge as a multiple of the threshold (seed: 1.4); lower is sharper."},
-    {"density", "Density", "strands", FieldType::Float, &P::density, 0.05, 1.0,
+    {"density", "Density", "strands", FieldType::Float, &Coat::density, 0.05, 1.0,
      "How much of each shell is strand: 1 is the seed's coverage, lower gives sparser, thinner strands."},
-    {"strand_jitter", "Root jitter", "strands", FieldType::Float, &P::strand_jitter, 0, 1,
+    {"strand_jitter", "Root jitter", "strands", FieldType::Float, &Coat::strand_jitter, 0, 1,
      "strands: how far a root lies from its grid cell's centre, as a fraction of the cell (0: a square lattice)."},
-    {"length_variation", "Length variation", "strands", FieldType::Float, &P::length_variation, 0, 1,
+    {"length_variation", "Length variation", "strands", FieldType::Float, &Coat::length_variation, 0, 1,
      "strands: each strand is 1 - v*random of the full length (never longer than `length`)."},
-    {"thickness", "Thickness", "strands", FieldType::Float, &P::thickness, 0.02, 0.35,
+    {"thickness", "Thickness", "strands", FieldType::Float, &Coat::thickness, 0.02, 0.35,
      "strands: root radius of a strand, in grid cells (0.5 would touch its neighbours)."},
-    {"taper", "Taper", "strands", FieldType::Float, &P::taper, 0, 1,
+    {"taper", "Taper", "strands", FieldType::Float, &Coat::taper, 0, 1,
      "strands: how much the radius shrinks from root to tip (0: cylinders, 1: pointed tips)."},
-    {"clumping", "Clumping", "strands", FieldType::Float, &P::clumping, 0, 1,
+    {"clumping", "Clumping", "strands", FieldType::Float, &Coat::clumping, 0, 1,
      "strands: pull of neighbouring strands towards their clump's centre, growing towards the tips "
      "(1: up to 0.4 cells)."},
-    {"clump_size", "Clump size", "strands", FieldType::Float, &P::clump_size, 1, 16,
+    {"clump_size", "Clump size", "strands", FieldType::Float, &Coat::clump_size, 1, 16,
      "strands: side of a clump, in grid cells."},
-    {"curl", "Curl", "strands", FieldType::Float, &P::curl, 0, 4,
+    {"curl", "Curl", "strands", FieldType::Float, &Coat::curl, 0, 4,
      "strands: turns round the root axis over a strand's length; the curled path still ends within `length` "
      "(curly strands reach lower)."},
-    {"curl_radius", "Curl radius", "strands", FieldType::Float, &P::curl_radius, 0, 0.25,
+    {"curl_radius", "Curl radius", "strands", FieldType::Float, &Coat::curl_radius, 0, 0.25,
      "strands: radius of the curl's turns, in grid cells."},
-    {"color_variation", "Colour variation", "strands", FieldType::Float, &P::color_variation, 0, 1,
+    {"color_variation", "Colour variation", "strands", FieldType::Float, &Coat::color_variation, 0, 1,
      "strands: random shift of value and hue of each strand from the coat colours."},
 
-    {"root_color", "Root colour", "colour", FieldType::Color, &P::root_color, 0, 1,
+    {"root_color", "Root colour", "colour", FieldType::Color, &Coat::root_color, 0, 1,
      "Colour at the base of the strands."},
-    {"tip_color", "Tip colour", "colour", FieldType::Color, &P::tip_color, 0, 1,
+    {"tip_color", "Tip colour", "colour", FieldType::Color, &Coat::tip_color, 0, 1,
      "Colour at the tips; shells blend from root to tip along their height."},
 
-    {"ambient", "Ambient", "lighting", FieldType::Float, &P::ambient, 0, 2,
+    {"ambient", "Ambient", "lighting", FieldType::Float, &Coat::ambient, 0, 2,
      "Ambient light strength (falls off towards the inner shells)."},
-    {"diffuse", "Diffuse", "lighting", FieldType::Float, &P::diffuse, 0, 2,
+    {"diffuse", "Diffuse", "lighting", FieldType::Float, &Coat::diffuse, 0, 2,
      "Diffuse (Lambert) strength (falls off towards the inner shells)."},
-    {"specular", "Specular", "lighting", FieldType::Float, &P::specular, 0, 2,
+    {"specular", "Specular", "lighting", FieldType::Float, &Coat::specular, 0, 2,
      "Blinn-Phong specular strength (falls off towards the inner shells)."},
-    {"shininess", "Shininess", "lighting", FieldType::Float, &P::shininess, 1, 256,
+    {"shininess", "Shininess", "lighting", FieldType::Float, &Coat::shininess, 1, 256,
      "Blinn-Phong exponent: higher gives a tighter highlight."},
-    {"inner_shadow", "Inner shadow", "lighting", FieldType::Float, &P::inner_shadow, 0, 1,
+    {"inner_shadow", "Inner shadow", "lighting", FieldType::Float, &Coat::inner_shadow, 0, 1,
      "How much the lighting is attenuated at the innermost shell (0: none, 1: black at the root)."},
-    {"normal_tilt", "Normal tilt", "lighting", FieldType::Float, &P::normal_tilt, 0, 4,
+    {"normal_tilt", "Normal tilt", "lighting", FieldType::Float, &Coat::normal_tilt, 0, 4,
      "How far strand normals lean along the gradient of the fur function."},
-    {"normal_tilt_mode", "Tilt mode", "lighting", FieldType::Enum, &P::normal_tilt_mode, 0, 1,
+    {"normal_tilt_mode", "Tilt mode", "lighting", FieldType::Enum, &Coat::normal_tilt_mode, 0, 1,
      "analytic: texture-space gradient (same look at any resolution); screen: the seed's dFdx/dFdy.",
      {"analytic", "screen"}},
-    {"lighting", "Lighting model", "lighting", FieldType::Enum, &P::lighting, 0, 1,
+    {"lighting", "Lighting model", "lighting", FieldType::Enum, &Coat::lighting, 0, 1,
      "blinn_phong: the report's, from the tilted normal (ambient, diffuse, specular, shininess); kajiya_kay: "
      "along each strand's tangent (its lean, curl, wind and gravity), diffuse sin(T, L) and two highlights "
      "shifted along the strand (the primary and secondary settings below).",
      {"blinn_phong", "kajiya_kay"}, false, true},
-    {"primary_shift", "Primary shift", "lighting", FieldType::Float, &P::primary_shift, -1, 1,
+    {"primary_shift", "Primary shift", "lighting", FieldType::Float, &Coat::primary_shift, -1, 1,
      "kajiya_kay: turns the tangent of the white highlight by atan(shift) towards the half vector, which "
      "moves the highlight along the strand (on standing fur: positive moves it away from where Blinn-Phong's "
      "would be, negative towards it)."},
-    {"secondary_shift", "Secondary shift", "lighting", FieldType::Float, &P::secondary_shift, -1, 1,
+    {"secondary_shift", "Secondary shift", "lighting", FieldType::Float, &Coat::secondary_shift, -1, 1,
      "kajiya_kay: the same for the coloured highlight (light that has passed through the strand); usually "
      "opposite to the primary's."},
-    {"primary_gloss", "Primary gloss", "lighting", FieldType::Float, &P::primary_gloss, 1, 512,
+    {"primary_gloss", "Primary gloss", "lighting", FieldType::Float, &Coat::primary_gloss, 1, 512,
      "kajiya_kay: exponent of the white highlight, sin(T', H)^gloss: higher gives a narrower band."},
-    {"secondary_gloss", "Secondary gloss", "lighting", FieldType::Float, &P::secondary_gloss, 1, 512,
+    {"secondary_gloss", "Secondary gloss", "lighting", FieldType::Float, &Coat::secondary_gloss, 1, 512,
      "kajiya_kay: exponent of the coloured highlight (usually lower: a broader, softer band)."},
-    {"primary_strength", "Primary strength", "lighting", FieldType::Float, &P::primary_strength, 0, 2,
+    {"primary_strength", "Primary strength", "lighting", FieldType::Float, &Coat::primary_strength, 0, 2,
      "kajiya_kay: strength of the white highlight (falls off towards the inner shells)."},
-    {"secondary_strength", "Secondary strength", "lighting", FieldType::Float, &P::secondary_strength, 0, 2,
+    {"secondary_strength", "Secondary strength", "lighting", FieldType::Float, &Coat::secondary_strength, 0, 2,
      "kajiya_kay: strength of the highlight tinted by the coat's colour (falls off towards the inner shells)."},
 
-    {"light_dir", "Light direction", "light", FieldType::Vec3, &P::light_dir, -1, 1,
+    {"light_dir", "Light direction", "light", FieldType::Vec3, &Scene::light_dir, -1, 1,
      "Direction towards the light, in world space (in the view's with light_follows_camera); normalised when "
      "used. Ctrl+drag in the view sets it: the light then comes from the point under the cursor."},
-    {"light_follows_camera", "Light follows camera", "light", FieldType::Bool, &P::light_follows_camera, 0, 1,
+    {"light_follows_camera", "Light follows camera", "light", FieldType::Bool, &Scene::light_follows_camera, 0, 1,
      "The light turns with the camera: the light direction is then taken in the view (x right, y up, z towards "
      "you), so the side you look at stays lit while you orbit. Ctrl+drag in the view places the light either way.",
      {}, false},
 
-    {"noise_distortion", "Distortion", "noise", FieldType::Float, &P::noise_distortion, 0, 2,
+    {"noise_distortion", "Distortion", "noise", FieldType::Float, &Coat::noise_distortion, 0, 2,
      "How far the noise displaces the texture coordinates of the fur function, in strand periods."},
     {"noise_frequency_variation", "Frequency variation", "noise", FieldType::Float,
-     &P::noise_frequency_variation, 0, 0.9, "How much the noise varies the frequency across the surface (0.25: +-25%)."},
-    {"noise_seed", "Seed", "noise field", FieldType::Int, &P::noise_seed, 0, 1000000,
+     &Coat::noise_frequency_variation, 0, 0.9, "How much the noise varies the frequency across the surface (0.25: +-25%)."},
+    {"noise_seed", "Seed", "noise field", FieldType::Int, &View::noise_seed, 0, 1000000,
      "Seed of the Perlin noise: the same seed gives the same irregularity."},
-    {"noise_size", "Texture size", "noise field", FieldType::Int, &P::noise_size, 0, 2048,
+    {"noise_size", "Texture size", "noise field", FieldType::Int, &View::noise_size, 0, 2048,
      "Side of the noise texture in texels; 0 chooses it from the frequency as the seed did "
      "(larger for higher frequencies); 1..15 count as 16.", {}, false},
-    {"noise_in_shader", "Noise in shader", "noise field", FieldType::Bool, &P::noise_in_shader, 0, 1,
+    {"noise_in_shader", "Noise in shader", "noise field", FieldType::Bool, &View::noise_in_shader, 0, 1,
      "Compute Perlin noise per fragment instead of reading the precomputed texture (the seed's future work).",
      {}, false, true},
 
-    {"wind_strength", "Wind strength", "wind and gravity", FieldType::Float, &P::wind_strength, 0, 1,
+    {"wind_strength", "Wind strength", "wind and gravity", FieldType::Float, &Motion::wind_strength, 0, 1,
      "How far the wind bends the strands (1: the tips turn by up to 90 degrees). Strands bend, never stretch."},
-    {"wind_direction", "Wind direction", "wind and gravity", FieldType::Vec3, &P::wind_direction, -1, 1,
+    {"wind_direction", "Wind direction", "wind and gravity", FieldType::Vec3, &Motion::wind_direction, -1, 1,
      "Direction the wind blows towards, in world space."},
-    {"wind_speed", "Wind speed", "wind and gravity", FieldType::Float, &P::wind_speed, 0, 10,
+    {"wind_speed", "Wind speed", "wind and gravity", FieldType::Float, &Motion::wind_speed, 0, 10,
      "How fast the strands sway, in cycles per second."},
-    {"wind_turbulence", "Turbulence", "wind and gravity", FieldType::Float, &P::wind_turbulence, 0, 1,
+    {"wind_turbulence", "Turbulence", "wind and gravity", FieldType::Float, &Motion::wind_turbulence, 0, 1,
      "Gusts that vary over the surface and in time (0: the whole coat sways as one)."},
-    {"gravity", "Gravity", "wind and gravity", FieldType::Float, &P::gravity, 0, 1,
+    {"gravity", "Gravity", "wind and gravity", FieldType::Float, &Motion::gravity, 0, 1,
      "Droop of the strands towards -y, growing towards the tips (the seed's future work)."},
 
-    {"inertia", "Inertia", "motion", FieldType::Float, &P::inertia, 0, 1,
+    {"inertia", "Inertia", "motion", FieldType::Float, &Motion::inertia, 0, 1,
      "How much the tips lag behind when the model turns or moves (0: rigid fur, 1: full response); "
      "the outer side of a turn lags most. Strands bend, never stretch.", {}, false},
-    {"stiffness", "Stiffness", "motion", FieldType::Float, &P::stiffness, 1, 400,
+    {"stiffness", "Stiffness", "motion", FieldType::Float, &Motion::stiffness, 1, 400,
      "How fast lagging strands return to the model, 1/s^2 (a steady turn lags by damping/stiffness "
      "times its speed).", {}, false},
-    {"damping", "Damping", "motion", FieldType::Float, &P::damping, 0.5, 40,
+    {"damping", "Damping", "motion", FieldType::Float, &Motion::damping, 0.5, 40,
      "How fast the strands stop swinging once the model stops, 1/s (the swing decays at about half "
      "of it per second).", {}, false},
 
-    {"silhouette", "Silhouette fix", "silhouette", FieldType::Enum, &P::silhouette, 0, 2,
+    {"silhouette", "Silhouette fix", "silhouette", FieldType::Enum, &View::silhouette, 0, 2,
      "none; fins: strand-textured fins on the silhouette edges of any mesh; background_polygon: the seed's "
      "camera-facing polygon behind the sphere (sphere only).",
      {"none", "fins", "background_polygon"}, false},
-    {"fin_opacity", "Fin opacity", "silhouette", FieldType::Float, &P::fin_opacity, 0, 1,
+    {"fin_opacity", "Fin opacity", "silhouette", FieldType::Float, &View::fin_opacity, 0, 1,
      "Opacity of the silhouette fins (or the background polygon)."},
 
-    {"blur", "Blur", "post", FieldType::Enum, &P::blur, 0, 2,
+    {"blur", "Blur", "post", FieldType::Enum, &View::blur, 0, 2,
      "none; full: the seed's Gaussian blur of the whole frame; edges: blur only along the contour.",
      {"none", "full", "edges"}, false},
-    {"blur_radius", "Blur radius", "post", FieldType::Float, &P::blur_radius, 0.3, 8,
+    {"blur_radius", "Blur radius", "post", FieldType::Float, &View::blur_radius, 0.3, 8,
      "Gaussian standard deviation of the blur, in pixels."},
 
-    {"background", "Background", "scene", FieldType::Color, &P::background, 0, 1,
+    {"background", "Background", "scene", FieldType::Color, &Scene::background, 0, 1,
      "Clear colour behind the model.", {}, false},
-    {"model", "Model", "scene", FieldType::Enum, &P::model, 0, 1,
+    {"model", "Model", "scene", FieldType::Enum, &Scene::model, 0, 1,
      "Which surface grows the fur: a built-in model or the path of a mesh file (OBJ, glTF, FBX, PLY, STL, "
-     "Collada).", {"sphere", "teapot"}, false, false, &P::model_path},
-    {"up_axis", "Up axis", "scene", FieldType::Enum, &P::up_axis, 0, 2,
+     "Collada).", {"sphere", "teapot"}, false, false, &Scene::model_path},
+    {"up_axis", "Up axis", "scene", FieldType::Enum, &Scene::up_axis, 0, 2,
      "Which axis of the model file points up: file (as the file says: FBX's UpAxis, glTF and Collada are "
      "Y-up; y where it says nothing), y, or z (what Blender's STL, PLY and older OBJ exports use).",
      {"file", "y", "z"}, false},
-    {"model_rotation", "Model rotation", "scene", FieldType::Vec3, &P::model_rotation, -360, 360,
+    {"model_rotation", "Model rotation", "scene", FieldType::Vec3, &Scene::model_rotation, -360, 360,
      "How the model is turned once it stands up, in degrees: yaw about the up axis, pitch, roll. Shift+drag "
      "in the view edits it. Applied before framing, and in every render and export.",
      {}, false, false, nullptr, true},
 
     // Maps: sampled over the model's UVs by the shells and fins (renderer/map_textures).
-    {"density_map", "Density map", "maps", FieldType::Path, &P::density_map, 0, 0,
+    {"density_map", "Density map", "maps", FieldType::Path, &Coat::density_map, 0, 0,
      "Image file (PNG or JPEG) over the model's UVs scaling `density`: black grows no strands, white the "
      "panel's density. Empty: none."},
-    {"length_map", "Length map", "maps", FieldType::Path, &P::length_map, 0, 0,
+    {"length_map", "Length map", "maps", FieldType::Path, &Coat::length_map, 0, 0,
      "Image file (PNG or JPEG) over the model's UVs scaling `length`: black is bare, white the panel's "
      "length (strands are cut, not squashed). Empty: none."},
-    {"color_map", "Colour map", "maps", FieldType::Path, &P::color_map, 0, 0,
+    {"color_map", "Colour map", "maps", FieldType::Path, &Coat::color_map, 0, 0,
      "Image file (PNG or JPEG) over the model's UVs by which the coat's colours are scaled, from the "
      "roots to the ends of the strands. Empty: the model's own colour texture if its material has one, else none."},
 });
 
 // Whether anything bends the strands: wind, gravity, or the lag of inertia (which
 // adds to the same force in wind.glsl, so FURLAB_WIND compiles it in).
-bool bends(const FurParams& p) { return p.wind_strength > 0 || p.gravity > 0 || p.inertia > 0; }
+bool bends(const Look& p) { return p.motion.wind_strength > 0 || p.motion.gravity > 0 || p.motion.inertia > 0; }
 
 size_t edit_distance(std::string_view a, std::string_view b) {
     std::vector<size_t> row(b.size() + 1);
@@ -230,55 +214,79 @@ size_t edit_distance(std::string_view a, std::string_view b) {
 
 std::span<const FieldInfo> fields() { return kFields; }
 
+template <class S> std::span<const FieldInfo* const> field_table() {
+    static const std::vector<const FieldInfo*> rows = [] {
+        std::vector<const FieldInfo*> out;
+        for (const FieldInfo& f : kFields)
+            if (f.scope == scope_of<S>()) out.push_back(&f);
+        return out;
+    }();
+    return rows;
+}
+template std::span<const FieldInfo* const> field_table<Coat>();
+template std::span<const FieldInfo* const> field_table<Scene>();
+template std::span<const FieldInfo* const> field_table<Motion>();
+template std::span<const FieldInfo* const> field_table<View>();
+
 const FieldInfo* find_field(std::string_view key) {
     for (const FieldInfo& f : kFields)
         if (f.key == key) return &f;
     return nullptr;
 }
 
-const FurParams& default_params() {
-    static const FurParams defaults{};
+const Look& default_params() {
+    static const Look defaults{};
     return defaults;
 }
 
-std::string format_value(const FieldInfo& field, const FurParams& p) {
-    auto vec = [](const glm::vec3& v) {
+namespace {
+// The text of a typed reference; `model_path` is the scene's, for the enum that also
+// takes a path (`model`).
+struct FormatRef {
+    const FieldInfo& field;
+    const std::string* model_path;
+    static std::string vec(const glm::vec3& v) {
         return format_number(v.x) + "," + format_number(v.y) + "," + format_number(v.z);
-    };
-    return visit_field(field, p, overloaded{
-        [](IntCRef k) { return std::to_string(k.value); },
-        [](FloatCRef k) { return format_number(k.value); },
-        [](BoolCRef k) { return std::string(k.value ? "true" : "false"); },
-        [&](EnumCRef k) {
-            if (field.path_member && k.value == static_cast<int>(k.options.size())) return p.*field.path_member;
-            // An index outside the options (never set by the parsers) shows as a number.
-            if (k.value >= 0 && k.value < static_cast<int>(k.options.size()))
-                return std::string(k.options[static_cast<size_t>(k.value)]);
-            return std::to_string(k.value);
-        },
-        [&](ColorCRef k) { return vec(k.value); },
-        [&](Vec3CRef k) { return vec(k.value); },
-        [](PathCRef k) { return k.value; },
-    });
+    }
+    std::string operator()(IntCRef k) const { return std::to_string(k.value); }
+    std::string operator()(FloatCRef k) const { return format_number(k.value); }
+    std::string operator()(BoolCRef k) const { return k.value ? "true" : "false"; }
+    std::string operator()(EnumCRef k) const {
+        if (field.path_member && model_path && k.value == static_cast<int>(k.options.size())) return *model_path;
+        // An index outside the options (never set by the parsers) shows as a number.
+        if (k.value >= 0 && k.value < static_cast<int>(k.options.size()))
+            return std::string(k.options[static_cast<size_t>(k.value)]);
+        return std::to_string(k.value);
+    }
+    std::string operator()(ColorCRef k) const { return vec(k.value); }
+    std::string operator()(Vec3CRef k) const { return vec(k.value); }
+    std::string operator()(PathCRef k) const { return k.value; }
+};
+}  // namespace
+
+std::string format_value(const FieldInfo& field, const Look& p, int coat) {
+    return visit_field(field, p, coat, FormatRef{field, &p.scene.model_path});
 }
 
-std::string model_key(const FurParams& p) {
-    if (p.model == Model::file) return "file:" + p.model_path;
-    return p.model == Model::teapot ? "teapot" : "sphere";
+std::string model_key(const Look& p) {
+    if (p.scene.model == Model::file) return "file:" + p.scene.model_path;
+    return p.scene.model == Model::teapot ? "teapot" : "sphere";
 }
 
-const std::string* file_path_of(const FieldInfo& field, const FurParams& p) {
+const std::string* file_path_of(const FieldInfo& field, const Look& p, int coat) {
     const std::string* path = nullptr;
-    if (field.type == FieldType::Path) path = &(p.*std::get<std::string P::*>(field.member));
+    if (field.type == FieldType::Path)
+        path = visit_field(field, p, coat, overloaded{[](PathCRef k) { return &k.value; },
+                                                      [](auto) { return static_cast<const std::string*>(nullptr); }});
     else if (field.path_member &&
              visit_field(field, p, overloaded{[&](EnumCRef k) { return k.value == static_cast<int>(field.options.size()); },
                                               [](auto) { return false; }}))
-        path = &(p.*field.path_member);
+        path = &(p.scene.*field.path_member);
     return path && !path->empty() ? path : nullptr;
 }
 
-std::string* file_path_of(const FieldInfo& field, FurParams& p) {
-    return const_cast<std::string*>(file_path_of(field, static_cast<const FurParams&>(p)));
+std::string* file_path_of(const FieldInfo& field, Look& p, int coat) {
+    return const_cast<std::string*>(file_path_of(field, static_cast<const Look&>(p), coat));
 }
 
 std::string_view nearest_key(std::string_view unknown) {
@@ -299,14 +307,14 @@ std::string_view nearest_key(std::string_view unknown) {
 }
 
 // Whether any map is set: without one the shaders sample none (FURLAB_MAPS 0).
-static bool any_map(const FurParams& p) {
+static bool any_map(const Look& p) {
     for (const FieldInfo& f : kFields)
         if (f.type == FieldType::Path && f.shades && file_path_of(f, p)) return true;
     return false;
 }
 
 // The 0 or 1 of a variant field: a Bool, or a two-option Enum's index.
-static int variant_value(const FieldInfo& f, const FurParams& p) {
+static int variant_value(const FieldInfo& f, const Look& p) {
     return visit_field(f, p, overloaded{[](BoolCRef k) { return k.value ? 1 : 0; },
                                         [](EnumCRef k) { return k.value != 0 ? 1 : 0; },
                                         [](auto) { return 0; }});
@@ -314,14 +322,14 @@ static int variant_value(const FieldInfo& f, const FurParams& p) {
 
 // The strands pattern's smaller search (params/strand_grid.hpp), never for the seed:
 // its programs stay the ones they were.
-static bool strand_near4(const FurParams& p) {
-    return p.pattern == Pattern::strands && strand_grid(p).near4;
+static bool strand_near4(const Look& p) {
+    return p.coats[0].pattern == Pattern::strands && strand_grid(p).near4;
 }
 
-std::string variant_defines(const FurParams& p) {
+std::string variant_defines(const Look& p) {
     // Features that are off when their strengths are zero compile out too.
     std::string out = std::string("#define FURLAB_NOISE ") +
-                      (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? "1\n" : "0\n") +
+                      (p.coats[0].noise_distortion > 0 || p.coats[0].noise_frequency_variation > 0 ? "1\n" : "0\n") +
                       "#define FURLAB_WIND " + (bends(p) ? "1\n" : "0\n") +
                       "#define FURLAB_MAPS " + (any_map(p) ? "1\n" : "0\n");
     for (const FieldInfo& f : kFields) {
@@ -345,8 +353,8 @@ std::vector<std::string> variant_define_names() {
     return names;
 }
 
-unsigned variant_key(const FurParams& p) {
-    unsigned key = (p.noise_distortion > 0 || p.noise_frequency_variation > 0 ? 1u : 0u) |
+unsigned variant_key(const Look& p) {
+    unsigned key = (p.coats[0].noise_distortion > 0 || p.coats[0].noise_frequency_variation > 0 ? 1u : 0u) |
                    (bends(p) ? 2u : 0u) | (any_map(p) ? 4u : 0u);
     unsigned bit = 8;
     for (const FieldInfo& f : kFields) {
@@ -358,7 +366,7 @@ unsigned variant_key(const FurParams& p) {
     // The method selects which programs a variant holds (program_table.hpp), not any
     // shader's text: a key bit, no #define (so `shaders check` does not validate every
     // combination twice).
-    return key | (p.method == Method::march ? bit << 1 : 0u);
+    return key | (p.view.method == Method::march ? bit << 1 : 0u);
 }
 
 const char* scope_name(Scope scope) {

@@ -1,8 +1,9 @@
-// fur_params.hpp: the spine of furlab. Every fur parameter exists once, here: as a
-// member of FurParams with its default in-class, and as a row of the field table that
-// the shader uniforms, the `--set` command line, the `params` listing (and later the
-// editor panel and the presets) iterate. Adding a parameter means: a member here, a
-// row in fur_params.cpp, and (if it shades) a `u_<key>` uniform in the shaders.
+// fur_params.hpp: the spine of furlab, the look's data model. Every setting exists
+// once, here: as a member of Coat, Scene, Motion or View with its default in-class,
+// and as a row of the field table that the shader blocks, the `--set` command line,
+// the `params` listing, the editor panel, the presets and the schema iterate. Adding
+// a setting means: a member here, a row in fur_params.cpp, and (if it shades) its
+// `u_<key>` member in shaders/blocks.glsl (FurCoat for a coat's, FurFrame otherwise).
 // This header knows nothing of GL, windows, UI or JSON.
 #pragma once
 
@@ -21,7 +22,7 @@ namespace furlab {
 // Enumerations are typed (enum class): code compares them by name, never as ints.
 // Their spelling lives in the field's `options`, index = value (the table sees them
 // as that index through field_visit.hpp's EnumIndex).
-// `file`: the mesh file in FurParams::model_path (the field's options list only the
+// `file`: the mesh file in Scene::model_path (the field's options list only the
 // built-ins; a value that is none of them is taken as a path).
 enum class Model : int { sphere = 0, teapot = 1, file = 2 };
 enum class NormalTiltMode : int { analytic = 0, screen = 1 };
@@ -34,21 +35,20 @@ enum class Method : int { shells = 0, march = 1 };
 // Collada being Y-up; y where it says nothing), or y or z whatever it says.
 enum class UpAxis : int { from_file = 0, y = 1, z = 2 };
 
-struct FurParams {
-    // shells
-    int shells = 30;            // number of shell layers above the base
+// A look is its scene, a stack of 1..kMaxCoats coats (params/coats.hpp), its motion
+// and its view (docs/parameters.md says which setting is whose, and why). Each struct
+// has its own rows in the field table; a row's scope is the struct its member is of.
+
+// One coat: what an artist expects to differ between an undercoat and its guard hairs.
+struct Coat {
+    std::string name = "coat";
+    bool visible = true;
     float length = 0.12f;       // fur length, in model units (model radius is 1)
-    // how the layers are drawn: one blended pass each (the report's), or one pass over
-    // the outermost shell that walks the view ray down through the same layers
-    Method method = Method::shells;
     // strands
     Pattern pattern = Pattern::seed;  // the seed's function, or one strand per jittered cell
     float frequency = 250.0f;   // f in the seed's fur function
     float sharpness = 1.4f;     // the seed's smoothstep factor
     float density = 1.0f;       // 1 = the seed's coverage; lower = fewer, thinner strands
-    // On by default (the seed's final look had no aliasing to speak of at its size);
-    // on llvmpipe it costs about a fifth of the frame (docs/speed.md).
-    bool antialias = true;      // band-limit the fur function and smooth the contour
     // the strands pattern (shaders/strands.glsl); lengths and radii in grid cells
     float strand_jitter = 0.8f;     // root offset from the cell centre, fraction of a cell
     float length_variation = 0.3f;  // strands are 1 - v*random of the full length
@@ -70,10 +70,6 @@ struct FurParams {
     float inner_shadow = 0.7f;  // how much darker the innermost shell is than the tips
     float normal_tilt = 0.6f;   // strength of the strand normal tilt
     NormalTiltMode normal_tilt_mode = NormalTiltMode::analytic;
-    glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the light, world space
-    // The light turns with the camera: light_dir is then in the camera's space (x
-    // right, y up, z towards the viewer), so the side in view stays lit while orbiting.
-    bool light_follows_camera = false;
     // the strand lighting model (shaders/lighting.glsl): the seed's Blinn-Phong, or
     // Kajiya-Kay along the strand's tangent with two shifted highlights (Scheuermann)
     Lighting lighting = Lighting::blinn_phong;
@@ -83,53 +79,72 @@ struct FurParams {
     float secondary_gloss = 16.0f;
     float primary_strength = 0.35f;  // white
     float secondary_strength = 0.35f;  // tinted by the coat's colour
-    // noise
-    int noise_seed = 1;
+    // how strongly the skin's noise field (View) disturbs this coat
     float noise_distortion = 0.35f;          // texture-coordinate displacement, in strand periods
     float noise_frequency_variation = 0.25f; // relative change of f across the surface
-    int noise_size = 0;                      // texture side in texels; 0 = from the frequency
-    bool noise_in_shader = false;            // evaluate Perlin noise per fragment instead
-    // wind and gravity
-    float wind_strength = 0.6f;              // bend of the strands at full gust, 0..1
-    glm::vec3 wind_direction{1.0f, 0.0f, 0.3f};
-    float wind_speed = 1.2f;                 // sway frequency, Hz
-    float wind_turbulence = 0.5f;            // gusts varying over the surface and in time
-    float gravity = 0.25f;                   // droop towards -y, growing towards the tips
-    // motion (geometry/fur_dynamics.hpp): tips lag behind when the model turns or moves
-    float inertia = 0.0f;                    // 0: rigid fur (every render as before), 1: full lag
-    float stiffness = 120.0f;                // spring pulling the tips back, 1/s^2
-    float damping = 6.0f;                    // drag that stops the swing, 1/s
-    // silhouette
-    Silhouette silhouette = Silhouette::fins;
-    float fin_opacity = 0.8f;
-    // post
-    Blur blur = Blur::edges;  // the seed blurred its final look; edges keeps the interior
-    float blur_radius = 1.5f;                // Gaussian sigma in pixels
-    // scene
-    glm::vec3 background{0.10f, 0.10f, 0.12f};
+    // maps: image files (PNG, JPEG) over the model's UVs, as given; empty = no map
+    std::string density_map;  // black: no strands; white: `density`
+    std::string length_map;   // black: no length; white: `length`
+    std::string color_map;    // multiplies the root and tip colours
+};
+
+// What the fur grows on and is lit by.
+struct Scene {
     Model model = Model::sphere;
     std::string model_path;  // the mesh file when model is Model::file, as given
     // How the model stands, applied before framing (geometry/orientation.hpp): its up
     // axis turned to +y, then turned by yaw (about +y), pitch (x) and roll (z), degrees.
     UpAxis up_axis = UpAxis::from_file;
     glm::vec3 model_rotation{0.0f};
-    // maps: image files (PNG, JPEG) over the model's UVs, as given; empty = no map
-    std::string density_map;  // black: no strands; white: `density`
-    std::string length_map;   // black: no length; white: `length`
-    std::string color_map;    // multiplies the root and tip colours
+    glm::vec3 background{0.10f, 0.10f, 0.12f};
+    glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the light, world space
+    // The light turns with the camera: light_dir is then in the camera's space (x
+    // right, y up, z towards the viewer), so the side in view stays lit while orbiting.
+    bool light_follows_camera = false;
+};
+
+// What moves every coat alike: wind, gravity and the lag of inertia.
+struct Motion {
+    float wind_strength = 0.6f;              // bend of the strands at full gust, 0..1
+    glm::vec3 wind_direction{1.0f, 0.0f, 0.3f};
+    float wind_speed = 1.2f;                 // sway frequency, Hz
+    float wind_turbulence = 0.5f;            // gusts varying over the surface and in time
+    float gravity = 0.25f;                   // droop towards -y, growing towards the tips
+    // geometry/fur_dynamics.hpp: tips lag behind when the model turns or moves
+    float inertia = 0.0f;                    // 0: rigid fur (every render as before), 1: full lag
+    float stiffness = 120.0f;                // spring pulling the tips back, 1/s^2
+    float damping = 6.0f;                    // drag that stops the swing, 1/s
+};
+
+// How the frame is drawn, for every coat: layers, method, filtering, silhouettes,
+// blur, and the skin's one noise field.
+struct View {
+    int shells = 30;            // number of shell layers above the base
+    // how the layers are drawn: one blended pass each (the report's), or one pass over
+    // the outermost shell that walks the view ray down through the same layers
+    Method method = Method::shells;
+    // On by default (the seed's final look had no aliasing to speak of at its size);
+    // on llvmpipe it costs about a fifth of the frame (docs/speed.md).
+    bool antialias = true;      // band-limit the fur function and smooth the contour
+    int noise_seed = 1;
+    int noise_size = 0;                      // texture side in texels; 0 = from the frequency
+    bool noise_in_shader = false;            // evaluate Perlin noise per fragment instead
+    Silhouette silhouette = Silhouette::fins;
+    float fin_opacity = 0.8f;
+    Blur blur = Blur::edges;  // the seed blurred its final look; edges keeps the interior
+    float blur_radius = 1.5f;                // Gaussian sigma in pixels
+};
+
+struct Look {
+    Scene scene;
+    // Bottom up (an undercoat first, guard hairs after it); never empty, at most
+    // kMaxCoats. One coat draws exactly as a look did before coats.
+    std::vector<Coat> coats = std::vector<Coat>(1);
+    Motion motion;
+    View view;
     // Not in the field table: the values of the shaders' own @param/@color/@toggle
     // uniforms (params/shader_params.hpp), by uniform name.
     ShaderParamValues shader_params;
-
-    // Coats (params/coats.hpp). The members above whose field has Scope::coat are the
-    // first coat's; these two name it and show or hide it.
-    std::string coat_name = "coat";
-    bool coat_visible = true;
-    // The coats above the first, bottom up (an undercoat first, guard hairs after
-    // it): of each, only the Scope::coat fields, coat_name and coat_visible count;
-    // the rest of it is the look's (scene, motion, view) and is not read. At most
-    // kMaxCoats - 1. Empty: a one-coat look, which draws exactly as before coats.
-    std::vector<FurParams> extra_coats;
 };
 
 enum class FieldType { Int, Float, Bool, Enum, Color, Vec3, Path };
@@ -141,20 +156,29 @@ enum class FieldType { Int, Float, Bool, Enum, Color, Vec3, Path };
 enum class Scope { scene, coat, motion, view };
 const char* scope_name(Scope scope);
 
-// Pointer to the member the field describes; the alternative matches FieldType
-// (Int uses int, Enum its own enum class, Color and Vec3 glm::vec3, Path a string: a
-// file path, empty for none).
-using MemberPtr = std::variant<int FurParams::*, float FurParams::*, bool FurParams::*, glm::vec3 FurParams::*,
-                               std::string FurParams::*, Model FurParams::*, NormalTiltMode FurParams::*,
-                               Silhouette FurParams::*, Blur FurParams::*, Pattern FurParams::*,
-                               Lighting FurParams::*, Method FurParams::*, UpAxis FurParams::*>;
+// Pointer to the member a field describes, in the struct S it belongs to; the
+// alternative matches FieldType (Int uses int, Enum its own enum class, Color and
+// Vec3 glm::vec3, Path a string: a file path, empty for none).
+template <class S>
+using MemberPtr = std::variant<int S::*, float S::*, bool S::*, glm::vec3 S::*, std::string S::*, Model S::*,
+                               NormalTiltMode S::*, Silhouette S::*, Blur S::*, Pattern S::*, Lighting S::*,
+                               Method S::*, UpAxis S::*>;
+// A row's member, of whichever struct: the alternatives in the order of Scope, so a
+// row's scope is the index of its alternative (set by the table, never by hand).
+using FieldMember = std::variant<MemberPtr<Scene>, MemberPtr<Coat>, MemberPtr<Motion>, MemberPtr<View>>;
+// The struct of each scope, and back (field_visit.hpp's visit_field<S>).
+template <class S> constexpr Scope scope_of();
+template <> constexpr Scope scope_of<Scene>() { return Scope::scene; }
+template <> constexpr Scope scope_of<Coat>() { return Scope::coat; }
+template <> constexpr Scope scope_of<Motion>() { return Scope::motion; }
+template <> constexpr Scope scope_of<View>() { return Scope::view; }
 
 struct FieldInfo {
     std::string_view key;        // stable name: presets, --set, uniform u_<key>
     std::string_view label;      // human label for the panel
     std::string_view group;      // panel group
     FieldType type;
-    MemberPtr member;
+    FieldMember member;
     double min;                  // range; for Enum: 0 .. options-1; Color: 0..1 per channel
     double max;
     std::string_view description;
@@ -166,11 +190,10 @@ struct FieldInfo {
     bool variant = false;
     // An Enum that also takes a file path (`model`): a value that is none of the
     // options is stored here, and the enum holds the value past them (Model::file).
-    std::string FurParams::* path_member = nullptr;
+    std::string Scene::* path_member = nullptr;
     // A Vec3 of angles in degrees (model_rotation), not a direction: zero is allowed.
     bool angles = false;
-    // Set from the table of look-level keys in fur_params.cpp (every other row is a
-    // coat's), not per row.
+    // The struct the member is of: set by the table from `member`, never per row.
     Scope scope = Scope::coat;
 };
 
@@ -178,8 +201,8 @@ struct FieldInfo {
 // FURLAB_WIND, 0 when those features' strengths are all zero; inertia counts for the
 // wind, whose force it adds to; and FURLAB_MAPS, 1 when a map field names a file), and a key that tells
 // variants apart (one bit per define).
-std::string variant_defines(const FurParams& p);
-unsigned variant_key(const FurParams& p);
+std::string variant_defines(const Look& p);
+unsigned variant_key(const Look& p);
 // The names of those defines, in the order variant_defines writes them
 // ("FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", then FURLAB_<KEY> of each `variant` field):
 // what the shader check combines into every variant.
@@ -188,35 +211,40 @@ std::vector<std::string> variant_define_names();
 // The file path a field holds, if any: a Path field's string, or an Enum's path_member
 // when the value is a path (the `model` mesh); nullptr otherwise (or when empty).
 // What presets resolve and make relative (preset_paths.cpp).
-std::string* file_path_of(const FieldInfo& field, FurParams& p);
-const std::string* file_path_of(const FieldInfo& field, const FurParams& p);
+// For a coat's setting, coat `coat`'s.
+std::string* file_path_of(const FieldInfo& field, Look& p, int coat = 0);
+const std::string* file_path_of(const FieldInfo& field, const Look& p, int coat = 0);
 
 // Which model `p` grows on, as one name: "sphere", "teapot", or "file:" and the mesh
 // file's path (so that a file called "sphere" is not the sphere).
 // Two files are two models (`model` itself says only Model::file): what reframing and
 // the fur's motion compare to see that the model changed.
-std::string model_key(const FurParams& p);
+std::string model_key(const Look& p);
 
 // The table, in display (and preset) order.
 std::span<const FieldInfo> fields();
+// The field table of one struct of the look (Coat, Scene, Motion, View): its rows, in
+// display order.
+template <class S> std::span<const FieldInfo* const> field_table();
 const FieldInfo* find_field(std::string_view key);
 
-// The default value of a field, from a default-constructed FurParams: the in-class
+// The default value of a field, from a default-constructed Look: the in-class
 // defaults are the only place defaults are written.
-const FurParams& default_params();
+const Look& default_params();
 
 // A field's value in `p`, as text the command line accepts back ("30", "1.4", "true",
 // "teapot", "0.5,0.5,0.5").
-std::string format_value(const FieldInfo& field, const FurParams& p);
+// For a coat's setting, coat `coat`'s.
+std::string format_value(const FieldInfo& field, const Look& p, int coat = 0);
 
 // Whether every field of the table and every shader parameter of `a` and `b` is
 // exactly equal (not as formatted): what decides whether the editor must draw its
 // preview again.
-bool exactly_equal(const FurParams& a, const FurParams& b);
+bool exactly_equal(const Look& a, const Look& b);
 // Whether `a` and `b` read the same as a preset would save them (every field as
 // formatted text, shader parameters exactly): what decides whether a look is unsaved
 // and whether an edit is an undo step. A drag below the saved precision is neither.
-bool equal_as_saved(const FurParams& a, const FurParams& b);
+bool equal_as_saved(const Look& a, const Look& b);
 
 // The scene's settings: which model grows the fur and how it stands (model, up_axis,
 // model_rotation). They are saved in presets and sessions like the rest, but they are
@@ -224,11 +252,11 @@ bool equal_as_saved(const FurParams& a, const FurParams& b);
 // unsaved, and loading a preset that grows on the sphere keeps the model on screen.
 bool is_scene_field(const FieldInfo& field);
 // equal_as_saved, the scene's settings left out: whether the look itself is unsaved.
-bool same_look(const FurParams& a, const FurParams& b);
+bool same_look(const Look& a, const Look& b);
 // `preset` as loaded over `current`: a preset on the sphere (the library's, or one
 // saved on it) takes `current`'s model and its pose; one that names the teapot or a
 // mesh file brings its own scene.
-FurParams keeping_scene(FurParams preset, const FurParams& current);
+Look keeping_scene(Look preset, const Look& current);
 
 // Nearest known key by edit distance, for "did you mean" messages; empty if nothing
 // is reasonably close.

@@ -5,7 +5,7 @@
 
 namespace furlab {
 
-uint64_t LookRevision::observe(const FurParams& look) {
+uint64_t LookRevision::observe(const Look& look) {
     // exactly_equal compares values, formatting nothing: the cheap test of the two.
     if (!seen_ || !exactly_equal(look, last_)) {
         last_ = look;

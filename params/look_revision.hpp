@@ -17,11 +17,11 @@ namespace furlab {
 class LookRevision {
 public:
     // `look` as it is now: its revision, a new one if it differs from the last seen.
-    uint64_t observe(const FurParams& look);
+    uint64_t observe(const Look& look);
     uint64_t revision() const { return revision_; }
 
 private:
-    FurParams last_;
+    Look last_;
     uint64_t revision_ = 0;
     bool seen_ = false;
 };

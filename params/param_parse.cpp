@@ -11,7 +11,7 @@
 namespace furlab {
 namespace {
 
-using P = FurParams;
+using P = Look;
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -86,9 +86,9 @@ glm::vec3 to_vec3(const double (&c)[3]) {
 
 }  // namespace
 
-ParseResult apply_value(FurParams& p, const FieldInfo& f, std::string_view value) {
+ParseResult apply_value(Look& p, const FieldInfo& f, std::string_view value, int coat) {
     std::string_view v = trim(value);
-    return visit_field(f, p, overloaded{
+    return visit_field(f, p, coat, overloaded{
         [&](IntRef k) {
             long long i = 0;
             if (!parse_int(v, i) || i < f.min || i > f.max) return fail(f, value);
@@ -141,15 +141,15 @@ ParseResult apply_value(FurParams& p, const FieldInfo& f, std::string_view value
     });
 }
 
-ParseResult apply_path(FurParams& p, const FieldInfo& f, std::string_view path) {
+ParseResult apply_path(Look& p, const FieldInfo& f, std::string_view path) {
     if (!f.path_member || f.type != FieldType::Enum || path.empty()) return fail(f, path);
     // The index past the options: "a file" (Model::file for `model`).
     visit_field(f, p, overloaded{[&](EnumRef k) { k.value = static_cast<int>(f.options.size()); }, [](auto) {}});
-    p.*f.path_member = std::string(path);
+    p.scene.*f.path_member = std::string(path);
     return {};
 }
 
-ParseResult apply_assignment(FurParams& p, std::string_view assignment) {
+ParseResult apply_assignment(Look& p, std::string_view assignment) {
     size_t eq = assignment.find('=');
     if (eq == std::string_view::npos)
         return {false, "--set '" + std::string(assignment) + "': expected key=value"};
@@ -160,12 +160,12 @@ ParseResult apply_assignment(FurParams& p, std::string_view assignment) {
     std::string_view rest;
     if (!split_coat_path(p, key, coat, rest, error)) return {false, error};
     if (coat >= 0 && (rest == "name" || rest == "visible")) {
-        FurParams& holder = coat_holder(p, coat);
+        Coat& holder = coat_holder(p, coat);
         const std::string_view v = trim(assignment.substr(eq + 1));
         if (rest == "name") {
-            holder.coat_name = std::string(v);
+            holder.name = std::string(v);
         } else if (v == "true" || v == "false") {
-            holder.coat_visible = v == "true";
+            holder.visible = v == "true";
         } else {
             return {false, std::string(key) + ": expected true or false, got '" + std::string(v) + "'"};
         }
@@ -182,12 +182,12 @@ ParseResult apply_assignment(FurParams& p, std::string_view assignment) {
         return {false, msg};
     }
     const std::string_view value = assignment.substr(eq + 1);
-    if (coat >= 0) return apply_value(coat_holder(p, coat), *f, value);
+    if (coat >= 0) return apply_value(p, *f, value, coat);
     // A coat's setting without a coat: every coat's, all or none (the first failure
     // leaves the look as it was).
-    FurParams out = p;
+    Look out = p;
     for (int i = 0; i < (f->scope == Scope::coat ? coat_count(p) : 1); ++i)
-        if (ParseResult r = apply_value(coat_holder(out, i), *f, value); !r.ok) return r;
+        if (ParseResult r = apply_value(out, *f, value, i); !r.ok) return r;
     p = std::move(out);
     return {};
 }

@@ -38,7 +38,8 @@ struct StrandGrid {
     bool near4 = false;
 };
 
-StrandGrid strand_grid(const FurParams& p);
+// For the first coat of `p`: a look as one coat draws it (coat_params, params/coats.hpp).
+StrandGrid strand_grid(const Look& p);
 
 // Model units per texture unit the grid assumes for a cell's size in space (the
 // renderer's convention, shaders/layers.glsl: 1/pi texture units per model unit).

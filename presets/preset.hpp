@@ -27,7 +27,7 @@ constexpr size_t kPresetMaxBytes = 1024 * 1024;
 struct Preset {
     std::string name;
     std::string description;
-    FurParams params;
+    Look params;
     // The shader folder it was made with, by name (live/shader_folders.hpp: "shipped",
     // or a folder of the artist's); empty: not recorded (a library look, an older file).
     std::string shaders;
@@ -52,18 +52,18 @@ struct PresetLoad {
 };
 
 // Parses preset JSON. `base` gives the values of keys the preset leaves out.
-PresetLoad parse_preset(const std::string& text, const FurParams& base = default_params());
+PresetLoad parse_preset(const std::string& text, const Look& base = default_params());
 
 // The loader with its version machinery exposed, for testing migrations: reads
 // documents up to `current_version`, turning version v into v+1 with
 // `migrations[v - 1]` until current. parse_preset() is this with this build's version
 // and migrations.
 using PresetMigration = void (*)(nlohmann_json_document& doc);
-PresetLoad parse_preset_versioned(const std::string& text, const FurParams& base, int current_version,
+PresetLoad parse_preset_versioned(const std::string& text, const Look& base, int current_version,
                                   const std::vector<PresetMigration>& migrations);
 
 // Reads and parses a file; messages are prefixed with "path: ".
-PresetLoad load_preset_file(const std::string& path, const FurParams& base = default_params());
+PresetLoad load_preset_file(const std::string& path, const Look& base = default_params());
 
 // The preset as JSON: keys in field-table order, two-space indentation, one key per
 // line (colours and vectors on one line), so one changed parameter is a one-line diff.
@@ -78,21 +78,21 @@ bool save_preset_file(const std::string& path, const Preset& preset, std::string
 // Paths in a preset (the `model` mesh and the maps, preset_paths.cpp): load_preset_file resolves
 // those the preset sets against `preset_file`'s folder; save_preset_file writes them
 // relative to it when they lie inside it (else as they are).
-void resolve_preset_paths(FurParams& p, const FurParams& base, const std::filesystem::path& preset_file);
-FurParams relative_preset_paths(const FurParams& p, const std::filesystem::path& preset_file);
+void resolve_preset_paths(Look& p, const Look& base, const std::filesystem::path& preset_file);
+Look relative_preset_paths(const Look& p, const std::filesystem::path& preset_file);
 // The paths of `p` (model, maps) that relative_preset_paths cannot write relative to
 // `preset_file`'s folder because they lie outside it, in field order: the editor says
 // so when it saves ("model path kept absolute: fox.obj is outside the preset's folder").
-std::vector<OutsidePath> outside_preset_paths(const FurParams& p, const std::filesystem::path& preset_file);
+std::vector<OutsidePath> outside_preset_paths(const Look& p, const std::filesystem::path& preset_file);
 // On load, the same rule for the paths a preset sets (those not kept from `base`), as
 // written, before they are resolved: an absolute path, or one that steps up out of the
 // folder ("../x.png", "maps/../../x.png"). Such a file is still read (artists keep
 // models elsewhere), but a preset from someone else could read the artist's own
 // files through it, so every load warns (preset_read.cpp), in field order.
-std::vector<OutsidePath> leaving_preset_paths(const FurParams& p, const FurParams& base, bool version_1 = false);
+std::vector<OutsidePath> leaving_preset_paths(const Look& p, const Look& base, bool version_1 = false);
 // Every model and map path of `p`, inside its folder or not, by setting and JSON path:
 // what `preset check` makes sure exists and loads.
-std::vector<OutsidePath> all_preset_paths(const FurParams& p);
+std::vector<OutsidePath> all_preset_paths(const Look& p);
 // The warning for one of them, by JSON path, its path escaped for printing:
 // `/scene/model: "../secret/cat.glb" lies outside the preset's folder (read anyway; ...)`.
 std::string leaving_path_warning(const OutsidePath& o);

@@ -33,7 +33,7 @@ std::string describe(const json& v) {
     }
 }
 
-void read_field(const FieldInfo& f, const json& v, const std::string& path, FurParams& p, PresetLoad& r,
+void read_field(const FieldInfo& f, const json& v, const std::string& path, Look& p, PresetLoad& r,
                 size_t& dropped) {
     auto clamp_warn = [&](double value, double lo, double hi, double& out) {
         out = value;
@@ -129,7 +129,7 @@ void read_field(const FieldInfo& f, const json& v, const std::string& path, FurP
 }
 
 
-bool read_settings(const json& obj, const std::string& path, Scope scope, bool any_scope, FurParams& p,
+bool read_settings(const json& obj, const std::string& path, Scope scope, bool any_scope, Look& p,
                    PresetLoad& r, size_t& dropped) {
     if (!obj.is_object()) {
         r.errors.push_back(path + ": expected an object, got " + describe(obj));
@@ -162,7 +162,7 @@ bool read_settings(const json& obj, const std::string& path, Scope scope, bool a
     return true;
 }
 
-bool read_coats(const json& coats, FurParams& look, PresetLoad& r, size_t& dropped) {
+bool read_coats(const json& coats, Look& look, PresetLoad& r, size_t& dropped) {
     if (!coats.is_array()) {
         r.errors.push_back("/coats: expected a list of coats, got " + describe(coats));
         return false;
@@ -172,7 +172,7 @@ bool read_coats(const json& coats, FurParams& look, PresetLoad& r, size_t& dropp
                            std::to_string(coats.size()));
         return false;
     }
-    look.extra_coats.clear();
+    std::vector<Coat> read;
     for (size_t i = 0; i < coats.size(); ++i) {
         const std::string at = "/coats/" + std::to_string(i);
         const json& c = coats[i];
@@ -180,23 +180,24 @@ bool read_coats(const json& coats, FurParams& look, PresetLoad& r, size_t& dropp
             r.errors.push_back(at + ": expected a coat (an object), got " + describe(c));
             return false;
         }
-        // A coat's settings the file leaves out are the defaults, not another coat's.
-        FurParams coat = default_params();
-        coat.coat_name = "coat " + std::to_string(i + 1);
+        // A coat's settings the file leaves out are the defaults, not another coat's
+        // (read into a default one-coat look, whose coat is then the look's coat i).
+        Look coat = default_params();
+        coat.coats[0].name = "coat " + std::to_string(i + 1);
         // find(), not a copy of the rest: ordered_json looks keys up one by one.
         if (auto name = c.find("name"); name != c.end()) {
             if (!name->is_string()) r.errors.push_back(at + "/name: expected a string, got " + describe(*name));
-            else coat.coat_name = name->get<std::string>();
+            else coat.coats[0].name = name->get<std::string>();
         }
         if (auto visible = c.find("visible"); visible != c.end()) {
             if (!visible->is_boolean())
                 r.errors.push_back(at + "/visible: expected true or false, got " + describe(*visible));
-            else coat.coat_visible = visible->get<bool>();
+            else coat.coats[0].visible = visible->get<bool>();
         }
         read_settings(c, at, Scope::coat, false, coat, r, dropped);
-        if (i == 0) copy_coat_fields(look, coat);
-        else look.extra_coats.push_back(coat);
+        read.push_back(coat.coats[0]);
     }
+    look.coats = std::move(read);
     return true;
 }
 

@@ -27,18 +27,18 @@ template <class Make> void warn(PresetLoad& r, size_t& dropped, Make&& make) {
 
 // One value `v` (at JSON path `path`) into field `f` of `p`, with a warning when it is
 // clamped and an error when it has the wrong type.
-void read_field(const FieldInfo& f, const json& v, const std::string& path, FurParams& p, PresetLoad& r,
+void read_field(const FieldInfo& f, const json& v, const std::string& path, Look& p, PresetLoad& r,
                 size_t& dropped);
 
 // The settings of the object at `path` ("/view", or a version 1 file's "/params", which
 // takes every field: `any_scope`) into `p`; a key of another scope is a warning saying
 // where it belongs. False (with the error in r) when `obj` is not an object.
-bool read_settings(const json& obj, const std::string& path, Scope scope, bool any_scope, FurParams& p,
+bool read_settings(const json& obj, const std::string& path, Scope scope, bool any_scope, Look& p,
                    PresetLoad& r, size_t& dropped);
 
 // /coats: 1 to kMaxCoats coat objects (name, visible, the coat settings) into `look`'s
 // coats; a coat's missing settings are the defaults. False, with the error, when the
 // list is not one.
-bool read_coats(const json& coats, FurParams& look, PresetLoad& r, size_t& dropped);
+bool read_coats(const json& coats, Look& look, PresetLoad& r, size_t& dropped);
 
 }  // namespace furlab::preset_detail

@@ -17,20 +17,19 @@ namespace fs = std::filesystem;
 
 namespace {
 // Calls `fn(field, coat, path)` for every file path `p` holds: the look's (the model),
-// then each coat's maps, coat 0's first. `P` is FurParams or const FurParams.
+// then each coat's maps, coat 0's first. `P` is Look or const Look.
 template <class P, class Fn> void for_each_path(P& p, Fn&& fn) {
     for (int c = 0; c < coat_count(p); ++c) {
-        auto& holder = coat_holder(p, c);
         for (const FieldInfo& f : fields()) {
             if (c > 0 && f.scope != Scope::coat) continue;
-            if (auto* path = file_path_of(f, holder)) fn(f, c, *path);
+            if (auto* path = file_path_of(f, p, c)) fn(f, c, *path);
         }
     }
 }
 // The path of `f` in coat `c` of `base`, if it has one (a coat `base` lacks has none).
-const std::string* base_path(const FieldInfo& f, int c, const FurParams& base) {
+const std::string* base_path(const FieldInfo& f, int c, const Look& base) {
     if (f.scope != Scope::coat) c = 0;
-    return c < coat_count(base) ? file_path_of(f, coat_holder(base, c)) : nullptr;
+    return c < coat_count(base) ? file_path_of(f, base, c) : nullptr;
 }
 // How the command line and the notes name a coat's field: "coats.1.density_map".
 std::string setting_key(const FieldInfo& f, int c) {
@@ -38,7 +37,7 @@ std::string setting_key(const FieldInfo& f, int c) {
 }
 }  // namespace
 
-void resolve_preset_paths(FurParams& p, const FurParams& base, const fs::path& preset_file) {
+void resolve_preset_paths(Look& p, const Look& base, const fs::path& preset_file) {
     for_each_path(p, [&](const FieldInfo& f, int c, std::string& v) {
         // A path the preset left out (kept from `base`) is not the preset's to resolve.
         const std::string* kept = base_path(f, c, base);
@@ -57,8 +56,8 @@ std::optional<std::string> inside(const std::string& v, const fs::path& folder) 
 fs::path folder_of(const fs::path& preset_file) { return fs::absolute(preset_file).parent_path().lexically_normal(); }
 }  // namespace
 
-FurParams relative_preset_paths(const FurParams& p, const fs::path& preset_file) {
-    FurParams out = p;
+Look relative_preset_paths(const Look& p, const fs::path& preset_file) {
+    Look out = p;
     const fs::path folder = folder_of(preset_file);
     for_each_path(out, [&](const FieldInfo&, int, std::string& path) {
         // Inside the folder: no step up. Outside: kept as it is (absolute or as given).
@@ -67,7 +66,7 @@ FurParams relative_preset_paths(const FurParams& p, const fs::path& preset_file)
     return out;
 }
 
-std::vector<OutsidePath> outside_preset_paths(const FurParams& p, const fs::path& preset_file) {
+std::vector<OutsidePath> outside_preset_paths(const Look& p, const fs::path& preset_file) {
     std::vector<OutsidePath> out;
     const fs::path folder = folder_of(preset_file);
     for_each_path(p, [&](const FieldInfo& f, int c, const std::string& path) {
@@ -76,7 +75,7 @@ std::vector<OutsidePath> outside_preset_paths(const FurParams& p, const fs::path
     return out;
 }
 
-std::vector<OutsidePath> leaving_preset_paths(const FurParams& p, const FurParams& base, bool version_1) {
+std::vector<OutsidePath> leaving_preset_paths(const Look& p, const Look& base, bool version_1) {
     std::vector<OutsidePath> out;
     for_each_path(p, [&](const FieldInfo& f, int c, const std::string& path) {
         // As resolve_preset_paths: a path kept from `base` is not the preset's.
@@ -92,7 +91,7 @@ std::vector<OutsidePath> leaving_preset_paths(const FurParams& p, const FurParam
     return out;
 }
 
-std::vector<OutsidePath> all_preset_paths(const FurParams& p) {
+std::vector<OutsidePath> all_preset_paths(const Look& p) {
     std::vector<OutsidePath> out;
     for_each_path(p, [&](const FieldInfo& f, int c, const std::string& path) {
         out.push_back({setting_key(f, c), path, json_pointer(f, c)});

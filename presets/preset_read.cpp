@@ -22,7 +22,7 @@ namespace {
 
 // ordered_json keeps the document's key order, so messages come in file order.
 using json = nlohmann::ordered_json;
-using P = FurParams;
+using P = Look;
 
 using preset_detail::describe;
 using preset_detail::pointer_key;
@@ -53,14 +53,14 @@ const std::vector<PresetMigration>& migrations() {
 
 }  // namespace
 
-static PresetLoad parse_document(const std::string& text, const FurParams& base, int current_version,
+static PresetLoad parse_document(const std::string& text, const Look& base, int current_version,
                                  const std::vector<PresetMigration>& steps);
 
-PresetLoad parse_preset(const std::string& text, const FurParams& base) {
+PresetLoad parse_preset(const std::string& text, const Look& base) {
     return parse_preset_versioned(text, base, kPresetVersion, migrations());
 }
 
-PresetLoad parse_preset_versioned(const std::string& text, const FurParams& base, int current_version,
+PresetLoad parse_preset_versioned(const std::string& text, const Look& base, int current_version,
                                   const std::vector<PresetMigration>& steps) {
     // Whatever the input, a message and never an exception out of the loader.
     try {
@@ -73,7 +73,7 @@ PresetLoad parse_preset_versioned(const std::string& text, const FurParams& base
     }
 }
 
-static PresetLoad parse_document(const std::string& text, const FurParams& base, int current_version,
+static PresetLoad parse_document(const std::string& text, const Look& base, int current_version,
                                  const std::vector<PresetMigration>& steps) {
     PresetLoad r;
     r.preset.params = base;
@@ -176,7 +176,7 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
     }
     if (v1) {
         // One coat: the stack `base` may have is replaced by the file's one coat.
-        r.preset.params.extra_coats.clear();
+        r.preset.params.coats.resize(1);
         if (doc.contains("params") && !read_settings(doc["params"], "/params", Scope::coat, true, r.preset.params, r, dropped))
             return fail_with_last();
     } else {
@@ -236,7 +236,7 @@ static PresetLoad parse_document(const std::string& text, const FurParams& base,
     return r;
 }
 
-PresetLoad load_preset_file(const std::string& path, const FurParams& base) {
+PresetLoad load_preset_file(const std::string& path, const Look& base) {
     PresetLoad r;
     // The one reader: a FIFO or device is refused without waiting on it, a directory
     // is named as one, and more than kMaxPresetBytes is not read at all.

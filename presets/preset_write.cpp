@@ -18,7 +18,7 @@ namespace furlab {
 namespace {
 
 using json = nlohmann::ordered_json;
-using P = FurParams;
+using P = Look;
 
 // The shortest text that reads back as the same float ("0.36", not 0.3600000143).
 // JSON has no inf or nan: like nlohmann's dump(), they are written as null, so the
@@ -41,7 +41,7 @@ std::string first_non_finite(const Preset& preset) {
     for (int c = 0; c < coat_count(preset.params); ++c) {
         for (const FieldInfo& f : fields()) {
             if (c > 0 && f.scope != Scope::coat) continue;
-            bool finite = visit_field(f, coat_holder(preset.params, c), overloaded{
+            bool finite = visit_field(f, preset.params, c, overloaded{
                 [](FloatCRef k) { return std::isfinite(k.value); },
                 [&](ColorCRef k) { return finite3(k.value); },
                 [&](Vec3CRef k) { return finite3(k.value); },
@@ -99,11 +99,11 @@ std::string preset_to_json(const Preset& preset) {
     }
     o << "  \"coats\": [\n";
     for (int c = 0; c < coat_count(preset.params); ++c) {
-        const P& coat = coat_holder(preset.params, c);
+        const P coat = coat_params(preset.params, c);
         o << "    {\n";
         write_settings(o, coat, Scope::coat, "      ",
-                       {"\"name\": " + string_text(coat.coat_name),
-                        std::string("\"visible\": ") + (coat.coat_visible ? "true" : "false")});
+                       {"\"name\": " + string_text(coat.coats[0].name),
+                        std::string("\"visible\": ") + (coat.coats[0].visible ? "true" : "false")});
         o << (c + 1 < coat_count(preset.params) ? "    },\n" : "    }\n");
     }
     o << "  ]";

@@ -29,7 +29,7 @@ std::unique_ptr<Renderer> Renderer::create(const std::filesystem::path& dir,
     std::unique_ptr<Renderer> r(new Renderer(assets));
     r->shader_dir_ = dir;
     // Build the default variant now, so a broken shader is reported at once.
-    bool ok = r->programs_for(FurParams{}, diagnostics) != nullptr;
+    bool ok = r->programs_for(Look{}, diagnostics) != nullptr;
     for (const ProgramInfo& info : kProgramTable) {
         if (info.variants) continue;
         ShaderProgram& p = r->fixed_[index_of(info.id)];
@@ -52,17 +52,17 @@ std::unique_ptr<Renderer> Renderer::create(const std::filesystem::path& dir,
     return r;
 }
 
-bool Renderer::animated(const FurParams& asked) {
+bool Renderer::animated(const Look& asked) {
     std::vector<ShaderDiagnostic> diags;
     // The variant the frame draws with, the model's colour texture included.
-    const std::optional<FurParams> patched = with_model_maps(asked, model_for(asked));
-    const FurParams& params = patched ? *patched : asked;
+    const std::optional<Look> patched = with_model_maps(asked, model_for(asked));
+    const Look& params = patched ? *patched : asked;
     const ProgramSet* progs = programs_for(params, diags);
     if (!progs) return false;
     // Fins are drawn for fins, and for the polygon on a model other than the sphere.
-    const bool fins = params.silhouette != Silhouette::none;
-    const bool polygon = params.silhouette == Silhouette::background_polygon;
-    const bool march = params.method == Method::march && coat_count(params) == 1;
+    const bool fins = params.view.silhouette != Silhouette::none;
+    const bool polygon = params.view.silhouette == Silhouette::background_polygon;
+    const bool march = params.view.method == Method::march && coat_count(params) == 1;
     auto reads_time_in = [&](const ProgramSet& set) {
         auto reads_time = [&](ProgramId id) { return program(set, id).uniform("u_time") >= 0; };
         return reads_time(ProgramId::shell) || (march && reads_time(ProgramId::march)) ||
@@ -76,11 +76,11 @@ bool Renderer::animated(const FurParams& asked) {
     return false;
 }
 
-Renderer::Model& Renderer::model_for(const FurParams& params) {
+Renderer::Model& Renderer::model_for(const Look& params) {
     // Meshes are built on first use: a render of the sphere never pays for the teapot.
     // A deferred file (being imported on the editor's worker) is the sphere meanwhile.
-    const std::string& path = params.model_path;
-    if (params.model == furlab::Model::file && !assets_->deferred(path)) {
+    const std::string& path = params.scene.model_path;
+    if (params.scene.model == furlab::Model::file && !assets_->deferred(path)) {
         if (const ModelAsset* asset = assets_->model(path)) {
             FileModel& slot = files_[path];
             if (!slot.model || slot.id != asset->id) {
@@ -92,7 +92,7 @@ Renderer::Model& Renderer::model_for(const FurParams& params) {
         const std::string* error = assets_->model_error(path);
         notes_.push_back((error ? *error : path + ": not loaded") + "; drawing the sphere");
     }
-    if (params.model == furlab::Model::teapot) {
+    if (params.scene.model == furlab::Model::teapot) {
         if (!teapot_) teapot_ = std::make_unique<Model>(make_teapot());
         return *teapot_;
     }
@@ -100,14 +100,14 @@ Renderer::Model& Renderer::model_for(const FurParams& params) {
     return *sphere_;
 }
 
-GpuMesh& Renderer::mesh_for(const FurParams& params) { return model_for(params).gpu; }
+GpuMesh& Renderer::mesh_for(const Look& params) { return model_for(params).gpu; }
 
-Camera Renderer::default_camera(const FurParams& params, float aspect) {
+Camera Renderer::default_camera(const Look& params, float aspect) {
     const Camera c;
     return framed_camera(params, aspect, c.yaw, c.pitch, glm::mat4(1.0f));
 }
 
-Camera Renderer::framed_camera(const FurParams& params, float aspect, float yaw, float pitch, const glm::mat4& turn) {
+Camera Renderer::framed_camera(const Look& params, float aspect, float yaw, float pitch, const glm::mat4& turn) {
     const Mesh& m = mesh_for(params).mesh();
     // The model as it stands (up axis, rotation): a model turned on its side is framed
     // as it is seen.
@@ -119,16 +119,16 @@ Camera Renderer::framed_camera(const FurParams& params, float aspect, float yaw,
     return frame_points(tips, aspect, yaw, pitch);
 }
 
-Renderer::Sphere Renderer::model_sphere(const FurParams& params) {
+Renderer::Sphere Renderer::model_sphere(const Look& params) {
     const Model& m = model_for(params);
     return {glm::vec3(orientation(params) * glm::vec4(m.box.center(), 1.0f)), m.radius};
 }
 
-glm::mat4 Renderer::orientation(const FurParams& params) {
-    return model_orientation(params.up_axis, model_for(params).gpu.mesh().up_axis, params.model_rotation);
+glm::mat4 Renderer::orientation(const Look& params) {
+    return model_orientation(params.scene.up_axis, model_for(params).gpu.mesh().up_axis, params.scene.model_rotation);
 }
 
-void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::mat4& view_proj, const glm::vec3& eye,
+void Renderer::draw_layers(GpuMesh& mesh, const Look& params, const glm::mat4& view_proj, const glm::vec3& eye,
                            int first_layer, int layer_count, bool blend) {
     update_noise(params);
     std::vector<ShaderDiagnostic> diags;
@@ -151,7 +151,7 @@ void Renderer::draw_layers(GpuMesh& mesh, const FurParams& params, const glm::ma
     glBindVertexArray(0);
 }
 
-void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double time, const RenderTarget& target,
+void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, const RenderTarget& target,
                     const glm::mat4& turn, const MotionLag& lag) {
     notes_.clear();
     interrupted_ = false;
@@ -174,15 +174,15 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     const glm::mat4 model_matrix = turn * orientation(asked);
     const Camera camera = with_clip_planes(asked_camera, glm::vec3(model_matrix * glm::vec4(model.box.center(), 1.0f)),
                                            model.radius + fur_reach(asked));
-    std::optional<FurParams> patched = with_model_maps(asked, model);
-    if (asked.light_follows_camera) {  // light_dir is in the view's space: turned to the world's
+    std::optional<Look> patched = with_model_maps(asked, model);
+    if (asked.scene.light_follows_camera) {  // light_dir is in the view's space: turned to the world's
         if (!patched) patched = asked;
-        patched->light_dir = glm::mat3(glm::inverse(camera.view())) * asked.light_dir;
+        patched->scene.light_dir = glm::mat3(glm::inverse(camera.view())) * asked.scene.light_dir;
     }
-    const FurParams& params = patched ? *patched : asked;
+    const Look& params = patched ? *patched : asked;
     // Several coats, or the one hidden: drawn layer by layer (renderer_coats.cpp). A
     // one-coat look draws as it did before coats.
-    const bool stacked = coat_count(params) > 1 || !params.coat_visible;
+    const bool stacked = coat_count(params) > 1 || !params.coats[0].visible;
     std::vector<ShaderDiagnostic> diags;
     const ProgramSet* progs = programs_for(params, diags);
     // Every way out of here ends the frame's timing (its open pass).
@@ -194,7 +194,7 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     if (!progs) {
         for (const ShaderDiagnostic& d : diags) notes_.push_back(d.to_string());
         target.bind();
-        glClearColor(params.background.r, params.background.g, params.background.b, 1.0f);
+        glClearColor(params.scene.background.r, params.scene.background.g, params.scene.background.b, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         return;
     }
@@ -206,14 +206,14 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     // With post-processing the scene goes to an offscreen target whose alpha keeps the
     // model's coverage (cleared to 0) for the contour mask; without, straight to the
     // target, kept opaque.
-    bool post = params.blur != Blur::none || params.antialias;
+    bool post = params.view.blur != Blur::none || params.view.antialias;
     // Anti-aliasing blends the shells in 16 bits a channel (see ColorDepth). The march
     // composites its layers in the shader, in float, and writes each pixel once: 8 bits.
-    const bool march = params.method == Method::march && !stacked;
-    if (coat_count(params) > 1 && params.method == Method::march)
+    const bool march = params.view.method == Method::march && !stacked;
+    if (coat_count(params) > 1 && params.view.method == Method::march)
         notes_.push_back("method=march composites one coat; this look's " + std::to_string(coat_count(params)) +
                          " coats are drawn as shells");
-    const ColorDepth depth = params.antialias && !march ? ColorDepth::bits16 : ColorDepth::bits8;
+    const ColorDepth depth = params.view.antialias && !march ? ColorDepth::bits16 : ColorDepth::bits8;
     if (std::string err; post && !prepare_post_targets(target, depth, err)) {
         // Drawn straight into the target instead: the frame without its filter beats
         // no frame, and the note says why.
@@ -222,7 +222,7 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     }
     const RenderTarget& scene = post ? scene_ : target;
     scene.bind();
-    glClearColor(params.background.r, params.background.g, params.background.b, post ? 0.0f : 1.0f);
+    glClearColor(params.scene.background.r, params.scene.background.g, params.scene.background.b, post ? 0.0f : 1.0f);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -269,8 +269,8 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
 
-    Silhouette silhouette = static_cast<Silhouette>(params.silhouette);
-    if (silhouette == Silhouette::background_polygon && params.model != furlab::Model::sphere) {
+    Silhouette silhouette = static_cast<Silhouette>(params.view.silhouette);
+    if (silhouette == Silhouette::background_polygon && params.scene.model != furlab::Model::sphere) {
         notes_.push_back("silhouette=background_polygon works on the sphere only (as in the report); "
                          "drawing fins for the " + format_value(*find_field("model"), params));
         silhouette = Silhouette::fins;
@@ -278,15 +278,15 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
     // 2. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
     //    first (GL keeps instance order, so blending composites outwards correctly);
     //    or, marched, one pass over the outermost shell (renderer_march.cpp).
-    if (params.shells > 0 && march) {
+    if (params.view.shells > 0 && march) {
         timer_.begin("march");
         draw_march(model, program(*progs, ProgramId::march), params, scene, view_proj, time);
-    } else if (params.shells > 0 && stacked) {
+    } else if (params.view.shells > 0 && stacked) {
         timer_.begin("shells");
         mesh.bind_front();
         const GLsizei count = mesh.select_front(eye_model, kFrontMargin);
         draw_coat_shells(mesh, coats, count, time);
-    } else if (params.shells > 0) {
+    } else if (params.view.shells > 0) {
         timer_.begin("shells");
         mesh.bind_front();
         GLsizei count = mesh.select_front(eye_model, kFrontMargin);
@@ -294,12 +294,12 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
         // With a stop check (a long render from the command line) the shells go in
         // batches, each finished before the check, so Ctrl+C is seen within a batch
         // at any size; the same fragments in the same order, so the same pixels.
-        const int batch = stop_ ? kStopCheckShells : params.shells;
-        for (int first = 1; first <= params.shells; first += batch) {
+        const int batch = stop_ ? kStopCheckShells : params.view.shells;
+        for (int first = 1; first <= params.view.shells; first += batch) {
             glUniform1i(shell.uniform("u_first_layer"), first);
             glDrawElementsInstanced(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr,
-                                    std::min(batch, params.shells - first + 1));
-            if (!stop_ || first + batch > params.shells) continue;
+                                    std::min(batch, params.view.shells - first + 1));
+            if (!stop_ || first + batch > params.view.shells) continue;
             glFinish();
             if (stop_()) {
                 interrupted_ = true;
@@ -317,11 +317,11 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
         const CoatPass* longest = nullptr;
         size_t longest_coat = 0;
         for (size_t c = 0; c < coats.size(); ++c)
-            if (!longest || coats[c].params.length > longest->params.length) {
+            if (!longest || coats[c].params.coats[0].length > longest->params.coats[0].length) {
                 longest = &coats[c];
                 longest_coat = 1 + c;
             }
-        const FurParams& with = longest ? longest->params : params;
+        const Look& with = longest ? longest->params : params;
         const ShaderProgram& polygon = program(longest ? *longest->programs : *progs, ProgramId::background_polygon);
         use(polygon, longest_coat, with, time);
         if (longest) bind_maps(with);
@@ -338,7 +338,7 @@ void Renderer::draw(const FurParams& asked, const Camera& asked_camera, double t
         std::vector<size_t> by_length;
         for (size_t c = 0; c < coats.size(); ++c) by_length.push_back(c);
         std::stable_sort(by_length.begin(), by_length.end(),
-                         [&](size_t a, size_t b) { return coats[a].params.length < coats[b].params.length; });
+                         [&](size_t a, size_t b) { return coats[a].params.coats[0].length < coats[b].params.coats[0].length; });
         for (size_t i = 0; i < by_length.size(); ++i) {
             const CoatPass& c = coats[by_length[i]];
             use(program(*c.programs, ProgramId::fin), 1 + by_length[i], c.params, time);

@@ -54,48 +54,48 @@ public:
     // (the last good programs keep drawing) and `diagnostics` says file:line why.
     // The variant `current` selects is rebuilt too, so it cannot fail later; a program
     // whose files (and #includes) did not change is kept as it is.
-    bool reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics);
+    bool reload_shaders(const Look& current, std::vector<ShaderDiagnostic>& diagnostics);
     // The same from another folder, which becomes the renderer's folder only if it
     // builds (the editor starts on the last good copy of a folder that does not build,
     // and moves to the folder itself once the artist has fixed it).
-    bool reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics,
+    bool reload_shaders(const Look& current, std::vector<ShaderDiagnostic>& diagnostics,
                         const std::filesystem::path& dir);
     // How many of the programs of the table (program_table.hpp: shell, fin, polygon,
     // blur) the last successful reload kept unchanged.
     int programs_kept_by_last_reload() const { return last_reload_kept_; }
 
     // The camera that frames `model` with its fur at `aspect`.
-    Camera default_camera(const FurParams& params, float aspect);
+    Camera default_camera(const Look& params, float aspect);
     // The same from the direction `yaw`, `pitch` (radians), the model turned by `turn`
     // after its orientation (the editor's turntable): a thumbnail of the view.
-    Camera framed_camera(const FurParams& params, float aspect, float yaw, float pitch, const glm::mat4& turn);
+    Camera framed_camera(const Look& params, float aspect, float yaw, float pitch, const glm::mat4& turn);
     // The bounding sphere of `model` without its fur, turned as it stands (orientation())
     // but before any turn passed to draw() (the fur reaches at most `length` further).
     struct Sphere {
         glm::vec3 center{0.0f};
         float radius = 0.0f;
     };
-    Sphere model_sphere(const FurParams& params);
+    Sphere model_sphere(const Look& params);
     // How `params`' model stands: its up axis (as its file states, or as the look
     // says) and model_rotation, as a rotation (geometry/orientation.hpp).
-    glm::mat4 orientation(const FurParams& params);
+    glm::mat4 orientation(const Look& params);
 
     // One frame at `time` seconds (the wind's clock). `model_matrix` turns the model
     // after its own orientation() (a rotation about the origin: the turntable). `lag`: the fur's lag behind the model's
-    // motion (FurDynamics::lag()), bending the strands by params.inertia; none by default.
-    void draw(const FurParams& params, const Camera& camera, double time, const RenderTarget& target,
+    // motion (FurDynamics::lag()), bending the strands by params.motion.inertia; none by default.
+    void draw(const Look& params, const Camera& camera, double time, const RenderTarget& target,
               const glm::mat4& model_matrix = glm::mat4(1.0f), const MotionLag& lag = {});
 
     // Draws `layer_count` shells from `first_layer` of an arbitrary mesh with the given
     // matrices, blending off, into the bound framebuffer: what the GL tests use to
     // compare the shader's fur function with the CPU reference.
-    void draw_layers(GpuMesh& mesh, const FurParams& params, const glm::mat4& view_proj, const glm::vec3& eye,
+    void draw_layers(GpuMesh& mesh, const Look& params, const glm::mat4& view_proj, const glm::vec3& eye,
                      int first_layer, int layer_count, bool blend);
 
     // Whether a frame of `params` depends on the time passed to draw(): the programs
     // it draws with read u_time (the wind, or an artist's own animation in a shader).
     // A frame that does not can be drawn once and shown until something changes.
-    bool animated(const FurParams& params);
+    bool animated(const Look& params);
 
     // A check draw() makes between batches of kStopCheckShells shells (each finished
     // first): when it says stop, the rest of the shells are left out and
@@ -128,7 +128,7 @@ public:
     // asset cache holds it (uploaded on first use, again when the cache reloaded it);
     // the sphere, with a note, when the cache has none (not loaded, or failed), and
     // the sphere without one while the file is being imported (AssetCache::defer_model).
-    GpuMesh& mesh_for(const FurParams& params);
+    GpuMesh& mesh_for(const Look& params);
     const std::filesystem::path& shader_dir() const { return shader_dir_; }
 
     // Side of the noise texture in use (after the auto rule), for tests and stats.
@@ -142,29 +142,29 @@ private:
     explicit Renderer(const AssetCache& assets);
     // The variant programs `params` selects, compiled on first use; nullptr (with the
     // diagnostics in `diagnostics`) if that variant fails.
-    const ProgramSet* programs_for(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics);
-    ProgramSet build_variant(const FurParams& params, std::vector<ShaderDiagnostic>& diagnostics) const;
+    const ProgramSet* programs_for(const Look& params, std::vector<ShaderDiagnostic>& diagnostics);
+    ProgramSet build_variant(const Look& params, std::vector<ShaderDiagnostic>& diagnostics) const;
     // A table row's program: from `variant` if it takes the defines, else fixed_.
     const ShaderProgram& program(const ProgramSet& variant, ProgramId id) const;
-    Model& model_for(const FurParams& params);
+    Model& model_for(const Look& params);
     // `params` with color_map set to the model's colour texture when it is empty and
     // the model has one (nullopt when nothing changes): what a frame draws with.
-    std::optional<FurParams> with_model_maps(const FurParams& params, Model& model) const;
+    std::optional<Look> with_model_maps(const Look& params, Model& model) const;
     // Binds every map field's texture (white for none) to its unit, noting what fails.
-    void bind_maps(const FurParams& params);
+    void bind_maps(const Look& params);
     // The frame's uniform blocks (renderer/uniform_blocks.hpp): the frame block of
     // `look`, then one coat block per coat drawn, in the layouts of the programs given.
-    void upload_frame_block(const ShaderProgram& prog, const FurParams& look, const glm::mat4& view_proj,
+    void upload_frame_block(const ShaderProgram& prog, const Look& look, const glm::mat4& view_proj,
                             const glm::vec3& eye, const glm::mat4& model_matrix);
-    void add_coat_block(const ShaderProgram& prog, const FurParams& coat);
+    void add_coat_block(const ShaderProgram& prog, const Look& coat);
     // Binds `prog` to draw coat block `coat` (its index in this frame's), with the
     // shaders' @param values of `params` and the time.
-    void use(const ShaderProgram& prog, size_t coat, const FurParams& params, double time);
-    void update_noise(const FurParams& params);
+    void use(const ShaderProgram& prog, size_t coat, const Look& params, double time);
+    void update_noise(const Look& params);
     // method=march (renderer_march.cpp): the base depth into base_depth_ (false when
     // that texture cannot be made), and the marched pass over the outermost shell.
     bool copy_base_depth(const RenderTarget& scene);
-    void draw_march(Model& model, const ShaderProgram& march, const FurParams& params, const RenderTarget& scene,
+    void draw_march(Model& model, const ShaderProgram& march, const Look& params, const RenderTarget& scene,
                     const glm::mat4& view_proj, double time);
     // `build`: find the silhouette edges for `eye_model` first (false: draw the fins the
     // last call found again, for the next coat).
@@ -172,18 +172,18 @@ private:
     // A look of several coats (renderer_coats.cpp): each drawn coat's settings and
     // programs, bottom up; and their shells, every coat's layers in order of height.
     struct CoatPass {
-        FurParams params;  // coat_params() with `shells` this coat's layer count
+        Look params;  // coat_params() with `shells` this coat's layer count
         const ProgramSet* programs = nullptr;
     };
-    std::vector<CoatPass> coat_passes(const FurParams& look, Model& model);
+    std::vector<CoatPass> coat_passes(const Look& look, Model& model);
     // The coat blocks of `coats` are this frame's from index 1 (0 is the look's own).
     void draw_coat_shells(GpuMesh& mesh, const std::vector<CoatPass>& coats, GLsizei front_count, double time);
-    void draw_background_polygon(const ShaderProgram& polygon, const FurParams& params, const Camera& camera,
+    void draw_background_polygon(const ShaderProgram& polygon, const Look& params, const Camera& camera,
                                  const glm::mat4& model_matrix);
     // Sizes the post passes' two targets like `target`; false with `error` when one
     // cannot be made (then neither is drawn into until a later call succeeds).
     bool prepare_post_targets(const RenderTarget& target, ColorDepth depth, std::string& error);
-    void post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out,
+    void post_process(const Look& params, const RenderTarget& scene, const RenderTarget& out,
                       const PixelRect& model_rect);
 
     std::filesystem::path shader_dir_;
@@ -218,7 +218,7 @@ private:
     std::vector<ShaderParamDecl> shader_params_;
     std::vector<std::string> shader_param_issues_;
     void scan_shader_params(const ProgramSet& variant);
-    void upload_shader_params(const ShaderProgram& prog, const FurParams& p) const;
+    void upload_shader_params(const ShaderProgram& prog, const Look& p) const;
     // By the parameters they depend on (see add_coat_block()).
     std::map<std::array<float, 10>, SubpixelTables> subpixel_;
 };

@@ -15,20 +15,20 @@
 
 namespace furlab {
 
-std::vector<Renderer::CoatPass> Renderer::coat_passes(const FurParams& look, Model& model) {
+std::vector<Renderer::CoatPass> Renderer::coat_passes(const Look& look, Model& model) {
     std::vector<CoatPass> out;
     const float reach = fur_reach(look);
     for (int c = 0; c < coat_count(look); ++c) {
         if (!coat_draws(look, c)) continue;
-        FurParams p = coat_params(look, c);
+        Look p = coat_params(look, c);
         // The model's own colour texture stands in for any coat's empty colour map.
-        if (std::optional<FurParams> patched = with_model_maps(p, model)) p = std::move(*patched);
-        const float share = reach > 0 ? p.length / reach : 1.0f;
-        p.shells = std::max(1, static_cast<int>(std::lround(static_cast<float>(look.shells) * share)));
+        if (std::optional<Look> patched = with_model_maps(p, model)) p = std::move(*patched);
+        const float share = reach > 0 ? p.coats[0].length / reach : 1.0f;
+        p.view.shells = std::max(1, static_cast<int>(std::lround(static_cast<float>(look.view.shells) * share)));
         std::vector<ShaderDiagnostic> diags;
         const ProgramSet* progs = programs_for(p, diags);
         if (!progs) {
-            for (const ShaderDiagnostic& d : diags) notes_.push_back(p.coat_name + ": " + d.to_string());
+            for (const ShaderDiagnostic& d : diags) notes_.push_back(p.coats[0].name + ": " + d.to_string());
             continue;
         }
         out.push_back({std::move(p), progs});
@@ -46,9 +46,9 @@ void Renderer::draw_coat_shells(GpuMesh& mesh, const std::vector<CoatPass>& coat
     };
     std::vector<Layer> layers;
     for (size_t c = 0; c < coats.size(); ++c) {
-        const FurParams& p = coats[c].params;
-        for (int k = 1; k <= p.shells; ++k)
-            layers.push_back({p.length * static_cast<float>(k) / static_cast<float>(p.shells), c, k});
+        const Look& p = coats[c].params;
+        for (int k = 1; k <= p.view.shells; ++k)
+            layers.push_back({p.coats[0].length * static_cast<float>(k) / static_cast<float>(p.view.shells), c, k});
     }
     std::sort(layers.begin(), layers.end(), [](const Layer& a, const Layer& b) {
         return std::tie(a.height, a.coat, a.layer) < std::tie(b.height, b.coat, b.layer);

@@ -6,16 +6,16 @@
 
 namespace furlab {
 
-std::optional<FurParams> Renderer::with_model_maps(const FurParams& params, Model& model) const {
+std::optional<Look> Renderer::with_model_maps(const Look& params, Model& model) const {
     // (A texture inside the model file is the cache's to decode, under "FILE#*N".)
     const Mesh& mesh = model.gpu.mesh();
-    if (!params.color_map.empty() || mesh.color_texture.empty()) return std::nullopt;
-    FurParams out = params;
-    out.color_map = mesh.color_texture;
+    if (!params.coats[0].color_map.empty() || mesh.color_texture.empty()) return std::nullopt;
+    Look out = params;
+    out.coats[0].color_map = mesh.color_texture;
     return out;
 }
 
-void Renderer::bind_maps(const FurParams& params) {
+void Renderer::bind_maps(const Look& params) {
     bool any = false;
     for (const FieldInfo& f : fields())
         any |= f.type == FieldType::Path && f.shades && file_path_of(f, params) != nullptr;

@@ -43,7 +43,7 @@ bool Renderer::copy_base_depth(const RenderTarget& scene) {
     return true;
 }
 
-void Renderer::draw_march(Model& model, const ShaderProgram& march, const FurParams& params, const RenderTarget& scene,
+void Renderer::draw_march(Model& model, const ShaderProgram& march, const Look& params, const RenderTarget& scene,
                           const glm::mat4& view_proj, double time) {
     if (!copy_base_depth(scene)) {
         notes_.push_back("method=march: cannot make the depth texture it reads; drawing no fur");

@@ -11,11 +11,11 @@
 
 namespace furlab {
 
-void Renderer::update_noise(const FurParams& params) {
+void Renderer::update_noise(const Look& params) {
     // The texture depends on its size and the seed only; the frequency enters through
     // the size rule, so a frequency drag regenerates it only when the size changes.
-    int size = params.noise_size == 0 ? auto_noise_size(params.frequency) : std::max(16, params.noise_size);
-    if (noise_ && size == noise_size_ && params.noise_seed == noise_seed_) {
+    int size = params.view.noise_size == 0 ? auto_noise_size(params.coats[0].frequency) : std::max(16, params.view.noise_size);
+    if (noise_ && size == noise_size_ && params.view.noise_seed == noise_seed_) {
         // Bound again every frame: the unit is the context's, and whatever else drew in
         // it since (another Renderer, whose noise deleted unbinds it; the editor's UI)
         // may have left another texture, or none, there.
@@ -24,7 +24,7 @@ void Renderer::update_noise(const FurParams& params) {
         glActiveTexture(GL_TEXTURE0);
         return;
     }
-    NoiseImage img = make_noise(size, static_cast<uint32_t>(params.noise_seed));
+    NoiseImage img = make_noise(size, static_cast<uint32_t>(params.view.noise_seed));
     if (!noise_) noise_ = gl::make_texture();
     glActiveTexture(GL_TEXTURE0 + kNoiseUnit);
     glBindTexture(GL_TEXTURE_2D, noise_.get());
@@ -43,7 +43,7 @@ void Renderer::update_noise(const FurParams& params) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glActiveTexture(GL_TEXTURE0);
     noise_size_ = img.size;
-    noise_seed_ = params.noise_seed;
+    noise_seed_ = params.view.noise_seed;
 }
 
 }  // namespace furlab

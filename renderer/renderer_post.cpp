@@ -26,10 +26,10 @@ bool Renderer::prepare_post_targets(const RenderTarget& target, ColorDepth depth
     return true;
 }
 
-void Renderer::post_process(const FurParams& params, const RenderTarget& scene, const RenderTarget& out,
+void Renderer::post_process(const Look& params, const RenderTarget& scene, const RenderTarget& out,
                             const PixelRect& model_rect) {
-    const bool full = params.blur == Blur::full;
-    const float sigma = params.blur == Blur::none ? kContourSigma : params.blur_radius;
+    const bool full = params.view.blur == Blur::full;
+    const float sigma = params.view.blur == Blur::none ? kContourSigma : params.view.blur_radius;
     // Outside the model's rectangle the scene is background, and so is its blur: a
     // clear writes it. The filter runs where its kernel (blur.frag's tap count, and a
     // pixel of bilinear reach) can see the model; the horizontal pass also covers
@@ -39,7 +39,7 @@ void Renderer::post_process(const FurParams& params, const RenderTarget& scene, 
     const PixelRect first_rect = model_rect.grown(reach, 2 * reach, out.width(), out.height());
     out.bind();
     glDisable(GL_SCISSOR_TEST);
-    glClearColor(params.background.r, params.background.g, params.background.b, 1.0f);
+    glClearColor(params.scene.background.r, params.scene.background.g, params.scene.background.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     if (final_rect.empty()) return;
     glEnable(GL_SCISSOR_TEST);

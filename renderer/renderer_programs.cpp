@@ -64,13 +64,13 @@ const ShaderProgram& Renderer::program(const ProgramSet& variant, ProgramId id) 
     return kProgramTable[index_of(id)].variants ? variant[index_of(id)] : fixed_[index_of(id)];
 }
 
-const Renderer::ProgramSet* Renderer::programs_for(const FurParams& params,
+const Renderer::ProgramSet* Renderer::programs_for(const Look& params,
                                                    std::vector<ShaderDiagnostic>& diagnostics) {
     const unsigned key = variant_key(params);
     if (auto it = variants_.find(key); it != variants_.end()) return &it->second;
     ProgramSet p = build_variant(params, diagnostics);
     for (const ProgramInfo& info : kProgramTable)
-        if (info.variants && in_method(info, params.method) && !p[index_of(info.id)]) return nullptr;
+        if (info.variants && in_method(info, params.view.method) && !p[index_of(info.id)]) return nullptr;
     std::vector<const ShaderProgram*> all;
     for (const ShaderProgram& prog : p) all.push_back(&prog);
     all.push_back(&fixed_[index_of(ProgramId::background_polygon)]);
@@ -79,18 +79,18 @@ const Renderer::ProgramSet* Renderer::programs_for(const FurParams& params,
     return &variants_.emplace(key, std::move(p)).first->second;
 }
 
-Renderer::ProgramSet Renderer::build_variant(const FurParams& params,
+Renderer::ProgramSet Renderer::build_variant(const Look& params,
                                              std::vector<ShaderDiagnostic>& diagnostics) const {
     const std::string defines = variant_defines(params);
     ProgramSet p;
     // Every variant program is built even after one fails: the artist sees all errors.
     for (const ProgramInfo& info : kProgramTable)
-        if (info.variants && in_method(info, params.method))
+        if (info.variants && in_method(info, params.view.method))
             p[index_of(info.id)] = build_program(info, shader_dir_, defines, diagnostics);
     return p;
 }
 
-bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagnostic>& diagnostics,
+bool Renderer::reload_shaders(const Look& current, std::vector<ShaderDiagnostic>& diagnostics,
                               const std::filesystem::path& dir) {
     const std::filesystem::path previous = shader_dir_;
     shader_dir_ = dir;
@@ -99,10 +99,10 @@ bool Renderer::reload_shaders(const FurParams& current, std::vector<ShaderDiagno
     return false;
 }
 
-bool Renderer::reload_shaders(const FurParams& asked, std::vector<ShaderDiagnostic>& diagnostics) {
+bool Renderer::reload_shaders(const Look& asked, std::vector<ShaderDiagnostic>& diagnostics) {
     // The variant the next frame draws with: the model's colour texture included.
-    const std::optional<FurParams> patched = with_model_maps(asked, model_for(asked));
-    const FurParams& current = patched ? *patched : asked;
+    const std::optional<Look> patched = with_model_maps(asked, model_for(asked));
+    const Look& current = patched ? *patched : asked;
     // Only the variant in use is built now (the next frame needs it, and the reload's
     // latency is the artist's wait); the others are rebuilt from the new files when
     // next asked for. A program whose files did not change is kept: rebuilding it
@@ -119,7 +119,7 @@ bool Renderer::reload_shaders(const FurParams& asked, std::vector<ShaderDiagnost
     bool ok = true;
     for (const ProgramInfo& info : kProgramTable) {
         Slot& slot = slots[index_of(info.id)];
-        if (info.variants && !in_method(info, current.method)) continue;  // not in this variant
+        if (info.variants && !in_method(info, current.view.method)) continue;  // not in this variant
         const std::string& defines = info.variants ? variant : std::string();
         slot.old = info.variants ? (old_variant ? &(*old_variant)[index_of(info.id)] : nullptr) : &fixed_[index_of(info.id)];
         slot.keep = slot.old && slot.old->built_from(shader_dir_ / info.vert, shader_dir_ / info.frag, defines);
@@ -153,7 +153,7 @@ bool Renderer::reload_shaders(const FurParams& asked, std::vector<ShaderDiagnost
     return true;
 }
 
-void Renderer::upload_frame_block(const ShaderProgram& prog, const FurParams& look, const glm::mat4& view_proj,
+void Renderer::upload_frame_block(const ShaderProgram& prog, const Look& look, const glm::mat4& view_proj,
                                   const glm::vec3& eye, const glm::mat4& model_matrix) {
     FrameValues v;
     v.view_proj = view_proj;
@@ -165,20 +165,21 @@ void Renderer::upload_frame_block(const ShaderProgram& prog, const FurParams& lo
     blocks_.clear_coats();
 }
 
-void Renderer::add_coat_block(const ShaderProgram& prog, const FurParams& p) {
+void Renderer::add_coat_block(const ShaderProgram& prog, const Look& p) {
+    const Coat& c = p.coats[0];  // the one coat of a coat_params look
     CoatValues v;
     // The lag's drag in the units of wind.glsl's force: lag / length, so a lag of one
     // fur length bends a tip by the arc's full quarter turn. Exactly zero without
     // inertia, so such frames are the ones drawn before inertia existed.
-    const float lag_scale = p.inertia > 0 ? p.inertia / std::max(p.length, 1e-3f) : 0.0f;
+    const float lag_scale = p.motion.inertia > 0 ? p.motion.inertia / std::max(c.length, 1e-3f) : 0.0f;
     v.lag_rotation = lag_scale > 0 ? lag_.rotation * lag_scale : glm::vec3(0.0f);
     v.lag_offset = lag_scale > 0 ? lag_.offset * lag_scale : glm::vec3(0.0f);
     // The tables depend on these parameters only: rebuilt when one of them changes, not
     // every frame.
     const StrandGrid grid = strand_grid(p);
-    const std::array<float, 10> key{static_cast<float>(p.shells), p.sharpness, p.density, p.normal_tilt,
-                                    static_cast<float>(p.pattern), p.thickness, p.taper, p.length_variation,
-                                    p.strand_jitter, grid.reach};
+    const std::array<float, 10> key{static_cast<float>(p.view.shells), c.sharpness, c.density, c.normal_tilt,
+                                    static_cast<float>(c.pattern), c.thickness, c.taper, c.length_variation,
+                                    c.strand_jitter, grid.reach};
     // A few kept: the coats of a look take turns layer by layer (renderer_coats.cpp).
     // The block is packed at once, so a table cleared later is not read.
     auto found = subpixel_.find(key);
@@ -190,7 +191,7 @@ void Renderer::add_coat_block(const ShaderProgram& prog, const FurParams& p) {
     blocks_.add_coat(prog.block(kCoatBlock), p, v);
 }
 
-void Renderer::use(const ShaderProgram& prog, size_t coat, const FurParams& p, double time) {
+void Renderer::use(const ShaderProgram& prog, size_t coat, const Look& p, double time) {
     glUseProgram(prog.id());
     blocks_.bind_coat(coat);
     upload_shader_params(prog, p);
@@ -221,7 +222,7 @@ void Renderer::scan_shader_params(const ProgramSet& variant) {
     }
 }
 
-void Renderer::upload_shader_params(const ShaderProgram& prog, const FurParams& p) const {
+void Renderer::upload_shader_params(const ShaderProgram& prog, const Look& p) const {
     for (const ShaderParamDecl& d : shader_params_) {
         GLint loc = prog.uniform(d.name);
         if (loc < 0) continue;

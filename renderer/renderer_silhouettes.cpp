@@ -25,7 +25,7 @@ void Renderer::draw_fins(Model& m, const glm::vec3& eye_model, bool build) {
     glEnable(GL_CULL_FACE);
 }
 
-void Renderer::draw_background_polygon(const ShaderProgram& polygon, const FurParams& params, const Camera& camera,
+void Renderer::draw_background_polygon(const ShaderProgram& polygon, const Look& params, const Camera& camera,
                                        const glm::mat4& model_matrix) {
     const glm::mat4 view = camera.view();
     const glm::vec3 right(view[0][0], view[1][0], view[2][0]);
@@ -33,7 +33,7 @@ void Renderer::draw_background_polygon(const ShaderProgram& polygon, const FurPa
     const glm::vec3 center = glm::vec3(model_matrix * glm::vec4(0, 0, 0, 1));
     // The unit sphere plus its fur; seen in perspective its contour lies a little
     // outside that radius in the centre plane.
-    const float half = (1.0f + params.length) * 1.1f;
+    const float half = (1.0f + params.coats[0].length) * 1.1f;
     glUniform3fv(polygon.uniform("u_polygon_center"), 1, glm::value_ptr(center));
     glUniform3fv(polygon.uniform("u_polygon_right"), 1, glm::value_ptr(right * half));
     glUniform3fv(polygon.uniform("u_polygon_up"), 1, glm::value_ptr(up * half));
@@ -43,7 +43,7 @@ void Renderer::draw_background_polygon(const ShaderProgram& polygon, const FurPa
     glm::vec3 model_x = glm::vec3(model_matrix[0]);
     float phase = std::atan2(glm::dot(model_x, up), glm::dot(model_x, right)) + std::atan2(model_x.z, model_x.x);
     glUniform1f(polygon.uniform("u_polygon_phase"), phase);
-    glm::vec3 view_light = glm::mat3(view) * glm::normalize(params.light_dir);
+    glm::vec3 view_light = glm::mat3(view) * glm::normalize(params.scene.light_dir);
     glUniform3fv(polygon.uniform("u_view_light"), 1, glm::value_ptr(view_light));
     glDisable(GL_CULL_FACE);
     glBindVertexArray(polygon_vao_.get());

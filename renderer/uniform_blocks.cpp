@@ -45,7 +45,7 @@ const char* gl_type_name(GLint type) {
 }
 
 // A shading field's value as written to its member u_<key>, when the member names one.
-std::optional<Value> field_value(std::string_view member, const FurParams& p, const FieldInfo** field) {
+std::optional<Value> field_value(std::string_view member, const Look& p, const FieldInfo** field) {
     if (!member.starts_with("u_")) return std::nullopt;
     const FieldInfo* f = find_field(member.substr(2));
     if (!f || !f->shades || f->type == FieldType::Path) return std::nullopt;
@@ -87,12 +87,12 @@ struct Named {
 };
 
 // The derived members of each block: every name a block may hold besides u_<key>.
-std::vector<Named> frame_values(const FurParams&, const FrameValues& v) {
+std::vector<Named> frame_values(const Look&, const FrameValues& v) {
     return {{"u_view_proj", v.view_proj}, {"u_model_matrix", v.model_matrix}, {"u_eye_pos", v.eye},
             {"u_lag_center", v.lag_center}, {"u_noise_cells", v.noise_cells}};
 }
 
-std::vector<Named> coat_values(const FurParams& p, const CoatValues& v) {
+std::vector<Named> coat_values(const Look& p, const CoatValues& v) {
     const StrandGrid grid = strand_grid(p);
     std::span<const float> alpha, mean;
     float spread = 1.0f;
@@ -102,7 +102,7 @@ std::vector<Named> coat_values(const FurParams& p, const CoatValues& v) {
         spread = v.subpixel->tilt_spread;
     }
     // The s term's frequency, rounded so the pattern closes where s wraps (fur.glsl).
-    return {{"u_frequency_s", wrapped_s_frequency(p.frequency)},
+    return {{"u_frequency_s", wrapped_s_frequency(p.coats[0].frequency)},
             {"u_strand_cells", glm::vec2(grid.cells_s, grid.cells_t)},
             {"u_strand_reach", grid.reach},
             {"u_lag_rotation", v.lag_rotation},
@@ -112,7 +112,7 @@ std::vector<Named> coat_values(const FurParams& p, const CoatValues& v) {
             {"u_tilt_spread", spread}};
 }
 
-std::vector<std::byte> pack(const char* block, const BlockLayout& layout, const FurParams& p,
+std::vector<std::byte> pack(const char* block, const BlockLayout& layout, const Look& p,
                             const std::vector<Named>& derived, bool coat, std::vector<std::string>* problems) {
     std::vector<std::byte> out(static_cast<size_t>(std::max(layout.size, 0)));
     auto problem = [&](const BlockMember& m, const std::string& what) {
@@ -148,12 +148,12 @@ std::vector<std::byte> pack(const char* block, const BlockLayout& layout, const 
 
 }  // namespace
 
-std::vector<std::byte> pack_frame_block(const BlockLayout& layout, const FurParams& p, const FrameValues& values,
+std::vector<std::byte> pack_frame_block(const BlockLayout& layout, const Look& p, const FrameValues& values,
                                         std::vector<std::string>* problems) {
     return pack(kFrameBlock, layout, p, frame_values(p, values), false, problems);
 }
 
-std::vector<std::byte> pack_coat_block(const BlockLayout& layout, const FurParams& coat, const CoatValues& values,
+std::vector<std::byte> pack_coat_block(const BlockLayout& layout, const Look& coat, const CoatValues& values,
                                        std::vector<std::string>* problems) {
     return pack(kCoatBlock, layout, coat, coat_values(coat, values), true, problems);
 }
@@ -161,7 +161,7 @@ std::vector<std::byte> pack_coat_block(const BlockLayout& layout, const FurParam
 std::vector<std::string> block_problems(const BlockLayout& frame, const BlockLayout& coat,
                                         const std::vector<std::string>& plain_uniforms) {
     std::vector<std::string> problems;
-    const FurParams defaults;
+    const Look defaults;
     pack_frame_block(frame, defaults, {}, &problems);
     pack_coat_block(coat, defaults, {}, &problems);
     if (!coat)
@@ -212,7 +212,7 @@ void prepare_program(const ShaderProgram& program) {
     glUseProgram(0);
 }
 
-void UniformBlocks::upload_frame(const BlockLayout& layout, const FurParams& look, const FrameValues& values) {
+void UniformBlocks::upload_frame(const BlockLayout& layout, const Look& look, const FrameValues& values) {
     if (!frame_) frame_ = gl::make_buffer();
     const std::vector<std::byte> bytes = pack_frame_block(layout, look, values);
     glBindBuffer(GL_UNIFORM_BUFFER, frame_.get());
@@ -222,7 +222,7 @@ void UniformBlocks::upload_frame(const BlockLayout& layout, const FurParams& loo
     glBindBufferBase(GL_UNIFORM_BUFFER, kFrameBinding, frame_.get());
 }
 
-void UniformBlocks::add_coat(const BlockLayout& layout, const FurParams& coat, const CoatValues& values) {
+void UniformBlocks::add_coat(const BlockLayout& layout, const Look& coat, const CoatValues& values) {
     if (align_ == 0) {
         GLint align = 256;
         glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &align);

@@ -5,7 +5,7 @@
 // blocks of a frame lie one after another in one buffer, an array of coat blocks,
 // and each draw binds its coat's range. The blocks are filled by member name: every
 // member is either a shading field of the table (u_<key>) or one of the derived
-// values listed in the .cpp, so a new coat setting is a member of FurParams, its row
+// values listed in the .cpp, so a new coat setting is a member of Look, its row
 // in the table and its line in blocks.glsl, and no code here. The layout is the
 // driver's std140 one, read back from the linked program, never computed here.
 // Also the sampler units every fur program reads (set once per program, at build).
@@ -48,7 +48,7 @@ struct FrameValues {
     glm::vec3 lag_center{0.0f};  // MotionLag::center
     int noise_cells = 16;        // lattice cells per noise texture tile
 };
-// What a coat's block holds beyond its settings (`coat.shells` is its layer count).
+// What a coat's block holds beyond its settings (`coat.view.shells` is its layer count).
 struct CoatValues {
     glm::vec3 lag_rotation{0.0f}, lag_offset{0.0f};  // already scaled by inertia / length
     const SubpixelTables* subpixel = nullptr;        // nullptr: tables of zeros
@@ -57,9 +57,9 @@ struct CoatValues {
 // The bytes of a block laid out as `layout`, every member from `p` and the values.
 // Members furlab writes no value for, or of another type than it writes, are
 // listed in `problems` ("FurCoat member u_lenght: ...") and left zero.
-std::vector<std::byte> pack_frame_block(const BlockLayout& layout, const FurParams& p, const FrameValues& values,
+std::vector<std::byte> pack_frame_block(const BlockLayout& layout, const Look& p, const FrameValues& values,
                                         std::vector<std::string>* problems = nullptr);
-std::vector<std::byte> pack_coat_block(const BlockLayout& layout, const FurParams& coat, const CoatValues& values,
+std::vector<std::byte> pack_coat_block(const BlockLayout& layout, const Look& coat, const CoatValues& values,
                                        std::vector<std::string>* problems = nullptr);
 // What is wrong with a fur program's blocks: members nothing writes, mistyped ones,
 // a coat's setting in the frame block (it would be the first coat's for every coat),
@@ -78,14 +78,14 @@ void prepare_program(const ShaderProgram& program);
 class UniformBlocks {
 public:
     // The frame block, bound to kFrameBinding.
-    void upload_frame(const BlockLayout& layout, const FurParams& look, const FrameValues& values);
+    void upload_frame(const BlockLayout& layout, const Look& look, const FrameValues& values);
     // The coat blocks, each at the driver's offset alignment: add them in order, then
     // upload; bind_coat(i) makes coat i the one kCoatBinding reads.
     void clear_coats() {
         staged_.clear();
         ranges_.clear();
     }
-    void add_coat(const BlockLayout& layout, const FurParams& coat, const CoatValues& values);
+    void add_coat(const BlockLayout& layout, const Look& coat, const CoatValues& values);
     void upload_coats();
     void bind_coat(size_t index) const;
 

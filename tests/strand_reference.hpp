@@ -39,49 +39,49 @@ struct RefStrand {
     glm::vec2 to_clump{0.0f};
 };
 
-inline RefStrand ref_strand(const FurParams& p, int cx, int cy, float shift) {
+inline RefStrand ref_strand(const Look& p, int cx, int cy, float shift) {
     const float reach = strand_grid(p).reach;
-    uint32_t r = strand_hash(static_cast<uint32_t>(cx), static_cast<uint32_t>(cy), static_cast<uint32_t>(p.noise_seed));
+    uint32_t r = strand_hash(static_cast<uint32_t>(cx), static_cast<uint32_t>(cy), static_cast<uint32_t>(p.view.noise_seed));
     RefStrand s;
     glm::vec2 jitter(unit8(r, 0u) - 0.5f, unit8(r, 8u) - 0.5f);
-    s.root = glm::vec2(static_cast<float>(cx) + shift + 0.5f, static_cast<float>(cy) + 0.5f) + p.strand_jitter * jitter;
-    s.top = (1.0f - p.length_variation * unit8(r, 16u)) * reach;
+    s.root = glm::vec2(static_cast<float>(cx) + shift + 0.5f, static_cast<float>(cy) + 0.5f) + p.coats[0].strand_jitter * jitter;
+    s.top = (1.0f - p.coats[0].length_variation * unit8(r, 16u)) * reach;
     float u = unit8(r, 24u) * 2.0f - 1.0f;
     s.start = glm::vec2(1.0f - u * u, 2.0f * u) / (1.0f + u * u);
-    if (p.clumping > 0.0f) {
-        glm::vec2 clump(std::floor(static_cast<float>(cx) / p.clump_size), std::floor(static_cast<float>(cy) / p.clump_size));
+    if (p.coats[0].clumping > 0.0f) {
+        glm::vec2 clump(std::floor(static_cast<float>(cx) / p.coats[0].clump_size), std::floor(static_cast<float>(cy) / p.coats[0].clump_size));
         uint32_t c = strand_hash(static_cast<uint32_t>(static_cast<int>(clump.x) + 4096),
                                  static_cast<uint32_t>(static_cast<int>(clump.y) + 4096),
-                                 static_cast<uint32_t>(p.noise_seed) ^ 0x9e3779b9u);
+                                 static_cast<uint32_t>(p.view.noise_seed) ^ 0x9e3779b9u);
         glm::vec2 offset(static_cast<float>(c & 0xffffu) / 65535.0f - 0.5f, static_cast<float>(c >> 16u) / 65535.0f - 0.5f);
-        s.to_clump = (clump + 0.5f + 0.6f * offset) * p.clump_size + glm::vec2(shift, 0.0f) - s.root;
+        s.to_clump = (clump + 0.5f + 0.6f * offset) * p.coats[0].clump_size + glm::vec2(shift, 0.0f) - s.root;
     }
     return s;
 }
 
 // The centre's offset from the root at height h (curl and clump pull), kept apart
 // from the root so that a path integrated in small steps keeps its precision.
-inline glm::vec2 ref_offset(const FurParams& p, const RefStrand& s, float h) {
-    float angle = 2.0f * 3.14159265f * p.curl * h;
+inline glm::vec2 ref_offset(const Look& p, const RefStrand& s, float h) {
+    float angle = 2.0f * 3.14159265f * p.coats[0].curl * h;
     glm::vec2 turn(std::cos(angle), std::sin(angle));
     glm::vec2 around(turn.x * s.start.x - turn.y * s.start.y, turn.y * s.start.x + turn.x * s.start.y);
-    glm::vec2 c = p.curl_radius * std::min(p.curl, 1.0f) * h * (2.0f - h) * around;
+    glm::vec2 c = p.coats[0].curl_radius * std::min(p.coats[0].curl, 1.0f) * h * (2.0f - h) * around;
     float d = glm::length(s.to_clump);
-    if (p.clumping > 0.0f && d > 0.0f) c += s.to_clump * std::min(1.0f, 0.4f * p.clumping * h / d);
+    if (p.coats[0].clumping > 0.0f && d > 0.0f) c += s.to_clump * std::min(1.0f, 0.4f * p.coats[0].clumping * h / d);
     return c;
 }
 
-inline glm::vec2 ref_centre(const FurParams& p, const RefStrand& s, float h) { return s.root + ref_offset(p, s, h); }
+inline glm::vec2 ref_centre(const Look& p, const RefStrand& s, float h) { return s.root + ref_offset(p, s, h); }
 
 // The strand's radius at h, 0 when it ends below h.
-inline float ref_radius(const FurParams& p, const RefStrand& s, float h) {
+inline float ref_radius(const Look& p, const RefStrand& s, float h) {
     if (h > s.top) return 0.0f;
-    return p.thickness * (1.0f - p.taper * h / s.top);
+    return p.coats[0].thickness * (1.0f - p.coats[0].taper * h / s.top);
 }
 
 // Radius minus distance to the nearest strand's centre at texture point (s, t) and
 // height h, over every cell within two of it (the shader searches one).
-inline float ref_margin(const FurParams& p, float s, float t, float h) {
+inline float ref_margin(const Look& p, float s, float t, float h) {
     StrandGrid g = strand_grid(p);
     glm::vec2 q(s * g.cells_s, t * g.cells_t);
     int bx = static_cast<int>(std::floor(q.x)), by = static_cast<int>(std::floor(q.y));

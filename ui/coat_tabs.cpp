@@ -17,29 +17,29 @@ void choose(CoatTabsState& s, int coat) {
 }
 }  // namespace
 
-void clamp_coat_tabs(const FurParams& look, CoatTabsState& s) {
+void clamp_coat_tabs(const Look& look, CoatTabsState& s) {
     const int n = coat_count(look);
     if (s.active >= n) choose(s, n - 1);
     if (s.solo >= n) s.solo = -1;
 }
 
-FurParams shown_look(const FurParams& look, const CoatTabsState& s) {
+Look shown_look(const Look& look, const CoatTabsState& s) {
     if (s.solo < 0 || s.solo >= coat_count(look)) return look;
-    FurParams shown = look;
-    for (int c = 0; c < coat_count(shown); ++c) coat_holder(shown, c).coat_visible = c == s.solo;
+    Look shown = look;
+    for (int c = 0; c < coat_count(shown); ++c) coat_holder(shown, c).visible = c == s.solo;
     return shown;
 }
 
-bool draw_coat_tabs(FurParams& look, CoatTabsState& s) {
+bool draw_coat_tabs(Look& look, CoatTabsState& s) {
     s.rects.clear();
     clamp_coat_tabs(look, s);
     bool changed = false;
     const int n = coat_count(look);
     if (ImGui::BeginTabBar("coats", ImGuiTabBarFlags_FittingPolicyScroll)) {
         for (int c = 0; c < n; ++c) {
-            const FurParams& coat = coat_holder(look, c);
+            const Coat& coat = coat_holder(look, c);
             // The label by name, the ID by place: a rename keeps the tab.
-            std::string label = coat.coat_name + (coat.coat_visible ? "" : " (hidden)") +
+            std::string label = coat.name + (coat.visible ? "" : " (hidden)") +
                                 (s.solo == c ? " (solo)" : "") + "###coat" + std::to_string(c);
             const ImGuiTabItemFlags flags = s.select == c ? ImGuiTabItemFlags_SetSelected : 0;
             const bool open = ImGui::BeginTabItem(label.c_str(), nullptr, flags);
@@ -52,22 +52,22 @@ bool draw_coat_tabs(FurParams& look, CoatTabsState& s) {
         s.select = -1;
         ImGui::EndTabBar();
     }
-    FurParams& coat = coat_holder(look, s.active);
+    Coat& coat = coat_holder(look, s.active);
     if (s.name_of != s.active) {
-        std::snprintf(s.name, sizeof s.name, "%s", coat.coat_name.c_str());
+        std::snprintf(s.name, sizeof s.name, "%s", coat.name.c_str());
         s.name_of = s.active;
     }
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 9.0f);
     if (ImGui::InputText("##coat-name", s.name, sizeof s.name)) {
-        coat.coat_name = s.name;
+        coat.name = s.name;
         changed = true;
-    } else if (!ImGui::IsItemActive() && coat.coat_name != s.name) {
-        std::snprintf(s.name, sizeof s.name, "%s", coat.coat_name.c_str());
+    } else if (!ImGui::IsItemActive() && coat.name != s.name) {
+        std::snprintf(s.name, sizeof s.name, "%s", coat.name.c_str());
     }
     remember(s, "coat name");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The coat's name, as its tab and presets show it");
     ImGui::SameLine();
-    changed |= ImGui::Checkbox("visible", &coat.coat_visible);
+    changed |= ImGui::Checkbox("visible", &coat.visible);
     remember(s, "coat visible");
     ImGui::SameLine();
     bool solo = s.solo == s.active;
@@ -107,8 +107,8 @@ bool draw_coat_tabs(FurParams& look, CoatTabsState& s) {
         add("Guard hairs: long, sparse, glossy", "coat add guard hairs",
             [&] { return coat_template(look, s.active, CoatTemplate::guard_hairs); });
         add("Copy of this coat", "coat add copy", [&] {
-            FurParams copy = coat_params(look, s.active);
-            copy.coat_name = unused_coat_name(look, copy.coat_name);
+            Coat copy = coat_holder(look, s.active);
+            copy.name = unused_coat_name(look, copy.name);
             return copy;
         });
         ImGui::EndPopup();
@@ -124,8 +124,8 @@ bool draw_coat_tabs(FurParams& look, CoatTabsState& s) {
         changed = true;
     }
     if (button("duplicate", "coat duplicate", n < kMaxCoats, "Add a copy of this coat above it")) {
-        FurParams copy = coat_params(look, s.active);
-        copy.coat_name = unused_coat_name(look, copy.coat_name);
+        Coat copy = coat_holder(look, s.active);
+        copy.name = unused_coat_name(look, copy.name);
         insert_coat(look, s.active + 1, copy);
         choose(s, s.active + 1);
         changed = true;

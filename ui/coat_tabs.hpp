@@ -28,12 +28,12 @@ struct CoatTabsState {
 };
 
 // Draws the tabs and the chosen coat's controls. Returns true if the look changed.
-bool draw_coat_tabs(FurParams& look, CoatTabsState& state);
+bool draw_coat_tabs(Look& look, CoatTabsState& state);
 
 // The look as the view shows it: with a coat soloed, every other coat hidden.
-FurParams shown_look(const FurParams& look, const CoatTabsState& state);
+Look shown_look(const Look& look, const CoatTabsState& state);
 
 // The chosen coat kept in range after the stack changed under it (undo, a preset).
-void clamp_coat_tabs(const FurParams& look, CoatTabsState& state);
+void clamp_coat_tabs(const Look& look, CoatTabsState& state);
 
 }  // namespace furlab

@@ -3,7 +3,7 @@
 
 namespace furlab {
 
-void EditHistory::record(const FurParams& before, const FurParams& after) {
+void EditHistory::record(const Look& before, const Look& after) {
     if (equal_as_saved(before, after)) return;
     entries_.resize(position_);
     entries_.push_back({before, after});
@@ -11,13 +11,13 @@ void EditHistory::record(const FurParams& before, const FurParams& after) {
     position_ = entries_.size();
 }
 
-bool EditHistory::undo(FurParams& p) {
+bool EditHistory::undo(Look& p) {
     if (!can_undo()) return false;
     p = entries_[--position_].before;
     return true;
 }
 
-bool EditHistory::redo(FurParams& p) {
+bool EditHistory::redo(Look& p) {
     if (!can_redo()) return false;
     p = entries_[position_++].after;
     return true;

@@ -16,10 +16,10 @@ public:
 
     // Records an edit from `before` to `after` (nothing if they are equal) and drops
     // the redo branch.
-    void record(const FurParams& before, const FurParams& after);
+    void record(const Look& before, const Look& after);
     // Step back / forward; false (and `p` untouched) when there is nothing to do.
-    bool undo(FurParams& p);
-    bool redo(FurParams& p);
+    bool undo(Look& p);
+    bool redo(Look& p);
 
     bool can_undo() const { return position_ > 0; }
     bool can_redo() const { return position_ < entries_.size(); }
@@ -28,7 +28,7 @@ public:
 
 private:
     struct Entry {
-        FurParams before, after;
+        Look before, after;
     };
     std::vector<Entry> entries_;
     size_t position_ = 0;  // entries_[0, position_) are done, the rest undone

@@ -18,7 +18,7 @@ WidgetRect WidgetRect::of_current_window() {
 }
 namespace {
 
-using P = FurParams;
+using P = Look;
 
 std::string tooltip_text(const FieldInfo& f) {
     return std::string(f.description) + "\n\nexpects " + expected_text(f) + "\ndefault: " +
@@ -33,11 +33,11 @@ bool blank(const char* text) {
 
 // The widget for one field; returns true if it changed the value. `swatch`: where a
 // colour field's square is (left empty for other types).
-bool field_widget(P& p, const FieldInfo& f, WidgetRect& swatch) {
+bool field_widget(P& p, const FieldInfo& f, int coat, WidgetRect& swatch) {
     const std::string label = std::string(f.label) + "##" + std::string(f.key);
     // AlwaysClamp: a value typed with Ctrl+click is clamped to the range too.
     const ImGuiSliderFlags clamp = ImGuiSliderFlags_AlwaysClamp;
-    return visit_field(f, p, overloaded{
+    return visit_field(f, p, coat, overloaded{
         [&](IntRef k) {
             return ImGui::SliderInt(label.c_str(), &k.value, static_cast<int>(f.min), static_cast<int>(f.max), "%d",
                                     clamp);
@@ -54,7 +54,7 @@ bool field_widget(P& p, const FieldInfo& f, WidgetRect& swatch) {
             int v = k.value;
             bool changed = false;
             // Past the options, a field with a path (the model's file) shows the file's name.
-            const std::string* path = file_path_of(f, static_cast<const P&>(p));
+            const std::string* path = file_path_of(f, static_cast<const P&>(p), coat);
             const std::string file = path ? std::filesystem::path(*path).filename().string() : "?";
             const char* preview = v >= 0 && v < static_cast<int>(k.options.size())
                                       ? k.options[static_cast<size_t>(v)].data() : file.c_str();
@@ -106,14 +106,14 @@ bool field_widget(P& p, const FieldInfo& f, WidgetRect& swatch) {
 
 }  // namespace
 
-void reset_field(P& p, const FieldInfo& f) {
+void reset_field(P& p, const FieldInfo& f, int coat) {
     std::string text = format_value(f, default_params());
-    apply_value(p, f, text);
+    apply_value(p, f, text, coat);
 }
 
-void reset_group(P& p, std::string_view group) {
+void reset_group(P& p, std::string_view group, int coat) {
     for (const FieldInfo& f : fields())
-        if (f.group == group) reset_field(p, f);
+        if (f.group == group) reset_field(p, f, coat);
 }
 
 bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
@@ -154,7 +154,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
             s.group_rects[header] = WidgetRect::of_last_item();
             if (ImGui::BeginPopupContextItem(("group-menu-" + header).c_str())) {
                 if (ImGui::MenuItem(("Reset group \"" + header + "\"").c_str())) {
-                    reset_group(p, group);
+                    reset_group(p, group, part.coat_index);
                     changed = true;
                 }
                 ImGui::EndPopup();
@@ -162,7 +162,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         }
         if (!open) continue;
         WidgetRect swatch{};
-        changed |= field_widget(p, f, swatch);
+        changed |= field_widget(p, f, part.coat_index, swatch);
         const std::string key = part.key_prefix + std::string(f.key);
         if (f.type == FieldType::Color) s.swatches[key] = swatch;
         s.drawn.push_back(key);
@@ -171,7 +171,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
             ImGui::SetTooltip("%s", tooltip_text(f).c_str());
         if (ImGui::BeginPopupContextItem(("field-menu-" + key).c_str())) {
             if (ImGui::MenuItem("Reset to default")) {
-                reset_field(p, f);
+                reset_field(p, f, part.coat_index);
                 changed = true;
             }
             ImGui::EndPopup();

@@ -3,7 +3,7 @@
 // collapsing header per group (while the search box has text: only the fields that
 // match it, under their groups' names), with a tooltip (description, range, default), a
 // right-click "Reset to default" per widget and "Reset group" per header. A field
-// added to the table appears here with no UI code. Edits go to FurParams in place;
+// added to the table appears here with no UI code. Edits go to Look in place;
 // undo steps are recorded per completed edit. ImGui only: no GL, no GLFW.
 #pragma once
 
@@ -28,7 +28,7 @@ struct WidgetRect {
 };
 
 struct PanelState {
-    FurParams committed;                  // the look as of the last recorded undo step
+    Look committed;                  // the look as of the last recorded undo step
     // Whether the look reads as `committed` (commit_edits), kept until either changes.
     LookRevision edited_revision, committed_revision;
     KeptComparison edit_unchanged;
@@ -61,24 +61,25 @@ struct ParamPart {
     enum Which { all, only, all_but } which = all;
     std::string_view group;
     // And of those, which settings: all, the look's (scene, motion, view), or a coat's
-    // (params/coats.hpp), the params passed being that coat's holder.
+    // (params/coats.hpp): those of coat `coat_index` of the look passed.
     enum Scopes { any, look, coat } scopes = any;
+    int coat_index = 0;
     // A coat's part: put before each key in the state's lists ("coats.1.length") and
     // the ImGui ID scope of its widgets, so that two coats' widgets never share an ID.
     std::string key_prefix;
 
     ParamPart() = default;
-    ParamPart(Which w, std::string_view g, Scopes s = any, std::string prefix = {})
-        : which(w), group(g), scopes(s), key_prefix(std::move(prefix)) {}
+    ParamPart(Which w, std::string_view g, Scopes s = any, int c = 0, std::string prefix = {})
+        : which(w), group(g), scopes(s), coat_index(c), key_prefix(std::move(prefix)) {}
 };
 
 // Draws the fields' widgets into the current window. Returns true if a value changed.
-bool draw_param_widgets(FurParams& params, PanelState& state, const ParamPart& part = {});
+bool draw_param_widgets(Look& params, PanelState& state, const ParamPart& part = {});
 
 // The shaders' own annotated uniforms (from the renderer, as data) under a "shader
 // parameters" header, and their annotation problems; values go to
 // params.shader_params. Returns true if a value changed.
-bool draw_shader_param_widgets(FurParams& params, const std::vector<ShaderParamDecl>& decls,
+bool draw_shader_param_widgets(Look& params, const std::vector<ShaderParamDecl>& decls,
                                const std::vector<std::string>& issues, PanelState& state);
 // After the fields and the shaders' own parameters: "no parameter matches ..." when
 // the search finds none of either.
@@ -86,18 +87,18 @@ void draw_search_outcome(PanelState& s);
 
 // After the widgets: turns a finished edit (no widget active any more, values differ
 // from the last step) into one undo step. Call once per frame.
-void commit_edits(const FurParams& params, PanelState& state, EditHistory& history);
+void commit_edits(const Look& params, PanelState& state, EditHistory& history);
 
 // Ctrl+Z, Ctrl+Shift+Z and Ctrl+Y, read from ImGui's keyboard state, unless a text
 // field has the keyboard. Returns true if the look changed.
-bool handle_undo_keys(FurParams& params, PanelState& state, EditHistory& history);
+bool handle_undo_keys(Look& params, PanelState& state, EditHistory& history);
 // The same for one key press the caller saw itself ('Z' or 'Y'), e.g. from a queue of
 // window events, so that a tap shorter than a frame is not lost.
-bool apply_undo_shortcut(char key, bool ctrl, bool shift, FurParams& params, PanelState& state,
+bool apply_undo_shortcut(char key, bool ctrl, bool shift, Look& params, PanelState& state,
                          EditHistory& history);
 
 // Sets one field, or every field of a group, back to its default.
-void reset_field(FurParams& params, const FieldInfo& field);
-void reset_group(FurParams& params, std::string_view group);
+void reset_field(Look& params, const FieldInfo& field, int coat = 0);
+void reset_group(Look& params, std::string_view group, int coat = 0);
 
 }  // namespace furlab

@@ -24,7 +24,7 @@ namespace {
 
 struct SweepPoint {
     std::string label;
-    FurParams params;
+    Look params;
     int width = 0, height = 0;
     RenderTarget target;
     std::vector<double> ms;

@@ -122,8 +122,8 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
             }
             while (coat_count(o.params) > n) remove_coat(o.params, coat_count(o.params) - 1);
             while (coat_count(o.params) < n) {
-                FurParams coat = coat_params(default_params(), 0);
-                coat.coat_name = "coat " + std::to_string(coat_count(o.params) + 1);
+                Coat coat;
+                coat.name = "coat " + std::to_string(coat_count(o.params) + 1);
                 insert_coat(o.params, coat_count(o.params), coat);
             }
         } else if (a == "--model") {

@@ -20,7 +20,7 @@ constexpr int kBadInput = 1;  // a value, key, file or path that is not what was
 constexpr int kUsage = 2;     // unknown option, missing argument
 
 struct Options {
-    FurParams params;
+    Look params;
     int width = 640;
     int height = 480;
     double time = 0.0;

@@ -130,14 +130,14 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
                       "\"gl_renderer\": \"%s\", \"width\": %d, \"height\": %d, \"shells\": %d, "
                       "\"model\": \"%s\", \"frames\": %d, \"passes\": {%s}, \"passes_gpu\": {%s}}\n",
                       1000.0 / median, median, p95, json_escape(gl_renderer).c_str(), opts.width, opts.height,
-                      opts.params.shells, json_escape(format_value(*find_field("model"), opts.params)).c_str(), opts.frames,
+                      opts.params.view.shells, json_escape(format_value(*find_field("model"), opts.params)).c_str(), opts.frames,
                       passes_json.c_str(), gpu_json.c_str());
     } else {
         std::snprintf(buf, sizeof buf,
                       "%s, %dx%d, %s, %d shells, %d frames\n"
                       "frame time: median %.2f ms, p95 %.2f ms\nfps: %.3f (median)\n%s",
                       gl_renderer.c_str(), opts.width, opts.height,
-                      format_value(*find_field("model"), opts.params).c_str(), opts.params.shells, opts.frames,
+                      format_value(*find_field("model"), opts.params).c_str(), opts.params.view.shells, opts.frames,
                       median, p95, 1000.0 / median, passes_text.c_str());
     }
     out << buf;

@@ -45,7 +45,7 @@ int write_layout(const Mesh& mesh, const std::string& name, const Options& opts,
                  std::ostream& err) {
     int map_w = 0, map_h = 0;
     std::string from = "no map";
-    for (const std::string* map : {&opts.params.density_map, &opts.params.length_map, &opts.params.color_map}) {
+    for (const std::string* map : {&opts.params.coats[0].density_map, &opts.params.coats[0].length_map, &opts.params.coats[0].color_map}) {
         if (sized || map->empty() || map_w > 0) continue;
         std::string error;
         if (std::optional<Image> img = read_image(*map, error)) {
@@ -100,7 +100,7 @@ int cmd_model(const std::vector<std::string>& args, std::ostream& out, std::ostr
         return kBadInput;
     }
     const std::string name = std::filesystem::path(file).filename().string();
-    SeamReport s = measure_uv_seams(*mesh, opts.params.frequency);
+    SeamReport s = measure_uv_seams(*mesh, opts.params.coats[0].frequency);
     out << name << ": " << mesh->triangle_count() << " triangles, " << mesh->vertices.size() << " vertices\n";
     out << "  seams: " << s.seam_edges << " of " << s.edges << " shared edges, "
         << fixed(100.0 * s.seam_length_fraction, 1) << "% of their length";

@@ -22,7 +22,7 @@ const char* kHelp =
     "  --markdown   the table docs/parameters.md shows (a test keeps the two equal)\n";
 
 nlohmann::json default_json(const FieldInfo& f) {
-    const FurParams& d = default_params();
+    const Look& d = default_params();
     auto array = [](const glm::vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
     return visit_field(f, d, overloaded{
         [](IntCRef k) { return nlohmann::json(k.value); },

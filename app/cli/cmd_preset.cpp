@@ -154,7 +154,7 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
             PresetLoad load = load_preset_file(f);
             for (const std::string& e : load.errors) err << printable(e) << "\n";
             if (!load.ok) return kBadInput;
-            const FurParams& p = load.preset.params;
+            const Look& p = load.preset.params;
             h.renderer->draw(p, h.renderer->default_camera(p, static_cast<float>(kThumbWidth) / kThumbHeight), 0.0,
                              h.target);
             std::string png = thumbnail_path(f), e;

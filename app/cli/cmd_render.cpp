@@ -91,7 +91,7 @@ int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ost
         return kBadInput;
     }
     out << "wrote " << opts.out << " (" << opts.width << "x" << opts.height << ", "
-        << format_value(*find_field("model"), opts.params) << ", " << opts.params.shells << " shells, "
+        << format_value(*find_field("model"), opts.params) << ", " << opts.params.view.shells << " shells, "
         << reinterpret_cast<const char*>(glGetString(GL_RENDERER)) << ")\n";
     return kOk;
 }

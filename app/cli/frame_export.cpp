@@ -52,8 +52,8 @@ glm::mat4 turntable_pose(const ExportSettings& s, int i) {
     return glm::rotate(glm::mat4(1.0f), angle, glm::vec3(0.0f, 1.0f, 0.0f));
 }
 
-void advance_dynamics(FurDynamics& dynamics, const FurParams& p, const glm::mat4& model, double fps) {
-    dynamics.advance(model, 1.0 / fps, p.stiffness, p.damping);
+void advance_dynamics(FurDynamics& dynamics, const Look& p, const glm::mat4& model, double fps) {
+    dynamics.advance(model, 1.0 / fps, p.motion.stiffness, p.motion.damping);
 }
 
 std::optional<ExportKind> check_export(const ExportSettings& s, std::string& error) {
@@ -137,7 +137,7 @@ std::string progress_text(int done, int total, double elapsed_s) {
     return buf;
 }
 
-FrameExporter::FrameExporter(const ExportSettings& s, ExportKind kind, const FurParams& params, double time,
+FrameExporter::FrameExporter(const ExportSettings& s, ExportKind kind, const Look& params, double time,
                              int width, int height)
     : s_(s), kind_(kind), params_(params), time_(time) {
     if (kind_ == ExportKind::webp) webp_ = std::make_unique<WebPAnimation>(width, height, s_.fps);
@@ -145,7 +145,7 @@ FrameExporter::FrameExporter(const ExportSettings& s, ExportKind kind, const Fur
     // turns loops, so the spring is first run through one loop without drawing: frame
     // 0 then shows the lag the turn carries and the loop has no jump.
     dynamics_.reset(turntable_pose(s_, 0));
-    if (s_.turntable && params_.inertia > 0 && std::fmod(s_.degrees, 360.0) == 0.0 && s_.degrees != 0.0)
+    if (s_.turntable && params_.motion.inertia > 0 && std::fmod(s_.degrees, 360.0) == 0.0 && s_.degrees != 0.0)
         for (int i = 1; i <= s_.frames; ++i) advance_dynamics(dynamics_, params_, turntable_pose(s_, i), s_.fps);
 }
 

@@ -55,7 +55,7 @@ std::string progress_text(int done, int total, double elapsed_s);
 // The model's pose in frame `i` (a turn about +y with turntable, else none).
 glm::mat4 turntable_pose(const ExportSettings& s, int i);
 // Moves `dynamics` on by one frame (1/fps) to the pose `model`, with p's spring.
-void advance_dynamics(FurDynamics& dynamics, const FurParams& p, const glm::mat4& model, double fps);
+void advance_dynamics(FurDynamics& dynamics, const Look& p, const glm::mat4& model, double fps);
 
 // One export under way: frame by frame into the caller's target (its size is the
 // clip's), each written as it is drawn (a PNG) or added to the WebP, which finish()
@@ -64,7 +64,7 @@ void advance_dynamics(FurDynamics& dynamics, const FurParams& p, const glm::mat4
 class FrameExporter {
 public:
     // `s` checked by check_export (`kind` its answer); time is the clip's frame 0.
-    FrameExporter(const ExportSettings& s, ExportKind kind, const FurParams& params, double time, int width,
+    FrameExporter(const ExportSettings& s, ExportKind kind, const Look& params, double time, int width,
                   int height);
     ~FrameExporter();
     // Draws frame done() into `target` with `camera` and writes it; false with `error`.
@@ -79,7 +79,7 @@ public:
 private:
     ExportSettings s_;
     ExportKind kind_;
-    FurParams params_;
+    Look params_;
     double time_;
     FurDynamics dynamics_;
     std::unique_ptr<WebPAnimation> webp_;

@@ -236,7 +236,7 @@ void Editor::draw_stats(float scale) {
     PassMs passes;
     for (const PassTime& p : renderer_->pass_times()) passes.emplace_back(p.name, static_cast<float>(p.ms));
     place_next_window("Stats (F2)");
-    draw_stats_window(stats_, gl_renderer_, params_.shells, preview_note, &preview_.scale.enabled, &show_stats_,
+    draw_stats_window(stats_, gl_renderer_, params_.view.shells, preview_note, &preview_.scale.enabled, &show_stats_,
                       &stats_rect_, passes);
 }
 

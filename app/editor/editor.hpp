@@ -191,7 +191,7 @@ private:
     void end_export(const std::string& why);
     void tell_export();
     void update_export_preview();
-    FurParams export_look() const;
+    Look export_look() const;
     Camera export_camera() const;
     std::string export_shader_dir() const;
 
@@ -226,13 +226,13 @@ private:
     } asked_;
 
     // The look and its presets.
-    FurParams params_;
+    Look params_;
     EditHistory history_;
     PanelState panel_;
     CoatTabsState coats_;  // which coat the panel shows, and the view's solo
     PresetPanelState presets_;
     bool presets_shown_ = false;  // this frame (their header is open)
-    FurParams saved_params_;  // what the unsaved marker compares with
+    Look saved_params_;  // what the unsaved marker compares with
     struct PresetList {
         struct Scan {
             std::vector<PresetEntry> entries;
@@ -272,8 +272,8 @@ private:
         bool fur_past_view = false;  // said in the status line (update_fur_reach)
         double shift_time = 0;  // when the shift last moved towards the free span
         std::optional<Camera> pending_camera;  // a restored session's, taken after the first framing
-        std::optional<FurParams> turn_from;    // the look when a Shift+drag began (one undoable edit)
-        std::optional<FurParams> light_from;   // ... and a Ctrl+drag of the light (editor_light.cpp)
+        std::optional<Look> turn_from;    // the look when a Shift+drag began (one undoable edit)
+        std::optional<Look> light_from;   // ... and a Ctrl+drag of the light (editor_light.cpp)
         struct {  // the light's drag as drawn: the model's outline (centre, radius) and the cursor
             bool shown = false;
             float cx = 0, cy = 0, radius = 0, mouse_x = 0, mouse_y = 0;
@@ -285,7 +285,7 @@ private:
         bool target_ok = false;        // false: that create() failed; nothing is drawn into it
         PreviewScale scale;
         struct {  // what the target holds
-            FurParams params;
+            Look params;
             Camera camera;
             glm::mat4 model{1.0f};
             MotionLag lag;
@@ -344,7 +344,7 @@ private:
         std::string command;  // the running export's `furlab render` line
         struct {  // the dialog's first frame, and what it was drawn of
             RenderTarget target;
-            FurParams look;
+            Look look;
             Camera camera;
             int width = 0, height = 0;
             bool valid = false;

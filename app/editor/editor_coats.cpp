@@ -16,7 +16,7 @@ void Editor::draw_coat_settings() {
     // Coat 0's keys are the bare ones ("length"), as before coats; the others' are
     // their setting paths ("coats.1.length"), which the map browser takes back.
     auto part = [](int c) {
-        return ParamPart{ParamPart::all_but, "scene", ParamPart::coat, c == 0 ? "" : "coats." + std::to_string(c) + "."};
+        return ParamPart{ParamPart::all_but, "scene", ParamPart::coat, c, c == 0 ? "" : "coats." + std::to_string(c) + "."};
     };
     if (searching) {
         for (int c = 0; c < coat_count(params_); ++c) {
@@ -24,8 +24,8 @@ void Editor::draw_coat_settings() {
             bool any = false;
             for (const FieldInfo& f : fields()) any |= f.scope == Scope::coat && field_matches(f, panel_.search);
             if (!any) break;
-            ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1.0f), "coat %d: %s", c, coat_holder(params_, c).coat_name.c_str());
-            draw_param_widgets(coat_holder(params_, c), panel_, part(c));
+            ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1.0f), "coat %d: %s", c, coat_holder(params_, c).name.c_str());
+            draw_param_widgets(params_, panel_, part(c));
         }
         return;
     }
@@ -35,7 +35,7 @@ void Editor::draw_coat_settings() {
     if (!open) return;
     if (draw_coat_tabs(params_, coats_)) test_event("coats " + std::to_string(coat_count(params_)) + " active " +
                                                     std::to_string(coats_.active));
-    draw_param_widgets(coat_holder(params_, coats_.active), panel_, part(coats_.active));
+    draw_param_widgets(params_, panel_, part(coats_.active));
 }
 
 }  // namespace furlab::cli

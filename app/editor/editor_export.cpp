@@ -35,12 +35,12 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
-// The look the clip draws: the turntable's turn so far (view_.model, a turn about the
+// The look the clip draws: the turntable's turn so far (view_.scene.model, a turn about the
 // scene's up axis) folded into model_rotation, so the clip's pose is the view's.
-FurParams Editor::export_look() const {
-    FurParams look = params_;
-    const glm::mat4 turned = view_.model * model_orientation(UpAxis::y, "", params_.model_rotation);
-    if (view_.model != glm::mat4(1.0f)) look.model_rotation = rotation_degrees(turned);
+Look Editor::export_look() const {
+    Look look = params_;
+    const glm::mat4 turned = view_.model * model_orientation(UpAxis::y, "", params_.scene.model_rotation);
+    if (view_.model != glm::mat4(1.0f)) look.scene.model_rotation = rotation_degrees(turned);
     return look;
 }
 
@@ -64,7 +64,7 @@ void Editor::update_export_preview() {
     ExportKind kind{};
     std::string message;
     const auto settings = export_settings_from(x.dialog, kind, message);
-    const FurParams look = export_look();
+    const Look look = export_look();
     const Camera camera = export_camera();
     bool left_out = false;
     x.dialog.command = settings ? export_command(*settings, look, camera, x.dialog.width, x.dialog.height,
@@ -144,7 +144,7 @@ void Editor::start_export() {
     }
     // The view's camera and pose, from frame 0 of the clip's time, as `furlab render` is.
     x.camera = export_camera();
-    const FurParams look = export_look();
+    const Look look = export_look();
     x.job = std::make_unique<FrameExporter>(*settings, kind, look, 0.0, x.dialog.width, x.dialog.height);
     bool left_out = false;
     x.command = export_command(*settings, look, x.camera, x.dialog.width, x.dialog.height, export_shader_dir(),

@@ -58,8 +58,8 @@ void Editor::update_input() {
             if (!view_.turn_from) view_.turn_from = params_;
             glm::mat4 turn = glm::rotate(glm::mat4(1.0f), d.x * 0.01f, glm::vec3(0, 1, 0));
             turn = glm::rotate(turn, d.y * 0.01f, glm::vec3(1, 0, 0));
-            const glm::mat4 before = model_orientation(UpAxis::y, "", params_.model_rotation);
-            params_.model_rotation = rotation_degrees(turn * before);
+            const glm::mat4 before = model_orientation(UpAxis::y, "", params_.scene.model_rotation);
+            params_.scene.model_rotation = rotation_degrees(turn * before);
         } else if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyCtrl) {
             place_light(io.MousePos.x, io.MousePos.y);
         } else if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {

@@ -29,11 +29,11 @@ void Editor::place_light(float mouse_x, float mouse_y) {
     if (!(clip.w > 0)) return;  // the model behind the camera: nothing to point at
     const float cx = (clip.x / clip.w * 0.5f + 0.5f) * w, cy = (0.5f - clip.y / clip.w * 0.5f) * h;
     const float d = std::max(1e-3f, glm::length(view_.camera.eye() - centre));
-    const float r = (s.radius + params_.length) / (d * std::tan(view_.camera.fov_y * 0.5f)) * h * 0.5f;
+    const float r = (s.radius + fur_reach(params_)) / (d * std::tan(view_.camera.fov_y * 0.5f)) * h * 0.5f;
     glm::vec2 uv((mouse_x - cx) / r, (cy - mouse_y) / r);
     if (glm::length(uv) > 1.0f) uv = glm::normalize(uv);
     const glm::vec3 in_view(uv.x, uv.y, std::sqrt(std::max(0.0f, 1.0f - glm::dot(uv, uv))));
-    params_.light_dir = params_.light_follows_camera ? in_view : glm::transpose(glm::mat3(view)) * in_view;
+    params_.scene.light_dir = params_.scene.light_follows_camera ? in_view : glm::transpose(glm::mat3(view)) * in_view;
     view_.light_handle = {true, cx, cy, r, mouse_x, mouse_y};
 }
 

@@ -32,8 +32,8 @@ std::string file_name(const std::string& path) { return fs::path(path).filename(
 void Editor::draw_model_controls() {
     Models& m = models_;
     if (ImGui::Button("Open model...")) {
-        const bool file_model = params_.model == furlab::Model::file;
-        open_file_browser(m.browser, file_model ? fs::path(params_.model_path).parent_path() : fs::path());
+        const bool file_model = params_.scene.model == furlab::Model::file;
+        open_file_browser(m.browser, file_model ? fs::path(params_.scene.model_path).parent_path() : fs::path());
     }
     m.open_button = WidgetRect::of_last_item();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("A mesh file of your own (OBJ, glTF, FBX, PLY, STL, Collada); or drop one on the window");
@@ -67,16 +67,16 @@ void Editor::draw_model_controls() {
 // and every frame after the panel, the presets and undo have changed the look: a
 // preset or an undo naming a mesh never loaded froze the editor for the import.
 void Editor::start_look_model() {
-    if (!renderer_ || params_.model != furlab::Model::file || params_.model_path.empty()) return;
-    if (assets_.knows_model(params_.model_path)) return;
-    if (models_.loading && models_.loading->path == params_.model_path) return;
-    assets_.defer_model(params_.model_path);
-    start_model_load(params_.model_path, true);
+    if (!renderer_ || params_.scene.model != furlab::Model::file || params_.scene.model_path.empty()) return;
+    if (assets_.knows_model(params_.scene.model_path)) return;
+    if (models_.loading && models_.loading->path == params_.scene.model_path) return;
+    assets_.defer_model(params_.scene.model_path);
+    start_model_load(params_.scene.model_path, true);
 }
 
 std::string Editor::look_model_loading() const {
     const ModelLoad* l = models_.loading.get();
-    return l && l->startup && l->path == params_.model_path ? file_name(l->path) : std::string();
+    return l && l->startup && l->path == params_.scene.model_path ? file_name(l->path) : std::string();
 }
 
 void Editor::start_model_load(const std::string& path, bool startup) {
@@ -156,20 +156,20 @@ void Editor::update_model_load() {
     const size_t triangles = l->mesh->mesh->indices.size() / 3;
     assets_.add_model(l->path, std::move(*l->mesh));
     {  // The GL upload now, on the thread of the context, so the first frame does not wait for it.
-        FurParams uploading;
-        uploading.model = furlab::Model::file;
-        uploading.model_path = l->path;
+        Look uploading;
+        uploading.scene.model = furlab::Model::file;
+        uploading.scene.model_path = l->path;
         renderer_->mesh_for(uploading);
     }
     const double upload_ms = 1000.0 * (glfwGetTime() - t0);
     if (l->startup) {
         preview_.drawn.valid = false;  // the look is as it was; what it draws is not
         // Framed in this frame, before a restored session's camera (held until now) is put back.
-        if (params_.model == furlab::Model::file && params_.model_path == l->path) asked_.reframe = true;
+        if (params_.scene.model == furlab::Model::file && params_.scene.model_path == l->path) asked_.reframe = true;
     } else {
-        const FurParams before = params_;
-        params_.model = furlab::Model::file;
-        params_.model_path = l->path;
+        const Look before = params_;
+        params_.scene.model = furlab::Model::file;
+        params_.scene.model_path = l->path;
         history_.record(before, params_);
         panel_.committed = params_;
         view_.framed_model.clear();  // a new mesh is framed, even the same file read again
@@ -210,25 +210,25 @@ void Editor::cancel_model_loads() {
 
 void Editor::update_map_browser() {
     // The field by its setting path: a coat's map is "coats.1.density_map" (the panel's key).
-    auto holder_of = [this](const std::string& key, const FieldInfo*& f) -> FurParams& {
+    auto coat_of = [this](const std::string& key, const FieldInfo*& f) {
         int coat = -1;
         std::string error;
         f = find_setting(params_, key, coat, error);
-        return coat_holder(params_, std::max(coat, 0));
+        return std::max(coat, 0);
     };
     if (!panel_.browse_field.empty()) {
         const FieldInfo* f = nullptr;
-        FurParams& holder = holder_of(panel_.browse_field, f);
-        const std::string* current = f ? file_path_of(*f, holder) : nullptr;
-        const bool file_model = params_.model == furlab::Model::file;
-        map_browser_.open(panel_.browse_field, current ? *current : "", file_model ? params_.model_path : "");
+        const int coat = coat_of(panel_.browse_field, f);
+        const std::string* current = f ? file_path_of(*f, params_, coat) : nullptr;
+        const bool file_model = params_.scene.model == furlab::Model::file;
+        map_browser_.open(panel_.browse_field, current ? *current : "", file_model ? params_.scene.model_path : "");
         panel_.browse_field.clear();
     }
     if (std::optional<std::string> chosen = map_browser_.draw([this](const std::string& e) { test_event(e); })) {
         // Set as if typed into the field: commit_edits makes it one undo step.
         const FieldInfo* f = nullptr;
-        if (FurParams& holder = holder_of(map_browser_.field(), f); f) {
-            apply_value(holder, *f, *chosen);
+        if (const int coat = coat_of(map_browser_.field(), f); f) {
+            apply_value(params_, *f, *chosen, coat);
             say(chosen->empty() ? std::string(f->label) + ": no map" : std::string(f->label) + ": " + file_name(*chosen),
                 *chosen);
         }

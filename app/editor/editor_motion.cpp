@@ -21,17 +21,17 @@ void Editor::update_motion(double now) {
         view_.model = glm::rotate(glm::mat4(1.0f), turn, glm::vec3(0.0f, 1.0f, 0.0f)) * view_.model;
     }
     const glm::mat4 pose = view_.model * renderer_->orientation(params_);
-    if (params_.inertia <= 0 || model_key(params_) != m.model) {
+    if (params_.motion.inertia <= 0 || model_key(params_) != m.model) {
         // Off, or another model: the fur sits on the model, ready to lag from here.
         m.dynamics.reset(pose);
         m.model = model_key(params_);
         m.cost = MotionCost{};
         if (told_.motion_lagging) test_event("motion settled");
         told_.motion_lagging = false;
-        if (params_.inertia <= 0) return;
+        if (params_.motion.inertia <= 0) return;
     }
     const auto start = std::chrono::steady_clock::now();
-    m.dynamics.advance(pose, dt, params_.stiffness, params_.damping);
+    m.dynamics.advance(pose, dt, params_.motion.stiffness, params_.motion.damping);
     const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
     m.cost.mean_us = running_mean(m.cost.mean_us, us, m.cost.steps == 0 && m.cost.last_us == 0);
     m.cost.last_us = us;
@@ -44,7 +44,7 @@ void Editor::update_motion(double now) {
 }
 
 void Editor::draw_motion() {
-    if (show_stats_) draw_motion_section(motion_.panel, motion_.cost, params_.inertia > 0);
+    if (show_stats_) draw_motion_section(motion_.panel, motion_.cost, params_.motion.inertia > 0);
 }
 
 }  // namespace furlab::cli

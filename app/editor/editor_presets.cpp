@@ -62,7 +62,7 @@ void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user
         test_event("preset reads outside its folder: " + note);
     }
     // The artist's model stays unless the preset brings its own (keeping_scene).
-    const FurParams next = keeping_scene(l.preset.params, params_);
+    const Look next = keeping_scene(l.preset.params, params_);
     history_.record(params_, next);
     params_ = next;
     panel_.committed = params_;

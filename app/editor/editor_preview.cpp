@@ -118,7 +118,7 @@ void Editor::update_view(double now) {
         view_.camera = renderer_->default_camera(params_, free.width() / static_cast<float>(fb_h_));
         view_.camera.shift.x = shift_goal;
         view_.framed_model = model_key(params_);
-        view_.framed_length = params_.length;
+        view_.framed_length = fur_reach(params_);
         test_event("view framed");
     }
     // Where the last session left it; once its model is in (and framed), not on the sphere.
@@ -147,8 +147,9 @@ void Editor::update_fur_reach(const FreeSpan& free) {
     const float w = static_cast<float>(fb_w_), h = static_cast<float>(fb_h_);
     const glm::mat4 view_proj = view_.camera.projection(w / h) * view_.camera.view();
     const glm::vec3 center(view_.model * glm::vec4(s.center, 1.0f));
-    const bool past = params_.length > view_.framed_length &&
-                      !sphere_in_view(view_proj, center, s.radius + params_.length,
+    const float reach = fur_reach(params_);  // the longest visible coat's
+    const bool past = reach > view_.framed_length &&
+                      !sphere_in_view(view_proj, center, s.radius + reach,
                                       glm::vec2(2.0f * free.x0 / w - 1.0f, -1.0f), glm::vec2(2.0f * free.x1 / w - 1.0f, 1.0f));
     if (past == view_.fur_past_view) return;
     view_.fur_past_view = past;
@@ -199,7 +200,7 @@ void Editor::draw_preview(double now, float scale) {
     // that moves with it. A still look then costs one frame, and the panel answers at
     // ImGui's speed.
     const MotionLag lag = motion_.dynamics.lag();
-    const FurParams shown = shown_look(params_, coats_);  // a soloed coat alone
+    const Look shown = shown_look(params_, coats_);  // a soloed coat alone
     if (!p.drawn.valid || renderer_->animated(shown) || !exactly_equal(shown, p.drawn.params) ||
         !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model || !(lag == p.drawn.lag) ||
         map_saved(now)) {
@@ -247,7 +248,7 @@ void Editor::take_preview_screenshot(double now) {
     std::string name = timestamped_name(), e;
     bool ok = full.create(fb_w_, fb_h_, e);
     if (ok) {
-        const FurParams shown = shown_look(params_, coats_);
+        const Look shown = shown_look(params_, coats_);
         assets_.prepare(shown, nullptr, nullptr, false);
         renderer_->draw(shown, centred, now - t_start_, full, view_.model, motion_.dynamics.lag());
         ok = write_png(name, full.read_pixels(), e);

@@ -99,7 +99,7 @@ std::string shell_word(const std::string& text) {
     return out + "'";
 }
 
-std::string export_command(const ExportSettings& s, const FurParams& look, const Camera& camera, int width,
+std::string export_command(const ExportSettings& s, const Look& look, const Camera& camera, int width,
                            int height, const std::string& shader_dir, bool& left_out) {
     // %.17g: a double that reads back as itself; the camera's float angles go through
     // degrees in double, and come back to the same float.
@@ -121,34 +121,34 @@ std::string export_command(const ExportSettings& s, const FurParams& look, const
     cmd += " --target " + flt(camera.target.x) + "," + flt(camera.target.y) + "," + flt(camera.target.z);
     if (!shader_dir.empty()) cmd += " --shaders " + shell_word(shader_dir);
     // Numbers as exact as a preset's (format_value's brief %g would round them).
-    auto exact = [](const FieldInfo& f, const FurParams& p) {
+    auto exact = [](const FieldInfo& f, const Look& p, int coat) {
         auto three = [](const glm::vec3& v) {
             return format_number(v.x, NumberStyle::exact_float) + "," + format_number(v.y, NumberStyle::exact_float) +
                    "," + format_number(v.z, NumberStyle::exact_float);
         };
-        return visit_field(f, p, overloaded{
+        return visit_field(f, p, coat, overloaded{
             [](FloatCRef k) { return format_number(k.value, NumberStyle::exact_float); },
             [&](ColorCRef k) { return three(k.value); },
             [&](Vec3CRef k) { return three(k.value); },
-            [&](auto) { return format_value(f, p); },
+            [&](auto) { return format_value(f, p, coat); },
         });
     };
-    const FurParams defaults;
+    const Look defaults;
     // A look of several coats: that many coats at their defaults, then each coat's own
     // differences (coats.N.key); one coat keeps the bare keys.
     const int coats = coat_count(look);
     if (coats > 1) cmd += " --coats " + std::to_string(coats);
     for (int c = 0; c < coats; ++c) {
-        const FurParams& coat = coat_holder(look, c);
+        const Coat& coat = coat_holder(look, c);
         const std::string at = coats > 1 ? "coats." + std::to_string(c) + "." : "";
         for (const FieldInfo& f : fields()) {
             if (c > 0 && f.scope != Scope::coat) continue;
-            const std::string v = exact(f, coat);
+            const std::string v = exact(f, look, c);
             const std::string key = f.scope == Scope::coat ? at + std::string(f.key) : std::string(f.key);
-            if (v != exact(f, defaults)) cmd += " --set " + shell_word(key + "=" + v);
+            if (v != exact(f, defaults, 0)) cmd += " --set " + shell_word(key + "=" + v);
         }
-        if (coats > 1 && coat.coat_visible != defaults.coat_visible)
-            cmd += " --set " + shell_word(at + "visible=" + (coat.coat_visible ? "true" : "false"));
+        if (coats > 1 && coat.visible != defaults.coats[0].visible)
+            cmd += " --set " + shell_word(at + "visible=" + (coat.visible ? "true" : "false"));
     }
     left_out = !look.shader_params.empty();
     return cmd + " --out " + shell_word(s.out);

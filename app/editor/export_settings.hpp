@@ -39,7 +39,7 @@ std::string default_export_path(const std::string& preset_path, ExportFormat for
 // and --target X,Y,Z, written exactly enough to come back bit for bit, and quoted for
 // a POSIX shell. The shaders' own parameters cannot be set there: `left_out` says
 // when the look sets any (the command then draws them at their defaults).
-std::string export_command(const ExportSettings& s, const FurParams& look, const Camera& camera, int width,
+std::string export_command(const ExportSettings& s, const Look& look, const Camera& camera, int width,
                            int height, const std::string& shader_dir, bool& left_out);
 
 // `text` as one word for a POSIX shell: as it is when it is plain, else in single

@@ -39,11 +39,11 @@ Image shrink(const Image& img, int side) {
 
 }  // namespace
 
-std::string write_uv_layout(const Mesh& mesh, const FurParams& look, const std::string& fallback_folder,
+std::string write_uv_layout(const Mesh& mesh, const Look& look, const std::string& fallback_folder,
                             std::string& error) {
     int map_w = 0, map_h = 0;
     fs::path folder;
-    for (const std::string* map : {&look.density_map, &look.length_map, &look.color_map}) {
+    for (const std::string* map : {&look.coats[0].density_map, &look.coats[0].length_map, &look.coats[0].color_map}) {
         if (map->empty() || map_w > 0) continue;
         std::string ignored;  // a map that does not read: the default size, and its folder still
         if (std::optional<Image> img = read_image(*map, ignored)) {
@@ -52,11 +52,11 @@ std::string write_uv_layout(const Mesh& mesh, const FurParams& look, const std::
         }
         folder = fs::path(*map).parent_path();
     }
-    const bool file_model = look.model == Model::file;
-    if (folder.empty() && file_model) folder = fs::path(look.model_path).parent_path();
+    const bool file_model = look.scene.model == Model::file;
+    if (folder.empty() && file_model) folder = fs::path(look.scene.model_path).parent_path();
     if (folder.empty()) folder = fallback_folder.empty() ? fs::path(".") : fs::path(fallback_folder);
     const std::string stem =
-        (file_model ? fs::path(look.model_path).stem().string() : look.model == Model::teapot ? "teapot" : "sphere") +
+        (file_model ? fs::path(look.scene.model_path).stem().string() : look.scene.model == Model::teapot ? "teapot" : "sphere") +
         "-uv-layout";
     fs::path out = folder / (stem + ".png");
     std::error_code ec;

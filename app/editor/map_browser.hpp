@@ -26,7 +26,7 @@ namespace furlab::cli {
 // map `look` sets (else 2048x2048), into that map's folder, else the model file's,
 // else `fallback_folder`, as MODEL-uv-layout.png (-2, -3, ... rather than over a file
 // there). The path written, or "" with `error`.
-std::string write_uv_layout(const Mesh& mesh, const FurParams& look, const std::string& fallback_folder,
+std::string write_uv_layout(const Mesh& mesh, const Look& look, const std::string& fallback_folder,
                             std::string& error);
 
 class MapBrowser {

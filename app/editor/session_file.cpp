@@ -20,7 +20,7 @@ namespace furlab {
 namespace {
 using Json = nlohmann::ordered_json;
 
-Json look_json(const std::string& name, const FurParams& p) { return Json::parse(preset_to_json(Preset{name, "", p, ""})); }
+Json look_json(const std::string& name, const Look& p) { return Json::parse(preset_to_json(Preset{name, "", p, ""})); }
 
 // A value as the file has it, for a warning: short (a refused array may be huge) and
 // printable (a string may hold anything; invalid UTF-8 is replaced, not thrown about).
@@ -198,7 +198,7 @@ std::vector<std::string> load_recent_models(const std::filesystem::path& file, s
     return out;
 }
 
-Autosaver::Step Autosaver::step(double now, const FurParams& look, const FurParams& saved) {
+Autosaver::Step Autosaver::step(double now, const Look& look, const Look& saved) {
     const uint64_t l = look_.observe(look), s = saved_.observe(saved);
     if (as_saved_.get(l, s, [&] { return equal_as_saved(look, saved); })) return written_ ? remove : nothing;
     if (now - last_ < period_) return nothing;
@@ -208,7 +208,7 @@ Autosaver::Step Autosaver::step(double now, const FurParams& look, const FurPara
     return write;
 }
 
-void Autosaver::done(Step step, double now, const FurParams& look) {
+void Autosaver::done(Step step, double now, const Look& look) {
     if (step == write) {
         written_ = true;
         last_ = now;

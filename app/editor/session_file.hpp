@@ -23,8 +23,8 @@
 namespace furlab {
 
 struct SessionState {
-    FurParams look;   // what was on screen
-    FurParams saved;  // what the look's preset holds (the unsaved marker compares with it)
+    Look look;   // what was on screen
+    Look saved;  // what the look's preset holds (the unsaved marker compares with it)
     std::string preset_name = "untitled";
     std::string preset_path;  // the artist's preset file; empty for none or a library one
     Camera camera;            // target, yaw, pitch and distance are kept
@@ -81,14 +81,14 @@ public:
     enum Step { nothing, write, remove };
     explicit Autosaver(double period) : period_(period) {}
     // What to do at `now` (seconds, any clock) for this look.
-    Step step(double now, const FurParams& look, const FurParams& saved);
+    Step step(double now, const Look& look, const Look& saved);
     // After the write (or the removal) was done.
-    void done(Step step, double now, const FurParams& look);
+    void done(Step step, double now, const Look& look);
 
 private:
     double period_, last_ = -1e300;
     bool written_ = false;  // an autosave file is there (ours)
-    FurParams last_look_;
+    Look last_look_;
     // The comparisons as saved, kept until a look's revision changes (look_revision.hpp).
     LookRevision look_, saved_, written_look_;
     KeptComparison as_saved_, as_written_;

@@ -25,7 +25,7 @@ namespace {
 
 constexpr int kW = 640, kH = 480, kScale = 4;
 
-Image render_at(const FurParams& p, int w, int h, const Camera& cam) { return test::render_image(p, cam, w, h); }
+Image render_at(const Look& p, int w, int h, const Camera& cam) { return test::render_image(p, cam, w, h); }
 
 using test::mean_abs_diff;
 
@@ -33,23 +33,23 @@ struct AaFigures {
     double plain, antialiased;
 };
 
-AaFigures measure(FurParams p) {
-    p.blur = Blur::none;
+AaFigures measure(Look p) {
+    p.view.blur = Blur::none;
     Camera cam = test::renderer().default_camera(p, static_cast<float>(kW) / kH);
-    FurParams off = p, on = p;
-    off.antialias = false;
-    on.antialias = true;
+    Look off = p, on = p;
+    off.view.antialias = false;
+    on.view.antialias = true;
     Image reference = test::box_down(render_at(off, kW * kScale, kH * kScale, cam), kScale);
     AaFigures f;
     f.plain = mean_abs_diff(render_at(off, kW, kH, cam), reference);
     f.antialiased = mean_abs_diff(render_at(on, kW, kH, cam), reference);
     if (const char* dir = std::getenv("FURLAB_AA_DUMP")) {
-        std::string e, base = std::string(dir) + (p.pattern == Pattern::strands ? "/strands-f" : "/f") + std::to_string(static_cast<int>(p.frequency));
+        std::string e, base = std::string(dir) + (p.coats[0].pattern == Pattern::strands ? "/strands-f" : "/f") + std::to_string(static_cast<int>(p.coats[0].frequency));
         write_png(base + "-reference.png", reference, e);
         write_png(base + "-plain.png", render_at(off, kW, kH, cam), e);
         write_png(base + "-aa.png", render_at(on, kW, kH, cam), e);
     }
-    std::printf("[ figures  ] %s, frequency %g: error plain %.3f, antialiased %.3f, ratio %.3f\n", p.pattern == Pattern::strands ? "strands" : "seed", p.frequency, f.plain,
+    std::printf("[ figures  ] %s, frequency %g: error plain %.3f, antialiased %.3f, ratio %.3f\n", p.coats[0].pattern == Pattern::strands ? "strands" : "seed", p.coats[0].frequency, f.plain,
                 f.antialiased, f.antialiased / f.plain);
     return f;
 }
@@ -58,13 +58,13 @@ AaFigures measure(FurParams p) {
 
 TEST(Antialias, HalvesTheErrorAtTheDefaultLook) {
     // Measured: 0.48 (the 16-bit scene target took it from 0.55).
-    AaFigures f = measure(FurParams{});
+    AaFigures f = measure(Look{});
     EXPECT_LE(f.antialiased, 0.5 * f.plain);
 }
 
 TEST(Antialias, HalvesTheErrorWithSubPixelStrands) {
-    FurParams p;
-    p.frequency *= 4.0f;
+    Look p;
+    p.coats[0].frequency *= 4.0f;
     AaFigures f = measure(p);
     EXPECT_LE(f.antialiased, 0.5 * f.plain);
 }
@@ -72,16 +72,16 @@ TEST(Antialias, HalvesTheErrorWithSubPixelStrands) {
 // The strands pattern's band-limiting (strands.glsl: the disc edge filtered over the
 // pixel footprint, fading to the mean coverage), measured the same way.
 TEST(Antialias, HalvesTheErrorOfStrandsAtTheDefaultLook) {
-    FurParams p;
-    p.pattern = Pattern::strands;
+    Look p;
+    p.coats[0].pattern = Pattern::strands;
     AaFigures f = measure(p);
     EXPECT_LE(f.antialiased, 0.5 * f.plain);
 }
 
 TEST(Antialias, HalvesTheErrorOfSubPixelStrands) {
-    FurParams p;
-    p.pattern = Pattern::strands;
-    p.frequency *= 4.0f;
+    Look p;
+    p.coats[0].pattern = Pattern::strands;
+    p.coats[0].frequency *= 4.0f;
     AaFigures f = measure(p);
     EXPECT_LE(f.antialiased, 0.5 * f.plain);
 }
@@ -92,16 +92,16 @@ TEST(Antialias, HalvesTheErrorOfSubPixelStrands) {
 // is measured at 0.61: the seed's ratio grows as its coat gets shorter (0.48 at the
 // default 0.12, the same in a one-coat look), which is the seed's, not the stack's.
 TEST(Antialias, HalvesTheErrorOfEachPatternAsACoat) {
-    FurParams p;
-    p.wind_strength = p.gravity = 0.0f;
-    p.length = 0.07f;
-    FurParams guard = p;
+    Look p;
+    p.motion.wind_strength = p.motion.gravity = 0.0f;
+    p.coats[0].length = 0.07f;
+    Coat guard = p.coats[0];
     guard.length = 0.12f;
     guard.pattern = Pattern::strands;
     ASSERT_TRUE(insert_coat(p, 1, guard));
     for (int alone = 0; alone < 2; ++alone) {
-        FurParams one = p;
-        coat_holder(one, 1 - alone).coat_visible = false;
+        Look one = p;
+        coat_holder(one, 1 - alone).visible = false;
         std::printf("[ figures  ] coat %d alone:\n", alone);
         AaFigures f = measure(one);
         EXPECT_LE(f.antialiased, (alone == 0 ? 0.65 : 0.5) * f.plain) << "coat " << alone;

@@ -68,7 +68,7 @@ TEST(CliBenchSweep, BadSpecsAreRefusedWithTheirMessage) {
 // before and after a sweep ran in the same process.
 TEST(CliBenchSweep, LeavesTheCallersContextAsItWas) {
     Renderer& renderer = test::renderer();
-    FurParams p;
+    Look p;
     auto draw = [&] {
         RenderTarget t;
         std::string err;

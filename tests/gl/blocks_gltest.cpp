@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-ShaderProgram shell_program(const fs::path& dir, const FurParams& p = {}) {
+ShaderProgram shell_program(const fs::path& dir, const Look& p = {}) {
     std::vector<ShaderDiagnostic> diags;
     ShaderProgram prog = ShaderProgram::from_files(dir / "shell.vert", dir / "shell.frag", diags, {}, variant_defines(p));
     EXPECT_TRUE(prog) << (diags.empty() ? "" : diags[0].to_string());
@@ -49,9 +49,9 @@ template <class T> T read_at(const std::vector<std::byte>& bytes, GLint offset) 
 
 TEST(UniformBlocks, EveryShadingSettingIsAMemberOfABlock) {
     // Both patterns and both lighting models: between them every setting is read.
-    FurParams strands;
-    strands.pattern = Pattern::strands;
-    strands.lighting = Lighting::kajiya_kay;
+    Look strands;
+    strands.coats[0].pattern = Pattern::strands;
+    strands.coats[0].lighting = Lighting::kajiya_kay;
     const ShaderProgram prog = shell_program(test::renderer().shader_dir(), strands);
     const BlockLayout& frame = prog.block(kFrameBlock);
     const BlockLayout& coat = prog.block(kCoatBlock);
@@ -73,11 +73,11 @@ TEST(UniformBlocks, EveryShadingSettingIsAMemberOfABlock) {
 
 TEST(UniformBlocks, ValuesLieWhereTheDriverReadsThem) {
     const ShaderProgram prog = shell_program(test::renderer().shader_dir());
-    FurParams p;
-    p.length = 0.23f;
-    p.shells = 17;
-    p.root_color = {0.1f, 0.2f, 0.3f};
-    p.light_dir = {0.0f, 1.0f, 0.0f};
+    Look p;
+    p.coats[0].length = 0.23f;
+    p.view.shells = 17;
+    p.coats[0].root_color = {0.1f, 0.2f, 0.3f};
+    p.scene.light_dir = {0.0f, 1.0f, 0.0f};
     FrameValues frame;
     frame.view_proj = glm::mat4(2.0f);
     frame.view_proj[3] = glm::vec4(5.0f, 6.0f, 7.0f, 1.0f);
@@ -107,7 +107,7 @@ TEST(UniformBlocks, ValuesLieWhereTheDriverReadsThem) {
     ASSERT_NE(alpha, nullptr);
     EXPECT_EQ(alpha->count, 256);
     EXPECT_EQ(read_at<float>(cb, alpha->offset + 9 * alpha->array_stride), 0.625f);
-    EXPECT_EQ(read_at<float>(cb, member(cl, "u_frequency_s")->offset), wrapped_s_frequency(p.frequency));
+    EXPECT_EQ(read_at<float>(cb, member(cl, "u_frequency_s")->offset), wrapped_s_frequency(p.coats[0].frequency));
 
     // The coat block's layout packed as a frame block: every coat setting refused.
     problems.clear();
@@ -138,7 +138,7 @@ TEST(UniformBlocks, AMemberFurlabDoesNotWriteIsAnErrorThatNamesIt) {
         std::ofstream(dir / "layers.glsl", std::ios::app) << "\nfloat furlab_typo() { return u_lenght; }\n";
     }
     diags.clear();
-    EXPECT_FALSE(r->reload_shaders(FurParams{}, diags));
+    EXPECT_FALSE(r->reload_shaders(Look{}, diags));
     auto names_it = [&] {
         return std::any_of(diags.begin(), diags.end(), [](const ShaderDiagnostic& d) {
             const std::string s = d.to_string();

@@ -23,7 +23,7 @@ namespace {
 const fs::path kLibrary = fs::path(FURLAB_TEST_SOURCE_DIR) / "presets" / "library";
 constexpr int kW = 240, kH = 180;
 
-Image draw(const FurParams& p) { return test::render_image(p, test::default_camera(p, kW, kH), kW, kH); }
+Image draw(const Look& p) { return test::render_image(p, test::default_camera(p, kW, kH), kW, kH); }
 
 // Whether the two frames are the same, byte for byte.
 bool identical(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
@@ -50,11 +50,11 @@ TEST(Coats, AHiddenCoatDrawsNothing) {
     // The stacked path (two coats, one hidden) against the one-coat path, for both
     // patterns, with fins and the march's fallback note.
     for (const char* pattern : {"seed", "strands"}) {
-        FurParams one;
-        one.pattern = std::string(pattern) == "seed" ? Pattern::seed : Pattern::strands;
-        FurParams two = one;
-        FurParams hidden = coat_template(two, 0, CoatTemplate::guard_hairs);
-        hidden.coat_visible = false;
+        Look one;
+        one.coats[0].pattern = std::string(pattern) == "seed" ? Pattern::seed : Pattern::strands;
+        Look two = one;
+        Coat hidden = coat_template(two, 0, CoatTemplate::guard_hairs);
+        hidden.visible = false;
         ASSERT_TRUE(insert_coat(two, 1, hidden));
         EXPECT_TRUE(identical(draw(one), draw(two))) << pattern;
     }
@@ -64,11 +64,11 @@ TEST(Coats, BothCoatsOfEachTwoCoatLibraryLookShow) {
     for (const char* name : {"husky", "red-fox-winter", "otter", "tabby-guard-hairs"}) {
         PresetLoad load = load_preset_file((kLibrary / (std::string(name) + ".json")).string());
         ASSERT_TRUE(load.ok) << name;
-        const FurParams& look = load.preset.params;
+        const Look& look = load.preset.params;
         ASSERT_EQ(coat_count(look), 2) << name;
-        FurParams guard_alone = look, under_alone = look;
-        guard_alone.coat_visible = false;
-        under_alone.extra_coats[0].coat_visible = false;
+        Look guard_alone = look, under_alone = look;
+        guard_alone.coats[0].visible = false;
+        under_alone.coats[1].visible = false;
         const Image both = draw(look);
         const double without_under = test::mean_abs_diff(both, draw(guard_alone));
         const double without_guard = test::mean_abs_diff(both, draw(under_alone));
@@ -81,21 +81,21 @@ TEST(Coats, BothCoatsOfEachTwoCoatLibraryLookShow) {
 
 TEST(Coats, GuardHairsStandOverTheUndercoatWhichShowsBetweenThem) {
     // A green undercoat and sparse red guard hairs three times as long, unlit colours.
-    FurParams look;
-    look.blur = Blur::none;
-    look.silhouette = Silhouette::none;
-    look.ambient = 1.0f;
-    look.diffuse = look.specular = look.inner_shadow = 0.0f;
-    look.wind_strength = look.gravity = 0.0f;
-    look.length = 0.05f;
-    look.root_color = look.tip_color = glm::vec3(0.0f, 1.0f, 0.0f);
-    FurParams guard = look;
+    Look look;
+    look.view.blur = Blur::none;
+    look.view.silhouette = Silhouette::none;
+    look.coats[0].ambient = 1.0f;
+    look.coats[0].diffuse = look.coats[0].specular = look.coats[0].inner_shadow = 0.0f;
+    look.motion.wind_strength = look.motion.gravity = 0.0f;
+    look.coats[0].length = 0.05f;
+    look.coats[0].root_color = look.coats[0].tip_color = glm::vec3(0.0f, 1.0f, 0.0f);
+    Coat guard = look.coats[0];
     guard.length = 0.15f;
     guard.pattern = Pattern::strands;
     guard.density = 0.3f;
     guard.root_color = guard.tip_color = glm::vec3(1.0f, 0.0f, 0.0f);
     ASSERT_TRUE(insert_coat(look, 1, guard));
-    look.background = glm::vec3(0.0f);
+    look.scene.background = glm::vec3(0.0f);
     const Image img = draw(look);
     // Green shows through (the undercoat between the guard hairs), red covers part of it.
     size_t green = 0, red = 0, pixels = 0;
@@ -112,9 +112,9 @@ TEST(Coats, GuardHairsStandOverTheUndercoatWhichShowsBetweenThem) {
     // Above the undercoat's tips only guard hairs: along the top of the contour (the
     // fringe the undercoat cannot reach), no pixel is green.
     const Camera cam = test::default_camera(look, kW, kH);
-    FurParams bare = look;
-    bare.coat_visible = false;
-    bare.extra_coats[0].coat_visible = false;
+    Look bare = look;
+    bare.coats[0].visible = false;
+    bare.coats[1].visible = false;
     const Image skin = test::render_image(bare, cam, kW, kH);
     int top = -1;  // the first row of the skin from the top, in the middle column
     for (int y = kH - 1; y >= 0 && top < 0; --y)
@@ -142,7 +142,7 @@ TEST(Coats, TheCommandLineMakesTheSameFrameAsThePresetItDescribes) {
             if (f.scope == Scope::coat || c == 0)
                 args.insert(args.end(), {"--set", (f.scope == Scope::coat ? "coats." + std::to_string(c) + "." : "") +
                                                       std::string(f.key) + "=" +
-                                                      format_value(f, coat_holder(load.preset.params, c))});
+                                                      format_value(f, load.preset.params, c)});
     args.insert(args.end(), {"--out", (dir / "cli.png").string()});
     test::CliRun cli = test::run_cli(args);
     ASSERT_EQ(cli.rc, 0) << cli.err;

@@ -27,9 +27,9 @@ TEST(ExportShare, FramesDrivenOneByOneEqualTheCommandsFrames) {
                                     (dir / "cli-%02d.png").string()});
     ASSERT_EQ(r.rc, 0) << r.err;
 
-    FurParams p;
-    p.model = Model::teapot;
-    p.inertia = 1.0f;
+    Look p;
+    p.scene.model = Model::teapot;
+    p.motion.inertia = 1.0f;
     const ExportSettings s{kFrames, 12.0, true, 360.0, (dir / "own-%02d.png").string()};
     std::string error;
     const auto kind = check_export(s, error);
@@ -61,7 +61,7 @@ TEST(ExportShare, AWebPJobWritesNothingUntilFinished) {
     Renderer& renderer = test::renderer();
     RenderTarget target;
     ASSERT_TRUE(target.create(64, 48, error)) << error;
-    FurParams p;
+    Look p;
     FrameExporter job(s, ExportKind::webp, p, 0.0, 64, 48);
     const Camera camera = renderer.default_camera(p, 64.0f / 48.0f);
     while (!job.all_drawn()) {

@@ -41,18 +41,18 @@ struct AlphaError {
 
 // The seed's function alone: no noise, no band-limiting, no bending (the quad must
 // stay where its texture coordinates say).
-FurParams seed_only() {
-    FurParams p;
-    p.wind_strength = 0.0f;
-    p.gravity = 0.0f;
-    p.length = 0.0f;
-    p.noise_distortion = 0.0f;
-    p.noise_frequency_variation = 0.0f;
-    p.antialias = false;
+Look seed_only() {
+    Look p;
+    p.motion.wind_strength = 0.0f;
+    p.motion.gravity = 0.0f;
+    p.coats[0].length = 0.0f;
+    p.coats[0].noise_distortion = 0.0f;
+    p.coats[0].noise_frequency_variation = 0.0f;
+    p.view.antialias = false;
     return p;
 }
 
-AlphaError compare(const FurParams& params, int layer, float s0, float t0, float span) {
+AlphaError compare(const Look& params, int layer, float s0, float t0, float span) {
     RenderTarget target;
     std::string err;
     EXPECT_TRUE(target.create(kSize, kSize, err)) << err;
@@ -69,8 +69,8 @@ AlphaError compare(const FurParams& params, int layer, float s0, float t0, float
             // read_pixels puts the top row first; GL's row 0 (t0) is the bottom one.
             float s = s0 + span * (x + 0.5f) / kSize;
             float t = t0 + span * (kSize - 1 - y + 0.5f) / kSize;
-            float expected = test::seed_alpha(s, t, params.frequency, params.sharpness, static_cast<float>(layer),
-                                              static_cast<float>(params.shells), params.density);
+            float expected = test::seed_alpha(s, t, params.coats[0].frequency, params.coats[0].sharpness, static_cast<float>(layer),
+                                              static_cast<float>(params.view.shells), params.coats[0].density);
             float got = img.at(x, y)[3] / 255.0f;
             float d = std::abs(got - expected);
             e.max_error = std::max(e.max_error, d);
@@ -85,13 +85,13 @@ AlphaError compare(const FurParams& params, int layer, float s0, float t0, float
 }  // namespace
 
 TEST(FurFunction, MatchesCpuReferenceOverSweep) {
-    FurParams p = seed_only();
-    p.shells = 30;
+    Look p = seed_only();
+    p.view.shells = 30;
     for (float f : {10.0f, 40.0f, 250.0f, 1000.0f})
         for (float sharpness : {1.05f, 1.4f, 2.5f})
             for (int layer : {1, 2, 8, 15, 29, 30}) {
-                p.frequency = f;
-                p.sharpness = sharpness;
+                p.coats[0].frequency = f;
+                p.coats[0].sharpness = sharpness;
                 // A few periods of the pattern in view, whatever the frequency.
                 float span = 12.0f / f;
                 AlphaError e = compare(p, layer, 0.013f, 0.027f, span);
@@ -101,11 +101,11 @@ TEST(FurFunction, MatchesCpuReferenceOverSweep) {
 }
 
 TEST(FurFunction, DensityMatchesReferenceAndThinsStrands) {
-    FurParams p = seed_only();
-    p.frequency = 100.0f;
+    Look p = seed_only();
+    p.coats[0].frequency = 100.0f;
     int previous = 256;
     for (float density : {1.0f, 0.7f, 0.4f, 0.1f}) {
-        p.density = density;
+        p.coats[0].density = density;
         AlphaError e = compare(p, 5, 0.0f, 0.0f, 0.12f);
         EXPECT_LE(e.max_error, 2.0f / 255.0f) << "density " << density;
         EXPECT_LT(e.mean_alpha_255, previous) << "lower density must cover less";
@@ -116,7 +116,7 @@ TEST(FurFunction, DensityMatchesReferenceAndThinsStrands) {
 TEST(FurFunction, FirstShellIsFullyCoveredAtSeedDensity) {
     // threshold 0 at layer 1: smoothstep(0, 0, x) is undefined in GLSL; the shader must
     // give 1 everywhere, as the seed's image shows a closed base layer.
-    FurParams p = seed_only();
+    Look p = seed_only();
     AlphaError e = compare(p, 1, 0.1f, 0.2f, 0.05f);
     EXPECT_EQ(e.mean_alpha_255, 255);
 }
@@ -143,7 +143,7 @@ TEST(FurFunction, FastSineOfTheTapsIsWithinItsBound) {
         << "  c = vec4(0.5 + 0.5 * fur_fast_sin(-4000.0 + 0.0625 * i), 0.0, 0.0, 1.0); }\n";
     std::vector<ShaderDiagnostic> diags;
     ShaderProgram prog = ShaderProgram::from_files(dir / "probe.vert", dir / "probe.frag", diags, {},
-                                                   variant_defines(FurParams{}));
+                                                   variant_defines(Look{}));
     fs::remove_all(dir);
     ASSERT_TRUE(prog) << (diags.empty() ? "" : diags[0].to_string());
     RenderTarget target;

@@ -14,14 +14,14 @@
 
 namespace furlab::test {
 
-inline Camera default_camera(const FurParams& p, int w, int h) {
+inline Camera default_camera(const Look& p, int w, int h) {
     assets().prepare(p);
     return renderer().default_camera(p, static_cast<float>(w) / static_cast<float>(h));
 }
 
 // The frame of `p` seen by `cam`, w x h, at `time`; a failed expectation where the
 // target cannot be made.
-inline Image render_image(const FurParams& p, const Camera& cam, int w, int h, double time = 0.0,
+inline Image render_image(const Look& p, const Camera& cam, int w, int h, double time = 0.0,
                           Renderer* r = nullptr) {
     RenderTarget target;
     std::string err;

@@ -31,7 +31,7 @@ TEST(Library, EveryLookLoadsRendersAndMatchesItsThumbnail) {
         RenderTarget target;
         ASSERT_TRUE(target.create(thumb->width, thumb->height, err)) << err;
         Renderer& r = test::renderer();
-        const FurParams& p = load.preset.params;
+        const Look& p = load.preset.params;
         r.draw(p, r.default_camera(p, static_cast<float>(thumb->width) / thumb->height), 0.0, target);
         Image now = target.read_pixels();
         double sum = 0;

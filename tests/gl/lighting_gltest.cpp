@@ -16,26 +16,26 @@ using namespace furlab;
 
 namespace {
 
-Image render(const FurParams& p, int w, int h) { return test::render_image(p, test::default_camera(p, w, h), w, h); }
+Image render(const Look& p, int w, int h) { return test::render_image(p, test::default_camera(p, w, h), w, h); }
 
 using test::mean_abs_diff;
 
-FurParams calm(Lighting lighting) {
-    FurParams p;
-    p.wind_strength = 0;
-    p.gravity = 0;
-    p.lighting = lighting;
+Look calm(Lighting lighting) {
+    Look p;
+    p.motion.wind_strength = 0;
+    p.motion.gravity = 0;
+    p.coats[0].lighting = lighting;
     return p;
 }
 
 // Every Kajiya-Kay setting moved well away from its default.
-FurParams with_other_kajiya_kay_settings(FurParams p) {
-    p.primary_shift = -0.4f;
-    p.secondary_shift = 0.4f;
-    p.primary_gloss = 8.0f;
-    p.secondary_gloss = 128.0f;
-    p.primary_strength = 1.2f;
-    p.secondary_strength = 1.2f;
+Look with_other_kajiya_kay_settings(Look p) {
+    p.coats[0].primary_shift = -0.4f;
+    p.coats[0].secondary_shift = 0.4f;
+    p.coats[0].primary_gloss = 8.0f;
+    p.coats[0].secondary_gloss = 128.0f;
+    p.coats[0].primary_strength = 1.2f;
+    p.coats[0].secondary_strength = 1.2f;
     return p;
 }
 
@@ -80,11 +80,11 @@ double mean_distance(const std::vector<double>& light, int w, Spot from) {
 }  // namespace
 
 TEST(Lighting, BlinnPhongIsTheDefaultAndIgnoresTheKajiyaKaySettings) {
-    EXPECT_EQ(FurParams{}.lighting, Lighting::blinn_phong);
-    EXPECT_NE(variant_defines(FurParams{}).find("#define FURLAB_LIGHTING 0\n"), std::string::npos);
+    EXPECT_EQ(Coat{}.lighting, Lighting::blinn_phong);
+    EXPECT_NE(variant_defines(Look{}).find("#define FURLAB_LIGHTING 0\n"), std::string::npos);
     for (Pattern pattern : {Pattern::seed, Pattern::strands}) {
-        FurParams p = calm(Lighting::blinn_phong);
-        p.pattern = pattern;
+        Look p = calm(Lighting::blinn_phong);
+        p.coats[0].pattern = pattern;
         EXPECT_EQ(render(p, 160, 120).rgba, render(with_other_kajiya_kay_settings(p), 160, 120).rgba)
             << "pattern " << static_cast<int>(pattern);
     }
@@ -92,27 +92,27 @@ TEST(Lighting, BlinnPhongIsTheDefaultAndIgnoresTheKajiyaKaySettings) {
 
 TEST(Lighting, KajiyaKayLooksDifferent) {
     for (Pattern pattern : {Pattern::seed, Pattern::strands}) {
-        FurParams bp = calm(Lighting::blinn_phong), kk = calm(Lighting::kajiya_kay);
-        bp.pattern = kk.pattern = pattern;
+        Look bp = calm(Lighting::blinn_phong), kk = calm(Lighting::kajiya_kay);
+        bp.coats[0].pattern = kk.coats[0].pattern = pattern;
         // Measured 3.9 (seed) and 3.4 (strands) levels of 255.
         EXPECT_GT(mean_abs_diff(render(bp, 160, 120), render(kk, 160, 120)), 1.0) << static_cast<int>(pattern);
     }
 }
 
 TEST(Lighting, EveryKajiyaKaySettingChangesThePicture) {
-    const FurParams base = calm(Lighting::kajiya_kay);
-    const FurParams other = with_other_kajiya_kay_settings(base);
+    const Look base = calm(Lighting::kajiya_kay);
+    const Look other = with_other_kajiya_kay_settings(base);
     const Image ref = render(base, 160, 120);
     struct Knob {
         const char* name;
-        float FurParams::* member;
+        float Coat::* member;
     };
-    for (Knob k : {Knob{"primary_shift", &FurParams::primary_shift}, Knob{"secondary_shift", &FurParams::secondary_shift},
-                   Knob{"primary_gloss", &FurParams::primary_gloss}, Knob{"secondary_gloss", &FurParams::secondary_gloss},
-                   Knob{"primary_strength", &FurParams::primary_strength},
-                   Knob{"secondary_strength", &FurParams::secondary_strength}}) {
-        FurParams p = base;
-        p.*k.member = other.*k.member;
+    for (Knob k : {Knob{"primary_shift", &Coat::primary_shift}, Knob{"secondary_shift", &Coat::secondary_shift},
+                   Knob{"primary_gloss", &Coat::primary_gloss}, Knob{"secondary_gloss", &Coat::secondary_gloss},
+                   Knob{"primary_strength", &Coat::primary_strength},
+                   Knob{"secondary_strength", &Coat::secondary_strength}}) {
+        Look p = base;
+        p.coats[0].*k.member = other.coats[0].*k.member;
         EXPECT_GT(mean_abs_diff(ref, render(p, 160, 120)), 0.05) << k.name;
     }
 }
@@ -126,25 +126,25 @@ TEST(Lighting, EveryKajiyaKaySettingChangesThePicture) {
 // (its specular on minus off) gives the point the distances are measured from.
 TEST(Lighting, PrimaryShiftMovesTheHighlightAlongTheStrand) {
     constexpr int kW = 320, kH = 240;
-    FurParams bp = calm(Lighting::blinn_phong);
-    FurParams bp_matte = bp;
-    bp_matte.specular = 0.0f;
+    Look bp = calm(Lighting::blinn_phong);
+    Look bp_matte = bp;
+    bp_matte.coats[0].specular = 0.0f;
     const Spot blinn_phong = centroid(highlight(render(bp, kW, kH), render(bp_matte, kW, kH)), kW);
     ASSERT_GT(blinn_phong.weight, 0.0);
 
     // The primary alone, strong and broad, so that its band is plain at either shift.
-    FurParams kk = calm(Lighting::kajiya_kay);
-    kk.secondary_strength = 0.0f;
-    kk.primary_strength = 2.0f;
-    kk.primary_gloss = 8.0f;
-    FurParams matte = kk;
-    matte.primary_strength = 0.0f;
+    Look kk = calm(Lighting::kajiya_kay);
+    kk.coats[0].secondary_strength = 0.0f;
+    kk.coats[0].primary_strength = 2.0f;
+    kk.coats[0].primary_gloss = 8.0f;
+    Look matte = kk;
+    matte.coats[0].primary_strength = 0.0f;
     const Image matte_image = render(matte, kW, kH);
     double distance[2];
     const float shifts[2] = {-0.3f, 0.3f};
     for (int i = 0; i < 2; ++i) {
-        FurParams p = kk;
-        p.primary_shift = shifts[i];
+        Look p = kk;
+        p.coats[0].primary_shift = shifts[i];
         std::vector<double> light = highlight(render(p, kW, kH), matte_image);
         ASSERT_GT(centroid(light, kW).weight, 0.0) << "no highlight at shift " << shifts[i];
         distance[i] = mean_distance(light, kW, blinn_phong);
@@ -155,8 +155,8 @@ TEST(Lighting, PrimaryShiftMovesTheHighlightAlongTheStrand) {
     EXPECT_GT(distance[1], distance[0] + 5.0);
 
     // With the strengths at 0 the shift changes nothing: what moved above is the highlight.
-    FurParams a = matte, b = matte;
-    a.primary_shift = -0.3f;
-    b.primary_shift = 0.3f;
+    Look a = matte, b = matte;
+    a.coats[0].primary_shift = -0.3f;
+    b.coats[0].primary_shift = 0.3f;
     EXPECT_EQ(render(a, kW, kH).rgba, render(b, kW, kH).rgba);
 }

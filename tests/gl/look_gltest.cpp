@@ -24,9 +24,9 @@ using namespace furlab;
 
 namespace {
 
-Image render(const FurParams& p, int w, int h, double time = 0.0) {
-    FurParams framing = p;  // same camera for every variant of a test
-    framing.length = 0.12f;
+Image render(const Look& p, int w, int h, double time = 0.0) {
+    Look framing = p;  // same camera for every variant of a test
+    framing.coats[0].length = 0.12f;
     return test::render_image(p, test::default_camera(framing, w, h), w, h, time);
 }
 
@@ -61,10 +61,10 @@ Split diff(const Image& a, const Image& b, double radius) {
     return s;
 }
 
-FurParams calm() {
-    FurParams p;
-    p.wind_strength = 0;
-    p.gravity = 0;
+Look calm() {
+    Look p;
+    p.motion.wind_strength = 0;
+    p.motion.gravity = 0;
     return p;
 }
 
@@ -76,7 +76,7 @@ TEST(Wind, StrandsBendWithoutStretching) {
     namespace fs = std::filesystem;
     fs::path frag = fs::temp_directory_path() / ("furlab-tf-" + std::to_string(::getpid()) + ".frag");
     std::ofstream(frag) << "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
-    GpuMesh& mesh = test::renderer().mesh_for(FurParams{});
+    GpuMesh& mesh = test::renderer().mesh_for(Look{});
     // A draw needs a complete framebuffer even with rasterisation off, and the
     // headless context has none of its own.
     RenderTarget fb;
@@ -87,10 +87,10 @@ TEST(Wind, StrandsBendWithoutStretching) {
     for (float strength : {0.0f, 0.3f, 1.0f})
         for (float gravity : {0.0f, 0.6f})
             for (double time : {0.0, 0.7, 3.1}) {
-                FurParams p;
-                p.wind_strength = strength;
-                p.gravity = gravity;
-                p.wind_turbulence = 1.0f;
+                Look p;
+                p.motion.wind_strength = strength;
+                p.motion.gravity = gravity;
+                p.motion.wind_turbulence = 1.0f;
                 std::vector<ShaderDiagnostic> diags;
                 ShaderProgram prog = ShaderProgram::from_files(test::renderer().shader_dir() / "shell.vert", frag, diags,
                                                                {"gl_Position"}, variant_defines(p));
@@ -104,7 +104,7 @@ TEST(Wind, StrandsBendWithoutStretching) {
                 glUniform1i(prog.uniform("u_pass"), 1);
                 glUniform1i(prog.uniform("u_first_layer"), 0);
                 glUniform1f(prog.uniform("u_time"), static_cast<float>(time));
-                const int layers = p.shells + 1;
+                const int layers = p.view.shells + 1;
                 gl::Buffer out = gl::make_buffer();
                 glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, out.get());
                 glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(nverts * layers * 16), nullptr,
@@ -131,35 +131,35 @@ TEST(Wind, StrandsBendWithoutStretching) {
                     double len = 0;
                     for (int k = 0; k + 1 < layers; ++k)
                         len += glm::length(glm::vec3(pos[(k + 1) * nverts + v] - pos[k * nverts + v]));
-                    worst = std::max(worst, std::abs(len / p.length - 1.0));
-                    glm::vec3 straight = mesh.mesh().vertices[v].normal * p.length;
-                    glm::vec3 tip = glm::vec3(pos[p.shells * nverts + v] - pos[v]);
+                    worst = std::max(worst, std::abs(len / p.coats[0].length - 1.0));
+                    glm::vec3 straight = mesh.mesh().vertices[v].normal * p.coats[0].length;
+                    glm::vec3 tip = glm::vec3(pos[p.view.shells * nverts + v] - pos[v]);
                     max_bend = std::max<double>(max_bend, glm::length(tip - straight));
                 }
                 EXPECT_LT(worst, 0.01) << "strength " << strength << " gravity " << gravity << " time " << time;
-                if (strength > 0 || gravity > 0) EXPECT_GT(max_bend, 0.2 * p.length) << "the wind must bend the strands";
+                if (strength > 0 || gravity > 0) EXPECT_GT(max_bend, 0.2 * p.coats[0].length) << "the wind must bend the strands";
                 else EXPECT_LT(max_bend, 1e-5);
             }
     std::filesystem::remove(frag);
 }
 
 TEST(Wind, OffIsStillAndOnMovesWithTime) {
-    FurParams still = calm();
+    Look still = calm();
     EXPECT_EQ(render(still, 160, 120, 0.0).rgba, render(still, 160, 120, 2.5).rgba);
-    FurParams windy;
-    windy.wind_strength = 0.6f;
+    Look windy;
+    windy.motion.wind_strength = 0.6f;
     EXPECT_NE(render(windy, 160, 120, 0.0).rgba, render(windy, 160, 120, 2.5).rgba);
     // Gravity alone droops but does not move.
-    FurParams droop = calm();
-    droop.gravity = 0.5f;
+    Look droop = calm();
+    droop.motion.gravity = 0.5f;
     EXPECT_EQ(render(droop, 160, 120, 0.0).rgba, render(droop, 160, 120, 2.5).rgba);
     EXPECT_NE(render(droop, 160, 120, 0.0).rgba, render(still, 160, 120, 0.0).rgba);
 }
 
 TEST(Silhouette, FinsChangeTheContourAndLeaveTheInteriorAlone) {
-    FurParams none = calm(), fins = calm();
-    none.silhouette = Silhouette::none;
-    fins.silhouette = Silhouette::fins;
+    Look none = calm(), fins = calm();
+    none.view.silhouette = Silhouette::none;
+    fins.view.silhouette = Silhouette::fins;
     Image a = render(none, 320, 240), b = render(fins, 320, 240);
     // The sphere's disc is about 100 px in radius here; its inner 70% shows no fin.
     Split s = diff(a, b, 70);
@@ -171,26 +171,26 @@ TEST(Silhouette, FinsChangeTheContourAndLeaveTheInteriorAlone) {
 }
 
 TEST(Silhouette, FinsWorkOnTheTeapot) {
-    FurParams none = calm(), fins = calm();
-    none.model = fins.model = Model::teapot;
-    none.silhouette = Silhouette::none;
-    fins.silhouette = Silhouette::fins;
+    Look none = calm(), fins = calm();
+    none.scene.model = fins.scene.model = Model::teapot;
+    none.view.silhouette = Silhouette::none;
+    fins.view.silhouette = Silhouette::fins;
     EXPECT_NE(render(none, 320, 240).rgba, render(fins, 320, 240).rgba);
 }
 
 TEST(Silhouette, BackgroundPolygonIsSphereOnly) {
-    FurParams none = calm(), poly = calm();
-    none.silhouette = Silhouette::none;
-    poly.silhouette = Silhouette::background_polygon;
+    Look none = calm(), poly = calm();
+    none.view.silhouette = Silhouette::none;
+    poly.view.silhouette = Silhouette::background_polygon;
     Image a = render(none, 320, 240), b = render(poly, 320, 240);
     Split s = diff(a, b, 70);
     EXPECT_EQ(s.changed_inside, 0);
     EXPECT_GT(s.outside, 0.05);  // a soft fringe in a ring a few pixels wide
     EXPECT_TRUE(test::renderer().notes().empty());
     // On the teapot: fins instead, and a note saying so.
-    poly.model = Model::teapot;
-    FurParams fins = poly;
-    fins.silhouette = Silhouette::fins;
+    poly.scene.model = Model::teapot;
+    Look fins = poly;
+    fins.view.silhouette = Silhouette::fins;
     Image c = render(poly, 160, 120);
     ASSERT_EQ(test::renderer().notes().size(), 1u);
     EXPECT_NE(test::renderer().notes()[0].find("sphere only"), std::string::npos);
@@ -198,10 +198,10 @@ TEST(Silhouette, BackgroundPolygonIsSphereOnly) {
 }
 
 TEST(Blur, EdgesLeaveTheInteriorAndFullBlursIt) {
-    FurParams none = calm(), edges = calm(), full = calm();
-    none.blur = Blur::none;
-    edges.blur = Blur::edges;
-    full.blur = Blur::full;
+    Look none = calm(), edges = calm(), full = calm();
+    none.view.blur = Blur::none;
+    edges.view.blur = Blur::edges;
+    full.view.blur = Blur::full;
     Image a = render(none, 320, 240), b = render(edges, 320, 240), c = render(full, 320, 240);
     Split se = diff(a, b, 80), sf = diff(a, c, 80);
     EXPECT_EQ(se.changed_inside, 0) << "blur=edges must leave the interior within 1/255";
@@ -210,31 +210,31 @@ TEST(Blur, EdgesLeaveTheInteriorAndFullBlursIt) {
 }
 
 TEST(Noise, InShaderMatchesTexture) {
-    FurParams tex = calm(), shader = calm();
-    shader.noise_in_shader = true;
+    Look tex = calm(), shader = calm();
+    shader.view.noise_in_shader = true;
     Image a = render(tex, 320, 240), b = render(shader, 320, 240);
     Split s = diff(a, b, 1e9);
     // The same lattice and hash: only filtering and 8-bit storage differ.
     EXPECT_LT(s.inside, 2.0);
-    FurParams plain = calm();
-    plain.noise_distortion = 0;
-    plain.noise_frequency_variation = 0;
+    Look plain = calm();
+    plain.coats[0].noise_distortion = 0;
+    plain.coats[0].noise_frequency_variation = 0;
     EXPECT_GT(diff(a, render(plain, 320, 240), 1e9).inside, 2.0 * s.inside) << "noise must change the fur";
 }
 
 TEST(Noise, TextureFollowsFrequencyAndSize) {
-    FurParams p = calm();
+    Look p = calm();
     render(p, 32, 24);
     EXPECT_EQ(test::renderer().noise_texture_size(), 512);
-    p.frequency = 1000;
+    p.coats[0].frequency = 1000;
     render(p, 32, 24);
     EXPECT_EQ(test::renderer().noise_texture_size(), 2048);
-    p.noise_size = 64;
+    p.view.noise_size = 64;
     render(p, 32, 24);
     EXPECT_EQ(test::renderer().noise_texture_size(), 64);
     // Another seed, another pattern.
-    FurParams q = calm(), r = calm();
-    r.noise_seed = 99;
+    Look q = calm(), r = calm();
+    r.view.noise_seed = 99;
     EXPECT_NE(render(q, 160, 120).rgba, render(r, 160, 120).rgba);
 }
 
@@ -245,11 +245,11 @@ TEST(Noise, TextureFollowsFrequencyAndSize) {
 TEST(Look, TabbyStripesBandTheCoatAndAtZeroChangeNothing) {
     const int w = 160, h = 120;
     for (const char* method : {"shells", "march"}) {
-        FurParams plain;
-        plain.wind_strength = 0;
-        plain.gravity = 0;
-        plain.method = std::string(method) == "march" ? Method::march : Method::shells;
-        FurParams zero = plain, striped = plain;
+        Look plain;
+        plain.motion.wind_strength = 0;
+        plain.motion.gravity = 0;
+        plain.view.method = std::string(method) == "march" ? Method::march : Method::shells;
+        Look zero = plain, striped = plain;
         zero.shader_params["u_stripes"] = ShaderParamValue{{0.0f}};
         striped.shader_params["u_stripes"] = ShaderParamValue{{1.0f}};
         striped.shader_params["u_stripe_count"] = ShaderParamValue{{6.0f}};

@@ -182,8 +182,8 @@ TEST(Maps, AMapSavedAgainShowsAtTheNextFrame) {
     Renderer& r = test::renderer();
     const fs::path map = dir() / "live.png";
     fs::copy_file(write_map("live-red.png", {255, 30, 30}), map, fs::copy_options::overwrite_existing);
-    FurParams p;
-    p.color_map = map.string();
+    Look p;
+    p.coats[0].color_map = map.string();
     auto draw = [&] {
         RenderTarget t;
         std::string err;
@@ -225,9 +225,9 @@ TEST(Maps, ModelsOwnColourTextureStandsInForAnEmptyColorMap) {
     const double own_map = green_over_red(render({"--model", model, "--set", "color_map=" +
                                                   write_map("white-c.png", {255, 255, 255}).string()}));
     EXPECT_LT(textured, 0.6 * own_map) << textured << " vs " << own_map;
-    FurParams p;
-    p.model = Model::file;
-    p.model_path = model;
+    Look p;
+    p.scene.model = Model::file;
+    p.scene.model_path = model;
     EXPECT_EQ(test::assets().prepare(p), "");
     EXPECT_EQ(test::assets().model_color_texture(p), (folder / "tex" / "red.png").string());
 }
@@ -260,9 +260,9 @@ TEST(Maps, GltfBaseColorTextureStandsInForAnEmptyColorMap) {
         SCOPED_TRACE(c.file);
         const std::string model = (folder / c.file).string();
         test::write_bytes(model, test::textured_torus_gltf(c.tex, c.container));
-        FurParams p;
-        p.model = Model::file;
-        p.model_path = model;
+        Look p;
+        p.scene.model = Model::file;
+        p.scene.model_path = model;
         EXPECT_EQ(test::assets().prepare(p), "");
         EXPECT_EQ(test::assets().model_color_texture(p), (folder / c.texture_key).string());
         const double textured = green_over_red(render({"--model", model}));

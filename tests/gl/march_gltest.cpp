@@ -29,16 +29,16 @@ namespace {
 
 constexpr int kW = 320, kH = 240;
 
-FurParams marched(FurParams p = {}) {
-    p.method = Method::march;
+Look marched(Look p = {}) {
+    p.view.method = Method::march;
     return p;
 }
 
-Image render(const FurParams& p, const Camera& cam, int w = kW, int h = kH, Renderer* r = nullptr) {
+Image render(const Look& p, const Camera& cam, int w = kW, int h = kH, Renderer* r = nullptr) {
     return test::render_image(p, cam, w, h, 0.0, r);
 }
 
-Camera camera_for(const FurParams& p) { return test::default_camera(p, kW, kH); }
+Camera camera_for(const Look& p) { return test::default_camera(p, kW, kH); }
 
 // Mean absolute difference over the colour channels, of the pixels `mask` keeps.
 template <class Mask>
@@ -56,14 +56,14 @@ double mean_diff(const Image& a, const Image& b, Mask mask) {
 
 double mean_diff(const Image& a, const Image& b) { return test::mean_abs_diff(a, b); }
 
-bool is_background(const Image& img, int x, int y, const FurParams& p) {
+bool is_background(const Image& img, int x, int y, const Look& p) {
     const uint8_t* px = img.at(x, y);
     for (int c = 0; c < 3; ++c)
-        if (std::abs(px[c] - static_cast<int>(std::lround(p.background[c] * 255.0f))) > 3) return false;
+        if (std::abs(px[c] - static_cast<int>(std::lround(p.scene.background[c] * 255.0f))) > 3) return false;
     return true;
 }
 
-size_t coverage(const Image& img, const FurParams& p) {
+size_t coverage(const Image& img, const Look& p) {
     size_t n = 0;
     for (int y = 0; y < img.height; ++y)
         for (int x = 0; x < img.width; ++x) n += is_background(img, x, y, p) ? 0 : 1;
@@ -78,7 +78,7 @@ void dump(const std::string& name, const Image& img) {
 }
 
 // Where both methods draw fur: the pixels neither leaves as background.
-double fur_region_difference(const FurParams& shells, const std::string& name) {
+double fur_region_difference(const Look& shells, const std::string& name) {
     const Camera cam = camera_for(shells);
     Image a = render(shells, cam), b = render(marched(shells), cam);
     dump(name + "-shells", a);
@@ -94,23 +94,23 @@ double fur_region_difference(const FurParams& shells, const std::string& name) {
 }  // namespace
 
 TEST(March, SameCoatAsTheShellsOnTheSphere) {
-    double d = fur_region_difference(FurParams{}, "sphere");
+    double d = fur_region_difference(Look{}, "sphere");
     EXPECT_LT(d, 12.0);
     // And it is not the shells' image: the method really changed.
-    const Camera cam = camera_for(FurParams{});
-    EXPECT_GT(mean_diff(render(FurParams{}, cam), render(marched(), cam)), 0.05);
+    const Camera cam = camera_for(Look{});
+    EXPECT_GT(mean_diff(render(Look{}, cam), render(marched(), cam)), 0.05);
 }
 
 TEST(March, SameCoatAsTheShellsOnTheTeapot) {
-    FurParams p;
-    p.model = Model::teapot;
+    Look p;
+    p.scene.model = Model::teapot;
     EXPECT_LT(fur_region_difference(p, "teapot"), 16.0);
 }
 
 TEST(March, SameCoatWithTheStrandsPatternAndKajiyaKay) {
-    FurParams p;
-    p.pattern = Pattern::strands;
-    p.lighting = Lighting::kajiya_kay;
+    Look p;
+    p.coats[0].pattern = Pattern::strands;
+    p.coats[0].lighting = Lighting::kajiya_kay;
     EXPECT_LT(fur_region_difference(p, "strands-kk"), 14.0);
 }
 
@@ -142,9 +142,9 @@ TEST(March, SameCoatOnAnImportedMesh) {
                 base += (n + 1) * (n + 1);
             }
     }
-    FurParams p;
-    p.model = Model::file;
-    p.model_path = obj.string();
+    Look p;
+    p.scene.model = Model::file;
+    p.scene.model_path = obj.string();
     EXPECT_LT(fur_region_difference(p, "cube"), 16.0);
 }
 
@@ -164,15 +164,15 @@ struct AaRun {
     double plain, filtered;
 };
 
-AaRun aa_error(FurParams p) {
-    p.blur = Blur::none;
+AaRun aa_error(Look p) {
+    p.view.blur = Blur::none;
     const Camera cam = test::renderer().default_camera(p, static_cast<float>(kAaW) / kAaH);
-    FurParams off = p, on = p;
-    off.antialias = false;
-    on.antialias = true;
+    Look off = p, on = p;
+    off.view.antialias = false;
+    on.view.antialias = true;
     Image reference = test::box_down(render(off, cam, kAaW * 4, kAaH * 4), 4);
     const Image plain_img = render(off, cam, kAaW, kAaH), filtered_img = render(on, cam, kAaW, kAaH);
-    const std::string name = p.method == Method::march ? "march" : "shells";
+    const std::string name = p.view.method == Method::march ? "march" : "shells";
     dump(name + "-aa-reference", reference);
     dump(name + "-aa-plain", plain_img);
     dump(name + "-aa-filtered", filtered_img);
@@ -185,15 +185,15 @@ AaRun aa_error(FurParams p) {
 // Shimmer: how much more a frame changes than the supersampled reference does when the
 // model turns by a quarter degree: the flicker of strands popping on and off, the
 // true motion taken out.
-AaRun shimmer(FurParams p) {
-    p.blur = Blur::none;
+AaRun shimmer(Look p) {
+    p.view.blur = Blur::none;
     Camera a = test::renderer().default_camera(p, static_cast<float>(kAaW) / kAaH), b = a;
     b.yaw += 0.25f * 3.14159265f / 180.0f;
-    FurParams off = p, on = p;
-    off.antialias = false;
-    on.antialias = true;
+    Look off = p, on = p;
+    off.view.antialias = false;
+    on.view.antialias = true;
     const Image ref_a = test::box_down(render(off, a, kAaW * 4, kAaH * 4), 4), ref_b = test::box_down(render(off, b, kAaW * 4, kAaH * 4), 4);
-    auto flicker = [&](const FurParams& q) {
+    auto flicker = [&](const Look& q) {
         const Image x = render(q, a, kAaW, kAaH), y = render(q, b, kAaW, kAaH);
         double sum = 0;
         for (size_t i = 0; i < x.rgba.size(); ++i) {
@@ -205,20 +205,20 @@ AaRun shimmer(FurParams p) {
     };
     AaRun r{flicker(off), flicker(on)};
     std::printf("[ figures  ] %s: shimmer at 0.25 degrees plain %.3f, antialiased %.3f, ratio %.3f\n",
-                p.method == Method::march ? "march" : "shells", r.plain, r.filtered, r.filtered / r.plain);
+                p.view.method == Method::march ? "march" : "shells", r.plain, r.filtered, r.filtered / r.plain);
     return r;
 }
 
 }  // namespace
 
 TEST(March, AntialiasingLowersItsError) {
-    aa_error(FurParams{});
+    aa_error(Look{});
     AaRun r = aa_error(marched());
     EXPECT_LE(r.filtered, 0.65 * r.plain);
 }
 
 TEST(March, AntialiasingLowersItsShimmer) {
-    shimmer(FurParams{});
+    shimmer(Look{});
     AaRun r = shimmer(marched());
     EXPECT_LE(r.filtered, 0.65 * r.plain);
 }
@@ -256,13 +256,13 @@ TEST(March, AShaderEditChangesBothMethods) {
         edited_renderer("shaders", "lighting.glsl", "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);",
                         "    vec3 base_color = vec3(0.0, 1.0, 0.0) * mix(u_root_color, u_tip_color, h);");
     ASSERT_TRUE(edited);
-    const Camera cam = camera_for(FurParams{});
-    for (const FurParams& p : {FurParams{}, marched()}) {
+    const Camera cam = camera_for(Look{});
+    for (const Look& p : {Look{}, marched()}) {
         Image before = render(p, cam), after = render(p, cam, kW, kH, edited.get());
         // Red and blue gone from the coat: the centre pixel is green only.
         const uint8_t* px = after.at(kW / 2, kH / 2);
-        EXPECT_LT(px[0], 8) << (p.method == Method::march ? "march" : "shells");
-        EXPECT_GT(px[1], 40) << (p.method == Method::march ? "march" : "shells");
+        EXPECT_LT(px[0], 8) << (p.view.method == Method::march ? "march" : "shells");
+        EXPECT_GT(px[1], 40) << (p.view.method == Method::march ? "march" : "shells");
         EXPECT_GT(mean_diff(before, after), 10.0);
     }
 }
@@ -275,11 +275,11 @@ TEST(March, SkippingBareLayersChangesNoPixel) {
     std::unique_ptr<Renderer> every_layer =
         edited_renderer("no-skip", "march.frag", "    bool can_skip = ", "    bool can_skip = false && ");
     ASSERT_TRUE(every_layer);
-    FurParams still = marched(), plain = marched();
-    still.wind_strength = 0.0f;
-    still.gravity = 0.0f;
-    plain.antialias = false;
-    for (const FurParams& p : {marched(), still, plain}) {
+    Look still = marched(), plain = marched();
+    still.motion.wind_strength = 0.0f;
+    still.motion.gravity = 0.0f;
+    plain.view.antialias = false;
+    for (const Look& p : {marched(), still, plain}) {
         const Camera cam = camera_for(p);
         const Image skipped = render(p, cam), all = render(p, cam, kW, kH, every_layer.get());
         int worst = 0;
@@ -291,7 +291,7 @@ TEST(March, SkippingBareLayersChangesNoPixel) {
         }
         // Rounding only: the skip restarts the strand's turn from cos/sin where the loop
         // rotates it step by step.
-        EXPECT_LE(worst, 3) << "wind " << p.wind_strength << ", antialias " << p.antialias;
-        EXPECT_LT(off, all.rgba.size() / 1000) << "wind " << p.wind_strength << ", antialias " << p.antialias;
+        EXPECT_LE(worst, 3) << "wind " << p.motion.wind_strength << ", antialias " << p.view.antialias;
+        EXPECT_LT(off, all.rgba.size() / 1000) << "wind " << p.motion.wind_strength << ", antialias " << p.view.antialias;
     }
 }

@@ -26,10 +26,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-FurParams teapot(float inertia) {
-    FurParams p;
-    p.model = Model::teapot;
-    p.inertia = inertia;
+Look teapot(float inertia) {
+    Look p;
+    p.scene.model = Model::teapot;
+    p.motion.inertia = inertia;
     return p;
 }
 
@@ -37,7 +37,7 @@ glm::mat4 turned(double radians) {
     return glm::rotate(glm::mat4(1.0f), static_cast<float>(radians), glm::vec3(0.0f, 1.0f, 0.0f));
 }
 
-Image render(const FurParams& p, const glm::mat4& model, const MotionLag& lag, double time = 0.0) {
+Image render(const Look& p, const glm::mat4& model, const MotionLag& lag, double time = 0.0) {
     RenderTarget target;
     std::string err;
     EXPECT_TRUE(target.create(160, 120, err)) << err;
@@ -60,21 +60,21 @@ TEST(Motion, StillModelWithInertiaLooksExactlyRigid) {
     ASSERT_TRUE(d.at_rest());
     EXPECT_EQ(render(teapot(1.0f), turned(0.4), d.lag(), 0.5).rgba, render(teapot(0.0f), turned(0.4), {}, 0.5).rgba);
     // Without wind and gravity inertia alone compiles the bending in: still the same.
-    FurParams calm = teapot(1.0f), rigid = teapot(0.0f);
-    calm.wind_strength = rigid.wind_strength = 0.0f;
-    calm.gravity = rigid.gravity = 0.0f;
+    Look calm = teapot(1.0f), rigid = teapot(0.0f);
+    calm.motion.wind_strength = rigid.motion.wind_strength = 0.0f;
+    calm.motion.gravity = rigid.motion.gravity = 0.0f;
     EXPECT_NE(variant_key(calm), variant_key(rigid));
     EXPECT_EQ(render(calm, turned(0.4), d.lag()).rgba, render(rigid, turned(0.4), {}).rgba);
 }
 
 TEST(Motion, TurnLagsAndSettlesBackToTheRigidFrame) {
-    const FurParams lagging = teapot(1.0f), rigid = teapot(0.0f);
+    const Look lagging = teapot(1.0f), rigid = teapot(0.0f);
     FurDynamics d;
     d.reset(turned(0.0));
     double angle = 0.0;
     for (int i = 0; i < 12; ++i) {  // half a second at 2 rad/s
         angle += 2.0 / 24.0;
-        d.advance(turned(angle), 1.0 / 24.0, lagging.stiffness, lagging.damping);
+        d.advance(turned(angle), 1.0 / 24.0, lagging.motion.stiffness, lagging.motion.damping);
     }
     const Image mid = render(lagging, turned(angle), d.lag());
     const Image still = render(rigid, turned(angle), {});
@@ -83,7 +83,7 @@ TEST(Motion, TurnLagsAndSettlesBackToTheRigidFrame) {
         changed += std::abs(mid.rgba[i] - still.rgba[i]) + std::abs(mid.rgba[i + 1] - still.rgba[i + 1]) > 6;
     EXPECT_GT(changed, mid.rgba.size() / 4 / 50) << "the tips must visibly lag during the turn";
     // Stopped: after a few seconds the lag is exactly gone and the frame is the rigid one.
-    for (int i = 0; i < 24 * 8 && !d.at_rest(); ++i) d.advance(turned(angle), 1.0 / 24.0, lagging.stiffness, lagging.damping);
+    for (int i = 0; i < 24 * 8 && !d.at_rest(); ++i) d.advance(turned(angle), 1.0 / 24.0, lagging.motion.stiffness, lagging.motion.damping);
     ASSERT_TRUE(d.at_rest());
     EXPECT_EQ(render(lagging, turned(angle), d.lag()).rgba, still.rgba);
 }
@@ -91,17 +91,17 @@ TEST(Motion, TurnLagsAndSettlesBackToTheRigidFrame) {
 TEST(Motion, StrandsKeepTheirLengthAndTheOuterSideBendsMore) {
     const fs::path frag = fs::temp_directory_path() / ("furlab-motion-tf-" + std::to_string(::getpid()) + ".frag");
     std::ofstream(frag) << "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
-    GpuMesh& mesh = test::renderer().mesh_for(FurParams{});  // the sphere: every direction from the axis
+    GpuMesh& mesh = test::renderer().mesh_for(Look{});  // the sphere: every direction from the axis
     RenderTarget fb;  // a draw needs a complete framebuffer even with rasterisation off
     std::string err;
     ASSERT_TRUE(fb.create(4, 4, err)) << err;
     fb.bind();
     const size_t nverts = mesh.mesh().vertices.size();
     for (float spin : {0.02f, 0.08f, 3.0f}) {
-        FurParams p;
-        p.wind_strength = 0.0f;
-        p.gravity = 0.0f;
-        p.inertia = 1.0f;
+        Look p;
+        p.motion.wind_strength = 0.0f;
+        p.motion.gravity = 0.0f;
+        p.motion.inertia = 1.0f;
         std::vector<ShaderDiagnostic> diags;
         ShaderProgram prog = ShaderProgram::from_files(test::renderer().shader_dir() / "shell.vert", frag, diags,
                                                        {"gl_Position"}, variant_defines(p));
@@ -113,7 +113,7 @@ TEST(Motion, StrandsKeepTheirLengthAndTheOuterSideBendsMore) {
         frame.model_matrix = glm::translate(glm::mat4(1.0f), glm::vec3(0.2f, 0.0f, 0.0f)) * turned(0.8);
         frame.lag_center = glm::vec3(0.2f, 0.0f, 0.0f);
         CoatValues coat;
-        coat.lag_rotation = glm::vec3(0.0f, -spin, 0.0f) / p.length;
+        coat.lag_rotation = glm::vec3(0.0f, -spin, 0.0f) / p.coats[0].length;
         UniformBlocks blocks;
         blocks.upload_frame(prog.block(kFrameBlock), p, frame);
         blocks.add_coat(prog.block(kCoatBlock), p, coat);
@@ -123,7 +123,7 @@ TEST(Motion, StrandsKeepTheirLengthAndTheOuterSideBendsMore) {
         const glm::vec3 center = frame.lag_center;
         glUniform1i(prog.uniform("u_pass"), 1);
         glUniform1i(prog.uniform("u_first_layer"), 0);
-        const int layers = p.shells + 1;
+        const int layers = p.view.shells + 1;
         gl::Buffer out = gl::make_buffer();
         glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, out.get());
         glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(nverts * layers * 16), nullptr, GL_STATIC_READ);
@@ -143,9 +143,9 @@ TEST(Motion, StrandsKeepTheirLengthAndTheOuterSideBendsMore) {
             double len = 0;
             for (int k = 0; k + 1 < layers; ++k)
                 len += glm::length(glm::vec3(pos[(k + 1) * nverts + v] - pos[k * nverts + v]));
-            worst = std::max(worst, std::abs(len / p.length - 1.0));
+            worst = std::max(worst, std::abs(len / p.coats[0].length - 1.0));
             const glm::vec3 root(pos[v]), normal = glm::mat3(model) * mesh.mesh().vertices[v].normal;
-            const double bend = glm::length(glm::vec3(pos[p.shells * nverts + v]) - root - normal * p.length);
+            const double bend = glm::length(glm::vec3(pos[p.view.shells * nverts + v]) - root - normal * p.coats[0].length);
             // Far from the axis (the equator) against near it (the poles).
             const float from_axis = std::hypot(root.x - center.x, root.z - center.z);
             if (from_axis > 0.9f) bend_outer += bend, ++outer;
@@ -155,14 +155,14 @@ TEST(Motion, StrandsKeepTheirLengthAndTheOuterSideBendsMore) {
         ASSERT_GT(outer, 0);
         ASSERT_GT(inner, 0);
         // Until the arc's quarter-turn cap evens them out (the strongest lag here).
-        if (spin / p.length < 1.0f) {
+        if (spin / p.coats[0].length < 1.0f) {
             EXPECT_GT(bend_outer / outer, 2.0 * bend_inner / inner) << "lag " << spin << ": the outer side must lag more";
         }
-        EXPECT_GT(bend_outer / outer, 0.1 * p.length) << "lag " << spin;
+        EXPECT_GT(bend_outer / outer, 0.1 * p.coats[0].length) << "lag " << spin;
         // Never under the skin: the tip stays on the outer side of the root's tangent plane.
         for (size_t v = 0; v < nverts; ++v) {
             const glm::vec3 root(pos[v]), normal = glm::mat3(model) * mesh.mesh().vertices[v].normal;
-            EXPECT_GE(glm::dot(glm::vec3(pos[p.shells * nverts + v]) - root, normal), -1e-5f);
+            EXPECT_GE(glm::dot(glm::vec3(pos[p.view.shells * nverts + v]) - root, normal), -1e-5f);
         }
     }
     fs::remove(frag);

@@ -27,7 +27,7 @@ std::vector<std::string> names(const std::vector<PassTime>& t) {
 }
 
 // The passes of one frame of `p`, drawn with timing on; `wall_ms` the frame's time.
-std::vector<PassTime> timed_frame(const FurParams& p, double& wall_ms) {
+std::vector<PassTime> timed_frame(const Look& p, double& wall_ms) {
     Renderer& r = test::renderer();
     r.set_pass_timing(true);
     RenderTarget target;
@@ -45,7 +45,7 @@ std::vector<PassTime> timed_frame(const FurParams& p, double& wall_ms) {
 }  // namespace
 
 TEST(Passes, EachPassOfTheFrameIsTimedInItsOrder) {
-    FurParams p;
+    Look p;
     double wall = 0;
     std::vector<PassTime> t = timed_frame(p, wall);
     EXPECT_EQ(names(t), (std::vector<std::string>{"base", "shells", "fins", "post"}));
@@ -58,26 +58,26 @@ TEST(Passes, EachPassOfTheFrameIsTimedInItsOrder) {
     std::cout << "[ measured ] default look at 160x120: passes " << sum << " ms of a " << wall << " ms frame\n";
     EXPECT_LE(sum, wall * 1.05 + 1.0) << "the passes took longer than the frame";
 
-    FurParams march = p;
-    march.method = Method::march;
+    Look march = p;
+    march.view.method = Method::march;
     EXPECT_EQ(names(timed_frame(march, wall)), (std::vector<std::string>{"base", "march", "fins", "post"}));
-    FurParams bare = p;
-    bare.silhouette = Silhouette::none;
-    bare.blur = Blur::none;
-    bare.antialias = false;
+    Look bare = p;
+    bare.view.silhouette = Silhouette::none;
+    bare.view.blur = Blur::none;
+    bare.view.antialias = false;
     EXPECT_EQ(names(timed_frame(bare, wall)), (std::vector<std::string>{"base", "shells"}));
 }
 
 TEST(Passes, OffTimesNothing) {
     Renderer& r = test::renderer();
     r.set_pass_timing(true);
-    FurParams p;
+    Look p;
     double wall = 0;
     ASSERT_FALSE(timed_frame(p, wall).empty());
     // A frame drawn with timing off leaves the last timed frame's times as they were.
     const std::vector<PassTime> before = r.wait_for_pass_times();
-    FurParams other = p;
-    other.shells = 4;
+    Look other = p;
+    other.view.shells = 4;
     test::render_image(other, test::default_camera(other, 64, 48), 64, 48);
     glFinish();
     EXPECT_EQ(names(r.pass_times()), names(before));

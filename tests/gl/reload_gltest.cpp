@@ -21,7 +21,7 @@ namespace {
 
 const uint8_t* centre(const Image& img) { return img.at(img.width / 2, img.height / 2); }
 
-Image draw(Renderer& r, const FurParams& p) {
+Image draw(Renderer& r, const Look& p) {
     RenderTarget t;
     std::string err;
     EXPECT_TRUE(t.create(64, 48, err)) << err;
@@ -61,8 +61,8 @@ TEST(ShaderReload, SwapsProgramsKeepsTheLastGoodOneAndReportsErrors) {
     Renderer* r = copy.renderer.get();
     ASSERT_NE(r, nullptr);
     std::vector<ShaderDiagnostic> diags;
-    FurParams p;
-    p.silhouette = Silhouette::none;
+    Look p;
+    p.view.silhouette = Silhouette::none;
     Image before = draw(*r, p);
 
     // An edit that compiles: every fragment magenta.
@@ -96,7 +96,7 @@ TEST(ShaderReload, ProgramsWhoseFilesDidNotChangeAreKept) {
     Renderer* r = copy.renderer.get();
     ASSERT_NE(r, nullptr);
     std::vector<ShaderDiagnostic> diags;
-    FurParams p;
+    Look p;
     draw(*r, p);
     ASSERT_TRUE(r->reload_shaders(p, diags));
     EXPECT_EQ(r->programs_kept_by_last_reload(), 4) << "nothing changed: nothing rebuilt";
@@ -120,14 +120,14 @@ TEST(ShaderReload, FromAnotherFolderSwitchesOnlyIfItBuilds) {
     ShaderCopy good("reload-from-good"), other("reload-from-other");
     Renderer* r = good.renderer.get();
     ASSERT_NE(r, nullptr);
-    FurParams p;
-    p.silhouette = Silhouette::none;
+    Look p;
+    p.view.silhouette = Silhouette::none;
     std::vector<ShaderDiagnostic> diags;
     replace_in(other.dir / "shell.frag", "    frag_color = vec4(color, alpha);", "    frag_color = vec4(color, alpha) oops;");
     EXPECT_FALSE(r->reload_shaders(p, diags, other.dir));
     EXPECT_EQ(r->shader_dir(), good.dir);
-    FurParams other_variant = p;
-    other_variant.antialias = !p.antialias;
+    Look other_variant = p;
+    other_variant.view.antialias = !p.view.antialias;
     draw(*r, other_variant);
     EXPECT_TRUE(r->notes().empty()) << "a new variant still builds, from the good folder: " << r->notes()[0];
     replace_in(other.dir / "shell.frag", "    frag_color = vec4(color, alpha) oops;", "    frag_color = vec4(1.0, 0.0, 1.0, 1.0);");
@@ -181,7 +181,7 @@ TEST(ShaderReload, ThousandEditReloadCyclesLeaveObjectsAndMemoryFlat) {
     Renderer* r = copy.renderer.get();
     ASSERT_NE(r, nullptr);
     std::vector<ShaderDiagnostic> diags;
-    FurParams p;
+    Look p;
     const std::string line = "    frag_color = vec4(color, alpha);";
     std::string err;
     const std::string original = *read_text_file(dir / "shell.frag", err);
@@ -244,8 +244,8 @@ TEST(ShaderReload, AnnotatedUniformsAppearAreUploadedAndLeaveWithTheirUniform) {
     };
     EXPECT_EQ(names(), with_stripes({"u_tint", "u_tip_gloss"}));
     EXPECT_TRUE(r->shader_param_issues().empty());
-    FurParams p;
-    p.silhouette = Silhouette::none;
+    Look p;
+    p.view.silhouette = Silhouette::none;
     Image neutral = draw(*r, p);
     p.shader_params["u_tint"] = {{0.2f, 1.0f, 0.2f}, false};
     Image green = draw(*r, p);
@@ -275,12 +275,12 @@ TEST(ShaderReload, AnimatedWhenTheWindOrAnEditedShaderReadsTheTime) {
     ShaderCopy copy("animated");
     Renderer* r = copy.renderer.get();
     ASSERT_NE(r, nullptr);
-    FurParams still;
-    still.wind_strength = 0.0f;
-    still.gravity = 0.0f;
+    Look still;
+    still.motion.wind_strength = 0.0f;
+    still.motion.gravity = 0.0f;
     EXPECT_FALSE(r->animated(still));
-    FurParams windy = still;
-    windy.wind_strength = 0.6f;
+    Look windy = still;
+    windy.motion.wind_strength = 0.6f;
     EXPECT_TRUE(r->animated(windy));
     // The same still look, once shell.frag pulses with the time.
     replace_in(copy.dir / "shell.frag", "uniform int u_pass;", "uniform int u_pass;\nuniform float u_time;");

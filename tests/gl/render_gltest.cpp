@@ -18,7 +18,7 @@ using namespace furlab;
 
 namespace {
 
-Image render(const FurParams& p, int w, int h, const Camera* camera = nullptr) {
+Image render(const Look& p, int w, int h, const Camera* camera = nullptr) {
     return test::render_image(p, camera ? *camera : test::default_camera(p, w, h), w, h);
 }
 
@@ -31,11 +31,11 @@ struct Stats {
     int min_x = 1 << 30, max_x = -1, min_y = 1 << 30, max_y = -1;
 };
 
-Stats stats(const Image& img, const FurParams& p) {
+Stats stats(const Image& img, const Look& p) {
     Stats s;
-    const uint8_t bg[3] = {static_cast<uint8_t>(std::lround(p.background.r * 255)),
-                           static_cast<uint8_t>(std::lround(p.background.g * 255)),
-                           static_cast<uint8_t>(std::lround(p.background.b * 255))};
+    const uint8_t bg[3] = {static_cast<uint8_t>(std::lround(p.scene.background.r * 255)),
+                           static_cast<uint8_t>(std::lround(p.scene.background.g * 255)),
+                           static_cast<uint8_t>(std::lround(p.scene.background.b * 255))};
     size_t covered = 0, inner = 0;
     for (int y = 1; y < img.height - 1; ++y)
         for (int x = 1; x < img.width - 1; ++x) {
@@ -61,7 +61,7 @@ Stats stats(const Image& img, const FurParams& p) {
 }  // namespace
 
 TEST(Render, SphereIsCoveredWithStrands) {
-    FurParams p;
+    Look p;
     Stats s = stats(render(p, 640, 480), p);
     // A disc of radius about 0.8 of half the height: pi * 192^2 / (640 * 480) = 0.38.
     EXPECT_GT(s.coverage, 0.30);
@@ -70,19 +70,19 @@ TEST(Render, SphereIsCoveredWithStrands) {
     EXPECT_NEAR((s.min_x + s.max_x) / 2.0, 320, 8);
     EXPECT_NEAR((s.min_y + s.max_y) / 2.0, 240, 8);
     // Strands: per-pixel variation far above a smooth shaded sphere's.
-    FurParams bald = p;
-    bald.shells = 1;
-    bald.normal_tilt = 0;
-    bald.silhouette = Silhouette::none;
-    bald.blur = Blur::none;
+    Look bald = p;
+    bald.view.shells = 1;
+    bald.coats[0].normal_tilt = 0;
+    bald.view.silhouette = Silhouette::none;
+    bald.view.blur = Blur::none;
     Stats smooth = stats(render(bald, 640, 480), bald);
     EXPECT_GT(s.detail, 4.0);
     EXPECT_GT(s.detail, 3.0 * smooth.detail) << "fur " << s.detail << " vs smooth " << smooth.detail;
 }
 
 TEST(Render, TeapotIsCoveredWithStrands) {
-    FurParams p;
-    p.model = Model::teapot;
+    Look p;
+    p.scene.model = Model::teapot;
     Stats s = stats(render(p, 640, 480), p);
     EXPECT_GT(s.coverage, 0.15);
     // Wider than tall, like a teapot (spout and handle).
@@ -97,8 +97,8 @@ TEST(Render, SphereShowsNoSeamAtItsMeridian) {
     // whole number of turns and the strands jump by 3.6 radians of phase (the
     // meridian's difference was 1.8 times the largest elsewhere); the rounded s
     // frequency closes the pattern.
-    FurParams p;
-    p.blur = Blur::none;
+    Look p;
+    p.view.blur = Blur::none;
     const int w = 640, h = 480;
     Camera cam = test::renderer().default_camera(p, static_cast<float>(w) / h);
     cam.yaw = glm::radians(90.0f);
@@ -132,17 +132,17 @@ TEST(Render, SphereShowsNoSeamAtItsMeridian) {
 }
 
 TEST(Render, LongerFurReachesFurther) {
-    FurParams p;
+    Look p;
     Camera cam = test::renderer().default_camera(p, 320.0f / 240);
     Stats with = stats(render(p, 320, 240, &cam), p);
-    p.length = 0.0f;
+    p.coats[0].length = 0.0f;
     Stats flat = stats(render(p, 320, 240, &cam), p);
     EXPECT_GT(with.coverage, flat.coverage);  // fur tips reach past the surface
 }
 
 TEST(Render, SameInputsGiveSamePixels) {
-    FurParams p;
-    p.model = Model::teapot;
+    Look p;
+    p.scene.model = Model::teapot;
     Image a = render(p, 200, 150);
     Image b = render(p, 200, 150);
     EXPECT_EQ(a.rgba, b.rgba);
@@ -151,7 +151,7 @@ TEST(Render, SameInputsGiveSamePixels) {
 TEST(Render, AnalyticTiltLookIsIndependentOfResolution) {
     // The mean brightness of the fur at 320x240 and at 960x720 (box-filtered to 320x240)
     // must agree in analytic mode; the seed's dFdx/dFdy tilt scales with pixel size.
-    auto mean_luma_at = [](FurParams p, int scale) {
+    auto mean_luma_at = [](Look p, int scale) {
         Image img = render(p, 320 * scale, 240 * scale);
         Image small;
         small.width = 320;
@@ -169,13 +169,13 @@ TEST(Render, AnalyticTiltLookIsIndependentOfResolution) {
     };
     // Only the tilt may differ: no band-limiting (it adapts to the pixel size by
     // design), no post, no fins.
-    FurParams p;
-    p.normal_tilt = 1.5f;
-    p.antialias = false;
-    p.blur = Blur::none;
-    p.silhouette = Silhouette::none;
+    Look p;
+    p.coats[0].normal_tilt = 1.5f;
+    p.view.antialias = false;
+    p.view.blur = Blur::none;
+    p.view.silhouette = Silhouette::none;
     double a1 = mean_luma_at(p, 1), a3 = mean_luma_at(p, 3);
-    p.normal_tilt_mode = NormalTiltMode::screen;
+    p.coats[0].normal_tilt_mode = NormalTiltMode::screen;
     double s1 = mean_luma_at(p, 1), s3 = mean_luma_at(p, 3);
     EXPECT_LT(std::abs(a1 - a3), 0.5 * std::abs(s1 - s3))
         << "analytic " << a1 << " vs " << a3 << ", screen " << s1 << " vs " << s3;
@@ -188,7 +188,7 @@ TEST(Render, TargetWithoutPixelsIsNotDrawnInto) {
     std::string err;
     EXPECT_FALSE(failed.create(1 << 30, 4, err));
     Renderer& r = test::renderer();
-    FurParams p;
+    Look p;
     r.draw(p, r.default_camera(p, 1.0f), 0.0, failed);
     ASSERT_EQ(r.notes().size(), 1u);
     EXPECT_NE(r.notes()[0].find("nothing drawn"), std::string::npos) << r.notes()[0];
@@ -203,15 +203,15 @@ TEST(Render, TargetWithoutPixelsIsNotDrawnInto) {
 // binds its noise on the same unit, and deleting it unbinds it there. The next
 // frame of the first renderer is still the frame it drew before.
 TEST(Render, AnotherRendererInTheContextLeavesTheNextFrameAsItWas) {
-    FurParams p;
-    p.model = Model::teapot;
+    Look p;
+    p.scene.model = Model::teapot;
     const Image first = render(p, 96, 72);
     {
         std::vector<ShaderDiagnostic> diags;
         std::unique_ptr<Renderer> other = Renderer::create(FURLAB_TEST_SHADER_DIR, diags, test::assets());
         ASSERT_TRUE(other) << (diags.empty() ? "" : diags[0].to_string());
-        FurParams q;
-        q.noise_seed = p.noise_seed + 1;  // a noise texture of its own, on the same unit
+        Look q;
+        q.view.noise_seed = p.view.noise_seed + 1;  // a noise texture of its own, on the same unit
         RenderTarget t;
         std::string err;
         ASSERT_TRUE(t.create(32, 24, err)) << err;
@@ -225,22 +225,22 @@ TEST(Render, AnotherRendererInTheContextLeavesTheNextFrameAsItWas) {
 // same pixels; a check that says stop leaves the rest of the shells out and says so.
 // The marched method goes in bands of rows instead, with the same guarantees.
 TEST(Render, AStopCheckBatchesTheShellsWithoutChangingAPixel) {
-    FurParams p;
-    p.shells = 30;
+    Look p;
+    p.view.shells = 30;
     const Camera cam = test::default_camera(p, 160, 120);
     const Image whole = test::render_image(p, cam, 160, 120);
     int checks = 0;
     test::renderer().set_stop_check([&] { return ++checks < 0; });
     const Image batched = test::render_image(p, cam, 160, 120);
     EXPECT_FALSE(test::renderer().interrupted());
-    EXPECT_EQ(checks, (p.shells - 1) / Renderer::kStopCheckShells);
+    EXPECT_EQ(checks, (p.view.shells - 1) / Renderer::kStopCheckShells);
     EXPECT_EQ(batched.rgba, whole.rgba);
     test::renderer().set_stop_check([] { return true; });
     const Image stopped = test::render_image(p, cam, 160, 120);
     EXPECT_TRUE(test::renderer().interrupted());
     EXPECT_GT(test::mean_abs_diff(stopped, whole), 0.1);
     // The marched method, one pass, in bands of rows.
-    p.method = Method::march;
+    p.view.method = Method::march;
     test::renderer().set_stop_check({});
     const Image marched = test::render_image(p, cam, 160, 300);
     checks = 0;

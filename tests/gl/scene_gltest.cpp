@@ -21,10 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-FurParams still() {
-    FurParams p;
-    p.wind_strength = 0;
-    p.gravity = 0;
+Look still() {
+    Look p;
+    p.motion.wind_strength = 0;
+    p.motion.gravity = 0;
     return p;
 }
 
@@ -62,12 +62,12 @@ TEST(Scene, AZUpModelStandsUpWithUpAxisZ) {
     test::write_bytes(d / "y-up.obj", teapot_obj([](glm::vec3 p) { return p; }));
     // Z-up: the Y-up teapot's up (+y) written as +z, its front (+z) as -y.
     test::write_bytes(d / "z-up.obj", teapot_obj([](glm::vec3 p) { return glm::vec3(p.x, -p.z, p.y); }));
-    FurParams y = still();
-    y.model = Model::file;
-    y.model_path = (d / "y-up.obj").string();
-    FurParams z = y, z_stood = y;
-    z.model_path = z_stood.model_path = (d / "z-up.obj").string();
-    z_stood.up_axis = UpAxis::z;
+    Look y = still();
+    y.scene.model = Model::file;
+    y.scene.model_path = (d / "y-up.obj").string();
+    Look z = y, z_stood = y;
+    z.scene.model_path = z_stood.scene.model_path = (d / "z-up.obj").string();
+    z_stood.scene.up_axis = UpAxis::z;
     const int w = 200, h = 150;
     const Camera cam = test::default_camera(y, w, h);
     const Image upright = test::render_image(y, cam, w, h);
@@ -79,34 +79,34 @@ TEST(Scene, AZUpModelStandsUpWithUpAxisZ) {
     EXPECT_LT(same, 0.5);
     EXPECT_GT(other, 5 * same + 2.0);
     // A yaw of 180 turns its spout to the other side: a different picture.
-    FurParams turned = z_stood;
-    turned.model_rotation = glm::vec3(180, 0, 0);
+    Look turned = z_stood;
+    turned.scene.model_rotation = glm::vec3(180, 0, 0);
     EXPECT_GT(test::mean_abs_diff(stood, test::render_image(turned, test::default_camera(turned, w, h), w, h)), 2.0);
     fs::remove_all(d);
 }
 
 TEST(Scene, AZoomedInCameraDoesNotClipTheModel) {
-    const FurParams p = still();
+    const Look p = still();
     const int w = 160, h = 120;
     Camera close = test::default_camera(p, w, h);
     close.distance = 1.5f;  // the framing's near plane was at about 1: past the front of the sphere
     const Image img = test::render_image(p, close, w, h);
     // The middle of the picture is fur, not the background seen through a hole.
     const size_t mid = (static_cast<size_t>(h / 2) * w + w / 2) * 4;
-    const int bg = static_cast<int>(std::lround(p.background.r * 255));
+    const int bg = static_cast<int>(std::lround(p.scene.background.r * 255));
     EXPECT_GT(std::abs(static_cast<int>(img.rgba[mid]) - bg), 10) << "the near plane clipped the sphere";
 }
 
 TEST(Scene, ALightThatFollowsTheCameraLightsTheSideInView) {
-    FurParams p = still();
-    p.light_dir = glm::vec3(0, 0, 1);
+    Look p = still();
+    p.scene.light_dir = glm::vec3(0, 0, 1);
     const int w = 160, h = 120;
     const Camera front = test::default_camera(p, w, h);
     Camera back = front;
     back.yaw += std::numbers::pi_v<float>;
     const double fixed_front = mean_brightness(test::render_image(p, front, w, h));
     const double fixed_back = mean_brightness(test::render_image(p, back, w, h));
-    p.light_follows_camera = true;
+    p.scene.light_follows_camera = true;
     const double follow_front = mean_brightness(test::render_image(p, front, w, h));
     const double follow_back = mean_brightness(test::render_image(p, back, w, h));
     std::cout << "[ measured ] mean brightness, world light: front " << fixed_front << ", back " << fixed_back

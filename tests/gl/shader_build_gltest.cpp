@@ -84,7 +84,7 @@ TEST(ShaderBuild, ReplacementShaderIsWhatRenders) {
     RenderTarget target;
     std::string err;
     ASSERT_TRUE(target.create(64, 48, err));
-    FurParams p;
+    Look p;
     r->draw(p, r->default_camera(p, 64.0f / 48), 0.0, target);
     Image img = target.read_pixels();
     const uint8_t* centre = img.at(32, 24);

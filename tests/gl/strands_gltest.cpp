@@ -37,19 +37,19 @@ Mesh uv_quad(float s0, float t0, float span) {
 // The strands alone: no noise, no bending, no band-limiting. The shells keep a length
 // (the quad faces the identity camera, so its layers only move in depth): with none,
 // a curled strand could not rise at all.
-FurParams strands_only() {
-    FurParams p;
-    p.pattern = Pattern::strands;
-    p.wind_strength = 0.0f;
-    p.gravity = 0.0f;
-    p.noise_distortion = 0.0f;
-    p.noise_frequency_variation = 0.0f;
-    p.antialias = false;
+Look strands_only() {
+    Look p;
+    p.coats[0].pattern = Pattern::strands;
+    p.motion.wind_strength = 0.0f;
+    p.motion.gravity = 0.0f;
+    p.coats[0].noise_distortion = 0.0f;
+    p.coats[0].noise_frequency_variation = 0.0f;
+    p.view.antialias = false;
     return p;
 }
 
 // Alpha of shell `layer` over texture square [s0, s0+span] x [t0, t0+span], top row first.
-Image draw_layer(const FurParams& p, int layer, float s0, float t0, float span, int size = kSize) {
+Image draw_layer(const Look& p, int layer, float s0, float t0, float span, int size = kSize) {
     RenderTarget target;
     std::string err;
     EXPECT_TRUE(target.create(size, size, err)) << err;
@@ -67,9 +67,9 @@ struct Match {
     double inside = 0;   // fraction of pixels inside a strand (GPU)
 };
 
-Match compare(const FurParams& p, int layer, float s0, float t0, float span) {
+Match compare(const Look& p, int layer, float s0, float t0, float span) {
     Image img = draw_layer(p, layer, s0, t0, span);
-    const float h = static_cast<float>(layer) / static_cast<float>(p.shells);
+    const float h = static_cast<float>(layer) / static_cast<float>(p.view.shells);
     Match m;
     for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {
@@ -85,7 +85,7 @@ Match compare(const FurParams& p, int layer, float s0, float t0, float span) {
     return m;
 }
 
-Image render(const FurParams& p, int w, int h) { return test::render_image(p, test::default_camera(p, w, h), w, h); }
+Image render(const Look& p, int w, int h) { return test::render_image(p, test::default_camera(p, w, h), w, h); }
 
 using test::mean_abs_diff;
 
@@ -135,28 +135,28 @@ double spectral_peak_ratio(std::vector<double> gray, int n) {
 }  // namespace
 
 TEST(Strands, MatchCpuReference) {
-    FurParams plain = strands_only();
-    FurParams wild = strands_only();
-    wild.strand_jitter = 1.0f;
-    wild.length_variation = 0.8f;
-    wild.thickness = 0.35f;
-    wild.taper = 0.5f;
-    wild.clumping = 1.0f;
-    wild.clump_size = 3.0f;
-    wild.curl = 2.5f;
-    wild.curl_radius = 0.25f;
-    wild.noise_seed = 77;
-    FurParams lattice = strands_only();
-    lattice.strand_jitter = 0.0f;
-    lattice.taper = 0.0f;
-    lattice.frequency = 40.0f;
-    for (const FurParams& p : {plain, wild, lattice}) {
+    Look plain = strands_only();
+    Look wild = strands_only();
+    wild.coats[0].strand_jitter = 1.0f;
+    wild.coats[0].length_variation = 0.8f;
+    wild.coats[0].thickness = 0.35f;
+    wild.coats[0].taper = 0.5f;
+    wild.coats[0].clumping = 1.0f;
+    wild.coats[0].clump_size = 3.0f;
+    wild.coats[0].curl = 2.5f;
+    wild.coats[0].curl_radius = 0.25f;
+    wild.view.noise_seed = 77;
+    Look lattice = strands_only();
+    lattice.coats[0].strand_jitter = 0.0f;
+    lattice.coats[0].taper = 0.0f;
+    lattice.coats[0].frequency = 40.0f;
+    for (const Look& p : {plain, wild, lattice}) {
         StrandGrid g = strand_grid(p);
         // About eight cells across, straddling s = 1 where the grid wraps.
         float span = 8.0f / g.cells_t;
         for (int layer : {1, 8, 15, 22}) {
             Match m = compare(p, layer, 1.0f - 0.5f * span, 0.31f, span);
-            EXPECT_EQ(m.wrong, 0) << "f=" << p.frequency << " curl=" << p.curl << " layer=" << layer;
+            EXPECT_EQ(m.wrong, 0) << "f=" << p.coats[0].frequency << " curl=" << p.coats[0].curl << " layer=" << layer;
             EXPECT_LT(m.rim, kSize * kSize / 20) << "layer " << layer;
             if (layer <= 8) {
                 EXPECT_GT(m.inside, 0.03) << "strands are drawn at layer " << layer;
@@ -166,64 +166,64 @@ TEST(Strands, MatchCpuReference) {
 }
 
 TEST(Strands, NoStrandAboveTheReachOfItsCurledPath) {
-    FurParams p = strands_only();
-    p.curl = 3.0f;
-    p.curl_radius = 0.25f;
-    p.clumping = 1.0f;
-    p.length_variation = 0.0f;
-    p.shells = 40;
+    Look p = strands_only();
+    p.coats[0].curl = 3.0f;
+    p.coats[0].curl_radius = 0.25f;
+    p.coats[0].clumping = 1.0f;
+    p.coats[0].length_variation = 0.0f;
+    p.view.shells = 40;
     const float reach = strand_grid(p).reach;
     ASSERT_LT(reach, 0.9f) << "the curl must shorten the reach for this test to mean anything";
     const float span = 10.0f / strand_grid(p).cells_t;
-    int below = static_cast<int>(std::floor(reach * p.shells)) - 1, above = below + 2;
+    int below = static_cast<int>(std::floor(reach * p.view.shells)) - 1, above = below + 2;
     auto coverage = [&](int layer) {
         Image img = draw_layer(p, layer, 0.2f, 0.4f, span);
         int n = 0;
         for (int i = 0; i < kSize * kSize; ++i) n += img.rgba[static_cast<size_t>(i) * 4 + 3] > 0 ? 1 : 0;
         return n;
     };
-    EXPECT_GT(coverage(below), 0) << "layer " << below << " of " << p.shells << ", reach " << reach;
-    for (int layer = above; layer <= p.shells; ++layer) EXPECT_EQ(coverage(layer), 0) << "layer " << layer;
+    EXPECT_GT(coverage(below), 0) << "layer " << below << " of " << p.view.shells << ", reach " << reach;
+    for (int layer = above; layer <= p.view.shells; ++layer) EXPECT_EQ(coverage(layer), 0) << "layer " << layer;
 }
 
 TEST(Strands, EveryStrandSettingChangesTheImage) {
-    FurParams base;
-    base.pattern = Pattern::strands;
-    base.curl = 1.5f;  // so that curl_radius has turns to widen
+    Look base;
+    base.coats[0].pattern = Pattern::strands;
+    base.coats[0].curl = 1.5f;  // so that curl_radius has turns to widen
     const Image reference = render(base, 320, 240);
     struct Move {
         const char* key;
-        float FurParams::*member;
+        float Coat::*member;
         float value;
     };
     const Move moves[] = {
-        {"strand_jitter", &FurParams::strand_jitter, 0.0f},  {"length_variation", &FurParams::length_variation, 0.9f},
-        {"thickness", &FurParams::thickness, 0.12f},         {"taper", &FurParams::taper, 0.0f},
-        {"clumping", &FurParams::clumping, 1.0f},            {"clump_size", &FurParams::clump_size, 12.0f},
-        {"curl", &FurParams::curl, 4.0f},                    {"curl_radius", &FurParams::curl_radius, 0.25f},
-        {"color_variation", &FurParams::color_variation, 1.0f},
+        {"strand_jitter", &Coat::strand_jitter, 0.0f},  {"length_variation", &Coat::length_variation, 0.9f},
+        {"thickness", &Coat::thickness, 0.12f},         {"taper", &Coat::taper, 0.0f},
+        {"clumping", &Coat::clumping, 1.0f},            {"clump_size", &Coat::clump_size, 12.0f},
+        {"curl", &Coat::curl, 4.0f},                    {"curl_radius", &Coat::curl_radius, 0.25f},
+        {"color_variation", &Coat::color_variation, 1.0f},
     };
     for (const Move& m : moves) {
-        FurParams p = base;
-        p.*m.member = m.value;
+        Look p = base;
+        p.coats[0].*m.member = m.value;
         double d = mean_abs_diff(render(p, 320, 240), reference);
         std::printf("[ figures  ] %s -> %g: mean difference %.2f\n", m.key, m.value, d);
         EXPECT_GT(d, 0.3) << m.key;
     }
-    FurParams seed = base;
-    seed.pattern = Pattern::seed;
+    Look seed = base;
+    seed.coats[0].pattern = Pattern::seed;
     EXPECT_GT(mean_abs_diff(render(seed, 320, 240), reference), 1.0) << "pattern";
 }
 
 TEST(Strands, FormNoLattice) {
     constexpr int n = 128;
     auto ratio = [&](Pattern pattern) {
-        FurParams p;  // the default look's noise and settings, unbent
-        p.pattern = pattern;
-        p.wind_strength = 0.0f;
-        p.gravity = 0.0f;
+        Look p;  // the default look's noise and settings, unbent
+        p.coats[0].pattern = pattern;
+        p.motion.wind_strength = 0.0f;
+        p.motion.gravity = 0.0f;
         // Twenty seed periods across the square, a middle layer.
-        Image img = draw_layer(p, 10, 0.3f, 0.3f, 20.0f * 2.0f * std::numbers::pi_v<float> / p.frequency, n);
+        Image img = draw_layer(p, 10, 0.3f, 0.3f, 20.0f * 2.0f * std::numbers::pi_v<float> / p.coats[0].frequency, n);
         std::vector<double> gray(static_cast<size_t>(n) * n);
         for (int i = 0; i < n * n; ++i) gray[static_cast<size_t>(i)] = img.rgba[static_cast<size_t>(i) * 4 + 3] / 255.0;
         return spectral_peak_ratio(gray, n);

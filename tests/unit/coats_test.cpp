@@ -10,11 +10,11 @@
 using namespace furlab;
 
 namespace {
-FurParams two_coats() {
-    FurParams look;
-    look.coat_name = "undercoat";
-    look.length = 0.06f;
-    FurParams guard = coat_template(look, 0, CoatTemplate::guard_hairs);
+Look two_coats() {
+    Look look;
+    look.coats[0].name = "undercoat";
+    look.coats[0].length = 0.06f;
+    const Coat guard = coat_template(look, 0, CoatTemplate::guard_hairs);
     EXPECT_TRUE(insert_coat(look, 1, guard));
     return look;
 }
@@ -33,21 +33,21 @@ TEST(Coats, EverySettingBelongsToTheSceneACoatTheMotionOrTheView) {
 }
 
 TEST(Coats, ACoatsSettingPathSetsOneCoatAndABareKeyEveryCoat) {
-    FurParams look = two_coats();
+    Look look = two_coats();
     ASSERT_EQ(coat_count(look), 2);
     ASSERT_TRUE(apply_assignment(look, "coats.1.length=0.3").ok);
-    EXPECT_FLOAT_EQ(look.length, 0.06f);
-    EXPECT_FLOAT_EQ(look.extra_coats[0].length, 0.3f);
+    EXPECT_FLOAT_EQ(look.coats[0].length, 0.06f);
+    EXPECT_FLOAT_EQ(look.coats[1].length, 0.3f);
     ASSERT_TRUE(apply_assignment(look, "density=0.5").ok);
-    EXPECT_FLOAT_EQ(look.density, 0.5f);
-    EXPECT_FLOAT_EQ(look.extra_coats[0].density, 0.5f);
+    EXPECT_FLOAT_EQ(look.coats[0].density, 0.5f);
+    EXPECT_FLOAT_EQ(look.coats[1].density, 0.5f);
     ASSERT_TRUE(apply_assignment(look, "coats.0.name=wool").ok);
-    EXPECT_EQ(look.coat_name, "wool");
+    EXPECT_EQ(look.coats[0].name, "wool");
     ASSERT_TRUE(apply_assignment(look, "coats.1.visible=false").ok);
-    EXPECT_FALSE(look.extra_coats[0].coat_visible);
+    EXPECT_FALSE(look.coats[1].visible);
     // A look-level key is the look's; errors say which coat there is and where a key belongs.
     ASSERT_TRUE(apply_assignment(look, "shells=12").ok);
-    EXPECT_EQ(look.shells, 12);
+    EXPECT_EQ(look.view.shells, 12);
     EXPECT_EQ(apply_assignment(look, "coats.2.length=0.1").error,
               "coats.2.length: there is no coat 2 (the look has 2 coats, 0..1)");
     EXPECT_EQ(apply_assignment(look, "coats.0.shells=3").error,
@@ -55,70 +55,66 @@ TEST(Coats, ACoatsSettingPathSetsOneCoatAndABareKeyEveryCoat) {
     EXPECT_EQ(apply_assignment(look, "coats.x.length=1").error, "coats.x.length: expected coats.N.key, N a coat's number from 0");
     EXPECT_NE(apply_assignment(look, "coats.1.lenght=1").error.find("did you mean 'length'"), std::string::npos);
     // All or none: a value out of range for every coat changes none.
-    const FurParams before = look;
+    const Look before = look;
     EXPECT_FALSE(apply_assignment(look, "length=9").ok);
     EXPECT_TRUE(exactly_equal(look, before));
 }
 
 TEST(Coats, TheStackKeepsOneToFourCoatsAndEachItsOwnValues) {
-    FurParams look = two_coats();
-    EXPECT_EQ(look.extra_coats[0].coat_name, "guard hairs");
-    EXPECT_GT(look.extra_coats[0].length, look.length);
+    Look look = two_coats();
+    EXPECT_EQ(look.coats[1].name, "guard hairs");
+    EXPECT_GT(look.coats[1].length, look.coats[0].length);
     EXPECT_EQ(unused_coat_name(look, "guard hairs"), "guard hairs 2");
-    // Coat 0 lives in the look: moving coat 1 below it swaps their coat fields only.
-    look.shells = 17;
+    // Moving coat 1 below coat 0 swaps the coats only, not the look's settings.
+    look.view.shells = 17;
     ASSERT_TRUE(move_coat(look, 1, 0));
-    EXPECT_EQ(look.coat_name, "guard hairs");
-    EXPECT_EQ(look.extra_coats[0].coat_name, "undercoat");
-    EXPECT_FLOAT_EQ(look.extra_coats[0].length, 0.06f);
-    EXPECT_EQ(look.shells, 17);
-    ASSERT_TRUE(insert_coat(look, 2, coat_params(look, 0)));
-    ASSERT_TRUE(insert_coat(look, 0, coat_params(look, 1)));
+    EXPECT_EQ(look.coats[0].name, "guard hairs");
+    EXPECT_EQ(look.coats[1].name, "undercoat");
+    EXPECT_FLOAT_EQ(look.coats[1].length, 0.06f);
+    EXPECT_EQ(look.view.shells, 17);
+    ASSERT_TRUE(insert_coat(look, 2, coat_holder(look, 0)));
+    ASSERT_TRUE(insert_coat(look, 0, coat_holder(look, 1)));
     EXPECT_EQ(coat_count(look), 4);
-    EXPECT_FALSE(insert_coat(look, 1, coat_params(look, 1)));  // at most four
+    EXPECT_FALSE(insert_coat(look, 1, coat_holder(look, 1)));  // at most four
     ASSERT_TRUE(remove_coat(look, 0));
     ASSERT_TRUE(remove_coat(look, 2));
     ASSERT_TRUE(remove_coat(look, 1));
     EXPECT_EQ(coat_count(look), 1);
     EXPECT_FALSE(remove_coat(look, 0));  // never none
-    EXPECT_EQ(look.coat_name, "guard hairs");
+    EXPECT_EQ(look.coats[0].name, "guard hairs");
     // The settings a coat draws with: the look's, and its own coat fields.
-    FurParams two = two_coats();
-    two.shells = 40;
-    const FurParams guard = coat_params(two, 1);
-    EXPECT_EQ(guard.shells, 40);
-    EXPECT_TRUE(guard.extra_coats.empty());
-    EXPECT_EQ(guard.pattern, Pattern::strands);
-    EXPECT_FLOAT_EQ(fur_reach(two), guard.length);
-    two.extra_coats[0].coat_visible = false;
+    Look two = two_coats();
+    two.view.shells = 40;
+    const Look guard = coat_params(two, 1);
+    EXPECT_EQ(guard.view.shells, 40);
+    EXPECT_EQ(coat_count(guard), 1);
+    EXPECT_EQ(guard.coats[0].pattern, Pattern::strands);
+    EXPECT_FLOAT_EQ(fur_reach(two), guard.coats[0].length);
+    two.coats[1].visible = false;
     EXPECT_FLOAT_EQ(fur_reach(two), 0.06f);
 }
 
 TEST(Coats, ComparisonsSeeEveryCoat) {
-    const FurParams a = two_coats();
-    FurParams b = a;
+    const Look a = two_coats();
+    Look b = a;
     EXPECT_TRUE(exactly_equal(a, b));
-    b.extra_coats[0].tip_color.x += 0.1f;
+    b.coats[1].tip_color.x += 0.1f;
     EXPECT_FALSE(exactly_equal(a, b));
     EXPECT_FALSE(equal_as_saved(a, b));
     EXPECT_FALSE(same_look(a, b));
     b = a;
-    b.extra_coats[0].coat_visible = false;
+    b.coats[1].visible = false;
     EXPECT_FALSE(equal_as_saved(a, b));
     b = a;
-    b.extra_coats.clear();
+    b.coats.resize(1);
     EXPECT_FALSE(same_look(a, b));
-    // A coat's copy of a look-level value is never read, so it is no difference.
-    b = a;
-    b.extra_coats[0].shells = 3;
-    EXPECT_TRUE(exactly_equal(a, b));
 }
 
 TEST(Coats, AVersion2PresetHoldsTheCoatsAndReadsBackTheSame) {
     Preset preset;
     preset.name = "two";
     preset.params = two_coats();
-    preset.params.extra_coats[0].coat_visible = false;
+    preset.params.coats[1].visible = false;
     const std::string text = preset_to_json(preset);
     EXPECT_NE(text.find("\"version\": 2"), std::string::npos);
     EXPECT_NE(text.find("\"coats\": [\n    {\n      \"name\": \"undercoat\",\n      \"visible\": true,\n      \"length\": 0.06,"),
@@ -144,7 +140,7 @@ TEST(Coats, PresetMessagesNameTheCoatsPaths) {
     EXPECT_EQ(r.warnings[1], "/coats/1/shells: a setting of the view, not of the coat (it belongs in /view/shells); ignored");
     EXPECT_EQ(r.warnings[2], "/coats/1/lenght: unknown parameter (did you mean \"length\"?); ignored");
     EXPECT_EQ(coat_count(r.preset.params), 2);
-    EXPECT_EQ(r.preset.params.extra_coats[0].coat_name, "coat 2");  // unnamed: by its place
+    EXPECT_EQ(r.preset.params.coats[1].name, "coat 2");  // unnamed: by its place
     r = load(R"("view": {"length": 0.2})");
     ASSERT_EQ(r.warnings.size(), 1u);
     EXPECT_EQ(r.warnings[0], "/view/length: a setting of the coat, not of the view (it belongs in /coats/N); ignored");
@@ -167,6 +163,6 @@ TEST(Coats, AVersion1PresetIsOneCoatWhateverTheBaseHeld) {
     ASSERT_TRUE(r.ok);
     EXPECT_EQ(r.version, 1);
     EXPECT_EQ(coat_count(r.preset.params), 1);
-    EXPECT_FLOAT_EQ(r.preset.params.length, 0.3f);
-    EXPECT_EQ(r.preset.params.shells, 9);
+    EXPECT_FLOAT_EQ(r.preset.params.coats[0].length, 0.3f);
+    EXPECT_EQ(r.preset.params.view.shells, 9);
 }

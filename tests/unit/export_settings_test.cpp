@@ -123,12 +123,12 @@ TEST(ExportSettings, TheCommandLineOfSeveralCoatsSetsEachCoat) {
     std::string message;
     const auto s = export_settings_from(dialog((test::fresh_dir("export-coats") / "t.webp").string()), kind, message);
     ASSERT_TRUE(s) << message;
-    FurParams look;
-    look.length = 0.05f;
-    FurParams guard = look;
+    Look look;
+    look.coats[0].length = 0.05f;
+    Coat guard = look.coats[0];
     guard.length = 0.2f;
-    guard.coat_visible = false;
-    look.extra_coats.push_back(guard);
+    guard.visible = false;
+    look.coats.push_back(guard);
     bool left_out = true;
     const std::string cmd = export_command(*s, look, Camera{}, 64, 48, "", left_out);
     EXPECT_FALSE(left_out);
@@ -136,7 +136,7 @@ TEST(ExportSettings, TheCommandLineOfSeveralCoatsSetsEachCoat) {
     EXPECT_NE(cmd.find(" --set coats.0.length=0.05 "), std::string::npos) << cmd;
     EXPECT_NE(cmd.find(" --set coats.1.length=0.2 "), std::string::npos) << cmd;
     EXPECT_NE(cmd.find(" --set coats.1.visible=false "), std::string::npos) << cmd;
-    look.extra_coats.clear();
+    look.coats.resize(1);
     const std::string one = export_command(*s, look, Camera{}, 64, 48, "", left_out);
     EXPECT_EQ(one.find("--coats"), std::string::npos) << one;
     EXPECT_NE(one.find(" --set length=0.05 "), std::string::npos) << one;

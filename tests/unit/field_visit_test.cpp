@@ -17,7 +17,7 @@ using namespace furlab;
 namespace {
 
 // The kind a visit reached, as the FieldType it stands for.
-FieldType kind_of(const FieldInfo& f, FurParams& p) {
+FieldType kind_of(const FieldInfo& f, Look& p) {
     return visit_field(f, p, overloaded{
         [](IntRef) { return FieldType::Int; },
         [](FloatRef) { return FieldType::Float; },
@@ -32,7 +32,7 @@ FieldType kind_of(const FieldInfo& f, FurParams& p) {
 }  // namespace
 
 TEST(FieldVisit, ReachesEachFieldOnceWithItsKind) {
-    FurParams p;
+    Look p;
     std::map<std::string, int> calls;
     for (const FieldInfo& f : fields()) {
         int n = 0;
@@ -56,37 +56,37 @@ TEST(FieldVisit, ReachesEachFieldOnceWithItsKind) {
 }
 
 TEST(FieldVisit, ReferencesAreTheMembers) {
-    FurParams p;
+    Look p;
     visit_field(*find_field("shells"), p, overloaded{[](IntRef k) { k.value = 77; }, [](auto) {}});
-    EXPECT_EQ(p.shells, 77);
+    EXPECT_EQ(p.view.shells, 77);
     visit_field(*find_field("model"), p, overloaded{[](EnumRef k) {
         ASSERT_EQ(k.options.size(), 2u);
         EXPECT_EQ(k.options[1], "teapot");
         k.value = 1;
     }, [](auto) {}});
-    EXPECT_EQ(p.model, Model::teapot);
+    EXPECT_EQ(p.scene.model, Model::teapot);
     visit_field(*find_field("tip_color"), p, overloaded{[](ColorRef k) { k.value = glm::vec3(0.5f); }, [](auto) {}});
-    EXPECT_EQ(p.tip_color, glm::vec3(0.5f));
+    EXPECT_EQ(p.coats[0].tip_color, glm::vec3(0.5f));
     visit_field(*find_field("light_dir"), p, overloaded{[](Vec3Ref k) { k.value.x = -1; }, [](auto) {}});
-    EXPECT_EQ(p.light_dir.x, -1.0f);
+    EXPECT_EQ(p.scene.light_dir.x, -1.0f);
     visit_field(*find_field("antialias"), p, overloaded{[](BoolRef k) { k.value = false; }, [](auto) {}});
-    EXPECT_FALSE(p.antialias);
+    EXPECT_FALSE(p.view.antialias);
     visit_field(*find_field("length"), p, overloaded{[](FloatRef k) { k.value = 0.25f; }, [](auto) {}});
-    EXPECT_EQ(p.length, 0.25f);
+    EXPECT_EQ(p.coats[0].length, 0.25f);
     visit_field(*find_field("length_map"), p, overloaded{[](PathRef k) { k.value = "short.png"; }, [](auto) {}});
-    EXPECT_EQ(p.length_map, "short.png");
+    EXPECT_EQ(p.coats[0].length_map, "short.png");
 
     // The const visit sees the same member, read-only.
-    const FurParams& c = p;
+    const Look& c = p;
     const float* seen = nullptr;
     visit_field(*find_field("length"), c, overloaded{[&](FloatCRef k) { seen = &k.value; }, [](auto) {}});
-    EXPECT_EQ(seen, &p.length);
+    EXPECT_EQ(seen, &p.coats[0].length);
 }
 
 TEST(FieldVisit, PairVisitComparesTheSameMember) {
-    FurParams a, b;
-    b.wind_direction.y = 0.5f;
-    b.color_map = "fox.png";
+    Look a, b;
+    b.motion.wind_direction.y = 0.5f;
+    b.coats[0].color_map = "fox.png";
     for (const FieldInfo& f : fields()) {
         bool same = visit_field_pair(f, a, b, [](auto ka, auto kb) { return ka.value == kb.value; });
         EXPECT_EQ(same, f.key != "wind_direction" && f.key != "color_map") << f.key;
@@ -106,16 +106,16 @@ TEST(NumberFormat, StylesKeepTheirTexts) {
 }
 
 TEST(FieldVisit, AnEnumIsItsIndexToTheTableAndTypedToTheCode) {
-    FurParams p, q;
-    q.method = Method::march;
-    EnumIndex a(p.method);
-    const EnumIndex b(q.method);
+    Look p, q;
+    q.view.method = Method::march;
+    EnumIndex a(p.view.method);
+    const EnumIndex b(q.view.method);
     EXPECT_EQ(static_cast<int>(a), 0);
-    a = b;  // assigns the value: `a` still views p.method
-    EXPECT_EQ(p.method, Method::march);
+    a = b;  // assigns the value: `a` still views p.view.method
+    EXPECT_EQ(p.view.method, Method::march);
     a = 0;
-    EXPECT_EQ(p.method, Method::shells);
-    EXPECT_EQ(q.method, Method::march);
+    EXPECT_EQ(p.view.method, Method::shells);
+    EXPECT_EQ(q.view.method, Method::march);
     // The table's visit gives every Enum row its index.
     for (const FieldInfo& f : fields())
         if (f.type == FieldType::Enum) {

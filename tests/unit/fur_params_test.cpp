@@ -86,10 +86,10 @@ TEST(FieldTable, DefaultsLieInsideRanges) {
 }
 
 TEST(FieldTable, SeedDefaults) {
-    const FurParams& d = default_params();
-    EXPECT_EQ(d.shells, 30);
-    EXPECT_FLOAT_EQ(d.sharpness, 1.4f);
-    EXPECT_FLOAT_EQ(d.density, 1.0f);  // 1 is exactly the seed's threshold
+    const Look& d = default_params();
+    EXPECT_EQ(d.view.shells, 30);
+    EXPECT_FLOAT_EQ(d.coats[0].sharpness, 1.4f);
+    EXPECT_FLOAT_EQ(d.coats[0].density, 1.0f);  // 1 is exactly the seed's threshold
     EXPECT_EQ(find_field("shells")->min, 1);
     EXPECT_EQ(find_field("shells")->max, 256);
     EXPECT_EQ(format_value(*find_field("model"), d), "sphere");
@@ -102,12 +102,12 @@ TEST(FieldTable, VariantSwitchesAreTwoWay) {
         if (!f.variant) continue;
         EXPECT_TRUE(f.type == FieldType::Bool || (f.type == FieldType::Enum && f.options.size() == 2)) << f.key;
     }
-    FurParams p;
+    Look p;
     EXPECT_NE(variant_defines(p).find("#define FURLAB_PATTERN 0\n"), std::string::npos);
-    p.pattern = Pattern::strands;
+    p.coats[0].pattern = Pattern::strands;
     EXPECT_NE(variant_defines(p).find("#define FURLAB_PATTERN 1\n"), std::string::npos);
-    EXPECT_NE(variant_key(p), variant_key(FurParams{}));
-    EXPECT_EQ(format_value(*find_field("pattern"), FurParams{}), "seed");
+    EXPECT_NE(variant_key(p), variant_key(Look{}));
+    EXPECT_EQ(format_value(*find_field("pattern"), Look{}), "seed");
 }
 
 TEST(FieldTable, NearestKeySuggestsCloseKeys) {
@@ -119,37 +119,37 @@ TEST(FieldTable, NearestKeySuggestsCloseKeys) {
 }
 
 TEST(FieldTable, SameValuesIsExactWhereTheTextIsNot) {
-    FurParams a, b;
+    Look a, b;
     EXPECT_TRUE(exactly_equal(a, b));
-    b.length = std::nextafter(a.length, 1.0f);  // prints the same with %g
+    b.coats[0].length = std::nextafter(a.coats[0].length, 1.0f);  // prints the same with %g
     EXPECT_EQ(format_value(*find_field("length"), a), format_value(*find_field("length"), b));
     EXPECT_FALSE(exactly_equal(a, b)) << "a drag by one float step must redraw the preview";
     b = a;
-    b.tip_color.z += 0.01f;
+    b.coats[0].tip_color.z += 0.01f;
     EXPECT_FALSE(exactly_equal(a, b));
     b = a;
-    b.silhouette = Silhouette::none;
+    b.view.silhouette = Silhouette::none;
     EXPECT_FALSE(exactly_equal(a, b));
     b = a;
     b.shader_params["u_tint"] = ShaderParamValue{{0.5f, 0.5f, 0.5f}, false};
     EXPECT_FALSE(exactly_equal(a, b));
     b = a;
-    b.density_map = "spots.png";
+    b.coats[0].density_map = "spots.png";
     EXPECT_FALSE(exactly_equal(a, b));
     EXPECT_FALSE(equal_as_saved(a, b));
 }
 
 // Two files are two models, and a file called "sphere" is not the sphere.
-TEST(FurParams, ModelKeyNamesTheModelNotOnlyItsKind) {
-    FurParams p;
+TEST(Look, ModelKeyNamesTheModelNotOnlyItsKind) {
+    Look p;
     EXPECT_EQ(model_key(p), "sphere");
-    p.model = Model::teapot;
+    p.scene.model = Model::teapot;
     EXPECT_EQ(model_key(p), "teapot");
-    p.model = Model::file;
-    p.model_path = "/m/a.obj";
-    FurParams q = p;
-    q.model_path = "/m/b.obj";
+    p.scene.model = Model::file;
+    p.scene.model_path = "/m/a.obj";
+    Look q = p;
+    q.scene.model_path = "/m/b.obj";
     EXPECT_NE(model_key(p), model_key(q));
-    q.model_path = "sphere";
+    q.scene.model_path = "sphere";
     EXPECT_NE(model_key(q), "sphere");
 }

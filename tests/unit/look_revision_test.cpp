@@ -11,10 +11,10 @@ using namespace furlab;
 
 TEST(LookRevision, ChangesWithTheLookAndOnlyThen) {
     LookRevision rev;
-    FurParams look;
+    Look look;
     const uint64_t first = rev.observe(look);
     EXPECT_EQ(rev.observe(look), first);
-    look.length = 0.2f;
+    look.coats[0].length = 0.2f;
     const uint64_t second = rev.observe(look);
     EXPECT_NE(second, first);
     EXPECT_EQ(rev.observe(look), second);
@@ -22,17 +22,17 @@ TEST(LookRevision, ChangesWithTheLookAndOnlyThen) {
     ASSERT_TRUE(insert_coat(look, 1, coat_template(look, 0, CoatTemplate::guard_hairs)));
     const uint64_t third = rev.observe(look);
     EXPECT_NE(third, second);
-    look.extra_coats[0].density = 0.5f;
+    look.coats[1].density = 0.5f;
     const uint64_t fourth = rev.observe(look);
     EXPECT_NE(fourth, third);
-    look.extra_coats[0].coat_name = "guard";
+    look.coats[1].name = "guard";
     const uint64_t fifth = rev.observe(look);
     EXPECT_NE(fifth, fourth);
     look.shader_params["u_tint"] = ShaderParamValue{{0.5f, 0.5f, 0.5f}};
     EXPECT_NE(rev.observe(look), fifth);
     // Back to an earlier look is a change too (a new number, not the old one).
     const uint64_t now = rev.revision();
-    EXPECT_NE(rev.observe(FurParams{}), now);
+    EXPECT_NE(rev.observe(Look{}), now);
 }
 
 TEST(KeptComparison, RunsAgainOnlyWhenARevisionChanged) {

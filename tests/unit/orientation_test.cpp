@@ -64,12 +64,12 @@ TEST(Orientation, TheAnglesComeBackFromTheMatrix) {
 }
 
 TEST(Orientation, ModelRotationTakesZeroAndTheUpAxisItsNames) {
-    FurParams p;
+    Look p;
     EXPECT_TRUE(apply_assignment(p, "model_rotation=0,0,0").ok);
     EXPECT_TRUE(apply_assignment(p, "model_rotation=90,-30,5").ok);
-    EXPECT_EQ(p.model_rotation, glm::vec3(90, -30, 5));
+    EXPECT_EQ(p.scene.model_rotation, glm::vec3(90, -30, 5));
     EXPECT_TRUE(apply_assignment(p, "up_axis=z").ok);
-    EXPECT_EQ(p.up_axis, UpAxis::z);
+    EXPECT_EQ(p.scene.up_axis, UpAxis::z);
     const ParseResult bad = apply_assignment(p, "up_axis=x");
     EXPECT_FALSE(bad.ok);
     EXPECT_NE(bad.error.find("file|y|z"), std::string::npos) << bad.error;

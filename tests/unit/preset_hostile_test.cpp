@@ -31,7 +31,7 @@ TEST(PresetHostile, DuplicateKeysWarnWithTheirPathAndTheLastWins) {
                                        ", \"shader_params\": {\"u_a\": [1, 2, 3], \"u_a\": 4, \"u/b\": 1, \"u/b\": 2}"
                                        ", \"name\": \"x\", \"name\": \"y\""));
     ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors[0]);
-    EXPECT_EQ(r.preset.params.shells, 12);
+    EXPECT_EQ(r.preset.params.view.shells, 12);
     EXPECT_EQ(r.preset.name, "y");
     EXPECT_EQ(r.preset.params.shader_params.at("u_a").numbers, std::vector<float>{4.0f});
     EXPECT_TRUE(has(r.warnings, "/params/shells: duplicate key; the last value is used"));
@@ -93,11 +93,11 @@ TEST(PresetHostile, NonFiniteValuesAreNeverWritten) {
     EXPECT_FALSE(fs::exists(dir / "x.json"));
 
     Preset q;
-    q.params.length = std::nanf("");
+    q.params.coats[0].length = std::nanf("");
     EXPECT_FALSE(save_preset_file((dir / "y.json").string(), q, err));
     EXPECT_NE(err.find("/coats/0/length is not a finite number"), std::string::npos) << err;
-    q.params.length = 0.2f;
-    q.params.light_dir.y = -std::numeric_limits<float>::infinity();
+    q.params.coats[0].length = 0.2f;
+    q.params.scene.light_dir.y = -std::numeric_limits<float>::infinity();
     EXPECT_FALSE(save_preset_file((dir / "y.json").string(), q, err));
     EXPECT_NE(err.find("/scene/light_dir is not a finite number"), std::string::npos) << err;
 

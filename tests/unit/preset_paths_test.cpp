@@ -17,14 +17,14 @@ using namespace furlab;
 namespace fs = std::filesystem;
 
 TEST(ModelPath, SetTakesBuiltInsOrAPathAndFormatsItBack) {
-    FurParams p;
+    Look p;
     ASSERT_TRUE(apply_assignment(p, "model=meshes/fox.glb").ok);
-    EXPECT_EQ(p.model, Model::file);
-    EXPECT_EQ(p.model_path, "meshes/fox.glb");
+    EXPECT_EQ(p.scene.model, Model::file);
+    EXPECT_EQ(p.scene.model_path, "meshes/fox.glb");
     EXPECT_EQ(format_value(*find_field("model"), p), "meshes/fox.glb");
     EXPECT_FALSE(exactly_equal(p, default_params()));
-    FurParams q = p;
-    q.model_path = "other.obj";
+    Look q = p;
+    q.scene.model_path = "other.obj";
     EXPECT_FALSE(equal_as_saved(p, q));
     ASSERT_TRUE(apply_assignment(p, "model=teapot").ok);
     EXPECT_EQ(format_value(*find_field("model"), p), "teapot");
@@ -41,39 +41,39 @@ TEST(ModelPath, PresetReadsRelativeToItsFolderAndWritesRelativeWhenInside) {
     std::ofstream(preset) << R"({"format": "furlab-preset", "version": 1, "params": {"model": "meshes/fox.obj"}})";
     PresetLoad load = load_preset_file(preset.string());
     ASSERT_TRUE(load.ok);
-    EXPECT_EQ(load.preset.params.model_path, (dir / "look" / "meshes" / "fox.obj").string());
+    EXPECT_EQ(load.preset.params.scene.model_path, (dir / "look" / "meshes" / "fox.obj").string());
     // An absolute path stays as it is; a base's path the preset does not set too.
-    FurParams base;
+    Look base;
     ASSERT_TRUE(apply_assignment(base, "model=keep.obj").ok);
     std::ofstream(dir / "look" / "other.json") << R"({"format": "furlab-preset", "version": 1, "params": {"shells": 5}})";
-    EXPECT_EQ(load_preset_file((dir / "look" / "other.json").string(), base).preset.params.model_path, "keep.obj");
+    EXPECT_EQ(load_preset_file((dir / "look" / "other.json").string(), base).preset.params.scene.model_path, "keep.obj");
 
     std::string error;
     ASSERT_TRUE(save_preset_file(preset.string(), load.preset, error)) << error;
     EXPECT_NE(test::read_all(preset).find(R"("model": "meshes/fox.obj")"), std::string::npos) << test::read_all(preset);
     // Outside the preset's folder: written as it is (here absolute).
     Preset elsewhere = load.preset;
-    elsewhere.params.model_path = (dir / "fox.obj").string();
+    elsewhere.params.scene.model_path = (dir / "fox.obj").string();
     ASSERT_TRUE(save_preset_file(preset.string(), elsewhere, error)) << error;
     EXPECT_NE(test::read_all(preset).find("\"model\": \"" + (dir / "fox.obj").string() + "\""), std::string::npos);
-    EXPECT_EQ(load_preset_file(preset.string()).preset.params.model_path, (dir / "fox.obj").string());
+    EXPECT_EQ(load_preset_file(preset.string()).preset.params.scene.model_path, (dir / "fox.obj").string());
 }
 
 TEST(MapPaths, SetTakesAnyPathAndEmptyIsNone) {
-    FurParams p;
+    Look p;
     ASSERT_TRUE(apply_assignment(p, "density_map=maps/spots.png").ok);
-    EXPECT_EQ(p.density_map, "maps/spots.png");
+    EXPECT_EQ(p.coats[0].density_map, "maps/spots.png");
     EXPECT_EQ(format_value(*find_field("density_map"), p), "maps/spots.png");
     EXPECT_NE(file_path_of(*find_field("density_map"), p), nullptr);
     EXPECT_FALSE(exactly_equal(p, default_params()));
     ASSERT_TRUE(apply_assignment(p, "density_map=").ok);
-    EXPECT_EQ(p.density_map, "");
+    EXPECT_EQ(p.coats[0].density_map, "");
     EXPECT_EQ(file_path_of(*find_field("density_map"), p), nullptr);
     EXPECT_TRUE(exactly_equal(p, default_params()));
     EXPECT_STREQ(field_type_name(find_field("color_map")->type), "path");
     // Only a set map compiles the maps variant.
     EXPECT_NE(variant_defines(p).find("#define FURLAB_MAPS 0"), std::string::npos);
-    p.length_map = "short.png";
+    p.coats[0].length_map = "short.png";
     EXPECT_NE(variant_defines(p).find("#define FURLAB_MAPS 1"), std::string::npos);
     EXPECT_NE(variant_key(p), variant_key(default_params()));
 }
@@ -86,9 +86,9 @@ TEST(MapPaths, PresetReadsRelativeToItsFolderAndWritesRelativeWhenInside) {
         "length_map": "", "color_map": "/abs/fox.jpg"}})";
     PresetLoad load = load_preset_file(preset.string());
     ASSERT_TRUE(load.ok) << (load.errors.empty() ? "" : load.errors[0]);
-    EXPECT_EQ(load.preset.params.density_map, (dir / "look" / "maps" / "spots.png").string());
-    EXPECT_EQ(load.preset.params.length_map, "");
-    EXPECT_EQ(load.preset.params.color_map, "/abs/fox.jpg");
+    EXPECT_EQ(load.preset.params.coats[0].density_map, (dir / "look" / "maps" / "spots.png").string());
+    EXPECT_EQ(load.preset.params.coats[0].length_map, "");
+    EXPECT_EQ(load.preset.params.coats[0].color_map, "/abs/fox.jpg");
 
     std::string error;
     ASSERT_TRUE(save_preset_file(preset.string(), load.preset, error)) << error;
@@ -96,7 +96,7 @@ TEST(MapPaths, PresetReadsRelativeToItsFolderAndWritesRelativeWhenInside) {
     EXPECT_NE(text.find(R"("density_map": "maps/spots.png")"), std::string::npos) << text;
     EXPECT_NE(text.find(R"("length_map": "")"), std::string::npos) << text;
     EXPECT_NE(text.find(R"("color_map": "/abs/fox.jpg")"), std::string::npos) << text;
-    EXPECT_EQ(load_preset_file(preset.string()).preset.params.density_map, load.preset.params.density_map);
+    EXPECT_EQ(load_preset_file(preset.string()).preset.params.coats[0].density_map, load.preset.params.coats[0].density_map);
 
     // Not a string: an error naming the key.
     PresetLoad bad = parse_preset(R"({"format": "furlab-preset", "version": 1, "params": {"color_map": 3}})");
@@ -111,7 +111,7 @@ TEST(MapPaths, PresetReadsRelativeToItsFolderAndWritesRelativeWhenInside) {
 TEST(ModelPath, OutsidePathsAreNamedByFieldAndInsideOnesAreNot) {
     const fs::path dir = test::fresh_dir("preset-outside");
     const fs::path preset = dir / "look" / "fox.json";
-    FurParams p;
+    Look p;
     EXPECT_TRUE(outside_preset_paths(p, preset).empty());
     ASSERT_TRUE(apply_assignment(p, "model=" + (dir / "fox.obj").string()).ok);
     ASSERT_TRUE(apply_assignment(p, "density_map=" + (dir / "look" / "maps" / "d.png").string()).ok);
@@ -126,7 +126,7 @@ TEST(ModelPath, OutsidePathsAreNamedByFieldAndInsideOnesAreNot) {
     ASSERT_TRUE(apply_assignment(p, "length_map=").ok);
     EXPECT_TRUE(outside_preset_paths(p, preset).empty());
     ASSERT_TRUE(apply_assignment(p, "model=teapot").ok);
-    p.model_path = (dir / "fox.obj").string();  // left over, not in use
+    p.scene.model_path = (dir / "fox.obj").string();  // left over, not in use
     EXPECT_TRUE(outside_preset_paths(p, preset).empty());
 }
 
@@ -152,8 +152,8 @@ TEST(PresetPaths, PathsLeavingTheFolderAreReadWithAWarning) {
     EXPECT_EQ(load.outside[0].path, "../x/y.png");
     EXPECT_EQ(load.outside[1].key, "color_map");
     // Read anyway: resolved as before.
-    EXPECT_EQ(load.preset.params.density_map, (dir / "x" / "y.png").string());
-    EXPECT_EQ(load.preset.params.color_map, "/abs/c.png");
+    EXPECT_EQ(load.preset.params.coats[0].density_map, (dir / "x" / "y.png").string());
+    EXPECT_EQ(load.preset.params.coats[0].color_map, "/abs/c.png");
 
     // Only paths inside: no warning at all.
     std::ofstream(preset, std::ios::trunc) << R"({"format": "furlab-preset", "version": 1, "params": {
@@ -180,7 +180,7 @@ TEST(PresetPaths, LeavingPathsAreWarnedPastTheCapAndForPastedPresets) {
     EXPECT_EQ(pasted.warnings.back(), "and 5 more warnings");
 
     // A path kept from the base (the look on screen) is not the preset's: no warning.
-    FurParams base;
+    Look base;
     ASSERT_TRUE(apply_assignment(base, "color_map=/already/open.png").ok);
     PresetLoad kept = parse_preset(R"({"format": "furlab-preset", "version": 1, "params": {"shells": 9}})", base);
     ASSERT_TRUE(kept.ok);

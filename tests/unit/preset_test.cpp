@@ -37,8 +37,8 @@ TEST(Preset, PartialPresetKeepsDefaults) {
     PresetLoad r = parse_preset(doc("\"wind_strength\": 0.9"));
     ASSERT_TRUE(r.ok);
     EXPECT_TRUE(r.warnings.empty());
-    EXPECT_FLOAT_EQ(r.preset.params.wind_strength, 0.9f);
-    EXPECT_EQ(r.preset.params.shells, default_params().shells);
+    EXPECT_FLOAT_EQ(r.preset.params.motion.wind_strength, 0.9f);
+    EXPECT_EQ(r.preset.params.view.shells, default_params().view.shells);
 }
 
 TEST(Preset, UnknownKeySuggestsNearest) {
@@ -51,8 +51,8 @@ TEST(Preset, UnknownKeySuggestsNearest) {
 TEST(Preset, OutOfRangeIsClampedWithWarning) {
     PresetLoad r = parse_preset(doc("\"shells\": 300, \"root_color\": [1.5, 0, 0]"));
     ASSERT_TRUE(r.ok);
-    EXPECT_EQ(r.preset.params.shells, 256);
-    EXPECT_FLOAT_EQ(r.preset.params.root_color.r, 1.0f);
+    EXPECT_EQ(r.preset.params.view.shells, 256);
+    EXPECT_FLOAT_EQ(r.preset.params.coats[0].root_color.r, 1.0f);
     ASSERT_EQ(r.warnings.size(), 2u);
     EXPECT_EQ(r.warnings[0], "/params/shells: 300 is outside 1..256; clamped to 256");
     EXPECT_EQ(r.warnings[1], "/params/root_color: 1.5 is outside 0..1; clamped to 1");
@@ -111,24 +111,24 @@ TEST(Preset, EmptyHugeBinaryAndOtherEncodingsAreErrors) {
 }
 
 TEST(Preset, FailedLoadChangesNothing) {
-    FurParams current;
-    current.shells = 77;
-    current.tip_color = {0.1f, 0.2f, 0.3f};
+    Look current;
+    current.view.shells = 77;
+    current.coats[0].tip_color = {0.1f, 0.2f, 0.3f};
     PresetLoad r = parse_preset(doc("\"tip_color\": [0.9, 0.9, 0.9], \"shells\": \"many\""), current);
     EXPECT_FALSE(r.ok);
-    EXPECT_EQ(r.preset.params.shells, 77);
-    EXPECT_EQ(r.preset.params.tip_color, current.tip_color);
+    EXPECT_EQ(r.preset.params.view.shells, 77);
+    EXPECT_EQ(r.preset.params.coats[0].tip_color, current.coats[0].tip_color);
 }
 
 TEST(Preset, RoundTripKeepsValuesAndBytes) {
     Preset p;
     p.name = "Round \"trip\"";
     p.description = "äöå, tabs\tand newlines\n";
-    p.params.shells = 47;
-    p.params.frequency = 333.3f;
-    p.params.tip_color = {0.123f, 0.456f, 0.789f};
-    p.params.model = Model::teapot;
-    p.params.antialias = true;
+    p.params.view.shells = 47;
+    p.params.coats[0].frequency = 333.3f;
+    p.params.coats[0].tip_color = {0.123f, 0.456f, 0.789f};
+    p.params.scene.model = Model::teapot;
+    p.params.view.antialias = true;
     std::string first = preset_to_json(p);
     PresetLoad r = parse_preset(first);
     ASSERT_TRUE(r.ok) << r.errors[0];
@@ -139,7 +139,7 @@ TEST(Preset, RoundTripKeepsValuesAndBytes) {
     EXPECT_EQ(preset_to_json(r.preset), first);
     // One key per line, in table order: a changed parameter is a one-line diff.
     Preset q = r.preset;
-    q.params.gravity = 0.75f;
+    q.params.motion.gravity = 0.75f;
     std::string second = preset_to_json(q);
     int differing = 0;
     std::istringstream a(first), b(second);
@@ -156,7 +156,7 @@ TEST(Preset, InterruptedSaveLeavesOldFileIntact) {
     const std::string before = preset_to_json(old);
     Preset fresh;
     fresh.name = "New";
-    fresh.params.shells = 99;
+    fresh.params.view.shells = 99;
     for (size_t cut : {size_t{0}, size_t{1}, size_t{100}, before.size() - 1}) {
         EXPECT_FALSE(save_preset_file(path.string(), fresh, err, cut));
         EXPECT_NE(err.find("write failed"), std::string::npos) << err;
@@ -212,7 +212,7 @@ TEST(Preset, OlderVersionsAreMigrated) {
                                         {v1_to_v2}).ok);
     // This build: version 1 is current and loads without any migration.
     EXPECT_TRUE(parse_preset(v1).ok);
-    EXPECT_FLOAT_EQ(parse_preset(v1).preset.params.length, 0.3f);
+    EXPECT_FLOAT_EQ(parse_preset(v1).preset.params.coats[0].length, 0.3f);
 }
 
 TEST(Preset, ShaderParamsRoundTripAndAreKeptWhateverTheShaderDeclares) {

@@ -24,7 +24,7 @@ namespace {
 SessionState sample() {
     SessionState s;
     s.look = default_params();
-    s.look.length = 0.321f;
+    s.look.coats[0].length = 0.321f;
     s.saved = default_params();
     s.preset_name = "My fox";
     s.preset_path = "/somewhere/my-fox.json";
@@ -45,7 +45,7 @@ TEST(SessionFile, WhatIsWrittenIsRead) {
     ASSERT_TRUE(save_session_file(file, sample(), e)) << e;
     std::optional<SessionState> s = load_session_file(file, e, w);
     ASSERT_TRUE(s) << e;
-    EXPECT_FLOAT_EQ(s->look.length, 0.321f);
+    EXPECT_FLOAT_EQ(s->look.coats[0].length, 0.321f);
     EXPECT_TRUE(equal_as_saved(s->saved, default_params()));
     EXPECT_FALSE(equal_as_saved(s->look, s->saved));
     EXPECT_EQ(s->preset_name, "My fox");
@@ -87,23 +87,23 @@ TEST(SessionFile, AFailedWriteKeepsThePreviousFile) {
     std::vector<std::string> w;
     ASSERT_TRUE(save_session_file(file, sample(), e)) << e;
     SessionState other = sample();
-    other.look.length = 0.9f;
+    other.look.coats[0].length = 0.9f;
     EXPECT_FALSE(write_file_atomically(file.string(), session_to_json(other), e, /*fail_after_bytes=*/10));
     std::optional<SessionState> s = load_session_file(file, e, w);
     ASSERT_TRUE(s) << e;
-    EXPECT_FLOAT_EQ(s->look.length, 0.321f);
+    EXPECT_FLOAT_EQ(s->look.coats[0].length, 0.321f);
     fs::remove_all(dir);
 }
 
 TEST(Autosaver, WritesOnlyChangedUnsavedLooksAtMostOncePerPeriod) {
     Autosaver a(3.0);
-    FurParams saved = default_params(), look = saved;
+    Look saved = default_params(), look = saved;
     EXPECT_EQ(a.step(0.0, look, saved), Autosaver::nothing) << "a saved look needs no autosave";
-    look.length = 0.5f;
+    look.coats[0].length = 0.5f;
     ASSERT_EQ(a.step(0.0, look, saved), Autosaver::write);
     a.done(Autosaver::write, 0.0, look);
     EXPECT_EQ(a.step(10.0, look, saved), Autosaver::nothing) << "unchanged since the autosave";
-    look.length = 0.6f;
+    look.coats[0].length = 0.6f;
     EXPECT_EQ(a.step(1.0, look, saved), Autosaver::nothing) << "within the period";
     ASSERT_EQ(a.step(3.5, look, saved), Autosaver::write);
     a.done(Autosaver::write, 3.5, look);
@@ -171,7 +171,7 @@ TEST(SessionFile, ABadCameraValueGivesTheDefaultCameraAndSaysWhich) {
         std::optional<SessionState> s = session_from_json(with_camera(c.key, c.value), e, w);
         ASSERT_TRUE(s) << c.said << ": " << e;
         EXPECT_EQ(s->camera, Camera{}) << c.said;
-        EXPECT_FLOAT_EQ(s->look.length, 0.321f) << "the rest of the session is taken: " << c.said;
+        EXPECT_FLOAT_EQ(s->look.coats[0].length, 0.321f) << "the rest of the session is taken: " << c.said;
         EXPECT_EQ(s->preset_name, "My fox");
         ASSERT_EQ(w.size(), 1u) << c.said;
         EXPECT_EQ(w[0].rfind(c.said, 0), 0u) << w[0];

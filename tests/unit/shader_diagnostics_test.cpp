@@ -153,13 +153,13 @@ TEST(ShaderVariants, EveryCombinationOfTheTablesVariantDefines) {
     EXPECT_EQ(all.size(), size_t{1} << names.size());
     EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), all.size()) << "all distinct";
     // What the renderer compiles is among them, whatever the switches.
-    FurParams p;
+    Look p;
     for (bool on : {false, true}) {
-        p.antialias = on;
-        p.noise_in_shader = !on;
-        p.wind_strength = on ? 0.5f : 0.0f;
-        p.gravity = 0.0f;
-        p.color_map = on ? "tint.png" : "";
+        p.view.antialias = on;
+        p.view.noise_in_shader = !on;
+        p.motion.wind_strength = on ? 0.5f : 0.0f;
+        p.motion.gravity = 0.0f;
+        p.coats[0].color_map = on ? "tint.png" : "";
         EXPECT_NE(std::find(all.begin(), all.end(), variant_defines(p)), all.end()) << variant_defines(p);
     }
 }

@@ -15,7 +15,7 @@ using namespace furlab;
 namespace {
 
 // Arc length of the strand of cell (cx, cy) from its root to its top, model units.
-double path_length(const FurParams& p, int cx, int cy) {
+double path_length(const Look& p, int cx, int cy) {
     const StrandGrid g = strand_grid(p);
     const double cell = kModelUnitsPerTextureUnit / g.cells_t;
     test::RefStrand s = test::ref_strand(p, cx, cy, 0.0f);
@@ -25,7 +25,7 @@ double path_length(const FurParams& p, int cx, int cy) {
     for (int i = 1; i <= kSteps; ++i) {
         float h = s.top * static_cast<float>(i) / kSteps;
         glm::vec2 c = test::ref_offset(p, s, h);
-        double dx = (c.x - prev.x) * cell, dy = (c.y - prev.y) * cell, dz = p.length * s.top / kSteps;
+        double dx = (c.x - prev.x) * cell, dy = (c.y - prev.y) * cell, dz = p.coats[0].length * s.top / kSteps;
         sum += std::sqrt(dx * dx + dy * dy + dz * dz);
         prev = c;
     }
@@ -35,21 +35,21 @@ double path_length(const FurParams& p, int cx, int cy) {
 }  // namespace
 
 TEST(StrandLength, NeverPastLengthWhateverVariationCurlAndClumping) {
-    FurParams p;
-    p.pattern = Pattern::strands;
+    Look p;
+    p.coats[0].pattern = Pattern::strands;
     int checked = 0;
     for (float length : {0.02f, 0.12f, 0.5f})
         for (float frequency : {10.0f, 250.0f, 2000.0f})
             for (float curl : {0.0f, 1.0f, 4.0f})
                 for (float clumping : {0.0f, 1.0f})
                     for (float variation : {0.0f, 0.5f, 1.0f}) {
-                        p.length = length;
-                        p.frequency = frequency;
-                        p.curl = curl;
-                        p.curl_radius = 0.25f;
-                        p.clumping = clumping;
-                        p.clump_size = 2.0f;
-                        p.length_variation = variation;
+                        p.coats[0].length = length;
+                        p.coats[0].frequency = frequency;
+                        p.coats[0].curl = curl;
+                        p.coats[0].curl_radius = 0.25f;
+                        p.coats[0].clumping = clumping;
+                        p.coats[0].clump_size = 2.0f;
+                        p.coats[0].length_variation = variation;
                         double longest = 0;
                         for (int i = 0; i < 12; ++i) {
                             test::RefStrand s = test::ref_strand(p, 3 * i, 7 * i + 1, 0.0f);
@@ -69,9 +69,9 @@ TEST(StrandLength, NeverPastLengthWhateverVariationCurlAndClumping) {
 }
 
 TEST(StrandLength, GridHasTheSeedsDensityAndWraps) {
-    FurParams p;
+    Look p;
     for (float f : {10.0f, 250.0f, 1000.0f}) {
-        p.frequency = f;
+        p.coats[0].frequency = f;
         StrandGrid g = strand_grid(p);
         EXPECT_EQ(g.cells_s, std::round(g.cells_s)) << "whole along s, so the grid closes";
         // The seed's function has two strands per period cell (pi/f by 2 pi/f): f^2/pi^2 a unit.
@@ -85,20 +85,20 @@ TEST(StrandLength, GridHasTheSeedsDensityAndWraps) {
 // reference's strands over their heights, at the default look (which must take the
 // 2x2) and at the widest settings (which must not).
 TEST(StrandLength, CellReachBoundsEveryDisc) {
-    FurParams wide;
-    wide.pattern = Pattern::strands;
-    wide.strand_jitter = 1.0f;
-    wide.thickness = 0.35f;
-    wide.taper = 0.3f;
-    wide.clumping = 1.0f;
-    wide.clump_size = 3.0f;
-    wide.curl = 2.0f;
-    wide.curl_radius = 0.25f;
-    FurParams def;
-    def.pattern = Pattern::strands;
+    Look wide;
+    wide.coats[0].pattern = Pattern::strands;
+    wide.coats[0].strand_jitter = 1.0f;
+    wide.coats[0].thickness = 0.35f;
+    wide.coats[0].taper = 0.3f;
+    wide.coats[0].clumping = 1.0f;
+    wide.coats[0].clump_size = 3.0f;
+    wide.coats[0].curl = 2.0f;
+    wide.coats[0].curl_radius = 0.25f;
+    Look def;
+    def.coats[0].pattern = Pattern::strands;
     EXPECT_TRUE(strand_grid(def).near4) << strand_grid(def).cell_reach;
     EXPECT_FALSE(strand_grid(wide).near4);
-    for (const FurParams& p : {def, wide}) {
+    for (const Look& p : {def, wide}) {
         const float bound = strand_grid(p).cell_reach;
         float widest = 0.0f;
         for (int cy = 0; cy < 40; ++cy)

@@ -68,7 +68,7 @@ protected:
         frame();
     }
 
-    FurParams params;
+    Look params;
     PanelState state;
     EditHistory history;
     std::vector<ShaderParamDecl> shader_decls;
@@ -94,37 +94,37 @@ TEST_F(PanelTest, DragChangesValueWithinRangeAsOneUndoStep) {
     const WidgetRect r = state.rects["shells"];
     ImVec2 c = r.center();
     drag(c, ImVec2(c.x + 120, c.y));
-    EXPECT_GT(params.shells, 30);
-    EXPECT_LE(params.shells, 256);
+    EXPECT_GT(params.view.shells, 30);
+    EXPECT_LE(params.view.shells, 256);
     EXPECT_EQ(history.size(), 1u) << "a whole drag is one step";
-    const int dragged = params.shells;
+    const int dragged = params.view.shells;
 
     // Far past the end of the slider: clamped to the range.
     drag(ImVec2(c.x, c.y), ImVec2(c.x + 5000, c.y));
-    EXPECT_EQ(params.shells, 256);
+    EXPECT_EQ(params.view.shells, 256);
     EXPECT_EQ(history.size(), 2u);
 
     key('Z', true, false);  // undo
-    EXPECT_EQ(params.shells, dragged);
+    EXPECT_EQ(params.view.shells, dragged);
     key('Z', true, false);
-    EXPECT_EQ(params.shells, 30);
+    EXPECT_EQ(params.view.shells, 30);
     key('Z', true, false);  // nothing more to undo
-    EXPECT_EQ(params.shells, 30);
+    EXPECT_EQ(params.view.shells, 30);
     key('Z', true, true);   // Ctrl+Shift+Z: redo
-    EXPECT_EQ(params.shells, dragged);
+    EXPECT_EQ(params.view.shells, dragged);
     key('Y', true, false);  // Ctrl+Y: redo
-    EXPECT_EQ(params.shells, 256);
+    EXPECT_EQ(params.view.shells, 256);
     EXPECT_EQ(history.size(), 2u);
 }
 
 TEST_F(PanelTest, FloatSliderDragStaysInRange) {
     const WidgetRect r = state.rects["sharpness"];
     drag(r.center(), ImVec2(r.min.x - 3000, r.center().y));
-    EXPECT_FLOAT_EQ(params.sharpness, static_cast<float>(find_field("sharpness")->min));
+    EXPECT_FLOAT_EQ(params.coats[0].sharpness, static_cast<float>(find_field("sharpness")->min));
 }
 
 TEST_F(PanelTest, RightClickResetsToDefault) {
-    params.frequency = 900.0f;
+    params.coats[0].frequency = 900.0f;
     frame();
     frame();
     EXPECT_EQ(history.size(), 1u);
@@ -139,43 +139,43 @@ TEST_F(PanelTest, RightClickResetsToDefault) {
     mouse(item, 0, true);
     mouse(item, 0, false);
     frame();
-    EXPECT_FLOAT_EQ(params.frequency, default_params().frequency);
+    EXPECT_FLOAT_EQ(params.coats[0].frequency, default_params().coats[0].frequency);
     EXPECT_EQ(history.size(), 2u) << "a reset is an undo step";
     key('Z', true, false);
-    EXPECT_FLOAT_EQ(params.frequency, 900.0f);
+    EXPECT_FLOAT_EQ(params.coats[0].frequency, 900.0f);
 }
 
 TEST_F(PanelTest, ResetGroupRestoresOnlyThatGroup) {
-    params.ambient = 1.9f;
-    params.specular = 0.0f;
-    params.shells = 12;
+    params.coats[0].ambient = 1.9f;
+    params.coats[0].specular = 0.0f;
+    params.view.shells = 12;
     reset_group(params, "lighting");
-    EXPECT_FLOAT_EQ(params.ambient, default_params().ambient);
-    EXPECT_FLOAT_EQ(params.specular, default_params().specular);
-    EXPECT_EQ(params.shells, 12);
+    EXPECT_FLOAT_EQ(params.coats[0].ambient, default_params().coats[0].ambient);
+    EXPECT_FLOAT_EQ(params.coats[0].specular, default_params().coats[0].specular);
+    EXPECT_EQ(params.view.shells, 12);
 }
 
 TEST(EditHistory, BranchesAndLimits) {
     EditHistory h(3);
-    FurParams a, b = a, c = a;
-    b.shells = 5;
-    c.shells = 7;
+    Look a, b = a, c = a;
+    b.view.shells = 5;
+    c.view.shells = 7;
     h.record(a, a);  // no change, no step
     EXPECT_EQ(h.size(), 0u);
     h.record(a, b);
     h.record(b, c);
-    FurParams p = c;
+    Look p = c;
     EXPECT_TRUE(h.undo(p));
-    EXPECT_EQ(p.shells, 5);
+    EXPECT_EQ(p.view.shells, 5);
     // A new edit after an undo drops the redo branch.
-    FurParams d = p;
-    d.shells = 9;
+    Look d = p;
+    d.view.shells = 9;
     h.record(p, d);
     EXPECT_FALSE(h.can_redo());
     EXPECT_EQ(h.size(), 2u);
     for (int i = 0; i < 5; ++i) {
-        FurParams e = d;
-        e.shells = 20 + i;
+        Look e = d;
+        e.view.shells = 20 + i;
         h.record(d, e);
         d = e;
     }
@@ -202,7 +202,7 @@ TEST_F(PanelTest, ShaderDeclaredParameterGetsASliderAndUndo) {
 // above all the others, and a search with no match says so once.
 TEST(PanelParts, TheSceneGroupFirstThenTheRestDrawEveryFieldOnce) {
     test::create_imgui_context(ImVec2(1200, 3000));
-    FurParams params;
+    Look params;
     PanelState state;
     auto frame = [&] {
         ImGui::NewFrame();
