@@ -62,7 +62,7 @@ bool Renderer::animated(const Look& asked) {
     // Fins are drawn for fins, and for the polygon on a model other than the sphere.
     const bool fins = params.view.silhouette != Silhouette::none;
     const bool polygon = params.view.silhouette == Silhouette::background_polygon;
-    const bool march = params.view.method == Method::march && coat_count(params) == 1;
+    const bool march = params.view.method == Method::march;
     auto reads_time_in = [&](const ProgramSet& set) {
         auto reads_time = [&](ProgramId id) { return program(set, id).uniform("u_time") >= 0; };
         return reads_time(ProgramId::shell) || (march && reads_time(ProgramId::march)) ||
@@ -209,10 +209,7 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
     bool post = params.view.blur != Blur::none || params.view.antialias;
     // Anti-aliasing blends the shells in 16 bits a channel (see ColorDepth). The march
     // composites its layers in the shader, in float, and writes each pixel once: 8 bits.
-    const bool march = params.view.method == Method::march && !stacked;
-    if (coat_count(params) > 1 && params.view.method == Method::march)
-        notes_.push_back("method=march composites one coat; this look's " + std::to_string(coat_count(params)) +
-                         " coats are drawn as shells");
+    const bool march = params.view.method == Method::march;
     const ColorDepth depth = params.view.antialias && !march ? ColorDepth::bits16 : ColorDepth::bits8;
     if (std::string err; post && !prepare_post_targets(target, depth, err)) {
         // Drawn straight into the target instead: the frame without its filter beats
@@ -278,9 +275,12 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
     // 2. Shells 1..N: one instanced draw of the front-facing triangles, inner shell
     //    first (GL keeps instance order, so blending composites outwards correctly);
     //    or, marched, one pass over the outermost shell (renderer_march.cpp).
-    if (params.view.shells > 0 && march) {
+    if (params.view.shells > 0 && march && stacked && coats_marchable(coats)) {
         timer_.begin("march");
-        draw_march(model, program(*progs, ProgramId::march), params, scene, view_proj, time);
+        draw_coat_march(model, coats, scene, view_proj, time);
+    } else if (params.view.shells > 0 && march) {
+        timer_.begin("march");
+        draw_march(model, program(*progs, ProgramId::march), params, scene, view_proj, time, MarchSlab{});
     } else if (params.view.shells > 0 && stacked) {
         timer_.begin("shells");
         mesh.bind_front();

@@ -162,10 +162,18 @@ private:
     void use(const ShaderProgram& prog, size_t coat, const Look& params, double time);
     void update_noise(const Look& params);
     // method=march (renderer_march.cpp): the base depth into base_depth_ (false when
-    // that texture cannot be made), and the marched pass over the outermost shell.
+    // that texture cannot be made), and the marched pass over the outermost shell,
+    // walking the layers `slab` says with coat block `slab.coat_block`; false when it
+    // drew nothing (no depth texture) or was interrupted.
     bool copy_base_depth(const RenderTarget& scene);
-    void draw_march(Model& model, const ShaderProgram& march, const Look& params, const RenderTarget& scene,
-                    const glm::mat4& view_proj, double time);
+    struct MarchSlab {
+        size_t coat_block = 0;
+        int top = -1;     // the highest layer walked; -1: the coat's outermost
+        int bottom = 1;   // the lowest
+        bool copy_depth = true;  // the first pass of a frame copies the base's depth
+    };
+    bool draw_march(Model& model, const ShaderProgram& march, const Look& params, const RenderTarget& scene,
+                    const glm::mat4& view_proj, double time, const MarchSlab& slab);
     // `build`: find the silhouette edges for `eye_model` first (false: draw the fins the
     // last call found again, for the next coat).
     void draw_fins(Model& m, const glm::vec3& eye_model, bool build = true);
@@ -178,6 +186,12 @@ private:
     std::vector<CoatPass> coat_passes(const Look& look, Model& model);
     // The coat blocks of `coats` are this frame's from index 1 (0 is the look's own).
     void draw_coat_shells(GpuMesh& mesh, const std::vector<CoatPass>& coats, GLsizei front_count, double time);
+    // The same coats marched (method=march): one pass per coat and height slab; when
+    // a coat's march.frag cannot walk a slab (an artist's copy from before slabs,
+    // without u_march_top), coats_marchable notes it and they are drawn as shells.
+    bool coats_marchable(const std::vector<CoatPass>& coats);
+    void draw_coat_march(Model& model, const std::vector<CoatPass>& coats, const RenderTarget& scene,
+                         const glm::mat4& view_proj, double time);
     void draw_background_polygon(const ShaderProgram& polygon, const Look& params, const Camera& camera,
                                  const glm::mat4& model_matrix);
     // Sizes the post passes' two targets like `target`; false with `error` when one

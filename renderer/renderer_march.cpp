@@ -43,13 +43,15 @@ bool Renderer::copy_base_depth(const RenderTarget& scene) {
     return true;
 }
 
-void Renderer::draw_march(Model& model, const ShaderProgram& march, const Look& params, const RenderTarget& scene,
-                          const glm::mat4& view_proj, double time) {
-    if (!copy_base_depth(scene)) {
+bool Renderer::draw_march(Model& model, const ShaderProgram& march, const Look& params, const RenderTarget& scene,
+                          const glm::mat4& view_proj, double time, const MarchSlab& slab) {
+    if (slab.copy_depth && !copy_base_depth(scene)) {
         notes_.push_back("method=march: cannot make the depth texture it reads; drawing no fur");
-        return;
+        return false;
     }
-    use(march, 0, params, time);
+    use(march, slab.coat_block, params, time);
+    glUniform1i(march.uniform("u_march_top"), slab.top < 0 ? params.view.shells : slab.top);
+    glUniform1i(march.uniform("u_march_bottom"), slab.bottom);
     glActiveTexture(GL_TEXTURE0 + kBaseDepthUnit);
     glBindTexture(GL_TEXTURE_2D, base_depth_.get());
     glActiveTexture(GL_TEXTURE0);
@@ -85,6 +87,7 @@ void Renderer::draw_march(Model& model, const ShaderProgram& march, const Look& 
     if (stop_) glDisable(GL_SCISSOR_TEST);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_CULL_FACE);
+    return !interrupted_;
 }
 
 }  // namespace furlab

@@ -15,6 +15,8 @@
 // The layer's texture point is the hull's plus the run mapped through the texture
 // coordinates' derivatives, less the wind's lateral offset of the strand at that
 // height (wind.glsl's arc), so the root whose bent strand passes there is evaluated.
+// A pass may walk only a range of the layers: a look of several coats marches each
+// coat's layers in height slabs, bottom slab first, each drawn over the last.
 // Not here: the skin (the base pass), fins and post.
 
 #define FURLAB_MARCH_PASS 1
@@ -30,6 +32,10 @@ in vec2 v_uv;
 uniform sampler2D u_base_depth;  // the base pass's depth (1: no skin at this pixel)
 uniform mat4 u_inv_view_proj;
 uniform vec2 u_target_size;
+// The layers this pass walks, from the top down: the whole coat (u_shells .. 1), or,
+// for a look of several coats, one height slab's (renderer_coats.cpp).
+uniform int u_march_top;
+uniform int u_march_bottom;
 
 out vec4 frag_color;
 
@@ -139,7 +145,9 @@ void main() {
     // The strand's direction turns by angle * h (wind.glsl's arc): from the tip down,
     // one rotation by angle / shells a layer.
     vec2 step_turn = vec2(cos(angle / shells), sin(angle / shells));
-    vec2 turn = vec2(cos(angle), sin(angle));
+    // (The parentheses keep the whole coat's first turn exactly angle: top / shells is 1.)
+    float angle_top = angle * (float(u_march_top) / shells);
+    vec2 turn = vec2(cos(angle_top), sin(angle_top));
     vec3 color = vec3(0.0);
     float transmit = 1.0;
 #if !FURLAB_PATTERN && !FURLAB_MAPS
@@ -180,7 +188,7 @@ void main() {
     // Past 6 the anti-aliasing shows every layer's mean coverage: nothing is bare.
     bool can_skip = dt_ddep < 1e8 && footprint_max <= 6.0;
 #endif
-    for (int layer = u_shells; layer >= 1; --layer) {
+    for (int layer = u_march_top; layer >= u_march_bottom; --layer) {
         float h = float(layer) / shells;
         float along = angle < 1e-3 ? h : turn.y / angle;
         float across = angle < 1e-3 ? 0.5 * angle * h * h : (1.0 - turn.x) / angle;

@@ -2,19 +2,24 @@
 // library's looks draw exactly the same from their version 2 text (the migration), a
 // coat that is hidden draws nothing (the stacked path equals the one-coat path), both
 // coats of each two-coat library look show, guard hairs stand over the undercoat
-// which shows between them, and `render --coats N --set coats.N.key=...` makes the
+// which shows between them (shells and march), and `render --coats N --set coats.N.key=...` makes the
 // same frame as the preset it describes.
 #include "params/coats.hpp"
 #include "presets/preset.hpp"
 #include "assets/image_io.hpp"
+#include "renderer/shader_files.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/gl/gl_images.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
+
+#include <unistd.h>
 
 using namespace furlab;
 namespace fs = std::filesystem;
@@ -48,16 +53,18 @@ TEST(Coats, EveryLibraryLookDrawsTheSameFromItsVersion2Text) {
 
 TEST(Coats, AHiddenCoatDrawsNothing) {
     // The stacked path (two coats, one hidden) against the one-coat path, for both
-    // patterns, with fins and the march's fallback note.
-    for (const char* pattern : {"seed", "strands"}) {
-        Look one;
-        one.coats[0].pattern = std::string(pattern) == "seed" ? Pattern::seed : Pattern::strands;
-        Look two = one;
-        Coat hidden = coat_template(two, 0, CoatTemplate::guard_hairs);
-        hidden.visible = false;
-        ASSERT_TRUE(insert_coat(two, 1, hidden));
-        EXPECT_TRUE(identical(draw(one), draw(two))) << pattern;
-    }
+    // patterns and both methods, with fins.
+    for (Method method : {Method::shells, Method::march})
+        for (const char* pattern : {"seed", "strands"}) {
+            Look one;
+            one.view.method = method;
+            one.coats[0].pattern = std::string(pattern) == "seed" ? Pattern::seed : Pattern::strands;
+            Look two = one;
+            Coat hidden = coat_template(two, 0, CoatTemplate::guard_hairs);
+            hidden.visible = false;
+            ASSERT_TRUE(insert_coat(two, 1, hidden));
+            EXPECT_TRUE(identical(draw(one), draw(two))) << pattern << (method == Method::march ? ", march" : "");
+        }
 }
 
 TEST(Coats, BothCoatsOfEachTwoCoatLibraryLookShow) {
@@ -79,9 +86,13 @@ TEST(Coats, BothCoatsOfEachTwoCoatLibraryLookShow) {
     }
 }
 
-TEST(Coats, GuardHairsStandOverTheUndercoatWhichShowsBetweenThem) {
+namespace {
+// GuardHairsStandOverTheUndercoat..., drawn with `method`.
+void expect_guard_hairs_over_undercoat(Method method) {
+    SCOPED_TRACE(method == Method::march ? "method=march" : "method=shells");
     // A green undercoat and sparse red guard hairs three times as long, unlit colours.
     Look look;
+    look.view.method = method;
     look.view.blur = Blur::none;
     look.view.silhouette = Silhouette::none;
     look.coats[0].ambient = 1.0f;
@@ -128,6 +139,32 @@ TEST(Coats, GuardHairsStandOverTheUndercoatWhichShowsBetweenThem) {
         }
     EXPECT_EQ(green_above, 0u) << "undercoat above its own length";
 }
+}  // namespace
+
+TEST(Coats, GuardHairsStandOverTheUndercoatWhichShowsBetweenThem) { expect_guard_hairs_over_undercoat(Method::shells); }
+
+// The march walks one coat a pass, in height slabs (renderer_coats.cpp): the same
+// composition, and near the shells' frame of the same look.
+TEST(Coats, MarchedCoatsStandOverEachOtherAsTheShellsDo) {
+    expect_guard_hairs_over_undercoat(Method::march);
+    PresetLoad load = load_preset_file((kLibrary / "husky.json").string());
+    ASSERT_TRUE(load.ok);
+    Look shells = load.preset.params, march = shells;
+    march.view.method = Method::march;
+    const Image marched = draw(march);
+    EXPECT_EQ(test::renderer().notes(), std::vector<std::string>{}) << "no note: the coats are marched";
+    const double to_shells = test::mean_abs_diff(marched, draw(shells));
+    Look guard_alone = march, under_alone = march;
+    guard_alone.coats[0].visible = false;
+    under_alone.coats[1].visible = false;
+    const double without_under = test::mean_abs_diff(marched, draw(guard_alone));
+    const double without_guard = test::mean_abs_diff(marched, draw(under_alone));
+    std::cout << "husky marched: mean difference to the shells " << to_shells << ", without the undercoat "
+              << without_under << ", without the guard hairs " << without_guard << "\n";
+    EXPECT_GT(without_under, 1.0) << "the marched undercoat does not show";
+    EXPECT_GT(without_guard, 1.0) << "the marched guard hairs do not show";
+    EXPECT_LT(to_shells, 0.6 * std::min(without_under, without_guard)) << "the marched coats are not the shells' look";
+}
 
 TEST(Coats, TheCommandLineMakesTheSameFrameAsThePresetItDescribes) {
     const fs::path dir = fs::temp_directory_path() / "furlab-coats-cli";
@@ -154,5 +191,45 @@ TEST(Coats, TheCommandLineMakesTheSameFrameAsThePresetItDescribes) {
     ASSERT_TRUE(a && b) << e;
     // format_value rounds (%g); the frames agree within rounding, not bit for bit.
     EXPECT_LT(test::mean_abs_diff(*a, *b), 0.5);
+    fs::remove_all(dir);
+}
+
+// A shader folder copied before the slabs: its march.frag walks every layer whatever
+// the pass, so the coats would be drawn again and again; they are drawn as shells,
+// and the note says why.
+TEST(Coats, AMarchFragWithoutSlabsDrawsTheCoatsAsShells) {
+    const fs::path dir = fs::temp_directory_path() / ("furlab-old-march-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::copy(FURLAB_TEST_SHADER_DIR, dir);
+    std::string err;
+    std::string text = *read_text_file(dir / "march.frag", err);
+    for (const char* from : {"uniform int u_march_top;\n", "uniform int u_march_bottom;\n"}) {
+        const size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        text.erase(at, std::string(from).size());
+    }
+    for (const auto& [from, to] : {std::pair<std::string, std::string>{"float(u_march_top)", "float(u_shells)"},
+                                   {"layer = u_march_top; layer >= u_march_bottom;", "layer = u_shells; layer >= 1;"}}) {
+        const size_t at = text.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        text.replace(at, from.size(), to);
+    }
+    std::ofstream(dir / "march.frag", std::ios::trunc) << text;
+    std::vector<ShaderDiagnostic> diags;
+    std::unique_ptr<Renderer> old = Renderer::create(dir, diags, test::assets());
+    ASSERT_TRUE(old) << (diags.empty() ? "" : diags.front().to_string());
+    PresetLoad load = load_preset_file((kLibrary / "husky.json").string());
+    ASSERT_TRUE(load.ok);
+    Look march = load.preset.params;
+    march.view.method = Method::march;
+    const Image drawn = test::render_image(march, test::default_camera(march, kW, kH), kW, kH, 0.0, old.get());
+    ASSERT_EQ(old->notes().size(), 1u);
+    EXPECT_NE(old->notes()[0].find("march.frag reads no u_march_top"), std::string::npos) << old->notes()[0];
+    // One coat still marches with it.
+    Look one;
+    one.view.method = Method::march;
+    test::render_image(one, test::default_camera(one, kW, kH), kW, kH, 0.0, old.get());
+    EXPECT_TRUE(old->notes().empty()) << old->notes()[0];
+    EXPECT_GT(test::mean_abs_diff(drawn, draw(Look{})), 1.0);
     fs::remove_all(dir);
 }
