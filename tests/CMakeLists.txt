@@ -93,7 +93,7 @@ add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_u
   window/editor_help_window_test.cpp window/motion_window_test.cpp window/model_window_test.cpp
   window/export_window_test.cpp window/hostile_window_test.cpp window/untrusted_files_window_test.cpp
   window/scene_window_test.cpp window/shader_folder_window_test.cpp
-  window/maps_window_test.cpp window/coats_window_test.cpp)
+  window/maps_window_test.cpp window/coats_window_test.cpp window/property_grid_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 # The test-only drag source that drops a file on the editor's window (X11 XDND).
 find_package(X11 REQUIRED)

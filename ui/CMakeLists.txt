@@ -3,6 +3,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(furlab_ui STATIC
   edit_history.cpp
   param_panel.cpp
+  property_grid.cpp
   coat_tabs.cpp
   stats_panel.cpp
   preset_panel.cpp

@@ -4,9 +4,13 @@
 #include "params/field_visit.hpp"
 #include "params/param_parse.hpp"
 #include "ui/param_search.hpp"
+#include "ui/property_grid.hpp"
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
+#include <span>
+#include <vector>
 
 namespace furlab {
 
@@ -34,7 +38,8 @@ bool blank(const char* text) {
 // The widget for one field; returns true if it changed the value. `swatch`: where a
 // colour field's square is (left empty for other types).
 bool field_widget(P& p, const FieldInfo& f, int coat, WidgetRect& swatch) {
-    const std::string label = std::string(f.label) + "##" + std::string(f.key);
+    // The name is the grid's left cell (property_grid.hpp): the widget's own label is hidden.
+    const std::string label = "##" + std::string(f.key);
     // AlwaysClamp: a value typed with Ctrl+click is clamped to the range too.
     const ImGuiSliderFlags clamp = ImGuiSliderFlags_AlwaysClamp;
     return visit_field(f, p, coat, overloaded{
@@ -126,34 +131,59 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         s.rects.clear();
         s.group_rects.clear();
         s.swatches.clear();
+        s.name_rects.clear();
     }
     bool changed = false;
     std::string_view group;
     bool open = false;
     const bool searching = !blank(s.search);
-    if (!part.key_prefix.empty()) ImGui::PushID(part.key_prefix.c_str());
-    for (const FieldInfo& f : fields()) {
+    const std::span<const FieldInfo> all = fields();
+    // Which of this part's fields differ from their defaults, and how many per group,
+    // for the marks, the headers' counts and "changed only".
+    auto in_part = [&](const FieldInfo& f) {
         if ((part.which == ParamPart::only && f.group != part.group) ||
             (part.which == ParamPart::all_but && f.group == part.group))
-            continue;
-        if ((part.scopes == ParamPart::look && f.scope == Scope::coat) ||
-            (part.scopes == ParamPart::coat && f.scope != Scope::coat))
-            continue;
+            return false;
+        return !((part.scopes == ParamPart::look && f.scope == Scope::coat) ||
+                 (part.scopes == ParamPart::coat && f.scope != Scope::coat));
+    };
+    std::vector<char> differs(all.size(), 0);
+    std::map<std::string_view, int> changed_in;
+    for (size_t i = 0; i < all.size(); ++i)
+        if (in_part(all[i]) && format_value(all[i], p, part.coat_index) != format_value(all[i], default_params())) {
+            differs[i] = 1;
+            ++changed_in[all[i].group];
+        }
+    bool in_grid = false;
+    auto end_grid = [&] {
+        if (in_grid) end_property_grid();
+        in_grid = false;
+    };
+    if (!part.key_prefix.empty()) ImGui::PushID(part.key_prefix.c_str());
+    for (size_t i = 0; i < all.size(); ++i) {
+        const FieldInfo& f = all[i];
+        if (!in_part(f) || (s.only_changed && !differs[i])) continue;
         if (searching) {
             if (!field_matches(f, s.search)) continue;
             if (f.group != group) {
+                end_grid();
                 group = f.group;
                 ImGui::TextDisabled("%s", std::string(group).c_str());
             }
             open = true;
         } else if (f.group != group) {
+            end_grid();
             group = f.group;
-            std::string header(group);
+            const std::string header(group);
+            const int n = changed_in.count(group) ? changed_in[group] : 0;
+            // The count in the label, the ID by the group's name alone: a count that
+            // changes keeps the header (and whether it is open).
+            const std::string label = header + (n > 0 ? " (" + std::to_string(n) + " changed)" : "") + "###" + header;
             ImGui::SetNextItemOpen(true, ImGuiCond_FirstUseEver);
-            open = ImGui::CollapsingHeader(header.c_str());
+            open = ImGui::CollapsingHeader(label.c_str());
             s.group_rects[header] = WidgetRect::of_last_item();
             if (ImGui::BeginPopupContextItem(("group-menu-" + header).c_str())) {
-                if (ImGui::MenuItem(("Reset group \"" + header + "\"").c_str())) {
+                if (ImGui::MenuItem(("Reset group \"" + header + "\"").c_str(), nullptr, false, n > 0)) {
                     reset_group(p, group, part.coat_index);
                     changed = true;
                 }
@@ -161,9 +191,16 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
             }
         }
         if (!open) continue;
+        if (!in_grid && !(in_grid = begin_property_grid())) continue;
+        const std::string key = part.key_prefix + std::string(f.key);
+        const float browse = f.type == FieldType::Path ? ImGui::CalcTextSize("...").x +
+                                                             ImGui::GetStyle().FramePadding.x * 2.0f +
+                                                             ImGui::GetStyle().ItemSpacing.x
+                                                       : 0.0f;
+        if (property_row(std::string(f.label), differs[i], browse)) ImGui::SetTooltip("%s", tooltip_text(f).c_str());
+        s.name_rects[key] = WidgetRect::of_last_item();
         WidgetRect swatch{};
         changed |= field_widget(p, f, part.coat_index, swatch);
-        const std::string key = part.key_prefix + std::string(f.key);
         if (f.type == FieldType::Color) s.swatches[key] = swatch;
         s.drawn.push_back(key);
         s.rects[key] = WidgetRect::of_last_item();
@@ -183,7 +220,13 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
             s.rects["browse " + key] = WidgetRect::of_last_item();
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("Choose the image in a browser that shows it");
         }
+        if (property_reset("##reset-" + key, differs[i], "Reset to the default, " + format_value(f, default_params()))) {
+            reset_field(p, f, part.coat_index);
+            changed = true;
+        }
+        if (differs[i]) s.rects["reset " + key] = WidgetRect::of_last_item();
     }
+    end_grid();
     if (!part.key_prefix.empty()) ImGui::PopID();
     // Whether any field matches at all: draw_search_outcome says so once, after the
     // shaders' own parameters, which may match where no field does.
@@ -197,7 +240,10 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
 void draw_param_search(PanelState& s) {
     if (s.focus_search) ImGui::SetKeyboardFocusHere();
     s.focus_search = false;
-    ImGui::SetNextItemWidth(-FLT_MIN);
+    // The box fills the row but for "changed only" beside it.
+    const char* only_label = "changed only";
+    ImGui::SetNextItemWidth(-(ImGui::CalcTextSize(only_label).x + ImGui::GetFrameHeight() +
+                              ImGui::GetStyle().ItemInnerSpacing.x + ImGui::GetStyle().ItemSpacing.x));
     const bool was_active = s.search_active;
     ImGui::InputTextWithHint("##search", "search parameters (Ctrl+F)", s.search, sizeof s.search);
     s.search_rect = WidgetRect::of_last_item();
@@ -211,6 +257,10 @@ void draw_param_search(PanelState& s) {
     s.search_active = ImGui::IsItemActive();
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Shows only the parameters whose label, key, group or description\nhas every word typed here");
+    ImGui::SameLine();
+    ImGui::Checkbox(only_label, &s.only_changed);
+    s.only_changed_rect = WidgetRect::of_last_item();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Shows only the settings that differ from their defaults");
 }
 
 bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, const std::vector<std::string>& issues,

@@ -1,7 +1,10 @@
-// param_panel.hpp: the parameter panel, generated from the field table: one widget
-// per field (slider, colour editor, checkbox, combo or direction by its type) in a
-// collapsing header per group (while the search box has text: only the fields that
-// match it, under their groups' names), with a tooltip (description, range, default), a
+// param_panel.hpp: the parameter panel, generated from the field table: one row per
+// field in a two-column grid (ui/property_grid.hpp: its name left, its widget right:
+// slider, colour editor, checkbox, combo or direction by its type), a collapsing
+// header per group that counts its changed settings (while the search box has text:
+// only the fields that match it, under their groups' names; with "changed only", only
+// the settings that differ from their defaults), a tooltip (description, range,
+// default), a changed setting's name marked with its reset button at the row's end, a
 // right-click "Reset to default" per widget and "Reset group" per header. A field
 // added to the table appears here with no UI code. Edits go to Look in place;
 // undo steps are recorded per completed edit. ImGui only: no GL, no GLFW.
@@ -38,6 +41,11 @@ struct PanelState {
     std::map<std::string, WidgetRect> rects;  // main widget of each field, screen space
     std::map<std::string, WidgetRect> group_rects;
     std::map<std::string, WidgetRect> swatches;  // the colour square of each colour field
+    std::map<std::string, WidgetRect> name_rects;  // each field's name, the grid's left cell
+    // "changed only" beside the search box: only the settings that differ from their
+    // defaults are drawn (and only the groups that have one).
+    bool only_changed = false;
+    WidgetRect only_changed_rect;
     // The search box (draw_param_search): only fields matching it are drawn
     // (ui/param_search.hpp), under their group's name instead of a collapsing header.
     char search[64] = "";

@@ -35,7 +35,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 }
 }  // namespace
 
-// The look the clip draws: the turntable's turn so far (view_.scene.model, a turn about the
+// The look the clip draws: the turntable's turn so far (view_.model, a turn about the
 // scene's up axis) folded into model_rotation, so the clip's pose is the view's.
 Look Editor::export_look() const {
     Look look = params_;

@@ -154,6 +154,21 @@ void Editor::tell_layout() {
         // The end of the list: a test that waits for this reads every position above.
         test_event("search \"" + told_.search + "\" widgets told");
     }
+    // "changed only": what it draws whenever that changes (a reset takes a row away),
+    // then where those widgets are.
+    std::string only = "off";
+    if (panel_.only_changed) {
+        only = "on draws";
+        for (const std::string& k : panel_.drawn) only += " " + k;
+    }
+    if (told_.changed_only != only) {
+        test_event("changed only " + (told_.changed_only = only));
+        for (const auto& [key, r] : panel_.rects) {
+            std::snprintf(buf, sizeof buf, "widget %s at %.0f %.0f", key.c_str(), r.center().x, r.center().y);
+            test_event(buf);
+        }
+        test_event("changed only widgets told");
+    }
     std::string stats = "stats closed";
     if (show_stats_) {
         std::snprintf(buf, sizeof buf, "stats at %.0f %.0f %.0f %.0f", stats_rect_.min.x, stats_rect_.min.y,
@@ -188,6 +203,7 @@ void Editor::tell_layout() {
         test_event(buf);
     };
     tell("search box", panel_.search_rect);
+    tell("changed only", panel_.only_changed_rect);
     if (shaders_.show_editor && shaders_.editor.rects.count("code_area"))
         tell("shader code", shaders_.editor.rects.at("code_area"));
     tell("help button", help_button_);
