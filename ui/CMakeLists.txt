@@ -4,6 +4,7 @@ add_library(furlab_ui STATIC
   edit_history.cpp
   param_panel.cpp
   property_grid.cpp
+  param_menu.cpp
   coat_tabs.cpp
   stats_panel.cpp
   preset_panel.cpp

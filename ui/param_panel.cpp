@@ -3,6 +3,7 @@
 
 #include "params/field_visit.hpp"
 #include "params/param_parse.hpp"
+#include "ui/param_menu.hpp"
 #include "ui/param_search.hpp"
 #include "ui/property_grid.hpp"
 
@@ -132,6 +133,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         s.group_rects.clear();
         s.swatches.clear();
         s.name_rects.clear();
+        s.menu_rects.clear();
     }
     bool changed = false;
     std::string_view group;
@@ -199,6 +201,9 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
                                                        : 0.0f;
         if (property_row(std::string(f.label), differs[i], browse)) ImGui::SetTooltip("%s", tooltip_text(f).c_str());
         s.name_rects[key] = WidgetRect::of_last_item();
+        // Right-click on the name or the value: the row's menu.
+        const std::string menu = "field-menu-" + key;
+        ImGui::OpenPopupOnItemClick(menu.c_str(), ImGuiPopupFlags_MouseButtonRight);
         WidgetRect swatch{};
         changed |= field_widget(p, f, part.coat_index, swatch);
         if (f.type == FieldType::Color) s.swatches[key] = swatch;
@@ -206,13 +211,8 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         s.rects[key] = WidgetRect::of_last_item();
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s", tooltip_text(f).c_str());
-        if (ImGui::BeginPopupContextItem(("field-menu-" + key).c_str())) {
-            if (ImGui::MenuItem("Reset to default")) {
-                reset_field(p, f, part.coat_index);
-                changed = true;
-            }
-            ImGui::EndPopup();
-        }
+        ImGui::OpenPopupOnItemClick(menu.c_str(), ImGuiPopupFlags_MouseButtonRight);
+        changed |= field_menu(p, f, part.coat_index, menu, differs[i], s);
         if (f.type == FieldType::Path) {
             // A file field's browser, with a preview of the image.
             ImGui::SameLine();

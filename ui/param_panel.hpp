@@ -46,6 +46,11 @@ struct PanelState {
     // defaults are drawn (and only the groups that have one).
     bool only_changed = false;
     WidgetRect only_changed_rect;
+    // A row's right-click menu (reset, copy value, paste value, copy as --set): its
+    // items while it is open; what it last put on the clipboard; and what the app
+    // should say (a pasted value that does not parse), which the app clears.
+    std::map<std::string, WidgetRect> menu_rects;
+    std::string copied, message;
     // The search box (draw_param_search): only fields matching it are drawn
     // (ui/param_search.hpp), under their group's name instead of a collapsing header.
     char search[64] = "";

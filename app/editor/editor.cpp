@@ -219,6 +219,8 @@ PresetAction Editor::draw_panel() {
     ImGui::End();
     update_map_browser();
     commit_edits(params_, panel_, history_);
+    if (!panel_.message.empty()) say_warning(panel_.message, 8.0);
+    panel_.message.clear();
     return action;
 }
 

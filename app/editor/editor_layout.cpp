@@ -169,6 +169,20 @@ void Editor::tell_layout() {
         }
         test_event("changed only widgets told");
     }
+    // A row's menu: where its items are once it is open; what it copied.
+    std::string menu;
+    for (const auto& [item, r] : panel_.menu_rects) {
+        std::snprintf(buf, sizeof buf, "menu %s at %.0f %.0f", item.c_str(), r.center().x, r.center().y);
+        menu += buf;
+        menu += '\n';
+    }
+    if (told_.field_menu != menu) {
+        told_.field_menu = menu;
+        for (size_t at = 0, nl; (nl = menu.find('\n', at)) != std::string::npos; at = nl + 1)
+            test_event(menu.substr(at, nl - at));
+        if (!menu.empty()) test_event("menu told");
+    }
+    if (told_.copied != panel_.copied) test_event("copied " + (told_.copied = panel_.copied));
     std::string stats = "stats closed";
     if (show_stats_) {
         std::snprintf(buf, sizeof buf, "stats at %.0f %.0f %.0f %.0f", stats_rect_.min.x, stats_rect_.min.y,

@@ -1,6 +1,8 @@
 // export_settings.cpp: checking the export dialog's settings (see header).
 #include "app/editor/export_settings.hpp"
 
+#include "params/setting_text.hpp"
+
 #include "params/coats.hpp"
 #include "params/field_visit.hpp"
 #include "params/number_format.hpp"
@@ -90,15 +92,6 @@ std::optional<ExportSettings> export_settings_from(const ExportDialogState& d, E
     return s;
 }
 
-std::string shell_word(const std::string& text) {
-    const bool plain = !text.empty() && text.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
-                                                               "0123456789_./,=:%+-") == std::string::npos;
-    if (plain) return text;
-    std::string out = "'";
-    for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
 std::string export_command(const ExportSettings& s, const Look& look, const Camera& camera, int width,
                            int height, const std::string& shader_dir, bool& left_out) {
     // %.17g: a double that reads back as itself; the camera's float angles go through
@@ -120,19 +113,6 @@ std::string export_command(const ExportSettings& s, const Look& look, const Came
            num(glm::degrees(static_cast<double>(camera.pitch))) + "," + flt(camera.distance);
     cmd += " --target " + flt(camera.target.x) + "," + flt(camera.target.y) + "," + flt(camera.target.z);
     if (!shader_dir.empty()) cmd += " --shaders " + shell_word(shader_dir);
-    // Numbers as exact as a preset's (format_value's brief %g would round them).
-    auto exact = [](const FieldInfo& f, const Look& p, int coat) {
-        auto three = [](const glm::vec3& v) {
-            return format_number(v.x, NumberStyle::exact_float) + "," + format_number(v.y, NumberStyle::exact_float) +
-                   "," + format_number(v.z, NumberStyle::exact_float);
-        };
-        return visit_field(f, p, coat, overloaded{
-            [](FloatCRef k) { return format_number(k.value, NumberStyle::exact_float); },
-            [&](ColorCRef k) { return three(k.value); },
-            [&](Vec3CRef k) { return three(k.value); },
-            [&](auto) { return format_value(f, p, coat); },
-        });
-    };
     const Look defaults;
     // A look of several coats: that many coats at their defaults, then each coat's own
     // differences (coats.N.key); one coat keeps the bare keys.
@@ -143,9 +123,9 @@ std::string export_command(const ExportSettings& s, const Look& look, const Came
         const std::string at = coats > 1 ? "coats." + std::to_string(c) + "." : "";
         for (const FieldInfo& f : fields()) {
             if (c > 0 && f.scope != Scope::coat) continue;
-            const std::string v = exact(f, look, c);
+            const std::string v = exact_value(f, look, c);
             const std::string key = f.scope == Scope::coat ? at + std::string(f.key) : std::string(f.key);
-            if (v != exact(f, defaults, 0)) cmd += " --set " + shell_word(key + "=" + v);
+            if (v != exact_value(f, defaults, 0)) cmd += " --set " + shell_word(key + "=" + v);
         }
         if (coats > 1 && coat.visible != defaults.coats[0].visible)
             cmd += " --set " + shell_word(at + "visible=" + (coat.visible ? "true" : "false"));

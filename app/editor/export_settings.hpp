@@ -42,8 +42,6 @@ std::string default_export_path(const std::string& preset_path, ExportFormat for
 std::string export_command(const ExportSettings& s, const Look& look, const Camera& camera, int width,
                            int height, const std::string& shader_dir, bool& left_out);
 
-// `text` as one word for a POSIX shell: as it is when it is plain, else in single
-// quotes.
-std::string shell_word(const std::string& text);
+// (shell_word, which quotes the command's words: params/setting_text.hpp.)
 
 }  // namespace furlab::cli

@@ -18,6 +18,7 @@ struct ToldEvents {
     bool restore = false, search_active = false, help = false, ready = false;
     std::string panel, search, quit_button, stats, preset_hovered, coats, coat_widgets;
     std::string changed_only = "off";  // "on draws" and its keys, or "off"
+    std::string copied, field_menu;    // the panel's last copy; a row menu's items
     std::string export_widgets;    // the export dialog's widgets
     std::string status_cut;        // the status message last said to be cut
     bool motion_lagging = false;   // "motion lagging" / "motion settled"

@@ -2,14 +2,21 @@
 // in the real editor under Xvfb, driven with xdotool: a setting that differs from its
 // default has a reset button at its row's end and an unchanged one has none; "changed
 // only" draws just the changed settings; the reset button sets its value back (the row
-// leaves the list) as one undo step (Ctrl+Z brings it back). The script waits for the
+// leaves the list) as one undo step (Ctrl+Z brings it back); a row's right-click
+// "Copy as --set" gives the command line the editor's value exactly (`furlab render`
+// with it draws the same frame as with the autosaved look). The scripts wait for the
 // editor's --test-events lines, never for a fixed time.
+#include "assets/image_io.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -64,5 +71,50 @@ exit 0
     EXPECT_FALSE(has(second, "shells")) << "the reset left shells changed: " << read_all(dir / "second.txt");
     EXPECT_TRUE(has(second, "blur")) << read_all(dir / "second.txt");
     EXPECT_TRUE(has(third, "shells")) << "Ctrl+Z did not undo the reset: " << read_all(dir / "third.txt");
+    fs::remove_all(dir);
+}
+
+TEST(PropertyGrid, CopyAsSetGivesTheCommandLineTheEditorsValue) {
+    const fs::path dir = fresh_dir("property-grid-copy");
+    const std::string actions = R"(xdotool mousemove 300 300
+xdotool key ctrl+f
+wait_for 'furlab-event: search box focused' || exit 1
+xdotool type --delay 60 'fur length'
+wait_for 'furlab-event: search "fur length" widgets told' || exit 1
+W=$(grep 'furlab-event: widget length at' "$LOG" | tail -n 1 | sed 's/.* at //')
+[ -n "$W" ] || { echo "no length widget"; exit 1; }
+# A click on the slider sets it where it lands: off its middle, a value of no round number.
+xdotool mousemove $W mousemove_relative -- 17 0 click 1
+wait_for 'furlab-event: autosaved' || exit 1
+xdotool mousemove $W click 3
+wait_for 'furlab-event: menu told' || exit 1
+xdotool mousemove $(grep 'furlab-event: menu copy as --set at' "$LOG" | tail -n 1 | sed 's/.* at //') click 1
+wait_for 'furlab-event: copied --set' || exit 1
+kill $P
+wait $P
+exit 0
+)";
+    ASSERT_EQ(editor_session(dir, "copy", "--size 1280x800", actions), 0) << read_all(dir / "copy.out");
+    const std::string log = read_all(dir / "copy.log");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex("furlab-event: copied --set (length=[0-9.e-]+)\n"))) << log;
+    const std::string assignment = m[1];
+    EXPECT_NE(assignment, "length=0.12") << "the click did not change the length";
+    std::cout << "[ figures  ] copied --set " << assignment << "\n";
+    const std::string bin = FURLAB_TEST_BINARY;
+    ASSERT_EQ(test::run("\"" + bin + "\" render --size 160x120 --set " + assignment + " --out \"" +
+                        (dir / "copied.png").string() + "\" > /dev/null 2>&1"),
+              0);
+    // The autosave is a session: its look, as a preset of its own.
+    const nlohmann::json session = nlohmann::json::parse(read_all(dir / "furlab" / "autosave.json"), nullptr, false);
+    ASSERT_TRUE(session.is_object() && session.contains("look")) << read_all(dir / "furlab" / "autosave.json");
+    std::ofstream(dir / "editor.json") << session["look"].dump(2);
+    ASSERT_EQ(test::run("\"" + bin + "\" render --size 160x120 --preset \"" + (dir / "editor.json").string() +
+                        "\" --out \"" + (dir / "editor.png").string() + "\" > /dev/null 2>&1"),
+              0);
+    std::string e;
+    const auto copied = read_png((dir / "copied.png").string(), e), editor = read_png((dir / "editor.png").string(), e);
+    ASSERT_TRUE(copied && editor) << e;
+    EXPECT_EQ(copied->rgba, editor->rgba) << assignment << ": the command line draws another length";
     fs::remove_all(dir);
 }
