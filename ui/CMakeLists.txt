@@ -5,6 +5,8 @@ add_library(furlab_ui STATIC
   param_panel.cpp
   property_grid.cpp
   param_menu.cpp
+  param_widget.cpp
+  coat_compare.cpp
   coat_tabs.cpp
   stats_panel.cpp
   preset_panel.cpp

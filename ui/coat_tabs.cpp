@@ -137,7 +137,9 @@ bool draw_coat_tabs(Look& look, CoatTabsState& s) {
         choose(s, std::max(0, s.active - 1));
         changed = true;
     }
-    ImGui::NewLine();
+    ImGui::Checkbox("compare", &s.compare);
+    remember(s, "coat compare");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every coat's settings side by side, a column each");
     return changed;
 }
 

@@ -21,9 +21,12 @@ struct CoatTabsState {
     int select = -1;
     char name[64] = "";
     int name_of = -1;  // the coat `name` holds the text of
+    // "compare": the coats side by side (ui/coat_compare.hpp) instead of one coat's settings.
+    bool compare = false;
     // Filled each frame, for tests and tools: "coat tab N", "coat add", "coat add
     // undercoat", "coat add guard hairs", "coat add copy", "coat name", "coat visible",
-    // "coat solo", "coat down", "coat up", "coat duplicate", "coat remove".
+    // "coat solo", "coat down", "coat up", "coat duplicate", "coat remove", "coat
+    // compare", and in the compare view each cell's "compare coats.N.key".
     std::map<std::string, WidgetRect> rects;
 };
 

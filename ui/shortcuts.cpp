@@ -32,7 +32,7 @@ constexpr Shortcut kMouse[] = {
     {"Middle/right-drag", "pan: the point under the cursor stays under it"},
     {"Wheel", "zoom"},
     {"Ctrl+click a slider", "type a value"},
-    {"Right-click a parameter", "reset it to its default"},
+    {"Right-click a parameter", "reset, copy, paste, or copy it as --set"},
     {"Right-click a group header", "reset the whole group"},
     {"Right-click your preset", "rename or delete it"},
     {"Hover a preset", "its description and thumbnail"},

@@ -1,9 +1,11 @@
 // editor_coats.cpp: the coats in the editor's panel: the coat tabs (ui/coat_tabs.hpp)
-// under a "coats" header, then the chosen coat's settings; while the search box has
+// under a "coats" header, then the chosen coat's settings (or, with "compare", every
+// coat's side by side: ui/coat_compare.hpp); while the search box has
 // text, every coat's matching settings, each coat under its name, so a setting is
 // found in every coat. The look-level settings are drawn before this (editor.cpp).
 #include "app/editor/editor.hpp"
 
+#include "ui/coat_compare.hpp"
 #include "ui/param_search.hpp"
 
 #include <imgui.h>
@@ -35,7 +37,9 @@ void Editor::draw_coat_settings() {
     if (!open) return;
     if (draw_coat_tabs(params_, coats_)) test_event("coats " + std::to_string(coat_count(params_)) + " active " +
                                                     std::to_string(coats_.active));
-    draw_param_widgets(params_, panel_, part(coats_.active));
+    // Side by side, every coat a column; else the chosen coat's settings.
+    if (coats_.compare) draw_coat_compare(params_, coats_, panel_);
+    else draw_param_widgets(params_, panel_, part(coats_.active));
 }
 
 }  // namespace furlab::cli

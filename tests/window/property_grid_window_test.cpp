@@ -4,7 +4,8 @@
 // only" draws just the changed settings; the reset button sets its value back (the row
 // leaves the list) as one undo step (Ctrl+Z brings it back); a row's right-click
 // "Copy as --set" gives the command line the editor's value exactly (`furlab render`
-// with it draws the same frame as with the autosaved look). The scripts wait for the
+// with it draws the same frame as with the autosaved look); in "compare", the coats
+// side by side, an edit of one coat's cell changes that coat only. The scripts wait for the
 // editor's --test-events lines, never for a fixed time.
 #include "assets/image_io.hpp"
 #include "tests/test_files.hpp"
@@ -116,5 +117,35 @@ exit 0
     const auto copied = read_png((dir / "copied.png").string(), e), editor = read_png((dir / "editor.png").string(), e);
     ASSERT_TRUE(copied && editor) << e;
     EXPECT_EQ(copied->rgba, editor->rgba) << assignment << ": the command line draws another length";
+    fs::remove_all(dir);
+}
+
+TEST(PropertyGrid, AnEditInTheCompareViewChangesThatCoatOnly) {
+    const fs::path dir = fresh_dir("property-grid-compare");
+    const std::string husky = std::string(FURLAB_TEST_SOURCE_DIR) + "/presets/library/husky.json";
+    const std::string actions = R"(N=$(grep -c 'furlab-event: coat widgets told' "$LOG")
+# The presets folded, so the coats are in the window.
+xdotool mousemove $(grep -m1 'furlab-event: group presets at' "$LOG" | sed 's/.* at //') click 1
+wait_count 'furlab-event: coat widgets told' $((N + 1)) || exit 1
+xdotool mousemove $(grep 'furlab-event: coat widget coat compare at' "$LOG" | tail -n 1 | sed 's/.* at //') click 1
+wait_for 'furlab-event: coat widget compare coats.1.length at' || exit 1
+wait_for 'furlab-event: coat widgets told' || exit 1
+C=$(grep 'furlab-event: coat widget compare coats.1.length at' "$LOG" | tail -n 1 | sed 's/.* at //')
+# Off the slider's middle: the guard hairs' length moves, the undercoat's stays.
+xdotool mousemove $C mousemove_relative -- 25 0 click 1
+wait_for 'furlab-event: autosaved' || exit 1
+kill $P
+wait $P
+exit 0
+)";
+    ASSERT_EQ(editor_session(dir, "compare", "--size 1280x800 --preset " + husky, actions), 0)
+        << read_all(dir / "compare.out");
+    const nlohmann::json session = nlohmann::json::parse(read_all(dir / "furlab" / "autosave.json"), nullptr, false);
+    ASSERT_TRUE(session.is_object() && session.contains("look")) << read_all(dir / "furlab" / "autosave.json");
+    const nlohmann::json& coats = session["look"]["coats"];
+    ASSERT_EQ(coats.size(), 2u) << session.dump(2);
+    EXPECT_DOUBLE_EQ(coats[0].value("length", 0.0), 0.07) << "the undercoat changed: " << coats.dump(2);
+    EXPECT_NE(coats[1].value("length", 0.0), 0.15) << "the guard hairs did not change: " << coats.dump(2);
+    std::cout << "[ figures  ] guard hairs' length after the edit: " << coats[1].value("length", 0.0) << "\n";
     fs::remove_all(dir);
 }
