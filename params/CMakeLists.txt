@@ -3,6 +3,7 @@
 add_library(furlab_params STATIC
   fur_params.cpp
   coats.cpp
+  variants.cpp
   setting_text.cpp
   look_revision.cpp
   strand_grid.cpp

@@ -15,10 +15,22 @@
 namespace furlab {
 namespace {
 
+// The units the panel writes after a value (angles say "deg" themselves), by key: a
+// short list beside the rows, which would otherwise spell every default before it.
+const std::pair<std::string_view, std::string_view> kUnits[] = {
+    {"shells", "layers"}, {"length", "units"}, {"thickness", "cells"}, {"clump_size", "cells"},
+    {"curl", "turns"}, {"curl_radius", "cells"}, {"noise_distortion", "periods"}, {"noise_size", "texels"},
+    {"wind_speed", "Hz"}, {"stiffness", "1/s^2"}, {"damping", "1/s"}, {"blur_radius", "px"},
+};
+
 // Each row's scope is the struct its member is of (FieldMember's alternatives are in
-// the order of Scope), so no row says it and none can say it wrongly.
+// the order of Scope), so no row says it and none can say it wrongly; and its unit.
 std::vector<FieldInfo> with_scopes(std::vector<FieldInfo> rows) {
-    for (FieldInfo& f : rows) f.scope = static_cast<Scope>(f.member.index());
+    for (FieldInfo& f : rows) {
+        f.scope = static_cast<Scope>(f.member.index());
+        for (const auto& [key, unit] : kUnits)
+            if (f.key == key) f.unit = unit;
+    }
     return rows;
 }
 
@@ -191,9 +203,6 @@ const std::vector<FieldInfo> kFields = with_scopes({
      "roots to the ends of the strands. Empty: the model's own colour texture if its material has one, else none."},
 });
 
-// Whether anything bends the strands: wind, gravity, or the lag of inertia (which
-// adds to the same force in wind.glsl, so FURLAB_WIND compiles it in).
-bool bends(const Look& p) { return p.motion.wind_strength > 0 || p.motion.gravity > 0 || p.motion.inertia > 0; }
 
 size_t edit_distance(std::string_view a, std::string_view b) {
     std::vector<size_t> row(b.size() + 1);
@@ -304,69 +313,6 @@ std::string_view nearest_key(std::string_view unknown) {
     // Beyond about half the word, a suggestion is noise rather than help.
     if (best_d > std::max<size_t>(2, unknown.size() / 2)) return {};
     return best;
-}
-
-// Whether any map is set: without one the shaders sample none (FURLAB_MAPS 0).
-static bool any_map(const Look& p) {
-    for (const FieldInfo& f : kFields)
-        if (f.type == FieldType::Path && f.shades && file_path_of(f, p)) return true;
-    return false;
-}
-
-// The 0 or 1 of a variant field: a Bool, or a two-option Enum's index.
-static int variant_value(const FieldInfo& f, const Look& p) {
-    return visit_field(f, p, overloaded{[](BoolCRef k) { return k.value ? 1 : 0; },
-                                        [](EnumCRef k) { return k.value != 0 ? 1 : 0; },
-                                        [](auto) { return 0; }});
-}
-
-// The strands pattern's smaller search (params/strand_grid.hpp), never for the seed:
-// its programs stay the ones they were.
-static bool strand_near4(const Look& p) {
-    return p.coats[0].pattern == Pattern::strands && strand_grid(p).near4;
-}
-
-std::string variant_defines(const Look& p) {
-    // Features that are off when their strengths are zero compile out too.
-    std::string out = std::string("#define FURLAB_NOISE ") +
-                      (p.coats[0].noise_distortion > 0 || p.coats[0].noise_frequency_variation > 0 ? "1\n" : "0\n") +
-                      "#define FURLAB_WIND " + (bends(p) ? "1\n" : "0\n") +
-                      "#define FURLAB_MAPS " + (any_map(p) ? "1\n" : "0\n");
-    for (const FieldInfo& f : kFields) {
-        if (!f.variant) continue;
-        std::string name(f.key);
-        for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-        out += "#define FURLAB_" + name + (variant_value(f, p) ? " 1\n" : " 0\n");
-    }
-    return out + "#define FURLAB_STRAND_NEAR4 " + (strand_near4(p) ? "1\n" : "0\n");
-}
-
-std::vector<std::string> variant_define_names() {
-    std::vector<std::string> names{"FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS"};
-    for (const FieldInfo& f : kFields) {
-        if (!f.variant) continue;
-        std::string name(f.key);
-        for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-        names.push_back("FURLAB_" + name);
-    }
-    names.push_back("FURLAB_STRAND_NEAR4");
-    return names;
-}
-
-unsigned variant_key(const Look& p) {
-    unsigned key = (p.coats[0].noise_distortion > 0 || p.coats[0].noise_frequency_variation > 0 ? 1u : 0u) |
-                   (bends(p) ? 2u : 0u) | (any_map(p) ? 4u : 0u);
-    unsigned bit = 8;
-    for (const FieldInfo& f : kFields) {
-        if (!f.variant) continue;
-        if (variant_value(f, p)) key |= bit;
-        bit <<= 1;
-    }
-    key |= strand_near4(p) ? bit : 0u;
-    // The method selects which programs a variant holds (program_table.hpp), not any
-    // shader's text: a key bit, no #define (so `shaders check` does not validate every
-    // combination twice).
-    return key | (p.view.method == Method::march ? bit << 1 : 0u);
 }
 
 const char* scope_name(Scope scope) {

@@ -195,6 +195,9 @@ struct FieldInfo {
     bool angles = false;
     // The struct the member is of: set by the table from `member`, never per row.
     Scope scope = Scope::coat;
+    // What the panel writes after the value ("units" for model units, "px", "Hz");
+    // empty for none. Set by the table from its list of units.
+    std::string_view unit = {};
 };
 
 // The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and

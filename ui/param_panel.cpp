@@ -210,10 +210,19 @@ bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, 
         if (!ImGui::CollapsingHeader("shader parameters")) return false;
     }
     bool changed = false;
+    // In the grid as the table's settings are: names left, values right, a changed
+    // value marked with its reset at the row's end.
+    const bool grid = !decls.empty() && begin_property_grid();
     for (const ShaderParamDecl& d : decls) {
+        if (!grid) break;
         if (searching && !matches(d)) continue;
         ShaderParamValue v = shader_param_value(d, p.shader_params);
-        const std::string label = d.label + "##" + d.name;
+        const bool differs = v.numbers != d.default_value;
+        if (s.only_changed && !differs) continue;
+        const std::string tip = "uniform " + d.name + ", declared in " + d.file + ":" + std::to_string(d.line) +
+                                "\nright-click: reset to default";
+        if (property_row(d.label, differs)) ImGui::SetTooltip("%s", tip.c_str());
+        const std::string label = "##" + d.name;
         bool edited = false;
         switch (d.kind) {
         case ShaderParamKind::Float:
@@ -231,9 +240,7 @@ bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, 
         }
         s.drawn.push_back(d.name);
         s.rects[d.name] = WidgetRect::of_last_item();
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("uniform %s, declared in %s:%d\nright-click: reset to default", d.name.c_str(),
-                              d.file.c_str(), d.line);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip.c_str());
         if (ImGui::BeginPopupContextItem(("shader-param-menu-" + d.name).c_str())) {
             if (ImGui::MenuItem("Reset to default")) {
                 v.numbers = d.default_value;
@@ -241,11 +248,16 @@ bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, 
             }
             ImGui::EndPopup();
         }
+        if (property_reset("##reset-" + d.name, differs, "Reset to the default")) {
+            v.numbers = d.default_value;
+            edited = true;
+        }
         if (edited) {
             p.shader_params[d.name] = v;
             changed = true;
         }
     }
+    if (grid) end_property_grid();
     for (const std::string& issue : issues) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.35f, 1.0f), "%s", issue.c_str());
     return changed;
 }

@@ -10,6 +10,15 @@
 #include <filesystem>
 
 namespace furlab {
+namespace {
+// A slider's format with the field's unit after the number (a '%' in a unit doubled).
+std::string with_unit(const char* format, const FieldInfo& f) {
+    if (f.unit.empty()) return format;
+    std::string unit;
+    for (char c : f.unit) unit += c == '%' ? std::string("%%") : std::string(1, c);
+    return std::string(format) + " " + unit;
+}
+}  // namespace
 
 std::string tooltip_text(const FieldInfo& f) {
     return std::string(f.description) + "\n\nexpects " + expected_text(f) + "\ndefault: " +
@@ -23,15 +32,15 @@ bool field_widget(Look& p, const FieldInfo& f, int coat, WidgetRect& swatch) {
     const ImGuiSliderFlags clamp = ImGuiSliderFlags_AlwaysClamp;
     return visit_field(f, p, coat, overloaded{
         [&](IntRef k) {
-            return ImGui::SliderInt(label.c_str(), &k.value, static_cast<int>(f.min), static_cast<int>(f.max), "%d",
-                                    clamp);
+            return ImGui::SliderInt(label.c_str(), &k.value, static_cast<int>(f.min), static_cast<int>(f.max),
+                                    with_unit("%d", f).c_str(), clamp);
         },
         [&](FloatRef k) {
             // Ranges over two decades feel even on a logarithmic slider.
             ImGuiSliderFlags flags = clamp;
             if (f.min > 0 && f.max / f.min >= 100) flags |= ImGuiSliderFlags_Logarithmic;
             return ImGui::SliderFloat(label.c_str(), &k.value, static_cast<float>(f.min), static_cast<float>(f.max),
-                                      "%.3f", flags);
+                                      with_unit("%.3f", f).c_str(), flags);
         },
         [&](BoolRef k) { return ImGui::Checkbox(label.c_str(), &k.value); },
         [&](EnumRef k) {
