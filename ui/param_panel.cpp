@@ -128,11 +128,6 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         ImGui::OpenPopupOnItemClick(menu.c_str(), ImGuiPopupFlags_MouseButtonRight);
         WidgetRect swatch{};
         changed |= field_widget(p, f, part.coat_index, swatch);
-        // A double-click on a number types it (as Ctrl+click does): its text selected,
-        // Enter sets it exactly.
-        if ((f.type == FieldType::Float || f.type == FieldType::Int) && ImGui::IsItemHovered() &&
-            ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left))
-            ImGui::SetKeyboardFocusHere(-1);
         if (f.type == FieldType::Color) s.swatches[key] = swatch;
         s.drawn.push_back(key);
         s.rects[key] = WidgetRect::of_last_item();

@@ -31,7 +31,7 @@ constexpr Shortcut kMouse[] = {
     {"Ctrl+left-drag", "place the light: it comes from the point of the model under the cursor"},
     {"Middle/right-drag", "pan: the point under the cursor stays under it"},
     {"Wheel", "zoom"},
-    {"Ctrl+click or double-click a slider", "type a value"},
+    {"Ctrl+click a slider", "type a value"},
     {"Right-click a parameter", "reset, copy, paste, or copy it as --set"},
     {"Right-click a group header", "reset the whole group"},
     {"Right-click your preset", "rename or delete it"},

@@ -5,8 +5,7 @@
 // leaves the list) as one undo step (Ctrl+Z brings it back); a row's right-click
 // "Copy as --set" gives the command line the editor's value exactly (`furlab render`
 // with it draws the same frame as with the autosaved look); in "compare", the coats
-// side by side, an edit of one coat's cell changes that coat only; a double-click on a
-// number types it exactly. The scripts wait for the
+// side by side, an edit of one coat's cell changes that coat only. The scripts wait for the
 // editor's --test-events lines, never for a fixed time.
 #include "assets/image_io.hpp"
 #include "tests/test_files.hpp"
@@ -148,38 +147,5 @@ exit 0
     EXPECT_DOUBLE_EQ(coats[0].value("length", 0.0), 0.07) << "the undercoat changed: " << coats.dump(2);
     EXPECT_NE(coats[1].value("length", 0.0), 0.15) << "the guard hairs did not change: " << coats.dump(2);
     std::cout << "[ figures  ] guard hairs' length after the edit: " << coats[1].value("length", 0.0) << "\n";
-    fs::remove_all(dir);
-}
-
-TEST(PropertyGrid, ADoubleClickOnANumberTypesItExactly) {
-    const fs::path dir = fresh_dir("property-grid-type");
-    const std::string actions = R"(xdotool mousemove 300 300
-xdotool key ctrl+f
-wait_for 'furlab-event: search box focused' || exit 1
-xdotool type --delay 60 'fur length'
-wait_for 'furlab-event: search "fur length" widgets told' || exit 1
-W=$(grep 'furlab-event: widget length at' "$LOG" | tail -n 1 | sed 's/.* at //')
-[ -n "$W" ] || { echo "no length widget"; exit 1; }
-xdotool mousemove $W click --repeat 2 --delay 80 1
-wait_for 'furlab-event: search box unfocused' || exit 1
-xdotool key ctrl+a
-xdotool type --delay 60 '0.2345'
-xdotool key Return
-# The autosave that holds the typed value (an earlier one may hold the click's).
-for i in $(seq 1 600); do
-  grep -q '"length": 0.2345,' "$DIR/furlab/autosave.json" 2> /dev/null && break
-  kill -0 $P 2> /dev/null || { echo "the editor ended"; exit 1; }
-  [ $i = 600 ] && { echo "the typed length was never autosaved"; exit 1; }
-  sleep 0.2
-done
-kill $P
-wait $P
-exit 0
-)";
-    ASSERT_EQ(editor_session(dir, "type", "--size 1280x800", actions), 0) << read_all(dir / "type.out");
-    const nlohmann::json session = nlohmann::json::parse(read_all(dir / "furlab" / "autosave.json"), nullptr, false);
-    ASSERT_TRUE(session.is_object() && session.contains("look")) << read_all(dir / "furlab" / "autosave.json");
-    EXPECT_FLOAT_EQ(static_cast<float>(session["look"]["coats"][0].value("length", 0.0)), 0.2345f)
-        << session["look"].dump(2);
     fs::remove_all(dir);
 }
