@@ -39,6 +39,7 @@ add_executable(furlab_tests
   unit/noise_test.cpp
   unit/strand_length_test.cpp
   unit/ui_test.cpp
+  unit/number_field_test.cpp
   unit/preset_test.cpp
   unit/preset_paths_test.cpp
   unit/preset_hostile_test.cpp

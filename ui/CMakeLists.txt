@@ -6,6 +6,7 @@ add_library(furlab_ui STATIC
   property_grid.cpp
   param_menu.cpp
   param_widget.cpp
+  number_field.cpp
   coat_compare.cpp
   coat_tabs.cpp
   stats_panel.cpp

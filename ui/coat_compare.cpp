@@ -3,6 +3,7 @@
 
 #include "ui/param_search.hpp"
 #include "ui/param_widget.hpp"
+#include "ui/property_grid.hpp"
 
 #include <imgui.h>
 
@@ -49,6 +50,7 @@ bool draw_coat_compare(Look& look, CoatTabsState& tabs, PanelState& panel) {
             WidgetRect swatch{};
             changed |= field_widget(look, *f, c, swatch);
             tabs.rects["compare " + key] = WidgetRect::of_last_item();
+            property_focus_outline();
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", (coat_holder(look, c).name + ": " + tooltip_text(*f)).c_str());
             ImGui::PopID();
         }

@@ -5,6 +5,7 @@
 #include "params/param_parse.hpp"
 #include "ui/param_menu.hpp"
 #include "ui/param_widget.hpp"
+#include "ui/number_field.hpp"
 #include "ui/param_search.hpp"
 #include "ui/property_grid.hpp"
 
@@ -115,7 +116,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
             }
         }
         if (!open) continue;
-        if (!in_grid && !(in_grid = begin_property_grid())) continue;
+        if (!in_grid && !(in_grid = begin_property_grid(s.reset_columns))) continue;
         const std::string key = part.key_prefix + std::string(f.key);
         const float browse = f.type == FieldType::Path ? ImGui::CalcTextSize("...").x +
                                                              ImGui::GetStyle().FramePadding.x * 2.0f +
@@ -131,6 +132,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         if (f.type == FieldType::Color) s.swatches[key] = swatch;
         s.drawn.push_back(key);
         s.rects[key] = WidgetRect::of_last_item();
+        property_focus_outline();
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s", tooltip_text(f).c_str());
         ImGui::OpenPopupOnItemClick(menu.c_str(), ImGuiPopupFlags_MouseButtonRight);
@@ -212,7 +214,7 @@ bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, 
     bool changed = false;
     // In the grid as the table's settings are: names left, values right, a changed
     // value marked with its reset at the row's end.
-    const bool grid = !decls.empty() && begin_property_grid();
+    const bool grid = !decls.empty() && begin_property_grid(s.reset_columns);
     for (const ShaderParamDecl& d : decls) {
         if (!grid) break;
         if (searching && !matches(d)) continue;
@@ -226,7 +228,7 @@ bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, 
         bool edited = false;
         switch (d.kind) {
         case ShaderParamKind::Float:
-            edited = ImGui::SliderFloat(label.c_str(), &v.numbers[0], d.min, d.max, "%.3f", ImGuiSliderFlags_AlwaysClamp);
+            edited = number_field(label.c_str(), v.numbers[0], NumberSpec{d.min, d.max, false, 3, ""});
             break;
         case ShaderParamKind::Color:
             edited = ImGui::ColorEdit3(label.c_str(), v.numbers.data(), ImGuiColorEditFlags_Float);
@@ -240,6 +242,7 @@ bool draw_shader_param_widgets(P& p, const std::vector<ShaderParamDecl>& decls, 
         }
         s.drawn.push_back(d.name);
         s.rects[d.name] = WidgetRect::of_last_item();
+        property_focus_outline();
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip.c_str());
         if (ImGui::BeginPopupContextItem(("shader-param-menu-" + d.name).c_str())) {
             if (ImGui::MenuItem("Reset to default")) {

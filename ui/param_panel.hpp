@@ -61,6 +61,8 @@ struct PanelState {
     // The "..." beside a file field (a map) was clicked: its key, for the app to open
     // its file browser (ui/file_browser.hpp); the app clears it.
     std::string browse_field;
+    // View > Reset layout: the grid's name column goes back to its first width this frame.
+    bool reset_columns = false;
 };
 
 // The search box, for the top of the panel.

@@ -3,6 +3,7 @@
 
 #include "params/field_visit.hpp"
 #include "params/param_parse.hpp"
+#include "ui/number_field.hpp"
 
 #include <imgui.h>
 
@@ -10,15 +11,17 @@
 #include <filesystem>
 
 namespace furlab {
-namespace {
-// A slider's format with the field's unit after the number (a '%' in a unit doubled).
-std::string with_unit(const char* format, const FieldInfo& f) {
-    if (f.unit.empty()) return format;
-    std::string unit;
-    for (char c : f.unit) unit += c == '%' ? std::string("%%") : std::string(1, c);
-    return std::string(format) + " " + unit;
+
+NumberSpec number_spec(const FieldInfo& f) {
+    NumberSpec s;
+    s.min = f.min;
+    s.max = f.max;
+    // Ranges over two decades feel even on a logarithmic bar.
+    s.logarithmic = f.type == FieldType::Float && f.min > 0 && f.max / f.min >= 100;
+    s.decimals = f.type == FieldType::Int ? 0 : 3;
+    s.unit = std::string(f.unit);
+    return s;
 }
-}  // namespace
 
 std::string tooltip_text(const FieldInfo& f) {
     return std::string(f.description) + "\n\nexpects " + expected_text(f) + "\ndefault: " +
@@ -31,17 +34,8 @@ bool field_widget(Look& p, const FieldInfo& f, int coat, WidgetRect& swatch) {
     // AlwaysClamp: a value typed with Ctrl+click is clamped to the range too.
     const ImGuiSliderFlags clamp = ImGuiSliderFlags_AlwaysClamp;
     return visit_field(f, p, coat, overloaded{
-        [&](IntRef k) {
-            return ImGui::SliderInt(label.c_str(), &k.value, static_cast<int>(f.min), static_cast<int>(f.max),
-                                    with_unit("%d", f).c_str(), clamp);
-        },
-        [&](FloatRef k) {
-            // Ranges over two decades feel even on a logarithmic slider.
-            ImGuiSliderFlags flags = clamp;
-            if (f.min > 0 && f.max / f.min >= 100) flags |= ImGuiSliderFlags_Logarithmic;
-            return ImGui::SliderFloat(label.c_str(), &k.value, static_cast<float>(f.min), static_cast<float>(f.max),
-                                      with_unit("%.3f", f).c_str(), flags);
-        },
+        [&](IntRef k) { return number_field(label.c_str(), k.value, number_spec(f)); },
+        [&](FloatRef k) { return number_field(label.c_str(), k.value, number_spec(f)); },
         [&](BoolRef k) { return ImGui::Checkbox(label.c_str(), &k.value); },
         [&](EnumRef k) {
             int v = k.value;

@@ -2,6 +2,7 @@
 #include "ui/property_grid.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 namespace furlab {
 namespace {
@@ -10,17 +11,26 @@ namespace {
 const ImVec4 kChanged(1.0f, 0.78f, 0.40f, 1.0f);
 }  // namespace
 
-bool begin_property_grid() {
+bool begin_property_grid(bool reset_width) {
     const ImGuiTableFlags flags = ImGuiTableFlags_Resizable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                   ImGuiTableFlags_SizingStretchProp;
     if (!ImGui::BeginTable("property grid", 2, flags)) return false;
     // The name column starts at two fifths of the panel; the values take the rest.
     ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthStretch, 0.4f);
     ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 0.6f);
+    if (reset_width) ImGui::TableResetSettings(ImGui::GetCurrentTable());
     return true;
 }
 
 void end_property_grid() { ImGui::EndTable(); }
+
+void property_focus_outline() {
+    if (!ImGui::IsItemFocused() || !ImGui::IsWindowFocused()) return;
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    ImGui::GetWindowDrawList()->AddRect(ImVec2(lo.x - 1.0f, lo.y - 1.0f), ImVec2(hi.x + 1.0f, hi.y + 1.0f),
+                                        ImGui::GetColorU32(ImGuiCol_NavHighlight), ImGui::GetStyle().FrameRounding,
+                                        0, 2.0f);
+}
 
 float property_reset_width() { return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemSpacing.x; }
 
@@ -52,7 +62,10 @@ bool property_reset(const std::string& id, bool changed, const std::string& tool
     // Flush with the cell's right edge, where every row's reset button lines up.
     const float right = ImGui::GetCursorScreenPos().x + ImGui::GetContentRegionAvail().x;
     ImGui::SetCursorScreenPos(ImVec2(right - ImGui::GetFrameHeight(), ImGui::GetCursorScreenPos().y));
+    // Not a tab stop: Tab goes from value to value, as in Blender.
+    ImGui::PushItemFlag(ImGuiItemFlags_NoTabStop, true);
     const bool pressed = ImGui::ArrowButton(id.c_str(), ImGuiDir_Left);
+    ImGui::PopItemFlag();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltip.c_str());
     return pressed;
 }

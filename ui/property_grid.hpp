@@ -12,8 +12,9 @@
 namespace furlab {
 
 // Begins a group's grid; false when ImGui has nothing to draw it into (then no row
-// and no end_property_grid).
-bool begin_property_grid();
+// and no end_property_grid). `reset_width`: the name column back to its first width
+// (View > Reset layout).
+bool begin_property_grid(bool reset_width = false);
 void end_property_grid();
 
 // Starts a row with its name cell (`label`, marked when `changed`) and leaves ImGui in
@@ -25,6 +26,11 @@ bool property_row(const std::string& label, bool changed, float reserve = 0.0f);
 // when `changed`, in the room property_row kept for it whether or not it shows, so a
 // widget keeps its width when its value first changes. True when it was pressed.
 bool property_reset(const std::string& id, bool changed, const std::string& tooltip);
+// After a value's widget: an outline around it while it has the keyboard's focus (it
+// was clicked, typed or tabbed to, and Up, Down, Enter and Tab act on it), in its
+// window while that window is focused. ImGui draws its own only after keyboard
+// navigation, which the panel does not use.
+void property_focus_outline();
 // The width of the reset button and its spacing.
 float property_reset_width();
 

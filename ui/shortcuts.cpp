@@ -23,6 +23,10 @@ constexpr Shortcut kKeys[] = {
     {"Shift+F12", "screenshot of the window, panels included"},
     {"Escape", "close the topmost menu or dialog (its Cancel), or this help"},
     {"Ctrl+Q", "quit (asking first about unsaved shader edits or look)"},
+    {"Tab, Shift+Tab", "in a number being typed: type the next, or the previous, one"},
+    {"Up, Down", "step the focused number (outlined) by a hundredth of its range, or by one;"
+                 " Shift: a tenth of that; Ctrl: ten times"},
+    {"Enter", "type the focused number"},
 };
 
 constexpr Shortcut kMouse[] = {
@@ -31,7 +35,8 @@ constexpr Shortcut kMouse[] = {
     {"Ctrl+left-drag", "place the light: it comes from the point of the model under the cursor"},
     {"Middle/right-drag", "pan: the point under the cursor stays under it"},
     {"Wheel", "zoom"},
-    {"Ctrl+click a slider", "type a value"},
+    {"Drag on a number", "scrub it (the field's width spans its range); Shift: a tenth as far; Ctrl: snap"},
+    {"Click, double-click or Ctrl+click a number", "type it (Enter takes it, Escape puts the old one back)"},
     {"Right-click a parameter", "reset, copy, paste, or copy it as --set"},
     {"Right-click a group header", "reset the whole group"},
     {"Right-click your preset", "rename or delete it"},

@@ -16,6 +16,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <cstdio>
+#include <utility>
 
 namespace furlab::cli {
 
@@ -43,7 +44,7 @@ std::unique_ptr<Editor> Editor::open(EditorOptions options, const std::filesyste
             glfwGetCursorPos(w, &x, &y);
             q.pointer_at(x, y);
         }
-        q.mouse_button(button, static_cast<InputQueue::Action>(action));
+        q.mouse_button(button, static_cast<InputQueue::Action>(action), glfwGetTime());
     };
     e->window_->route_input(e.get(), on_key, on_char, on_mouse, on_drop);
     // The pointer's moves, in order with the clicks (ImGui's back-end has no callback here).
@@ -104,6 +105,12 @@ bool Editor::frame() {
     ImGui_ImplGlfw_NewFrame();
     deliver_input();
     ImGui::NewFrame();
+    // Asked in the last frame's menu, so that every window, the panel too, sees it.
+    reset_layout_ = std::exchange(reset_layout_next_, false);
+    panel_.reset_columns = reset_layout_;
+    // ImGui times a double-click in its frames; the queue by the clicks' own times.
+    for (int b = 0; b < 5; ++b)
+        if (input_.double_clicked(b)) ImGui::GetIO().MouseDoubleClicked[b] = true;
 
     update_input();
     update_popups();
@@ -157,8 +164,9 @@ PresetAction Editor::draw_panel() {
             if (ImGui::MenuItem("Export UV layout")) map_browser_.ask_uv_layout();
             if (ImGui::IsItemHovered())
                 ImGui::SetTooltip("A PNG of the model's faces over its texture, at the map's size, to paint a map on");
-            if (ImGui::MenuItem("Reset layout")) reset_layout_ = true;
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("Every window back to where it was on the first start");
+            if (ImGui::MenuItem("Reset layout")) reset_layout_next_ = true;
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("Every window back to where it was on the first start, and the panel's name column to its first width");
             ImGui::MenuItem("Stats", "F2", &show_stats_);
             ImGui::MenuItem("Shader editor", "F3", &shaders_.show_editor);
             // Which shader folder is drawn with and edited: the program's own (edits

@@ -367,7 +367,8 @@ private:
         std::string warning;  // say_warning's, drawn first
         double warning_until = 0;
     } status_;
-    bool reset_layout_ = false;  // View > Reset layout: every window to its first place
+    bool reset_layout_ = false;  // View > Reset layout: every window to its first place, this frame
+    bool reset_layout_next_ = false;  // asked by the menu, for the next frame
     int frame_ = 0;
     std::chrono::steady_clock::time_point t_prev_;
     double t_start_ = 0;

@@ -55,7 +55,6 @@ void Editor::update_popups() {
 void Editor::fit_windows() {
     const ImVec2 d = ImGui::GetIO().DisplaySize;
     keep_windows_inside(PanelRect{0.0f, 0.0f, d.x, std::max(0.0f, d.y - kStatusHeight)}, 0.0f);
-    reset_layout_ = false;
 }
 
 void Editor::say(const std::string& text, const std::string& detail, double seconds) {

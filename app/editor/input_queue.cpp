@@ -2,6 +2,7 @@
 #include "app/editor/input_queue.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <vector>
 
 namespace furlab {
@@ -19,10 +20,12 @@ void InputQueue::pointer_at(double x, double y) {
     pointer_y_ = y;
 }
 
-void InputQueue::mouse_button(int button, Action action) {
+void InputQueue::mouse_button(int button, Action action, double time) {
     if (button < 0 || button >= kButtons || action == repeat) return;
-    events_.push_back({mouse_event, button, 0, action, 0, 0, pointer_x_, pointer_y_});
+    events_.push_back({mouse_event, button, 0, action, 0, 0, pointer_x_, pointer_y_, time});
 }
+
+bool InputQueue::double_clicked(int button) const { return button >= 0 && button < kButtons && doubled_[button]; }
 
 bool InputQueue::mouse_position(double& x, double& y) const {
     if (!placed_) return false;
@@ -45,6 +48,7 @@ int InputQueue::deliver(const KeySink& on_key, const CharSink& on_char) {
     bool typed = false, clicked = false;
     int delivered = 0;
     placed_ = false;
+    std::fill(std::begin(doubled_), std::end(doubled_), false);
     while (!events_.empty()) {
         const Event& e = events_.front();
         if (e.kind == mouse_event) {
@@ -58,6 +62,17 @@ int InputQueue::deliver(const KeySink& on_key, const CharSink& on_char) {
             place_x_ = e.x;
             place_y_ = e.y;
             clicked = clicked || e.action == press;
+            if (e.action == press) {
+                double* last = last_press_[e.key];
+                const double dx = e.x - last[1], dy = e.y - last[2];
+                doubled_[e.key] = had_press_[e.key] && e.time - last[0] <= kDoubleClickTime &&
+                                  dx * dx + dy * dy <= kDoubleClickDistance * kDoubleClickDistance;
+                // The second press of a double-click starts no new one.
+                had_press_[e.key] = !doubled_[e.key];
+                last[0] = e.time;
+                last[1] = e.x;
+                last[2] = e.y;
+            }
         } else if (e.kind == char_event) {
             if (!pressed.empty() || clicked) break;
             on_char(e.codepoint);

@@ -20,7 +20,10 @@
 // as this queue says (mouse_down), not as the backend polled them, so a click shorter
 // than a frame is seen down for one, and at the place it was made (mouse_position):
 // a click held back a frame while the pointer moved on would otherwise land where the
-// pointer is now (a name typed into the description field below it).
+// pointer is now (a name typed into the description field below it). A double-click
+// is told by the presses' own times (when they reached the app), not by the frames
+// they are delivered in: ImGui 1.86 times it in frames, so at a few frames a second
+// the two presses, a frame or two apart, were more than its 0.3 s apart.
 // No GLFW or ImGui here: the app passes the sinks (the backend's callbacks).
 #pragma once
 
@@ -40,7 +43,8 @@ public:
     // now, which is past a click still waiting in the event queue.
     void pointer_at(double x, double y);
     bool knows_pointer() const { return pointer_known_; }
-    void mouse_button(int button, Action action);
+    // `time`: when the event came (seconds, any clock that only goes forward).
+    void mouse_button(int button, Action action, double time = 0.0);
 
     using KeySink = std::function<void(int key, int scancode, int action, int mods)>;
     using CharSink = std::function<void(unsigned int codepoint)>;
@@ -54,6 +58,11 @@ public:
     // Where the last mouse event the last deliver() gave was made; false when it gave
     // none (the pointer's own position is then the one to use).
     bool mouse_position(double& x, double& y) const;
+    // Whether the last deliver() gave a press of `button` that is the second of a
+    // double-click: within 0.3 s and 6 pixels of the press before it (a third press is
+    // a first again).
+    bool double_clicked(int button) const;
+    static constexpr double kDoubleClickTime = 0.3, kDoubleClickDistance = 6.0;
 
 private:
     enum Kind { key_event, char_event, mouse_event };
@@ -62,10 +71,14 @@ private:
         int key, scancode, action, mods;  // a mouse event's button is `key`
         unsigned int codepoint;
         double x = 0, y = 0;  // a mouse event's place
+        double time = 0;      // a mouse event's time
     };
     static constexpr int kButtons = 5;
     std::deque<Event> events_;
     bool down_[kButtons] = {};
+    bool doubled_[kButtons] = {};       // the last deliver()'s press made a double-click
+    double last_press_[kButtons][3] = {};  // time, x, y of the last first press
+    bool had_press_[kButtons] = {};
     bool placed_ = false;  // the last deliver() gave a mouse event, at place_x_, place_y_
     double place_x_ = 0, place_y_ = 0;
     bool pointer_known_ = false;

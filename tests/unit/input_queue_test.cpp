@@ -154,3 +154,34 @@ TEST(InputQueue, AClickIsSeenWhereItWasMade) {
     frame(q);
     EXPECT_FALSE(q.mouse_position(x, y));
 }
+
+// Two presses 0.1 s apart at one place are a double-click however many frames they
+// are delivered over; a third is a first again; presses further apart in time or
+// place are not.
+TEST(InputQueue, ADoubleClickIsToldByTheClicksTimesNotTheFrames) {
+    InputQueue q;
+    auto click = [&](double t, double x) {
+        q.pointer_at(x, 20);
+        q.mouse_button(0, InputQueue::press, t);
+        q.mouse_button(0, InputQueue::release, t + 0.02);
+    };
+    click(1.0, 10);
+    click(1.1, 11);
+    click(1.2, 11);
+    std::vector<bool> doubled;
+    while (q.pending() > 0) {
+        frame(q);
+        doubled.push_back(q.double_clicked(0));
+    }
+    EXPECT_EQ(doubled, (std::vector<bool>{false, false, true, false, false, false}))
+        << "press, release, press (the second: a double-click), release, press (a first again), release";
+    click(5.0, 10);
+    click(5.5, 10);  // too late
+    click(5.6, 30);  // too far
+    doubled.clear();
+    while (q.pending() > 0) {
+        frame(q);
+        doubled.push_back(q.double_clicked(0));
+    }
+    EXPECT_EQ(doubled, std::vector<bool>(6, false));
+}

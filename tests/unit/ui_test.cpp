@@ -99,7 +99,9 @@ TEST_F(PanelTest, DragChangesValueWithinRangeAsOneUndoStep) {
     EXPECT_EQ(history.size(), 1u) << "a whole drag is one step";
     const int dragged = params.view.shells;
 
-    // Far past the end of the slider: clamped to the range.
+    // Far past the end of the field: clamped to the range. Half a second first: a
+    // second press at the same place sooner is a double-click, which types the value.
+    for (int i = 0; i < 30; ++i) frame();
     drag(ImVec2(c.x, c.y), ImVec2(c.x + 5000, c.y));
     EXPECT_EQ(params.view.shells, 256);
     EXPECT_EQ(history.size(), 2u);

@@ -209,7 +209,7 @@ wait_for 'furlab-event: preset saved' || exit 1
     fs::remove_all(dir);
 }
 
-// An edit (a click on the length slider, found by the search) is autosaved; the editor is killed (-9, no
+// An edit (a drag on the length, found by the search) is autosaved; the editor is killed (-9, no
 // chance to clean up); the next start offers the look back.
 TEST(EditorWindow, AKilledEditorsLookIsOfferedBack) {
     const fs::path dir = fresh_dir("editor-killed");
@@ -220,13 +220,17 @@ TEST(EditorWindow, AKilledEditorsLookIsOfferedBack) {
                                    << R"(" --test-events --size 1280x800 2> "$LOG" &
 P=$!
 wait_for 'furlab-event: ready' || { kill $P; exit 1; }
-# The length slider by the search: unfiltered, it lies below the window's edge.
+# The length by the search: unfiltered, it lies below the window's edge.
 xdotool mousemove 300 300 key ctrl+f
 wait_for 'furlab-event: search box focused' || { kill $P; exit 1; }
 xdotool type --delay 60 'fur length'
 wait_for 'furlab-event: search "fur length" widgets told' || { kill $P; exit 1; }
 read LX LY < <(grep -o 'widget length at [0-9]* [0-9]*' "$LOG" | tail -n 1 | awk '{print $(NF-1), $NF}')
-xdotool mousemove $LX $LY click 1
+xdotool mousemove $LX $LY mousedown 1
+wait_frames 1 || { kill $P; exit 1; }
+xdotool mousemove_relative -- 20 0
+wait_frames 2 || { kill $P; exit 1; }
+xdotool mouseup 1
 wait_for 'furlab-event: autosaved' || { kill $P; exit 1; }
 kill -9 $P
 wait $P

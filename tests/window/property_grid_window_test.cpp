@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <regex>
@@ -84,8 +85,12 @@ xdotool type --delay 60 'fur length'
 wait_for 'furlab-event: search "fur length" widgets told' || exit 1
 W=$(grep 'furlab-event: widget length at' "$LOG" | tail -n 1 | sed 's/.* at //')
 [ -n "$W" ] || { echo "no length widget"; exit 1; }
-# A click on the slider sets it where it lands: off its middle, a value of no round number.
-xdotool mousemove $W mousemove_relative -- 17 0 click 1
+# A drag on the value scrubs it: 17 pixels, a value of no round number.
+xdotool mousemove $W mousedown 1
+wait_frames 1 || exit 1
+xdotool mousemove_relative -- 17 0
+wait_frames 2 || exit 1
+xdotool mouseup 1
 wait_for 'furlab-event: autosaved' || exit 1
 xdotool mousemove $W click 3
 wait_for 'furlab-event: menu told' || exit 1
@@ -100,7 +105,7 @@ exit 0
     std::smatch m;
     ASSERT_TRUE(std::regex_search(log, m, std::regex("furlab-event: copied --set (length=[0-9.e-]+)\n"))) << log;
     const std::string assignment = m[1];
-    EXPECT_NE(assignment, "length=0.12") << "the click did not change the length";
+    EXPECT_NE(assignment, "length=0.12") << "the drag did not change the length";
     std::cout << "[ figures  ] copied --set " << assignment << "\n";
     const std::string bin = FURLAB_TEST_BINARY;
     ASSERT_EQ(test::run("\"" + bin + "\" render --size 160x120 --set " + assignment + " --out \"" +
@@ -131,8 +136,12 @@ xdotool mousemove $(grep 'furlab-event: coat widget coat compare at' "$LOG" | ta
 wait_for 'furlab-event: coat widget compare coats.1.length at' || exit 1
 wait_for 'furlab-event: coat widgets told' || exit 1
 C=$(grep 'furlab-event: coat widget compare coats.1.length at' "$LOG" | tail -n 1 | sed 's/.* at //')
-# Off the slider's middle: the guard hairs' length moves, the undercoat's stays.
-xdotool mousemove $C mousemove_relative -- 25 0 click 1
+# A drag on the guard hairs' length: it moves, the undercoat's stays.
+xdotool mousemove $C mousedown 1
+wait_frames 1 || exit 1
+xdotool mousemove_relative -- 25 0
+wait_frames 2 || exit 1
+xdotool mouseup 1
 wait_for 'furlab-event: autosaved' || exit 1
 kill $P
 wait $P
@@ -147,5 +156,71 @@ exit 0
     EXPECT_DOUBLE_EQ(coats[0].value("length", 0.0), 0.07) << "the undercoat changed: " << coats.dump(2);
     EXPECT_NE(coats[1].value("length", 0.0), 0.15) << "the guard hairs did not change: " << coats.dump(2);
     std::cout << "[ figures  ] guard hairs' length after the edit: " << coats[1].value("length", 0.0) << "\n";
+    fs::remove_all(dir);
+}
+
+// Numbers as in Blender: a Ctrl+drag snaps (thickness to a hundredth); a double-click
+// types a value exactly and Tab moves on to type the next (length, then density); a
+// value typed and entered keeps the focus, and Up and Down step it by one (shells).
+TEST(PropertyGrid, ScrubbingTypingTabAndStepsSetValuesAsTheArtistMeantThem) {
+    const fs::path dir = fresh_dir("property-grid-numbers");
+    // The presets folded first, so that every changed row is in the window.
+    const std::string actions = R"sh(xdotool mousemove $(grep -m1 'furlab-event: group presets at' "$LOG" | sed 's/.* at //') click 1
+wait_frames 2 || exit 1
+xdotool mousemove $(grep -m1 'furlab-event: changed only at' "$LOG" | sed 's/.* at //') click 1
+wait_for 'furlab-event: changed only widgets told' || exit 1
+at() { grep "furlab-event: widget $1 at" "$LOG" | tail -n 1 | sed 's/.* at //'; }
+[ -n "$(at thickness)" ] && [ -n "$(at length)" ] && [ -n "$(at shells)" ] || { echo "a widget is not told"; exit 1; }
+xdotool mousemove $(at thickness) mousedown 1
+wait_frames 1 || exit 1
+xdotool keydown ctrl mousemove_relative -- 23 0
+wait_frames 2 || exit 1
+xdotool mouseup 1 keyup ctrl
+wait_frames 1 || exit 1
+xdotool mousemove $(at length) click --repeat 2 --delay 80 1
+wait_frames 2 || exit 1
+xdotool type --delay 60 '0.2345'
+xdotool key Tab
+wait_frames 2 || exit 1
+xdotool type --delay 60 '0.55'
+xdotool key Return
+wait_frames 1 || exit 1
+xdotool mousemove $(at shells) click --repeat 2 --delay 80 1
+wait_frames 2 || exit 1
+xdotool type --delay 60 '47'
+xdotool key Return
+wait_frames 1 || exit 1
+xdotool key Up
+wait_frames 1 || exit 1
+xdotool key Up
+wait_frames 1 || exit 1
+xdotool key Down
+# The autosave that holds the last step (earlier ones hold the steps before it).
+for i in $(seq 1 600); do
+  grep -q '"shells": 48' "$DIR/furlab/autosave.json" 2> /dev/null && break
+  kill -0 $P 2> /dev/null || { echo "the editor ended"; exit 1; }
+  [ $i = 600 ] && { echo "shells 48 was never autosaved"; cat "$DIR/furlab/autosave.json"; exit 1; }
+  sleep 0.2
+done
+kill $P
+wait $P
+exit 0
+)sh";
+    ASSERT_EQ(editor_session(dir, "numbers",
+                             "--size 1280x800 --set length=0.2 --set density=0.8 --set thickness=0.25 --set shells=40",
+                             actions),
+              0)
+        << read_all(dir / "numbers.out");
+    const nlohmann::json session = nlohmann::json::parse(read_all(dir / "furlab" / "autosave.json"), nullptr, false);
+    ASSERT_TRUE(session.is_object() && session.contains("look")) << read_all(dir / "furlab" / "autosave.json");
+    const nlohmann::json& look = session["look"];
+    const nlohmann::json& coat = look["coats"][0];
+    const double thickness = coat.value("thickness", 0.0);
+    std::cout << "[ figures  ] thickness after a 23 px Ctrl+drag from 0.25: " << thickness << "\n";
+    EXPECT_GT(thickness, 0.25) << look.dump(2);
+    EXPECT_NEAR(thickness * 100.0, std::round(thickness * 100.0), 1e-4) << "not snapped to a hundredth";
+    EXPECT_FLOAT_EQ(static_cast<float>(coat.value("length", 0.0)), 0.2345f) << look.dump(2);
+    EXPECT_FLOAT_EQ(static_cast<float>(coat.value("density", 0.0)), 0.55f) << "Tab did not type the next value";
+    EXPECT_EQ(look["view"].value("shells", 0), 48) << look.dump(2);
     fs::remove_all(dir);
 }
