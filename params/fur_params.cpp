@@ -261,7 +261,7 @@ struct FormatRef {
     std::string operator()(FloatCRef k) const { return format_number(k.value); }
     std::string operator()(BoolCRef k) const { return k.value ? "true" : "false"; }
     std::string operator()(EnumCRef k) const {
-        if (field.path_member && model_path && k.value == static_cast<int>(k.options.size())) return *model_path;
+        if (field.path_member && k.value == static_cast<int>(k.options.size())) return *model_path;
         // An index outside the options (never set by the parsers) shows as a number.
         if (k.value >= 0 && k.value < static_cast<int>(k.options.size()))
             return std::string(k.options[static_cast<size_t>(k.value)]);

@@ -36,7 +36,7 @@ bool blank(const char* text) {
 }  // namespace
 
 void reset_field(P& p, const FieldInfo& f, int coat) {
-    std::string text = format_value(f, default_params());
+    std::string text = default_text(f);
     apply_value(p, f, text, coat);
 }
 
@@ -75,7 +75,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
     std::vector<char> differs(all.size(), 0);
     std::map<std::string_view, int> changed_in;
     for (size_t i = 0; i < all.size(); ++i)
-        if (in_part(all[i]) && format_value(all[i], p, part.coat_index) != format_value(all[i], default_params())) {
+        if (in_part(all[i]) && format_value(all[i], p, part.coat_index) != default_text(all[i])) {
             differs[i] = 1;
             ++changed_in[all[i].group];
         }
@@ -84,7 +84,8 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         if (in_grid) end_property_grid();
         in_grid = false;
     };
-    if (!part.key_prefix.empty()) ImGui::PushID(part.key_prefix.c_str());
+    const std::string prefix = part.key_prefix();
+    if (!prefix.empty()) ImGui::PushID(prefix.c_str());
     for (size_t i = 0; i < all.size(); ++i) {
         const FieldInfo& f = all[i];
         if (!in_part(f) || (s.only_changed && !differs[i])) continue;
@@ -117,7 +118,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         }
         if (!open) continue;
         if (!in_grid && !(in_grid = begin_property_grid(s.reset_columns))) continue;
-        const std::string key = part.key_prefix + std::string(f.key);
+        const std::string key = prefix + std::string(f.key);
         const float browse = f.type == FieldType::Path ? ImGui::CalcTextSize("...").x +
                                                              ImGui::GetStyle().FramePadding.x * 2.0f +
                                                              ImGui::GetStyle().ItemSpacing.x
@@ -144,14 +145,14 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
             s.rects["browse " + key] = WidgetRect::of_last_item();
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("Choose the image in a browser that shows it");
         }
-        if (property_reset("##reset-" + key, differs[i], "Reset to the default, " + format_value(f, default_params()))) {
+        if (property_reset("##reset-" + key, differs[i], "Reset to the default, " + default_text(f))) {
             reset_field(p, f, part.coat_index);
             changed = true;
         }
         if (differs[i]) s.rects["reset " + key] = WidgetRect::of_last_item();
     }
     end_grid();
-    if (!part.key_prefix.empty()) ImGui::PopID();
+    if (!prefix.empty()) ImGui::PopID();
     // Whether any field matches at all: draw_search_outcome says so once, after the
     // shaders' own parameters, which may match where no field does.
     if (searching && part.which != ParamPart::only) {

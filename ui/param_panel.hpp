@@ -79,13 +79,15 @@ struct ParamPart {
     // (params/coats.hpp): those of coat `coat_index` of the look passed.
     enum Scopes { any, look, coat } scopes = any;
     int coat_index = 0;
-    // A coat's part: put before each key in the state's lists ("coats.1.length") and
-    // the ImGui ID scope of its widgets, so that two coats' widgets never share an ID.
-    std::string key_prefix;
+    // A part of a coat past the first: put before each key in the state's lists
+    // ("coats.1.length") and the ImGui ID scope of its widgets, so that two coats'
+    // widgets never share an ID. The first coat's keys are the plain ones.
+    std::string key_prefix() const {
+        return scopes == coat && coat_index > 0 ? "coats." + std::to_string(coat_index) + "." : "";
+    }
 
     ParamPart() = default;
-    ParamPart(Which w, std::string_view g, Scopes s = any, int c = 0, std::string prefix = {})
-        : which(w), group(g), scopes(s), coat_index(c), key_prefix(std::move(prefix)) {}
+    ParamPart(Which w, std::string_view g, Scopes s = any, int c = 0) : which(w), group(g), scopes(s), coat_index(c) {}
 };
 
 // Draws the fields' widgets into the current window. Returns true if a value changed.

@@ -9,6 +9,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <span>
+#include <vector>
 
 namespace furlab {
 
@@ -23,9 +25,22 @@ NumberSpec number_spec(const FieldInfo& f) {
     return s;
 }
 
+std::string default_text(const FieldInfo& f) {
+    // The panel asks for every field's default every frame (its changed marks); the
+    // defaults never change, so they are formatted once.
+    static const std::vector<std::string> texts = [] {
+        std::vector<std::string> t;
+        for (const FieldInfo& g : fields()) t.push_back(format_value(g, default_params()));
+        return t;
+    }();
+    const std::span<const FieldInfo> all = fields();
+    if (&f >= all.data() && &f < all.data() + all.size()) return texts[static_cast<size_t>(&f - all.data())];
+    return format_value(f, default_params());  // a row made up outside the table
+}
+
 std::string tooltip_text(const FieldInfo& f) {
     return std::string(f.description) + "\n\nexpects " + expected_text(f) + "\ndefault: " +
-           format_value(f, default_params()) + "\nright-click: reset to default";
+           default_text(f) + "\nright-click: reset to default";
 }
 
 bool field_widget(Look& p, const FieldInfo& f, int coat, WidgetRect& swatch) {

@@ -18,6 +18,8 @@ namespace furlab {
 bool field_widget(Look& p, const FieldInfo& f, int coat, WidgetRect& swatch);
 // A number field's range, scale, decimals and unit, from the table.
 NumberSpec number_spec(const FieldInfo& f);
+// The default's text (as format_value gives it), formatted once per field.
+std::string default_text(const FieldInfo& f);
 // What the widget is for: its description, what it expects, its default.
 std::string tooltip_text(const FieldInfo& f);
 

@@ -100,6 +100,7 @@ private:
     void say_warning(const std::string& text, double seconds = 15.0);
     void draw_status(double now);
     void tell_layout();
+    void tell_widget_positions();  // "widget KEY at X Y" for every field drawn
 
     // editor_presets.cpp
     void start_presets();

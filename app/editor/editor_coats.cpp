@@ -18,7 +18,7 @@ void Editor::draw_coat_settings() {
     // Coat 0's keys are the bare ones ("length"), as before coats; the others' are
     // their setting paths ("coats.1.length"), which the map browser takes back.
     auto part = [](int c) {
-        return ParamPart{ParamPart::all_but, "scene", ParamPart::coat, c, c == 0 ? "" : "coats." + std::to_string(c) + "."};
+        return ParamPart{ParamPart::all_but, "scene", ParamPart::coat, c};
     };
     if (searching) {
         for (int c = 0; c < coat_count(params_); ++c) {

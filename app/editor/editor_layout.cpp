@@ -131,6 +131,14 @@ void Editor::draw_status(double now) {
 // --test-events: the panel's place when it changes, open popups when their number
 // changes, what the search box shows (and where the widgets it leaves are), and at
 // "ready" where the widgets are.
+void Editor::tell_widget_positions() {
+    char buf[160];
+    for (const auto& [key, r] : panel_.rects) {
+        std::snprintf(buf, sizeof buf, "widget %s at %.0f %.0f", key.c_str(), r.center().x, r.center().y);
+        test_event(buf);
+    }
+}
+
 void Editor::tell_layout() {
     if (!opts_.test_events) return;
     char buf[160];
@@ -145,11 +153,7 @@ void Editor::tell_layout() {
         std::string drawn;
         for (const std::string& k : panel_.drawn) drawn += " " + k;
         test_event("search \"" + told_.search + "\" draws" + drawn);
-        // Where they are now, past the ones the search hides.
-        for (const auto& [key, r] : panel_.rects) {
-            std::snprintf(buf, sizeof buf, "widget %s at %.0f %.0f", key.c_str(), r.center().x, r.center().y);
-            test_event(buf);
-        }
+        tell_widget_positions();  // where they are now, past the ones the search hides
         // The end of the list: a test that waits for this reads every position above.
         test_event("search \"" + told_.search + "\" widgets told");
     }
@@ -162,10 +166,7 @@ void Editor::tell_layout() {
     }
     if (told_.changed_only != only) {
         test_event("changed only " + (told_.changed_only = only));
-        for (const auto& [key, r] : panel_.rects) {
-            std::snprintf(buf, sizeof buf, "widget %s at %.0f %.0f", key.c_str(), r.center().x, r.center().y);
-            test_event(buf);
-        }
+        tell_widget_positions();
         test_event("changed only widgets told");
     }
     // A row's menu: where its items are once it is open; what it copied.

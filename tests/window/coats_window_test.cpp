@@ -32,11 +32,7 @@ std::string click(const std::string& name) {
 
 TEST(EditorWindow, CoatTabsAddGuardHairsSoloThemAndUndoTheCoat) {
     const fs::path dir = fresh_dir("editor-coats");
-    const std::string actions = R"(N=$(grep -c 'furlab-event: coat widgets told' "$LOG")
-# The presets folded, so the coats are in the window.
-xdotool mousemove $(grep -m1 'furlab-event: group presets at' "$LOG" | sed 's/.* at //') click 1
-wait_count 'furlab-event: coat widgets told' $((N + 1)) || exit 1
-N=$(grep -c 'furlab-event: coat widgets told' "$LOG")
+    const std::string actions = test::fold_presets_script() + R"(N=$(grep -c 'furlab-event: coat widgets told' "$LOG")
 )" + click("coat add") + R"(wait_count 'furlab-event: coat widgets told' $((N + 1)) || exit 1
 grep -q 'furlab-event: coat widget coat add guard hairs at' "$LOG" || { echo "no menu"; exit 1; }
 )" + click("coat add guard hairs") + R"(wait_for 'furlab-event: coats 2 active 1 solo -1' || exit 1

@@ -50,6 +50,15 @@ inline float luma(const uint8_t* p) { return 0.299f * p[0] + 0.587f * p[1] + 0.1
 // editor's "furlab-event: ..." lines (--test-events) in `log`, where its stderr goes,
 // instead of sleeping and hoping it is ready. Their bound (120 s) is for a failure,
 // not a pace: under load they wait as long as the editor needs. $P is the editor.
+// Script lines that fold the preset list (open at start, it pushes the coats and the
+// settings below a 1280x800 window) and wait until the coats' controls have moved.
+inline std::string fold_presets_script() {
+    return R"sh(N=$(grep -c 'furlab-event: coat widgets told' "$LOG")
+xdotool mousemove $(grep -m1 'furlab-event: group presets at' "$LOG" | sed 's/.* at //') click 1
+wait_count 'furlab-event: coat widgets told' $((N + 1)) || exit 1
+)sh";
+}
+
 inline std::string script_helpers(const fs::path& log) {
     return "set -u\nLOG=\"" + log.string() + R"sh("
 # wait_for TEXT: until the log has TEXT; fails when the editor ends without it.

@@ -128,11 +128,7 @@ exit 0
 TEST(PropertyGrid, AnEditInTheCompareViewChangesThatCoatOnly) {
     const fs::path dir = fresh_dir("property-grid-compare");
     const std::string husky = std::string(FURLAB_TEST_SOURCE_DIR) + "/presets/library/husky.json";
-    const std::string actions = R"(N=$(grep -c 'furlab-event: coat widgets told' "$LOG")
-# The presets folded, so the coats are in the window.
-xdotool mousemove $(grep -m1 'furlab-event: group presets at' "$LOG" | sed 's/.* at //') click 1
-wait_count 'furlab-event: coat widgets told' $((N + 1)) || exit 1
-xdotool mousemove $(grep 'furlab-event: coat widget coat compare at' "$LOG" | tail -n 1 | sed 's/.* at //') click 1
+    const std::string actions = test::fold_presets_script() + R"(xdotool mousemove $(grep 'furlab-event: coat widget coat compare at' "$LOG" | tail -n 1 | sed 's/.* at //') click 1
 wait_for 'furlab-event: coat widget compare coats.1.length at' || exit 1
 wait_for 'furlab-event: coat widgets told' || exit 1
 C=$(grep 'furlab-event: coat widget compare coats.1.length at' "$LOG" | tail -n 1 | sed 's/.* at //')
@@ -165,9 +161,7 @@ exit 0
 TEST(PropertyGrid, ScrubbingTypingTabAndStepsSetValuesAsTheArtistMeantThem) {
     const fs::path dir = fresh_dir("property-grid-numbers");
     // The presets folded first, so that every changed row is in the window.
-    const std::string actions = R"sh(xdotool mousemove $(grep -m1 'furlab-event: group presets at' "$LOG" | sed 's/.* at //') click 1
-wait_frames 2 || exit 1
-xdotool mousemove $(grep -m1 'furlab-event: changed only at' "$LOG" | sed 's/.* at //') click 1
+    const std::string actions = test::fold_presets_script() + R"sh(xdotool mousemove $(grep -m1 'furlab-event: changed only at' "$LOG" | sed 's/.* at //') click 1
 wait_for 'furlab-event: changed only widgets told' || exit 1
 at() { grep "furlab-event: widget $1 at" "$LOG" | tail -n 1 | sed 's/.* at //'; }
 [ -n "$(at thickness)" ] && [ -n "$(at length)" ] && [ -n "$(at shells)" ] || { echo "a widget is not told"; exit 1; }
