@@ -201,6 +201,22 @@ const std::vector<FieldInfo> kFields = with_scopes({
     {"color_map", "Colour map", "maps", FieldType::Path, &Coat::color_map, 0, 0,
      "Image file (PNG or JPEG) over the model's UVs by which the coat's colours are scaled, from the "
      "roots to the ends of the strands. Empty: the model's own colour texture if its material has one, else none."},
+
+    // The comb: the scene's (the skin's direction, shared), and how much each coat follows it.
+    {"comb_direction", "Comb direction", "comb", FieldType::Vec3, &Scene::comb_direction, -1, 1,
+     "Which way the fur lies, in the model's own space (x, y, z; 0,-1,0 combs it down), projected on the "
+     "skin at every point. 0,0,0: none (the comb map alone, if any).",
+     {}, true, false, nullptr, false, true},
+    {"comb_strength", "Comb strength", "comb", FieldType::Float, &Scene::comb_strength, 0, 1,
+     "How far the combed strands lean: 0 stands them along the normal, 1 lays them close to the skin "
+     "(80 degrees). Wind, gravity and inertia bend them further; none goes under the skin."},
+    {"comb_map", "Comb map", "comb", FieldType::Path, &Scene::comb_map, 0, 0,
+     "A flow map over the model's UVs (PNG), added to the comb direction: red and green are the direction "
+     "along the surface's +s and +t (0..255, 128 is none, as Fast Fur's and ShellFurURP's maps), and the "
+     "vector's length scales the strength. Empty: none."},
+    {"comb_follow", "Follows the comb", "comb", FieldType::Float, &Coat::comb_follow, 0, 1,
+     "How much this coat lies along the comb: 1 fully, 0 stands up whatever the comb (guard hairs that "
+     "bristle over a sleek undercoat)."},
 });
 
 

@@ -86,6 +86,7 @@ struct Coat {
     std::string density_map;  // black: no strands; white: `density`
     std::string length_map;   // black: no length; white: `length`
     std::string color_map;    // multiplies the root and tip colours
+    float comb_follow = 1.0f;  // how much this coat follows the scene's comb, 0..1
 };
 
 // What the fur grows on and is lit by.
@@ -101,6 +102,14 @@ struct Scene {
     // The light turns with the camera: light_dir is then in the camera's space (x
     // right, y up, z towards the viewer), so the side in view stays lit while orbiting.
     bool light_follows_camera = false;
+    // The comb (shaders/comb.glsl): which way the fur lies along the skin, shared by
+    // every coat (each follows it by its comb_follow). A model-space direction,
+    // projected on each point's tangent plane (0,0,0: none), plus the flow map's
+    // painted directions; the strength tilts the strands from standing (0) to lying
+    // close to the skin (1).
+    glm::vec3 comb_direction{0.0f};
+    float comb_strength = 0.5f;
+    std::string comb_map;  // a flow map over the UVs: R, G along +s, +t; 128 = none
 };
 
 // What moves every coat alike: wind, gravity and the lag of inertia.
@@ -193,6 +202,8 @@ struct FieldInfo {
     std::string Scene::* path_member = nullptr;
     // A Vec3 of angles in degrees (model_rotation), not a direction: zero is allowed.
     bool angles = false;
+    // A direction where 0,0,0 means none (comb_direction), so zero is allowed too.
+    bool may_be_zero = false;
     // The struct the member is of: set by the table from `member`, never per row.
     Scope scope = Scope::coat;
     // What the panel writes after the value ("units" for model units, "px", "Hz");

@@ -127,7 +127,7 @@ ParseResult apply_value(Look& p, const FieldInfo& f, std::string_view value, int
             double d[3];
             if (!parse_three(f, v, d)) return fail(f, value);
             // A zero direction has no meaning; the shaders would normalise it to NaN.
-            if (!f.angles && d[0] == 0 && d[1] == 0 && d[2] == 0)
+            if (!f.angles && !f.may_be_zero && d[0] == 0 && d[1] == 0 && d[2] == 0)
                 return ParseResult{false, std::string(f.key) + ": expected a non-zero direction, got '" +
                                               std::string(value) + "'"};
             k.value = to_vec3(d);

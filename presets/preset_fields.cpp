@@ -116,7 +116,7 @@ void read_field(const FieldInfo& f, const json& v, const std::string& path, Look
             r.errors.push_back(path + ": expected " + expected_text(f) + ", got " + describe(v));
         },
         [&](ColorRef k) { three(k.value, "a colour [r, g, b]", false); },
-        [&](Vec3Ref k) { three(k.value, f.angles ? "angles [yaw, pitch, roll]" : "a vector [x, y, z]", !f.angles); },
+        [&](Vec3Ref k) { three(k.value, f.angles ? "angles [yaw, pitch, roll]" : "a vector [x, y, z]", !f.angles && !f.may_be_zero); },
         [&](PathRef k) {
             // A map's path ("" for none); load_preset_file resolves it against the preset's folder.
             if (!v.is_string()) {

@@ -73,7 +73,7 @@ std::string preset_schema_json() {
           {"description", {{"type", "string"}}},
           {"shaders", {{"type", "string"}, {"description", "The shader folder the look was made with: shipped, or the "
                                                             "name of a folder of the artist's."}}},
-          {"scene", settings_object(Scope::scene, "The scene: the model, how it stands, the background and the light.")},
+          {"scene", settings_object(Scope::scene, "The scene: the model, how it stands, the background, the light and the comb.")},
           {"view", settings_object(Scope::view, "How the frame is drawn: shells, method, anti-aliasing, silhouettes, "
                                                 "blur and the noise field.")},
           {"motion", settings_object(Scope::motion, "Wind, gravity and inertia: one for the whole look.")},

@@ -51,18 +51,25 @@ GLuint MapTextures::texture(const std::string& path, const AssetCache& assets, s
     return e.texture.get();
 }
 
-GLuint MapTextures::white() {
-    if (!white_) {
-        white_ = gl::make_texture();
-        const uint8_t texel[4] = {255, 255, 255, 255};
-        glBindTexture(GL_TEXTURE_2D, white_.get());
+GLuint MapTextures::solid(gl::Texture& texture, uint8_t value) {
+    if (!texture) {
+        texture = gl::make_texture();
+        const uint8_t texel[4] = {value, value, value, 255};
+        glBindTexture(GL_TEXTURE_2D, texture.get());
         glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glBindTexture(GL_TEXTURE_2D, 0);
     }
-    return white_.get();
+    return texture.get();
+}
+
+GLuint MapTextures::white() { return solid(white_, 255); }
+
+GLuint MapTextures::stand_in(const FieldInfo& field) {
+    // The comb's flow map leans by (texel - 128): its "none" is grey (shaders/comb.glsl).
+    return field.key == "comb_map" ? solid(neutral_, 128) : white();
 }
 
 }  // namespace furlab

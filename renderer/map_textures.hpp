@@ -3,7 +3,7 @@
 // (assets/asset_cache.hpp: rows bottom first, luminance in alpha) and uploaded again
 // whenever the cache loaded a map anew (a map painted in another program and saved).
 // RGBA8, mipmapped and repeating. A field with no map samples a white texel, so its
-// factor is exactly 1. Which field binds to which unit is the table's order. Not
+// factor is exactly 1 (the comb's flow map a grey one: no lean). Which field binds to which unit is the table's order. Not
 // here: reading files (the cache's), which path a field names (the renderer, with the
 // model's own colour texture when color_map is empty), nor the shaders' use
 // (shaders/maps.glsl).
@@ -35,6 +35,9 @@ public:
     GLuint texture(const std::string& path, const AssetCache& assets, std::string& error);
     // A 1x1 white texture, for a field without a map.
     GLuint white();
+    // What a field without a map reads: white (a factor of exactly 1), or for the comb's
+    // flow map grey 128 (no lean).
+    GLuint stand_in(const FieldInfo& field);
 
 private:
     struct Entry {
@@ -43,7 +46,8 @@ private:
         std::string error;
     };
     std::map<std::string, Entry> entries_;
-    gl::Texture white_;
+    gl::Texture white_, neutral_;
+    GLuint solid(gl::Texture& texture, uint8_t value);
 };
 
 }  // namespace furlab

@@ -24,10 +24,14 @@ void Renderer::bind_maps(const Look& params) {
         if (f.type != FieldType::Path || !f.shades) continue;
         const std::string* path = file_path_of(f, params);
         std::string error;
+        // A texture uploaded here binds itself (and then nothing) to the active unit:
+        // unit 0, which no map reads, not the unit of the map bound just before.
+        glActiveTexture(GL_TEXTURE0);
         GLuint tex = path ? maps_.texture(*path, *assets_, error) : 0;
         if (path && tex == 0) notes_.push_back(error + "; drawing without the " + std::string(f.key));
+        if (!tex) tex = maps_.stand_in(f);
         glActiveTexture(GL_TEXTURE0 + map_texture_unit(f));
-        glBindTexture(GL_TEXTURE_2D, tex ? tex : maps_.white());
+        glBindTexture(GL_TEXTURE_2D, tex);
     }
     glActiveTexture(GL_TEXTURE0);
 }

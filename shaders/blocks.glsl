@@ -25,6 +25,8 @@ layout(std140) uniform FurFrame {
     float u_gravity;
     float u_fin_opacity;
     int u_noise_cells;        // lattice cells per noise texture tile
+    vec3 u_comb_direction;    // model space; 0,0,0: none (comb.glsl)
+    float u_comb_strength;
 };
 
 layout(std140) uniform FurCoat {
@@ -67,6 +69,7 @@ layout(std140) uniform FurCoat {
     float u_secondary_gloss;
     float u_primary_strength;
     float u_secondary_strength;
+    float u_comb_follow;
     // Alpha of shell k (index k-1) for a pixel holding many sub-pixel strands, such
     // that the blended stack shows the pattern's average, and each layer's mean
     // coverage alone, for oblique views (geometry/coverage.cpp).

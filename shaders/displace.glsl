@@ -1,11 +1,12 @@
 // displace.glsl: where a vertex of the coat sits and how it is lit, for the vertex
-// stages of the shells and the fins: the root in world space, the strand bent by the
-// wind and gravity (wind.glsl) up to height h, and the light and half vectors as dot
+// stages of the shells and the fins: the root in world space, the strand leaned by the
+// comb (comb.glsl) and bent by the wind and gravity (wind.glsl) up to height h, and the light and half vectors as dot
 // products with the strand's frame (lighting.glsl reads them). Not the layer's
 // threshold or sub-pixel alpha, which each stage takes from layers.glsl itself.
 #ifndef FURLAB_DISPLACE_GLSL
 #define FURLAB_DISPLACE_GLSL
 
+#include "comb.glsl"
 #include "wind.glsl"
 #include "layers.glsl"
 
@@ -20,8 +21,9 @@ struct FurPoint {
     vec3 halfway;  // (N.H, T.H, B.H)
 };
 
-// `tangent`: xyz along +s, w the handedness; `h`: 0 root, 1 tip.
-FurPoint fur_displace(vec3 position, vec3 normal, vec4 tangent, float h) {
+// `tangent`: xyz along +s, w the handedness; `uv`: the root's texture point (the comb
+// map's); `h`: 0 root, 1 tip.
+FurPoint fur_displace(vec3 position, vec3 normal, vec4 tangent, vec2 uv, float h) {
     FurPoint f;
     mat3 rot = mat3(u_model_matrix);  // rotations only: no inverse-transpose needed
     f.root = (u_model_matrix * vec4(position, 1.0)).xyz;
@@ -29,17 +31,25 @@ FurPoint fur_displace(vec3 position, vec3 normal, vec4 tangent, float h) {
     vec3 t = normalize(rot * tangent.xyz);
 
     vec3 bend_dir;
-    float angle;
-    fur_bend(f.root, f.normal, t, bend_dir, angle);
-    f.world = f.root + fur_arc(f.normal, bend_dir, angle, h, u_length, f.dir);
-    // Shade with the frame turned with the strand.
-    t = normalize(t - f.dir * dot(t, f.dir));
-    vec3 b = tangent.w * cross(f.dir, t);  // along +t
+    float tilt, angle;
+    vec3 comb = fur_comb(f.normal, normalize(t - f.normal * dot(t, f.normal)), tangent.w, uv);
+    fur_bend(f.root, f.normal, t, comb, bend_dir, tilt, angle);
+    f.world = f.root + fur_arc(f.normal, bend_dir, tilt, angle, h, u_length, f.dir);
+    // Shade with the frame turned with the strand. Kajiya-Kay lights the strand itself;
+    // Blinn-Phong lights the coat as a surface, whose normal turns with the wind's bend
+    // but not with the comb's lean (fur combed flat is lit as the skin under it, not
+    // as strands standing on their side).
+    vec3 shade = f.dir;
+#if !(defined(FURLAB_LIGHTING) && FURLAB_LIGHTING)
+    if (tilt != 0.0) shade = cos(angle * h) * f.normal + sin(angle * h) * bend_dir;
+#endif
+    t = normalize(t - shade * dot(t, shade));
+    vec3 b = tangent.w * cross(shade, t);  // along +t
 
     vec3 l = normalize(u_light_dir);
     vec3 hv = normalize(l + normalize(u_eye_pos - f.world));
-    f.light = vec3(dot(f.dir, l), dot(t, l), dot(b, l));
-    f.halfway = vec3(dot(f.dir, hv), dot(t, hv), dot(b, hv));
+    f.light = vec3(dot(shade, l), dot(t, l), dot(b, l));
+    f.halfway = vec3(dot(shade, hv), dot(t, hv), dot(b, hv));
     return f;
 }
 

@@ -21,7 +21,7 @@ out float v_threshold;
 out float v_subpixel_alpha;
 
 void main() {
-    FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_height);
+    FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, a_height);
     v_light = f.light;
     v_half = f.halfway;
     v_facing = abs(dot(f.normal, normalize(u_eye_pos - f.root)));

@@ -27,6 +27,7 @@ in vec3 v_hull;
 in vec3 v_normal;
 in vec4 v_tangent;
 in vec3 v_bend;
+in float v_tilt;
 in vec2 v_uv;
 
 uniform sampler2D u_base_depth;  // the base pass's depth (1: no skin at this pixel)
@@ -94,9 +95,13 @@ void main() {
     vec2 w_run = g_inv * vec2(dot(e1, run_dir), dot(e2, run_dir));
     vec2 uv_per_run = w_run.x * uv_dx + w_run.y * uv_dy;
     float kappa = dot(run_dir, w_run.x * n_dx + w_run.y * n_dy);
-    float angle = length(v_bend);
+    // The strand's arc (wind.glsl): from `tilt` at the root (the comb's lean) turning
+    // by `angle` to the tip, in the plane of n and bend_dir.
+    float total = length(v_bend);
     vec3 t0 = normalize(v_tangent.xyz - n * dot(n, v_tangent.xyz));
-    vec3 bend_dir = angle > 1e-6 ? v_bend / angle : t0;
+    vec3 bend_dir = total > 1e-6 ? v_bend / total : t0;
+    float tilt = v_tilt, angle = total - tilt;
+    float ct = cos(tilt), st = sin(tilt);
     vec2 w_bend = g_inv * vec2(dot(e1, bend_dir), dot(e2, bend_dir));
     // The bend offset is measured at the roots, which lie 1 / (1 - kappa length) closer
     // together than the hull's points over a convex surface.
@@ -142,11 +147,11 @@ void main() {
     float shells = float(max(u_shells, 1));
     vec3 l = normalize(u_light_dir);
     vec3 hv = normalize(l - d);  // every point of the ray sees the eye along -d
-    // The strand's direction turns by angle * h (wind.glsl's arc): from the tip down,
-    // one rotation by angle / shells a layer.
+    // The strand's direction is at tilt + angle * h from n (wind.glsl's arc): from the
+    // tip down, one rotation by angle / shells a layer.
     vec2 step_turn = vec2(cos(angle / shells), sin(angle / shells));
     // (The parentheses keep the whole coat's first turn exactly angle: top / shells is 1.)
-    float angle_top = angle * (float(u_march_top) / shells);
+    float angle_top = tilt + angle * (float(u_march_top) / shells);
     vec2 turn = vec2(cos(angle_top), sin(angle_top));
     vec3 color = vec3(0.0);
     float transmit = 1.0;
@@ -167,7 +172,7 @@ void main() {
     float dt_ddep = disc_root > 0.0 ? max(1.0 / max(c, 1e-4), inversesqrt(disc_root)) : 1e9;
     float foot_max = max(foot_root, 1.0);
     vec2 uv_step = abs(uv_per_run) * (sin_r * dt_ddep * foot_max * foot_max * u_length / shells) +
-                   abs(uv_per_bend) * (u_length * sin(min(angle, kHalfPi)) / shells);
+                   abs(uv_per_bend) * (u_length * sin(min(max(abs(tilt), abs(tilt + angle)), kHalfPi)) / shells);
     float lip = dot(phase_scale, uv_step);
 #if FURLAB_NOISE
     // The noise texture's slope: at most about 3 per cell of its lattice.
@@ -190,8 +195,10 @@ void main() {
 #endif
     for (int layer = u_march_top; layer >= u_march_bottom; --layer) {
         float h = float(layer) / shells;
-        float along = angle < 1e-3 ? h : turn.y / angle;
-        float across = angle < 1e-3 ? 0.5 * angle * h * h : (1.0 - turn.x) / angle;
+        // (sin(tilt + angle h) - sin(tilt)) / angle and (cos(tilt) - cos(...)) / angle,
+        // with their limits to second order for a straight strand.
+        float along = abs(angle) < 1e-3 ? h * ct - 0.5 * angle * h * h * st : (turn.y - st) / angle;
+        float across = abs(angle) < 1e-3 ? h * st + 0.5 * angle * h * h * ct : (ct - turn.x) / angle;
         float dep = u_length * (1.0 - along);
         float t = ray_to_depth(dep, c, a_curve);
         if (t < 0.0 || t > t_skin) break;  // left the coat, or reached the skin
@@ -205,19 +212,25 @@ void main() {
             float room = threshold - abs(s.sum) * inv_sqrt_f - reach;
             if (room >= 0.0) {
                 layer -= int(room / (lip + thr_step));  // and the loop's own step
-                float a = angle * float(layer - 1) / shells;
+                float a = tilt + angle * float(layer - 1) / shells;
                 turn = vec2(cos(a), sin(a));  // where the next layer evaluated turns
                 continue;
             }
         }
 #endif
         vec3 dir = turn.x * n + turn.y * bend_dir;
+        // The frame turned with the strand, as fur_displace() turns it (Blinn-Phong's
+        // without the comb's lean: turned back by tilt).
+#if FURLAB_LIGHTING
+        vec3 shade = dir;
+#else
+        vec3 shade = (turn.x * ct + turn.y * st) * n + (turn.y * ct - turn.x * st) * bend_dir;
+#endif
         turn = vec2(turn.x * step_turn.x + turn.y * step_turn.y, turn.y * step_turn.x - turn.x * step_turn.y);
-        // The frame turned with the strand, as fur_displace() turns it.
-        vec3 tt = normalize(t0 - dir * dot(t0, dir));
-        vec3 bb = v_tangent.w * cross(dir, tt);
-        vec3 frame_light = vec3(dot(dir, l), dot(tt, l), dot(bb, l));
-        vec3 frame_half = vec3(dot(dir, hv), dot(tt, hv), dot(bb, hv));
+        vec3 tt = normalize(t0 - shade * dot(t0, shade));
+        vec3 bb = v_tangent.w * cross(shade, tt);
+        vec3 frame_light = vec3(dot(shade, l), dot(tt, l), dot(bb, l));
+        vec3 frame_half = vec3(dot(shade, hv), dot(tt, hv), dot(bb, hv));
         vec2 duv_dx = uv_dx + ray_offset(rays[0], dep) - offset, duv_dy = uv_dy + ray_offset(rays[1], dep) - offset;
         float subpixel_alpha = fur_subpixel_alpha(float(layer), shells, dot(dir, -d));
         vec4 coat = coat_layer_sampled(uv, s, float(layer), threshold, subpixel_alpha, frame_light, frame_half, true,

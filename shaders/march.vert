@@ -3,8 +3,9 @@
 // the root pushed out by the full fur length along its normal, unbent, so the hull
 // encloses every strand (bending only lowers a tip). What the fragment stage needs to
 // walk the ray down to the root goes with it: the root's frame and texture point, and
-// the wind's bend at the root (wind.glsl), which varies slowly over the surface and
-// is interpolated as bend direction times angle.
+// the comb's lean and the wind's bend at the root (comb.glsl, wind.glsl), which vary
+// slowly over the surface and are interpolated as the bend's direction times the
+// tip's angle from the normal, and the root's lean.
 
 #include "displace.glsl"
 
@@ -17,7 +18,8 @@ layout(location = 3) in vec2 a_uv;
 out vec3 v_hull;     // the hull point, world space
 out vec3 v_normal;   // the root's normal, world space
 out vec4 v_tangent;  // the root's tangent, world space, and the handedness
-out vec3 v_bend;     // bend direction times the tip's turn angle
+out vec3 v_bend;     // bend direction times the tip's angle from the normal (tilt + turn)
+out float v_tilt;    // the root's lean from the normal (the comb's)
 out vec2 v_uv;
 
 void main() {
@@ -26,9 +28,11 @@ void main() {
     v_normal = normalize(rot * a_normal);
     v_tangent = vec4(normalize(rot * a_tangent.xyz), a_tangent.w);
     vec3 bend_dir;
-    float angle;
-    fur_bend(root, v_normal, v_tangent.xyz, bend_dir, angle);
-    v_bend = bend_dir * angle;
+    float tilt, angle;
+    vec3 t = normalize(v_tangent.xyz - v_normal * dot(v_normal, v_tangent.xyz));
+    fur_bend(root, v_normal, v_tangent.xyz, fur_comb(v_normal, t, a_tangent.w, a_uv), bend_dir, tilt, angle);
+    v_bend = bend_dir * (tilt + angle);
+    v_tilt = tilt;
     v_uv = a_uv;
     v_hull = root + v_normal * u_length;
     gl_Position = u_view_proj * vec4(v_hull, 1.0);

@@ -27,7 +27,7 @@ void main() {
     float layer = u_pass == 0 ? 0.0 : float(u_first_layer + gl_InstanceID);
     float h = layer / float(max(u_shells, 1));
 
-    FurPoint f = fur_displace(a_position, a_normal, a_tangent, h);
+    FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, h);
     v_light = f.light;
     v_half = f.halfway;
     v_threshold = fur_threshold(layer, float(max(u_shells, 1)));

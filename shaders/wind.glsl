@@ -12,14 +12,17 @@ uniform float u_time;
 
 const float kHalfPi = 1.57079633;
 
-// The bend of the strand rooted at `root` (world space) with normal `n`: a unit
-// direction perpendicular to n, and the total turn angle at the tip.
-void fur_bend(vec3 root, vec3 n, vec3 fallback_dir, out vec3 bend_dir, out float angle) {
-#if !FURLAB_WIND
-    bend_dir = fallback_dir;
-    angle = 0.0;
-    return;
-#endif
+// The bend of the strand rooted at `root` (world space) with normal `n`, leaned by the
+// comb `comb` (comb.glsl: along the skin, its length the root's lean): the strand is
+// one arc in the plane of n and the unit `bend_dir` (perpendicular to n), leaving the
+// root at `tilt` from n and turning by `angle` more to the tip. The comb leans the
+// root and the wind turns the strand on from there; with both, the plane is their
+// sum's, each counting by its part along it. The tip's direction, tilt + angle, is at
+// most 90 degrees from n and never below -90: no strand goes under the skin.
+void fur_bend(vec3 root, vec3 n, vec3 fallback_dir, vec3 comb, out vec3 bend_dir, out float tilt, out float angle) {
+    tilt = 0.0;
+    vec3 wind = vec3(0.0);  // the wind's bend: its direction times its angle
+#if FURLAB_WIND
     float t = u_time * u_wind_speed * 6.2831853;
     // The coat sways as a whole ...
     float sway = 0.7 + 0.3 * sin(t + dot(root, vec3(0.9, 0.4, 0.7)));
@@ -32,23 +35,55 @@ void fur_bend(vec3 root, vec3 n, vec3 fallback_dir, out vec3 bend_dir, out float
     force += cross(u_lag_rotation, root - u_lag_center) + u_lag_offset;
     vec3 across = force - n * dot(force, n);  // only the part across the strand bends it
     float m = length(across);
-    bend_dir = m > 1e-6 ? across / m : fallback_dir;
-    angle = kHalfPi * min(m, 1.0);
+    if (dot(comb, comb) == 0.0) {  // uncombed: the wind's arc alone, as before the comb
+        bend_dir = m > 1e-6 ? across / m : fallback_dir;
+        angle = kHalfPi * min(m, 1.0);
+        return;
+    }
+    if (m > 1e-6) wind = across * (kHalfPi * min(m, 1.0) / m);
+#else
+    if (dot(comb, comb) == 0.0) {
+        bend_dir = fallback_dir;
+        angle = 0.0;
+        return;
+    }
+#endif
+    vec3 sum = comb + wind;
+    float total = length(sum);
+    if (total < 1e-6) {  // the wind holds the combed strand upright
+        bend_dir = fallback_dir;
+        angle = 0.0;
+        return;
+    }
+    bend_dir = sum / total;
+    // Past 90 degrees at the tip, lean and bend are scaled back together.
+    float scale = min(1.0, kHalfPi / total);
+    tilt = dot(comb, bend_dir) * scale;
+    angle = total * scale - tilt;
 }
 
 // Offset from the root of the point at height fraction h (0..1) of a strand of
-// length `len`, and the strand's direction there.
-vec3 fur_arc(vec3 n, vec3 bend_dir, float angle, float h, float len, out vec3 direction) {
-    float a = angle * h;
-    direction = cos(a) * n + sin(a) * bend_dir;
-    // sin(a)/angle and (1 - cos(a))/angle, with their limits for a straight strand.
-    float along, across;
-    if (angle < 1e-3) {
-        along = h;
-        across = 0.5 * angle * h * h;
-    } else {
-        along = sin(a) / angle;
-        across = (1.0 - cos(a)) / angle;
+// length `len`, and the strand's direction there (fur_bend's arc).
+vec3 fur_arc(vec3 n, vec3 bend_dir, float tilt, float angle, float h, float len, out vec3 direction) {
+    if (tilt == 0.0) {  // standing at the root: the wind's arc, as before the comb
+        float a = angle * h;
+        direction = cos(a) * n + sin(a) * bend_dir;
+        // sin(a)/angle and (1 - cos(a))/angle, with their limits for a straight strand.
+        float along, across;
+        if (angle < 1e-3) {
+            along = h;
+            across = 0.5 * angle * h * h;
+        } else {
+            along = sin(a) / angle;
+            across = (1.0 - cos(a)) / angle;
+        }
+        return len * (along * n + across * bend_dir);
     }
-    return len * (along * n + across * bend_dir);
+    float a = tilt + angle * h;
+    direction = cos(a) * n + sin(a) * bend_dir;
+    // The chord of the arc from tilt to a: its length h sinc(x) (x = angle h / 2),
+    // along the arc's middle direction; exact, and stable as the arc straightens.
+    float x = 0.5 * angle * h, mid = tilt + x;
+    float sinc = abs(x) < 1e-3 ? 1.0 - x * x / 6.0 : sin(x) / x;
+    return len * h * sinc * (cos(mid) * n + sin(mid) * bend_dir);
 }

@@ -86,6 +86,7 @@ add_executable(furlab_gltests
   gl/export_share_gltest.cpp
   gl/motion_gltest.cpp
   gl/march_gltest.cpp
+  gl/comb_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 

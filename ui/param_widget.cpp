@@ -91,7 +91,7 @@ bool field_widget(Look& p, const FieldInfo& f, int coat, WidgetRect& swatch) {
             glm::vec3 before = d;
             bool changed = ImGui::SliderFloat3(label.c_str(), &d.x, static_cast<float>(f.min),
                                                static_cast<float>(f.max), "%.2f", clamp);
-            if (d.x == 0 && d.y == 0 && d.z == 0) d = before;
+            if (d.x == 0 && d.y == 0 && d.z == 0 && !f.may_be_zero) d = before;
             return changed;
         },
         [&](PathRef k) {

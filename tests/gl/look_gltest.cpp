@@ -8,6 +8,7 @@
 #include "renderer/shader_program.hpp"
 #include "tests/gl/gl_environment.hpp"
 #include "tests/gl/gl_images.hpp"
+#include "tests/gl/shell_capture.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -73,16 +74,7 @@ Look calm() {
 TEST(Wind, StrandsBendWithoutStretching) {
     // Shell positions of every sphere vertex for layers 0..N, captured from the real
     // shell.vert; the polyline through a vertex's layers must stay the fur length.
-    namespace fs = std::filesystem;
-    fs::path frag = fs::temp_directory_path() / ("furlab-tf-" + std::to_string(::getpid()) + ".frag");
-    std::ofstream(frag) << "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
     GpuMesh& mesh = test::renderer().mesh_for(Look{});
-    // A draw needs a complete framebuffer even with rasterisation off, and the
-    // headless context has none of its own.
-    RenderTarget fb;
-    std::string err;
-    ASSERT_TRUE(fb.create(4, 4, err)) << err;
-    fb.bind();
     const size_t nverts = mesh.mesh().vertices.size();
     for (float strength : {0.0f, 0.3f, 1.0f})
         for (float gravity : {0.0f, 0.6f})
@@ -91,41 +83,9 @@ TEST(Wind, StrandsBendWithoutStretching) {
                 p.motion.wind_strength = strength;
                 p.motion.gravity = gravity;
                 p.motion.wind_turbulence = 1.0f;
-                std::vector<ShaderDiagnostic> diags;
-                ShaderProgram prog = ShaderProgram::from_files(test::renderer().shader_dir() / "shell.vert", frag, diags,
-                                                               {"gl_Position"}, variant_defines(p));
-                ASSERT_TRUE(prog) << (diags.empty() ? "" : diags[0].to_string());
-                prepare_program(prog);
-                UniformBlocks blocks;  // identity matrices, the eye at z 5
-                blocks.upload_frame(prog.block(kFrameBlock), p, {});
-                blocks.add_coat(prog.block(kCoatBlock), p, {});
-                blocks.upload_coats();
-                glUseProgram(prog.id());
-                glUniform1i(prog.uniform("u_pass"), 1);
-                glUniform1i(prog.uniform("u_first_layer"), 0);
-                glUniform1f(prog.uniform("u_time"), static_cast<float>(time));
                 const int layers = p.view.shells + 1;
-                gl::Buffer out = gl::make_buffer();
-                glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, out.get());
-                glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(nverts * layers * 16), nullptr,
-                             GL_STATIC_READ);
-                glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, out.get());
-                glEnable(GL_RASTERIZER_DISCARD);
-                glBindVertexArray(mesh.vertex_array());
-                GLuint query = 0;
-                glGenQueries(1, &query);
-                glBeginQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN, query);
-                glBeginTransformFeedback(GL_POINTS);
-                glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(nverts), layers);
-                glEndTransformFeedback();
-                glEndQuery(GL_TRANSFORM_FEEDBACK_PRIMITIVES_WRITTEN);
-                GLuint written = 0;
-                glGetQueryObjectuiv(query, GL_QUERY_RESULT, &written);
-                glDeleteQueries(1, &query);
-                ASSERT_EQ(written, nverts * layers) << "GL error " << glGetError();
-                glDisable(GL_RASTERIZER_DISCARD);
-                std::vector<glm::vec4> pos(nverts * layers);
-                glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(pos.size() * 16), pos.data());
+                const std::vector<glm::vec4> pos = test::capture_shells(mesh, p, {}, {}, time);  // the eye at z 5
+                ASSERT_FALSE(pos.empty());
                 double worst = 0, max_bend = 0;
                 for (size_t v = 0; v < nverts; ++v) {
                     double len = 0;
@@ -140,7 +100,6 @@ TEST(Wind, StrandsBendWithoutStretching) {
                 if (strength > 0 || gravity > 0) EXPECT_GT(max_bend, 0.2 * p.coats[0].length) << "the wind must bend the strands";
                 else EXPECT_LT(max_bend, 1e-5);
             }
-    std::filesystem::remove(frag);
 }
 
 TEST(Wind, OffIsStillAndOnMovesWithTime) {

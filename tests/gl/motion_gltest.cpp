@@ -10,6 +10,7 @@
 #include "renderer/shader_program.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/gl/gl_environment.hpp"
+#include "tests/gl/shell_capture.hpp"
 #include "tests/test_files.hpp"
 
 #include <glm/geometric.hpp>
@@ -89,24 +90,13 @@ TEST(Motion, TurnLagsAndSettlesBackToTheRigidFrame) {
 }
 
 TEST(Motion, StrandsKeepTheirLengthAndTheOuterSideBendsMore) {
-    const fs::path frag = fs::temp_directory_path() / ("furlab-motion-tf-" + std::to_string(::getpid()) + ".frag");
-    std::ofstream(frag) << "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
     GpuMesh& mesh = test::renderer().mesh_for(Look{});  // the sphere: every direction from the axis
-    RenderTarget fb;  // a draw needs a complete framebuffer even with rasterisation off
-    std::string err;
-    ASSERT_TRUE(fb.create(4, 4, err)) << err;
-    fb.bind();
     const size_t nverts = mesh.mesh().vertices.size();
     for (float spin : {0.02f, 0.08f, 3.0f}) {
         Look p;
         p.motion.wind_strength = 0.0f;
         p.motion.gravity = 0.0f;
         p.motion.inertia = 1.0f;
-        std::vector<ShaderDiagnostic> diags;
-        ShaderProgram prog = ShaderProgram::from_files(test::renderer().shader_dir() / "shell.vert", frag, diags,
-                                                       {"gl_Position"}, variant_defines(p));
-        ASSERT_TRUE(prog) << (diags.empty() ? "" : diags[0].to_string());
-        prepare_program(prog);
         // A model turned about y and moved, lagging about y: the lag the renderer
         // writes (lag / length) for a frame that trails by `spin` radians.
         FrameValues frame;
@@ -114,29 +104,11 @@ TEST(Motion, StrandsKeepTheirLengthAndTheOuterSideBendsMore) {
         frame.lag_center = glm::vec3(0.2f, 0.0f, 0.0f);
         CoatValues coat;
         coat.lag_rotation = glm::vec3(0.0f, -spin, 0.0f) / p.coats[0].length;
-        UniformBlocks blocks;
-        blocks.upload_frame(prog.block(kFrameBlock), p, frame);
-        blocks.add_coat(prog.block(kCoatBlock), p, coat);
-        blocks.upload_coats();
-        glUseProgram(prog.id());
         const glm::mat4& model = frame.model_matrix;
         const glm::vec3 center = frame.lag_center;
-        glUniform1i(prog.uniform("u_pass"), 1);
-        glUniform1i(prog.uniform("u_first_layer"), 0);
         const int layers = p.view.shells + 1;
-        gl::Buffer out = gl::make_buffer();
-        glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, out.get());
-        glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, static_cast<GLsizeiptr>(nverts * layers * 16), nullptr, GL_STATIC_READ);
-        glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, out.get());
-        glEnable(GL_RASTERIZER_DISCARD);
-        glBindVertexArray(mesh.vertex_array());
-        glBeginTransformFeedback(GL_POINTS);
-        glDrawArraysInstanced(GL_POINTS, 0, static_cast<GLsizei>(nverts), layers);
-        glEndTransformFeedback();
-        glDisable(GL_RASTERIZER_DISCARD);
-        std::vector<glm::vec4> pos(nverts * layers);
-        glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, static_cast<GLsizeiptr>(pos.size() * 16), pos.data());
-        ASSERT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+        const std::vector<glm::vec4> pos = test::capture_shells(mesh, p, frame, coat);
+        ASSERT_FALSE(pos.empty());
         double worst = 0, bend_outer = 0, bend_inner = 0;
         int outer = 0, inner = 0;
         for (size_t v = 0; v < nverts; ++v) {
@@ -165,7 +137,6 @@ TEST(Motion, StrandsKeepTheirLengthAndTheOuterSideBendsMore) {
             EXPECT_GE(glm::dot(glm::vec3(pos[p.view.shells * nverts + v]) - root, normal), -1e-5f);
         }
     }
-    fs::remove(frag);
 }
 
 TEST(Motion, TurntableExportShowsTheLagAndIsDeterministic) {
