@@ -14,6 +14,7 @@ add_library(furlab_app STATIC
   cli/cmd_preset.cpp
   cli/cmd_shaders.cpp
   cli/cmd_model.cpp
+  cli/cmd_groom.cpp
   cli/dispatch.cpp
   editor/config_dir.cpp
   editor/editor.cpp
@@ -38,7 +39,7 @@ add_library(furlab_app STATIC
   editor/input_queue.cpp
   editor/preview_scale.cpp
 )
-target_link_libraries(furlab_app PUBLIC furlab_renderer furlab_live furlab_ui furlab_presets
+target_link_libraries(furlab_app PUBLIC furlab_renderer furlab_live furlab_ui furlab_presets furlab_groom
   nlohmann_json::nlohmann_json PkgConfig::GLFW)
 
 add_executable(furlab cli/main.cpp)

@@ -40,6 +40,7 @@ add_executable(furlab_tests
   unit/strand_length_test.cpp
   unit/ui_test.cpp
   unit/number_field_test.cpp
+  unit/groom_test.cpp
   unit/preset_test.cpp
   unit/preset_paths_test.cpp
   unit/preset_hostile_test.cpp
@@ -87,6 +88,7 @@ add_executable(furlab_gltests
   gl/motion_gltest.cpp
   gl/march_gltest.cpp
   gl/comb_gltest.cpp
+  gl/groom_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 
@@ -151,7 +153,7 @@ target_include_directories(furlab_make_mesh PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(furlab_make_mesh PRIVATE glm::glm)
 
 add_executable(furlab_cpu_bench cpu_bench.cpp)
-target_link_libraries(furlab_cpu_bench PRIVATE furlab_renderer benchmark::benchmark)
+target_link_libraries(furlab_cpu_bench PRIVATE furlab_renderer furlab_groom benchmark::benchmark)
 add_test(NAME cpu_bench_runs COMMAND furlab_cpu_bench --benchmark_min_time=0.01)
 # The import worker's overhead against importing in-process (tests/import_bench.cpp).
 add_executable(furlab_import_bench import_bench.cpp import_worker_setup.cpp)

@@ -13,6 +13,7 @@
 #include "geometry/mesh_import.hpp"
 #include "geometry/silhouette_edges.hpp"
 #include "geometry/noise.hpp"
+#include "groom/brush.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -120,3 +121,29 @@ static void BM_FurDynamicsFrame(benchmark::State& state) {
 BENCHMARK(BM_FurDynamicsFrame)->Arg(60)->Arg(24)->Unit(benchmark::kNanosecond);
 
 BENCHMARK_MAIN();
+
+// One grooming dab on 1024x1024 maps (groom/brush.hpp; the bound: 2 ms), the
+// brush of a usual radius on the sphere; and building the texels' surface points once.
+static void BM_GroomDab1024(benchmark::State& state) {
+    const furlab::Mesh sphere = furlab::make_sphere();
+    const furlab::TexelSurface surface(sphere, 1024);
+    furlab::GroomMaps maps;
+    maps.size = 1024;
+    furlab::Dab dab;
+    dab.brush = state.range(0) == 0 ? furlab::Brush::comb : furlab::Brush::length;
+    dab.radius = 0.15f;
+    dab.direction = glm::vec3(1.0f, 0.0f, 0.0f);
+    float angle = 0.0f;
+    for (auto _ : state) {
+        angle += 0.05f;  // a stroke moving over the surface
+        dab.center = glm::vec3(std::sin(angle), 0.3f, std::cos(angle)) / std::sqrt(1.09f);
+        benchmark::DoNotOptimize(furlab::apply_dab(maps, surface, dab));
+    }
+}
+BENCHMARK(BM_GroomDab1024)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+static void BM_TexelSurface1024(benchmark::State& state) {
+    const furlab::Mesh sphere = furlab::make_sphere();
+    for (auto _ : state) benchmark::DoNotOptimize(furlab::TexelSurface(sphere, 1024).covered_count());
+}
+BENCHMARK(BM_TexelSurface1024)->Unit(benchmark::kMillisecond);

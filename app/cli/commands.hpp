@@ -14,6 +14,7 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
 int cmd_params(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int cmd_model(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int cmd_groom(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int cmd_shaders(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 // The file name of a preset's thumbnail (NAME.png beside NAME.json).

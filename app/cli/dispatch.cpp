@@ -16,6 +16,7 @@ const char* kUsageText =
     "  preset   check presets, render their thumbnails\n"
     "  shaders  check the shader files with glslang\n"
     "  model    say how a mesh's UV seams show in the fur\n"
+    "  groom    apply grooming strokes (comb, length, ...) to a look's maps\n"
     "'furlab <command> --help' describes each command's options.\n";
 }
 
@@ -32,6 +33,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     if (cmd == "preset") return cmd_preset(rest, out, err);
     if (cmd == "shaders") return cmd_shaders(rest, out, err);
     if (cmd == "model") return cmd_model(rest, out, err);
+    if (cmd == "groom") return cmd_groom(rest, out, err);
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
         out << kUsageText;
         return kOk;

@@ -32,9 +32,11 @@ const std::map<std::string, Rule>& rules() {
         {"assets", {{"geometry", "params", "io"}, {"epoxy/", "EGL/", "GLFW/", "imgui", "backends/", "nlohmann/"}}},
         {"renderer", {{"assets", "geometry", "params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
         {"live", {{"renderer", "assets", "geometry", "params", "io"}, {"GLFW/", "imgui", "backends/", "nlohmann/"}}},
+        // The brushes: GL-free and windowless; strokes files are JSON.
+        {"groom", {{"assets", "geometry", "params", "io"}, {"epoxy/", "EGL/", "GLFW/", "imgui", "backends/"}}},
         {"presets", {{"params", "io"}, {"epoxy/", "GLFW/", "imgui", "backends/"}}},
         {"ui", {{"live", "presets", "params"}, {"epoxy/", "GLFW/", "backends/", "EGL/"}}},
-        {"app", {{"ui", "live", "presets", "renderer", "assets", "geometry", "params", "io"}, {}}},
+        {"app", {{"ui", "live", "presets", "groom", "renderer", "assets", "geometry", "params", "io"}, {}}},
     };
     return r;
 }

@@ -1,0 +1,158 @@
+// strokes.cpp: strokes files and applying a stroke (see header).
+#include "groom/strokes.hpp"
+
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+
+namespace furlab {
+namespace {
+using json = nlohmann::json;
+
+bool number(const json& v, float& out) {
+    if (!v.is_number()) return false;
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) return false;
+    out = static_cast<float>(d);
+    return true;
+}
+
+bool three(const json& v, glm::vec3& out) {
+    if (!v.is_array() || v.size() != 3) return false;
+    for (size_t i = 0; i < 3; ++i)
+        if (!number(v[i], out[static_cast<int>(i)])) return false;
+    return true;
+}
+
+// One dab, and its mirror image across x = 0 when asked.
+TexelRect dab_twice(GroomMaps& maps, const TexelSurface& surface, const Stroke& s, glm::vec3 at, glm::vec3 way) {
+    Dab d;
+    d.brush = s.brush;
+    d.radius = s.radius;
+    d.strength = s.strength;
+    d.invert = s.invert;
+    d.value = s.value;
+    d.color = s.color;
+    d.active = s.map;
+    d.center = at;
+    d.direction = way;
+    TexelRect changed = apply_dab(maps, surface, d);
+    if (s.mirror_x) {
+        d.center = surface.nearest_point(glm::vec3(-at.x, at.y, at.z));
+        d.direction = glm::vec3(-way.x, way.y, way.z);
+        changed.add(apply_dab(maps, surface, d));
+    }
+    return changed;
+}
+}  // namespace
+
+bool parse_strokes(std::string_view text, const std::string& file, std::vector<Stroke>& out, std::string& error) {
+    const json doc = json::parse(text, nullptr, false);
+    auto fail = [&](const std::string& where, const std::string& what) {
+        error = file + ": " + where + ": " + what;
+        return false;
+    };
+    if (doc.is_discarded()) return fail("/", "not JSON");
+    if (!doc.is_array()) return fail("/", "expected an array of strokes");
+    size_t points = 0;
+    out.clear();
+    for (size_t i = 0; i < doc.size(); ++i) {
+        const json& j = doc[i];
+        const std::string at = "/" + std::to_string(i);
+        if (!j.is_object()) return fail(at, "expected a stroke (an object)");
+        Stroke s;
+        if (!j.contains("brush") || !j["brush"].is_string() || !brush_from_name(j["brush"].get<std::string>(), s.brush))
+            return fail(at + "/brush", "expected one of comb, length, cut, density, color, puff, smooth, erase");
+        if (j.contains("radius") && (!number(j["radius"], s.radius) || s.radius <= 0.0f || s.radius > 2.0f))
+            return fail(at + "/radius", "expected a number in (0, 2] (model units; the model's radius is 1)");
+        if (j.contains("strength") && (!number(j["strength"], s.strength) || s.strength < 0.0f || s.strength > 1.0f))
+            return fail(at + "/strength", "expected a number in 0..1");
+        if (j.contains("value") && (!number(j["value"], s.value) || s.value < 0.0f || s.value > 1.0f))
+            return fail(at + "/value", "expected a number in 0..1 (the length a cut leaves)");
+        if (j.contains("color") && (!three(j["color"], s.color) || glm::min(s.color, 0.0f) != glm::vec3(0.0f) ||
+                                    glm::max(s.color, 1.0f) != glm::vec3(1.0f)))
+            return fail(at + "/color", "expected [r, g, b] in 0..1");
+        if (j.contains("mirror_x")) {
+            if (!j["mirror_x"].is_boolean()) return fail(at + "/mirror_x", "expected true or false");
+            s.mirror_x = j["mirror_x"].get<bool>();
+        }
+        if (j.contains("invert")) {
+            if (!j["invert"].is_boolean()) return fail(at + "/invert", "expected true or false");
+            s.invert = j["invert"].get<bool>();
+        }
+        if (j.contains("coat")) {
+            if (!j["coat"].is_number_integer() || j["coat"].get<int64_t>() < 0 || j["coat"].get<int64_t>() > 3)
+                return fail(at + "/coat", "expected a coat's index, 0..3");
+            s.coat = static_cast<int>(j["coat"].get<int64_t>());
+        }
+        if (j.contains("map")) {
+            const std::string m = j["map"].is_string() ? j["map"].get<std::string>() : "";
+            if (m == "comb") s.map = GroomMap::comb;
+            else if (m == "length") s.map = GroomMap::length;
+            else if (m == "density") s.map = GroomMap::density;
+            else if (m == "color") s.map = GroomMap::color;
+            else return fail(at + "/map", "expected one of comb, length, density, color");
+        }
+        if (!j.contains("points") || !j["points"].is_array() || j["points"].empty())
+            return fail(at + "/points", "expected an array of points [x, y, z]");
+        for (size_t k = 0; k < j["points"].size(); ++k) {
+            glm::vec3 p;
+            if (!three(j["points"][k], p) || glm::length(p) > 100.0f)
+                return fail(at + "/points/" + std::to_string(k), "expected [x, y, z], finite, within 100 of the model");
+            s.points.push_back(p);
+        }
+        if ((points += s.points.size()) > kStrokesMaxPoints)
+            return fail(at + "/points", "more than " + std::to_string(kStrokesMaxPoints) + " points in all");
+        for (const auto& [key, value] : j.items())
+            if (key != "brush" && key != "radius" && key != "strength" && key != "points" && key != "mirror_x" &&
+                key != "color" && key != "value" && key != "coat" && key != "invert" && key != "map")
+                return fail(at + "/" + key, "not a stroke's key");
+        out.push_back(std::move(s));
+    }
+    return true;
+}
+
+std::string strokes_to_json(const std::vector<Stroke>& strokes) {
+    json doc = json::array();
+    for (const Stroke& s : strokes) {
+        json j = {{"brush", brush_name(s.brush)}, {"radius", s.radius}, {"strength", s.strength}};
+        json pts = json::array();
+        for (const glm::vec3& p : s.points) pts.push_back({p.x, p.y, p.z});
+        j["points"] = pts;
+        if (s.mirror_x) j["mirror_x"] = true;
+        if (s.brush == Brush::color) j["color"] = {s.color.r, s.color.g, s.color.b};
+        if (s.brush == Brush::cut) j["value"] = s.value;
+        if (s.coat >= 0) j["coat"] = s.coat;
+        if (s.invert) j["invert"] = true;
+        if (s.brush == Brush::smooth || s.brush == Brush::erase) j["map"] = groom_map_name(s.map);
+        doc.push_back(j);
+    }
+    return doc.dump(2) + "\n";
+}
+
+TexelRect apply_stroke(GroomMaps& maps, const TexelSurface& surface, const Stroke& stroke) {
+    TexelRect changed;
+    if (stroke.points.empty()) return changed;
+    std::vector<glm::vec3> pts;
+    for (const glm::vec3& p : stroke.points) pts.push_back(surface.nearest_point(p));
+    if (pts.size() == 1) return dab_twice(maps, surface, stroke, pts[0], glm::vec3(0.0f));
+    const float spacing = std::max(stroke.radius * 0.25f, 1e-4f);
+    float carry = 0.0f;  // how far along the next dab lies past the last segment's start
+    for (size_t i = 0; i + 1 < pts.size(); ++i) {
+        const glm::vec3 a = pts[i], b = pts[i + 1];
+        const float len = glm::length(b - a);
+        if (len < 1e-7f) continue;
+        const glm::vec3 way = (b - a) / len;
+        float at = carry;
+        for (; at <= len; at += spacing) {
+            // Between two points the dab goes back onto the surface, which a chord leaves.
+            const glm::vec3 c = surface.nearest_point(a + way * at);
+            changed.add(dab_twice(maps, surface, stroke, c, way));
+        }
+        carry = at - len;
+    }
+    return changed;
+}
+
+}  // namespace furlab

@@ -1,0 +1,44 @@
+// strokes.hpp: grooming strokes as data: what `furlab groom --strokes S.json` applies
+// and the editor records, so a groom replays on a new version of a model. A strokes
+// file is a JSON array of strokes, each
+//   {"brush": "comb", "radius": 0.15, "strength": 1.0, "points": [[x, y, z], ...]}
+// with optional "mirror_x", "color" [r, g, b], "value" (cut), "coat" (one coat's
+// maps; all coats' without it), "invert" (shrink, remove) and "map" (what smooth and
+// erase act on). Points are in the model's normalised space (radius 1) and snap to the
+// nearest surface point; a stroke is dabs a quarter of its radius apart along them.
+// GL-free; not here: the maps' files (app/cli/cmd_groom.cpp).
+#pragma once
+
+#include "groom/brush.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace furlab {
+
+struct Stroke {
+    Brush brush = Brush::comb;
+    float radius = 0.15f;
+    float strength = 1.0f;
+    std::vector<glm::vec3> points;
+    bool mirror_x = false;
+    glm::vec3 color{1.0f};
+    float value = 0.5f;
+    int coat = -1;  // -1: every coat
+    bool invert = false;
+    GroomMap map = GroomMap::comb;
+};
+
+constexpr size_t kStrokesMaxBytes = 16 * 1024 * 1024;
+constexpr size_t kStrokesMaxPoints = 1000000;
+
+// Parses a strokes file's text; false with "FILE: /3/radius: what was expected" in
+// `error` at the first thing wrong.
+bool parse_strokes(std::string_view text, const std::string& file, std::vector<Stroke>& out, std::string& error);
+// The strokes as such a file (what the editor's "Copy strokes" gives).
+std::string strokes_to_json(const std::vector<Stroke>& strokes);
+// Applies a stroke to `maps` (one coat's); returns the texels it changed.
+TexelRect apply_stroke(GroomMaps& maps, const TexelSurface& surface, const Stroke& stroke);
+
+}  // namespace furlab

@@ -1,0 +1,200 @@
+// groom_test.cpp: the brush engine (groom/): every texel of the sphere's map has its
+// surface point, none twice; a dab paints only within its reach and by the falloff;
+// a comb stroke across the sphere's UV seam (s = 0 | 1) gives one direction on the
+// model on both sides; mirror_x paints the mirror image; cut, puff, smooth and erase do
+// what they say; strokes files are read with their errors named by JSON path, and
+// written back the same.
+#include "groom/strokes.hpp"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace furlab;
+
+namespace {
+const Mesh& sphere() {
+    static const Mesh m = make_sphere();
+    return m;
+}
+const TexelSurface& surface() {
+    static const TexelSurface s(sphere(), 256);
+    return s;
+}
+GroomMaps fresh() {
+    GroomMaps m;
+    m.size = 256;
+    return m;
+}
+// A comb texel's direction on the model.
+glm::vec3 combed(const GroomMaps& m, int x, int y) {
+    const uint8_t* t = m.comb.at(x, y);
+    const TexelPoint& p = surface().at(x, y);
+    return (t[0] - 128.0f) / 127.0f * p.tangent + (t[1] - 128.0f) / 127.0f * p.bitangent;
+}
+}  // namespace
+
+TEST(Groom, EverySphereTexelHasOnePointOnTheSurface) {
+    const TexelSurface& s = surface();
+    EXPECT_EQ(s.overlapping(), 0);
+    // All but part of the rows next to the poles: there half of each UV quad would be a
+    // triangle with two corners at the pole, of no area on the model, and no texel
+    // under it lies on the surface.
+    EXPECT_GT(s.covered_count(), 256 * 256 * 95 / 100);
+    for (int y = 16; y < 240; ++y)
+        for (int x = 0; x < 256; ++x) ASSERT_TRUE(s.covered(x, y)) << x << "," << y;
+    for (int y = 0; y < 256; y += 17)
+        for (int x = 0; x < 256; x += 13) {
+            if (!s.covered(x, y)) continue;
+            const TexelPoint& p = s.at(x, y);
+            EXPECT_NEAR(glm::length(p.position), 1.0f, 0.01f);
+            EXPECT_NEAR(glm::dot(p.tangent, p.normal), 0.0f, 1e-4f);
+        }
+    // Row 0 is t = 1, as the shaders read a map's top row.
+    const glm::vec3 top = s.at(128, 20).position, bottom = s.at(128, 235).position;
+    const Vertex& v0 = sphere().vertices.front();
+    EXPECT_NE(top.y > 0, bottom.y > 0);
+    EXPECT_EQ(top.y > 0, (v0.uv.y > 0.5f) == (v0.position.y > 0)) << "t's direction as the mesh has it";
+}
+
+TEST(Groom, ADabPaintsWithinItsReachOnly) {
+    GroomMaps m = fresh();
+    Dab d;
+    d.brush = Brush::length;
+    d.center = glm::vec3(0.0f, 0.0f, 1.0f);
+    d.radius = 0.2f;
+    d.invert = true;
+    const TexelRect r = apply_dab(m, surface(), d);
+    ASSERT_FALSE(r.empty());
+    int inside = 0, outside_changed = 0;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            if (!surface().covered(x, y)) continue;
+            const float dist = glm::length(surface().at(x, y).position - d.center);
+            const uint8_t v = m.length.at(x, y)[0];
+            if (dist < 0.1f) inside += v < 255;
+            if (dist >= 0.2f) outside_changed += v != 255;
+            if (v != 255) EXPECT_TRUE(x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1) << "outside the rectangle said";
+        }
+    EXPECT_GT(inside, 0);
+    EXPECT_EQ(outside_changed, 0);
+    EXPECT_FLOAT_EQ(dab_weight(0.0f, 0.2f, 1.0f), 1.0f);
+    EXPECT_FLOAT_EQ(dab_weight(0.2f, 0.2f, 1.0f), 0.0f);
+    EXPECT_GT(dab_weight(0.05f, 0.2f, 1.0f), dab_weight(0.15f, 0.2f, 1.0f));
+}
+
+TEST(Groom, ACombAcrossTheSeamIsOneDirectionOnBothSides) {
+    // The sphere's s wraps where its first vertex column meets its last.
+    const Vertex& v0 = sphere().vertices.front();
+    (void)v0;
+    glm::vec3 seam(0.0f);
+    for (const Vertex& v : sphere().vertices)
+        if (v.uv.x == 0.0f && std::abs(v.position.y) < 0.2f) seam = v.position;
+    ASSERT_NE(seam, glm::vec3(0.0f));
+    GroomMaps m = fresh();
+    Stroke s;
+    s.brush = Brush::comb;
+    s.radius = 0.25f;
+    const glm::vec3 across = glm::normalize(glm::cross(glm::vec3(0, 1, 0), seam));
+    s.points = {seam - 0.3f * across, seam + 0.3f * across};
+    apply_stroke(m, surface(), s);
+    // Texels on both sides of s = 0 near the seam point: their directions on the model agree.
+    int sides[2] = {0, 0};
+    for (int y = 0; y < 256; ++y)
+        for (int x : {1, 254}) {
+            if (!surface().covered(x, y) || glm::length(surface().at(x, y).position - seam) > 0.1f) continue;
+            const glm::vec3 dir = combed(m, x, y);
+            ASSERT_GT(glm::length(dir), 0.5f) << "texel " << x << "," << y << " not combed";
+            EXPECT_GT(glm::dot(glm::normalize(dir), across), 0.95f) << "texel " << x << "," << y;
+            ++sides[x == 1 ? 0 : 1];
+        }
+    EXPECT_GT(sides[0], 0);
+    EXPECT_GT(sides[1], 0);
+}
+
+TEST(Groom, MirrorCutPuffSmoothAndErase) {
+    GroomMaps m = fresh();
+    Stroke cut;
+    cut.brush = Brush::cut;
+    cut.radius = 0.15f;
+    cut.value = 0.25f;
+    cut.mirror_x = true;
+    cut.points = {glm::vec3(0.6f, 0.0f, 0.8f)};
+    apply_stroke(m, surface(), cut);
+    int right = 255, left = 255;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            const glm::vec3 p = surface().at(x, y).position;
+            if (glm::length(p - glm::vec3(0.6f, 0.0f, 0.8f)) < 0.02f) right = std::min<int>(right, m.length.at(x, y)[0]);
+            if (glm::length(p - glm::vec3(-0.6f, 0.0f, 0.8f)) < 0.02f) left = std::min<int>(left, m.length.at(x, y)[0]);
+        }
+    EXPECT_NEAR(right, 64, 3) << "cut to a quarter";
+    EXPECT_EQ(left, right) << "mirror_x cuts the mirror image alike";
+
+    Stroke comb;
+    comb.brush = Brush::comb;
+    comb.radius = 0.2f;
+    comb.points = {glm::vec3(-0.2f, 0.0f, 1.0f), glm::vec3(0.2f, 0.0f, 1.0f)};
+    apply_stroke(m, surface(), comb);
+    Stroke puff = comb;
+    puff.brush = Brush::puff;
+    apply_stroke(m, surface(), puff);
+    Stroke erase = comb;
+    erase.brush = Brush::erase;
+    erase.map = GroomMap::length;
+    erase.points = {glm::vec3(0.6f, 0.0f, 0.8f), glm::vec3(-0.6f, 0.0f, 0.8f)};
+    erase.radius = 0.3f;
+    apply_stroke(m, surface(), erase);
+    double flow = 0, length_left = 0;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            if (glm::length(surface().at(x, y).position - glm::vec3(0, 0, 1)) < 0.05f)
+                flow = std::max<double>(flow, glm::length(combed(m, x, y)));
+            if (glm::length(surface().at(x, y).position - glm::vec3(0.6f, 0.0f, 0.8f)) < 0.02f)
+                length_left = std::max<double>(length_left, 255 - m.length.at(x, y)[0]);
+        }
+    EXPECT_LT(flow, 0.3) << "puff turns the strands back up";
+    EXPECT_LT(length_left, 40) << "erase brings the length back";
+    // Smooth evens a hard edge out.
+    GroomMaps s = fresh();
+    ensure_map(s, GroomMap::density);
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 128; ++x) s.density.at(x, y)[0] = s.density.at(x, y)[1] = s.density.at(x, y)[2] = 0;
+    Dab smooth;
+    smooth.brush = Brush::smooth;
+    smooth.active = GroomMap::density;
+    smooth.center = surface().at(128, 128).position;
+    smooth.radius = 0.2f;
+    apply_dab(s, surface(), smooth);
+    EXPECT_GT(s.density.at(128, 128)[0], 0);
+    EXPECT_LT(s.density.at(128, 128)[0], 255);
+}
+
+TEST(Groom, StrokesFilesSayWhatIsWrongByPath) {
+    std::vector<Stroke> out;
+    std::string error;
+    EXPECT_FALSE(parse_strokes("{}", "s.json", out, error));
+    EXPECT_EQ(error, "s.json: /: expected an array of strokes");
+    EXPECT_FALSE(parse_strokes(R"([{"brush": "rake", "points": [[0,0,1]]}])", "s.json", out, error));
+    EXPECT_EQ(error, "s.json: /0/brush: expected one of comb, length, cut, density, color, puff, smooth, erase");
+    EXPECT_FALSE(parse_strokes(R"([{"brush": "comb", "points": [[0,0,1]]}, {"brush": "cut", "radius": -1, "points": [[0,0,1]]}])",
+                               "s.json", out, error));
+    EXPECT_EQ(error, "s.json: /1/radius: expected a number in (0, 2] (model units; the model's radius is 1)");
+    EXPECT_FALSE(parse_strokes(R"([{"brush": "comb", "points": [[0,0,"x"]]}])", "s.json", out, error));
+    EXPECT_EQ(error, "s.json: /0/points/0: expected [x, y, z], finite, within 100 of the model");
+    EXPECT_FALSE(parse_strokes(R"([{"brush": "comb", "points": [[0,0,1]], "colour": [1,0,0]}])", "s.json", out, error));
+    EXPECT_EQ(error, "s.json: /0/colour: not a stroke's key");
+    EXPECT_FALSE(parse_strokes("[1", "s.json", out, error));
+    EXPECT_EQ(error, "s.json: /: not JSON");
+    const std::string text = R"([{"brush": "color", "radius": 0.1, "strength": 0.5, "points": [[0,0,1],[0,0.1,1]],
+                                  "color": [1, 0, 0], "mirror_x": true, "coat": 1}])";
+    ASSERT_TRUE(parse_strokes(text, "s.json", out, error)) << error;
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].brush, Brush::color);
+    EXPECT_EQ(out[0].coat, 1);
+    EXPECT_TRUE(out[0].mirror_x);
+    std::vector<Stroke> again;
+    ASSERT_TRUE(parse_strokes(strokes_to_json(out), "copy", again, error)) << error;
+    EXPECT_EQ(strokes_to_json(again), strokes_to_json(out)) << "what the editor copies reads back the same";
+}
