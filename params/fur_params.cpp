@@ -20,7 +20,7 @@ namespace {
 const std::pair<std::string_view, std::string_view> kUnits[] = {
     {"shells", "layers"}, {"length", "units"}, {"thickness", "cells"}, {"clump_size", "cells"},
     {"curl", "turns"}, {"curl_radius", "cells"}, {"noise_distortion", "periods"}, {"noise_size", "texels"},
-    {"wind_speed", "Hz"}, {"stiffness", "1/s^2"}, {"damping", "1/s"}, {"blur_radius", "px"},
+    {"wind_speed", "Hz"}, {"stiffness", "1/s^2"}, {"damping", "1/s"}, {"blur_radius", "px"}, {"groom_map_size", "texels"},
 };
 
 // Each row's scope is the struct its member is of (FieldMember's alternatives are in
@@ -214,6 +214,10 @@ const std::vector<FieldInfo> kFields = with_scopes({
      "A flow map over the model's UVs (PNG), added to the comb direction: red and green are the direction "
      "along the surface's +s and +t (0..255, 128 is none, as Fast Fur's and ShellFurURP's maps), and the "
      "vector's length scales the strength. Empty: none."},
+    {"groom_map_size", "Groom map size", "comb", FieldType::Int, &Scene::groom_map_size, 64, 4096,
+     "The side, in texels, of the maps a groom paints anew (furlab groom, the brushes); a map the look "
+     "already names is painted at its own size.",
+     {}, false},
     {"comb_follow", "Follows the comb", "comb", FieldType::Float, &Coat::comb_follow, 0, 1,
      "How much this coat lies along the comb: 1 fully, 0 stands up whatever the comb (guard hairs that "
      "bristle over a sleek undercoat)."},

@@ -110,6 +110,7 @@ struct Scene {
     glm::vec3 comb_direction{0.0f};
     float comb_strength = 0.5f;
     std::string comb_map;  // a flow map over the UVs: R, G along +s, +t; 128 = none
+    int groom_map_size = 1024;  // the side of the maps a groom paints anew, texels
 };
 
 // What moves every coat alike: wind, gravity and the lag of inertia.

@@ -28,11 +28,10 @@ const char* kHelp =
     "             \"strength\": 1.0, \"points\": [[x, y, z], ...]} (brushes: comb, length,\n"
     "             cut, density, color, puff, smooth, erase; optional mirror_x, color,\n"
     "             value, coat, invert, map); points in the model's space, radius 1\n"
-    "  --map-size the side of new maps in texels (default 1024); maps the look already\n"
-    "             names are painted at their own size, which must be square\n"
+    "  --map-size the side of new maps in texels (default: the look's groom_map_size,\n"
+    "             1024); maps the look already names are painted at their own size,\n"
+    "             which must be square\n"
     "Exit 1 with 'FILE: /N/key: what is wrong' for a bad strokes file or map.\n";
-
-constexpr int kDefaultMapSize = 1024;
 
 // The map field a groom map is, for coat `c`.
 std::string* map_field(Look& look, GroomMap m, int c) {
@@ -129,7 +128,7 @@ int cmd_groom(const std::vector<std::string>& args, std::ostream& out, std::ostr
                 return kBadInput;
             }
         }
-    if (size <= 0) size = kDefaultMapSize;
+    if (size <= 0) size = look.scene.groom_map_size;
     for (GroomMaps& m : maps) m.size = size;
     const TexelSurface surface(*mesh, size);
     if (surface.overlapping() > 0)
@@ -162,8 +161,16 @@ int cmd_groom(const std::vector<std::string>& args, std::ostream& out, std::ostr
             *map_field(look, m, c) = std::filesystem::absolute(file).string();
             ++written;
         }
+    // The look keeps its name, description and shader folder; a look from --set alone
+    // is named after its file.
     Preset preset;
-    preset.name = target.stem().string();
+    if (!opts.preset.empty())
+        if (PresetLoad l = load_preset_file(opts.preset); l.ok) {
+            preset.name = l.preset.name;
+            preset.description = l.preset.description;
+            preset.shaders = l.preset.shaders;
+        }
+    if (preset.name.empty()) preset.name = target.stem().string();
     preset.params = look;
     if (!save_preset_file(opts.out, preset, error)) {
         err << "furlab groom: " << error << "\n";

@@ -4,7 +4,8 @@
 // wondering about a line across the fur, and for the seam figures in
 // docs/models-and-maps.md.
 // With --out, it also writes the mesh's UV layout as a PNG (renderer/uv_layout.hpp),
-// to paint maps on in another program.
+// to paint maps on in another program, and how much of a groom's map its UVs cover
+// (texels covered twice would be painted in two places at once).
 // Not here: drawing (`furlab render --model FILE`), or changing the mesh.
 #include "app/cli/cli_args.hpp"
 #include "app/cli/commands.hpp"
@@ -12,6 +13,7 @@
 #include "geometry/mesh_worker.hpp"
 #include "renderer/uv_layout.hpp"
 #include "geometry/uv_seams.hpp"
+#include "groom/texel_surface.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -114,6 +116,15 @@ int cmd_model(const std::vector<std::string>& args, std::ostream& out, std::ostr
     }
     out << "  strand size over the surface: " << fixed(s.size_spread, 2)
         << "x from the 10th to the 90th percentile (by area)\n";
+    // What a groom's brush would paint twice (groom/texel_surface.hpp), at the size of
+    // the look's groom maps.
+    const TexelSurface texels(*mesh, opts.params.scene.groom_map_size);
+    out << "  UVs: " << fixed(100.0 * texels.covered_count() / (double(texels.size()) * texels.size()), 1)
+        << "% of a " << texels.size() << "x" << texels.size() << " map covered";
+    if (texels.overlapping() > 0)
+        out << ", " << texels.overlapping() << " texels twice (overlapping or mirrored UVs: a groom's stroke there "
+            << "paints two places)";
+    out << "\n";
     if (!opts.out.empty()) return write_layout(*mesh, name, opts, std::find(rest.begin(), rest.end(), "--size") != rest.end(),
                                                out, err);
     return kOk;

@@ -155,6 +155,11 @@ int cmd_preset(const std::vector<std::string>& args, std::ostream& out, std::ost
             for (const std::string& e : load.errors) err << printable(e) << "\n";
             if (!load.ok) return kBadInput;
             const Look& p = load.preset.params;
+            // Its model and maps (a groomed look's comb), as `render --preset` reads them.
+            if (const std::string e = h.assets.prepare(p); !e.empty()) {
+                err << "furlab preset: " << printable(e) << "\n";
+                return kBadInput;
+            }
             h.renderer->draw(p, h.renderer->default_camera(p, static_cast<float>(kThumbWidth) / kThumbHeight), 0.0,
                              h.target);
             std::string png = thumbnail_path(f), e;

@@ -32,6 +32,7 @@ TEST(Library, EveryLookLoadsRendersAndMatchesItsThumbnail) {
         ASSERT_TRUE(target.create(thumb->width, thumb->height, err)) << err;
         Renderer& r = test::renderer();
         const Look& p = load.preset.params;
+        test::assets().prepare(p);  // its maps (a groomed look's), as the thumbnail command reads them
         r.draw(p, r.default_camera(p, static_cast<float>(thumb->width) / thumb->height), 0.0, target);
         Image now = target.read_pixels();
         double sum = 0;
