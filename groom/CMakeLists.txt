@@ -4,6 +4,7 @@ add_library(furlab_groom STATIC
   texel_surface.cpp
   brush.cpp
   strokes.cpp
+  fill.cpp
 )
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(furlab_groom PUBLIC furlab_geometry furlab_assets PRIVATE nlohmann_json::nlohmann_json)

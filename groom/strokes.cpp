@@ -47,6 +47,38 @@ TexelRect dab_twice(GroomMaps& maps, const TexelSurface& surface, const Stroke& 
 }
 }  // namespace
 
+// A fill entry into s; its error is "/key: what", for the caller to put the file and
+// the entry before.
+bool parse_fill(const json& j, Stroke& s, std::string& error) {
+    s.is_fill = true;
+    Fill& f = s.fill;
+    auto bad = [&](const std::string& key, const std::string& what) {
+        error = "/" + key + ": " + what;  // the caller puts "FILE: /N" before it
+        return false;
+    };
+    if (!j["fill"].is_string() || !fill_from_name(j["fill"].get<std::string>(), f.kind))
+        return bad("fill", "expected one of height, facing_up, facing_down, curvature, distance");
+    if (j.contains("map")) {
+        const std::string m = j["map"].is_string() ? j["map"].get<std::string>() : "";
+        if (m == "length") f.map = GroomMap::length;
+        else if (m == "density") f.map = GroomMap::density;
+        else if (m == "color") f.map = GroomMap::color;
+        else return bad("map", "expected one of length, density, color (a comb is not filled)");
+    }
+    for (auto [key, target] : {std::pair{"low", &f.low}, std::pair{"high", &f.high}, std::pair{"strength", &f.strength}})
+        if (j.contains(key) && (!number(j[key], *target) || *target < 0.0f || *target > 1.0f))
+            return bad(key, "expected a number in 0..1");
+    if (j.contains("radius") && (!number(j["radius"], f.radius) || f.radius <= 0.0f || f.radius > 4.0f))
+        return bad("radius", "expected a number in (0, 4] (model units)");
+    if (j.contains("from") && !three(j["from"], f.from)) return bad("from", "expected [x, y, z]");
+    if (f.kind == FillKind::distance && !j.contains("from")) return bad("from", "a distance fill needs its point [x, y, z]");
+    for (const auto& [key, value] : j.items())
+        if (key != "fill" && key != "map" && key != "low" && key != "high" && key != "strength" && key != "radius" &&
+            key != "from" && key != "coat")
+            return bad(key, "not a fill's key");
+    return true;
+}
+
 bool parse_strokes(std::string_view text, const std::string& file, std::vector<Stroke>& out, std::string& error) {
     const json doc = json::parse(text, nullptr, false);
     auto fail = [&](const std::string& where, const std::string& what) {
@@ -62,6 +94,17 @@ bool parse_strokes(std::string_view text, const std::string& file, std::vector<S
         const std::string at = "/" + std::to_string(i);
         if (!j.is_object()) return fail(at, "expected a stroke (an object)");
         Stroke s;
+        if (j.contains("fill")) {
+            if (!parse_fill(j, s, error)) {
+                error = file + ": " + at + error;
+                return false;
+            }
+            s.coat = j.contains("coat") && j["coat"].is_number_integer() ? static_cast<int>(j["coat"].get<int64_t>()) : -1;
+            if (j.contains("coat") && (!j["coat"].is_number_integer() || s.coat < 0 || s.coat > 3))
+                return fail(at + "/coat", "expected a coat's index, 0..3");
+            out.push_back(std::move(s));
+            continue;
+        }
         if (!j.contains("brush") || !j["brush"].is_string() || !brush_from_name(j["brush"].get<std::string>(), s.brush))
             return fail(at + "/brush", "expected one of comb, length, cut, density, color, puff, smooth, erase");
         if (j.contains("radius") && (!number(j["radius"], s.radius) || s.radius <= 0.0f || s.radius > 2.0f))
@@ -116,6 +159,17 @@ bool parse_strokes(std::string_view text, const std::string& file, std::vector<S
 std::string strokes_to_json(const std::vector<Stroke>& strokes) {
     json doc = json::array();
     for (const Stroke& s : strokes) {
+        if (s.is_fill) {
+            json j = {{"fill", fill_name(s.fill.kind)}, {"map", groom_map_name(s.fill.map)}, {"low", s.fill.low},
+                      {"high", s.fill.high}, {"strength", s.fill.strength}};
+            if (s.fill.kind == FillKind::distance) {
+                j["from"] = {s.fill.from.x, s.fill.from.y, s.fill.from.z};
+                j["radius"] = s.fill.radius;
+            }
+            if (s.coat >= 0) j["coat"] = s.coat;
+            doc.push_back(j);
+            continue;
+        }
         json j = {{"brush", brush_name(s.brush)}, {"radius", s.radius}, {"strength", s.strength}};
         json pts = json::array();
         for (const glm::vec3& p : s.points) pts.push_back({p.x, p.y, p.z});
@@ -133,6 +187,7 @@ std::string strokes_to_json(const std::vector<Stroke>& strokes) {
 
 TexelRect apply_stroke(GroomMaps& maps, const TexelSurface& surface, const Stroke& stroke) {
     TexelRect changed;
+    if (stroke.is_fill) return apply_fill(maps, surface, stroke.fill);
     if (stroke.points.empty()) return changed;
     std::vector<glm::vec3> pts;
     for (const glm::vec3& p : stroke.points) pts.push_back(surface.nearest_point(p));

@@ -6,10 +6,14 @@
 // maps; all coats' without it), "invert" (shrink, remove) and "map" (what smooth and
 // erase act on). Points are in the model's normalised space (radius 1) and snap to the
 // nearest surface point; a stroke is dabs a quarter of its radius apart along them.
+// An entry {"fill": "height" | "facing_up" | "facing_down" | "curvature" | "distance",
+// "map": "length", "low": 0.3, "high": 1.0} fills a map from the surface instead
+// (fill.hpp; "from" [x, y, z] and "radius" for distance; "strength", "coat").
 // GL-free; not here: the maps' files (app/cli/cmd_groom.cpp).
 #pragma once
 
 #include "groom/brush.hpp"
+#include "groom/fill.hpp"
 
 #include <string>
 #include <string_view>
@@ -28,6 +32,10 @@ struct Stroke {
     int coat = -1;  // -1: every coat
     bool invert = false;
     GroomMap map = GroomMap::comb;
+    bool is_fill = false;  // a fill from the surface, `fill`, not a path of dabs
+    Fill fill;
+    // The map it paints: the brush's, or the fill's.
+    GroomMap target() const { return is_fill ? fill.map : map_of(brush, map); }
 };
 
 constexpr size_t kStrokesMaxBytes = 16 * 1024 * 1024;

@@ -20,14 +20,17 @@ namespace furlab::cli {
 
 namespace {
 const char* kHelp =
-    "usage: furlab groom --preset P.json --strokes S.json --out Q.json [--map-size N] [--set key=value ...]\n"
+    "usage: furlab groom [--preset P.json] [--model M] --strokes S.json --out Q.json [--map-size N]\n"
+    "                    [--set key=value ...]\n"
     "Applies grooming strokes to a look and writes it as Q.json, its painted maps beside\n"
     "it (Q.comb.png for the comb, Q.length.png, Q.density.png, Q.color.png for the\n"
     "first coat, Q.coat1.length.png ... for the others).\n"
     "  --strokes  a JSON array of strokes, each {\"brush\": \"comb\", \"radius\": 0.15,\n"
     "             \"strength\": 1.0, \"points\": [[x, y, z], ...]} (brushes: comb, length,\n"
     "             cut, density, color, puff, smooth, erase; optional mirror_x, color,\n"
-    "             value, coat, invert, map); points in the model's space, radius 1\n"
+    "             value, coat, invert, map); points in the model's space, radius 1;\n"
+    "             or {\"fill\": \"curvature\", \"map\": \"length\", \"low\": 1, \"high\": 0.4}\n"
+    "             (fills: height, facing_up, facing_down, curvature, distance)\n"
     "  --map-size the side of new maps in texels (default: the look's groom_map_size,\n"
     "             1024); maps the look already names are painted at their own size,\n"
     "             which must be square\n"
@@ -89,7 +92,7 @@ int cmd_groom(const std::vector<std::string>& args, std::ostream& out, std::ostr
         } else rest.push_back(a);
     }
     Options opts;
-    int rc = parse_options(rest, {"--preset", "--set", "--out"}, "groom", opts, err);
+    int rc = parse_options(rest, {"--preset", "--model", "--set", "--out"}, "groom", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;
@@ -140,7 +143,7 @@ int cmd_groom(const std::vector<std::string>& args, std::ostream& out, std::ostr
                 << (coats == 1 ? " coat\n" : " coats\n");
             return kBadInput;
         }
-        const bool comb = map_of(s.brush, s.map) == GroomMap::comb;
+        const bool comb = s.target() == GroomMap::comb;
         for (int c = 0; c < coats; ++c)
             if ((comb && c == 0) || (!comb && (s.coat < 0 || s.coat == c))) apply_stroke(maps[static_cast<size_t>(c)], surface, s);
     }

@@ -2,7 +2,8 @@
 // surface point, none twice; a dab paints only within its reach and by the falloff;
 // a comb stroke across the sphere's UV seam (s = 0 | 1) gives one direction on the
 // model on both sides; mirror_x paints the mirror image; cut, puff, smooth and erase do
-// what they say; strokes files are read with their errors named by JSON path, and
+// what they say; the height, distance and facing fills fill; strokes files are read
+// with their errors named by JSON path, and
 // written back the same.
 #include "groom/strokes.hpp"
 
@@ -197,4 +198,57 @@ TEST(Groom, StrokesFilesSayWhatIsWrongByPath) {
     std::vector<Stroke> again;
     ASSERT_TRUE(parse_strokes(strokes_to_json(out), "copy", again, error)) << error;
     EXPECT_EQ(strokes_to_json(again), strokes_to_json(out)) << "what the editor copies reads back the same";
+}
+
+TEST(Groom, FillsFromTheSurface) {
+    auto value_near = [](const GroomMaps& m, GroomMap which, glm::vec3 at) {
+        int best = -1;
+        float nearest = 1e9f;
+        for (int y = 0; y < 256; ++y)
+            for (int x = 0; x < 256; ++x) {
+                if (!surface().covered(x, y)) continue;
+                const float d = glm::length(surface().at(x, y).position - at);
+                if (d < nearest) nearest = d, best = m.of(which).at(x, y)[0];
+            }
+        return best;
+    };
+    GroomMaps m = fresh();
+    Stroke height;
+    height.is_fill = true;
+    height.fill = Fill{FillKind::height, GroomMap::length, 0.2f, 1.0f};
+    apply_stroke(m, surface(), height);
+    EXPECT_NEAR(value_near(m, GroomMap::length, glm::vec3(0, 1, 0)), 255, 4);
+    EXPECT_NEAR(value_near(m, GroomMap::length, glm::vec3(0, -1, 0)), 51, 4);
+    EXPECT_NEAR(value_near(m, GroomMap::length, glm::vec3(1, 0, 0)), 153, 4) << "the middle: halfway";
+    Stroke dist;
+    dist.is_fill = true;
+    dist.fill = Fill{FillKind::distance, GroomMap::density, 0.0f, 1.0f, 1.0f, glm::vec3(0, 0, 1), 0.5f};
+    apply_stroke(m, surface(), dist);
+    EXPECT_LT(value_near(m, GroomMap::density, glm::vec3(0, 0, 1)), 10) << "bare at the point";
+    EXPECT_NEAR(value_near(m, GroomMap::density, glm::vec3(0.2425f, 0, 0.9701f)), 128, 12) << "halfway at 0.25";
+    EXPECT_EQ(value_near(m, GroomMap::density, glm::vec3(0, 0, -1)), 255) << "full past the radius";
+    Stroke down;
+    down.is_fill = true;
+    down.fill = Fill{FillKind::facing_down, GroomMap::color, 1.0f, 0.0f, 0.5f};
+    apply_stroke(m, surface(), down);
+    EXPECT_EQ(value_near(m, GroomMap::color, glm::vec3(0, 1, 0)), 255) << "facing up keeps white";
+    EXPECT_NEAR(value_near(m, GroomMap::color, glm::vec3(0, -1, 0)), 128, 3) << "half strength towards black";
+
+    std::vector<Stroke> out;
+    std::string error;
+    ASSERT_TRUE(parse_strokes(R"([{"fill": "curvature", "map": "length", "low": 1, "high": 0.4, "coat": 1}])", "f.json",
+                              out, error)) << error;
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_TRUE(out[0].is_fill);
+    EXPECT_EQ(out[0].coat, 1);
+    EXPECT_EQ(out[0].target(), GroomMap::length);
+    std::vector<Stroke> again;
+    ASSERT_TRUE(parse_strokes(strokes_to_json(out), "copy", again, error)) << error;
+    EXPECT_EQ(strokes_to_json(again), strokes_to_json(out));
+    EXPECT_FALSE(parse_strokes(R"([{"fill": "curvature", "map": "comb"}])", "f.json", out, error));
+    EXPECT_EQ(error, "f.json: /0/map: expected one of length, density, color (a comb is not filled)");
+    EXPECT_FALSE(parse_strokes(R"([{"fill": "distance"}])", "f.json", out, error));
+    EXPECT_EQ(error, "f.json: /0/from: a distance fill needs its point [x, y, z]");
+    EXPECT_FALSE(parse_strokes(R"([{"fill": "slope"}])", "f.json", out, error));
+    EXPECT_EQ(error, "f.json: /0/fill: expected one of height, facing_up, facing_down, curvature, distance");
 }
