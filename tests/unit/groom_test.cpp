@@ -1,7 +1,8 @@
 // groom_test.cpp: the brush engine (groom/): every texel of the sphere's map has its
 // surface point, none twice; a dab paints only within its reach and by the falloff;
 // a comb stroke across the sphere's UV seam (s = 0 | 1) gives one direction on the
-// model on both sides; mirror_x paints the mirror image; cut, puff, smooth and erase do
+// model on both sides, and across a generated seam between a UV island and a mirrored
+// one; mirror_x paints the mirror image; cut, puff, smooth and erase do
 // what they say; the height, distance and facing fills fill; strokes files are read
 // with their errors named by JSON path, and
 // written back the same.
@@ -251,4 +252,51 @@ TEST(Groom, FillsFromTheSurface) {
     EXPECT_EQ(error, "f.json: /0/from: a distance fill needs its point [x, y, z]");
     EXPECT_FALSE(parse_strokes(R"([{"fill": "slope"}])", "f.json", out, error));
     EXPECT_EQ(error, "f.json: /0/fill: expected one of height, facing_up, facing_down, curvature, distance");
+}
+
+// A generated mesh with a real seam: a strip of the plane z = 0, its two halves two UV
+// islands far apart in the map, the right one mirrored (s runs against x there). A comb
+// stroke across the seam paints both islands, each texel's flow in its own frame, so on
+// the model both sides lie the stroke's way.
+TEST(Groom, ACombAcrossAMirroredSeamPaintsBothIslandsOneWay) {
+    Mesh strip;
+    auto vertex = [&](float x, float y, float s, float t, float sign) {
+        strip.vertices.push_back({glm::vec3(x, y, 0.0f), glm::vec3(0, 0, 1), glm::vec4(sign, 0, 0, sign), glm::vec2(s, t)});
+        return static_cast<uint32_t>(strip.vertices.size() - 1);
+    };
+    const int n = 16;
+    for (int side = 0; side < 2; ++side)
+        for (int i = 0; i < n; ++i) {
+            // Left: x -1..0 to s 0.05..0.40; right: x 0..1 to s 0.95..0.60 (mirrored).
+            const float x0 = side == 0 ? -1.0f + i / float(n) : i / float(n), x1 = x0 + 1.0f / n;
+            auto s_of = [&](float x) { return side == 0 ? 0.05f + (x + 1.0f) * 0.35f : 0.95f - x * 0.35f; };
+            const float sign = side == 0 ? 1.0f : -1.0f;
+            const uint32_t a = vertex(x0, -0.5f, s_of(x0), 0.3f, sign), b = vertex(x1, -0.5f, s_of(x1), 0.3f, sign),
+                           c = vertex(x1, 0.5f, s_of(x1), 0.7f, sign), d = vertex(x0, 0.5f, s_of(x0), 0.7f, sign);
+            // Counter-clockwise seen from +z, in 3D (the mirrored island's UVs run clockwise).
+            for (uint32_t k : {a, b, c, a, c, d}) strip.indices.push_back(k);
+        }
+    const TexelSurface texels(strip, 256);
+    EXPECT_EQ(texels.overlapping(), 0);
+    GroomMaps m;
+    m.size = 256;
+    Stroke s;
+    s.brush = Brush::comb;
+    s.radius = 0.3f;
+    s.points = {glm::vec3(-0.4f, 0.0f, 0.0f), glm::vec3(0.4f, 0.0f, 0.0f)};
+    apply_stroke(m, texels, s);
+    int left = 0, right = 0;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x) {
+            if (!texels.covered(x, y)) continue;
+            const TexelPoint& p = texels.at(x, y);
+            if (std::abs(p.position.x) > 0.1f || std::abs(p.position.y) > 0.1f) continue;
+            const uint8_t* t = m.comb.at(x, y);
+            const glm::vec3 dir = (t[0] - 128.0f) / 127.0f * p.tangent + (t[1] - 128.0f) / 127.0f * p.bitangent;
+            EXPECT_GT(dir.x, 0.9f) << "texel " << x << "," << y << " at x " << p.position.x;
+            (p.position.x < 0 ? left : right) += 1;
+            if (p.position.x > 0) EXPECT_LT(t[0], 128) << "the mirrored island's +s runs against x";
+        }
+    EXPECT_GT(left, 10);
+    EXPECT_GT(right, 10);
 }
