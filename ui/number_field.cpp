@@ -91,7 +91,7 @@ bool field(const char* label, T& v, const NumberSpec& s, ImGuiDataType type) {
         }
     } else if (g.NavId == id && g.ActiveId == 0 && g.NavWindow == window && !io.WantTextInput) {
         const int up = ImGui::GetKeyIndex(ImGuiKey_UpArrow), down = ImGui::GetKeyIndex(ImGuiKey_DownArrow);
-        const int steps = ImGui::IsKeyPressed(up, true) ? 1 : ImGui::IsKeyPressed(down, true) ? -1 : 0;
+        const int steps = (ImGui::IsKeyPressed(up, true) ? 1 : 0) - (ImGui::IsKeyPressed(down, true) ? 1 : 0);
         if (steps != 0) set(number_stepped(s, static_cast<double>(v), steps * (io.KeyCtrl ? 10 : 1), io.KeyShift));
         if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false) ||
             ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_KeyPadEnter), false))

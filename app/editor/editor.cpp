@@ -156,7 +156,9 @@ bool Editor::frame() {
 
 PresetAction Editor::draw_panel() {
     place_next_window("furlab");
-    ImGui::Begin("furlab", nullptr, ImGuiWindowFlags_MenuBar);
+    // The scrollbar always: folding a group or "changed only" then never widens the
+    // rows under the pointer (the reset arrows would move away from it).
+    ImGui::Begin("furlab", nullptr, ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_AlwaysVerticalScrollbar);
     panel_rect_ = WidgetRect::of_current_window();
     if (ImGui::BeginMenuBar()) {
         if (ImGui::BeginMenu("View")) {

@@ -148,6 +148,10 @@ void Editor::tell_layout() {
     if (const int n = open_popup_count(); n != told_.popups) test_event("popups open " + std::to_string(told_.popups = n));
     if (told_.search_active != panel_.search_active)
         test_event((told_.search_active = panel_.search_active) ? "search box focused" : "search box unfocused");
+    // Whether the keys go to a text field (a number being typed) or to the panel and the
+    // view: a test presses Up after Enter once the typing has ended.
+    if (const bool typing = ImGui::GetIO().WantTextInput; typing != told_.typing)
+        test_event((told_.typing = typing) ? "typing on" : "typing off");
     if (told_.search != panel_.search) {
         told_.search = panel_.search;
         std::string drawn;

@@ -46,7 +46,10 @@ bool has(const std::vector<std::string>& keys, const std::string& key) {
 
 TEST(PropertyGrid, TheResetButtonAndChangedOnlyShowWhatDiffers) {
     const fs::path dir = fresh_dir("property-grid");
-    const std::string actions = R"(grep -q 'furlab-event: widget reset shells at' "$LOG" || { echo "no reset button for shells"; exit 1; }
+    // The presets folded first: the library's list would push the shells group below
+    // the window's edge.
+    const std::string actions = test::fold_presets_script() +
+                                R"(grep -q 'furlab-event: widget reset shells at' "$LOG" || { echo "no reset button for shells"; exit 1; }
 grep -q 'furlab-event: widget reset length at' "$LOG" && { echo "a reset button for an unchanged setting"; exit 1; }
 xdotool mousemove $(grep -m1 'furlab-event: changed only at' "$LOG" | sed 's/.* at //') click 1
 wait_for 'furlab-event: changed only widgets told' || exit 1
@@ -179,15 +182,17 @@ wait_frames 2 || exit 1
 xdotool type --delay 60 '0.55'
 xdotool key Return
 wait_frames 1 || exit 1
+T=$(grep -c 'furlab-event: typing off' "$LOG")
 xdotool mousemove $(at shells) click --repeat 2 --delay 80 1
 wait_frames 2 || exit 1
 xdotool type --delay 60 '47'
 xdotool key Return
-wait_frames 1 || exit 1
+# Up and Down step the focused value once the typing has ended (not in its frame).
+wait_count 'furlab-event: typing off' $((T + 1)) || exit 1
 xdotool key Up
-wait_frames 1 || exit 1
+wait_frames 2 || exit 1
 xdotool key Up
-wait_frames 1 || exit 1
+wait_frames 2 || exit 1
 xdotool key Down
 # The autosave that holds the last step (earlier ones hold the steps before it).
 for i in $(seq 1 600); do
