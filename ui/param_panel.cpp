@@ -57,6 +57,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         s.swatches.clear();
         s.name_rects.clear();
         s.menu_rects.clear();
+        s.typing.clear();
     }
     bool changed = false;
     std::string_view group;
@@ -133,6 +134,7 @@ bool draw_param_widgets(P& p, PanelState& s, const ParamPart& part) {
         if (f.type == FieldType::Color) s.swatches[key] = swatch;
         s.drawn.push_back(key);
         s.rects[key] = WidgetRect::of_last_item();
+        if (ImGui::IsItemActive() && ImGui::GetIO().WantTextInput) s.typing = key;
         property_focus_outline();
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s", tooltip_text(f).c_str());

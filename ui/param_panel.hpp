@@ -61,6 +61,8 @@ struct PanelState {
     // The "..." beside a file field (a map) was clicked: its key, for the app to open
     // its file browser (ui/file_browser.hpp); the app clears it.
     std::string browse_field;
+    // The field whose value is being typed this frame (its key), empty for none: for tests.
+    std::string typing;
     // View > Reset layout: the grid's name column goes back to its first width this frame.
     bool reset_columns = false;
 };

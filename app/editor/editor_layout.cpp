@@ -150,8 +150,8 @@ void Editor::tell_layout() {
         test_event((told_.search_active = panel_.search_active) ? "search box focused" : "search box unfocused");
     // Whether the keys go to a text field (a number being typed) or to the panel and the
     // view: a test presses Up after Enter once the typing has ended.
-    if (const bool typing = ImGui::GetIO().WantTextInput; typing != told_.typing)
-        test_event((told_.typing = typing) ? "typing on" : "typing off");
+    const std::string typing = !ImGui::GetIO().WantTextInput ? "off" : panel_.typing.empty() ? "on" : panel_.typing;
+    if (typing != told_.typing) test_event("typing " + (told_.typing = typing));
     if (told_.search != panel_.search) {
         told_.search = panel_.search;
         std::string drawn;

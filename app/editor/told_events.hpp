@@ -16,7 +16,7 @@ struct ToldEvents {
     std::set<std::string> unsaved_shaders;
     int popups = 0;
     bool restore = false, search_active = false, help = false, ready = false;
-    bool typing = false;  // a text field (a number being typed) has the keyboard
+    std::string typing = "off";  // "off", "on" (a text field), or the field being typed
     std::string panel, search, quit_button, stats, preset_hovered, coats, coat_widgets;
     std::string changed_only = "off";  // "on draws" and its keys, or "off"
     std::string copied, field_menu;    // the panel's last copy; a row menu's items

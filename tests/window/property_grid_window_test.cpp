@@ -161,6 +161,7 @@ exit 0
 // Numbers as in Blender: a Ctrl+drag snaps (thickness to a hundredth); a double-click
 // types a value exactly and Tab moves on to type the next (length, then density); a
 // value typed and entered keeps the focus, and Up and Down step it by one (shells).
+// Each value is typed once the editor says its field has the keys ("typing KEY").
 TEST(PropertyGrid, ScrubbingTypingTabAndStepsSetValuesAsTheArtistMeantThem) {
     const fs::path dir = fresh_dir("property-grid-numbers");
     // The presets folded first, so that every changed row is in the window.
@@ -174,17 +175,21 @@ xdotool keydown ctrl mousemove_relative -- 23 0
 wait_frames 2 || exit 1
 xdotool mouseup 1 keyup ctrl
 wait_frames 1 || exit 1
+# Each value typed once its field has the keyboard (the editor says which).
 xdotool mousemove $(at length) click --repeat 2 --delay 80 1
-wait_frames 2 || exit 1
+wait_for 'furlab-event: typing length' || exit 1
+# The first click types; the second (one frame a button change) selects it all.
+wait_frames 4 || exit 1
 xdotool type --delay 60 '0.2345'
 xdotool key Tab
-wait_frames 2 || exit 1
+wait_for 'furlab-event: typing density' || exit 1
 xdotool type --delay 60 '0.55'
 xdotool key Return
 wait_frames 1 || exit 1
-T=$(grep -c 'furlab-event: typing off' "$LOG")
 xdotool mousemove $(at shells) click --repeat 2 --delay 80 1
-wait_frames 2 || exit 1
+wait_for 'furlab-event: typing shells' || exit 1
+wait_frames 4 || exit 1
+T=$(grep -c 'furlab-event: typing off' "$LOG")
 xdotool type --delay 60 '47'
 xdotool key Return
 # Up and Down step the focused value once the typing has ended (not in its frame).
