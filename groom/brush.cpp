@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace furlab {
 namespace {
@@ -127,8 +128,13 @@ TexelRect apply_dab(GroomMaps& maps, const TexelSurface& surface, const Dab& dab
     const GroomMap target = map_of(dab.brush, dab.active);
     ensure_map(maps, target);
     Image& img = maps.of(target);
-    // Smooth reads the map as it was before the dab, not as it is being changed.
-    const Image before = dab.brush == Brush::smooth ? img : Image{};
+    // Smooth reads the map as it was before the dab, not as it is being changed: its
+    // new texels are gathered first and written after (not a copy of the whole map).
+    struct Smoothed {
+        int x, y;
+        uint8_t rgb[3];
+    };
+    std::vector<Smoothed> smoothed;
     uint8_t neutral[4];
     neutral_texel(target, neutral);
     surface.for_each_within(dab.center, dab.radius, [&](int x, int y, const TexelPoint& p, float d) {
@@ -156,14 +162,15 @@ TexelRect apply_dab(GroomMaps& maps, const TexelSurface& surface, const Dab& dab
             break;
         case Brush::smooth: {
             const int n = maps.size;
+            Smoothed out{x, y, {}};
             for (int c = 0; c < 3; ++c) {
                 float sum = 0.0f;
                 for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx)
-                        sum += before.at((x + dx + n) % n, (y + dy + n) % n)[c];
-                t[c] = to_byte(t[c] + (sum / 9.0f - t[c]) * w);
+                    for (int dx = -1; dx <= 1; ++dx) sum += img.at((x + dx + n) % n, (y + dy + n) % n)[c];
+                out.rgb[c] = to_byte(t[c] + (sum / 9.0f - t[c]) * w);
             }
-            break;
+            smoothed.push_back(out);
+            return;
         }
         case Brush::erase:
             for (int c = 0; c < 3; ++c) t[c] = to_byte(t[c] + (neutral[c] - t[c]) * w);
@@ -171,6 +178,12 @@ TexelRect apply_dab(GroomMaps& maps, const TexelSurface& surface, const Dab& dab
         }
         if (t[0] != old[0] || t[1] != old[1] || t[2] != old[2]) changed.add(x, y);
     });
+    for (const Smoothed& s : smoothed) {
+        uint8_t* t = img.at(s.x, s.y);
+        if (t[0] == s.rgb[0] && t[1] == s.rgb[1] && t[2] == s.rgb[2]) continue;
+        std::copy(s.rgb, s.rgb + 3, t);
+        changed.add(s.x, s.y);
+    }
     return changed;
 }
 

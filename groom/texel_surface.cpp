@@ -58,8 +58,7 @@ TexelSurface::TexelSurface(const Mesh& mesh, int size) : size_(std::max(size, 1)
         ++covered_;
         if (hits[i] > 1) ++overlapping_;
         const glm::vec3& p = points_[i].position;
-        auto cell = [](float v) { return static_cast<int>(std::floor(v / kCell)); };
-        grid_[cell_key(cell(p.x), cell(p.y), cell(p.z))].push_back(static_cast<uint32_t>(i));
+        grid_[cell_key(cell_of(p.x), cell_of(p.y), cell_of(p.z))].push_back(static_cast<uint32_t>(i));
     }
 }
 

@@ -45,6 +45,7 @@ public:
 
 private:
     static constexpr float kCell = 0.05f;  // the grid's cell, in model units (radius 1)
+    static int cell_of(float v) { return static_cast<int>(std::floor(v / kCell)); }
     uint64_t cell_key(int cx, int cy, int cz) const;
     int size_;
     std::vector<TexelPoint> points_;
@@ -54,7 +55,7 @@ private:
 
 template <class Fn> void TexelSurface::for_each_within(glm::vec3 center, float radius, Fn&& fn) const {
     const float r2 = radius * radius;
-    auto cell = [](float v) { return static_cast<int>(std::floor(v / kCell)); };
+    auto cell = &TexelSurface::cell_of;
     for (int cz = cell(center.z - radius); cz <= cell(center.z + radius); ++cz)
         for (int cy = cell(center.y - radius); cy <= cell(center.y + radius); ++cy)
             for (int cx = cell(center.x - radius); cx <= cell(center.x + radius); ++cx) {

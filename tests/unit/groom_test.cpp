@@ -77,7 +77,9 @@ TEST(Groom, ADabPaintsWithinItsReachOnly) {
             const uint8_t v = m.length.at(x, y)[0];
             if (dist < 0.1f) inside += v < 255;
             if (dist >= 0.2f) outside_changed += v != 255;
-            if (v != 255) EXPECT_TRUE(x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1) << "outside the rectangle said";
+            if (v != 255) {
+                EXPECT_TRUE(x >= r.x0 && x <= r.x1 && y >= r.y0 && y <= r.y1) << "outside the rectangle said";
+            }
         }
     EXPECT_GT(inside, 0);
     EXPECT_EQ(outside_changed, 0);
@@ -295,7 +297,9 @@ TEST(Groom, ACombAcrossAMirroredSeamPaintsBothIslandsOneWay) {
             const glm::vec3 dir = (t[0] - 128.0f) / 127.0f * p.tangent + (t[1] - 128.0f) / 127.0f * p.bitangent;
             EXPECT_GT(dir.x, 0.9f) << "texel " << x << "," << y << " at x " << p.position.x;
             (p.position.x < 0 ? left : right) += 1;
-            if (p.position.x > 0) EXPECT_LT(t[0], 128) << "the mirrored island's +s runs against x";
+            if (p.position.x > 0) {
+                EXPECT_LT(t[0], 128) << "the mirrored island's +s runs against x";
+            }
         }
     EXPECT_GT(left, 10);
     EXPECT_GT(right, 10);

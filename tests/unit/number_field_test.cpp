@@ -91,6 +91,13 @@ protected:
         ImGui::GetIO().KeyShift = ImGui::GetIO().KeyCtrl = false;
         for (int i = 0; i < 30; ++i) frame();
     }
+    // A press and a release at `at` without a move, then a frame.
+    void still_click(ImVec2 at) {
+        mouse(at, false);
+        mouse(at, true);
+        mouse(at, false);
+        frame();
+    }
     void key(int k) {
         ImGui::GetIO().KeysDown[k] = true;
         frame();
@@ -117,11 +124,7 @@ TEST_F(NumberFieldWidget, ADragScrubsTheBarsWidthOverTheRangeShiftATenth) {
 }
 
 TEST_F(NumberFieldWidget, AStillClickTypesAndTabMovesOnToTheNextValue) {
-    const ImVec2 c = rect_a.GetCenter();
-    mouse(c, false);
-    mouse(c, true);
-    mouse(c, false);
-    frame();
+    still_click(rect_a.GetCenter());
     EXPECT_TRUE(typing_a) << "a click that does not move types the value";
     EXPECT_FLOAT_EQ(a, 1.0f);
     key(4);  // Tab
@@ -131,11 +134,7 @@ TEST_F(NumberFieldWidget, AStillClickTypesAndTabMovesOnToTheNextValue) {
 }
 
 TEST_F(NumberFieldWidget, UpAndDownStepTheFocusedValueAndEnterTypesIt) {
-    const ImVec2 c = rect_a.GetCenter();
-    mouse(c, false);
-    mouse(c, true);
-    mouse(c, false);
-    frame();
+    still_click(rect_a.GetCenter());
     ASSERT_TRUE(typing_a);
     key(3);  // Enter: the typed text (unchanged) is taken, the field keeps the focus
     ASSERT_FALSE(typing_a);
