@@ -18,6 +18,7 @@ add_library(furlab_app STATIC
   cli/dispatch.cpp
   editor/config_dir.cpp
   editor/editor.cpp
+  editor/editor_groom.cpp
   editor/editor_command.cpp
   editor/editor_input.cpp
   editor/editor_light.cpp

@@ -10,6 +10,14 @@
 
 namespace furlab {
 
+namespace {
+// What the length and density maps read: the colour's luminance (Rec. 709).
+uint8_t luminance(const uint8_t* rgb) {
+    const double y = 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+    return static_cast<uint8_t>(std::lround(std::min(255.0, y)));
+}
+}  // namespace
+
 ModelAsset AssetCache::prepare_model(Mesh mesh) {
     SilhouetteEdges::Adjacency adjacency = SilhouetteEdges::adjacency(mesh);
     return {std::make_shared<const Mesh>(std::move(mesh)), std::move(adjacency), 0};
@@ -75,10 +83,7 @@ bool AssetCache::decode(MapEntry& e, const std::string& name, std::string_view b
         return false;
     }
     flip_rows(*img);
-    for (size_t i = 0; i < img->rgba.size(); i += 4) {
-        const double y = 0.2126 * img->rgba[i] + 0.7152 * img->rgba[i + 1] + 0.0722 * img->rgba[i + 2];
-        img->rgba[i + 3] = static_cast<uint8_t>(std::lround(std::min(255.0, y)));
-    }
+    for (size_t i = 0; i < img->rgba.size(); i += 4) img->rgba[i + 3] = luminance(img->rgba.data() + i);
     e.map.image = std::move(*img);
     e.map.id = next_id_++;
     e.error.clear();
@@ -105,6 +110,36 @@ const MapImage* AssetCache::map(const std::string& path, std::string& error) con
     }
     error = it->second.error;
     return it->second.error.empty() ? &it->second.map : nullptr;
+}
+
+void AssetCache::put_map(const std::string& key, const Image& painted, const PaintRect* rect) {
+    MapEntry& e = maps_[key];
+    e.embedded = true;  // never looked for on disk
+    e.loaded = true;
+    e.error.clear();
+    Image& img = e.map.image;
+    const bool same = img.width == painted.width && img.height == painted.height && e.map.id != 0;
+    if (!same || !rect) {
+        img = painted;
+        flip_rows(img);
+        for (size_t i = 0; i < img.rgba.size(); i += 4) img.rgba[i + 3] = luminance(img.rgba.data() + i);
+        e.map.id = next_id_++;
+        e.map.changes.clear();
+        return;
+    }
+    const int h = img.height;
+    for (int y = rect->y0; y <= rect->y1; ++y) {
+        const uint8_t* from = painted.at(rect->x0, y);
+        uint8_t* to = img.at(rect->x0, h - 1 - y);
+        for (int x = rect->x0; x <= rect->x1; ++x, from += 4, to += 4) {
+            std::copy(from, from + 3, to);
+            to[3] = luminance(from);
+        }
+    }
+    // Kept short: a reader further behind than the log takes the whole map.
+    constexpr size_t kKept = 64;
+    if (e.map.changes.size() >= kKept) e.map.changes.erase(e.map.changes.begin());
+    e.map.changes.push_back({++e.map.revision, rect->x0, h - 1 - rect->y1, rect->x1, h - 1 - rect->y0});
 }
 
 void AssetCache::add_embedded(const std::string& key, std::string_view bytes) {

@@ -38,6 +38,15 @@ struct ModelAsset {
 struct MapImage {
     Image image;
     uint64_t id = 0;
+    // A map painted in memory (the editor's Groom mode) changes in place: `revision`
+    // grows with each change, and `changes` holds the last few as rectangles of the
+    // image (rows bottom first, inclusive), so that an upload takes only those texels.
+    struct Change {
+        uint64_t revision = 0;
+        int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+    };
+    uint64_t revision = 0;
+    std::vector<Change> changes;
 };
 
 class AssetCache {
@@ -71,6 +80,15 @@ public:
     // The map as last loaded (nullptr with its error, or "not loaded"): what a frame
     // reads, never touching the file.
     const MapImage* map(const std::string& path, std::string& error) const;
+    // A map painted in memory under `key` (no file: "groom:..."), `painted` with rows
+    // top first as files have them. With `rect` (x0, y0, x1, y1 inclusive, in
+    // `painted`'s rows) only those texels are taken and logged as a change of the map
+    // as it was; without it, or at another size, the whole map is taken anew (a new id).
+    struct PaintRect {
+        int x0, y0, x1, y1;
+    };
+    void put_map(const std::string& key, const Image& painted, const PaintRect* rect = nullptr);
+    void drop_map(const std::string& key) { maps_.erase(key); }
     // Bytes of a texture inside a model file, decoded once under `key`.
     void add_embedded(const std::string& key, std::string_view bytes);
     // Whether any of `paths` changed on disk since it was loaded (or was never

@@ -25,6 +25,7 @@ add_library(furlab_geometry STATIC
   fur_dynamics.cpp
   silhouette_edges.cpp
   front_faces.cpp
+  mesh_pick.cpp
 )
 target_include_directories(furlab_geometry PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(furlab_geometry PUBLIC furlab_params furlab_io glm::glm PRIVATE PkgConfig::ASSIMP)

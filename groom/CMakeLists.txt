@@ -5,6 +5,8 @@ add_library(furlab_groom STATIC
   brush.cpp
   strokes.cpp
   fill.cpp
+  groom_files.cpp
+  groom_document.cpp
 )
 find_package(nlohmann_json REQUIRED)
-target_link_libraries(furlab_groom PUBLIC furlab_geometry furlab_assets PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(furlab_groom PUBLIC furlab_geometry furlab_assets furlab_params PRIVATE nlohmann_json::nlohmann_json)

@@ -116,9 +116,11 @@ void TexelRect::add(const TexelRect& r) {
     add(r.x1, r.y1);
 }
 
-float dab_weight(float d, float radius, float strength) {
+float dab_weight(float d, float radius, float strength, float falloff) {
     if (!(radius > 0.0f) || d >= radius) return 0.0f;
-    const float q = 1.0f - (d / radius) * (d / radius);
+    const float f = std::clamp(falloff, 0.0f, 1.0f), inner = 1.0f - f, x = d / radius;
+    if (x <= inner) return std::clamp(strength, 0.0f, 1.0f);
+    const float u = (x - inner) / f, q = 1.0f - u * u;
     return std::clamp(strength, 0.0f, 1.0f) * q * q;
 }
 
@@ -138,7 +140,7 @@ TexelRect apply_dab(GroomMaps& maps, const TexelSurface& surface, const Dab& dab
     uint8_t neutral[4];
     neutral_texel(target, neutral);
     surface.for_each_within(dab.center, dab.radius, [&](int x, int y, const TexelPoint& p, float d) {
-        const float w = dab_weight(d, dab.radius, dab.strength);
+        const float w = dab_weight(d, dab.radius, dab.strength, dab.falloff);
         if (w <= 0.0f) return;
         uint8_t* t = img.at(x, y);
         uint8_t old[4] = {t[0], t[1], t[2], t[3]};

@@ -46,6 +46,7 @@ struct Dab {
     glm::vec3 direction{0.0f};  // the stroke's way here (comb), model space
     float radius = 0.1f;        // model units
     float strength = 1.0f;      // 0..1
+    float falloff = 1.0f;       // the outer part of the radius the weight falls over: 1 soft, 0 hard
     bool invert = false;        // Ctrl: shrink, remove
     float value = 0.5f;         // cut: the length left, 0..1
     glm::vec3 color{1.0f};      // colour: the tint, 0..1
@@ -62,7 +63,9 @@ struct TexelRect {
 
 // Applies one dab; the maps it paints are created neutral first.
 TexelRect apply_dab(GroomMaps& maps, const TexelSurface& surface, const Dab& dab);
-// The weight of a dab at distance d: strength (1 - (d/r)^2)^2.
-float dab_weight(float d, float radius, float strength);
+// The weight of a dab at distance d: strength inside the radius's inner (1 - falloff),
+// falling as (1 - u^2)^2 over the rest (u from 0 to 1 there); falloff 1 is
+// strength (1 - (d/r)^2)^2 over the whole radius.
+float dab_weight(float d, float radius, float strength, float falloff = 1.0f);
 
 }  // namespace furlab

@@ -31,6 +31,7 @@ TexelRect dab_twice(GroomMaps& maps, const TexelSurface& surface, const Stroke& 
     d.brush = s.brush;
     d.radius = s.radius;
     d.strength = s.strength;
+    d.falloff = s.falloff;
     d.invert = s.invert;
     d.value = s.value;
     d.color = s.color;
@@ -111,6 +112,8 @@ bool parse_strokes(std::string_view text, const std::string& file, std::vector<S
             return fail(at + "/radius", "expected a number in (0, 2] (model units; the model's radius is 1)");
         if (j.contains("strength") && (!number(j["strength"], s.strength) || s.strength < 0.0f || s.strength > 1.0f))
             return fail(at + "/strength", "expected a number in 0..1");
+        if (j.contains("falloff") && (!number(j["falloff"], s.falloff) || s.falloff < 0.0f || s.falloff > 1.0f))
+            return fail(at + "/falloff", "expected a number in 0..1 (1 soft, 0 a hard edge)");
         if (j.contains("value") && (!number(j["value"], s.value) || s.value < 0.0f || s.value > 1.0f))
             return fail(at + "/value", "expected a number in 0..1 (the length a cut leaves)");
         if (j.contains("color") && (!three(j["color"], s.color) || glm::min(s.color, 0.0f) != glm::vec3(0.0f) ||
@@ -149,7 +152,8 @@ bool parse_strokes(std::string_view text, const std::string& file, std::vector<S
             return fail(at + "/points", "more than " + std::to_string(kStrokesMaxPoints) + " points in all");
         for (const auto& [key, value] : j.items())
             if (key != "brush" && key != "radius" && key != "strength" && key != "points" && key != "mirror_x" &&
-                key != "color" && key != "value" && key != "coat" && key != "invert" && key != "map")
+                key != "color" && key != "value" && key != "coat" && key != "invert" && key != "map" &&
+                key != "falloff")
                 return fail(at + "/" + key, "not a stroke's key");
         out.push_back(std::move(s));
     }
@@ -175,6 +179,7 @@ std::string strokes_to_json(const std::vector<Stroke>& strokes) {
         for (const glm::vec3& p : s.points) pts.push_back({p.x, p.y, p.z});
         j["points"] = pts;
         if (s.mirror_x) j["mirror_x"] = true;
+        if (s.falloff != 1.0f) j["falloff"] = s.falloff;
         if (s.brush == Brush::color) j["color"] = {s.color.r, s.color.g, s.color.b};
         if (s.brush == Brush::cut) j["value"] = s.value;
         if (s.coat >= 0) j["coat"] = s.coat;
@@ -186,27 +191,48 @@ std::string strokes_to_json(const std::vector<Stroke>& strokes) {
 }
 
 TexelRect apply_stroke(GroomMaps& maps, const TexelSurface& surface, const Stroke& stroke) {
-    TexelRect changed;
     if (stroke.is_fill) return apply_fill(maps, surface, stroke.fill);
-    if (stroke.points.empty()) return changed;
-    std::vector<glm::vec3> pts;
-    for (const glm::vec3& p : stroke.points) pts.push_back(surface.nearest_point(p));
-    if (pts.size() == 1) return dab_twice(maps, surface, stroke, pts[0], glm::vec3(0.0f));
-    const float spacing = std::max(stroke.radius * 0.25f, 1e-4f);
-    float carry = 0.0f;  // how far along the next dab lies past the last segment's start
-    for (size_t i = 0; i + 1 < pts.size(); ++i) {
-        const glm::vec3 a = pts[i], b = pts[i + 1];
-        const float len = glm::length(b - a);
-        if (len < 1e-7f) continue;
-        const glm::vec3 way = (b - a) / len;
-        float at = carry;
-        for (; at <= len; at += spacing) {
-            // Between two points the dab goes back onto the surface, which a chord leaves.
-            const glm::vec3 c = surface.nearest_point(a + way * at);
-            changed.add(dab_twice(maps, surface, stroke, c, way));
-        }
-        carry = at - len;
+    StrokePainter painter(stroke);
+    TexelRect changed;
+    for (const glm::vec3& p : stroke.points) changed.add(painter.add(maps, surface, p));
+    changed.add(painter.finish(maps, surface));
+    return changed;
+}
+
+StrokePainter::StrokePainter(Stroke settings) : stroke_(std::move(settings)) { stroke_.points.clear(); }
+
+TexelRect StrokePainter::add(GroomMaps& maps, const TexelSurface& surface, glm::vec3 point) {
+    TexelRect changed;
+    if (finished_) return changed;
+    const glm::vec3 b = surface.nearest_point(point);
+    stroke_.points.push_back(point);
+    if (stroke_.points.size() == 1) {
+        last_ = b;
+        return changed;
     }
+    const glm::vec3 a = last_;
+    last_ = b;
+    const float len = glm::length(b - a);
+    if (len < 1e-7f) return changed;
+    const float spacing = std::max(stroke_.radius * 0.25f, 1e-4f);
+    const glm::vec3 way = (b - a) / len;
+    float at = carry_;
+    for (; at <= len; at += spacing) {
+        // Between two points the dab goes back onto the surface, which a chord leaves.
+        const glm::vec3 c = surface.nearest_point(a + way * at);
+        changed.add(dab_twice(maps, surface, stroke_, c, way));
+    }
+    carry_ = at - len;
+    return changed;
+}
+
+TexelRect StrokePainter::finish(GroomMaps& maps, const TexelSurface& surface) {
+    TexelRect changed;
+    if (finished_) return changed;
+    finished_ = true;
+    if (stroke_.is_fill) return apply_fill(maps, surface, stroke_.fill);
+    // A click without a drag: one dab where it was, with no way for a comb.
+    if (stroke_.points.size() == 1) changed = dab_twice(maps, surface, stroke_, last_, glm::vec3(0.0f));
     return changed;
 }
 

@@ -2,6 +2,7 @@
 // cache decoded, again when its id changes, and the white stand-in.
 #include "renderer/map_textures.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace furlab {
@@ -20,11 +21,13 @@ GLuint MapTextures::texture(const std::string& path, const AssetCache& assets, s
     const MapImage* map = assets.map(path, error);
     if (!map) return 0;
     Entry& e = entries_[path];
-    if (e.id == map->id) {
+    if (e.id == map->id && (e.revision == map->revision || !e.error.empty() || update(e, *map))) {
         error = e.error;
         return e.error.empty() ? e.texture.get() : 0;
     }
     e.id = map->id;
+    e.revision = map->revision;
+    e.mips.clear();
     const Image& img = map->image;
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
@@ -49,6 +52,61 @@ GLuint MapTextures::texture(const std::string& path, const AssetCache& assets, s
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glBindTexture(GL_TEXTURE_2D, 0);
     return e.texture.get();
+}
+
+bool MapTextures::update(Entry& e, const MapImage& map) {
+    const Image& base = map.image;
+    if (map.changes.empty() || map.changes.front().revision > e.revision + 1) return false;
+    MapImage::Change r{map.revision, base.width, base.height, -1, -1};
+    for (const MapImage::Change& c : map.changes) {
+        if (c.revision <= e.revision) continue;
+        r.x0 = std::min(r.x0, std::max(c.x0, 0));
+        r.y0 = std::min(r.y0, std::max(c.y0, 0));
+        r.x1 = std::max(r.x1, std::min(c.x1, base.width - 1));
+        r.y1 = std::max(r.y1, std::min(c.y1, base.height - 1));
+    }
+    e.revision = map.revision;
+    if (r.x1 < r.x0 || r.y1 < r.y0) return true;
+    glBindTexture(GL_TEXTURE_2D, e.texture.get());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    auto upload = [](int level, const Image& img, int x0, int y0, int x1, int y1) {
+        glPixelStorei(GL_UNPACK_ROW_LENGTH, img.width);
+        glTexSubImage2D(GL_TEXTURE_2D, level, x0, y0, x1 - x0 + 1, y1 - y0 + 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                        img.at(x0, y0));
+    };
+    upload(0, base, r.x0, r.y0, r.x1, r.y1);
+    // The levels above, each a 2x2 mean of the one below (as glGenerateMipmap's box),
+    // made once for the whole map at the first change and then only where it changed.
+    const bool fresh = e.mips.empty();
+    for (int w = base.width, h = base.height; fresh && (w > 1 || h > 1);) {
+        Image m;
+        m.width = w = std::max(1, w / 2);
+        m.height = h = std::max(1, h / 2);
+        m.rgba.resize(static_cast<size_t>(m.width) * m.height * 4);
+        e.mips.push_back(std::move(m));
+    }
+    const Image* below = &base;
+    for (int level = 1; level <= static_cast<int>(e.mips.size()); ++level) {
+        Image& m = e.mips[static_cast<size_t>(level - 1)];
+        r.x0 = fresh ? 0 : std::min(r.x0 / 2, m.width - 1);
+        r.y0 = fresh ? 0 : std::min(r.y0 / 2, m.height - 1);
+        r.x1 = fresh ? m.width - 1 : std::min(r.x1 / 2, m.width - 1);
+        r.y1 = fresh ? m.height - 1 : std::min(r.y1 / 2, m.height - 1);
+        for (int y = r.y0; y <= r.y1; ++y)
+            for (int x = r.x0; x <= r.x1; ++x) {
+                const int xa = std::min(2 * x, below->width - 1), xb = std::min(2 * x + 1, below->width - 1);
+                const int ya = std::min(2 * y, below->height - 1), yb = std::min(2 * y + 1, below->height - 1);
+                uint8_t* t = m.at(x, y);
+                for (int c = 0; c < 4; ++c)
+                    t[c] = static_cast<uint8_t>((below->at(xa, ya)[c] + below->at(xb, ya)[c] + below->at(xa, yb)[c] +
+                                                 below->at(xb, yb)[c] + 2) / 4);
+            }
+        upload(level, m, r.x0, r.y0, r.x1, r.y1);
+        below = &m;
+    }
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return true;
 }
 
 GLuint MapTextures::solid(gl::Texture& texture, uint8_t value) {

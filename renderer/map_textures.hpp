@@ -1,7 +1,8 @@
 // map_textures.hpp: the artist's maps (the Path fields of the table: density_map,
 // length_map, color_map) as GL textures, uploaded from what the asset cache decoded
 // (assets/asset_cache.hpp: rows bottom first, luminance in alpha) and uploaded again
-// whenever the cache loaded a map anew (a map painted in another program and saved).
+// whenever the cache loaded a map anew (a map painted in another program and saved);
+// a map painted in the editor takes only the texels its strokes changed.
 // RGBA8, mipmapped and repeating. A field with no map samples a white texel, so its
 // factor is exactly 1 (the comb's flow map a grey one: no lean). Which field binds to which unit is the table's order. Not
 // here: reading files (the cache's), which path a field names (the renderer, with the
@@ -43,8 +44,15 @@ private:
     struct Entry {
         gl::Texture texture;
         uint64_t id = 0;  // of the MapImage uploaded
+        uint64_t revision = 0;  // of its changes taken
         std::string error;
+        std::vector<Image> mips;  // levels 1.. as last uploaded by update(): a painted map's
     };
+    // Takes a painted map's changes since `e` was uploaded: their texels, and the
+    // mipmap texels above them averaged from the level below (kept in e.mips), so a
+    // dab costs its own texels, not the whole map's upload. False when the changes
+    // are no longer all logged: then the whole map is uploaded.
+    bool update(Entry& e, const MapImage& map);
     std::map<std::string, Entry> entries_;
     gl::Texture white_, neutral_;
     GLuint solid(gl::Texture& texture, uint8_t value);

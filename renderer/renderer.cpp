@@ -124,6 +124,8 @@ Renderer::Sphere Renderer::model_sphere(const Look& params) {
     return {glm::vec3(orientation(params) * glm::vec4(m.box.center(), 1.0f)), m.radius};
 }
 
+const Mesh& Renderer::cpu_mesh_for(const Look& params) { return model_for(params).gpu.mesh(); }
+
 glm::mat4 Renderer::orientation(const Look& params) {
     return model_orientation(params.scene.up_axis, model_for(params).gpu.mesh().up_axis, params.scene.model_rotation);
 }

@@ -79,6 +79,9 @@ public:
     // How `params`' model stands: its up axis (as its file states, or as the look
     // says) and model_rotation, as a rotation (geometry/orientation.hpp).
     glm::mat4 orientation(const Look& params);
+    // The mesh `params`' frames draw (the sphere while its file imports): what the
+    // groom brush picks and paints on.
+    const Mesh& cpu_mesh_for(const Look& params);
 
     // One frame at `time` seconds (the wind's clock). `model_matrix` turns the model
     // after its own orientation() (a rotation about the origin: the turntable). `lag`: the fur's lag behind the model's

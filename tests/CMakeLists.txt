@@ -41,6 +41,7 @@ add_executable(furlab_tests
   unit/ui_test.cpp
   unit/number_field_test.cpp
   unit/groom_test.cpp
+  unit/groom_document_test.cpp
   unit/preset_test.cpp
   unit/preset_paths_test.cpp
   unit/preset_hostile_test.cpp
@@ -89,6 +90,7 @@ add_executable(furlab_gltests
   gl/march_gltest.cpp
   gl/comb_gltest.cpp
   gl/groom_gltest.cpp
+  gl/painted_map_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 
@@ -97,7 +99,8 @@ add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_u
   window/editor_help_window_test.cpp window/motion_window_test.cpp window/model_window_test.cpp
   window/export_window_test.cpp window/hostile_window_test.cpp window/untrusted_files_window_test.cpp
   window/scene_window_test.cpp window/shader_folder_window_test.cpp
-  window/maps_window_test.cpp window/coats_window_test.cpp window/property_grid_window_test.cpp)
+  window/maps_window_test.cpp window/coats_window_test.cpp window/property_grid_window_test.cpp
+  window/groom_window_test.cpp)
 target_link_libraries(furlab_window_tests PRIVATE furlab_renderer GTest::gtest_main)
 # The test-only drag source that drops a file on the editor's window (X11 XDND).
 find_package(X11 REQUIRED)

@@ -23,5 +23,6 @@ add_library(furlab_ui STATIC
   motion_panel.cpp
   file_browser.cpp
   export_dialog.cpp
+  groom_panel.cpp
 )
-target_link_libraries(furlab_ui PUBLIC furlab_params furlab_live PkgConfig::IMGUI)
+target_link_libraries(furlab_ui PUBLIC furlab_params furlab_live furlab_groom PkgConfig::IMGUI)

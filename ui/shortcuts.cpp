@@ -27,6 +27,9 @@ constexpr Shortcut kKeys[] = {
     {"Up, Down", "step the focused number (outlined) by a hundredth of its range, or by one;"
                  " Shift: a tenth of that; Ctrl: ten times"},
     {"Enter", "type the focused number"},
+    {"G", "Groom mode on or off: the left mouse paints on the model"},
+    {"[, ]", "in Groom mode: a smaller or larger brush"},
+    {"1 ... 8", "in Groom mode: comb, length, cut, density, colour, puff, smooth, erase"},
 };
 
 constexpr Shortcut kMouse[] = {
@@ -35,6 +38,8 @@ constexpr Shortcut kMouse[] = {
     {"Ctrl+left-drag", "place the light: it comes from the point of the model under the cursor"},
     {"Middle/right-drag", "pan: the point under the cursor stays under it"},
     {"Wheel", "zoom"},
+    {"Groom mode: left-drag on the model", "paint with the brush (Ctrl: shrink or remove); one undo step a stroke"},
+    {"Groom mode: Alt+left-drag, middle-drag", "orbit the camera (right-drag pans)"},
     {"Drag on a number", "scrub it (the field's width spans its range); Shift: a tenth as far; Ctrl: snap"},
     {"Click, double-click or Ctrl+click a number", "type it (Enter takes it, Escape puts the old one back)"},
     {"Right-click a parameter", "reset, copy, paste, or copy it as --set"},

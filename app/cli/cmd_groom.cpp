@@ -8,6 +8,7 @@
 #include "app/cli/commands.hpp"
 #include "assets/image_io.hpp"
 #include "geometry/mesh_worker.hpp"
+#include "groom/groom_files.hpp"
 #include "groom/strokes.hpp"
 #include "io/file_read.hpp"
 #include "params/coats.hpp"
@@ -36,36 +37,6 @@ const char* kHelp =
     "             which must be square\n"
     "Exit 1 with 'FILE: /N/key: what is wrong' for a bad strokes file or map.\n";
 
-// The map field a groom map is, for coat `c`.
-std::string* map_field(Look& look, GroomMap m, int c) {
-    Coat& coat = look.coats[static_cast<size_t>(c)];
-    switch (m) {
-    case GroomMap::comb: return &look.scene.comb_map;
-    case GroomMap::length: return &coat.length_map;
-    case GroomMap::density: return &coat.density_map;
-    case GroomMap::color: return &coat.color_map;
-    }
-    return nullptr;
-}
-
-// Loads the map a field names (square, `size` a side) into `img`; false with `error`.
-bool load_existing(const std::string& path, int& size, Image& img, std::string& error) {
-    std::optional<Image> read = read_image(path, error);
-    if (!read) return false;
-    if (read->width != read->height) {
-        error = path + ": " + std::to_string(read->width) + "x" + std::to_string(read->height) +
-                " is not square; the groom paints square maps";
-        return false;
-    }
-    if (size > 0 && read->width != size) {
-        error = path + ": " + std::to_string(read->width) + " a side, where the look's other maps are " +
-                std::to_string(size);
-        return false;
-    }
-    size = read->width;
-    img = std::move(*read);
-    return true;
-}
 }  // namespace
 
 int cmd_groom(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -123,10 +94,10 @@ int cmd_groom(const std::vector<std::string>& args, std::ostream& out, std::ostr
     int size = map_size;
     std::vector<GroomMaps> maps(static_cast<size_t>(coats));
     for (int c = 0; c < coats; ++c)
-        for (GroomMap m : {GroomMap::comb, GroomMap::length, GroomMap::density, GroomMap::color}) {
+        for (GroomMap m : kGroomMaps) {
             if (m == GroomMap::comb && c > 0) continue;
-            const std::string* path = map_field(look, m, c);
-            if (path && !path->empty() && !load_existing(*path, size, maps[static_cast<size_t>(c)].of(m), error)) {
+            const std::string& path = groom_map_field(look, m, c);
+            if (!path.empty() && !load_groom_map(path, size, maps[static_cast<size_t>(c)].of(m), error)) {
                 err << "furlab groom: " << error << "\n";
                 return kBadInput;
             }
@@ -152,16 +123,15 @@ int cmd_groom(const std::vector<std::string>& args, std::ostream& out, std::ostr
     const std::string stem = (target.parent_path() / target.stem()).string();
     int written = 0;
     for (int c = 0; c < coats; ++c)
-        for (GroomMap m : {GroomMap::comb, GroomMap::length, GroomMap::density, GroomMap::color}) {
+        for (GroomMap m : kGroomMaps) {
             const Image& img = maps[static_cast<size_t>(c)].of(m);
             if (img.rgba.empty()) continue;
-            const std::string file = stem + (c > 0 && m != GroomMap::comb ? ".coat" + std::to_string(c) : "") + "." +
-                                     groom_map_name(m) + ".png";
+            const std::string file = groom_map_file(stem, m, c);
             if (!write_png(file, img, error)) {
                 err << "furlab groom: " << error << "\n";
                 return kBadInput;
             }
-            *map_field(look, m, c) = std::filesystem::absolute(file).string();
+            groom_map_field(look, m, c) = std::filesystem::absolute(file).string();
             ++written;
         }
     // The look keeps its name, description and shader folder; a look from --set alone

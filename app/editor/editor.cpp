@@ -115,7 +115,9 @@ bool Editor::frame() {
     update_input();
     update_popups();
     update_model_load();
+    sync_groom();
     update_presets(draw_panel());
+    apply_groom_steps();  // strokes undone or redone this frame (keys, menu)
     start_look_model();  // before anything draws the look
     const float scale = update_preview_scale();
     draw_stats(scale);
@@ -186,6 +188,12 @@ PresetAction Editor::draw_panel() {
             ImGui::EndMenu();
         }
         // At the right end of the menu bar, where help usually is.
+        // The Groom mode's toolbar button: highlighted while on.
+        if (groom_.on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        if (ImGui::SmallButton("Groom (G)")) set_groom_mode(!groom_.on);
+        if (groom_.on) ImGui::PopStyleColor();
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Paint comb, length, density and colour on the model (G)");
+        panel_.group_rects["groom button"] = WidgetRect::of_last_item();
         ImGui::SetCursorPosX(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize("?").x -
                              2.0f * ImGui::GetStyle().FramePadding.x);
         if (ImGui::SmallButton("?")) show_help_ = !show_help_;
@@ -194,12 +202,14 @@ PresetAction Editor::draw_panel() {
         ImGui::EndMenuBar();
     }
     if (asked_.find) panel_.focus_search = true;
+    draw_groom_section();
     draw_param_search(panel_);
     ImGui::TextDisabled("undo %zu / %zu   (Ctrl+Z, Ctrl+Shift+Z)", history_.position(), history_.size());
     // Formatted (as saved) only when the look or what it was saved as changed since.
     presets_.unsaved = !presets_.look_as_saved.get(presets_.look_revision.observe(params_),
                                                    presets_.saved_revision.observe(saved_params_),
-                                                   [&] { return same_look(params_, saved_params_); });
+                                                   [&] { return same_look(params_, saved_params_); }) ||
+                       groom_.doc.dirty();  // unsaved strokes
     // Room for the longest label ("Frequency variation") beside the widgets.
     const float item_width = -ImGui::GetFontSize() * 10.5f;
     // The model (the table's "scene" group) first, beside the presets: it is the first

@@ -11,6 +11,7 @@
 #include "app/cli/cli_args.hpp"
 #include "app/cli/frame_export.hpp"
 #include "app/editor/editor_window.hpp"
+#include "app/editor/editor_state.hpp"
 #include "app/editor/input_queue.hpp"
 #include "app/editor/map_browser.hpp"
 #include "app/editor/preview_scale.hpp"
@@ -36,7 +37,9 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <atomic>
+#include <set>
 #include <chrono>
 #include <filesystem>
 #include <future>
@@ -162,6 +165,23 @@ private:
     // editor_motion.cpp: the turntable, and the fur's lag behind the model's motion.
     void update_motion(double now);
     void draw_motion();
+    // editor_groom.cpp: the Groom mode: painting on the model, the brush's circle, the
+    // painted maps drawn, undone, saved and autosaved.
+    void set_groom_mode(bool on);
+    void sync_groom();
+    void update_groom_hit(float mouse_x, float mouse_y);
+    bool groom_mouse(bool over_view);  // true: the left button paints this frame
+    void end_groom_stroke();
+    void end_groom_fill(const Stroke& fill);
+    void apply_groom_steps();
+    void groom_key(int key);
+    void draw_groom_section();
+    Look groom_look(const Look& look);
+    void draw_brush_circle();
+    bool save_groom_maps(const std::string& preset_path, std::string& error);
+    bool autosave_groom_maps(Look& look, const std::filesystem::path& autosave, std::string& error);
+    void reload_groom_sources();
+
     // editor_coats.cpp: the coat tabs and the chosen coat's settings (while searching:
     // every coat's that match, under its name).
     void draw_coat_settings();
@@ -290,6 +310,7 @@ private:
             Camera camera;
             glm::mat4 model{1.0f};
             MotionLag lag;
+            uint64_t groom = 0;  // the painted maps' revision
             bool valid = false;
         } drawn;
         int draws = 0;
@@ -311,20 +332,6 @@ private:
         std::string model;      // model_key the simulation follows; another model starts at rest
     } motion_;
 
-    // A model file being imported off the frame loop. The worker writes `mesh` or
-    // `error` and then sets `done`; the main thread reads them only after `done`.
-    struct ModelLoad {
-        std::string path;
-        std::atomic<float> progress{0.0f};
-        std::atomic<bool> cancel{false}, done{false};
-        std::optional<ModelAsset> mesh;  // imported and prepared on the worker
-        std::string error;
-        ImportDetails details;  // warnings (a texture outside the model's folder, ...) and timings
-        double started = 0;
-        int start_frame = 0;
-        bool startup = false;  // the look's own model (start_look_model), drawn as the sphere meanwhile
-        std::jthread worker;  // last: joined before the rest goes
-    };
     struct Models {
         FileBrowserState browser;
         std::unique_ptr<ModelLoad> loading;            // the one in progress, drawn as a bar
@@ -332,6 +339,7 @@ private:
         WidgetRect open_button{}, cancel_button{};     // for tests
     } models_;
     MapBrowser map_browser_;
+    GroomSession groom_;  // the Groom mode (editor_groom.cpp)
     // The turntable export: the dialog, and the export under way (its own target, at
     // the clip's size; never the preview's).
     struct Export {

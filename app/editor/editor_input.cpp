@@ -49,9 +49,13 @@ void Editor::update_input() {
     // panels say how much of the window is free (update_view).
     asked_ = Requests{};
     asked_.reframe = model_key(params_) != view_.framed_model;
-    if (!io.WantCaptureMouse) {
+    // Groom mode: the left button paints (Ctrl: shrink or remove); Alt or Shift with
+    // it, and the middle button, orbit (editor_groom.cpp).
+    const bool painting = groom_mouse(!io.WantCaptureMouse);
+    if (!io.WantCaptureMouse || painting) {
         ImVec2 d = io.MouseDelta;
-        if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift) {
+        const bool left = ImGui::IsMouseDown(ImGuiMouseButton_Left) && !painting;
+        if (left && io.KeyShift) {
             // Turn the model itself (the look's model_rotation, so renders, exports and
             // presets see the same pose), about the scene's up and x axes; one drag is
             // one undoable edit (recorded on release, below).
@@ -60,12 +64,13 @@ void Editor::update_input() {
             turn = glm::rotate(turn, d.y * 0.01f, glm::vec3(1, 0, 0));
             const glm::mat4 before = model_orientation(UpAxis::y, "", params_.scene.model_rotation);
             params_.scene.model_rotation = rotation_degrees(turn * before);
-        } else if (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyCtrl) {
+        } else if (left && io.KeyCtrl && !groom_.on) {
             place_light(io.MousePos.x, io.MousePos.y);
-        } else if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+        } else if (left || (groom_.on && ImGui::IsMouseDown(ImGuiMouseButton_Middle))) {
             view_.camera.yaw -= d.x * 0.008f;
             view_.camera.pitch = std::clamp(view_.camera.pitch + d.y * 0.008f, -1.5f, 1.5f);
-        } else if (ImGui::IsMouseDown(ImGuiMouseButton_Middle) || ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+        } else if (!painting &&
+                   (ImGui::IsMouseDown(ImGuiMouseButton_Middle) || ImGui::IsMouseDown(ImGuiMouseButton_Right))) {
             // The preview fills the window, so its height in the mouse's units is the
             // display's: the point under the cursor at the target's depth stays there.
             view_.camera.target += pan_offset(view_.camera, glm::vec2(d.x, d.y), io.DisplaySize.y);
@@ -80,6 +85,7 @@ void Editor::update_input() {
     }
     if (view_.light_from && !(ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyCtrl)) finish_light_drag();
     draw_light_handle();
+    draw_brush_circle();
     asked_.keys = !key_presses_.empty();
     for (const KeyPress& k : key_presses_) {
         const bool ctrl = k.mods & GLFW_MOD_CONTROL, shift = k.mods & GLFW_MOD_SHIFT;
@@ -96,6 +102,7 @@ void Editor::update_input() {
         if (io.WantTextInput || ctrl) continue;
         if (k.key == GLFW_KEY_F) asked_.reframe = true;
         if (k.key == GLFW_KEY_F2) show_stats_ = !show_stats_;
+        groom_key(k.key);  // G, [ ], 1..8 (editor_groom.cpp)
     }
     key_presses_.clear();
 }
@@ -107,7 +114,7 @@ bool Editor::hold_close() {
     quit_.shader_files.clear();
     for (const ShaderDocument& d : shaders_.editor.docs)
         if (d.dirty()) quit_.shader_files.push_back(d.name);
-    quit_.look_unsaved = !same_look(params_, saved_params_);
+    quit_.look_unsaved = !same_look(params_, saved_params_) || groom_.doc.dirty();
     quit_.look_name = presets_.current_name;
     quit_.look_has_file = !presets_.current_path.empty();
     if (quit_.shader_files.empty() && !quit_.look_unsaved) return false;

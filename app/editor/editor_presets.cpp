@@ -67,6 +67,7 @@ void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user
     params_ = next;
     panel_.committed = params_;
     saved_params_ = params_;
+    groom_.model.clear();  // its painted maps are its own: the groom starts over from them
     presets_.current_name = l.preset.name.empty() ? "untitled" : l.preset.name;
     presets_.current_path = user_file ? path : "";
     std::snprintf(presets_.description, sizeof presets_.description, "%s", l.preset.description.c_str());
@@ -86,6 +87,12 @@ void Editor::take_preset(const PresetLoad& l, const std::string& path, bool user
 
 bool Editor::save_preset_to(const std::string& path, const std::string& name) {
     std::string e;
+    // The painted maps first, beside it: the preset names them.
+    if (!save_groom_maps(path, e)) {
+        say("not saved: " + e, path, 10.0);
+        err_ << "furlab: not saved: " << printable(e) << "\n";
+        return false;
+    }
     Preset p{name, presets_.description, params_, shader_folder_name(shader_dir_, user_shader_root())};
     if (!save_preset_file(path, p, e)) {
         say("not saved: " + e, path, 10.0);

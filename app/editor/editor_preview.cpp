@@ -98,8 +98,8 @@ void Editor::tell_interaction_stats(float frame_ms) {
     const float mean = stats_.mean_ms();
     char buf[200];
     std::snprintf(buf, sizeof buf,
-                  "interaction %d frames in %.0f ms: %.2f fps, %.1f ms a frame, preview at %.0f%%; stats window %.2f fps",
-                  t.frames, t.ms, 1000.0f * t.frames / t.ms, t.ms / t.frames, 100.0f * preview_.scale_now,
+                  "interaction%s %d frames in %.0f ms: %.2f fps, %.1f ms a frame, preview at %.0f%%; stats window %.2f fps",
+                  groom_.doc.painting() ? " (painting)" : "", t.frames, t.ms, 1000.0f * t.frames / t.ms, t.ms / t.frames, 100.0f * preview_.scale_now,
                   mean > 0 ? 1000.0f / mean : 0.0f);
     test_event(buf);
     t = {};
@@ -165,7 +165,9 @@ void Editor::update_fur_reach(const FreeSpan& free) {
 bool Editor::map_saved(double now) {
     if (now < preview_.next_map_poll) return false;
     preview_.next_map_poll = now + kMapPoll;
-    return assets_.maps_changed(params_);
+    if (!assets_.maps_changed(params_)) return false;
+    reload_groom_sources();  // a painted map saved by another program: painting goes on from it
+    return true;
 }
 
 // The renderer draws into an offscreen target (the window's size, or smaller while
@@ -200,13 +202,13 @@ void Editor::draw_preview(double now, float scale) {
     // that moves with it. A still look then costs one frame, and the panel answers at
     // ImGui's speed.
     const MotionLag lag = motion_.dynamics.lag();
-    const Look shown = shown_look(params_, coats_);  // a soloed coat alone
-    if (!p.drawn.valid || renderer_->animated(shown) || !exactly_equal(shown, p.drawn.params) ||
+    const Look shown = groom_look(shown_look(params_, coats_));  // a soloed coat alone; the painted maps
+    if (!p.drawn.valid || p.drawn.groom != groom_.doc.revision() || renderer_->animated(shown) || !exactly_equal(shown, p.drawn.params) ||
         !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model || !(lag == p.drawn.lag) ||
         map_saved(now)) {
         assets_.prepare(shown, nullptr, nullptr, false);  // its maps, again if saved since; never the model
         renderer_->draw(shown, view_.camera, now - t_start_, p.target, view_.model, lag);
-        p.drawn = {shown, view_.camera, view_.model, lag, true};
+        p.drawn = {shown, view_.camera, view_.model, lag, groom_.doc.revision(), true};
         ++p.draws;
         p.drew_full = scale >= 1.0f;
         // What the frame could not do (a model or map that does not load: the rest
@@ -248,7 +250,7 @@ void Editor::take_preview_screenshot(double now) {
     std::string name = timestamped_name(), e;
     bool ok = full.create(fb_w_, fb_h_, e);
     if (ok) {
-        const Look shown = shown_look(params_, coats_);
+        const Look shown = groom_look(shown_look(params_, coats_));
         assets_.prepare(shown, nullptr, nullptr, false);
         renderer_->draw(shown, centred, now - t_start_, full, view_.model, motion_.dynamics.lag());
         ok = write_png(name, full.read_pixels(), e);

@@ -113,10 +113,14 @@ void Editor::update_session(double now) {
     // The offer's file is not written over until the artist has answered.
     if (restore_.open) return;
     if (offered) restorable_.reset();
-    const Autosaver::Step step = autosave_.step(now, params_, saved_params_);
+    // Unsaved strokes are unsaved changes: their maps are written beside the autosave.
+    const uint64_t painted = groom_.doc.dirty() ? groom_.doc.revision() : 0;
+    const Autosaver::Step step = autosave_.step(now, params_, saved_params_, painted);
     std::string e;
     std::error_code ec;
-    if (step == Autosaver::write && !save_session_file(f.autosave, session_state(), e)) {
+    SessionState state;
+    if (step == Autosaver::write) state = session_state();
+    if (step == Autosaver::write && (!autosave_groom_maps(state.look, f.autosave, e) || !save_session_file(f.autosave, state, e))) {
         say("not autosaved: " + e, {}, 10.0);
         err_ << "furlab: warning: not autosaved: " << printable(e) << "\n";
     } else if (step == Autosaver::write) {
@@ -124,7 +128,7 @@ void Editor::update_session(double now) {
     } else if (step == Autosaver::remove) {
         std::filesystem::remove(f.autosave, ec);
     }
-    autosave_.done(step, now, params_);
+    autosave_.done(step, now, params_, painted);
 }
 
 void Editor::end_session() {

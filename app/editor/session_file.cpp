@@ -198,19 +198,21 @@ std::vector<std::string> load_recent_models(const std::filesystem::path& file, s
     return out;
 }
 
-Autosaver::Step Autosaver::step(double now, const Look& look, const Look& saved) {
+Autosaver::Step Autosaver::step(double now, const Look& look, const Look& saved, uint64_t painted) {
     const uint64_t l = look_.observe(look), s = saved_.observe(saved);
-    if (as_saved_.get(l, s, [&] { return equal_as_saved(look, saved); })) return written_ ? remove : nothing;
+    if (painted == 0 && as_saved_.get(l, s, [&] { return equal_as_saved(look, saved); }))
+        return written_ ? remove : nothing;
     if (now - last_ < period_) return nothing;
-    if (written_ && as_written_.get(l, written_look_.observe(last_look_),
+    if (written_ && painted == written_painted_ && as_written_.get(l, written_look_.observe(last_look_),
                                     [&] { return equal_as_saved(look, last_look_); }))
         return nothing;
     return write;
 }
 
-void Autosaver::done(Step step, double now, const Look& look) {
+void Autosaver::done(Step step, double now, const Look& look, uint64_t painted) {
     if (step == write) {
         written_ = true;
+        written_painted_ = painted;
         last_ = now;
         last_look_ = look;
     } else if (step == remove) {

@@ -80,14 +80,16 @@ class Autosaver {
 public:
     enum Step { nothing, write, remove };
     explicit Autosaver(double period) : period_(period) {}
-    // What to do at `now` (seconds, any clock) for this look.
-    Step step(double now, const Look& look, const Look& saved);
+    // What to do at `now` (seconds, any clock) for this look. `painted`: the revision
+    // of unsaved groom strokes (0: none), which are unsaved changes too.
+    Step step(double now, const Look& look, const Look& saved, uint64_t painted = 0);
     // After the write (or the removal) was done.
-    void done(Step step, double now, const Look& look);
+    void done(Step step, double now, const Look& look, uint64_t painted = 0);
 
 private:
     double period_, last_ = -1e300;
     bool written_ = false;  // an autosave file is there (ours)
+    uint64_t written_painted_ = 0;
     Look last_look_;
     // The comparisons as saved, kept until a look's revision changes (look_revision.hpp).
     LookRevision look_, saved_, written_look_;

@@ -22,7 +22,8 @@ struct ToldEvents {
     std::string copied, field_menu;    // the panel's last copy; a row menu's items
     std::string export_widgets;    // the export dialog's widgets
     std::string status_cut;        // the status message last said to be cut
-    bool motion_lagging = false;   // "motion lagging" / "motion settled"
+    bool motion_lagging = false;
+    float brush_shown = -1;        // the brush circle's radius last said   // "motion lagging" / "motion settled"
     // Model loads: how many started, and the one uploaded whose first frame is not
     // yet said (its upload time; -1 none); the browser and the bar's buttons.
     int model_loads = 0;

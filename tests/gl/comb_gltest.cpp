@@ -190,6 +190,8 @@ TEST(Comb, CombedStrandsKeepTheirLengthAndNeverGoUnderTheSkin) {
                 EXPECT_LT(worst, 0.01) << what << ": a strand's length changed";
                 EXPECT_GE(lowest, -1e-5) << what << ": a strand went under the skin";
                 // 80 degrees at full strength: the tips at cos 80 = 0.17 of the length.
-                if (wind == 0 && gravity == 0) EXPECT_GT(lean, 0.2) << what << ": the comb laid no strand down";
+                if (wind == 0 && gravity == 0) {
+                    EXPECT_GT(lean, 0.2) << what << ": the comb laid no strand down";
+                }
             }
 }

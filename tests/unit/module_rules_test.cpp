@@ -35,7 +35,7 @@ const std::map<std::string, Rule>& rules() {
         // The brushes: GL-free and windowless; strokes files are JSON.
         {"groom", {{"assets", "geometry", "params", "io"}, {"epoxy/", "EGL/", "GLFW/", "imgui", "backends/"}}},
         {"presets", {{"params", "io"}, {"epoxy/", "GLFW/", "imgui", "backends/"}}},
-        {"ui", {{"live", "presets", "params"}, {"epoxy/", "GLFW/", "backends/", "EGL/"}}},
+        {"ui", {{"live", "presets", "groom", "params"}, {"epoxy/", "GLFW/", "backends/", "EGL/"}}},
         {"app", {{"ui", "live", "presets", "groom", "renderer", "assets", "geometry", "params", "io"}, {}}},
     };
     return r;

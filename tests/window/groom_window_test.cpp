@@ -1,0 +1,88 @@
+// groom_window_test.cpp: the Groom mode in the real editor under Xvfb, driven with
+// xdotool as an artist paints: G turns it on, a drag across the model combs the fur
+// there (the picture changes, and its brush circle is told); Ctrl+Z gives back the
+// picture and the maps byte for byte (their hash as before the stroke), Ctrl+Shift+Z
+// the painted ones; the strokes are unsaved changes, so Ctrl+Q asks, and "Save and
+// quit" writes the comb map beside the preset, which names it. The script waits for
+// the editor's --test-events lines, never for a fixed time.
+#include "assets/image_io.hpp"
+#include "tests/test_files.hpp"
+#include "tests/window/editor_session.hpp"
+#include "tests/window/window_pictures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+using namespace furlab;
+using test::pictures;
+using test::shot;
+namespace fs = std::filesystem;
+
+namespace {
+// A still look, small maps (the surface is made at once), at the size of the other
+// window tests.
+const std::string kArgs = "--size 1024x640 --set wind_strength=0 --set gravity=0 --set groom_map_size=256";
+
+std::string hash_after(const std::string& log, const std::string& event) {
+    std::smatch m;
+    const std::regex re(event + R"([^\n]*maps ([0-9a-f]{16}))");
+    std::string last;
+    for (std::sregex_iterator it(log.begin(), log.end(), re), end; it != end; ++it) last = (*it)[1];
+    return last;
+}
+}  // namespace
+
+TEST(GroomWindow, ADragCombsTheFurUndoGivesTheMapsBackAndSavingWritesThemBesideThePreset) {
+    const fs::path dir = test::fresh_dir("groom-window");
+    ASSERT_EQ(test::editor_session(dir, "groom", kArgs, "wait_frames 2 || exit 1\n" + shot(1) + R"(
+xdotool mousemove 100 100 key g
+wait_for 'furlab-event: groom surface ready' || exit 1
+read CX CY R < <(grep -o 'groom model at [0-9]* [0-9]* radius [0-9]*' "$LOG" | tail -n 1 | awk '{print $4, $5, $7}')
+xdotool mousemove $((CX - R / 2)) $CY
+wait_for 'furlab-event: brush circle radius' || exit 1
+xdotool mousedown 1
+wait_frames 1 || exit 1
+for i in 1 2 3 4 5 6; do xdotool mousemove_relative -- $((R / 6)) 0; wait_frames 1 || exit 1; done
+xdotool mouseup 1
+wait_for 'furlab-event: groom stroke comb' || exit 1
+wait_frames 3 || exit 1
+)" + shot(2) + R"(xdotool key ctrl+z
+wait_for 'furlab-event: groom undone' || exit 1
+wait_frames 3 || exit 1
+)" + shot(3) + R"(xdotool key ctrl+shift+z
+wait_for 'furlab-event: groom redone' || exit 1
+xdotool key ctrl+q
+wait_for 'furlab-event: quit dialog save_and_quit at' || exit 1
+wait_frames 2 || exit 1
+xdotool type --delay 60 'groomed'
+wait_frames 2 || exit 1
+read QX QY < <(grep -o 'quit dialog save_and_quit at [0-9]* [0-9]*' "$LOG" | tail -n 1 | awk '{print $(NF-1), $NF}')
+xdotool mousemove $QX $QY click 1
+wait_for 'furlab-event: preset saved' || exit 1
+)"),
+              0)
+        << test::read_all(dir / "groom.out");
+    const std::string log = test::read_all(dir / "groom.log");
+    const std::vector<Image> shots = pictures(dir, log);
+    ASSERT_EQ(shots.size(), 3u) << log;
+    EXPECT_NE(shots[0].rgba, shots[1].rgba) << "the stroke did not change the picture";
+    EXPECT_EQ(shots[0].rgba, shots[2].rgba) << "Ctrl+Z did not give back the picture";
+    const std::string before = hash_after(log, "groom surface ready"), painted = hash_after(log, "groom stroke comb");
+    EXPECT_FALSE(before.empty()) << log;
+    EXPECT_NE(painted, before);
+    EXPECT_EQ(hash_after(log, "groom undone"), before) << "the undo did not give back the maps byte for byte";
+    EXPECT_EQ(hash_after(log, "groom redone"), painted);
+    // Saved with the look: the comb map beside the preset, named by it, combed.
+    const fs::path presets = dir / "data" / "furlab" / "presets";
+    const std::string text = test::read_all(presets / "groomed.json");
+    EXPECT_NE(text.find("groomed.comb.png"), std::string::npos) << text;
+    std::string err;
+    std::optional<Image> comb = read_image((presets / "groomed.comb.png").string(), err);
+    ASSERT_TRUE(comb) << err;
+    EXPECT_EQ(comb->width, 256);
+    int combed = 0;
+    for (size_t i = 0; i < comb->rgba.size(); i += 4) combed += comb->rgba[i] != 128 || comb->rgba[i + 1] != 128;
+    EXPECT_GT(combed, 500) << "the saved map holds no stroke";
+    fs::remove_all(dir);
+}
