@@ -203,7 +203,8 @@ StrokePainter::StrokePainter(Stroke settings) : stroke_(std::move(settings)) { s
 
 TexelRect StrokePainter::add(GroomMaps& maps, const TexelSurface& surface, glm::vec3 point) {
     TexelRect changed;
-    if (finished_) return changed;
+    // The same point again (a frame where the cursor stood still) adds nothing.
+    if (finished_ || (!stroke_.points.empty() && stroke_.points.back() == point)) return changed;
     const glm::vec3 b = surface.nearest_point(point);
     stroke_.points.push_back(point);
     if (stroke_.points.size() == 1) {

@@ -372,6 +372,11 @@ bool Editor::autosave_groom_maps(Look& look, const std::filesystem::path& autosa
             const std::string file = groom_map_file(stem, m, c);
             if (!write_png(file, groom_.doc.map(c, m), error)) return false;
             groom_map_field(look, m, c) = file;
+            // A restored look paints on these files: its own write is no change by another program.
+            if (groom_.sources[static_cast<size_t>(c)][static_cast<size_t>(m)] == file) {
+                std::error_code ec;
+                groom_.source_times[static_cast<size_t>(c)][static_cast<size_t>(m)] = std::filesystem::last_write_time(file, ec);
+            }
         }
     return true;
 }

@@ -110,6 +110,12 @@ void Editor::update_session(double now) {
         told_.restore = true;
         test_event("restore offered: " + restore_.look_name);
     }
+    if (opts_.test_events && restore_.open && restore_.rects.count("restore")) {  // said again when it moves
+        const ImVec2 c = restore_.rects["restore"].center();
+        const std::string at = "restore dialog restore at " + std::to_string(static_cast<int>(c.x)) + " " +
+                               std::to_string(static_cast<int>(c.y));
+        if (told_.restore_button != at) test_event(told_.restore_button = at);
+    }
     // The offer's file is not written over until the artist has answered.
     if (restore_.open) return;
     if (offered) restorable_.reset();

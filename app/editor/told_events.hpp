@@ -23,7 +23,8 @@ struct ToldEvents {
     std::string export_widgets;    // the export dialog's widgets
     std::string status_cut;        // the status message last said to be cut
     bool motion_lagging = false;
-    float brush_shown = -1;        // the brush circle's radius last said   // "motion lagging" / "motion settled"
+    float brush_shown = -1;
+    std::string restore_button;    // where the restore dialog's button was last said to be        // the brush circle's radius last said   // "motion lagging" / "motion settled"
     // Model loads: how many started, and the one uploaded whose first frame is not
     // yet said (its upload time; -1 none); the browser and the bar's buttons.
     int model_loads = 0;

@@ -3,7 +3,8 @@
 // there (the picture changes, and its brush circle is told); Ctrl+Z gives back the
 // picture and the maps byte for byte (their hash as before the stroke), Ctrl+Shift+Z
 // the painted ones; the strokes are unsaved changes, so Ctrl+Q asks, and "Save and
-// quit" writes the comb map beside the preset, which names it. The script waits for
+// quit" writes the comb map beside the preset, which names it; a killed editor's
+// strokes come back with the restored look. The scripts wait for
 // the editor's --test-events lines, never for a fixed time.
 #include "assets/image_io.hpp"
 #include "tests/test_files.hpp"
@@ -12,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
 
 using namespace furlab;
@@ -84,5 +86,54 @@ wait_for 'furlab-event: preset saved' || exit 1
     int combed = 0;
     for (size_t i = 0; i < comb->rgba.size(); i += 4) combed += comb->rgba[i] != 128 || comb->rgba[i + 1] != 128;
     EXPECT_GT(combed, 500) << "the saved map holds no stroke";
+    fs::remove_all(dir);
+}
+
+// Unsaved strokes are autosaved with their maps: the editor killed (-9) after a
+// stroke, the next start offers the look back, and restored it draws the same
+// picture as before the kill, from the map written beside the autosave.
+TEST(GroomWindow, AKilledEditorsStrokesComeBackWithTheRestoredLook) {
+    const fs::path dir = test::fresh_dir("groom-killed");
+    const fs::path first = dir / "first.log", second = dir / "second.log";
+    std::ofstream(dir / "kill.sh") << "cd \"" << dir.string() << "\"\nexport XDG_DATA_HOME=\"" << (dir / "data").string()
+                                   << "\"\n"
+                                   << test::script_helpers(first) << "\"" << FURLAB_TEST_BINARY << "\" --test-events "
+                                   << kArgs << R"( 2> "$LOG" &
+P=$!
+wait_for 'furlab-event: ready' || { kill $P; exit 1; }
+xdotool mousemove 100 100 key g
+wait_for 'furlab-event: groom surface ready' || { kill $P; exit 1; }
+read CX CY R < <(grep -o 'groom model at [0-9]* [0-9]* radius [0-9]*' "$LOG" | tail -n 1 | awk '{print $4, $5, $7}')
+xdotool mousemove $((CX - R / 2)) $((CY - R / 3)) mousedown 1
+wait_frames 1 || { kill $P; exit 1; }
+for i in 1 2 3 4; do xdotool mousemove_relative -- $((R / 4)) $((R / 6)); wait_frames 1 || { kill $P; exit 1; }; done
+xdotool mouseup 1
+wait_for 'furlab-event: groom stroke' || { kill $P; exit 1; }
+wait_frames 3 || { kill $P; exit 1; }
+)" << shot(1) << R"(wait_for 'furlab-event: autosaved' || { kill $P; exit 1; }
+kill -9 $P
+wait $P
+LOG=")" << second.string() << R"("
+")" << FURLAB_TEST_BINARY << "\" --test-events " << kArgs << R"( 2> "$LOG" &
+P=$!
+wait_for 'furlab-event: restore dialog restore at' || { kill $P; exit 1; }
+wait_for 'furlab-event: ready' || { kill $P; exit 1; }
+wait_frames 2 || { kill $P; exit 1; }
+read BX BY < <(grep -o 'restore dialog restore at [0-9]* [0-9]*' "$LOG" | tail -n 1 | awk '{print $(NF-1), $NF}')
+xdotool mousemove $BX $BY click 1
+wait_for 'furlab-event: look restored' || { kill $P; exit 1; }
+wait_frames 3 || { kill $P; exit 1; }
+)" << shot(1) << R"(kill $P
+wait $P
+exit 0
+)";
+    ASSERT_EQ(test::run_under_xvfb(dir, "bash " + (dir / "kill.sh").string(), dir / "kill.out"), 0)
+        << test::read_all(dir / "kill.out") << test::read_all(first) << test::read_all(second);
+    const std::string autosave = test::read_all(dir / "furlab" / "autosave.json");
+    EXPECT_NE(autosave.find("autosave.comb.png"), std::string::npos) << autosave;
+    const std::vector<Image> before = pictures(dir, test::read_all(first)), after = pictures(dir, test::read_all(second));
+    ASSERT_EQ(before.size(), 1u);
+    ASSERT_EQ(after.size(), 1u);
+    EXPECT_EQ(before[0].rgba, after[0].rgba) << "the restored look does not draw as the painted one did";
     fs::remove_all(dir);
 }
