@@ -63,17 +63,28 @@ TexelSurface::TexelSurface(const Mesh& mesh, int size) : size_(std::max(size, 1)
 }
 
 glm::vec3 TexelSurface::nearest_point(glm::vec3 p) const {
-    // Rings of cells outwards until a point is found and no nearer one can lie further out.
+    // Rings of cells outwards until a point is found and no nearer one can lie further
+    // out, while the rings are small; a point far from the model (a strokes file may
+    // name one 100 away) instead looks at every occupied cell, nearest boxes first
+    // pruned: a cube of cells that far would be millions of lookups.
     float best = std::numeric_limits<float>::max();
     glm::vec3 found = p;
-    for (float reach = kCell; reach < 8.0f; reach *= 2.0f) {
-        for_each_within(p, reach, [&](int, int, const TexelPoint& t, float d) {
-            if (d < best) {
-                best = d;
-                found = t.position;
-            }
-        });
-        if (best <= reach) break;
+    auto take = [&](int, int, const TexelPoint& t, float d) {
+        if (d < best) {
+            best = d;
+            found = t.position;
+        }
+    };
+    for (float reach = kCell; reach <= 16.0f * kCell; reach *= 2.0f) {
+        for_each_within(p, reach, take);
+        if (best <= reach) return found;
+    }
+    auto coord = [](uint64_t key, int shift) { return static_cast<int>((key >> shift) & 0x1FFFFF) - (1 << 20); };
+    for (const auto& [key, texels] : grid_) {
+        const glm::vec3 lo(coord(key, 0) * kCell, coord(key, 21) * kCell, coord(key, 42) * kCell);
+        const glm::vec3 out = glm::max(glm::max(lo - p, p - (lo + glm::vec3(kCell))), glm::vec3(0.0f));
+        if (glm::dot(out, out) >= best * best) continue;
+        for (uint32_t i : texels) take(0, 0, points_[i], glm::length(points_[i].position - p));
     }
     return found;
 }

@@ -172,3 +172,19 @@ TEST(EditHistory, PayloadEditsAreRecordedUnchangedAndToldWhenUndoneOrRedone) {
     h.record(a, b);  // a new branch drops the undone payload edit
     EXPECT_FALSE(h.holds(s));
 }
+
+// Found by scripts/fuzz-strokes: a stroke to a point 8 away from the model took
+// seconds a dab (its snap searched millions of empty cells).
+TEST(GroomSurface, APointFarFromTheModelSnapsToItsNearestPoint) {
+    const glm::vec3 far = surface().nearest_point(glm::vec3(0.0f, 0.0f, 50.0f));
+    EXPECT_NEAR(far.z, 1.0f, 0.05f);
+    EXPECT_NEAR(glm::length(far), 1.0f, 0.02f);
+    std::vector<Stroke> strokes;
+    std::string error;
+    ASSERT_TRUE(parse_strokes(R"([{"brush": "comb", "radius": 0.3, "points": [[-0.4, 0.2, 0.9], [0.4, 0.2, 8.9]]}])",
+                              "far.json", strokes, error))
+        << error;
+    GroomMaps maps;
+    maps.size = 128;
+    EXPECT_FALSE(apply_stroke(maps, surface(), strokes[0]).empty());
+}
