@@ -61,6 +61,8 @@ Stroke fill_settings(const GroomPanelState& s) {
     st.fill.low = s.fill_low;
     st.fill.high = s.fill_high;
     st.fill.strength = 1.0f;
+    st.fill.from = s.fill_from;
+    st.fill.radius = s.fill_reach;
     return st;
 }
 
@@ -99,12 +101,24 @@ GroomAction draw_groom_panel(GroomPanelState& s, size_t strokes, bool several_co
     if (ImGui::TreeNode("fill from the surface")) {
         int k = static_cast<int>(s.fill);
         const char* kinds[] = {"height", "facing_up", "facing_down", "curvature", "distance"};
-        ImGui::Combo("measure", &k, kinds, 4);  // distance needs a point: a strokes file's
+        ImGui::Combo("measure", &k, kinds, 5);
         s.fill = static_cast<FillKind>(k);
         map_combo("fill map", s.fill_map, false);
         ImGui::SliderFloat("where low", &s.fill_low, 0.0f, 1.0f, "%.2f");
         ImGui::SliderFloat("where high", &s.fill_high, 0.0f, 1.0f, "%.2f");
+        const bool distance = s.fill == FillKind::distance;
+        if (distance) {
+            ImGui::SliderFloat("reach", &s.fill_reach, 0.05f, 2.0f, "%.2f");
+            if (ImGui::Button(s.picking_from ? "Click the model..." : "Pick the point")) s.picking_from = !s.picking_from;
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("The next click on the model is where the distance is 0");
+            s.rects["pick the point"] = WidgetRect::of_last_item();
+            ImGui::SameLine();
+            if (s.has_from) ImGui::Text("%.2f, %.2f, %.2f", s.fill_from.x, s.fill_from.y, s.fill_from.z);
+            else ImGui::TextDisabled("no point yet");
+        }
+        ImGui::BeginDisabled(distance && !s.has_from);
         if (ImGui::Button("Fill")) action = GroomAction::fill;
+        ImGui::EndDisabled();
         s.rects["fill"] = WidgetRect::of_last_item();
         ImGui::TreePop();
     }

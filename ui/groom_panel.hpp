@@ -27,6 +27,10 @@ struct GroomPanelState {
     FillKind fill = FillKind::curvature;  // the fill's measure
     GroomMap fill_map = GroomMap::length;
     float fill_low = 1.0f, fill_high = 0.4f;
+    // Distance: from a point clicked on the model (the next click after "Pick the point").
+    bool picking_from = false, has_from = false;
+    glm::vec3 fill_from{0.0f};
+    float fill_reach = 0.5f;  // model units: where the measure reaches 1
     std::string note;  // under the brushes: why painting waits (the surface), overlaps
     std::map<std::string, WidgetRect> rects;  // "brush comb", "copy strokes", ... for tests
 };

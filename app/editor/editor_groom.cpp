@@ -182,10 +182,23 @@ bool Editor::groom_mouse(bool over_view) {
     const bool down = ImGui::IsMouseDown(ImGuiMouseButton_Left) && !orbit;
     if (!down) {
         if (groom_.doc.painting()) end_groom_stroke();
+        groom_.picked = false;
         return false;
     }
     if (!over_view && !groom_.doc.painting()) return false;
     if (!groom_.surface) return true;  // not yet: the surface is being made
+    // "Pick the point" of a distance fill: this click is the point, not a stroke.
+    if (groom_.panel.picking_from && !groom_.doc.painting()) {
+        if (groom_.hit && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+            groom_.panel.fill_from = groom_.hit->position;
+            groom_.panel.has_from = true;
+            groom_.panel.picking_from = false;
+            groom_.picked = true;
+            test_event("groom fill point picked");
+        }
+        return true;
+    }
+    if (groom_.picked) return true;  // the picking click, held: no stroke
     if (!groom_.doc.painting()) {
         Stroke settings = stroke_settings(groom_.panel, io.KeyCtrl);
         std::vector<int> targets;

@@ -3,10 +3,12 @@
 // the stroke applied at once; undo gives the maps back byte for byte and redo the
 // painted ones, a map the stroke made is taken away again; the damage names the
 // texels changed; the falloff; a ray picks the nearest face of a mesh; the history
-// says which payload edits it undid and redid.
+// says which payload edits it undid and redid; the panel's settings are the strokes
+// and fills they paint.
 #include "geometry/mesh_pick.hpp"
 #include "groom/groom_document.hpp"
 #include "ui/edit_history.hpp"
+#include "ui/groom_panel.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -187,4 +189,49 @@ TEST(GroomSurface, APointFarFromTheModelSnapsToItsNearestPoint) {
     GroomMaps maps;
     maps.size = 128;
     EXPECT_FALSE(apply_stroke(maps, surface(), strokes[0]).empty());
+}
+
+// The panel's settings as the strokes they paint: Ctrl inverts only what it shrinks or
+// removes, and a distance fill is from the point picked, out to its reach.
+TEST(GroomPanel, TheSettingsAreTheStrokesAndFillsTheyPaint) {
+    GroomPanelState s;
+    s.brush = Brush::density;
+    s.radius = 0.2f;
+    s.falloff = 0.3f;
+    Stroke st = stroke_settings(s, true);
+    EXPECT_TRUE(st.invert);
+    EXPECT_FLOAT_EQ(st.radius, 0.2f);
+    EXPECT_FLOAT_EQ(st.falloff, 0.3f);
+    s.brush = Brush::comb;
+    EXPECT_FALSE(stroke_settings(s, true).invert) << "Ctrl does not invert a comb";
+    s.fill = FillKind::distance;
+    s.fill_from = glm::vec3(0.0f, 1.0f, 0.0f);
+    s.fill_reach = 0.7f;
+    s.fill_low = 0.2f;
+    s.fill_high = 1.0f;
+    const Stroke f = fill_settings(s);
+    ASSERT_TRUE(f.is_fill);
+    EXPECT_EQ(f.fill.kind, FillKind::distance);
+    EXPECT_EQ(f.fill.from, glm::vec3(0.0f, 1.0f, 0.0f));
+    EXPECT_FLOAT_EQ(f.fill.radius, 0.7f);
+    // Filled from the north pole: short there, as low says, long far from it.
+    GroomDocument doc;
+    doc.reset(1, 128);
+    doc.begin(f, {0});
+    ASSERT_TRUE(doc.end(surface()));
+    const Image& len = doc.map(0, GroomMap::length);
+    int nx = 0, ny = 0;
+    float nearest = 1e9f;
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 128; ++x)
+            if (surface().covered(x, y)) {
+                const float d = glm::length(surface().at(x, y).position - f.fill.from);
+                if (d < nearest) {
+                    nearest = d;
+                    nx = x;
+                    ny = y;
+                }
+            }
+    EXPECT_LT(len.at(nx, ny)[0], 80) << "at the point: low, 0.2";
+    EXPECT_EQ(len.at(64, 64)[0], 255) << "on the equator, past the reach: high, 1";
 }

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <regex>
 
@@ -78,7 +79,7 @@ wait_for 'furlab-event: preset saved' || exit 1
     // Saved with the look: the comb map beside the preset, named by it, combed.
     const fs::path presets = dir / "data" / "furlab" / "presets";
     const std::string text = test::read_all(presets / "groomed.json");
-    EXPECT_NE(text.find("groomed.comb.png"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"comb_map\": \"groomed.comb.png\""), std::string::npos) << "named relative to the preset: " << text;
     std::string err;
     std::optional<Image> comb = read_image((presets / "groomed.comb.png").string(), err);
     ASSERT_TRUE(comb) << err;
@@ -86,6 +87,17 @@ wait_for 'furlab-event: preset saved' || exit 1
     int combed = 0;
     for (size_t i = 0; i < comb->rgba.size(); i += 4) combed += comb->rgba[i] != 128 || comb->rgba[i + 1] != 128;
     EXPECT_GT(combed, 500) << "the saved map holds no stroke";
+    // Byte for byte the maps painted (the editor's hash: for each of the comb, length,
+    // density and colour maps whether it is there, then its bytes; only the comb is).
+    uint64_t h = 1469598103934665603ull;
+    for (int m = 0; m < 4; ++m) {
+        h = (h ^ static_cast<uint64_t>(m == 0)) * 1099511628211ull;
+        if (m == 0)
+            for (uint8_t b : comb->rgba) h = (h ^ b) * 1099511628211ull;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    EXPECT_EQ(hex, painted) << "the saved map is not the painted one";
     fs::remove_all(dir);
 }
 
