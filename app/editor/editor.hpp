@@ -176,7 +176,8 @@ private:
     void apply_groom_steps();
     void groom_key(int key);
     void draw_groom_section();
-    Look groom_look(const Look& look);
+    Look groom_look(const Look& look);           // uploads this frame's changes, then painted_look
+    Look painted_look(const Look& look) const;  // the painted maps' fields under their cache keys
     void draw_brush_circle();
     bool save_groom_maps(const std::string& preset_path, std::string& error);
     bool autosave_groom_maps(Look& look, const std::filesystem::path& autosave, std::string& error);
@@ -356,6 +357,7 @@ private:
             Look look;
             Camera camera;
             int width = 0, height = 0;
+            uint64_t groom = 0;  // the painted maps' revision
             bool valid = false;
         } first;
     } export_;

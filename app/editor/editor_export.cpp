@@ -72,6 +72,9 @@ void Editor::update_export_preview() {
                                 : std::string();
     x.dialog.command_note = left_out ? "(the shaders' own parameters are not on it: they are drawn at their defaults)"
                                      : "";
+    if (groom_.doc.dirty())
+        x.dialog.command_note += std::string(x.dialog.command_note.empty() ? "" : " ") +
+                                 "(your unsaved strokes are not on it: save the look first)";
     if (x.dialog.width < 1 || x.dialog.height < 1 || x.dialog.width > kMaxExportSize ||
         x.dialog.height > kMaxExportSize || !look_model_loading().empty())
         return;
@@ -81,14 +84,18 @@ void Editor::update_export_preview() {
     const int w = std::max(4, static_cast<int>(std::lround(x.dialog.width * k)));
     const int h = std::max(4, static_cast<int>(std::lround(x.dialog.height * k)));
     auto& f = x.first;
-    if (f.valid && exactly_equal(look, f.look) && camera == f.camera && f.width == w && f.height == h) return;
+    const Look painted = painted_look(look);  // the strokes as painted, saved or not
+    if (f.valid && exactly_equal(painted, f.look) && camera == f.camera && f.width == w && f.height == h &&
+        f.groom == groom_.doc.revision())
+        return;
     std::string error;
     if (!f.target.create(w, h, error)) return;
-    assets_.prepare(look, nullptr, nullptr, false);
-    renderer_->draw(look, camera, 0.0, f.target);
+    assets_.prepare(painted, nullptr, nullptr, false);
+    renderer_->draw(painted, camera, 0.0, f.target);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb_w_, fb_h_);
-    f.look = look;
+    f.look = painted;
+    f.groom = groom_.doc.revision();
     f.camera = camera;
     f.width = w;
     f.height = h;
@@ -145,7 +152,7 @@ void Editor::start_export() {
     // The view's camera and pose, from frame 0 of the clip's time, as `furlab render` is.
     x.camera = export_camera();
     const Look look = export_look();
-    x.job = std::make_unique<FrameExporter>(*settings, kind, look, 0.0, x.dialog.width, x.dialog.height);
+    x.job = std::make_unique<FrameExporter>(*settings, kind, painted_look(look), 0.0, x.dialog.width, x.dialog.height);
     bool left_out = false;
     x.command = export_command(*settings, look, x.camera, x.dialog.width, x.dialog.height, export_shader_dir(),
                                left_out);

@@ -316,7 +316,11 @@ Look Editor::groom_look(const Look& look) {
                 assets_.put_map(key, groom_.doc.map(c, m), &r);
             }
         }
-    if (coat_count(look) != groom_.doc.coats()) return look;
+    return painted_look(look);
+}
+
+Look Editor::painted_look(const Look& look) const {
+    if (groom_.doc.coats() == 0 || coat_count(look) != groom_.doc.coats()) return look;
     Look out = look;
     for (int c = 0; c < groom_.doc.coats(); ++c)
         for (GroomMap m : kGroomMaps)
