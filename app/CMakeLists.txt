@@ -19,6 +19,7 @@ add_library(furlab_app STATIC
   editor/config_dir.cpp
   editor/editor.cpp
   editor/editor_groom.cpp
+  editor/editor_groom_maps.cpp
   editor/editor_command.cpp
   editor/editor_input.cpp
   editor/editor_light.cpp

@@ -122,6 +122,16 @@ void GroomDocument::damage(int coat, GroomMap m, const TexelRect& r, bool whole)
     damage_.push_back({coat, m, r, whole});
 }
 
+uint64_t GroomDocument::hash() const {
+    uint64_t h = 1469598103934665603ull;
+    for (int c = 0; c < coats(); ++c)
+        for (GroomMap m : {GroomMap::comb, GroomMap::length, GroomMap::density, GroomMap::color}) {
+            h = (h ^ static_cast<uint64_t>(has(c, m))) * 1099511628211ull;
+            for (uint8_t b : map(c, m).rgba) h = (h ^ b) * 1099511628211ull;
+        }
+    return h;
+}
+
 std::vector<MapDamage> GroomDocument::take_damage() { return std::exchange(damage_, {}); }
 
 }  // namespace furlab

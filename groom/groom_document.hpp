@@ -69,6 +69,9 @@ public:
     // Unsaved strokes: changes since mark_saved().
     bool dirty() const { return dirty_; }
     void mark_saved() { dirty_ = false; }
+    // FNV-1a over every map (whether it is there, then its bytes, coat by coat in the
+    // order comb, length, density, colour): for tests to see maps come back exactly.
+    uint64_t hash() const;
     // The strokes done, in order (undone ones taken off).
     const std::vector<Stroke>& strokes() const { return strokes_; }
 

@@ -173,6 +173,7 @@ private:
     bool groom_mouse(bool over_view);  // true: the left button paints this frame
     void end_groom_stroke();
     void end_groom_fill(const Stroke& fill);
+    void keep_groom_edits();  // the strokes' undo texels within their memory bound
     void apply_groom_steps();
     void groom_key(int key);
     void draw_groom_section();

@@ -59,6 +59,7 @@ struct GroomSession {
     std::set<std::string> known;
     bool whole_upload = false;  // next frame: every map uploaded whole (a stroke's end)
     double stroke_start = 0;
+    bool told_undo_limit = false;
     bool picked = false;  // the left button went down to pick a fill's point: no stroke until it is up
     std::string scratch;
 };
