@@ -23,13 +23,19 @@ const std::pair<std::string_view, std::string_view> kUnits[] = {
     {"wind_speed", "Hz"}, {"stiffness", "1/s^2"}, {"damping", "1/s"}, {"blur_radius", "px"}, {"groom_map_size", "texels"},
 };
 
+// What a map field with no map samples where it is not white (a factor of 1).
+const std::pair<std::string_view, uint8_t> kNoneTexels[] = {{"comb_map", 128}};
+
 // Each row's scope is the struct its member is of (FieldMember's alternatives are in
-// the order of Scope), so no row says it and none can say it wrongly; and its unit.
+// the order of Scope), so no row says it and none can say it wrongly; its unit and
+// its texel for no map.
 std::vector<FieldInfo> with_scopes(std::vector<FieldInfo> rows) {
     for (FieldInfo& f : rows) {
         f.scope = static_cast<Scope>(f.member.index());
         for (const auto& [key, unit] : kUnits)
             if (f.key == key) f.unit = unit;
+        for (const auto& [key, texel] : kNoneTexels)
+            if (f.key == key) f.none_texel = texel;
     }
     return rows;
 }

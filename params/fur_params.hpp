@@ -210,6 +210,9 @@ struct FieldInfo {
     // What the panel writes after the value ("units" for model units, "px", "Hz");
     // empty for none. Set by the table from its list of units.
     std::string_view unit = {};
+    // A Path field's texel where it names no map: white, a factor of exactly 1; the
+    // comb's flow map grey 128, no lean. Set by the table from its short list.
+    uint8_t none_texel = 255;
 };
 
 // The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and

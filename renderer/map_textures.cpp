@@ -123,11 +123,8 @@ GLuint MapTextures::solid(gl::Texture& texture, uint8_t value) {
     return texture.get();
 }
 
-GLuint MapTextures::white() { return solid(white_, 255); }
+GLuint MapTextures::white() { return solid(solids_[255], 255); }
 
-GLuint MapTextures::stand_in(const FieldInfo& field) {
-    // The comb's flow map leans by (texel - 128): its "none" is grey (shaders/comb.glsl).
-    return field.key == "comb_map" ? solid(neutral_, 128) : white();
-}
+GLuint MapTextures::stand_in(const FieldInfo& field) { return solid(solids_[field.none_texel], field.none_texel); }
 
 }  // namespace furlab

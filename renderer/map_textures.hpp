@@ -36,8 +36,8 @@ public:
     GLuint texture(const std::string& path, const AssetCache& assets, std::string& error);
     // A 1x1 white texture, for a field without a map.
     GLuint white();
-    // What a field without a map reads: white (a factor of exactly 1), or for the comb's
-    // flow map grey 128 (no lean).
+    // What a field without a map reads: its none_texel (white, a factor of exactly 1;
+    // the comb's flow map grey 128, no lean), one 1x1 texture for each value.
     GLuint stand_in(const FieldInfo& field);
 
 private:
@@ -54,7 +54,7 @@ private:
     // are no longer all logged: then the whole map is uploaded.
     bool update(Entry& e, const MapImage& map);
     std::map<std::string, Entry> entries_;
-    gl::Texture white_, neutral_;
+    std::map<uint8_t, gl::Texture> solids_;
     GLuint solid(gl::Texture& texture, uint8_t value);
 };
 
