@@ -34,6 +34,14 @@ void GroomDocument::reset(int coats, int size) {
     ++revision_;
 }
 
+void GroomDocument::resize_coats(int coats) {
+    const size_t n = static_cast<size_t>(std::max(coats, 1));
+    if (n == maps_.size()) return;
+    maps_.resize(n, GroomMaps{});
+    for (GroomMaps& m : maps_) m.size = size_;
+    ++revision_;
+}
+
 void GroomDocument::set_map(int coat, GroomMap m, Image img) {
     maps(coat).of(m) = std::move(img);
     damage(coat, m, {}, true);
@@ -93,7 +101,8 @@ std::optional<GroomEdit> GroomDocument::end(const TexelSurface& surface) {
 
 void GroomDocument::apply(const GroomEdit& edit, bool undo) {
     for (const MapPatch& p : edit.maps) {
-        if (p.coat >= coats()) continue;
+        // An edit of maps of another size (the document started over since) is no edit.
+        if (p.coat >= coats() || p.rect.x1 >= size_ || p.rect.y1 >= size_) continue;
         Image& img = maps(p.coat).of(p.map);
         if (undo && p.created) {
             img = Image{};

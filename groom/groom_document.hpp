@@ -43,6 +43,9 @@ class GroomDocument {
 public:
     // Forgets every map and stroke: another look, model or map size.
     void reset(int coats, int size);
+    // A coat added (no maps yet) or the last ones taken away, keeping the rest: the
+    // maps, the strokes and whether they are saved.
+    void resize_coats(int coats);
     int coats() const { return static_cast<int>(maps_.size()); }
     int size() const { return size_; }
     GroomMaps& maps(int coat) { return maps_[static_cast<size_t>(coat)]; }

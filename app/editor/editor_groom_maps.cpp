@@ -34,14 +34,7 @@ void Editor::sync_groom() {
         for (auto& per_coat : groom_.sources) per_coat.fill(std::string());
         groom_.known.clear();
     }
-    if (groom_.doc.coats() != coats) {  // a coat added or taken away: its maps with it
-        GroomDocument grown;
-        grown.reset(coats, groom_.doc.size());
-        for (int c = 0; c < std::min(coats, groom_.doc.coats()); ++c)
-            for (GroomMap m : kGroomMaps)
-                if (groom_.doc.has(c, m)) grown.set_map(c, m, groom_.doc.map(c, m));
-        groom_.doc = std::move(grown);
-    }
+    groom_.doc.resize_coats(coats);  // a coat added or taken away: its maps with it
     // The maps the look names, read to paint on: a file new to this map (a preset, the
     // map browser) is read again; one the groom wrote or read before is not.
     for (int c = 0; c < coats && c < 4; ++c)
@@ -66,19 +59,31 @@ void Editor::sync_groom() {
             std::error_code ec;
             groom_.source_times[static_cast<size_t>(c)][static_cast<size_t>(m)] = std::filesystem::last_write_time(path, ec);
         }
-    if (groom_.size == 0) groom_.size = params_.scene.groom_map_size;
-    if (groom_.doc.size() != groom_.size) groom_.doc.reset(coats, groom_.size);
+    // Nothing painted or read yet: new maps are the look's groom_map_size a side.
+    bool any = false;
+    for (int c = 0; c < groom_.doc.coats(); ++c)
+        for (GroomMap m : kGroomMaps) any |= groom_.doc.has(c, m);
+    if (groom_.size == 0 || !any) groom_.size = params_.scene.groom_map_size;
+    if (groom_.doc.size() != groom_.size) {  // the strokes kept for undo were of the old size
+        groom_.doc.reset(coats, groom_.size);
+        groom_.edits.clear();
+    }
+    if (groom_.surface && groom_.surface->size() != groom_.size) groom_.surface.reset();
     if (!groom_.on) return;
-    // The surface: 150 ms for the sphere at 1024, seconds for a large mesh.
+    // The surface: 150 ms for the sphere at 1024, seconds for a large mesh. One made
+    // for another model or size (changed while it was being made) is let go.
     if (!groom_.surface && !groom_.surface_job.valid()) {
         groom_.panel.note = "preparing the surface for the brush...";
+        groom_.surface_for = model + "|" + std::to_string(groom_.size);
         groom_.surface_job = std::async(std::launch::async, [mesh = renderer_->cpu_mesh_for(params_), size = groom_.size] {
             return std::make_shared<const TexelSurface>(mesh, size);
         });
     }
     if (groom_.surface_job.valid() &&
         groom_.surface_job.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-        groom_.surface = groom_.surface_job.get();
+        std::shared_ptr<const TexelSurface> made = groom_.surface_job.get();
+        if (groom_.surface_for != model + "|" + std::to_string(groom_.size)) return;  // the next frame starts anew
+        groom_.surface = std::move(made);
         groom_.panel.note.clear();
         if (groom_.surface->overlapping() > 0) {
             char buf[200];

@@ -49,6 +49,7 @@ struct GroomSession {
     int size = 0;       // the maps' side
     std::shared_ptr<const TexelSurface> surface;
     std::future<std::shared_ptr<const TexelSurface>> surface_job;
+    std::string surface_for;  // the model and size the job makes it for
     std::optional<MeshHit> hit;  // under the cursor, in the model's space
     glm::mat4 to_screen{1.0f};   // the model's space to clip space, this frame
     std::map<uint64_t, GroomEdit> edits;  // each stroke's texels, by its history serial

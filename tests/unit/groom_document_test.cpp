@@ -235,3 +235,26 @@ TEST(GroomPanel, TheSettingsAreTheStrokesAndFillsTheyPaint) {
     EXPECT_LT(len.at(nx, ny)[0], 80) << "at the point: low, 0.2";
     EXPECT_EQ(len.at(64, 64)[0], 255) << "on the equator, past the reach: high, 1";
 }
+
+// A coat added keeps the strokes unsaved; an edit of maps of another size is no edit.
+TEST(GroomDocument, ACoatAddedKeepsTheStrokesAndAnEditOfAnotherSizeIsNone) {
+    GroomDocument doc;
+    doc.reset(1, 128);
+    Stroke s = comb_stroke();
+    doc.begin(s, {0});
+    for (const glm::vec3& p : s.points) doc.add(surface(), p);
+    std::optional<GroomEdit> edit = doc.end(surface());
+    ASSERT_TRUE(edit);
+    const uint64_t before = doc.hash();
+    doc.resize_coats(2);
+    EXPECT_TRUE(doc.dirty()) << "adding a coat saved the strokes";
+    EXPECT_EQ(doc.coats(), 2);
+    EXPECT_EQ(doc.strokes().size(), 1u);
+    EXPECT_TRUE(doc.has(0, GroomMap::comb));
+    doc.resize_coats(1);
+    EXPECT_EQ(doc.hash(), before);
+    GroomDocument small;
+    small.reset(1, 32);
+    small.apply(*edit, false);  // its rectangle lies past a 32 map: nothing, and no fault
+    EXPECT_FALSE(small.has(0, GroomMap::comb));
+}
