@@ -71,7 +71,7 @@ GroomAction draw_groom_panel(GroomPanelState& s, size_t strokes, bool several_co
     if (!ImGui::CollapsingHeader("groom", ImGuiTreeNodeFlags_DefaultOpen)) return action;
     s.rects["groom"] = WidgetRect::of_last_item();
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-    ImGui::TextWrapped("Drag on the model paints; Alt+drag or the middle button orbits; [ ] the radius; G leaves.");
+    ImGui::TextWrapped("Drag on the model paints; Alt+drag, the middle button or a drag off the model orbits; [ ] the radius; G leaves.");
     ImGui::PopStyleColor();
     for (size_t i = 0; i < std::size(kBrushes); ++i) {
         const Brush b = kBrushes[i];

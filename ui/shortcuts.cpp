@@ -39,7 +39,7 @@ constexpr Shortcut kMouse[] = {
     {"Middle/right-drag", "pan: the point under the cursor stays under it"},
     {"Wheel", "zoom"},
     {"Groom mode: left-drag on the model", "paint with the brush (Ctrl: shrink or remove); one undo step a stroke"},
-    {"Groom mode: Alt+left-drag, middle-drag", "orbit the camera (right-drag pans)"},
+    {"Groom mode: Alt+left-drag, middle-drag, or a drag that starts off the model", "orbit the camera (right-drag pans)"},
     {"Drag on a number", "scrub it (the field's width spans its range); Shift: a tenth as far; Ctrl: snap"},
     {"Click, double-click or Ctrl+click a number", "type it (Enter takes it, Escape puts the old one back)"},
     {"Right-click a parameter", "reset, copy, paste, or copy it as --set"},

@@ -61,10 +61,16 @@ bool Editor::groom_mouse(bool over_view) {
     const bool down = ImGui::IsMouseDown(ImGuiMouseButton_Left) && !orbit;
     if (!down) {
         if (groom_.doc.painting()) end_groom_stroke();
-        groom_.picked = false;
+        groom_.picked = groom_.orbiting = false;
         return false;
     }
     if (!over_view && !groom_.doc.painting()) return false;
+    // A drag that starts off the model orbits, as in ZBrush: no need to reach for Alt.
+    if (groom_.orbiting) return false;
+    if (!groom_.doc.painting() && !groom_.picked && groom_.surface && !groom_.hit && !groom_.panel.picking_from) {
+        groom_.orbiting = true;
+        return false;
+    }
     if (!groom_.surface) return true;  // not yet: the surface is being made
     // "Pick the point" of a distance fill: this click is the point, not a stroke.
     if (groom_.panel.picking_from && !groom_.doc.painting()) {

@@ -61,7 +61,8 @@ struct GroomSession {
     bool whole_upload = false;  // next frame: every map uploaded whole (a stroke's end)
     double stroke_start = 0;
     bool told_undo_limit = false;
-    bool picked = false;  // the left button went down to pick a fill's point: no stroke until it is up
+    bool picked = false;
+    bool orbiting = false;  // the left button went down off the model: it orbits until it is up  // the left button went down to pick a fill's point: no stroke until it is up
     std::string scratch;
 };
 

@@ -2,10 +2,11 @@
 // xdotool as an artist paints: G turns it on, a drag across the model combs the fur
 // there (the picture changes, and its brush circle is told); Ctrl+Z gives back the
 // picture and the maps byte for byte (their hash as before the stroke), Ctrl+Shift+Z
-// the painted ones; the strokes are unsaved changes, so Ctrl+Q asks, and "Save and
-// quit" writes the comb map beside the preset, which names it; a killed editor's
-// strokes come back with the restored look. The scripts wait for
-// the editor's --test-events lines, never for a fixed time.
+// the painted ones; a drag that starts off the model orbits and paints nothing; the
+// strokes are unsaved changes, so Ctrl+Q asks, and "Save and quit" writes the comb
+// map beside the preset, which names it; a killed editor's strokes come back with the
+// restored look. The scripts wait for the editor's --test-events lines, never for a
+// fixed time.
 #include "assets/image_io.hpp"
 #include "tests/test_files.hpp"
 #include "tests/window/editor_session.hpp"
@@ -55,7 +56,13 @@ wait_for 'furlab-event: groom undone' || exit 1
 wait_frames 3 || exit 1
 )" + shot(3) + R"(xdotool key ctrl+shift+z
 wait_for 'furlab-event: groom redone' || exit 1
-xdotool key ctrl+q
+# A drag that starts off the model orbits: no stroke.
+xdotool mousemove 20 $CY mousedown 1
+wait_frames 1 || exit 1
+for i in 1 2 3; do xdotool mousemove_relative -- 20 0; wait_frames 1 || exit 1; done
+xdotool mouseup 1
+wait_frames 2 || exit 1
+)" + shot(4) + R"(xdotool key ctrl+q
 wait_for 'furlab-event: quit dialog save_and_quit at' || exit 1
 wait_frames 2 || exit 1
 xdotool type --delay 60 'groomed'
@@ -68,9 +75,13 @@ wait_for 'furlab-event: preset saved' || exit 1
         << test::read_all(dir / "groom.out");
     const std::string log = test::read_all(dir / "groom.log");
     const std::vector<Image> shots = pictures(dir, log);
-    ASSERT_EQ(shots.size(), 3u) << log;
+    ASSERT_EQ(shots.size(), 4u) << log;
     EXPECT_NE(shots[0].rgba, shots[1].rgba) << "the stroke did not change the picture";
     EXPECT_EQ(shots[0].rgba, shots[2].rgba) << "Ctrl+Z did not give back the picture";
+    EXPECT_NE(shots[3].rgba, shots[1].rgba) << "a drag off the model did not orbit";
+    size_t strokes = 0;
+    for (size_t at = log.find("groom stroke"); at != std::string::npos; at = log.find("groom stroke", at + 1)) ++strokes;
+    EXPECT_EQ(strokes, 1u) << "a drag off the model painted";
     const std::string before = hash_after(log, "groom surface ready"), painted = hash_after(log, "groom stroke comb");
     EXPECT_FALSE(before.empty()) << log;
     EXPECT_NE(painted, before);
