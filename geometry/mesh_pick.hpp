@@ -1,8 +1,9 @@
 // mesh_pick.hpp: the point of a mesh under the cursor: the nearest triangle a ray
 // meets (Moller-Trumbore, both faces), for the groom brush's circle and its dabs. A
-// ray against every triangle: about 10 ms a million triangles here, once a frame
-// while the brush is over the model; nothing is kept between calls. CPU only; not
-// here: the ray (the camera's) or what is done at the point.
+// ray against every triangle: 6 ms of CPU a million triangles here (furlab_cpu_bench
+// BM_PickMesh1M), once a frame while the brush is over the model; nothing is kept
+// between calls. CPU only; not here: the ray (the camera's) or what is done at the
+// point.
 #pragma once
 
 #include "geometry/mesh.hpp"

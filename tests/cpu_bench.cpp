@@ -10,6 +10,7 @@
 #include "geometry/front_faces.hpp"
 #include "geometry/fur_dynamics.hpp"
 #include "geometry/mesh.hpp"
+#include "geometry/mesh_pick.hpp"
 #include "geometry/mesh_import.hpp"
 #include "geometry/silhouette_edges.hpp"
 #include "geometry/noise.hpp"
@@ -147,3 +148,16 @@ static void BM_TexelSurface1024(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(furlab::TexelSurface(sphere, 1024).covered_count());
 }
 BENCHMARK(BM_TexelSurface1024)->Unit(benchmark::kMillisecond);
+
+// The Groom mode's picking (geometry/mesh_pick.hpp): one ray against every triangle
+// of a million, once a frame while the brush is over the model.
+static void BM_PickMesh1M(benchmark::State& state) {
+    float angle = 0.0f;
+    for (auto _ : state) {
+        angle += 0.01f;
+        const glm::vec3 from(3.0f * std::sin(angle), 0.5f, 3.0f * std::cos(angle));
+        benchmark::DoNotOptimize(furlab::pick_mesh(million(), from, glm::normalize(-from)));
+    }
+    state.SetLabel(std::to_string(million().triangle_count()) + " triangles");
+}
+BENCHMARK(BM_PickMesh1M)->Unit(benchmark::kMillisecond);
