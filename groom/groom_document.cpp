@@ -50,15 +50,12 @@ void GroomDocument::set_map(int coat, GroomMap m, Image img) {
 void GroomDocument::begin(const Stroke& settings, const std::vector<int>& targets) {
     painters_.clear();
     target_ = settings.target();
-    for (int c : targets) {
-        if (c < 0 || c >= coats()) continue;
-        if (target_ == GroomMap::comb && c != 0) continue;  // the scene's map, painted once
-        Painter p{c, StrokePainter(settings), std::nullopt, {}};
-        if (has(c, target_)) p.before = map(c, target_);
-        painters_.push_back(std::move(p));
+    // The comb's map is the scene's, kept as coat 0's: painted once whatever the targets.
+    const std::vector<int> coats = target_ == GroomMap::comb ? std::vector<int>{0} : targets;
+    for (int c : coats) {
+        if (c < 0 || c >= this->coats()) continue;
+        painters_.push_back({c, StrokePainter(settings), has(c, target_) ? std::optional(map(c, target_)) : std::nullopt, {}});
     }
-    if (target_ == GroomMap::comb && painters_.empty() && coats() > 0)
-        painters_.push_back({0, StrokePainter(settings), has(0, target_) ? std::optional(map(0, target_)) : std::nullopt, {}});
 }
 
 void GroomDocument::add(const TexelSurface& surface, glm::vec3 point) {

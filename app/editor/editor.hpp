@@ -159,6 +159,7 @@ private:
     void tell_screenshot(bool ok, const std::string& what, const std::string& error);
 
     // editor_light.cpp: Ctrl+drag places the light; its handle drawn while dragging.
+    std::optional<ModelOutline> model_outline(float reach) const;  // (editor_state.hpp)
     void place_light(float mouse_x, float mouse_y);
     void finish_light_drag();
     void draw_light_handle();
@@ -175,6 +176,7 @@ private:
     void end_groom_fill(const Stroke& fill);
     void keep_groom_edits();  // the strokes' undo texels within their memory bound
     void apply_groom_steps();
+    std::vector<int> groom_targets() const;
     void groom_key(int key);
     void draw_groom_section();
     Look groom_look(const Look& look);           // uploads this frame's changes, then painted_look

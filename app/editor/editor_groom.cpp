@@ -22,28 +22,32 @@ void Editor::set_groom_mode(bool on) {
     groom_.on = on;
     test_event(on ? "groom mode on" : "groom mode off");
     if (on) say("Groom: drag on the model to paint; Alt+drag or the middle button orbits; G leaves", {}, 6.0);
-    if (on && opts_.test_events) {  // where the model is on screen, for tests to paint on
-        const ImGuiIO& io = ImGui::GetIO();
-        const float w = io.DisplaySize.x, h = io.DisplaySize.y;
-        const Renderer::Sphere s = renderer_->model_sphere(params_);
-        const glm::vec3 centre(view_.model * glm::vec4(s.center, 1.0f));
-        const glm::vec4 clip = view_.camera.projection(w / h) * view_.camera.view() * glm::vec4(centre, 1.0f);
-        const float d = std::max(1e-3f, glm::length(view_.camera.eye() - centre));
-        char buf[96];
-        std::snprintf(buf, sizeof buf, "groom model at %.0f %.0f radius %.0f", (clip.x / clip.w * 0.5f + 0.5f) * w,
-                      (0.5f - clip.y / clip.w * 0.5f) * h, s.radius / (d * std::tan(view_.camera.fov_y * 0.5f)) * h * 0.5f);
-        test_event(buf);
-    }
+    if (on && opts_.test_events)  // where the model is on screen, for tests to paint on
+        if (const std::optional<ModelOutline> o = model_outline(0.0f)) {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, "groom model at %.0f %.0f radius %.0f", o->cx, o->cy, o->radius);
+            test_event(buf);
+        }
 }
 
 // Where the cursor's ray meets the model, in the model's own space (the maps').
+// Cast again only when the pointer, the view or the model moved: a still frame over
+// a million triangles would otherwise pay 6 ms for the same answer.
 void Editor::update_groom_hit(float mouse_x, float mouse_y) {
-    groom_.hit.reset();
     const ImGuiIO& io = ImGui::GetIO();
     const float w = io.DisplaySize.x, h = io.DisplaySize.y;
-    if (w < 1 || h < 1 || !groom_.surface) return;
+    if (w < 1 || h < 1 || !groom_.surface) {
+        groom_.hit.reset();
+        groom_.hit_valid = false;  // a new surface is a new model: cast again on it
+        return;
+    }
     const glm::mat4 model = view_.model * renderer_->orientation(params_);
-    groom_.to_screen = view_.camera.projection(w / h) * view_.camera.view() * model;
+    const glm::mat4 to_screen = view_.camera.projection(w / h) * view_.camera.view() * model;
+    const glm::vec2 at(mouse_x, mouse_y);
+    if (groom_.hit_valid && to_screen == groom_.to_screen && at == groom_.hit_at) return;
+    groom_.to_screen = to_screen;
+    groom_.hit_at = at;
+    groom_.hit_valid = true;
     const glm::mat4 inv = glm::inverse(groom_.to_screen);
     const glm::vec2 ndc(2.0f * mouse_x / w - 1.0f, 1.0f - 2.0f * mouse_y / h);
     const glm::vec4 a = inv * glm::vec4(ndc, -1.0f, 1.0f), b = inv * glm::vec4(ndc, 1.0f, 1.0f);
@@ -56,7 +60,10 @@ bool Editor::groom_mouse(bool over_view) {
     const ImGuiIO& io = ImGui::GetIO();
     if (!groom_.on) return false;
     if (over_view) update_groom_hit(io.MousePos.x, io.MousePos.y);
-    else groom_.hit.reset();
+    else {
+        groom_.hit.reset();
+        groom_.hit_valid = false;
+    }
     const bool orbit = io.KeyAlt || io.KeyShift;
     const bool down = ImGui::IsMouseDown(ImGuiMouseButton_Left) && !orbit;
     if (!down) {
@@ -85,13 +92,7 @@ bool Editor::groom_mouse(bool over_view) {
     }
     if (groom_.picked) return true;  // the picking click, held: no stroke
     if (!groom_.doc.painting()) {
-        Stroke settings = stroke_settings(groom_.panel, io.KeyCtrl);
-        std::vector<int> targets;
-        const GroomMap target = settings.target();
-        if (target == GroomMap::comb || groom_.panel.all_coats)
-            for (int c = 0; c < coat_count(params_); ++c) targets.push_back(c);
-        else targets.push_back(std::clamp(coats_.active, 0, coat_count(params_) - 1));
-        groom_.doc.begin(settings, targets);
+        groom_.doc.begin(stroke_settings(groom_.panel, io.KeyCtrl), groom_targets());
         groom_.stroke_start = glfwGetTime();
     }
     if (groom_.hit) groom_.doc.add(*groom_.surface, groom_.hit->position);
@@ -166,6 +167,16 @@ void Editor::groom_key(int key) {
     if (key >= GLFW_KEY_1 && key <= GLFW_KEY_8) groom_.panel.brush = static_cast<Brush>(key - GLFW_KEY_1);
 }
 
+// The coats a length, density or colour stroke paints: all, or the one shown (the
+// comb's map is the scene's: the document paints it once, whatever these are).
+std::vector<int> Editor::groom_targets() const {
+    std::vector<int> targets;
+    if (groom_.panel.all_coats)
+        for (int c = 0; c < coat_count(params_); ++c) targets.push_back(c);
+    else targets.push_back(std::clamp(coats_.active, 0, coat_count(params_) - 1));
+    return targets;
+}
+
 // The panel's groom section, while in the mode.
 void Editor::draw_groom_section() {
     if (!groom_.on) return;
@@ -178,12 +189,8 @@ void Editor::draw_groom_section() {
     }
     case GroomAction::fill: {
         if (!groom_.surface) break;
-        Stroke fill = fill_settings(groom_.panel);
-        std::vector<int> targets;
-        if (groom_.panel.all_coats)
-            for (int c = 0; c < coat_count(params_); ++c) targets.push_back(c);
-        else targets.push_back(std::clamp(coats_.active, 0, coat_count(params_) - 1));
-        groom_.doc.begin(fill, targets);
+        const Stroke fill = fill_settings(groom_.panel);
+        groom_.doc.begin(fill, groom_targets());
         end_groom_fill(fill);
         break;
     }
@@ -195,7 +202,6 @@ void Editor::draw_groom_section() {
 void Editor::end_groom_fill(const Stroke& fill) {
     // A fill is one stroke of no points: the document applies it at its end.
     std::optional<GroomEdit> edit = groom_.doc.end(*groom_.surface);
-    (void)fill;
     groom_.whole_upload = true;
     if (!edit) return;
     const uint64_t serial = history_.record_with_payload(params_, params_);

@@ -17,19 +17,25 @@
 
 namespace furlab::cli {
 
-void Editor::place_light(float mouse_x, float mouse_y) {
-    if (!view_.light_from) view_.light_from = params_;
+std::optional<ModelOutline> Editor::model_outline(float reach) const {
     const ImGuiIO& io = ImGui::GetIO();
     const float w = io.DisplaySize.x, h = io.DisplaySize.y;
-    if (w < 1 || h < 1) return;
+    if (w < 1 || h < 1) return std::nullopt;
     const Renderer::Sphere s = renderer_->model_sphere(params_);
-    const glm::mat4 view = view_.camera.view();
     const glm::vec3 centre(view_.model * glm::vec4(s.center, 1.0f));
-    const glm::vec4 clip = view_.camera.projection(w / h) * view * glm::vec4(centre, 1.0f);
-    if (!(clip.w > 0)) return;  // the model behind the camera: nothing to point at
-    const float cx = (clip.x / clip.w * 0.5f + 0.5f) * w, cy = (0.5f - clip.y / clip.w * 0.5f) * h;
+    const glm::vec4 clip = view_.camera.projection(w / h) * view_.camera.view() * glm::vec4(centre, 1.0f);
+    if (!(clip.w > 0)) return std::nullopt;  // the model behind the camera
     const float d = std::max(1e-3f, glm::length(view_.camera.eye() - centre));
-    const float r = (s.radius + fur_reach(params_)) / (d * std::tan(view_.camera.fov_y * 0.5f)) * h * 0.5f;
+    return ModelOutline{(clip.x / clip.w * 0.5f + 0.5f) * w, (0.5f - clip.y / clip.w * 0.5f) * h,
+                   (s.radius + reach) / (d * std::tan(view_.camera.fov_y * 0.5f)) * h * 0.5f};
+}
+
+void Editor::place_light(float mouse_x, float mouse_y) {
+    if (!view_.light_from) view_.light_from = params_;
+    const std::optional<ModelOutline> o = model_outline(fur_reach(params_));
+    if (!o) return;  // nothing to point at
+    const float cx = o->cx, cy = o->cy, r = o->radius;
+    const glm::mat4 view = view_.camera.view();
     glm::vec2 uv((mouse_x - cx) / r, (cy - mouse_y) / r);
     if (glm::length(uv) > 1.0f) uv = glm::normalize(uv);
     const glm::vec3 in_view(uv.x, uv.y, std::sqrt(std::max(0.0f, 1.0f - glm::dot(uv, uv))));

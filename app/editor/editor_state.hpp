@@ -1,6 +1,7 @@
-// editor_state.hpp: two parts of the Editor's state that are whole concerns of their
-// own: a model file being imported on a worker (editor_model.cpp) and the Groom
-// mode's document, surface and brush (editor_groom.cpp). Plain data the Editor owns;
+// editor_state.hpp: parts of the Editor's state that are whole concerns of their
+// own: a model file being imported on a worker (editor_model.cpp), the model's outline
+// on screen (editor_light.cpp) and the Groom mode's document, surface and brush
+// (editor_groom.cpp). Plain data the Editor owns;
 // no behaviour here.
 #pragma once
 
@@ -11,6 +12,7 @@
 #include "ui/groom_panel.hpp"
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 
 #include <array>
 #include <atomic>
@@ -40,6 +42,12 @@ struct ModelLoad {
     std::jthread worker;  // last: joined before the rest goes
 };
 
+// The model's bounding sphere grown by a reach, as seen (Editor::model_outline): its
+// centre and radius in window pixels, for the light's handle and the groom's tests.
+struct ModelOutline {
+    float cx, cy, radius;
+};
+
 // The Groom mode: the painted maps beside the look, the surface the brush paints on.
 struct GroomSession {
     bool on = false;
@@ -51,7 +59,9 @@ struct GroomSession {
     std::future<std::shared_ptr<const TexelSurface>> surface_job;
     std::string surface_for;  // the model and size the job makes it for
     std::optional<MeshHit> hit;  // under the cursor, in the model's space
-    glm::mat4 to_screen{1.0f};   // the model's space to clip space, this frame
+    glm::mat4 to_screen{1.0f};   // the model's space to clip space, as `hit` was cast
+    glm::vec2 hit_at{0.0f};      // the pointer `hit` was cast from
+    bool hit_valid = false;      // `hit` is for to_screen and hit_at (else: cast again)
     std::map<uint64_t, GroomEdit> edits;  // each stroke's texels, by its history serial
     // The file each map was read from, and every (map, file) read or written: a
     // field naming one of those again (an undo) is not read over the strokes.

@@ -11,19 +11,15 @@
 #include "ui/groom_panel.hpp"
 
 #include <glm/geometric.hpp>
+#include "tests/groom_fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 using namespace furlab;
 
 namespace {
-const Mesh& sphere() {
-    static const Mesh m = make_sphere();
-    return m;
-}
-const TexelSurface& surface() {
-    static const TexelSurface s(sphere(), 128);
-    return s;
-}
+const Mesh& sphere() { return test::groom_sphere(); }
+const TexelSurface& surface() { return test::sphere_surface(128); }
 Stroke comb_stroke() {
     Stroke s;
     s.brush = Brush::comb;

@@ -9,6 +9,8 @@
 #include "groom/strokes.hpp"
 
 #include <glm/geometric.hpp>
+#include "tests/groom_fixtures.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,14 +18,8 @@
 using namespace furlab;
 
 namespace {
-const Mesh& sphere() {
-    static const Mesh m = make_sphere();
-    return m;
-}
-const TexelSurface& surface() {
-    static const TexelSurface s(sphere(), 256);
-    return s;
-}
+const Mesh& sphere() { return test::groom_sphere(); }
+const TexelSurface& surface() { return test::sphere_surface(256); }
 GroomMaps fresh() {
     GroomMaps m;
     m.size = 256;
