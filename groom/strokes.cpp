@@ -81,12 +81,21 @@ bool parse_fill(const json& j, Stroke& s, std::string& error) {
 }
 
 bool parse_strokes(std::string_view text, const std::string& file, std::vector<Stroke>& out, std::string& error) {
-    const json doc = json::parse(text, nullptr, false);
     auto fail = [&](const std::string& where, const std::string& what) {
         error = file + ": " + where + ": " + what;
         return false;
     };
-    if (doc.is_discarded()) return fail("/", "not JSON");
+    json doc;
+    try {
+        doc = json::parse(text);
+    } catch (const json::exception& e) {
+        // nlohmann says where: "[json.exception.parse_error.101] parse error at line 1,
+        // column 39: syntax error ...", or a number past a double's range.
+        const std::string what = e.what();
+        const size_t bracket = what.find("] ");
+        error = file + ": not JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2));
+        return false;
+    }
     if (!doc.is_array()) return fail("/", "expected an array of strokes");
     size_t points = 0;
     out.clear();

@@ -185,8 +185,10 @@ TEST(Groom, StrokesFilesSayWhatIsWrongByPath) {
     EXPECT_EQ(error, "s.json: /0/points/0: expected [x, y, z], finite, within 100 of the model");
     EXPECT_FALSE(parse_strokes(R"([{"brush": "comb", "points": [[0,0,1]], "colour": [1,0,0]}])", "s.json", out, error));
     EXPECT_EQ(error, "s.json: /0/colour: not a stroke's key");
-    EXPECT_FALSE(parse_strokes("[1", "s.json", out, error));
-    EXPECT_EQ(error, "s.json: /: not JSON");
+    EXPECT_FALSE(parse_strokes("[1,\n 2", "s.json", out, error));
+    EXPECT_EQ(error.rfind("s.json: not JSON: parse error at line 2, column 3", 0), 0u) << error;
+    EXPECT_FALSE(parse_strokes("[1e400]", "s.json", out, error));  // past a double's range
+    EXPECT_EQ(error.rfind("s.json: not JSON: ", 0), 0u) << error;
     const std::string text = R"([{"brush": "color", "radius": 0.1, "strength": 0.5, "points": [[0,0,1],[0,0.1,1]],
                                   "color": [1, 0, 0], "mirror_x": true, "coat": 1}])";
     ASSERT_TRUE(parse_strokes(text, "s.json", out, error)) << error;
