@@ -10,6 +10,7 @@ add_library(furlab_params STATIC
   number_format.cpp
   param_parse.cpp
   shader_params.cpp
+  color_space.cpp
 )
 target_include_directories(furlab_params PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(furlab_params PUBLIC glm::glm)

@@ -21,6 +21,7 @@ const std::pair<std::string_view, std::string_view> kUnits[] = {
     {"shells", "layers"}, {"length", "units"}, {"thickness", "cells"}, {"clump_size", "cells"},
     {"curl", "turns"}, {"curl_radius", "cells"}, {"noise_distortion", "periods"}, {"noise_size", "texels"},
     {"wind_speed", "Hz"}, {"stiffness", "1/s^2"}, {"damping", "1/s"}, {"blur_radius", "px"}, {"groom_map_size", "texels"},
+    {"exposure", "EV"},
 };
 
 // What a map field with no map samples where it is not white (a factor of 1).
@@ -36,6 +37,7 @@ std::vector<FieldInfo> with_scopes(std::vector<FieldInfo> rows) {
             if (f.key == key) f.unit = unit;
         for (const auto& [key, texel] : kNoneTexels)
             if (f.key == key) f.none_texel = texel;
+        f.color_texels = f.key == "color_map";
     }
     return rows;
 }
@@ -128,9 +130,22 @@ const std::vector<FieldInfo> kFields = with_scopes({
     {"secondary_strength", "Secondary strength", "lighting", FieldType::Float, &Coat::secondary_strength, 0, 2,
      "kajiya_kay: strength of the highlight tinted by the coat's colour (falls off towards the inner shells)."},
 
-    {"light_dir", "Light direction", "light", FieldType::Vec3, &Scene::light_dir, -1, 1,
-     "Direction towards the light, in world space (in the view's with light_follows_camera); normalised when "
-     "used. Ctrl+drag in the view sets it: the light then comes from the point under the cursor."},
+    {"light_dir", "Key direction", "light", FieldType::Vec3, &Scene::light_dir, -1, 1,
+     "Direction towards the key light, in world space (in the view's with light_follows_camera); normalised "
+     "when used. Ctrl+drag in the view sets it: the light then comes from the point under the cursor."},
+    {"key_color", "Key colour", "light", FieldType::Color, &Scene::key_color, 0, 1, "Colour of the key light (sRGB).", {}, false},
+    {"key_intensity", "Key intensity", "light", FieldType::Float, &Scene::key_intensity, 0, 8,
+     "Strength of the key light: its diffuse light and highlights (not the ambient); 0 is off.", {}, false},
+    {"fill_dir", "Fill direction", "light", FieldType::Vec3, &Scene::fill_dir, -1, 1,
+     "Direction towards the fill light, which softens the key's shadow side (the same space as light_dir)."},
+    {"fill_color", "Fill colour", "light", FieldType::Color, &Scene::fill_color, 0, 1,
+     "Colour of the fill light (sRGB); a cool fill against a warm key is the studio's habit.", {}, false},
+    {"fill_intensity", "Fill intensity", "light", FieldType::Float, &Scene::fill_intensity, 0, 8, "Strength of the fill light; 0 is off.", {}, false},
+    {"rim_dir", "Rim direction", "light", FieldType::Vec3, &Scene::rim_dir, -1, 1,
+     "Direction towards the rim light, usually behind the model, so it lights the fur along the contour."},
+    {"rim_color", "Rim colour", "light", FieldType::Color, &Scene::rim_color, 0, 1, "Colour of the rim light (sRGB).", {}, false},
+    {"rim_intensity", "Rim intensity", "light", FieldType::Float, &Scene::rim_intensity, 0, 8,
+     "Strength of the rim light; 0 is off.", {}, false},
     {"light_follows_camera", "Light follows camera", "light", FieldType::Bool, &Scene::light_follows_camera, 0, 1,
      "The light turns with the camera: the light direction is then taken in the view (x right, y up, z towards "
      "you), so the side you look at stays lit while you orbit. Ctrl+drag in the view places the light either way.",
@@ -182,6 +197,19 @@ const std::vector<FieldInfo> kFields = with_scopes({
      {"none", "full", "edges"}, false},
     {"blur_radius", "Blur radius", "post", FieldType::Float, &View::blur_radius, 0.3, 8,
      "Gaussian standard deviation of the blur, in pixels."},
+
+    {"lighting_space", "Lighting space", "colour", FieldType::Enum, &View::lighting_space, 0, 1,
+     "linear: light is added in linear light (the panel's colours and colour maps are sRGB, converted when "
+     "drawn) and the frame is graded by exposure and tonemap to sRGB; display: the seed's, lighting on the "
+     "colours as shown, no grading (how presets from before version 3 look).",
+     {"display", "linear"}, false},
+    {"exposure", "Exposure", "colour", FieldType::Float, &View::exposure, -6, 6,
+     "Scales the linear frame by 2^exposure before the tone curve: +1 is twice the light (linear only).",
+     {}, false},
+    {"tonemap", "Tone mapping", "colour", FieldType::Enum, &View::tonemap, 0, 1,
+     "none: linear light clipped at 1, then sRGB; filmic: the ACES curve (Narkowicz's fit, on 0.6 x), with "
+     "a soft toe and highlights that roll off instead of clipping (linear only).",
+     {"none", "filmic"}, false},
 
     {"background", "Background", "scene", FieldType::Color, &Scene::background, 0, 1,
      "Clear colour behind the model.", {}, false},

@@ -34,6 +34,13 @@ enum class Method : int { shells = 0, march = 1 };
 // Which of the model file's axes points up: as the file says (FBX's UpAxis, glTF and
 // Collada being Y-up; y where it says nothing), or y or z whatever it says.
 enum class UpAxis : int { from_file = 0, y = 1, z = 2 };
+// Where lighting is computed (params/color_space.hpp): on the colours as the panel
+// shows them (the seed's, and every preset from before version 3), or in linear light,
+// with the panel's sRGB colours converted on upload and the frame graded to sRGB.
+enum class LightingSpace : int { display = 0, linear = 1 };
+// The curve the linear frame is graded through before sRGB encoding: none (clipped at
+// 1) or filmic (Narkowicz's fit of the ACES curve: a toe, and highlights that roll off).
+enum class Tonemap : int { none = 0, filmic = 1 };
 
 // A look is its scene, a stack of 1..kMaxCoats coats (params/coats.hpp), its motion
 // and its view (docs/parameters.md says which setting is whose, and why). Each struct
@@ -98,8 +105,19 @@ struct Scene {
     UpAxis up_axis = UpAxis::from_file;
     glm::vec3 model_rotation{0.0f};
     glm::vec3 background{0.10f, 0.10f, 0.12f};
-    glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the light, world space
-    // The light turns with the camera: light_dir is then in the camera's space (x
+    glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the key light, world space
+    // The rig (shaders/lighting.glsl): the key light along light_dir, and a fill and a
+    // rim light, each a colour (sRGB, as picked) times an intensity; 0 is off. A white
+    // key at 1 with the other two off draws as the one light did (FURLAB_RIG 0).
+    glm::vec3 key_color{1.0f};
+    float key_intensity = 1.0f;
+    glm::vec3 fill_dir{-0.7f, 0.1f, 0.6f};   // the shadow side, a little low
+    glm::vec3 fill_color{0.78f, 0.86f, 1.0f};
+    float fill_intensity = 0.0f;
+    glm::vec3 rim_dir{-0.3f, 0.5f, -1.0f};   // from behind: it lights the contour
+    glm::vec3 rim_color{1.0f};
+    float rim_intensity = 0.0f;
+    // The lights turn with the camera: their directions are then in the camera's space (x
     // right, y up, z towards the viewer), so the side in view stays lit while orbiting.
     bool light_follows_camera = false;
     // The comb (shaders/comb.glsl): which way the fur lies along the skin, shared by
@@ -143,6 +161,11 @@ struct View {
     float fin_opacity = 0.8f;
     Blur blur = Blur::edges;  // the seed blurred its final look; edges keeps the interior
     float blur_radius = 1.5f;                // Gaussian sigma in pixels
+    // Colour (params/color_space.hpp): a new look is lit in linear light and graded
+    // through the filmic curve; presets from before version 3 load as display, none.
+    LightingSpace lighting_space = LightingSpace::linear;
+    float exposure = 0.0f;                   // EV: the linear frame times 2^exposure
+    Tonemap tonemap = Tonemap::filmic;
 };
 
 struct Look {
@@ -172,7 +195,7 @@ const char* scope_name(Scope scope);
 template <class S>
 using MemberPtr = std::variant<int S::*, float S::*, bool S::*, glm::vec3 S::*, std::string S::*, Model S::*,
                                NormalTiltMode S::*, Silhouette S::*, Blur S::*, Pattern S::*, Lighting S::*,
-                               Method S::*, UpAxis S::*>;
+                               Method S::*, UpAxis S::*, LightingSpace S::*, Tonemap S::*>;
 // A row's member, of whichever struct: the alternatives in the order of Scope, so a
 // row's scope is the index of its alternative (set by the table, never by hand).
 using FieldMember = std::variant<MemberPtr<Scene>, MemberPtr<Coat>, MemberPtr<Motion>, MemberPtr<View>>;
@@ -213,16 +236,21 @@ struct FieldInfo {
     // A Path field's texel where it names no map: white, a factor of exactly 1; the
     // comb's flow map grey 128, no lean. Set by the table from its short list.
     uint8_t none_texel = 255;
+    // A Path field whose texels are colours (color_map): sRGB, decoded to linear light
+    // when sampled under the linear lighting space; the other maps are data, never
+    // decoded. Set by the table from its short list.
+    bool color_texels = false;
 };
 
 // The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and
 // FURLAB_WIND, 0 when those features' strengths are all zero; inertia counts for the
-// wind, whose force it adds to; and FURLAB_MAPS, 1 when a map field names a file), and a key that tells
+// wind, whose force it adds to; FURLAB_MAPS, 1 when a map field names a file; and FURLAB_RIG, 1 when
+// the lights are more than a white key at 1), and a key that tells
 // variants apart (one bit per define).
 std::string variant_defines(const Look& p);
 unsigned variant_key(const Look& p);
 // The names of those defines, in the order variant_defines writes them
-// ("FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", then FURLAB_<KEY> of each `variant` field):
+// ("FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", "FURLAB_RIG", then FURLAB_<KEY> of each `variant` field):
 // what the shader check combines into every variant.
 std::vector<std::string> variant_define_names();
 

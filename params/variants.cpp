@@ -28,6 +28,13 @@ int variant_value(const FieldInfo& f, const Look& p) {
 
 // The strands pattern's smaller search (params/strand_grid.hpp), never for the seed:
 // its programs stay the ones they were.
+// Whether the rig is more than a white key at 1: a fill or rim light on, or a key
+// of another colour or strength. Otherwise the programs are the one light's.
+bool rig(const Look& p) {
+    const Scene& s = p.scene;
+    return s.fill_intensity > 0 || s.rim_intensity > 0 || s.key_intensity != 1.0f || s.key_color != glm::vec3(1.0f);
+}
+
 bool strand_near4(const Look& p) {
     return p.coats[0].pattern == Pattern::strands && strand_grid(p).near4;
 }
@@ -39,7 +46,8 @@ std::string variant_defines(const Look& p) {
     std::string out = std::string("#define FURLAB_NOISE ") +
                       (p.coats[0].noise_distortion > 0 || p.coats[0].noise_frequency_variation > 0 ? "1\n" : "0\n") +
                       "#define FURLAB_WIND " + (bends(p) ? "1\n" : "0\n") +
-                      "#define FURLAB_MAPS " + (any_map(p) ? "1\n" : "0\n");
+                      "#define FURLAB_MAPS " + (any_map(p) ? "1\n" : "0\n") +
+                      "#define FURLAB_RIG " + (rig(p) ? "1\n" : "0\n");
     for (const FieldInfo& f : fields()) {
         if (!f.variant) continue;
         std::string name(f.key);
@@ -50,7 +58,7 @@ std::string variant_defines(const Look& p) {
 }
 
 std::vector<std::string> variant_define_names() {
-    std::vector<std::string> names{"FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS"};
+    std::vector<std::string> names{"FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", "FURLAB_RIG"};
     for (const FieldInfo& f : fields()) {
         if (!f.variant) continue;
         std::string name(f.key);
@@ -63,8 +71,8 @@ std::vector<std::string> variant_define_names() {
 
 unsigned variant_key(const Look& p) {
     unsigned key = (p.coats[0].noise_distortion > 0 || p.coats[0].noise_frequency_variation > 0 ? 1u : 0u) |
-                   (bends(p) ? 2u : 0u) | (any_map(p) ? 4u : 0u);
-    unsigned bit = 8;
+                   (bends(p) ? 2u : 0u) | (any_map(p) ? 4u : 0u) | (rig(p) ? 8u : 0u);
+    unsigned bit = 16;
     for (const FieldInfo& f : fields()) {
         if (!f.variant) continue;
         if (variant_value(f, p)) key |= bit;

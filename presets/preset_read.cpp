@@ -46,8 +46,23 @@ bool fits_float(double v) {
 // where version 2 has /scene, /view, /motion and /coats.
 void version_1_is_read_as_one_coat(nlohmann_json_document&) {}
 
+// 2 -> 3: version 3 lights a look in linear light and grades it through the filmic
+// curve by default. A look saved before knew only the seed's lighting on the
+// colours as shown, so it says so where it says nothing: it loads as it looked.
+// A version 1 file says it in /params, where it keeps everything. A document whose
+// /params or /view is not an object is left to the reader's message about it.
+void version_2_lit_as_displayed(nlohmann_json_document& doc) {
+    const bool v1 = doc.contains("version") && doc["version"] == 1;
+    const char* scope = v1 ? "params" : "view";
+    if (!doc.contains(scope)) doc[scope] = nlohmann_json_document::object();
+    nlohmann_json_document& settings = doc[scope];
+    if (!settings.is_object()) return;
+    if (!settings.contains("lighting_space")) settings["lighting_space"] = "display";
+    if (!settings.contains("tonemap")) settings["tonemap"] = "none";
+}
+
 const std::vector<PresetMigration>& migrations() {
-    static const std::vector<PresetMigration> list = {version_1_is_read_as_one_coat};
+    static const std::vector<PresetMigration> list = {version_1_is_read_as_one_coat, version_2_lit_as_displayed};
     return list;
 }
 

@@ -17,10 +17,11 @@ GLint map_texture_unit(const FieldInfo& field) {
     return kFirstMapUnit;  // not a map: never asked
 }
 
-GLuint MapTextures::texture(const std::string& path, const AssetCache& assets, std::string& error) {
+GLuint MapTextures::texture(const std::string& path, const AssetCache& assets, std::string& error, bool srgb) {
     const MapImage* map = assets.map(path, error);
     if (!map) return 0;
-    Entry& e = entries_[path];
+    // (A NUL cannot be in a path, so the decoded texture's key is never a file's.)
+    Entry& e = entries_[srgb ? path + std::string(1, '\0') + "srgb" : path];
     if (e.id == map->id && (e.revision == map->revision || !e.error.empty() || update(e, *map))) {
         error = e.error;
         return e.error.empty() ? e.texture.get() : 0;
@@ -42,7 +43,8 @@ GLuint MapTextures::texture(const std::string& path, const AssetCache& assets, s
     if (!e.texture) e.texture = gl::make_texture();
     glBindTexture(GL_TEXTURE_2D, e.texture.get());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+    glTexImage2D(GL_TEXTURE_2D, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, img.width, img.height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, img.rgba.data());
     // Mipmaps: a map seen small (the whole model in a thumbnail) must not alias.
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);

@@ -3,7 +3,7 @@
 // (assets/asset_cache.hpp: rows bottom first, luminance in alpha) and uploaded again
 // whenever the cache loaded a map anew (a map painted in another program and saved);
 // a map painted in the editor takes only the texels its strokes changed.
-// RGBA8, mipmapped and repeating. A field with no map samples a white texel, so its
+// RGBA8 (or sRGB-decoded, for colours in linear lighting), mipmapped and repeating. A field with no map samples a white texel, so its
 // factor is exactly 1 (the comb's flow map a grey one: no lean). Which field binds to which unit is the table's order. Not
 // here: reading files (the cache's), which path a field names (the renderer, with the
 // model's own colour texture when color_map is empty), nor the shaders' use
@@ -33,7 +33,10 @@ public:
     // The texture of the map `path` as `assets` holds it, uploaded on first use and
     // again when the cache loaded it anew. 0 with `error` ("FILE: what is wrong") when
     // the cache has no picture of it, or it is larger than this GL's textures.
-    GLuint texture(const std::string& path, const AssetCache& assets, std::string& error);
+    // `srgb`: the texels are sRGB colours the sampler decodes to linear light
+    // (GL_SRGB8_ALPHA8; alpha, the luminance, stays as it is): a separate texture
+    // from the same file's undecoded one.
+    GLuint texture(const std::string& path, const AssetCache& assets, std::string& error, bool srgb = false);
     // A 1x1 white texture, for a field without a map.
     GLuint white();
     // What a field without a map reads: its none_texel (white, a factor of exactly 1;

@@ -18,7 +18,8 @@ bool RenderTarget::create(int width, int height, std::string& error, ColorDepth 
     depth_bits_ = depth;
     color_ = gl::make_texture();
     glBindTexture(GL_TEXTURE_2D, color_.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, depth == ColorDepth::bits16 ? GL_RGBA16 : GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    const GLint format = depth == ColorDepth::bits16 ? GL_RGBA16 : depth == ColorDepth::half_float ? GL_RGBA16F : GL_RGBA8;
+    glTexImage2D(GL_TEXTURE_2D, 0, format, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

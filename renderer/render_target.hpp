@@ -15,8 +15,10 @@ namespace furlab {
 // Bits per colour channel. 16 keeps the rounding of many blended layers out of the
 // image (the anti-aliased scene: 30 shells rounded to 8 bits each add a noise that
 // the 16-sample reference averages away); unorm, not half float, because 16F shifts
-// colours such as 0.1 by half a step of the 8-bit output.
-enum class ColorDepth { bits8, bits16 };
+// colours such as 0.1 by half a step of the 8-bit output. Half float holds the
+// linear lighting space's frame: light above 1 for the tone curve, and the dark
+// values that 8 or 16 unorm bits would band once sRGB-encoded.
+enum class ColorDepth { bits8, bits16, half_float };
 
 class RenderTarget {
 public:

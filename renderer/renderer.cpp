@@ -177,9 +177,12 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
     const Camera camera = with_clip_planes(asked_camera, glm::vec3(model_matrix * glm::vec4(model.box.center(), 1.0f)),
                                            model.radius + fur_reach(asked));
     std::optional<Look> patched = with_model_maps(asked, model);
-    if (asked.scene.light_follows_camera) {  // light_dir is in the view's space: turned to the world's
+    if (asked.scene.light_follows_camera) {  // the lights are in the view's space: turned to the world's
         if (!patched) patched = asked;
-        patched->scene.light_dir = glm::mat3(glm::inverse(camera.view())) * asked.scene.light_dir;
+        const glm::mat3 to_world(glm::inverse(camera.view()));
+        patched->scene.light_dir = to_world * asked.scene.light_dir;
+        patched->scene.fill_dir = to_world * asked.scene.fill_dir;
+        patched->scene.rim_dir = to_world * asked.scene.rim_dir;
     }
     const Look& params = patched ? *patched : asked;
     // Several coats, or the one hidden: drawn layer by layer (renderer_coats.cpp). A
@@ -208,11 +211,15 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
     // With post-processing the scene goes to an offscreen target whose alpha keeps the
     // model's coverage (cleared to 0) for the contour mask; without, straight to the
     // target, kept opaque.
-    bool post = params.view.blur != Blur::none || params.view.antialias;
+    // Linear lighting always has one: the grade (exposure, tone curve, sRGB) is its
+    // last step, and the scene holds linear light in half floats, over black.
+    const bool linear = params.view.lighting_space == LightingSpace::linear;
+    bool post = params.view.blur != Blur::none || params.view.antialias || linear;
     // Anti-aliasing blends the shells in 16 bits a channel (see ColorDepth). The march
     // composites its layers in the shader, in float, and writes each pixel once: 8 bits.
     const bool march = params.view.method == Method::march;
-    const ColorDepth depth = params.view.antialias && !march ? ColorDepth::bits16 : ColorDepth::bits8;
+    const ColorDepth depth = linear ? ColorDepth::half_float
+                             : params.view.antialias && !march ? ColorDepth::bits16 : ColorDepth::bits8;
     if (std::string err; post && !prepare_post_targets(target, depth, err)) {
         // Drawn straight into the target instead: the frame without its filter beats
         // no frame, and the note says why.
@@ -221,7 +228,10 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
     }
     const RenderTarget& scene = post ? scene_ : target;
     scene.bind();
-    glClearColor(params.scene.background.r, params.scene.background.g, params.scene.background.b, post ? 0.0f : 1.0f);
+    // In linear light the fur is premultiplied over black, and the post pass puts it
+    // over the background as the panel shows its colour (renderer_post.cpp).
+    const glm::vec3 clear = post && linear ? glm::vec3(0.0f) : params.scene.background;
+    glClearColor(clear.r, clear.g, clear.b, post ? 0.0f : 1.0f);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

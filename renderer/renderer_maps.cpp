@@ -27,7 +27,8 @@ void Renderer::bind_maps(const Look& params) {
         // A texture uploaded here binds itself (and then nothing) to the active unit:
         // unit 0, which no map reads, not the unit of the map bound just before.
         glActiveTexture(GL_TEXTURE0);
-        GLuint tex = path ? maps_.texture(*path, *assets_, error) : 0;
+        const bool srgb = f.color_texels && params.view.lighting_space == LightingSpace::linear;
+        GLuint tex = path ? maps_.texture(*path, *assets_, error, srgb) : 0;
         if (path && tex == 0) notes_.push_back(error + "; drawing without the " + std::string(f.key));
         if (!tex) tex = maps_.stand_in(f);
         glActiveTexture(GL_TEXTURE0 + map_texture_unit(f));

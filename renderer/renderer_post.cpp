@@ -1,9 +1,12 @@
 // renderer_post.cpp: the fourth pass of a frame: the scene, drawn offscreen with its
 // coverage in alpha, filtered into the target by a separable Gaussian (blur.frag),
 // over the whole frame or along the contour only (the contour filter of
-// `antialias`), scissored to the rectangle the model can cover. Also owns the two
+// `antialias`), and in linear lighting graded to sRGB over the background
+// (grade.glsl), scissored to the rectangle the model can cover. Also owns the two
 // offscreen targets, made before the scene is drawn so a failure is known up front.
 #include "renderer/renderer_parts.hpp"
+
+#include "params/color_space.hpp"
 
 #include <cmath>
 
@@ -17,8 +20,10 @@ bool Renderer::prepare_post_targets(const RenderTarget& target, ColorDepth depth
             return false;
         }
     }
-    if (half_blurred_.width() != w || half_blurred_.height() != h) {
-        if (!half_blurred_.create(w, h, error)) {
+    // The intermediate keeps linear light as the scene does; otherwise 8 bits.
+    const ColorDepth half_depth = depth == ColorDepth::half_float ? depth : ColorDepth::bits8;
+    if (half_blurred_.width() != w || half_blurred_.height() != h || half_blurred_.color_depth() != half_depth) {
+        if (!half_blurred_.create(w, h, error, half_depth)) {
             half_blurred_ = RenderTarget();
             return false;
         }
@@ -30,6 +35,9 @@ void Renderer::post_process(const Look& params, const RenderTarget& scene, const
                             const PixelRect& model_rect) {
     const bool full = params.view.blur == Blur::full;
     const float sigma = params.view.blur == Blur::none ? kContourSigma : params.view.blur_radius;
+    // Linear light without blur or contour filter: only the grade runs.
+    const bool filter = params.view.blur != Blur::none || params.view.antialias;
+    const bool linear = params.view.lighting_space == LightingSpace::linear;
     // Outside the model's rectangle the scene is background, and so is its blur: a
     // clear writes it. The filter runs where its kernel (blur.frag's tap count, and a
     // pixel of bilinear reach) can see the model; the horizontal pass also covers
@@ -52,19 +60,29 @@ void Renderer::post_process(const Look& params, const RenderTarget& scene, const
     glUniform1i(blur.uniform("u_edges_only"), full ? 0 : 1);
     glUniform1i(blur.uniform("u_source"), 0);
     glUniform1i(blur.uniform("u_sharp"), 2);
+    glUniform1i(blur.uniform("u_filter"), filter ? 1 : 0);
+    // The grade (shaders/grade.glsl): the fur's linear light, exposed, tone mapped and
+    // encoded, over the background as the panel shows it.
+    glUniform1i(blur.uniform("u_grade"), linear ? 1 : 0);
+    glUniform1f(blur.uniform("u_exposure_scale"), std::exp2(params.view.exposure));
+    glUniform1i(blur.uniform("u_tone_curve"), params.view.tonemap == Tonemap::filmic ? 1 : 0);
+    const glm::vec3 background = srgb_to_linear(params.scene.background);
+    glUniform3f(blur.uniform("u_background_light"), background.r, background.g, background.b);
     glBindVertexArray(empty_vao_.get());
     // Horizontal pass into the intermediate target.
-    half_blurred_.bind();
-    glScissor(first_rect.x, first_rect.y, first_rect.width, first_rect.height);
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, scene.color_texture());
-    glUniform2f(blur.uniform("u_direction"), 1.0f / static_cast<float>(out.width()), 0.0f);
-    glUniform1i(blur.uniform("u_final"), 0);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (filter) {
+        half_blurred_.bind();
+        glScissor(first_rect.x, first_rect.y, first_rect.width, first_rect.height);
+        glBindTexture(GL_TEXTURE_2D, scene.color_texture());
+        glUniform2f(blur.uniform("u_direction"), 1.0f / static_cast<float>(out.width()), 0.0f);
+        glUniform1i(blur.uniform("u_final"), 0);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
     // Vertical pass, mixed with the sharp frame by the mask, into the output.
     out.bind();
     glScissor(final_rect.x, final_rect.y, final_rect.width, final_rect.height);
-    glBindTexture(GL_TEXTURE_2D, half_blurred_.color_texture());
+    glBindTexture(GL_TEXTURE_2D, filter ? half_blurred_.color_texture() : scene.color_texture());
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, scene.color_texture());
     glActiveTexture(GL_TEXTURE0);

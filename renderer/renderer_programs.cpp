@@ -5,6 +5,7 @@
 #include "renderer/renderer_parts.hpp"
 
 #include "geometry/noise.hpp"
+#include "params/color_space.hpp"
 #include "renderer/shader_files.hpp"
 #include "renderer/uniform_blocks.hpp"
 #include "params/strand_grid.hpp"
@@ -229,7 +230,11 @@ void Renderer::upload_shader_params(const ShaderProgram& prog, const Look& p) co
         ShaderParamValue v = shader_param_value(d, p.shader_params);
         switch (d.kind) {
         case ShaderParamKind::Float: glUniform1f(loc, v.numbers[0]); break;
-        case ShaderParamKind::Color: glUniform3fv(loc, 1, v.numbers.data()); break;
+        case ShaderParamKind::Color: {  // sRGB in the panel, decoded for linear lighting
+            const glm::vec3 c = shading_color(glm::vec3(v.numbers[0], v.numbers[1], v.numbers[2]), p);
+            glUniform3f(loc, c.x, c.y, c.z);
+            break;
+        }
         case ShaderParamKind::Toggle: glUniform1i(loc, v.numbers[0] != 0.0f ? 1 : 0); break;
         }
     }

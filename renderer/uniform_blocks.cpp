@@ -3,6 +3,7 @@
 #include "renderer/uniform_blocks.hpp"
 
 #include "geometry/coverage.hpp"
+#include "params/color_space.hpp"
 #include "params/field_visit.hpp"
 #include "params/strand_grid.hpp"
 #include "renderer/map_textures.hpp"
@@ -55,7 +56,8 @@ std::optional<Value> field_value(std::string_view member, const Look& p, const F
         [](EnumCRef k) -> Value { return k.value; },
         [](FloatCRef k) -> Value { return k.value; },
         [](BoolCRef k) -> Value { return k.value ? 1 : 0; },
-        [](ColorCRef k) -> Value { return k.value; },
+        // The panel's colours are sRGB; linear lighting takes them decoded.
+        [&](ColorCRef k) -> Value { return shading_color(k.value, p); },
         [](Vec3CRef k) -> Value { return k.value; },
         [](PathCRef) -> Value { return 0; },
     });
@@ -87,9 +89,15 @@ struct Named {
 };
 
 // The derived members of each block: every name a block may hold besides u_<key>.
-std::vector<Named> frame_values(const Look&, const FrameValues& v) {
+std::vector<Named> frame_values(const Look& p, const FrameValues& v) {
+    // Each light of the rig as the light it adds: its colour in the shading space times
+    // its intensity.
+    const Scene& s = p.scene;
     return {{"u_view_proj", v.view_proj}, {"u_model_matrix", v.model_matrix}, {"u_eye_pos", v.eye},
-            {"u_lag_center", v.lag_center}, {"u_noise_cells", v.noise_cells}};
+            {"u_lag_center", v.lag_center}, {"u_noise_cells", v.noise_cells},
+            {"u_key_light", shading_color(s.key_color, p) * s.key_intensity},
+            {"u_fill_light", shading_color(s.fill_color, p) * s.fill_intensity},
+            {"u_rim_light", shading_color(s.rim_color, p) * s.rim_intensity}};
 }
 
 std::vector<Named> coat_values(const Look& p, const CoatValues& v) {

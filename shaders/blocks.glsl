@@ -15,7 +15,7 @@ layout(std140) uniform FurFrame {
     mat4 u_model_matrix;
     vec3 u_eye_pos;
     int u_noise_seed;
-    vec3 u_light_dir;         // towards the light, world space
+    vec3 u_light_dir;         // towards the key light, world space
     float u_wind_strength;
     vec3 u_wind_direction;
     float u_wind_speed;
@@ -27,6 +27,13 @@ layout(std140) uniform FurFrame {
     int u_noise_cells;        // lattice cells per noise texture tile
     vec3 u_comb_direction;    // model space; 0,0,0: none (comb.glsl)
     float u_comb_strength;
+    // The rig (lighting.glsl, FURLAB_RIG): each light's colour times its intensity, in
+    // the shading space, and the fill's and rim's directions (towards them, world space).
+    vec3 u_key_light;
+    vec3 u_fill_light;
+    vec3 u_rim_light;
+    vec3 u_fill_dir;
+    vec3 u_rim_dir;
 };
 
 layout(std140) uniform FurCoat {

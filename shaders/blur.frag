@@ -3,7 +3,10 @@
 // The second pass mixes the blurred frame with the sharp one by a mask: 1 everywhere
 // for `blur=full` (the seed's whole-frame blur); for `blur=edges` (the author's wish)
 // the mask comes from the object's coverage in alpha, so only the contour is filtered
-// and the interior keeps its detail.
+// and the interior keeps its detail. Its last pass also grades a frame lit in linear
+// light (grade.glsl); with u_filter 0 it only grades.
+
+#include "grade.glsl"
 
 uniform sampler2D u_source;      // pass 1: the frame; pass 2: the horizontally blurred frame
 uniform sampler2D u_sharp;       // the unblurred frame (pass 2)
@@ -11,6 +14,7 @@ uniform vec2 u_direction;        // one texel along x or y
 uniform float u_blur_radius;     // Gaussian sigma in pixels
 uniform int u_final;             // 0: first pass, 1: second pass (mix and make opaque)
 uniform int u_edges_only;
+uniform int u_filter;            // 0: no blur, no contour filter: the sharp frame, graded
 
 in vec2 v_texcoord;
 out vec4 frag_color;
@@ -19,6 +23,10 @@ void main() {
     float sigma = max(u_blur_radius, 0.3);
     int taps = int(ceil(2.5 * sigma));
     vec4 center = texture(u_source, v_texcoord);
+    if (u_filter == 0) {
+        frag_color = vec4(graded(texture(u_sharp, v_texcoord)), 1.0);
+        return;
+    }
     if (u_edges_only != 0) {
         // Far from the contour (coverage 0 or 1 at both ends of the kernel as at its
         // centre) the mask is 0: skip the kernel, which is most of the frame.
@@ -26,7 +34,7 @@ void main() {
         float a1 = texture(u_source, v_texcoord + float(taps) * u_direction).a;
         bool flat_alpha = (center.a < 0.001 || center.a > 0.999) && abs(a0 - center.a) < 0.001 && abs(a1 - center.a) < 0.001;
         if (flat_alpha) {
-            frag_color = u_final == 0 ? center : vec4(texture(u_sharp, v_texcoord).rgb, 1.0);
+            frag_color = u_final == 0 ? center : vec4(graded(texture(u_sharp, v_texcoord)), 1.0);
             return;
         }
     }
@@ -52,5 +60,5 @@ void main() {
         mask = clamp(4.0 * c * (1.0 - c) * 1.5, 0.0, 1.0);
         if (max(sharp.a, c) > 0.999 && min(sharp.a, c) > 0.999) mask = 0.0;
     }
-    frag_color = vec4(mix(sharp.rgb, blurred.rgb, mask), 1.0);
+    frag_color = vec4(graded(mix(sharp, blurred, mask)), 1.0);
 }

@@ -19,6 +19,10 @@ struct FurPoint {
     vec3 dir;      // the strand's direction there
     vec3 light;    // (N.L, T.L, B.L), N along the strand
     vec3 halfway;  // (N.H, T.H, B.H)
+#if FURLAB_RIG
+    vec3 rig_light[2];  // the same for the fill and the rim light
+    vec3 rig_half[2];
+#endif
 };
 
 // `tangent`: xyz along +s, w the handedness; `uv`: the root's texture point (the comb
@@ -47,9 +51,18 @@ FurPoint fur_displace(vec3 position, vec3 normal, vec4 tangent, vec2 uv, float h
     vec3 b = tangent.w * cross(shade, t);  // along +t
 
     vec3 l = normalize(u_light_dir);
-    vec3 hv = normalize(l + normalize(u_eye_pos - f.world));
+    vec3 eye = normalize(u_eye_pos - f.world);
+    vec3 hv = normalize(l + eye);
     f.light = vec3(dot(shade, l), dot(t, l), dot(b, l));
     f.halfway = vec3(dot(shade, hv), dot(t, hv), dot(b, hv));
+#if FURLAB_RIG
+    for (int i = 0; i < 2; ++i) {
+        vec3 li = normalize(i == 0 ? u_fill_dir : u_rim_dir);
+        vec3 hi = normalize(li + eye);
+        f.rig_light[i] = vec3(dot(shade, li), dot(t, li), dot(b, li));
+        f.rig_half[i] = vec3(dot(shade, hi), dot(t, hi), dot(b, hi));
+    }
+#endif
     return f;
 }
 

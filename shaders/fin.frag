@@ -14,6 +14,10 @@ in vec2 v_uv;
 in float v_height;
 in vec3 v_light;
 in vec3 v_half;
+#if FURLAB_RIG
+in vec3 v_rig_light[2];
+in vec3 v_rig_half[2];
+#endif
 in float v_facing;
 in float v_threshold;
 in float v_subpixel_alpha;
@@ -22,6 +26,10 @@ in float v_subpixel_alpha;
 out vec4 frag_color;
 
 void main() {
+#if FURLAB_RIG
+    fur_rig_light = v_rig_light;
+    fur_rig_half = v_rig_half;
+#endif
     float threshold = v_threshold, subpixel_alpha = v_subpixel_alpha;
     vec3 map_color = coat_markings(v_uv);
     float map_density = 1.0;

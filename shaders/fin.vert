@@ -16,6 +16,10 @@ out vec2 v_uv;
 out float v_height;
 out vec3 v_light;
 out vec3 v_half;
+#if FURLAB_RIG
+out vec3 v_rig_light[2];  // the fill's and the rim's, as v_light and v_half
+out vec3 v_rig_half[2];
+#endif
 out float v_facing;   // |N.V|: 0 when the edge is exactly on the silhouette
 out float v_threshold;
 out float v_subpixel_alpha;
@@ -24,6 +28,10 @@ void main() {
     FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, a_height);
     v_light = f.light;
     v_half = f.halfway;
+#if FURLAB_RIG
+    v_rig_light = f.rig_light;
+    v_rig_half = f.rig_half;
+#endif
     v_facing = abs(dot(f.normal, normalize(u_eye_pos - f.root)));
     // The fin at height h shows the layer at that height; a fin faces the viewer, so
     // its pattern is never seen obliquely (facing 1).

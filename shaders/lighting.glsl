@@ -6,6 +6,10 @@
 // fragment stage tilts the normal within that frame per pixel, so it needs no vector
 // normalisation (dot(frame, L) is linear, so interpolating it is exact for a
 // directional light). The background polygon shades with its matte part.
+// With FURLAB_RIG 1 (a fill or rim light on, or a key that is not white at 1) the
+// model runs once a light: the key's from the stage's frame vectors, the fill's and
+// the rim's from fur_rig_light/fur_rig_half, which the stage sets before shading.
+// The ambient is counted once, and each light adds its colour times its direct part.
 #ifndef FURLAB_LIGHTING_GLSL
 #define FURLAB_LIGHTING_GLSL
 
@@ -64,15 +68,42 @@ vec3 fur_shade_blinn_phong(float h, vec2 lean, vec3 frame_light, vec3 frame_half
 #include "kajiya_kay.glsl"
 #endif
 
-// The shading of a strand fragment with the chosen model. `lateral`: the strand's
-// run along the surface per unit of its height, in the frame's (T, B) (the curl of
-// the strands pattern); only Kajiya-Kay, which lights the strand's tangent, reads it.
-vec3 fur_shade_strand(float h, vec2 lean, vec2 lateral, vec3 frame_light, vec3 frame_half, float subpixel,
-                      vec3 map_color) {
+// One light's shading of a strand fragment with the chosen model. `lateral`: the
+// strand's run along the surface per unit of its height, in the frame's (T, B) (the
+// curl of the strands pattern); only Kajiya-Kay, which lights the strand's tangent,
+// reads it.
+vec3 fur_shade_one(float h, vec2 lean, vec2 lateral, vec3 frame_light, vec3 frame_half, float subpixel,
+                   vec3 map_color) {
 #if defined(FURLAB_LIGHTING) && FURLAB_LIGHTING
     return fur_shade_kajiya_kay(h, lean, lateral, frame_light, frame_half, subpixel, map_color);
 #else
     return fur_shade_blinn_phong(h, lean, frame_light, frame_half, subpixel, map_color);
+#endif
+}
+
+#if defined(FURLAB_RIG) && FURLAB_RIG
+// The fill's [0] and the rim's [1] frame vectors at this fragment, as the key's.
+vec3 fur_rig_light[2];
+vec3 fur_rig_half[2];
+#endif
+
+// The shading of a strand fragment under the rig.
+vec3 fur_shade_strand(float h, vec2 lean, vec2 lateral, vec3 frame_light, vec3 frame_half, float subpixel,
+                      vec3 map_color) {
+    vec3 key = fur_shade_one(h, lean, lateral, frame_light, frame_half, subpixel, map_color);
+#if defined(FURLAB_RIG) && FURLAB_RIG
+    vec3 ambient = fur_attenuation(h) * fur_matte_mapped(h, 0.0, map_color);
+    vec3 color = ambient + u_key_light * (key - ambient);
+    // A light that is off costs a uniform test, not its shading.
+    if (u_fill_light != vec3(0.0))
+        color += u_fill_light * (fur_shade_one(h, lean, lateral, fur_rig_light[0], fur_rig_half[0], subpixel,
+                                               map_color) - ambient);
+    if (u_rim_light != vec3(0.0))
+        color += u_rim_light * (fur_shade_one(h, lean, lateral, fur_rig_light[1], fur_rig_half[1], subpixel,
+                                              map_color) - ambient);
+    return color;
+#else
+    return key;
 #endif
 }
 

@@ -147,6 +147,13 @@ void main() {
     float shells = float(max(u_shells, 1));
     vec3 l = normalize(u_light_dir);
     vec3 hv = normalize(l - d);  // every point of the ray sees the eye along -d
+#if FURLAB_RIG
+    vec3 rig_l[2], rig_h[2];
+    for (int i = 0; i < 2; ++i) {
+        rig_l[i] = normalize(i == 0 ? u_fill_dir : u_rim_dir);
+        rig_h[i] = normalize(rig_l[i] - d);
+    }
+#endif
     // The strand's direction is at tilt + angle * h from n (wind.glsl's arc): from the
     // tip down, one rotation by angle / shells a layer.
     vec2 step_turn = vec2(cos(angle / shells), sin(angle / shells));
@@ -231,6 +238,12 @@ void main() {
         vec3 bb = v_tangent.w * cross(shade, tt);
         vec3 frame_light = vec3(dot(shade, l), dot(tt, l), dot(bb, l));
         vec3 frame_half = vec3(dot(shade, hv), dot(tt, hv), dot(bb, hv));
+#if FURLAB_RIG
+        for (int i = 0; i < 2; ++i) {
+            fur_rig_light[i] = vec3(dot(shade, rig_l[i]), dot(tt, rig_l[i]), dot(bb, rig_l[i]));
+            fur_rig_half[i] = vec3(dot(shade, rig_h[i]), dot(tt, rig_h[i]), dot(bb, rig_h[i]));
+        }
+#endif
         vec2 duv_dx = uv_dx + ray_offset(rays[0], dep) - offset, duv_dy = uv_dy + ray_offset(rays[1], dep) - offset;
         float subpixel_alpha = fur_subpixel_alpha(float(layer), shells, dot(dir, -d));
         vec4 coat = coat_layer_sampled(uv, s, float(layer), threshold, subpixel_alpha, frame_light, frame_half, true,

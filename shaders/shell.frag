@@ -9,6 +9,10 @@
 in vec2 v_uv;
 in vec3 v_light;
 in vec3 v_half;
+#if FURLAB_RIG
+in vec3 v_rig_light[2];
+in vec3 v_rig_half[2];
+#endif
 flat in float v_layer;
 flat in float v_threshold;
 in float v_subpixel_alpha;
@@ -18,6 +22,10 @@ uniform int u_pass;
 out vec4 frag_color;
 
 void main() {
+#if FURLAB_RIG
+    fur_rig_light = v_rig_light;
+    fur_rig_half = v_rig_half;
+#endif
     vec4 coat = coat_layer(v_uv, v_layer, v_threshold, v_subpixel_alpha, v_light, v_half, u_pass != 0, vec2(0.0),
                            vec2(0.0));
     if (u_pass != 0 && coat.a < 1.0 / 255.0) discard;

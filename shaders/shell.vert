@@ -19,6 +19,10 @@ uniform int u_first_layer;   // layer of instance 0
 out vec2 v_uv;
 out vec3 v_light;   // (N.L, T.L, B.L)
 out vec3 v_half;    // (N.H, T.H, B.H)
+#if FURLAB_RIG
+out vec3 v_rig_light[2];  // the fill's and the rim's, as v_light and v_half
+out vec3 v_rig_half[2];
+#endif
 flat out float v_layer;
 flat out float v_threshold;     // of this layer, see fur_threshold()
 out float v_subpixel_alpha;     // see fur_subpixel_alpha()
@@ -30,6 +34,10 @@ void main() {
     FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, h);
     v_light = f.light;
     v_half = f.halfway;
+#if FURLAB_RIG
+    v_rig_light = f.rig_light;
+    v_rig_half = f.rig_half;
+#endif
     v_threshold = fur_threshold(layer, float(max(u_shells, 1)));
     float facing = dot(f.dir, normalize(u_eye_pos - f.world));
     v_subpixel_alpha = fur_subpixel_alpha(layer, float(max(u_shells, 1)), facing);

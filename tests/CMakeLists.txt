@@ -9,6 +9,7 @@ add_executable(furlab_tests
   unit/file_read_test.cpp
   unit/file_browser_test.cpp
   unit/fur_params_test.cpp
+  unit/color_space_test.cpp
   unit/coats_test.cpp
   unit/look_revision_test.cpp
   unit/field_visit_test.cpp
@@ -91,6 +92,8 @@ add_executable(furlab_gltests
   gl/comb_gltest.cpp
   gl/groom_gltest.cpp
   gl/painted_map_gltest.cpp
+  gl/color_gltest.cpp
+  gl/rig_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 

@@ -35,14 +35,25 @@ struct AaFigures {
 
 AaFigures measure(Look p) {
     p.view.blur = Blur::none;
+
     Camera cam = test::renderer().default_camera(p, static_cast<float>(kW) / kH);
     Look off = p, on = p;
     off.view.antialias = false;
     on.view.antialias = true;
-    Image reference = test::box_down(render_at(off, kW * kScale, kH * kScale, cam), kScale);
+    Image reference = test::reference_down(render_at(off, kW * kScale, kH * kScale, cam), kScale, off);
     AaFigures f;
     f.plain = mean_abs_diff(render_at(off, kW, kH, cam), reference);
     f.antialiased = mean_abs_diff(render_at(on, kW, kH, cam), reference);
+    // In linear light, also the error of the light itself (every channel decoded).
+    if (p.view.lighting_space == LightingSpace::linear) {
+        auto light = [](Image im) {
+            for (uint8_t& v : im.rgba) v = static_cast<uint8_t>(std::lround(255.0f * srgb_to_linear(v / 255.0f)));
+            return im;
+        };
+        const double pl = mean_abs_diff(light(render_at(off, kW, kH, cam)), light(reference));
+        const double aa = mean_abs_diff(light(render_at(on, kW, kH, cam)), light(reference));
+        std::printf("[ figures  ] as light: plain %.3f, antialiased %.3f, ratio %.3f\n", pl, aa, aa / pl);
+    }
     if (const char* dir = std::getenv("FURLAB_AA_DUMP")) {
         std::string e, base = std::string(dir) + (p.coats[0].pattern == Pattern::strands ? "/strands-f" : "/f") + std::to_string(static_cast<int>(p.coats[0].frequency));
         write_png(base + "-reference.png", reference, e);
@@ -91,14 +102,22 @@ TEST(Antialias, HalvesTheErrorOfSubPixelStrands) {
 // holds for the two together and for the guard hairs alone. The short seed coat alone
 // is measured at 0.61: the seed's ratio grows as its coat gets shorter (0.48 at the
 // default 0.12, the same in a one-coat look), which is the seed's, not the stack's.
-TEST(Antialias, HalvesTheErrorOfEachPatternAsACoat) {
+// In the display lighting space, as measured before linear light (the stack's
+// arithmetic is the same in both; TwoCoatsInLinearLight measures the default space).
+static Look two_coats(LightingSpace space) {
     Look p;
+    p.view.lighting_space = space;
     p.motion.wind_strength = p.motion.gravity = 0.0f;
     p.coats[0].length = 0.07f;
     Coat guard = p.coats[0];
     guard.length = 0.12f;
     guard.pattern = Pattern::strands;
-    ASSERT_TRUE(insert_coat(p, 1, guard));
+    EXPECT_TRUE(insert_coat(p, 1, guard));
+    return p;
+}
+
+TEST(Antialias, HalvesTheErrorOfEachPatternAsACoat) {
+    Look p = two_coats(LightingSpace::display);
     for (int alone = 0; alone < 2; ++alone) {
         Look one = p;
         coat_holder(one, 1 - alone).visible = false;
@@ -109,4 +128,12 @@ TEST(Antialias, HalvesTheErrorOfEachPatternAsACoat) {
     std::printf("[ figures  ] both coats:\n");
     AaFigures both = measure(p);
     EXPECT_LE(both.antialiased, 0.5 * both.plain);
+}
+
+// The same two coats lit in linear light (the default) and graded: measured 0.53
+// together (0.48 the guard hairs alone, 0.61 the short seed coat), a little above
+// the display space's. The bound says how far it may go.
+TEST(Antialias, TwoCoatsInLinearLight) {
+    AaFigures both = measure(two_coats(LightingSpace::linear));
+    EXPECT_LE(both.antialiased, 0.56 * both.plain);
 }

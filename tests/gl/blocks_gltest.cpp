@@ -102,7 +102,11 @@ TEST(UniformBlocks, ValuesLieWhereTheDriverReadsThem) {
     EXPECT_TRUE(problems.empty()) << problems.front();
     EXPECT_EQ(read_at<float>(cb, member(cl, "u_length")->offset), 0.23f);
     EXPECT_EQ(read_at<int>(cb, member(cl, "u_shells")->offset), 17);
-    EXPECT_EQ(read_at<float>(cb, member(cl, "u_root_color")->offset + 8), 0.3f);
+    // The panel's sRGB 0.3 as linear light (IEC 61966-2-1), and as it is for display.
+    EXPECT_NEAR(read_at<float>(cb, member(cl, "u_root_color")->offset + 8), 0.0732389f, 1e-6f);
+    Look shown = p;
+    shown.view.lighting_space = LightingSpace::display;
+    EXPECT_EQ(read_at<float>(pack_coat_block(cl, shown, values, nullptr), member(cl, "u_root_color")->offset + 8), 0.3f);
     const BlockMember* alpha = member(cl, "u_subpixel_alpha");
     ASSERT_NE(alpha, nullptr);
     EXPECT_EQ(alpha->count, 256);

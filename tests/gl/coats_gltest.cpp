@@ -34,7 +34,7 @@ Image draw(const Look& p) { return test::render_image(p, test::default_camera(p,
 bool identical(const Image& a, const Image& b) { return a.width == b.width && a.height == b.height && a.rgba == b.rgba; }
 }  // namespace
 
-TEST(Coats, EveryLibraryLookDrawsTheSameFromItsVersion2Text) {
+TEST(Coats, EveryLibraryLookDrawsTheSameFromItsSavedText) {
     int count = 0, version_1 = 0;
     for (const auto& e : fs::directory_iterator(kLibrary)) {
         if (e.path().extension() != ".json") continue;
@@ -43,7 +43,7 @@ TEST(Coats, EveryLibraryLookDrawsTheSameFromItsVersion2Text) {
         version_1 += file.version == 1;
         PresetLoad again = parse_preset(preset_to_json(file.preset));
         ASSERT_TRUE(again.ok) << e.path();
-        EXPECT_EQ(again.version, 2);
+        EXPECT_EQ(again.version, kPresetVersion);
         EXPECT_TRUE(identical(draw(file.preset.params), draw(again.preset.params))) << e.path();
         ++count;
     }

@@ -170,7 +170,7 @@ AaRun aa_error(Look p) {
     Look off = p, on = p;
     off.view.antialias = false;
     on.view.antialias = true;
-    Image reference = test::box_down(render(off, cam, kAaW * 4, kAaH * 4), 4);
+    Image reference = test::reference_down(render(off, cam, kAaW * 4, kAaH * 4), 4, off);
     const Image plain_img = render(off, cam, kAaW, kAaH), filtered_img = render(on, cam, kAaW, kAaH);
     const std::string name = p.view.method == Method::march ? "march" : "shells";
     dump(name + "-aa-reference", reference);
@@ -192,7 +192,8 @@ AaRun shimmer(Look p) {
     Look off = p, on = p;
     off.view.antialias = false;
     on.view.antialias = true;
-    const Image ref_a = test::box_down(render(off, a, kAaW * 4, kAaH * 4), 4), ref_b = test::box_down(render(off, b, kAaW * 4, kAaH * 4), 4);
+    const Image ref_a = test::reference_down(render(off, a, kAaW * 4, kAaH * 4), 4, off),
+                ref_b = test::reference_down(render(off, b, kAaW * 4, kAaH * 4), 4, off);
     auto flicker = [&](const Look& q) {
         const Image x = render(q, a, kAaW, kAaH), y = render(q, b, kAaW, kAaH);
         double sum = 0;

@@ -65,6 +65,9 @@ TEST(Passes, EachPassOfTheFrameIsTimedInItsOrder) {
     bare.view.silhouette = Silhouette::none;
     bare.view.blur = Blur::none;
     bare.view.antialias = false;
+    // Linear light is graded in the post pass even with nothing to filter.
+    EXPECT_EQ(names(timed_frame(bare, wall)), (std::vector<std::string>{"base", "shells", "post"}));
+    bare.view.lighting_space = LightingSpace::display;
     EXPECT_EQ(names(timed_frame(bare, wall)), (std::vector<std::string>{"base", "shells"}));
 }
 

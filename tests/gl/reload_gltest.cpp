@@ -63,6 +63,7 @@ TEST(ShaderReload, SwapsProgramsKeepsTheLastGoodOneAndReportsErrors) {
     std::vector<ShaderDiagnostic> diags;
     Look p;
     p.view.silhouette = Silhouette::none;
+    p.view.tonemap = Tonemap::none;  // the filmic curve would roll magenta's 1 off to 214
     Image before = draw(*r, p);
 
     // An edit that compiles: every fragment magenta.

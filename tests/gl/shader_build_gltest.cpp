@@ -85,6 +85,7 @@ TEST(ShaderBuild, ReplacementShaderIsWhatRenders) {
     std::string err;
     ASSERT_TRUE(target.create(64, 48, err));
     Look p;
+    p.view.tonemap = Tonemap::none;  // the filmic curve would roll magenta's 1 off to 214
     r->draw(p, r->default_camera(p, 64.0f / 48), 0.0, target);
     Image img = target.read_pixels();
     const uint8_t* centre = img.at(32, 24);

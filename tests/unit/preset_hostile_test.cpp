@@ -6,6 +6,8 @@
 #include "tests/test_files.hpp"
 
 #include <gtest/gtest.h>
+
+#include <regex>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -48,10 +50,10 @@ TEST(PresetHostile, DuplicateKeysWarnWithTheirPathAndTheLastWins) {
 TEST(PresetHostile, HugeVersionIsReportedAsWritten) {
     PresetLoad r = parse_preset("{\"format\": \"furlab-preset\", \"version\": 18446744073709551615}");
     ASSERT_EQ(r.errors.size(), 1u);
-    EXPECT_EQ(r.errors[0], "/version: 18446744073709551615 is newer than this furlab reads (up to 2); update furlab");
+    EXPECT_EQ(r.errors[0], "/version: 18446744073709551615 is newer than this furlab reads (up to 3); update furlab");
     r = parse_preset("{\"format\": \"furlab-preset\", \"version\": 9223372036854775807}");
     ASSERT_EQ(r.errors.size(), 1u);
-    EXPECT_EQ(r.errors[0], "/version: 9223372036854775807 is newer than this furlab reads (up to 2); update furlab");
+    EXPECT_EQ(r.errors[0], "/version: 9223372036854775807 is newer than this furlab reads (up to 3); update furlab");
     r = parse_preset("{\"format\": \"furlab-preset\", \"version\": -9223372036854775808}");
     ASSERT_EQ(r.errors.size(), 1u);
     EXPECT_EQ(r.errors[0], "/version: expected 1 or later, got -9223372036854775808");
@@ -127,7 +129,7 @@ TEST(PresetHostile, MinusZeroSavesAsZeroAndTwoSavesAgree) {
     PresetLoad r = parse_preset(preset(R"(, "params": {"secondary_shift": -0.0, "primary_shift": -0})"));
     ASSERT_TRUE(r.ok) << (r.errors.empty() ? "" : r.errors.front());
     const std::string saved = preset_to_json(r.preset);
-    EXPECT_EQ(saved.find("-0"), std::string::npos) << saved;
+    EXPECT_FALSE(std::regex_search(saved, std::regex("-0([^.0-9]|$)"))) << saved;  // "-0", not "-0.3"
     PresetLoad again = parse_preset(saved);
     ASSERT_TRUE(again.ok);
     EXPECT_EQ(preset_to_json(again.preset), saved);

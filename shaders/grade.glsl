@@ -1,0 +1,40 @@
+// grade.glsl: the last step of a frame lit in linear light (lighting_space=linear):
+// the fur's light, times 2^exposure, through the tone curve, sRGB-encoded, and laid
+// over the background colour as the panel shows it. Mirrors params/color_space.cpp
+// (the tests compare the two). The scene holds the fur premultiplied over black
+// with its coverage in alpha, so the fur's own colour is rgb / a. It is laid over the
+// background after the curve, as light (a contour pixel half covered shows the mean
+// of the two lights, as a supersampled frame does), so the background is exactly the
+// colour chosen, whatever the exposure or curve.
+// Not here: blurring (blur.frag), the display lighting space (no grade at all).
+#ifndef FURLAB_GRADE_GLSL
+#define FURLAB_GRADE_GLSL
+
+uniform int u_grade;              // 1: linear light in, graded out; 0: as it is
+uniform float u_exposure_scale;   // 2^exposure
+uniform int u_tone_curve;            // 0: none (clip), 1: filmic
+uniform vec3 u_background_light;  // the panel's background colour, decoded to light
+
+vec3 grade_srgb(vec3 c) {
+    c = clamp(c, 0.0, 1.0);
+    vec3 lo = c * 12.92;
+    vec3 hi = 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055;
+    return mix(hi, lo, vec3(lessThanEqual(c, vec3(0.0031308))));
+}
+
+vec3 grade_tonemap(vec3 x) {
+    x = max(x, vec3(0.0));
+    if (u_tone_curve == 0) return min(x, vec3(1.0));
+    vec3 s = 0.6 * x;
+    return clamp(s * (2.51 * s + 0.03) / (s * (2.43 * s + 0.59) + 0.14), 0.0, 1.0);
+}
+
+// The pixel shown for the scene's `c` (premultiplied, coverage in alpha).
+vec3 graded(vec4 c) {
+    if (u_grade == 0) return c.rgb;
+    float a = clamp(c.a, 0.0, 1.0);
+    vec3 fur = a < 1.0 / 4096.0 ? vec3(0.0) : grade_tonemap(c.rgb / a * u_exposure_scale);
+    return grade_srgb(mix(u_background_light, fur, a));
+}
+
+#endif

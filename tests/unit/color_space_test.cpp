@@ -1,0 +1,75 @@
+// color_space_test.cpp: the colour arithmetic of the linear lighting space
+// (params/color_space.hpp) and the preset upgrade that keeps older looks as they
+// looked: a preset from before version 3 says nothing of the lighting space, so it
+// loads lit as displayed and without a tone curve; one that says loads as it says.
+#include "params/color_space.hpp"
+#include "presets/preset.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace furlab;
+
+TEST(ColorSpace, SrgbDecodesAndEncodesBack) {
+    EXPECT_FLOAT_EQ(srgb_to_linear(0.0f), 0.0f);
+    EXPECT_FLOAT_EQ(srgb_to_linear(1.0f), 1.0f);
+    EXPECT_NEAR(srgb_to_linear(0.5f), 0.214041f, 1e-6f);  // IEC 61966-2-1
+    EXPECT_NEAR(srgb_to_linear(0.04f), 0.04f / 12.92f, 1e-7f);  // the linear segment
+    for (int i = 0; i <= 255; ++i) {
+        const float v = static_cast<float>(i) / 255.0f;
+        EXPECT_NEAR(linear_to_srgb(srgb_to_linear(v)), v, 1e-5f) << i;
+    }
+    EXPECT_FLOAT_EQ(srgb_to_linear(2.0f), 1.0f);  // clamped, as GL's sRGB decoding is
+}
+
+TEST(ColorSpace, TheFilmicCurveHasAToeAndRollsOffBelowOne) {
+    EXPECT_EQ(tonemapped(glm::vec3(0.0f), Tonemap::filmic), glm::vec3(0.0f));
+    EXPECT_EQ(tonemapped(glm::vec3(3.0f), Tonemap::none), glm::vec3(1.0f));
+    // (The fit rises past 1 at 0.6 x = 7.24, about 3.6 stops over 1: white from there.)
+    float last = 0.0f;
+    for (float x = 0.01f; x < 12.0f; x *= 1.5f) {
+        const float y = tonemapped(glm::vec3(x), Tonemap::filmic).x;
+        EXPECT_GT(y, last) << x;  // rising
+        EXPECT_LT(y, 1.0f) << x;  // never clipped
+        last = y;
+    }
+    // Mid-grey 0.18 stays near mid-grey; light at 1 is kept off white.
+    EXPECT_NEAR(tonemapped(glm::vec3(0.18f), Tonemap::filmic).x, 0.14f, 0.02f);
+    EXPECT_LT(tonemapped(glm::vec3(1.0f), Tonemap::filmic).x, 0.7f);
+    // The grade: exposure is a power of two on the light.
+    EXPECT_EQ(graded(glm::vec3(0.1f), 1.0f, Tonemap::none), linear_to_srgb(glm::vec3(0.2f)));
+}
+
+TEST(ColorSpace, ThePanelsColoursAreDecodedOnlyForLinearLight) {
+    Look p;
+    EXPECT_EQ(p.view.lighting_space, LightingSpace::linear);
+    EXPECT_EQ(shading_color(glm::vec3(0.5f), p), srgb_to_linear(glm::vec3(0.5f)));
+    p.view.lighting_space = LightingSpace::display;
+    EXPECT_EQ(shading_color(glm::vec3(0.5f), p), glm::vec3(0.5f));
+}
+
+TEST(ColorSpace, OlderPresetsLoadLitAsDisplayedAndNewOnesAsTheySay) {
+    const std::string v1 = R"({"format": "furlab-preset", "version": 1, "params": {"length": 0.3}})";
+    const std::string v2 = R"({"format": "furlab-preset", "version": 2, "view": {"shells": 12}})";
+    const std::string v2_bare = R"({"format": "furlab-preset", "version": 2})";
+    const std::string v2_said = R"({"format": "furlab-preset", "version": 2, "view": {"tonemap": "filmic"}})";
+    const std::string v3 = R"({"format": "furlab-preset", "version": 3, "view": {"shells": 12}})";
+    for (const std::string& text : {v1, v2, v2_bare}) {
+        PresetLoad r = parse_preset(text);
+        ASSERT_TRUE(r.ok) << r.errors[0];
+        EXPECT_TRUE(r.warnings.empty()) << r.warnings[0];
+        EXPECT_EQ(r.preset.params.view.lighting_space, LightingSpace::display) << text;
+        EXPECT_EQ(r.preset.params.view.tonemap, Tonemap::none) << text;
+    }
+    PresetLoad said = parse_preset(v2_said);
+    ASSERT_TRUE(said.ok);
+    EXPECT_EQ(said.preset.params.view.lighting_space, LightingSpace::display);
+    EXPECT_EQ(said.preset.params.view.tonemap, Tonemap::filmic);
+    PresetLoad now = parse_preset(v3);
+    ASSERT_TRUE(now.ok);
+    EXPECT_EQ(now.preset.params.view.lighting_space, LightingSpace::linear);
+    EXPECT_EQ(now.preset.params.view.tonemap, Tonemap::filmic);
+    // A /view that is not an object is the reader's error, not the upgrade's crash.
+    PresetLoad bad = parse_preset(R"({"format": "furlab-preset", "version": 2, "view": [1]})");
+    ASSERT_FALSE(bad.ok);
+    EXPECT_NE(bad.errors[0].find("/view"), std::string::npos) << bad.errors[0];
+}
