@@ -112,6 +112,52 @@ const MapImage* AssetCache::map(const std::string& path, std::string& error) con
     return it->second.error.empty() ? &it->second.map : nullptr;
 }
 
+const EnvironmentAsset* AssetCache::load_environment(const Look& look, std::string& error) {
+    const std::string& path = look.scene.environment_path;
+    if (look.scene.environment == Environment::file && !path.empty()) {
+        auto it = environments_.find(path);
+        const Stamp now = stamp_of(path);
+        if (it == environments_.end() || !(it->second.stamp == now)) {
+            EnvironmentEntry& e = environments_[path];
+            e.stamp = now;
+            std::optional<FloatImage> img = read_hdr(path, e.error);
+            e.asset = {};
+            if (img) {
+                e.asset.sh = irradiance_sh(*img);
+                e.asset.panorama = std::move(*img);
+                e.asset.id = next_id_++;
+                e.error.clear();
+            }
+        }
+    }
+    return environment(look, error);
+}
+
+const EnvironmentAsset* AssetCache::environment(const Look& look, std::string& error) const {
+    const Environment kind = look.scene.environment;
+    if (kind == Environment::studio || kind == Environment::sky) {
+        // Generated once per process: the same light for every look that names it.
+        auto make = [](Environment k, uint64_t id) {
+            EnvironmentAsset a;
+            a.panorama = generated_environment(k);
+            a.sh = irradiance_sh(a.panorama);
+            a.id = id;  // above any id the cache counts to
+            return a;
+        };
+        static const EnvironmentAsset studio = make(Environment::studio, 1ull << 62);
+        static const EnvironmentAsset sky = make(Environment::sky, (1ull << 62) + 1);
+        return kind == Environment::sky ? &sky : &studio;
+    }
+    if (kind != Environment::file) return nullptr;
+    auto it = environments_.find(look.scene.environment_path);
+    if (it == environments_.end()) {
+        error = look.scene.environment_path + ": not loaded";
+        return nullptr;
+    }
+    error = it->second.error;
+    return error.empty() ? &it->second.asset : nullptr;
+}
+
 void AssetCache::put_map(const std::string& key, const Image& painted, const PaintRect* rect) {
     MapEntry& e = maps_[key];
     e.embedded = true;  // never looked for on disk
@@ -201,6 +247,8 @@ std::string AssetCache::prepare(const Look& look, std::vector<std::string>* note
         add_embedded(m->mesh->color_texture, m->mesh->color_texture_bytes);
         embedded_done_.insert(look.scene.model_path);
     }
+    if (std::string error; look.scene.environment == Environment::file && !load_environment(look, error))
+        failed(error, "environment");
     for (int c = 0; c < coat_count(look); ++c) {
         const Look coat = with_model_maps(coat_params(look, c));
         for (const FieldInfo& f : fields()) {

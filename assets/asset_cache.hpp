@@ -9,6 +9,7 @@
 // upload it anew. No GL: what becomes a texture or a buffer is the renderer's.
 #pragma once
 
+#include "assets/environment.hpp"
 #include "assets/image.hpp"
 #include "geometry/mesh.hpp"
 #include "geometry/silhouette_edges.hpp"
@@ -47,6 +48,13 @@ struct MapImage {
     };
     uint64_t revision = 0;
     std::vector<Change> changes;
+};
+
+// An environment as a frame lights with it: the panorama and its diffuse light.
+struct EnvironmentAsset {
+    FloatImage panorama;
+    std::array<glm::vec3, 9> sh{};  // irradiance_sh(panorama)
+    uint64_t id = 0;                // new whenever the panorama is
 };
 
 class AssetCache {
@@ -106,9 +114,17 @@ public:
     // standing in for an empty color_map).
     std::vector<std::string> map_paths(const Look& look) const;
 
+    // The environment a look names: a generated one (made once), or its .hdr file,
+    // loaded now (load_environment: again when the file changed) or as last loaded
+    // (environment). nullptr for none, or with `error` ("FILE: what is wrong") when
+    // the file does not read: the frame then lights with the constant ambient.
+    const EnvironmentAsset* load_environment(const Look& look, std::string& error);
+    const EnvironmentAsset* environment(const Look& look, std::string& error) const;
+
     // What a frame of `look` needs, loaded now: its model file (unless deferred, or
     // `import_models` is false: the editor imports on its worker), the model's
-    // embedded texture and every coat's maps, again where a file changed.
+    // embedded texture, every coat's maps and its environment file, again where a
+    // file changed.
     // Failures are kept (the frame draws without them and says why); `notes` gets the
     // import's warnings. The first failure of a file the look names, as "FILE: what is
     // wrong", is returned with its field's key in `failed_key` (a map's, or "model");
@@ -135,6 +151,12 @@ private:
     std::map<std::string, std::string> errors_;
     std::set<std::string> deferred_;
     std::map<std::string, MapEntry> maps_;
+    struct EnvironmentEntry {
+        EnvironmentAsset asset;
+        Stamp stamp;
+        std::string error;
+    };
+    std::map<std::string, EnvironmentEntry> environments_;
     std::set<std::string> embedded_done_;  // model files whose texture was handed over
     uint64_t next_id_ = 1;
 };

@@ -1,5 +1,5 @@
 // image_io.cpp: PNG encode and PNG/JPEG decode through stb (the one place stb's
-// implementation is compiled), with an atomic file write. stb never opens a file
+// implementation is compiled), and Radiance .hdr decode for environments, with an atomic file write. stb never opens a file
 // here: the bytes come through io/file_read.
 #include "assets/image_io.hpp"
 
@@ -7,6 +7,7 @@
 #define STB_IMAGE_IMPLEMENTATION
 #define STBI_ONLY_PNG
 #define STBI_ONLY_JPEG
+#define STBI_ONLY_HDR  // the environments' panoramas (read_hdr); maps refuse them
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 #pragma GCC diagnostic ignored "-Wunused-but-set-variable"
@@ -77,6 +78,11 @@ std::optional<Image> decode_image(std::string_view bytes, const std::string& nam
         return std::nullopt;
     }
     int w = 0, h = 0, comp = 0;
+    // An .hdr panorama is an environment's (read_hdr), not a map's.
+    if (stbi_is_hdr_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()))) {
+        error = name + ": a Radiance .hdr image; maps are PNG or JPEG (an .hdr file is an environment)";
+        return std::nullopt;
+    }
     // The size from the header first: a 261 KB PNG can declare 16384x16384, which
     // decoded is a gigabyte before anyone has looked at it.
     if (!stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &w,
@@ -102,6 +108,46 @@ std::optional<Image> decode_image(std::string_view bytes, const std::string& nam
     img.rgba.assign(data, data + static_cast<size_t>(w) * h * 4);
     stbi_image_free(data);
     return img;
+}
+
+std::optional<FloatImage> read_hdr(const std::string& path, std::string& error) {
+    std::optional<std::string> bytes = read_file(path, kMaxImageBytes, error);
+    if (!bytes) return std::nullopt;
+    const auto* data = reinterpret_cast<const stbi_uc*>(bytes->data());
+    const int size = static_cast<int>(std::min<size_t>(bytes->size(), INT_MAX));
+    int w = 0, h = 0, comp = 0;
+    if (bytes->empty() || !stbi_is_hdr_from_memory(data, size) || !stbi_info_from_memory(data, size, &w, &h, &comp)) {
+        const char* why = bytes->empty() ? "it is empty" : stbi_failure_reason();
+        error = path + ": not a Radiance .hdr image furlab can read" + (why && *why ? std::string(" (") + why + ")" : "");
+        return std::nullopt;
+    }
+    if (std::string why = image_size_refusal(w, h); !why.empty()) {
+        error = path + ": " + why;
+        return std::nullopt;
+    }
+    float* pixels = stbi_loadf_from_memory(data, size, &w, &h, &comp, 3);
+    if (!pixels) {
+        const char* why = stbi_failure_reason();
+        error = path + ": not a Radiance .hdr image furlab can read" + (why && *why ? std::string(" (") + why + ")" : "");
+        return std::nullopt;
+    }
+    FloatImage img;
+    img.width = w;
+    img.height = h;
+    img.rgb.assign(pixels, pixels + static_cast<size_t>(w) * h * 3);
+    stbi_image_free(pixels);
+    return img;
+}
+
+bool write_hdr(const std::string& path, const FloatImage& img, std::string& error) {
+    std::vector<uint8_t> bytes;
+    if (img.width < 1 || img.height < 1 || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3 ||
+        !stbi_write_hdr_to_func(append_bytes, &bytes, img.width, img.height, 3, img.rgb.data())) {
+        error = path + ": cannot encode the image as .hdr";
+        return false;
+    }
+    return write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                                 error);
 }
 
 }  // namespace furlab

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace furlab {
 
@@ -34,5 +35,17 @@ std::optional<Image> read_png(const std::string& path, std::string& error);
 std::optional<Image> read_image(const std::string& path, std::string& error);
 // Decodes PNG or JPEG bytes (an embedded texture); `name` prefixes the error.
 std::optional<Image> decode_image(std::string_view bytes, const std::string& name, std::string& error);
+
+// A linear-light RGB image (rows top first, three floats a pixel): a Radiance .hdr
+// environment as decoded.
+struct FloatImage {
+    int width = 0, height = 0;
+    std::vector<float> rgb;
+};
+// Reads a Radiance RGBE (.hdr) file, with the images' size limits judged from its
+// header; nullopt with `error` ("FILE: what is wrong").
+std::optional<FloatImage> read_hdr(const std::string& path, std::string& error);
+// Writes `img` as a Radiance .hdr file, atomically (tests make their environments).
+bool write_hdr(const std::string& path, const FloatImage& img, std::string& error);
 
 }  // namespace furlab

@@ -2,6 +2,7 @@
 # the parameters a shader declares. No GL, no JSON, no UI.
 add_library(furlab_params STATIC
   fur_params.cpp
+  field_names.cpp
   coats.cpp
   variants.cpp
   setting_text.cpp

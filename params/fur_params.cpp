@@ -21,7 +21,7 @@ const std::pair<std::string_view, std::string_view> kUnits[] = {
     {"shells", "layers"}, {"length", "units"}, {"thickness", "cells"}, {"clump_size", "cells"},
     {"curl", "turns"}, {"curl_radius", "cells"}, {"noise_distortion", "periods"}, {"noise_size", "texels"},
     {"wind_speed", "Hz"}, {"stiffness", "1/s^2"}, {"damping", "1/s"}, {"blur_radius", "px"}, {"groom_map_size", "texels"},
-    {"exposure", "EV"},
+    {"exposure", "EV"}, {"environment_rotation", "deg"},
 };
 
 // What a map field with no map samples where it is not white (a factor of 1).
@@ -146,6 +146,15 @@ const std::vector<FieldInfo> kFields = with_scopes({
     {"rim_color", "Rim colour", "light", FieldType::Color, &Scene::rim_color, 0, 1, "Colour of the rim light (sRGB).", {}, false},
     {"rim_intensity", "Rim intensity", "light", FieldType::Float, &Scene::rim_intensity, 0, 8,
      "Strength of the rim light; 0 is off.", {}, false},
+    {"environment", "Environment", "environment", FieldType::Enum, &Scene::environment, 0, 2,
+     "The light around the model: none (the coat's ambient alone), studio or sky (generated), or the path of "
+     "a Radiance .hdr file (an equirectangular panorama). It replaces the constant ambient by the light from "
+     "around each strand, and adds highlights from it.", {"none", "studio", "sky"}, false, false,
+     &Scene::environment_path},
+    {"environment_rotation", "Rotation", "environment", FieldType::Float, &Scene::environment_rotation, -360, 360,
+     "Turns the environment about the up axis, in degrees. Shift+right drag in the view turns it."},
+    {"environment_intensity", "Intensity", "environment", FieldType::Float, &Scene::environment_intensity, 0, 8,
+     "Scales the environment's light (its diffuse light and its highlights)."},
     {"light_follows_camera", "Light follows camera", "light", FieldType::Bool, &Scene::light_follows_camera, 0, 1,
      "The light turns with the camera: the light direction is then taken in the view (x right, y up, z towards "
      "you), so the side you look at stays lit while you orbit. Ctrl+drag in the view places the light either way.",
@@ -257,22 +266,6 @@ const std::vector<FieldInfo> kFields = with_scopes({
      "bristle over a sleek undercoat)."},
 });
 
-
-size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<size_t> row(b.size() + 1);
-    for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (size_t i = 1; i <= a.size(); ++i) {
-        size_t diag = row[0];
-        row[0] = i;
-        for (size_t j = 1; j <= b.size(); ++j) {
-            size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1] ? 1u : 0u)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
-
 }  // namespace
 
 std::span<const FieldInfo> fields() { return kFields; }
@@ -303,7 +296,7 @@ const Look& default_params() {
 }
 
 namespace {
-// The text of a typed reference; `model_path` is the scene's, for the enum that also
+// The text of a typed reference; `model_path` is the scene's path for an enum that also
 // takes a path (`model`).
 struct FormatRef {
     const FieldInfo& field;
@@ -328,7 +321,7 @@ struct FormatRef {
 }  // namespace
 
 std::string format_value(const FieldInfo& field, const Look& p, int coat) {
-    return visit_field(field, p, coat, FormatRef{field, &p.scene.model_path});
+    return visit_field(field, p, coat, FormatRef{field, field.path_member ? &(p.scene.*field.path_member) : nullptr});
 }
 
 std::string model_key(const Look& p) {
@@ -350,46 +343,6 @@ const std::string* file_path_of(const FieldInfo& field, const Look& p, int coat)
 
 std::string* file_path_of(const FieldInfo& field, Look& p, int coat) {
     return const_cast<std::string*>(file_path_of(field, static_cast<const Look&>(p), coat));
-}
-
-std::string_view nearest_key(std::string_view unknown) {
-    std::string_view best;
-    size_t best_d = SIZE_MAX;
-    for (const FieldInfo& f : kFields) {
-        size_t d = edit_distance(unknown, f.key);
-        // A key that contains the typed word ("tilt" -> "normal_tilt") is a good hint too.
-        if (unknown.size() >= 3 && f.key.find(unknown) != std::string_view::npos) d = std::min(d, size_t{2});
-        if (d < best_d) {
-            best_d = d;
-            best = f.key;
-        }
-    }
-    // Beyond about half the word, a suggestion is noise rather than help.
-    if (best_d > std::max<size_t>(2, unknown.size() / 2)) return {};
-    return best;
-}
-
-const char* scope_name(Scope scope) {
-    switch (scope) {
-    case Scope::scene: return "scene";
-    case Scope::coat: return "coat";
-    case Scope::motion: return "motion";
-    case Scope::view: return "view";
-    }
-    return "?";
-}
-
-const char* field_type_name(FieldType type) {
-    switch (type) {
-    case FieldType::Int: return "integer";
-    case FieldType::Float: return "number";
-    case FieldType::Bool: return "boolean";
-    case FieldType::Enum: return "enum";
-    case FieldType::Color: return "colour";
-    case FieldType::Vec3: return "vec3";
-    case FieldType::Path: return "path";
-    }
-    return "?";
 }
 
 float wrapped_s_frequency(float frequency) {

@@ -41,6 +41,9 @@ enum class LightingSpace : int { display = 0, linear = 1 };
 // The curve the linear frame is graded through before sRGB encoding: none (clipped at
 // 1) or filmic (Narkowicz's fit of the ACES curve: a toe, and highlights that roll off).
 enum class Tonemap : int { none = 0, filmic = 1 };
+// The light around the model (assets/environment.hpp): none (the constant ambient),
+// a generated studio or sky, or a Radiance .hdr file (Scene::environment_path).
+enum class Environment : int { none = 0, studio = 1, sky = 2, file = 3 };
 
 // A look is its scene, a stack of 1..kMaxCoats coats (params/coats.hpp), its motion
 // and its view (docs/parameters.md says which setting is whose, and why). Each struct
@@ -117,6 +120,13 @@ struct Scene {
     glm::vec3 rim_dir{-0.3f, 0.5f, -1.0f};   // from behind: it lights the contour
     glm::vec3 rim_color{1.0f};
     float rim_intensity = 0.0f;
+    // The environment: diffuse light (spherical harmonics, in place of the constant
+    // ambient) and highlights (a mip chain by gloss) from the light around the model,
+    // turned about +y by environment_rotation degrees.
+    Environment environment = Environment::none;
+    std::string environment_path;  // the .hdr file when environment is Environment::file
+    float environment_rotation = 0.0f;
+    float environment_intensity = 1.0f;
     // The lights turn with the camera: their directions are then in the camera's space (x
     // right, y up, z towards the viewer), so the side in view stays lit while orbiting.
     bool light_follows_camera = false;
@@ -195,7 +205,7 @@ const char* scope_name(Scope scope);
 template <class S>
 using MemberPtr = std::variant<int S::*, float S::*, bool S::*, glm::vec3 S::*, std::string S::*, Model S::*,
                                NormalTiltMode S::*, Silhouette S::*, Blur S::*, Pattern S::*, Lighting S::*,
-                               Method S::*, UpAxis S::*, LightingSpace S::*, Tonemap S::*>;
+                               Method S::*, UpAxis S::*, LightingSpace S::*, Tonemap S::*, Environment S::*>;
 // A row's member, of whichever struct: the alternatives in the order of Scope, so a
 // row's scope is the index of its alternative (set by the table, never by hand).
 using FieldMember = std::variant<MemberPtr<Scene>, MemberPtr<Coat>, MemberPtr<Motion>, MemberPtr<View>>;
@@ -245,12 +255,13 @@ struct FieldInfo {
 // The `#define` lines of the variant switches for `p` (plus FURLAB_NOISE and
 // FURLAB_WIND, 0 when those features' strengths are all zero; inertia counts for the
 // wind, whose force it adds to; FURLAB_MAPS, 1 when a map field names a file; and FURLAB_RIG, 1 when
-// the lights are more than a white key at 1), and a key that tells
+// the lights are more than a white key at 1; FURLAB_ENV, 1 when an environment lights the look), and a
+// key that tells
 // variants apart (one bit per define).
 std::string variant_defines(const Look& p);
 unsigned variant_key(const Look& p);
 // The names of those defines, in the order variant_defines writes them
-// ("FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", "FURLAB_RIG", then FURLAB_<KEY> of each `variant` field):
+// ("FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", "FURLAB_RIG", "FURLAB_ENV", then FURLAB_<KEY> of each `variant` field):
 // what the shader check combines into every variant.
 std::vector<std::string> variant_define_names();
 

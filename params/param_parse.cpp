@@ -53,7 +53,7 @@ std::string expected_text(const FieldInfo& f) {
         [&](EnumCRef k) {
             std::string s = "one of ";
             for (size_t i = 0; i < k.options.size(); ++i) s += (i ? "|" : "") + std::string(k.options[i]);
-            if (f.path_member) s += " or the path of a mesh file";
+            if (f.path_member) s += f.key == "model" ? " or the path of a mesh file" : " or the path of a file";
             return s;
         },
         [&](ColorCRef) { return "three numbers r,g,b in " + range; },

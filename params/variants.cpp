@@ -35,6 +35,11 @@ bool rig(const Look& p) {
     return s.fill_intensity > 0 || s.rim_intensity > 0 || s.key_intensity != 1.0f || s.key_color != glm::vec3(1.0f);
 }
 
+// Whether the environment lights the look (FURLAB_ENV).
+bool lit_by_environment(const Look& p) {
+    return p.scene.environment != Environment::none && p.scene.environment_intensity > 0;
+}
+
 bool strand_near4(const Look& p) {
     return p.coats[0].pattern == Pattern::strands && strand_grid(p).near4;
 }
@@ -47,7 +52,8 @@ std::string variant_defines(const Look& p) {
                       (p.coats[0].noise_distortion > 0 || p.coats[0].noise_frequency_variation > 0 ? "1\n" : "0\n") +
                       "#define FURLAB_WIND " + (bends(p) ? "1\n" : "0\n") +
                       "#define FURLAB_MAPS " + (any_map(p) ? "1\n" : "0\n") +
-                      "#define FURLAB_RIG " + (rig(p) ? "1\n" : "0\n");
+                      "#define FURLAB_RIG " + (rig(p) ? "1\n" : "0\n") +
+                      "#define FURLAB_ENV " + (lit_by_environment(p) ? "1\n" : "0\n");
     for (const FieldInfo& f : fields()) {
         if (!f.variant) continue;
         std::string name(f.key);
@@ -58,7 +64,7 @@ std::string variant_defines(const Look& p) {
 }
 
 std::vector<std::string> variant_define_names() {
-    std::vector<std::string> names{"FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", "FURLAB_RIG"};
+    std::vector<std::string> names{"FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", "FURLAB_RIG", "FURLAB_ENV"};
     for (const FieldInfo& f : fields()) {
         if (!f.variant) continue;
         std::string name(f.key);
@@ -71,8 +77,9 @@ std::vector<std::string> variant_define_names() {
 
 unsigned variant_key(const Look& p) {
     unsigned key = (p.coats[0].noise_distortion > 0 || p.coats[0].noise_frequency_variation > 0 ? 1u : 0u) |
-                   (bends(p) ? 2u : 0u) | (any_map(p) ? 4u : 0u) | (rig(p) ? 8u : 0u);
-    unsigned bit = 16;
+                   (bends(p) ? 2u : 0u) | (any_map(p) ? 4u : 0u) | (rig(p) ? 8u : 0u) |
+                   (lit_by_environment(p) ? 16u : 0u);
+    unsigned bit = 32;
     for (const FieldInfo& f : fields()) {
         if (!f.variant) continue;
         if (variant_value(f, p)) key |= bit;

@@ -25,6 +25,7 @@ add_library(furlab_renderer STATIC
   renderer_silhouettes.cpp
   renderer_post.cpp
   renderer_maps.cpp
+  renderer_environment.cpp
   renderer_march.cpp
   renderer_coats.cpp
 )

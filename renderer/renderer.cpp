@@ -137,6 +137,7 @@ void Renderer::draw_layers(GpuMesh& mesh, const Look& params, const glm::mat4& v
     const ProgramSet* progs = programs_for(params, diags);
     if (!progs) return;
     bind_maps(params);
+    bind_environment(params);
     const ShaderProgram& shell = program(*progs, ProgramId::shell);
     upload_frame_block(shell, params, view_proj, eye, glm::mat4(1.0f));
     add_coat_block(shell, params);
@@ -184,6 +185,13 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
         patched->scene.fill_dir = to_world * asked.scene.fill_dir;
         patched->scene.rim_dir = to_world * asked.scene.rim_dir;
     }
+    // An environment file the cache does not hold (missing, or not an .hdr): lit by the
+    // constant ambient, and the note says why.
+    if (std::string error; asked.scene.environment != Environment::none && !assets_->environment(asked, error)) {
+        if (!patched) patched = asked;
+        patched->scene.environment = Environment::none;
+        notes_.push_back(error + "; lighting without the environment");
+    }
     const Look& params = patched ? *patched : asked;
     // Several coats, or the one hidden: drawn layer by layer (renderer_coats.cpp). A
     // one-coat look draws as it did before coats.
@@ -207,6 +215,7 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
     GpuMesh& mesh = model.gpu;
     update_noise(params);
     bind_maps(params);
+    bind_environment(params);
 
     // With post-processing the scene goes to an offscreen target whose alpha keeps the
     // model's coverage (cleared to 0) for the contour mask; without, straight to the

@@ -155,6 +155,10 @@ private:
     std::optional<Look> with_model_maps(const Look& params, Model& model) const;
     // Binds every map field's texture (white for none) to its unit, noting what fails.
     void bind_maps(const Look& params);
+    // The environment (renderer_environment.cpp): its panorama, uploaded when new, bound
+    // to kEnvironmentUnit, and its coefficients kept for use(). `params` names one the
+    // cache holds (draw() lights without one it lacks).
+    void bind_environment(const Look& params);
     // The frame's uniform blocks (renderer/uniform_blocks.hpp): the frame block of
     // `look`, then one coat block per coat drawn, in the layouts of the programs given.
     void upload_frame_block(const ShaderProgram& prog, const Look& look, const glm::mat4& view_proj,
@@ -218,6 +222,9 @@ private:
     std::map<std::string, FileModel> files_;
     MapTextures maps_;
     gl::Texture noise_;
+    gl::Texture environment_;
+    uint64_t environment_id_ = 0;
+    std::array<glm::vec3, 9> environment_sh_{};
     int noise_size_ = 0, noise_seed_ = -1;
     gl::VertexArray empty_vao_, polygon_vao_;
     gl::Buffer polygon_vbo_;

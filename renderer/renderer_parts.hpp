@@ -22,6 +22,8 @@ inline constexpr float kFrontMargin = 0.3f;
 // The contour filter of `antialias` when no blur is asked for: a Gaussian of this
 // sigma along the contour only (the shells' polygon edges alias there).
 inline constexpr float kContourSigma = 0.7f;
+// The environment's panorama (environment.glsl's u_env_map): past the maps' units.
+inline constexpr GLint kEnvironmentUnit = 12;
 
 // A row of the program table built from `dir` with `defines`, its blocks checked and
 // bound, its samplers set (renderer_programs.cpp); empty with diagnostics on failure.

@@ -196,6 +196,10 @@ void Renderer::use(const ShaderProgram& prog, size_t coat, const Look& p, double
     glUseProgram(prog.id());
     blocks_.bind_coat(coat);
     upload_shader_params(prog, p);
+    // The environment's (FURLAB_ENV programs only declare them).
+    if (const GLint sh = prog.uniform("u_env_sh"); sh >= 0)
+        glUniform3fv(sh, 9, &environment_sh_[0].x);
+    if (const GLint env = prog.uniform("u_env_map"); env >= 0) glUniform1i(env, kEnvironmentUnit);
     // Seconds wrap every hour: float time loses the wind's sub-frame precision past that.
     glUniform1f(prog.uniform("u_time"), static_cast<float>(std::fmod(time, 3600.0)));
 }

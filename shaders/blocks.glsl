@@ -34,6 +34,8 @@ layout(std140) uniform FurFrame {
     vec3 u_rim_light;
     vec3 u_fill_dir;
     vec3 u_rim_dir;
+    float u_environment_rotation;   // degrees about +y (environment.glsl)
+    float u_environment_intensity;
 };
 
 layout(std140) uniform FurCoat {

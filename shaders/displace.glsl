@@ -9,6 +9,7 @@
 #include "comb.glsl"
 #include "wind.glsl"
 #include "layers.glsl"
+#include "environment.glsl"
 
 // u_model_matrix, u_eye_pos and u_light_dir are in blocks.glsl's frame block.
 
@@ -22,6 +23,10 @@ struct FurPoint {
 #if FURLAB_RIG
     vec3 rig_light[2];  // the same for the fill and the rim light
     vec3 rig_half[2];
+#endif
+#if FURLAB_ENV
+    vec3 env_diffuse;   // environment.glsl's, for the shading direction
+    vec3 env_radiance;  // the light the highlight mirrors
 #endif
 };
 
@@ -62,6 +67,10 @@ FurPoint fur_displace(vec3 position, vec3 normal, vec4 tangent, vec2 uv, float h
         f.rig_light[i] = vec3(dot(shade, li), dot(t, li), dot(b, li));
         f.rig_half[i] = vec3(dot(shade, hi), dot(t, hi), dot(b, hi));
     }
+#endif
+#if FURLAB_ENV
+    f.env_diffuse = env_diffuse(shade);
+    f.env_radiance = env_radiance(env_mirror(shade, eye), env_exponent());
 #endif
     return f;
 }

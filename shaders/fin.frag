@@ -14,6 +14,10 @@ in vec2 v_uv;
 in float v_height;
 in vec3 v_light;
 in vec3 v_half;
+#if FURLAB_ENV
+in vec3 v_env_diffuse;
+in vec3 v_env_radiance;
+#endif
 #if FURLAB_RIG
 in vec3 v_rig_light[2];
 in vec3 v_rig_half[2];
@@ -26,6 +30,10 @@ in float v_subpixel_alpha;
 out vec4 frag_color;
 
 void main() {
+#if FURLAB_ENV
+    fur_env_diffuse = v_env_diffuse;
+    fur_env_radiance = v_env_radiance;
+#endif
 #if FURLAB_RIG
     fur_rig_light = v_rig_light;
     fur_rig_half = v_rig_half;

@@ -16,6 +16,10 @@ out vec2 v_uv;
 out float v_height;
 out vec3 v_light;
 out vec3 v_half;
+#if FURLAB_ENV
+out vec3 v_env_diffuse;   // environment.glsl's, evaluated at the vertex
+out vec3 v_env_radiance;
+#endif
 #if FURLAB_RIG
 out vec3 v_rig_light[2];  // the fill's and the rim's, as v_light and v_half
 out vec3 v_rig_half[2];
@@ -28,6 +32,10 @@ void main() {
     FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, a_height);
     v_light = f.light;
     v_half = f.halfway;
+#if FURLAB_ENV
+    v_env_diffuse = f.env_diffuse;
+    v_env_radiance = f.env_radiance;
+#endif
 #if FURLAB_RIG
     v_rig_light = f.rig_light;
     v_rig_half = f.rig_half;

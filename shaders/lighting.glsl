@@ -14,6 +14,14 @@
 #define FURLAB_LIGHTING_GLSL
 
 #include "blocks.glsl"  // the colours and the lighting settings
+#include "environment.glsl"
+
+#if defined(FURLAB_ENV) && FURLAB_ENV
+// The environment at this fragment (the stage sets them): its diffuse light, in place
+// of the constant ambient's 1, and the light its highlight mirrors.
+vec3 fur_env_diffuse;
+vec3 fur_env_radiance;
+#endif
 // Declared by the shader, not by the field table: the panel shows them from these
 // annotations and presets keep them under "shader_params" (params/shader_params.hpp).
 uniform vec3 u_tint;        // @color default=1,1,1 label="Tint"
@@ -26,7 +34,11 @@ uniform float u_tip_gloss;  // @param min=0 max=3 default=1 label="Tip gloss"
 vec3 fur_matte_mapped(float h, float diffuse, vec3 map_color) {
     vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);
     base_color *= map_color;
+#if defined(FURLAB_ENV) && FURLAB_ENV
+    return base_color * (u_ambient * fur_env_diffuse + u_diffuse * diffuse);
+#else
     return base_color * (u_ambient + u_diffuse * diffuse);
+#endif
 }
 
 // Without a map: the multiplications by 1 fold away (they are exact), the same code.
@@ -87,13 +99,30 @@ vec3 fur_rig_light[2];
 vec3 fur_rig_half[2];
 #endif
 
-// The shading of a strand fragment under the rig.
+#if defined(FURLAB_ENV) && FURLAB_ENV
+// The environment's highlight at height `h`: as strong as the model's for a light of
+// 1, spread over the lobe (a Phong lobe of exponent e holds 8 pi / (e + 4) of the
+// light around it); Kajiya-Kay's second highlight tinted by the coat, as its own.
+vec3 fur_env_highlight(float h, vec3 map_color) {
+    float tip = mix(1.0, u_tip_gloss, h);
+#if defined(FURLAB_LIGHTING) && FURLAB_LIGHTING
+    vec3 coat = u_tint * mix(u_root_color, u_tip_color, h) * map_color;
+    vec3 strength = u_primary_strength * 25.132741 / (u_primary_gloss + 4.0) * vec3(1.0) +
+                    u_secondary_strength * 25.132741 / (u_secondary_gloss + 4.0) * coat;
+#else
+    vec3 strength = vec3(u_specular * 25.132741 / (u_shininess + 4.0));
+#endif
+    return fur_attenuation(h) * tip * strength * fur_env_radiance;
+}
+#endif
+
+// The shading of a strand fragment under the rig and the environment.
 vec3 fur_shade_strand(float h, vec2 lean, vec2 lateral, vec3 frame_light, vec3 frame_half, float subpixel,
                       vec3 map_color) {
-    vec3 key = fur_shade_one(h, lean, lateral, frame_light, frame_half, subpixel, map_color);
+    vec3 color = fur_shade_one(h, lean, lateral, frame_light, frame_half, subpixel, map_color);
 #if defined(FURLAB_RIG) && FURLAB_RIG
     vec3 ambient = fur_attenuation(h) * fur_matte_mapped(h, 0.0, map_color);
-    vec3 color = ambient + u_key_light * (key - ambient);
+    color = ambient + u_key_light * (color - ambient);
     // A light that is off costs a uniform test, not its shading.
     if (u_fill_light != vec3(0.0))
         color += u_fill_light * (fur_shade_one(h, lean, lateral, fur_rig_light[0], fur_rig_half[0], subpixel,
@@ -101,10 +130,11 @@ vec3 fur_shade_strand(float h, vec2 lean, vec2 lateral, vec3 frame_light, vec3 f
     if (u_rim_light != vec3(0.0))
         color += u_rim_light * (fur_shade_one(h, lean, lateral, fur_rig_light[1], fur_rig_half[1], subpixel,
                                               map_color) - ambient);
-    return color;
-#else
-    return key;
 #endif
+#if defined(FURLAB_ENV) && FURLAB_ENV
+    color += fur_env_highlight(h, map_color);
+#endif
+    return color;
 }
 
 vec3 fur_shade_mapped(float h, vec2 lean, vec3 frame_light, vec3 frame_half, float subpixel, vec3 map_color) {

@@ -147,6 +147,11 @@ void main() {
     float shells = float(max(u_shells, 1));
     vec3 l = normalize(u_light_dir);
     vec3 hv = normalize(l - d);  // every point of the ray sees the eye along -d
+#if FURLAB_ENV
+    // Once a ray, from the surface under it: the environment changes slowly along it.
+    fur_env_diffuse = env_diffuse(n);
+    fur_env_radiance = env_radiance(env_mirror(n, -d), env_exponent());
+#endif
 #if FURLAB_RIG
     vec3 rig_l[2], rig_h[2];
     for (int i = 0; i < 2; ++i) {

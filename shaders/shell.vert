@@ -19,6 +19,10 @@ uniform int u_first_layer;   // layer of instance 0
 out vec2 v_uv;
 out vec3 v_light;   // (N.L, T.L, B.L)
 out vec3 v_half;    // (N.H, T.H, B.H)
+#if FURLAB_ENV
+out vec3 v_env_diffuse;   // environment.glsl's, evaluated at the vertex
+out vec3 v_env_radiance;
+#endif
 #if FURLAB_RIG
 out vec3 v_rig_light[2];  // the fill's and the rim's, as v_light and v_half
 out vec3 v_rig_half[2];
@@ -34,6 +38,10 @@ void main() {
     FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, h);
     v_light = f.light;
     v_half = f.halfway;
+#if FURLAB_ENV
+    v_env_diffuse = f.env_diffuse;
+    v_env_radiance = f.env_radiance;
+#endif
 #if FURLAB_RIG
     v_rig_light = f.rig_light;
     v_rig_half = f.rig_half;

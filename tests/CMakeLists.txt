@@ -94,6 +94,7 @@ add_executable(furlab_gltests
   gl/painted_map_gltest.cpp
   gl/color_gltest.cpp
   gl/rig_gltest.cpp
+  gl/environment_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 

@@ -2,6 +2,7 @@
 // (params/color_space.hpp) and the preset upgrade that keeps older looks as they
 // looked: a preset from before version 3 says nothing of the lighting space, so it
 // loads lit as displayed and without a tone curve; one that says loads as it says.
+#include "assets/environment.hpp"
 #include "params/color_space.hpp"
 #include "presets/preset.hpp"
 
@@ -72,4 +73,23 @@ TEST(ColorSpace, OlderPresetsLoadLitAsDisplayedAndNewOnesAsTheySay) {
     PresetLoad bad = parse_preset(R"({"format": "furlab-preset", "version": 2, "view": [1]})");
     ASSERT_FALSE(bad.ok);
     EXPECT_NE(bad.errors[0].find("/view"), std::string::npos) << bad.errors[0];
+}
+
+// The environment's diffuse light (assets/environment.hpp): a uniform panorama of 1
+// gives 1 for every normal (the constant ambient's), and a sky lit from above gives
+// more to a normal facing up than to one facing down.
+TEST(EnvironmentLight, TheHarmonicsOfAUniformPanoramaAreOneEverywhere) {
+    FloatImage one;
+    one.width = 64;
+    one.height = 32;
+    one.rgb.assign(64 * 32 * 3, 1.0f);
+    const auto sh = irradiance_sh(one);
+    for (const glm::vec3 n : {glm::vec3(0, 1, 0), glm::vec3(1, 0, 0), glm::vec3(0, 0, -1), glm::vec3(0.6f, -0.8f, 0)})
+        EXPECT_NEAR(sh_irradiance(sh, n).x, 1.0f, 0.01f);
+    const auto sky = irradiance_sh(generated_environment(Environment::sky));
+    EXPECT_GT(sh_irradiance(sky, {0, 1, 0}).z, 2.0f * sh_irradiance(sky, {0, -1, 0}).z);
+    // u 0.25 looks left (-x), 0.75 right; v 0 is the zenith.
+    EXPECT_LT(panorama_direction(16, 16, 64, 32).x, -0.99f);
+    EXPECT_GT(panorama_direction(48, 16, 64, 32).x, 0.99f);
+    EXPECT_GT(panorama_direction(0, 0, 64, 32).y, 0.99f);
 }

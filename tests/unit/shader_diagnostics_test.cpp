@@ -144,11 +144,11 @@ TEST(ShaderDiagnostics, ExpansionReadsThroughTheGivenReader) {
 
 TEST(ShaderVariants, EveryCombinationOfTheTablesVariantDefines) {
     const std::vector<std::string> names = variant_define_names();
-    // FURLAB_NOISE, FURLAB_WIND, FURLAB_MAPS, FURLAB_RIG, one per `variant` field of the table and
+    // FURLAB_NOISE, FURLAB_WIND, FURLAB_MAPS, FURLAB_RIG, FURLAB_ENV, one per `variant` field of the table and
     // FURLAB_STRAND_NEAR4.
     size_t variant_fields = 0;
     for (const FieldInfo& f : fields()) variant_fields += f.variant ? 1 : 0;
-    EXPECT_EQ(names.size(), 5 + variant_fields);
+    EXPECT_EQ(names.size(), 6 + variant_fields);
     const std::vector<std::string> all = all_variant_defines();
     EXPECT_EQ(all.size(), size_t{1} << names.size());
     EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), all.size()) << "all distinct";
