@@ -11,6 +11,7 @@
 #include <glslang/Public/ShaderLang.h>
 
 #include <algorithm>
+#include <bit>
 #include <mutex>
 #include <set>
 #include <utility>
@@ -92,16 +93,31 @@ void check_blocks(const ProgramInfo& info, const std::filesystem::path& dir, con
 }  // namespace
 
 std::vector<std::string> all_variant_defines() {
-    // Every combination of the defines variant_defines writes, as it writes them:
-    // bit i of the combination's number is the value of names[i].
+    // The defines variant_defines writes, as it writes them. Every combination of all
+    // but the rig and the environment, with those two off (every look that uses
+    // neither compiles one of these); then every combination again with the rig and
+    // the environment set by the number of the others that are on (mod 4), so that
+    // each value of each other switch meets each of their four pairs. Their whole
+    // product would be four times the compiles (35 s for `shaders check` here).
     const std::vector<std::string> names = variant_define_names();
+    std::vector<std::string> others;
+    for (const std::string& n : names)
+        if (n != "FURLAB_RIG" && n != "FURLAB_ENV") others.push_back(n);
     std::vector<std::string> variants;
-    for (unsigned bits = 0; bits < (1u << names.size()); ++bits) {
-        std::string defines;
-        for (size_t i = 0; i < names.size(); ++i)
-            defines += "#define " + names[i] + ((bits >> i) & 1u ? " 1\n" : " 0\n");
-        variants.push_back(std::move(defines));
-    }
+    for (int spread = 0; spread < 2; ++spread)
+        for (unsigned bits = 0; bits < (1u << others.size()); ++bits) {
+            const unsigned count = static_cast<unsigned>(std::popcount(bits));
+            const bool rig = spread && (count & 1u), env = spread && (count & 2u);
+            if (spread && !rig && !env) continue;  // already in the first half
+            std::string defines;
+            for (const std::string& n : names) {
+                bool on = n == "FURLAB_RIG" ? rig : n == "FURLAB_ENV" ? env : false;
+                for (size_t i = 0; i < others.size(); ++i)
+                    if (others[i] == n) on = (bits >> i) & 1u;
+                defines += "#define " + n + (on ? " 1\n" : " 0\n");
+            }
+            variants.push_back(std::move(defines));
+        }
     return variants;
 }
 

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -142,7 +143,7 @@ TEST(ShaderDiagnostics, ExpansionReadsThroughTheGivenReader) {
     EXPECT_NE(error.message.find("includes nest deeper than 8"), std::string::npos) << error.message;
 }
 
-TEST(ShaderVariants, EveryCombinationOfTheTablesVariantDefines) {
+TEST(ShaderVariants, EveryCombinationOfTheSwitchesAndEachWithEveryRigAndEnvironmentPair) {
     const std::vector<std::string> names = variant_define_names();
     // FURLAB_NOISE, FURLAB_WIND, FURLAB_MAPS, FURLAB_RIG, FURLAB_ENV, one per `variant` field of the table and
     // FURLAB_STRAND_NEAR4.
@@ -150,9 +151,30 @@ TEST(ShaderVariants, EveryCombinationOfTheTablesVariantDefines) {
     for (const FieldInfo& f : fields()) variant_fields += f.variant ? 1 : 0;
     EXPECT_EQ(names.size(), 6 + variant_fields);
     const std::vector<std::string> all = all_variant_defines();
-    EXPECT_EQ(all.size(), size_t{1} << names.size());
+    const size_t others = size_t{1} << (names.size() - 2);
+    // The rig and environment off, then again where the others' count sets either on.
+    size_t spread = 0;
+    for (unsigned bits = 0; bits < others; ++bits) spread += std::popcount(bits) % 4 != 0;
+    EXPECT_EQ(all.size(), others + spread);
     EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), all.size()) << "all distinct";
-    // What the renderer compiles is among them, whatever the switches.
+    // Each value of each switch meets each value of the rig and of the environment
+    // together.
+    for (const std::string& n : names) {
+        if (n == "FURLAB_RIG" || n == "FURLAB_ENV") continue;
+        for (int v = 0; v < 2; ++v)
+            for (int rig = 0; rig < 2; ++rig)
+                for (int env = 0; env < 2; ++env) {
+                    const std::string want[3] = {"#define " + n + " " + std::to_string(v) + "\n",
+                                                 "#define FURLAB_RIG " + std::to_string(rig) + "\n",
+                                                 "#define FURLAB_ENV " + std::to_string(env) + "\n"};
+                    EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const std::string& d) {
+                        return d.find(want[0]) != std::string::npos && d.find(want[1]) != std::string::npos &&
+                               d.find(want[2]) != std::string::npos;
+                    })) << want[0] << want[1] << want[2];
+                }
+    }
+    // What the renderer compiles without the rig or an environment is among them,
+    // whatever the other switches.
     Look p;
     for (bool on : {false, true}) {
         p.view.antialias = on;
