@@ -37,6 +37,7 @@ constexpr Shortcut kMouse[] = {
     {"Shift+left-drag", "turn the model itself (its Model rotation; one undo step a drag)"},
     {"Ctrl+left-drag", "place the light: it comes from the point of the model under the cursor"},
     {"Middle/right-drag", "pan: the point under the cursor stays under it"},
+    {"Shift+right-drag", "turn the environment about the up axis (one undo step a drag)"},
     {"Wheel", "zoom"},
     {"Groom mode: left-drag on the model", "paint with the brush (Ctrl: shrink or remove); one undo step a stroke"},
     {"Groom mode: Alt+left-drag, middle-drag, or a drag that starts off the model", "orbit the camera (right-drag pans)"},

@@ -297,7 +297,7 @@ private:
         bool fur_past_view = false;  // said in the status line (update_fur_reach)
         double shift_time = 0;  // when the shift last moved towards the free span
         std::optional<Camera> pending_camera;  // a restored session's, taken after the first framing
-        std::optional<Look> turn_from;    // the look when a Shift+drag began (one undoable edit)
+        std::optional<Look> turn_from, environment_from;  // when a Shift+drag (Shift+right: the environment) began
         std::optional<Look> light_from;   // ... and a Ctrl+drag of the light (editor_light.cpp)
         struct {  // the light's drag as drawn: the model's outline (centre, radius) and the cursor
             bool shown = false;

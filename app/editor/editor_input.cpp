@@ -69,6 +69,12 @@ void Editor::update_input() {
         } else if (left || (groom_.on && ImGui::IsMouseDown(ImGuiMouseButton_Middle))) {
             view_.camera.yaw -= d.x * 0.008f;
             view_.camera.pitch = std::clamp(view_.camera.pitch + d.y * 0.008f, -1.5f, 1.5f);
+        } else if (!painting && io.KeyShift && ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+            // Turn the environment about the up axis, as in Marmoset: the light moves
+            // across the coat while the camera stays. One drag is one undoable edit.
+            if (!view_.environment_from) view_.environment_from = params_;
+            float& r = params_.scene.environment_rotation;
+            r = std::remainder(r + d.x * 0.4f, 360.0f);
         } else if (!painting &&
                    (ImGui::IsMouseDown(ImGuiMouseButton_Middle) || ImGui::IsMouseDown(ImGuiMouseButton_Right))) {
             // The preview fills the window, so its height in the mouse's units is the
@@ -82,6 +88,11 @@ void Editor::update_input() {
         history_.record(*view_.turn_from, params_);
         view_.turn_from.reset();
         test_event("model turned to " + format_value(*find_field("model_rotation"), params_));
+    }
+    if (view_.environment_from && !(ImGui::IsMouseDown(ImGuiMouseButton_Right) && io.KeyShift)) {
+        history_.record(*view_.environment_from, params_);
+        view_.environment_from.reset();
+        test_event("environment turned to " + format_value(*find_field("environment_rotation"), params_));
     }
     if (view_.light_from && !(ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyCtrl)) finish_light_drag();
     draw_light_handle();

@@ -1,8 +1,8 @@
 // scene_window_test.cpp: the scene in the real editor under Xvfb, driven with xdotool.
 // Shift+drag turns the model through the look's model_rotation, one undoable edit
 // (Ctrl+Z gives back the picture from before), kept in the session, and no unsaved
-// change: Ctrl+Q quits without asking. Ctrl+drag places the light, with the same
-// undo. A model dropped on the window and then a library preset clicked: no "Discard
+// change: Ctrl+Q quits without asking. Ctrl+drag places the light, and Shift+right
+// drag turns the environment, with the same undo. A model dropped on the window and then a library preset clicked: no "Discard
 // unsaved changes?", and the model stays under the preset's look. The script waits
 // for the editor's --test-events lines, never for a fixed time.
 #include "assets/image_io.hpp"
@@ -26,11 +26,13 @@ namespace {
 // the panel starts at x 220: the drags are left of it, over the model.
 const std::string kArgs = "--size 640x480 --model teapot --set wind_strength=0 --set gravity=0";
 
-// Bash: a drag with MODIFIER held from (100, 300) by DX, DY in a few steps, a frame each.
-std::string drag(const std::string& modifier, int dx, int dy) {
-    return "xdotool mousemove 100 300 keydown " + modifier + " mousedown 1\nwait_frames 1 || exit 1\n" +
+// Bash: a drag of `button` with MODIFIER held from (100, 300) by DX, DY in a few
+// steps, a frame each.
+std::string drag(const std::string& modifier, int dx, int dy, int button = 1) {
+    const std::string b = std::to_string(button);
+    return "xdotool mousemove 100 300 keydown " + modifier + " mousedown " + b + "\nwait_frames 1 || exit 1\n" +
            "for i in 1 2 3 4; do xdotool mousemove_relative -- " + std::to_string(dx / 4) + " " + std::to_string(dy / 4) +
-           "; wait_frames 1 || exit 1; done\nxdotool mouseup 1 keyup " + modifier + "\n";
+           "; wait_frames 1 || exit 1; done\nxdotool mouseup " + b + " keyup " + modifier + "\n";
 }
 
 // Before the drag, after it, after Ctrl+Z: the first and last alike, the middle not.
@@ -80,6 +82,25 @@ TEST(EditorWindow, CtrlDragPlacesTheLightAsOneUndoStep) {
     std::smatch m;
     ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(light moved to ([-0-9.e]+),([-0-9.e]+),)"))) << log;
     EXPECT_GT(std::stod(m[2].str()), 0.2) << m[0];
+    fs::remove_all(dir);
+}
+
+// Shift+right drag turns the environment (as in Marmoset): the light moves across
+// the coat, one undoable edit.
+TEST(EditorWindow, ShiftRightDragTurnsTheEnvironmentAsOneUndoStep) {
+    const fs::path dir = test::fresh_dir("editor-environment");
+    ASSERT_EQ(test::editor_session(dir, "env", kArgs + " --set environment=studio --set key_intensity=0",
+                                   "wait_frames 2 || exit 1\n" + shot(1) + drag("shift", 120, 0, 3) +
+                                       "wait_for 'furlab-event: environment turned to' || exit 1\n"
+                                       "wait_frames 2 || exit 1\n" + shot(2) +
+                                       "xdotool key ctrl+z\nwait_frames 3 || exit 1\n" + shot(3)),
+              0)
+        << test::read_all(dir / "env.out");
+    const std::string log = test::read_all(dir / "env.log");
+    expect_undone(dir, log, "Shift+right drag");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(environment turned to ([-0-9.e]+))"))) << log;
+    EXPECT_NEAR(std::stod(m[1].str()), 48.0, 2.0) << "120 pixels turn it by 0.4 degrees each";
     fs::remove_all(dir);
 }
 
