@@ -123,6 +123,8 @@ struct Scene {
     // The environment: diffuse light (spherical harmonics, in place of the constant
     // ambient) and highlights (a mip chain by gloss) from the light around the model,
     // turned about +y by environment_rotation degrees.
+    // None by default for now (docs/lighting.md: the defaults); presets from before
+    // version 3 load with none whatever the default becomes.
     Environment environment = Environment::none;
     std::string environment_path;  // the .hdr file when environment is Environment::file
     float environment_rotation = 0.0f;

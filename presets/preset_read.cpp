@@ -46,9 +46,10 @@ bool fits_float(double v) {
 // where version 2 has /scene, /view, /motion and /coats.
 void version_1_is_read_as_one_coat(nlohmann_json_document&) {}
 
-// 2 -> 3: version 3 lights a look in linear light and grades it through the filmic
-// curve by default. A look saved before knew only the seed's lighting on the
-// colours as shown, so it says so where it says nothing: it loads as it looked.
+// 2 -> 3: version 3 lights a look in linear light, in the generated studio, and
+// grades it through the filmic curve by default. A look saved before knew only the
+// seed's lighting on the colours as shown, one light and no environment, so it says
+// so where it says nothing: it loads as it looked.
 // A version 1 file says it in /params, where it keeps everything. A document whose
 // /params or /view is not an object is left to the reader's message about it.
 void version_2_lit_as_displayed(nlohmann_json_document& doc) {
@@ -59,6 +60,10 @@ void version_2_lit_as_displayed(nlohmann_json_document& doc) {
     if (!settings.is_object()) return;
     if (!settings.contains("lighting_space")) settings["lighting_space"] = "display";
     if (!settings.contains("tonemap")) settings["tonemap"] = "none";
+    // The environment is the scene's; version 1 keeps it in /params too.
+    const char* scene = v1 ? "params" : "scene";
+    if (!doc.contains(scene)) doc[scene] = nlohmann_json_document::object();
+    if (doc[scene].is_object() && !doc[scene].contains("environment")) doc[scene]["environment"] = "none";
 }
 
 const std::vector<PresetMigration>& migrations() {

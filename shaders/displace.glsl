@@ -25,7 +25,7 @@ struct FurPoint {
     vec3 rig_half[2];
 #endif
 #if FURLAB_ENV
-    vec3 env_diffuse;   // environment.glsl's, for the shading direction
+    vec3 env_diffuse;   // environment.glsl's, for the skin's normal
     vec3 env_radiance;  // the light the highlight mirrors
 #endif
 };
@@ -69,8 +69,10 @@ FurPoint fur_displace(vec3 position, vec3 normal, vec4 tangent, vec2 uv, float h
     }
 #endif
 #if FURLAB_ENV
-    f.env_diffuse = env_diffuse(shade);
-    f.env_radiance = env_radiance(env_mirror(shade, eye), env_exponent());
+    // From the skin's normal, as the march takes it once a ray (the environment's
+    // light changes slowly; the two methods then see the same).
+    f.env_diffuse = env_diffuse(f.normal);
+    f.env_radiance = env_radiance(env_mirror(f.normal, eye), env_exponent());
 #endif
     return f;
 }

@@ -101,6 +101,19 @@ TEST(March, SameCoatAsTheShellsOnTheSphere) {
     EXPECT_GT(mean_diff(render(Look{}, cam), render(marched(), cam)), 0.05);
 }
 
+// Lit by the studio and a rig, both methods take the environment from the skin's
+// normal and each light alike.
+TEST(March, SameCoatAsTheShellsInTheStudioWithARig) {
+    for (const char* model : {"sphere", "teapot"}) {
+        Look p;
+        p.scene.model = std::string(model) == "teapot" ? Model::teapot : Model::sphere;
+        p.scene.environment = Environment::studio;
+        p.scene.fill_intensity = 0.5f;
+        p.scene.rim_intensity = 1.0f;
+        EXPECT_LT(fur_region_difference(p, model), model[0] == 's' ? 12.0 : 16.0) << model;
+    }
+}
+
 TEST(March, SameCoatAsTheShellsOnTheTeapot) {
     Look p;
     p.scene.model = Model::teapot;

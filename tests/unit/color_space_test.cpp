@@ -60,6 +60,7 @@ TEST(ColorSpace, OlderPresetsLoadLitAsDisplayedAndNewOnesAsTheySay) {
         EXPECT_TRUE(r.warnings.empty()) << r.warnings[0];
         EXPECT_EQ(r.preset.params.view.lighting_space, LightingSpace::display) << text;
         EXPECT_EQ(r.preset.params.view.tonemap, Tonemap::none) << text;
+        EXPECT_EQ(r.preset.params.scene.environment, Environment::none) << text;
     }
     PresetLoad said = parse_preset(v2_said);
     ASSERT_TRUE(said.ok);
@@ -69,6 +70,7 @@ TEST(ColorSpace, OlderPresetsLoadLitAsDisplayedAndNewOnesAsTheySay) {
     ASSERT_TRUE(now.ok);
     EXPECT_EQ(now.preset.params.view.lighting_space, LightingSpace::linear);
     EXPECT_EQ(now.preset.params.view.tonemap, Tonemap::filmic);
+    EXPECT_EQ(now.preset.params.scene.environment, default_params().scene.environment);
     // A /view that is not an object is the reader's error, not the upgrade's crash.
     PresetLoad bad = parse_preset(R"({"format": "furlab-preset", "version": 2, "view": [1]})");
     ASSERT_FALSE(bad.ok);
