@@ -23,16 +23,18 @@ glm::vec3 studio(const glm::vec3& d) {
     // A grey room, darker below; a large warm soft box up, right and in front; a
     // cooler strip on the left; a faint floor bounce.
     glm::vec3 c = glm::mix(glm::vec3(0.05f), glm::vec3(0.22f), 0.5f + 0.5f * d.y);
-    c += glm::vec3(5.0f, 4.7f, 4.3f) * softbox(d, {0.6f, 0.6f, 0.55f}, 0.35f);
-    c += glm::vec3(1.4f, 1.6f, 1.9f) * softbox(d, {-0.9f, 0.1f, -0.2f}, 0.22f);
+    // The soft box gives about the key light's irradiance (1), the room a third of it.
+    c += glm::vec3(3.0f, 2.8f, 2.6f) * softbox(d, {0.6f, 0.6f, 0.55f}, 0.35f);
+    c += glm::vec3(1.0f, 1.15f, 1.35f) * softbox(d, {-0.9f, 0.1f, -0.2f}, 0.22f);
     return c;
 }
 
 glm::vec3 sky(const glm::vec3& d) {
-    if (d.y < 0.0f) return glm::mix(glm::vec3(0.35f, 0.3f, 0.25f), glm::vec3(0.12f, 0.1f, 0.08f), std::min(1.0f, -4.0f * d.y));
+    // About the key light's irradiance from the sky (radiance a third), more from the sun.
+    if (d.y < 0.0f) return glm::mix(glm::vec3(0.12f, 0.1f, 0.08f), glm::vec3(0.05f, 0.04f, 0.03f), std::min(1.0f, -4.0f * d.y));
     const float up = std::pow(d.y, 0.4f);
-    glm::vec3 c = glm::mix(glm::vec3(1.0f, 1.05f, 1.1f), glm::vec3(0.25f, 0.45f, 1.0f), up);
-    c += glm::vec3(40.0f, 36.0f, 30.0f) * softbox(d, {0.5f, 0.6f, 0.3f}, 0.05f);  // the sun
+    glm::vec3 c = glm::mix(glm::vec3(0.34f, 0.36f, 0.38f), glm::vec3(0.08f, 0.15f, 0.34f), up);
+    c += glm::vec3(60.0f, 55.0f, 45.0f) * softbox(d, {0.5f, 0.6f, 0.3f}, 0.05f);  // the sun
     return c;
 }
 
