@@ -8,6 +8,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
 using namespace furlab;
 
 TEST(ColorSpace, SrgbDecodesAndEncodesBack) {
@@ -94,4 +99,46 @@ TEST(EnvironmentLight, TheHarmonicsOfAUniformPanoramaAreOneEverywhere) {
     EXPECT_LT(panorama_direction(16, 16, 64, 32).x, -0.99f);
     EXPECT_GT(panorama_direction(48, 16, 64, 32).x, 0.99f);
     EXPECT_GT(panorama_direction(0, 0, 64, 32).y, 0.99f);
+}
+
+// Hostile .hdr files: each a clear message naming the file, nothing decoded past
+// what its header allows; a good one reads back what was written.
+TEST(EnvironmentFile, HostileHdrFilesAreRefusedWithTheirNames) {
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("furlab-hdr-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    auto write = [&](const std::string& name, const std::string& bytes) {
+        std::ofstream(dir / name, std::ios::binary) << bytes;
+        return (dir / name).string();
+    };
+    const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n";
+    struct Case {
+        std::string name, bytes, said;
+    } cases[] = {
+        {"empty.hdr", "", "not a Radiance .hdr image"},
+        {"png.hdr", std::string("\x89PNG\r\n\x1a\n", 8), "not a Radiance .hdr image"},
+        {"huge.hdr", header + "-Y 100000 +X 100000\n", "furlab reads images of at most"},
+        {"no-size.hdr", header + "garbage\n", "not a Radiance .hdr image"},
+        {"truncated.hdr", header + "-Y 64 +X 64\n\x02\x02\x00\x40", "not a Radiance .hdr image"},
+    };
+    for (const Case& c : cases) {
+        std::string error;
+        const std::string path = write(c.name, c.bytes);
+        EXPECT_FALSE(read_hdr(path, error)) << c.name;
+        EXPECT_NE(error.find(path), std::string::npos) << error;
+        EXPECT_NE(error.find(c.said), std::string::npos) << c.name << ": " << error;
+    }
+    FloatImage img;
+    img.width = 4;
+    img.height = 2;
+    img.rgb = {0.5f, 1, 2, 4, 8, 16, 0, 0, 0, 1, 1, 1, 0.25f, 0.125f, 0.0625f, 3, 3, 3, 5, 6, 7, 9, 10, 11};
+    std::string error;
+    ASSERT_TRUE(write_hdr((dir / "good.hdr").string(), img, error)) << error;
+    const std::optional<FloatImage> back = read_hdr((dir / "good.hdr").string(), error);
+    ASSERT_TRUE(back) << error;
+    ASSERT_EQ(back->rgb.size(), img.rgb.size());
+    for (size_t i = 0; i < img.rgb.size(); ++i) EXPECT_NEAR(back->rgb[i], img.rgb[i], img.rgb[i] / 64.0f + 1e-3f) << i;
+    // An .hdr file named as a map is refused as one.
+    EXPECT_FALSE(read_image((dir / "good.hdr").string(), error));
+    EXPECT_NE(error.find("maps are PNG or JPEG"), std::string::npos) << error;
+    std::filesystem::remove_all(dir);
 }
