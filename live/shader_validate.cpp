@@ -92,26 +92,35 @@ void check_blocks(const ProgramInfo& info, const std::filesystem::path& dir, con
 
 }  // namespace
 
+// The switches that add light and touch no other switch's code: spread over the
+// others' combinations rather than multiplied with them.
+const char* const kSpread[] = {"FURLAB_RIG", "FURLAB_ENV", "FURLAB_SHADOWS"};
+
 std::vector<std::string> all_variant_defines() {
     // The defines variant_defines writes, as it writes them. Every combination of all
-    // but the rig and the environment, with those two off (every look that uses
-    // neither compiles one of these); then every combination again with the rig and
-    // the environment set by the number of the others that are on (mod 4), so that
-    // each value of each other switch meets each of their four pairs. Their whole
-    // product would be four times the compiles (35 s for `shaders check` here).
+    // but the spread switches, with those off (every look that uses none of them
+    // compiles one of these); then every combination again with the spread switches
+    // set by the number of the others that are on (mod 8), so that each value of each
+    // other switch meets each of their eight combinations. Their whole product would
+    // be eight times the compiles (a minute and more for `shaders check` here).
     const std::vector<std::string> names = variant_define_names();
+    auto spread_bit = [](const std::string& n) {
+        for (size_t i = 0; i < std::size(kSpread); ++i)
+            if (n == kSpread[i]) return static_cast<int>(i);
+        return -1;
+    };
     std::vector<std::string> others;
     for (const std::string& n : names)
-        if (n != "FURLAB_RIG" && n != "FURLAB_ENV") others.push_back(n);
+        if (spread_bit(n) < 0) others.push_back(n);
     std::vector<std::string> variants;
     for (int spread = 0; spread < 2; ++spread)
         for (unsigned bits = 0; bits < (1u << others.size()); ++bits) {
-            const unsigned count = static_cast<unsigned>(std::popcount(bits));
-            const bool rig = spread && (count & 1u), env = spread && (count & 2u);
-            if (spread && !rig && !env) continue;  // already in the first half
+            const unsigned set = spread ? static_cast<unsigned>(std::popcount(bits)) % 8u : 0u;
+            if (spread && set == 0) continue;  // already in the first half
             std::string defines;
             for (const std::string& n : names) {
-                bool on = n == "FURLAB_RIG" ? rig : n == "FURLAB_ENV" ? env : false;
+                const int s = spread_bit(n);
+                bool on = s >= 0 && ((set >> s) & 1u);
                 for (size_t i = 0; i < others.size(); ++i)
                     if (others[i] == n) on = (bits >> i) & 1u;
                 defines += "#define " + n + (on ? " 1\n" : " 0\n");

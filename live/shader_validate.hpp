@@ -14,8 +14,8 @@ namespace furlab {
 
 // The #define blocks of the feature switches' combinations that the checks compile:
 // every combination of the names of variant_define_names (params/fur_params.hpp)
-// but FURLAB_RIG and FURLAB_ENV with those off, and the same spread over their three
-// other pairs (each value of every other switch meets each pair).
+// but FURLAB_RIG, FURLAB_ENV and FURLAB_SHADOWS with those off, and the same spread
+// over their seven other combinations (each value of every other switch meets each).
 std::vector<std::string> all_variant_defines();
 
 // Validates every program of the program table (renderer/program_table.hpp) in `dir` with each of

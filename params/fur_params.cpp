@@ -155,6 +155,9 @@ const std::vector<FieldInfo> kFields = with_scopes({
      "Turns the environment about the up axis, in degrees. Shift+right drag in the view turns it."},
     {"environment_intensity", "Intensity", "environment", FieldType::Float, &Scene::environment_intensity, 0, 8,
      "Scales the environment's light (its diffuse light and its highlights)."},
+    {"shadows", "Shadows", "light", FieldType::Bool, &Scene::shadows, 0, 1,
+     "The model casts the key light's shadow onto its own fur and skin (the teapot's spout onto its body); "
+     "the fill, the rim and the environment are not shadowed.", {}, false, true},
     {"light_follows_camera", "Light follows camera", "light", FieldType::Bool, &Scene::light_follows_camera, 0, 1,
      "The light turns with the camera: the light direction is then taken in the view (x right, y up, z towards "
      "you), so the side you look at stays lit while you orbit. Ctrl+drag in the view places the light either way.",

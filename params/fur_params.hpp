@@ -129,6 +129,10 @@ struct Scene {
     std::string environment_path;  // the .hdr file when environment is Environment::file
     float environment_rotation = 0.0f;
     float environment_intensity = 1.0f;
+    // The key light's shadow (renderer_shadow.cpp): the model's depth seen from the key
+    // light, which darkens the key's light on the fur and skin behind it (the spout's
+    // shadow on the teapot's body). FURLAB_SHADOWS compiles it in.
+    bool shadows = false;
     // The lights turn with the camera: their directions are then in the camera's space (x
     // right, y up, z towards the viewer), so the side in view stays lit while orbiting.
     bool light_follows_camera = false;

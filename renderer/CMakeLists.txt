@@ -26,6 +26,7 @@ add_library(furlab_renderer STATIC
   renderer_post.cpp
   renderer_maps.cpp
   renderer_environment.cpp
+  renderer_shadow.cpp
   renderer_march.cpp
   renderer_coats.cpp
 )

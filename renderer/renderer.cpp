@@ -216,6 +216,11 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
     update_noise(params);
     bind_maps(params);
     bind_environment(params);
+    // 0. The key light's shadow map, before the frame's own blocks are uploaded.
+    if (params.scene.shadows) {
+        timer_.begin("shadow");
+        draw_shadow_map(model, params, model_matrix, time);
+    }
 
     // With post-processing the scene goes to an offscreen target whose alpha keeps the
     // model's coverage (cleared to 0) for the contour mask; without, straight to the

@@ -159,6 +159,10 @@ private:
     // to kEnvironmentUnit, and its coefficients kept for use(). `params` names one the
     // cache holds (draw() lights without one it lacks).
     void bind_environment(const Look& params);
+    // shadows (renderer_shadow.cpp): the model's depth from the key light into
+    // shadow_map_, framing `model` as `model_matrix` places it, and shadow_matrix_ to
+    // look it up; bound to kShadowUnit. False (with a note) when the map cannot be made.
+    bool draw_shadow_map(Model& model, const Look& params, const glm::mat4& model_matrix, double time);
     // The frame's uniform blocks (renderer/uniform_blocks.hpp): the frame block of
     // `look`, then one coat block per coat drawn, in the layouts of the programs given.
     void upload_frame_block(const ShaderProgram& prog, const Look& look, const glm::mat4& view_proj,
@@ -225,6 +229,9 @@ private:
     gl::Texture environment_;
     uint64_t environment_id_ = 0;
     std::array<glm::vec3, 9> environment_sh_{};
+    gl::Texture shadow_map_;
+    gl::Framebuffer shadow_fbo_;
+    glm::mat4 shadow_matrix_{1.0f};
     int noise_size_ = 0, noise_seed_ = -1;
     gl::VertexArray empty_vao_, polygon_vao_;
     gl::Buffer polygon_vbo_;

@@ -24,6 +24,9 @@ inline constexpr float kFrontMargin = 0.3f;
 inline constexpr float kContourSigma = 0.7f;
 // The environment's panorama (environment.glsl's u_env_map): past the maps' units.
 inline constexpr GLint kEnvironmentUnit = 12;
+// The key light's shadow map (displace.glsl's u_shadow_map), and its side in texels.
+inline constexpr GLint kShadowUnit = 13;
+inline constexpr int kShadowMapSize = 1024;
 
 // A row of the program table built from `dir` with `defines`, its blocks checked and
 // bound, its samplers set (renderer_programs.cpp); empty with diagnostics on failure.

@@ -162,6 +162,7 @@ void Renderer::upload_frame_block(const ShaderProgram& prog, const Look& look, c
     v.eye = eye;
     v.lag_center = lag_.center;
     v.noise_cells = noise_cells(noise_size_ > 0 ? noise_size_ : 16);
+    v.shadow_matrix = shadow_matrix_;
     blocks_.upload_frame(prog.block(kFrameBlock), look, v);
     blocks_.clear_coats();
 }
@@ -200,6 +201,7 @@ void Renderer::use(const ShaderProgram& prog, size_t coat, const Look& p, double
     if (const GLint sh = prog.uniform("u_env_sh"); sh >= 0)
         glUniform3fv(sh, 9, &environment_sh_[0].x);
     if (const GLint env = prog.uniform("u_env_map"); env >= 0) glUniform1i(env, kEnvironmentUnit);
+    if (const GLint shadow = prog.uniform("u_shadow_map"); shadow >= 0) glUniform1i(shadow, kShadowUnit);
     // Seconds wrap every hour: float time loses the wind's sub-frame precision past that.
     glUniform1f(prog.uniform("u_time"), static_cast<float>(std::fmod(time, 3600.0)));
 }

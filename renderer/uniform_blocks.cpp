@@ -94,7 +94,7 @@ std::vector<Named> frame_values(const Look& p, const FrameValues& v) {
     // its intensity.
     const Scene& s = p.scene;
     return {{"u_view_proj", v.view_proj}, {"u_model_matrix", v.model_matrix}, {"u_eye_pos", v.eye},
-            {"u_lag_center", v.lag_center}, {"u_noise_cells", v.noise_cells},
+            {"u_lag_center", v.lag_center}, {"u_noise_cells", v.noise_cells}, {"u_shadow_matrix", v.shadow_matrix},
             {"u_key_light", shading_color(s.key_color, p) * s.key_intensity},
             {"u_fill_light", shading_color(s.fill_color, p) * s.fill_intensity},
             {"u_rim_light", shading_color(s.rim_color, p) * s.rim_intensity}};

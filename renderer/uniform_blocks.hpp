@@ -47,6 +47,7 @@ struct FrameValues {
     glm::vec3 eye{0.0f, 0.0f, 5.0f};
     glm::vec3 lag_center{0.0f};  // MotionLag::center
     int noise_cells = 16;        // lattice cells per noise texture tile
+    glm::mat4 shadow_matrix{1.0f};  // world to the key light's shadow map (0..1 in x, y, depth)
 };
 // What a coat's block holds beyond its settings (`coat.view.shells` is its layer count).
 struct CoatValues {

@@ -34,6 +34,7 @@ layout(std140) uniform FurFrame {
     vec3 u_rim_light;
     vec3 u_fill_dir;
     vec3 u_rim_dir;
+    mat4 u_shadow_matrix;           // world to the key's shadow map (shadow.glsl)
     float u_environment_rotation;   // degrees about +y (environment.glsl)
     float u_environment_intensity;
 };

@@ -24,6 +24,9 @@ struct FurPoint {
     vec3 rig_light[2];  // the same for the fill and the rim light
     vec3 rig_half[2];
 #endif
+#if FURLAB_SHADOWS
+    vec3 shadow_coord;  // shadow.glsl's, of `world`
+#endif
 #if FURLAB_ENV
     vec3 env_diffuse;   // environment.glsl's, for the skin's normal
     vec3 env_radiance;  // the light the highlight mirrors
@@ -67,6 +70,9 @@ FurPoint fur_displace(vec3 position, vec3 normal, vec4 tangent, vec2 uv, float h
         f.rig_light[i] = vec3(dot(shade, li), dot(t, li), dot(b, li));
         f.rig_half[i] = vec3(dot(shade, hi), dot(t, hi), dot(b, hi));
     }
+#endif
+#if FURLAB_SHADOWS
+    f.shadow_coord = (u_shadow_matrix * vec4(f.world, 1.0)).xyz;
 #endif
 #if FURLAB_ENV
     // From the skin's normal, as the march takes it once a ray (the environment's

@@ -14,6 +14,9 @@ in vec2 v_uv;
 in float v_height;
 in vec3 v_light;
 in vec3 v_half;
+#if FURLAB_SHADOWS
+in vec3 v_shadow_coord;
+#endif
 #if FURLAB_ENV
 in vec3 v_env_diffuse;
 in vec3 v_env_radiance;
@@ -30,6 +33,9 @@ in float v_subpixel_alpha;
 out vec4 frag_color;
 
 void main() {
+#if FURLAB_SHADOWS
+    fur_key_shadow = fur_shadow_at(v_shadow_coord);
+#endif
 #if FURLAB_ENV
     fur_env_diffuse = v_env_diffuse;
     fur_env_radiance = v_env_radiance;

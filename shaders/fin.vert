@@ -16,6 +16,9 @@ out vec2 v_uv;
 out float v_height;
 out vec3 v_light;
 out vec3 v_half;
+#if FURLAB_SHADOWS
+out vec3 v_shadow_coord;
+#endif
 #if FURLAB_ENV
 out vec3 v_env_diffuse;   // environment.glsl's, evaluated at the vertex
 out vec3 v_env_radiance;
@@ -32,6 +35,9 @@ void main() {
     FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, a_height);
     v_light = f.light;
     v_half = f.halfway;
+#if FURLAB_SHADOWS
+    v_shadow_coord = f.shadow_coord;
+#endif
 #if FURLAB_ENV
     v_env_diffuse = f.env_diffuse;
     v_env_radiance = f.env_radiance;

@@ -10,11 +10,18 @@
 // model runs once a light: the key's from the stage's frame vectors, the fill's and
 // the rim's from fur_rig_light/fur_rig_half, which the stage sets before shading.
 // The ambient is counted once, and each light adds its colour times its direct part.
+// With FURLAB_SHADOWS 1 the key's direct part is scaled by its shadow (shadow.glsl).
 #ifndef FURLAB_LIGHTING_GLSL
 #define FURLAB_LIGHTING_GLSL
 
 #include "blocks.glsl"  // the colours and the lighting settings
 #include "environment.glsl"
+#include "shadow.glsl"
+
+#if defined(FURLAB_SHADOWS) && FURLAB_SHADOWS
+// How much of the key light reaches this fragment past the model (the stage sets it).
+float fur_key_shadow;
+#endif
 
 #if defined(FURLAB_ENV) && FURLAB_ENV
 // The environment at this fragment (the stage sets them): its diffuse light, in place
@@ -120,6 +127,11 @@ vec3 fur_env_highlight(float h, vec3 map_color) {
 vec3 fur_shade_strand(float h, vec2 lean, vec2 lateral, vec3 frame_light, vec3 frame_half, float subpixel,
                       vec3 map_color) {
     vec3 color = fur_shade_one(h, lean, lateral, frame_light, frame_half, subpixel, map_color);
+#if defined(FURLAB_SHADOWS) && FURLAB_SHADOWS
+    // The key's direct light, shadowed by the model; the ambient and environment are not.
+    vec3 lit_ambient = fur_attenuation(h) * fur_matte_mapped(h, 0.0, map_color);
+    color = lit_ambient + fur_key_shadow * (color - lit_ambient);
+#endif
 #if defined(FURLAB_RIG) && FURLAB_RIG
     vec3 ambient = fur_attenuation(h) * fur_matte_mapped(h, 0.0, map_color);
     color = ambient + u_key_light * (color - ambient);

@@ -147,6 +147,10 @@ void main() {
     float shells = float(max(u_shells, 1));
     vec3 l = normalize(u_light_dir);
     vec3 hv = normalize(l - d);  // every point of the ray sees the eye along -d
+#if FURLAB_SHADOWS
+    // Once a ray, where it enters the coat: a shadow's edge is wider than the coat is deep.
+    fur_key_shadow = fur_shadow_at((u_shadow_matrix * vec4(v_hull, 1.0)).xyz);
+#endif
 #if FURLAB_ENV
     // Once a ray, from the surface under it: the environment changes slowly along it.
     fur_env_diffuse = env_diffuse(n);

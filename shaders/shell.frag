@@ -9,6 +9,9 @@
 in vec2 v_uv;
 in vec3 v_light;
 in vec3 v_half;
+#if FURLAB_SHADOWS
+in vec3 v_shadow_coord;
+#endif
 #if FURLAB_ENV
 in vec3 v_env_diffuse;
 in vec3 v_env_radiance;
@@ -26,6 +29,9 @@ uniform int u_pass;
 out vec4 frag_color;
 
 void main() {
+#if FURLAB_SHADOWS
+    fur_key_shadow = fur_shadow_at(v_shadow_coord);
+#endif
 #if FURLAB_ENV
     fur_env_diffuse = v_env_diffuse;
     fur_env_radiance = v_env_radiance;

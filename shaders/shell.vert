@@ -19,6 +19,9 @@ uniform int u_first_layer;   // layer of instance 0
 out vec2 v_uv;
 out vec3 v_light;   // (N.L, T.L, B.L)
 out vec3 v_half;    // (N.H, T.H, B.H)
+#if FURLAB_SHADOWS
+out vec3 v_shadow_coord;
+#endif
 #if FURLAB_ENV
 out vec3 v_env_diffuse;   // environment.glsl's, evaluated at the vertex
 out vec3 v_env_radiance;
@@ -38,6 +41,9 @@ void main() {
     FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, h);
     v_light = f.light;
     v_half = f.halfway;
+#if FURLAB_SHADOWS
+    v_shadow_coord = f.shadow_coord;
+#endif
 #if FURLAB_ENV
     v_env_diffuse = f.env_diffuse;
     v_env_radiance = f.env_radiance;

@@ -95,6 +95,7 @@ add_executable(furlab_gltests
   gl/color_gltest.cpp
   gl/rig_gltest.cpp
   gl/environment_gltest.cpp
+  gl/shadow_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 

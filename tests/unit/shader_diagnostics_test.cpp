@@ -143,35 +143,33 @@ TEST(ShaderDiagnostics, ExpansionReadsThroughTheGivenReader) {
     EXPECT_NE(error.message.find("includes nest deeper than 8"), std::string::npos) << error.message;
 }
 
-TEST(ShaderVariants, EveryCombinationOfTheSwitchesAndEachWithEveryRigAndEnvironmentPair) {
+TEST(ShaderVariants, EveryCombinationOfTheSwitchesAndEachWithEveryCombinationOfTheLightOnes) {
     const std::vector<std::string> names = variant_define_names();
-    // FURLAB_NOISE, FURLAB_WIND, FURLAB_MAPS, FURLAB_RIG, FURLAB_ENV, one per `variant` field of the table and
+    // FURLAB_NOISE, FURLAB_WIND, FURLAB_MAPS, FURLAB_RIG, FURLAB_ENV, one per `variant` field of the table
+    // (FURLAB_SHADOWS among them) and
     // FURLAB_STRAND_NEAR4.
     size_t variant_fields = 0;
     for (const FieldInfo& f : fields()) variant_fields += f.variant ? 1 : 0;
     EXPECT_EQ(names.size(), 6 + variant_fields);
     const std::vector<std::string> all = all_variant_defines();
-    const size_t others = size_t{1} << (names.size() - 2);
-    // The rig and environment off, then again where the others' count sets either on.
-    size_t spread = 0;
-    for (unsigned bits = 0; bits < others; ++bits) spread += std::popcount(bits) % 4 != 0;
-    EXPECT_EQ(all.size(), others + spread);
+    const char* spread[] = {"FURLAB_RIG", "FURLAB_ENV", "FURLAB_SHADOWS"};
+    const size_t others = size_t{1} << (names.size() - 3);
+    // The spread switches off, then again where the others' count sets any of them.
+    size_t again = 0;
+    for (unsigned bits = 0; bits < others; ++bits) again += std::popcount(bits) % 8 != 0;
+    EXPECT_EQ(all.size(), others + again);
     EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), all.size()) << "all distinct";
-    // Each value of each switch meets each value of the rig and of the environment
-    // together.
+    // Each value of each other switch meets each combination of the spread ones.
     for (const std::string& n : names) {
-        if (n == "FURLAB_RIG" || n == "FURLAB_ENV") continue;
+        if (std::find(std::begin(spread), std::end(spread), n) != std::end(spread)) continue;
         for (int v = 0; v < 2; ++v)
-            for (int rig = 0; rig < 2; ++rig)
-                for (int env = 0; env < 2; ++env) {
-                    const std::string want[3] = {"#define " + n + " " + std::to_string(v) + "\n",
-                                                 "#define FURLAB_RIG " + std::to_string(rig) + "\n",
-                                                 "#define FURLAB_ENV " + std::to_string(env) + "\n"};
-                    EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const std::string& d) {
-                        return d.find(want[0]) != std::string::npos && d.find(want[1]) != std::string::npos &&
-                               d.find(want[2]) != std::string::npos;
-                    })) << want[0] << want[1] << want[2];
-                }
+            for (int set = 0; set < 8; ++set) {
+                std::vector<std::string> want{"#define " + n + " " + std::to_string(v) + "\n"};
+                for (int s = 0; s < 3; ++s) want.push_back("#define " + std::string(spread[s]) + " " + std::to_string((set >> s) & 1) + "\n");
+                EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const std::string& d) {
+                    return std::all_of(want.begin(), want.end(), [&](const std::string& w) { return d.find(w) != std::string::npos; });
+                })) << want[0] << " with spread " << set;
+            }
     }
     // What the renderer compiles without the rig or an environment is among them,
     // whatever the other switches.

@@ -1,0 +1,94 @@
+// renderer_shadow.cpp: the key light's shadow map (Scene's shadows): the model's base
+// surface drawn into a depth texture from the key light, with an orthographic
+// projection that frames the model and its fur, before the frame is drawn; the fur
+// and skin then compare their depth from the light with it (shaders/shadow.glsl) and
+// take the key's direct light only where nothing of the model is nearer the light.
+// The fur casts no shadow here (self-shadowing is the coat's own, not this map's).
+// Not here: which lights are shadowed (lighting.glsl: the key alone).
+#include "renderer/renderer_parts.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace furlab {
+
+bool Renderer::draw_shadow_map(Model& model, const Look& params, const glm::mat4& model_matrix, double time) {
+    if (!shadow_map_) {
+        shadow_map_ = gl::make_texture();
+        glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+        glBindTexture(GL_TEXTURE_2D, shadow_map_.get());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, kShadowMapSize, kShadowMapSize, 0, GL_DEPTH_COMPONENT,
+                     GL_UNSIGNED_INT, nullptr);
+        // Compared by the sampler, bilinearly (2x2 percentage-closer filtering); past
+        // the map's edge everything is lit.
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+        const float far_away[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+        glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, far_away);
+        shadow_fbo_ = gl::make_framebuffer();
+        glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_.get());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_map_.get(), 0);
+        glDrawBuffer(GL_NONE);
+        glReadBuffer(GL_NONE);
+        if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+            shadow_map_.reset();
+            shadow_fbo_.reset();
+            glActiveTexture(GL_TEXTURE0);
+            notes_.push_back("shadows: cannot make the shadow map's framebuffer; drawing without shadows");
+            return false;
+        }
+    }
+    std::vector<ShaderDiagnostic> diags;
+    const ProgramSet* progs = programs_for(params, diags);
+    if (!progs) return false;
+    // The light looks at the model's middle from outside its reach, along light_dir.
+    const glm::vec3 l = glm::normalize(params.scene.light_dir);
+    const glm::vec3 centre = glm::vec3(model_matrix * glm::vec4(model.box.center(), 1.0f));
+    const float r = model.radius + fur_reach(params);
+    const glm::vec3 from = centre + l * (2.0f * r);
+    const glm::vec3 up = std::abs(l.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    const glm::mat4 light_view_proj = glm::ortho(-r, r, -r, r, 0.5f * r, 3.5f * r) * glm::lookAt(from, centre, up);
+    // Clip space to the map's 0..1 texture and depth.
+    const glm::mat4 to_texture = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+    shadow_matrix_ = to_texture * light_view_proj;
+
+    // Not bound while drawn into (a feedback loop): FURLAB_SHADOWS programs sample it.
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+    const ShaderProgram& shell = program(*progs, ProgramId::shell);
+    upload_frame_block(shell, params, light_view_proj, from, model_matrix);
+    add_coat_block(shell, params);
+    blocks_.upload_coats();
+    use(shell, 0, params, time);
+    glUniform1i(shell.uniform("u_pass"), 0);
+    glUniform1i(shell.uniform("u_first_layer"), 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_.get());
+    glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);  // open meshes (the teapot's lid) cast from both sides
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    // Pushed away by its slope, so the skin does not shadow itself (acne).
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);
+    model.gpu.bind_full();
+    glDrawElements(GL_TRIANGLES, model.gpu.full_index_count(), GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+    glBindTexture(GL_TEXTURE_2D, shadow_map_.get());
+    glActiveTexture(GL_TEXTURE0);
+    return true;
+}
+
+}  // namespace furlab
