@@ -35,7 +35,7 @@ void write_image(const fs::path& file, int w, int h, uint8_t r, uint8_t g, uint8
 }
 
 // Bash: the colour map's "..." found through the search (the panel is taller than the
-// window), clicked, and the browser's entries waited for.
+// window), clicked, and the browser's entries and its path field's focus waited for.
 const std::string kOpenBrowser = R"sh(S=$(grep -m1 'furlab-event: search box at' "$LOG" | sed 's/.* at //')
 xdotool mousemove $S click 1
 wait_for 'furlab-event: search box focused' || exit 1
@@ -46,6 +46,10 @@ B=$(grep 'furlab-event: widget browse color_map at' "$LOG" | tail -n 1 | sed 's/
 xdotool mousemove $B click 1
 wait_for 'furlab-event: map browser open in' || exit 1
 wait_for 'furlab-event: map browser entry red.png at' || exit 1
+# The browser's path field takes the keyboard a frame after it opens (the second
+# "typing on", after the search box's); a click before that was lost to the focus
+# moving, under load. Clicks wait for it.
+wait_count 'furlab-event: typing on' 2 || exit 1
 )sh";
 
 double red_over_blue(const Image& img) {
