@@ -30,6 +30,11 @@ void append_bytes(void* ctx, void* data, int size) {
     out->insert(out->end(), static_cast<uint8_t*>(data), static_cast<uint8_t*>(data) + size);
 }
 
+// "NAME: not a WHAT image furlab can read (stb's reason)": every decoder's refusal.
+std::string unreadable(const std::string& name, const char* what, const char* why) {
+    return name + ": not a " + what + " image furlab can read" + (why && *why ? std::string(" (") + why + ")" : "");
+}
+
 int& max_side() {
     static int side = kMaxImageSide;
     return side;
@@ -88,7 +93,7 @@ std::optional<Image> decode_image(std::string_view bytes, const std::string& nam
     if (!stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()), static_cast<int>(bytes.size()), &w,
                                &h, &comp)) {
         const char* why = stbi_failure_reason();
-        error = name + ": not a PNG or JPEG image furlab can read" + (why && *why ? std::string(" (") + why + ")" : "");
+        error = unreadable(name, "PNG or JPEG", why);
         return std::nullopt;
     }
     if (std::string why = image_size_refusal(w, h); !why.empty()) {
@@ -99,7 +104,7 @@ std::optional<Image> decode_image(std::string_view bytes, const std::string& nam
                                                 static_cast<int>(bytes.size()), &w, &h, &comp, 4);
     if (!data) {
         const char* why = stbi_failure_reason();
-        error = name + ": not a PNG or JPEG image furlab can read" + (why && *why ? std::string(" (") + why + ")" : "");
+        error = unreadable(name, "PNG or JPEG", why);
         return std::nullopt;
     }
     Image img;
@@ -118,7 +123,7 @@ std::optional<FloatImage> read_hdr(const std::string& path, std::string& error) 
     int w = 0, h = 0, comp = 0;
     if (bytes->empty() || !stbi_is_hdr_from_memory(data, size) || !stbi_info_from_memory(data, size, &w, &h, &comp)) {
         const char* why = bytes->empty() ? "it is empty" : stbi_failure_reason();
-        error = path + ": not a Radiance .hdr image furlab can read" + (why && *why ? std::string(" (") + why + ")" : "");
+        error = unreadable(path, "Radiance .hdr", why);
         return std::nullopt;
     }
     if (std::string why = image_size_refusal(w, h); !why.empty()) {
@@ -128,7 +133,7 @@ std::optional<FloatImage> read_hdr(const std::string& path, std::string& error) 
     float* pixels = stbi_loadf_from_memory(data, size, &w, &h, &comp, 3);
     if (!pixels) {
         const char* why = stbi_failure_reason();
-        error = path + ": not a Radiance .hdr image furlab can read" + (why && *why ? std::string(" (") + why + ")" : "");
+        error = unreadable(path, "Radiance .hdr", why);
         return std::nullopt;
     }
     FloatImage img;

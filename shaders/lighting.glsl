@@ -127,13 +127,15 @@ vec3 fur_env_highlight(float h, vec3 map_color) {
 vec3 fur_shade_strand(float h, vec2 lean, vec2 lateral, vec3 frame_light, vec3 frame_half, float subpixel,
                       vec3 map_color) {
     vec3 color = fur_shade_one(h, lean, lateral, frame_light, frame_half, subpixel, map_color);
+#if (defined(FURLAB_SHADOWS) && FURLAB_SHADOWS) || (defined(FURLAB_RIG) && FURLAB_RIG)
+    // The ambient part of one light's shading, which the key's shadow and the rig leave.
+    vec3 ambient = fur_attenuation(h) * fur_matte_mapped(h, 0.0, map_color);
+#endif
 #if defined(FURLAB_SHADOWS) && FURLAB_SHADOWS
     // The key's direct light, shadowed by the model; the ambient and environment are not.
-    vec3 lit_ambient = fur_attenuation(h) * fur_matte_mapped(h, 0.0, map_color);
-    color = lit_ambient + fur_key_shadow * (color - lit_ambient);
+    color = ambient + fur_key_shadow * (color - ambient);
 #endif
 #if defined(FURLAB_RIG) && FURLAB_RIG
-    vec3 ambient = fur_attenuation(h) * fur_matte_mapped(h, 0.0, map_color);
     color = ambient + u_key_light * (color - ambient);
     // A light that is off costs a uniform test, not its shading.
     if (u_fill_light != vec3(0.0))
