@@ -11,7 +11,6 @@
 #include <glslang/Public/ShaderLang.h>
 
 #include <algorithm>
-#include <bit>
 #include <mutex>
 #include <set>
 #include <utility>
@@ -84,7 +83,7 @@ void check_blocks(const ProgramInfo& info, const std::filesystem::path& dir, con
         layout->members.push_back({name, u.offset, u.glDefineType, std::max(u.size, 1), u.arrayStride,
                                    u.glDefineType == GL_FLOAT_MAT4 ? 16 : 0});
     }
-    for (const std::string& p : block_problems(frame, coat, plain)) {
+    for (const std::string& p : block_problems(frame, coat, plain, info.reads_coat)) {
         ShaderDiagnostic d = make_diagnostic((dir / "blocks.glsl").string(), 0, "error", std::string(info.name) + ": " + p);
         if (seen.insert(d.to_string()).second) diagnostics.push_back(std::move(d));
     }
@@ -94,15 +93,24 @@ void check_blocks(const ProgramInfo& info, const std::filesystem::path& dir, con
 
 // The switches that add light and touch no other switch's code: spread over the
 // others' combinations rather than multiplied with them.
-const char* const kSpread[] = {"FURLAB_RIG", "FURLAB_ENV", "FURLAB_SHADOWS"};
+const char* const kSpread[] = {"FURLAB_RIG", "FURLAB_ENV", "FURLAB_SHADOWS", "FURLAB_SELF_SHADOW"};
+
+unsigned spread_set(unsigned bits) {
+    // One of the fifteen sets with a switch on, scattered over the others' combinations
+    // by a multiplicative hash (Knuth's): with any other switch held at either value,
+    // the rest of them still meet all fifteen (tested). The count of the others on
+    // (mod 8, as for three switches) cannot: with eight others, one held on, the count
+    // reaches 0 mod 8 only with all of them on.
+    return 1u + ((bits * 2654435761u) >> 20) % 15u;
+}
 
 std::vector<std::string> all_variant_defines() {
     // The defines variant_defines writes, as it writes them. Every combination of all
     // but the spread switches, with those off (every look that uses none of them
     // compiles one of these); then every combination again with the spread switches
-    // set by the number of the others that are on (mod 8), so that each value of each
-    // other switch meets each of their eight combinations. Their whole product would
-    // be eight times the compiles (a minute and more for `shaders check` here).
+    // set by spread_set() of the others, so that each value of each other switch
+    // meets each of their sixteen combinations. Their whole product would be sixteen
+    // times the compiles (minutes for `shaders check` here).
     const std::vector<std::string> names = variant_define_names();
     auto spread_bit = [](const std::string& n) {
         for (size_t i = 0; i < std::size(kSpread); ++i)
@@ -115,8 +123,7 @@ std::vector<std::string> all_variant_defines() {
     std::vector<std::string> variants;
     for (int spread = 0; spread < 2; ++spread)
         for (unsigned bits = 0; bits < (1u << others.size()); ++bits) {
-            const unsigned set = spread ? static_cast<unsigned>(std::popcount(bits)) % 8u : 0u;
-            if (spread && set == 0) continue;  // already in the first half
+            const unsigned set = spread ? spread_set(bits) : 0u;
             std::string defines;
             for (const std::string& n : names) {
                 const int s = spread_bit(n);
@@ -147,14 +154,19 @@ bool validate_shader_dir(const std::filesystem::path& dir, const std::vector<std
                 all_ok = false;
                 continue;
             }
-            for (const std::string& defines : program.variants ? variants : std::vector<std::string>{""})
-                all_ok &= check_stage(stage, *src, defines, seen, diagnostics);
+            for (const std::string& defines : program.variants ? variants : std::vector<std::string>{""}) {
+                // A row built only for self-shadowing looks is checked with those.
+                if (program.self_shadow_only && defines.find("#define FURLAB_SELF_SHADOW 1\n") == std::string::npos)
+                    continue;
+                all_ok &= check_stage(stage, *src, defines + std::string(program.defines), seen, diagnostics);
+            }
         }
         // The blur is no fur program: it reads no blocks.
         if (all_ok && program.id != ProgramId::blur) {
             const size_t before = diagnostics.size();
-            check_blocks(program, dir, program.variants && !variants.empty() ? variants.front() : "", seen,
-                         diagnostics);
+            check_blocks(program, dir,
+                         (program.variants && !variants.empty() ? variants.front() : "") + std::string(program.defines),
+                         seen, diagnostics);
             all_ok &= diagnostics.size() == before;
         }
     }

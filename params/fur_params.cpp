@@ -158,6 +158,13 @@ const std::vector<FieldInfo> kFields = with_scopes({
     {"shadows", "Shadows", "light", FieldType::Bool, &Scene::shadows, 0, 1,
      "The model casts the key light's shadow onto its own fur and skin (the teapot's spout onto its body); "
      "the fill, the rim and the environment are not shadowed.", {}, false, true},
+    {"self_shadow", "Self-shadow", "light", FieldType::Float, &Scene::self_shadow, 0, 1,
+     "The fur shadows itself: the key light reaching a strand falls with the fur between it and the light, so the "
+     "coat's side away from the light and its depths darken (1: by the fur's own opacity). Inner shadow can then "
+     "go to 0."},
+    {"ground", "Ground", "light", FieldType::Bool, &Scene::ground, 0, 1,
+     "A shadow-catching ground under the model: only the key light's shadow of the model and its fur shows on it, "
+     "fading out around it.", {}, false},
     {"light_follows_camera", "Light follows camera", "light", FieldType::Bool, &Scene::light_follows_camera, 0, 1,
      "The light turns with the camera: the light direction is then taken in the view (x right, y up, z towards "
      "you), so the side you look at stays lit while you orbit. Ctrl+drag in the view places the light either way.",

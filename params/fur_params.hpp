@@ -133,6 +133,13 @@ struct Scene {
     // light, which darkens the key's light on the fur and skin behind it (the spout's
     // shadow on the teapot's body). FURLAB_SHADOWS compiles it in.
     bool shadows = false;
+    // The fur's shadow on itself (renderer_opacity.cpp, deep opacity maps): the key's
+    // light on a point of the coat falls with the fur between it and the light, this
+    // much (0 off, 1 the fur's own opacity). FURLAB_SELF_SHADOW compiles it in.
+    float self_shadow = 0.0f;
+    // A shadow-catching ground under the model: invisible but for the key light's
+    // shadow of the model and its fur (renderer_ground.cpp).
+    bool ground = false;
     // The lights turn with the camera: their directions are then in the camera's space (x
     // right, y up, z towards the viewer), so the side in view stays lit while orbiting.
     bool light_follows_camera = false;

@@ -40,6 +40,9 @@ bool lit_by_environment(const Look& p) {
     return p.scene.environment != Environment::none && p.scene.environment_intensity > 0;
 }
 
+// Whether the fur shadows itself (FURLAB_SELF_SHADOW): the opacity map is drawn.
+bool self_shadowed(const Look& p) { return p.scene.self_shadow > 0; }
+
 bool strand_near4(const Look& p) {
     return p.coats[0].pattern == Pattern::strands && strand_grid(p).near4;
 }
@@ -53,7 +56,8 @@ std::string variant_defines(const Look& p) {
                       "#define FURLAB_WIND " + (bends(p) ? "1\n" : "0\n") +
                       "#define FURLAB_MAPS " + (any_map(p) ? "1\n" : "0\n") +
                       "#define FURLAB_RIG " + (rig(p) ? "1\n" : "0\n") +
-                      "#define FURLAB_ENV " + (lit_by_environment(p) ? "1\n" : "0\n");
+                      "#define FURLAB_ENV " + (lit_by_environment(p) ? "1\n" : "0\n") +
+                      "#define FURLAB_SELF_SHADOW " + (self_shadowed(p) ? "1\n" : "0\n");
     for (const FieldInfo& f : fields()) {
         if (!f.variant) continue;
         std::string name(f.key);
@@ -64,7 +68,8 @@ std::string variant_defines(const Look& p) {
 }
 
 std::vector<std::string> variant_define_names() {
-    std::vector<std::string> names{"FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", "FURLAB_RIG", "FURLAB_ENV"};
+    std::vector<std::string> names{"FURLAB_NOISE", "FURLAB_WIND", "FURLAB_MAPS", "FURLAB_RIG", "FURLAB_ENV",
+                                    "FURLAB_SELF_SHADOW"};
     for (const FieldInfo& f : fields()) {
         if (!f.variant) continue;
         std::string name(f.key);
@@ -78,8 +83,8 @@ std::vector<std::string> variant_define_names() {
 unsigned variant_key(const Look& p) {
     unsigned key = (p.coats[0].noise_distortion > 0 || p.coats[0].noise_frequency_variation > 0 ? 1u : 0u) |
                    (bends(p) ? 2u : 0u) | (any_map(p) ? 4u : 0u) | (rig(p) ? 8u : 0u) |
-                   (lit_by_environment(p) ? 16u : 0u);
-    unsigned bit = 32;
+                   (lit_by_environment(p) ? 16u : 0u) | (self_shadowed(p) ? 32u : 0u);
+    unsigned bit = 64;
     for (const FieldInfo& f : fields()) {
         if (!f.variant) continue;
         if (variant_value(f, p)) key |= bit;

@@ -27,6 +27,8 @@ add_library(furlab_renderer STATIC
   renderer_maps.cpp
   renderer_environment.cpp
   renderer_shadow.cpp
+  renderer_opacity.cpp
+  renderer_ground.cpp
   renderer_march.cpp
   renderer_coats.cpp
 )

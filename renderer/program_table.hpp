@@ -17,7 +17,7 @@
 namespace furlab {
 
 // Index of a program in the table (and in the renderer's program sets).
-enum class ProgramId : size_t { shell, fin, background_polygon, blur, march };
+enum class ProgramId : size_t { shell, fin, background_polygon, blur, march, opacity, ground };
 
 struct ProgramInfo {
     ProgramId id;
@@ -30,14 +30,25 @@ struct ProgramInfo {
     // The marched pass is not compiled for a shells-only session (a compile on
     // llvmpipe is a noticeable wait).
     std::optional<Method> method = std::nullopt;
+    // More #defines, after the variant's: a second program from the same files.
+    std::string_view defines = {};
+    // Built only into the variants that shadow the fur with itself (FURLAB_SELF_SHADOW).
+    bool self_shadow_only = false;
+    // Shades a coat, so reads the coat block (a program without one is an old folder's).
+    bool reads_coat = true;
 };
 
-inline constexpr std::array<ProgramInfo, 5> kProgramTable{{
+inline constexpr std::array<ProgramInfo, 7> kProgramTable{{
     {ProgramId::shell, "shell", "shell.vert", "shell.frag", true},
     {ProgramId::fin, "fin", "fin.vert", "fin.frag", true},
     {ProgramId::background_polygon, "background_polygon", "background_polygon.vert", "background_polygon.frag", false},
     {ProgramId::blur, "blur", "post.vert", "blur.frag", false},
     {ProgramId::march, "march", "march.vert", "march.frag", true, {}, Method::march},
+    // The shells seen from the key light, adding up the fur's opacity (renderer_opacity.cpp).
+    {ProgramId::opacity, "opacity", "shell.vert", "shell.frag", true, {}, std::nullopt, "#define FURLAB_OPACITY_PASS 1\n",
+     true},
+    // The shadow-catching ground (renderer_ground.cpp): the frame block only.
+    {ProgramId::ground, "ground", "ground.vert", "ground.frag", false, {}, std::nullopt, {}, false, false},
 }};
 inline constexpr size_t kProgramCount = kProgramTable.size();
 
@@ -45,6 +56,10 @@ constexpr size_t index_of(ProgramId id) { return static_cast<size_t>(id); }
 
 // Whether a variant of `method` has the program.
 constexpr bool in_method(const ProgramInfo& info, Method method) { return !info.method || *info.method == method; }
+// Whether the variant of `look` has the program (its method, and self-shadowing).
+inline bool in_variant(const ProgramInfo& info, const Look& look) {
+    return in_method(info, look.view.method) && (!info.self_shadow_only || look.scene.self_shadow > 0);
+}
 
 // Rows are in ProgramId order: the renderer indexes its program sets by id.
 static_assert([] {

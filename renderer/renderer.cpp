@@ -216,17 +216,22 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
     update_noise(params);
     bind_maps(params);
     bind_environment(params);
-    // 0. The key light's shadow map, before the frame's own blocks are uploaded.
-    if (params.scene.shadows) {
+    // 0. The key light's shadow and opacity maps, before the frame's blocks are uploaded
+    //    (the ground catches the model's shadow, shadows on or off).
+    const bool self_shadow = params.scene.self_shadow > 0, shadow_map = params.scene.shadows || params.scene.ground;
+    if (shadow_map || self_shadow) frame_key_light(model, params, model_matrix);
+    if (shadow_map) {
         timer_.begin("shadow");
         draw_shadow_map(model, params, model_matrix, time);
+    }
+    if (self_shadow) {
+        timer_.begin("self-shadow");
+        draw_opacity_map(model, params, model_matrix, time);
     }
 
     // With post-processing the scene goes to an offscreen target whose alpha keeps the
     // model's coverage (cleared to 0) for the contour mask; without, straight to the
-    // target, kept opaque.
-    // Linear lighting always has one: the grade (exposure, tone curve, sRGB) is its
-    // last step, and the scene holds linear light in half floats, over black.
+    // target, kept opaque. Linear lighting always has one: the grade is its last step.
     const bool linear = params.view.lighting_space == LightingSpace::linear;
     bool post = params.view.blur != Blur::none || params.view.antialias || linear;
     // Anti-aliasing blends the shells in 16 bits a channel (see ColorDepth). The march
@@ -281,16 +286,19 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
     glUniform1i(shell.uniform("u_first_layer"), 0);
     mesh.bind_full();
     glDrawElements(GL_TRIANGLES, mesh.full_index_count(), GL_UNSIGNED_INT, nullptr);
-    // Hand the base to the rasteriser now: on llvmpipe the shells' vertex and binning
-    // work (one CPU thread) then overlaps the base's shading (the raster threads)
-    // instead of waiting for the end of the frame; measured 14 -> 19 fps at 640x480.
-    // On a GPU it only starts the work a little earlier.
+    // Hand the base to the rasteriser now: on llvmpipe the shells' vertex and binning work
+    // (one thread) then overlaps the base's shading; 14 -> 19 fps at 640x480.
     glFlush();
 
     glEnable(GL_BLEND);
     // Colour blends over; alpha accumulates coverage (1 - product of transparencies).
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
+    if (params.scene.ground) {
+        timer_.begin("ground");
+        draw_ground(model, params, model_matrix, eye);
+        use(shell, 0, params, time);
+    }
 
     Silhouette silhouette = static_cast<Silhouette>(params.view.silhouette);
     if (silhouette == Silhouette::background_polygon && params.scene.model != furlab::Model::sphere) {

@@ -163,6 +163,17 @@ private:
     // shadow_map_, framing `model` as `model_matrix` places it, and shadow_matrix_ to
     // look it up; bound to kShadowUnit. False (with a note) when the map cannot be made.
     bool draw_shadow_map(Model& model, const Look& params, const glm::mat4& model_matrix, double time);
+    // The key light's orthographic frame round `model` (and the ground's shadow), into
+    // light_ and shadow_matrix_, for the shadow and opacity maps.
+    void frame_key_light(Model& model, const Look& params, const glm::mat4& model_matrix);
+    // self_shadow (renderer_opacity.cpp): the fur's deep opacity map from the key light,
+    // bound to kOpacityFrontUnit and kOpacityUnit. False (with a note) when it cannot be made.
+    bool make_opacity_targets();
+    bool draw_opacity_map(Model& model, const Look& params, const glm::mat4& model_matrix, double time);
+    // The opacity map's four depths below the fur's front (shadow.glsl's u_opacity_bounds).
+    glm::vec4 opacity_bounds(const Look& params) const;
+    // ground (renderer_ground.cpp): the shadow catcher under the model, over the base.
+    void draw_ground(Model& model, const Look& params, const glm::mat4& model_matrix, const glm::vec3& eye);
     // The frame's uniform blocks (renderer/uniform_blocks.hpp): the frame block of
     // `look`, then one coat block per coat drawn, in the layouts of the programs given.
     void upload_frame_block(const ShaderProgram& prog, const Look& look, const glm::mat4& view_proj,
@@ -232,6 +243,13 @@ private:
     gl::Texture shadow_map_;
     gl::Framebuffer shadow_fbo_;
     glm::mat4 shadow_matrix_{1.0f};
+    struct LightFrame {
+        glm::mat4 view_proj{1.0f};
+        glm::vec3 from{0.0f};
+        float depth_per_unit = 1.0f;  // the maps' depth for a world unit along the light
+    } light_;
+    gl::Texture opacity_front_, opacity_map_;
+    gl::Framebuffer opacity_front_fbo_, opacity_fbo_;
     int noise_size_ = 0, noise_seed_ = -1;
     gl::VertexArray empty_vao_, polygon_vao_;
     gl::Buffer polygon_vbo_;

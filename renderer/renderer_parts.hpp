@@ -27,6 +27,11 @@ inline constexpr GLint kEnvironmentUnit = 12;
 // The key light's shadow map (displace.glsl's u_shadow_map), and its side in texels.
 inline constexpr GLint kShadowUnit = 13;
 inline constexpr int kShadowMapSize = 1024;
+// The fur's opacity map (shadow.glsl's u_opacity_front and u_opacity_map), and its
+// side: the fur's shadow is soft, and each of its shells is a pass over the map.
+inline constexpr GLint kOpacityFrontUnit = 14;
+inline constexpr GLint kOpacityUnit = 15;
+inline constexpr int kOpacityMapSize = 256;
 
 // A row of the program table built from `dir` with `defines`, its blocks checked and
 // bound, its samplers set (renderer_programs.cpp); empty with diagnostics on failure.

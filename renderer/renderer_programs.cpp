@@ -22,13 +22,14 @@ namespace {
 ShaderProgram build_program(const ProgramInfo& info, const std::filesystem::path& dir, const std::string& defines,
                             std::vector<ShaderDiagnostic>& diagnostics) {
     const std::vector<std::string> feedback(info.feedback.begin(), info.feedback.end());
-    ShaderProgram prog = ShaderProgram::from_files(dir / info.vert, dir / info.frag, diagnostics, feedback, defines);
+    ShaderProgram prog =
+        ShaderProgram::from_files(dir / info.vert, dir / info.frag, diagnostics, feedback, defines + std::string(info.defines));
     if (!prog) return prog;
     // A block member furlab writes nothing to would read zero: refused like a compile
     // error, naming the member, so the last good programs keep drawing.
     // (The blur is no fur program: it reads its own uniforms, set by the post pass.)
     const std::vector<std::string> problems =
-        info.id == ProgramId::blur ? std::vector<std::string>{} : block_problems(prog);
+        info.id == ProgramId::blur ? std::vector<std::string>{} : block_problems(prog, info.reads_coat);
     for (const std::string& p : problems)
         diagnostics.push_back(make_diagnostic((dir / "blocks.glsl").string(), 0, "error",
                                               std::string(info.name) + ": " + p));
@@ -71,10 +72,11 @@ const Renderer::ProgramSet* Renderer::programs_for(const Look& params,
     if (auto it = variants_.find(key); it != variants_.end()) return &it->second;
     ProgramSet p = build_variant(params, diagnostics);
     for (const ProgramInfo& info : kProgramTable)
-        if (info.variants && in_method(info, params.view.method) && !p[index_of(info.id)]) return nullptr;
+        if (info.variants && in_variant(info, params) && !p[index_of(info.id)]) return nullptr;
     std::vector<const ShaderProgram*> all;
     for (const ShaderProgram& prog : p) all.push_back(&prog);
     all.push_back(&fixed_[index_of(ProgramId::background_polygon)]);
+    all.push_back(&fixed_[index_of(ProgramId::ground)]);
     if (!variants_.empty()) all.push_back(&variants_.begin()->second[index_of(ProgramId::shell)]);
     if (!blocks_agree(all, p[index_of(ProgramId::shell)], shader_dir_, diagnostics)) return nullptr;
     return &variants_.emplace(key, std::move(p)).first->second;
@@ -86,7 +88,7 @@ Renderer::ProgramSet Renderer::build_variant(const Look& params,
     ProgramSet p;
     // Every variant program is built even after one fails: the artist sees all errors.
     for (const ProgramInfo& info : kProgramTable)
-        if (info.variants && in_method(info, params.view.method))
+        if (info.variants && in_variant(info, params))
             p[index_of(info.id)] = build_program(info, shader_dir_, defines, diagnostics);
     return p;
 }
@@ -120,10 +122,11 @@ bool Renderer::reload_shaders(const Look& asked, std::vector<ShaderDiagnostic>& 
     bool ok = true;
     for (const ProgramInfo& info : kProgramTable) {
         Slot& slot = slots[index_of(info.id)];
-        if (info.variants && !in_method(info, current.view.method)) continue;  // not in this variant
+        if (info.variants && !in_variant(info, current)) continue;  // not in this variant
         const std::string& defines = info.variants ? variant : std::string();
         slot.old = info.variants ? (old_variant ? &(*old_variant)[index_of(info.id)] : nullptr) : &fixed_[index_of(info.id)];
-        slot.keep = slot.old && slot.old->built_from(shader_dir_ / info.vert, shader_dir_ / info.frag, defines);
+        slot.keep = slot.old && slot.old->built_from(shader_dir_ / info.vert, shader_dir_ / info.frag,
+                                                     defines + std::string(info.defines));
         if (slot.keep) continue;
         slot.fresh = build_program(info, shader_dir_, defines, diagnostics);
         ok &= static_cast<bool>(slot.fresh);
@@ -163,6 +166,7 @@ void Renderer::upload_frame_block(const ShaderProgram& prog, const Look& look, c
     v.lag_center = lag_.center;
     v.noise_cells = noise_cells(noise_size_ > 0 ? noise_size_ : 16);
     v.shadow_matrix = shadow_matrix_;
+    v.opacity_bounds = opacity_bounds(look);
     blocks_.upload_frame(prog.block(kFrameBlock), look, v);
     blocks_.clear_coats();
 }
@@ -202,6 +206,8 @@ void Renderer::use(const ShaderProgram& prog, size_t coat, const Look& p, double
         glUniform3fv(sh, 9, &environment_sh_[0].x);
     if (const GLint env = prog.uniform("u_env_map"); env >= 0) glUniform1i(env, kEnvironmentUnit);
     if (const GLint shadow = prog.uniform("u_shadow_map"); shadow >= 0) glUniform1i(shadow, kShadowUnit);
+    if (const GLint front = prog.uniform("u_opacity_front"); front >= 0) glUniform1i(front, kOpacityFrontUnit);
+    if (const GLint opacity = prog.uniform("u_opacity_map"); opacity >= 0) glUniform1i(opacity, kOpacityUnit);
     // Seconds wrap every hour: float time loses the wind's sub-frame precision past that.
     glUniform1f(prog.uniform("u_time"), static_cast<float>(std::fmod(time, 3600.0)));
 }

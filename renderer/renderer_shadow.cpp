@@ -1,15 +1,36 @@
-// renderer_shadow.cpp: the key light's shadow map (Scene's shadows): the model's base
-// surface drawn into a depth texture from the key light, with an orthographic
-// projection that frames the model and its fur, before the frame is drawn; the fur
-// and skin then compare their depth from the light with it (shaders/shadow.glsl) and
-// take the key's direct light only where nothing of the model is nearer the light.
-// The fur casts no shadow here (self-shadowing is the coat's own, not this map's).
+// renderer_shadow.cpp: the key light's frame (an orthographic view that frames the
+// model, its fur and, with the ground, the ground's shadow), shared by the shadow map
+// and the opacity map (renderer_opacity.cpp); and the shadow map (Scene's shadows):
+// the model's base surface drawn into a depth texture from the key light, before the
+// frame is drawn. The fur and skin then compare their depth from the light with it
+// (shaders/shadow.glsl) and take the key's direct light only where nothing of the
+// model is nearer the light. The fur's shadow is the opacity map's.
 // Not here: which lights are shadowed (lighting.glsl: the key alone).
 #include "renderer/renderer_parts.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace furlab {
+
+void Renderer::frame_key_light(Model& model, const Look& params, const glm::mat4& model_matrix) {
+    // The light looks at the model's middle from outside its reach, along light_dir.
+    const glm::vec3 l = glm::normalize(params.scene.light_dir);
+    const glm::vec3 centre = glm::vec3(model_matrix * glm::vec4(model.box.center(), 1.0f));
+    const float r = model.radius + fur_reach(params);
+    const glm::vec3 from = centre + l * (2.0f * r);
+    const glm::vec3 up = std::abs(l.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    // The model's shadow on the ground lies behind the model as the light sees it (the
+    // same texels), but further away: up to its height over the ground over the
+    // light's height above the horizon, which a low light makes long (cut at 8 r).
+    float far = 3.5f * r;
+    if (params.scene.ground) far += std::min(2.0f * r / std::max(l.y, 0.25f), 8.0f * r);
+    light_.view_proj = glm::ortho(-r, r, -r, r, 0.5f * r, far) * glm::lookAt(from, centre, up);
+    light_.from = from;
+    light_.depth_per_unit = 1.0f / (far - 0.5f * r);
+    // Clip space to the map's 0..1 texture and depth.
+    const glm::mat4 to_texture = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
+    shadow_matrix_ = to_texture * light_.view_proj;
+}
 
 bool Renderer::draw_shadow_map(Model& model, const Look& params, const glm::mat4& model_matrix, double time) {
     if (!shadow_map_) {
@@ -44,23 +65,13 @@ bool Renderer::draw_shadow_map(Model& model, const Look& params, const glm::mat4
     std::vector<ShaderDiagnostic> diags;
     const ProgramSet* progs = programs_for(params, diags);
     if (!progs) return false;
-    // The light looks at the model's middle from outside its reach, along light_dir.
-    const glm::vec3 l = glm::normalize(params.scene.light_dir);
-    const glm::vec3 centre = glm::vec3(model_matrix * glm::vec4(model.box.center(), 1.0f));
-    const float r = model.radius + fur_reach(params);
-    const glm::vec3 from = centre + l * (2.0f * r);
-    const glm::vec3 up = std::abs(l.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-    const glm::mat4 light_view_proj = glm::ortho(-r, r, -r, r, 0.5f * r, 3.5f * r) * glm::lookAt(from, centre, up);
-    // Clip space to the map's 0..1 texture and depth.
-    const glm::mat4 to_texture = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) * glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
-    shadow_matrix_ = to_texture * light_view_proj;
 
     // Not bound while drawn into (a feedback loop): FURLAB_SHADOWS programs sample it.
     glActiveTexture(GL_TEXTURE0 + kShadowUnit);
     glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE0);
     const ShaderProgram& shell = program(*progs, ProgramId::shell);
-    upload_frame_block(shell, params, light_view_proj, from, model_matrix);
+    upload_frame_block(shell, params, light_.view_proj, light_.from, model_matrix);
     add_coat_block(shell, params);
     blocks_.upload_coats();
     use(shell, 0, params, time);

@@ -20,7 +20,7 @@ namespace furlab {
 namespace {
 
 // A value furlab writes into a block member of the matching GL type.
-using Value = std::variant<int, float, glm::vec2, glm::vec3, glm::mat4, std::span<const float>>;
+using Value = std::variant<int, float, glm::vec2, glm::vec3, glm::mat4, glm::vec4, std::span<const float>>;
 
 GLint gl_type_of(const Value& v) {
     switch (v.index()) {
@@ -29,6 +29,7 @@ GLint gl_type_of(const Value& v) {
     case 2: return GL_FLOAT_VEC2;
     case 3: return GL_FLOAT_VEC3;
     case 4: return GL_FLOAT_MAT4;
+    case 5: return GL_FLOAT_VEC4;
     default: return GL_FLOAT;  // an array of floats
     }
 }
@@ -41,6 +42,7 @@ const char* gl_type_name(GLint type) {
     case GL_FLOAT_VEC2: return "vec2";
     case GL_FLOAT_VEC3: return "vec3";
     case GL_FLOAT_MAT4: return "mat4";
+    case GL_FLOAT_VEC4: return "vec4";
     default: return "another type";
     }
 }
@@ -73,6 +75,7 @@ void write(std::vector<std::byte>& out, const BlockMember& m, const Value& v) {
         [&](float f) { put(m.offset, &f, sizeof f); },
         [&](const glm::vec2& v2) { put(m.offset, glm::value_ptr(v2), sizeof v2); },
         [&](const glm::vec3& v3) { put(m.offset, glm::value_ptr(v3), sizeof v3); },
+        [&](const glm::vec4& v4) { put(m.offset, glm::value_ptr(v4), sizeof v4); },
         [&](const glm::mat4& mat) {  // column-major, std140's default
             for (int c = 0; c < 4; ++c) put(m.offset + c * m.matrix_stride, glm::value_ptr(mat[c]), 4 * sizeof(float));
         },
@@ -95,6 +98,7 @@ std::vector<Named> frame_values(const Look& p, const FrameValues& v) {
     const Scene& s = p.scene;
     return {{"u_view_proj", v.view_proj}, {"u_model_matrix", v.model_matrix}, {"u_eye_pos", v.eye},
             {"u_lag_center", v.lag_center}, {"u_noise_cells", v.noise_cells}, {"u_shadow_matrix", v.shadow_matrix},
+            {"u_opacity_bounds", v.opacity_bounds},
             {"u_key_light", shading_color(s.key_color, p) * s.key_intensity},
             {"u_fill_light", shading_color(s.fill_color, p) * s.fill_intensity},
             {"u_rim_light", shading_color(s.rim_color, p) * s.rim_intensity}};
@@ -167,12 +171,12 @@ std::vector<std::byte> pack_coat_block(const BlockLayout& layout, const Look& co
 }
 
 std::vector<std::string> block_problems(const BlockLayout& frame, const BlockLayout& coat,
-                                        const std::vector<std::string>& plain_uniforms) {
+                                        const std::vector<std::string>& plain_uniforms, bool needs_coat) {
     std::vector<std::string> problems;
     const Look defaults;
     pack_frame_block(frame, defaults, {}, &problems);
     pack_coat_block(coat, defaults, {}, &problems);
-    if (!coat)
+    if (!coat && needs_coat)
         problems.push_back(std::string("reads no ") + kCoatBlock +
                            " block: the coat's settings reach the shaders only through the blocks of blocks.glsl "
                            "(a shader folder copied before furlab had them needs that file, included where the "
@@ -187,7 +191,7 @@ std::vector<std::string> block_problems(const BlockLayout& frame, const BlockLay
     return problems;
 }
 
-std::vector<std::string> block_problems(const ShaderProgram& program) {
+std::vector<std::string> block_problems(const ShaderProgram& program, bool needs_coat) {
     std::vector<std::string> plain;
     GLint count = 0;
     glGetProgramiv(program.id(), GL_ACTIVE_UNIFORMS, &count);
@@ -200,7 +204,7 @@ std::vector<std::string> block_problems(const ShaderProgram& program) {
         glGetActiveUniformName(program.id(), i, sizeof buf, &len, buf);
         plain.emplace_back(buf, static_cast<size_t>(len));
     }
-    return block_problems(program.block(kFrameBlock), program.block(kCoatBlock), plain);
+    return block_problems(program.block(kFrameBlock), program.block(kCoatBlock), plain, needs_coat);
 }
 
 void prepare_program(const ShaderProgram& program) {

@@ -48,6 +48,7 @@ struct FrameValues {
     glm::vec3 lag_center{0.0f};  // MotionLag::center
     int noise_cells = 16;        // lattice cells per noise texture tile
     glm::mat4 shadow_matrix{1.0f};  // world to the key light's shadow map (0..1 in x, y, depth)
+    glm::vec4 opacity_bounds{1.0f};  // the opacity map's depths below the fur's front
 };
 // What a coat's block holds beyond its settings (`coat.view.shells` is its layer count).
 struct CoatValues {
@@ -64,12 +65,13 @@ std::vector<std::byte> pack_coat_block(const BlockLayout& layout, const Look& co
                                        std::vector<std::string>* problems = nullptr);
 // What is wrong with a fur program's blocks: members nothing writes, mistyped ones,
 // a coat's setting in the frame block (it would be the first coat's for every coat),
-// no coat block at all, or a setting declared as a plain uniform (an old folder).
-std::vector<std::string> block_problems(const ShaderProgram& program);
+// no coat block at all (where `needs_coat`: a program that shades a coat), or a
+// setting declared as a plain uniform (an old folder).
+std::vector<std::string> block_problems(const ShaderProgram& program, bool needs_coat = true);
 // The same from the layouts and the names of the plain (blockless) uniforms, however
 // they were found: the driver's (above), or glslang's reflection (`shaders check`).
 std::vector<std::string> block_problems(const BlockLayout& frame, const BlockLayout& coat,
-                                        const std::vector<std::string>& plain_uniforms);
+                                        const std::vector<std::string>& plain_uniforms, bool needs_coat = true);
 
 // Binds a freshly linked program's blocks to their binding points and its samplers
 // (maps, noise, base depth) to their units: once, at build.

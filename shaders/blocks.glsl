@@ -34,7 +34,9 @@ layout(std140) uniform FurFrame {
     vec3 u_rim_light;
     vec3 u_fill_dir;
     vec3 u_rim_dir;
-    mat4 u_shadow_matrix;           // world to the key's shadow map (shadow.glsl)
+    mat4 u_shadow_matrix;           // world to the key's shadow and opacity maps (shadow.glsl)
+    vec4 u_opacity_bounds;          // the opacity map's four depths below the fur's front
+    float u_self_shadow;
     float u_environment_rotation;   // degrees about +y (environment.glsl)
     float u_environment_intensity;
 };

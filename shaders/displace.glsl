@@ -10,6 +10,7 @@
 #include "wind.glsl"
 #include "layers.glsl"
 #include "environment.glsl"
+#include "shadow.glsl"
 
 // u_model_matrix, u_eye_pos and u_light_dir are in blocks.glsl's frame block.
 
@@ -24,7 +25,7 @@ struct FurPoint {
     vec3 rig_light[2];  // the same for the fill and the rim light
     vec3 rig_half[2];
 #endif
-#if FURLAB_SHADOWS
+#if FURLAB_KEY_SHADOWED
     vec3 shadow_coord;  // shadow.glsl's, of `world`
 #endif
 #if FURLAB_ENV
@@ -71,7 +72,7 @@ FurPoint fur_displace(vec3 position, vec3 normal, vec4 tangent, vec2 uv, float h
         f.rig_half[i] = vec3(dot(shade, hi), dot(t, hi), dot(b, hi));
     }
 #endif
-#if FURLAB_SHADOWS
+#if FURLAB_KEY_SHADOWED
     f.shadow_coord = (u_shadow_matrix * vec4(f.world, 1.0)).xyz;
 #endif
 #if FURLAB_ENV

@@ -14,7 +14,7 @@ in vec2 v_uv;
 in float v_height;
 in vec3 v_light;
 in vec3 v_half;
-#if FURLAB_SHADOWS
+#if FURLAB_KEY_SHADOWED
 in vec3 v_shadow_coord;
 #endif
 #if FURLAB_ENV
@@ -33,8 +33,8 @@ in float v_subpixel_alpha;
 out vec4 frag_color;
 
 void main() {
-#if FURLAB_SHADOWS
-    fur_key_shadow = fur_shadow_at(v_shadow_coord);
+#if FURLAB_KEY_SHADOWED
+    fur_key_shadow = fur_key_light_at(v_shadow_coord);
 #endif
 #if FURLAB_ENV
     fur_env_diffuse = v_env_diffuse;

@@ -16,7 +16,7 @@ out vec2 v_uv;
 out float v_height;
 out vec3 v_light;
 out vec3 v_half;
-#if FURLAB_SHADOWS
+#if FURLAB_KEY_SHADOWED
 out vec3 v_shadow_coord;
 #endif
 #if FURLAB_ENV
@@ -35,7 +35,7 @@ void main() {
     FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, a_height);
     v_light = f.light;
     v_half = f.halfway;
-#if FURLAB_SHADOWS
+#if FURLAB_KEY_SHADOWED
     v_shadow_coord = f.shadow_coord;
 #endif
 #if FURLAB_ENV

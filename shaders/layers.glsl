@@ -38,4 +38,14 @@ float fur_subpixel_alpha(float layer, float shells, float facing) {
     return mix(u_subpixel_mean[k], u_subpixel_alpha[k], fur_nested(shells, facing));
 }
 
+// How much of the light crossing a layer its strands stop, for the key light's opacity
+// map (the strand's cosine to the light = `facing`): the layer's mean coverage, as
+// much as the light crosses the strands (their length seen from the light, sin): a
+// light along the strands runs between them and lights their sides, a light across
+// them meets each layer's strands side-on.
+float fur_light_alpha(float layer, float facing) {
+    int k = clamp(int(layer + 0.5) - 1, 0, 255);
+    return u_subpixel_mean[k] * sqrt(max(1.0 - facing * facing, 0.0));
+}
+
 #endif

@@ -10,7 +10,8 @@
 // model runs once a light: the key's from the stage's frame vectors, the fill's and
 // the rim's from fur_rig_light/fur_rig_half, which the stage sets before shading.
 // The ambient is counted once, and each light adds its colour times its direct part.
-// With FURLAB_SHADOWS 1 the key's direct part is scaled by its shadow (shadow.glsl).
+// With FURLAB_SHADOWS or FURLAB_SELF_SHADOW 1 the key's direct part is scaled by the
+// light that reaches the point past the model and the fur (shadow.glsl).
 #ifndef FURLAB_LIGHTING_GLSL
 #define FURLAB_LIGHTING_GLSL
 
@@ -18,8 +19,9 @@
 #include "environment.glsl"
 #include "shadow.glsl"
 
-#if defined(FURLAB_SHADOWS) && FURLAB_SHADOWS
-// How much of the key light reaches this fragment past the model (the stage sets it).
+#if FURLAB_KEY_SHADOWED
+// How much of the key light reaches this fragment past the model and the fur (the
+// stage sets it).
 float fur_key_shadow;
 #endif
 
@@ -127,12 +129,13 @@ vec3 fur_env_highlight(float h, vec3 map_color) {
 vec3 fur_shade_strand(float h, vec2 lean, vec2 lateral, vec3 frame_light, vec3 frame_half, float subpixel,
                       vec3 map_color) {
     vec3 color = fur_shade_one(h, lean, lateral, frame_light, frame_half, subpixel, map_color);
-#if (defined(FURLAB_SHADOWS) && FURLAB_SHADOWS) || (defined(FURLAB_RIG) && FURLAB_RIG)
+#if FURLAB_KEY_SHADOWED || (defined(FURLAB_RIG) && FURLAB_RIG)
     // The ambient part of one light's shading, which the key's shadow and the rig leave.
     vec3 ambient = fur_attenuation(h) * fur_matte_mapped(h, 0.0, map_color);
 #endif
-#if defined(FURLAB_SHADOWS) && FURLAB_SHADOWS
-    // The key's direct light, shadowed by the model; the ambient and environment are not.
+#if FURLAB_KEY_SHADOWED
+    // The key's direct light, shadowed by the model and the fur; the ambient and
+    // environment are not.
     color = ambient + fur_key_shadow * (color - ambient);
 #endif
 #if defined(FURLAB_RIG) && FURLAB_RIG

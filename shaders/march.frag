@@ -147,9 +147,27 @@ void main() {
     float shells = float(max(u_shells, 1));
     vec3 l = normalize(u_light_dir);
     vec3 hv = normalize(l - d);  // every point of the ray sees the eye along -d
+#if FURLAB_KEY_SHADOWED
+    vec3 hull_light = (u_shadow_matrix * vec4(v_hull, 1.0)).xyz;
+    float model_light = 1.0;
 #if FURLAB_SHADOWS
     // Once a ray, where it enters the coat: a shadow's edge is wider than the coat is deep.
-    fur_key_shadow = fur_shadow_at((u_shadow_matrix * vec4(v_hull, 1.0)).xyz);
+    model_light = fur_shadow_at(hull_light);
+#endif
+    fur_key_shadow = model_light;
+#if FURLAB_SELF_SHADOW
+    // The opacity map read once a ray, where it enters the coat (the ray crosses a few
+    // of its texels at most); the depth below the fur's front is taken at each layer,
+    // so the depths darken. The light reaches a point `dep` under the hull having
+    // crossed dep / (n.l) of the coat, the map's depth for a unit of its path
+    // (u_shadow_matrix's third row) times that; plus, for a hull point whose front lies
+    // elsewhere (the far side, lit through the model), its own depth below the front.
+    float self_front = texture(u_opacity_front, hull_light.xy).r;
+    vec4 self_tau = texture(u_opacity_map, hull_light.xy);
+    float self_below = max(hull_light.z - self_front, 0.0);
+    float self_per_dep = length(vec3(u_shadow_matrix[0][2], u_shadow_matrix[1][2], u_shadow_matrix[2][2])) /
+                         max(dot(n, l), 0.05);
+#endif
 #endif
 #if FURLAB_ENV
     // Once a ray, from the surface under it: the environment changes slowly along it.
@@ -255,6 +273,10 @@ void main() {
 #endif
         vec2 duv_dx = uv_dx + ray_offset(rays[0], dep) - offset, duv_dy = uv_dy + ray_offset(rays[1], dep) - offset;
         float subpixel_alpha = fur_subpixel_alpha(float(layer), shells, dot(dir, -d));
+#if FURLAB_SELF_SHADOW
+        fur_key_shadow = model_light * exp(-u_self_shadow * fur_optical_depth(self_tau, u_opacity_bounds,
+                                                                              self_below + dep * self_per_dep));
+#endif
         vec4 coat = coat_layer_sampled(uv, s, float(layer), threshold, subpixel_alpha, frame_light, frame_half, true,
                                        duv_dx, duv_dy);
         color += transmit * coat.a * coat.rgb;

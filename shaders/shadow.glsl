@@ -1,11 +1,25 @@
-// shadow.glsl: the key light's shadow (shadows on, FURLAB_SHADOWS 1): a point's
-// position in the shadow map (u_shadow_matrix, world to the map's 0..1 and depth;
-// the vertex stages compute it, it is affine, so interpolating it is exact) compared
-// with the model's depth there (renderer/renderer_shadow.cpp). One bilinear compare
-// (the sampler's 2x2 percentage-closer filter; four taps cost 1.45x the frame on
-// llvmpipe, one 1.2x): an edge a texel soft. 1: lit, 0: in shadow.
+// shadow.glsl: how much of the key light reaches a point past the model and the fur.
+// A point's position in the light's maps (u_shadow_matrix, world to 0..1 and depth;
+// the vertex stages compute it, it is affine, so interpolating it is exact) is
+// compared with two things the renderer draws from the key light first:
+// - shadows on (FURLAB_SHADOWS 1): the model's depth (renderer/renderer_shadow.cpp),
+//   one bilinear compare (the sampler's 2x2 percentage-closer filter; four taps cost
+//   1.45x the frame on llvmpipe, one 1.2x): an edge a texel soft;
+// - self_shadow > 0 (FURLAB_SELF_SHADOW 1): the fur's deep opacity map (Yuksel and
+//   Keyser 2008; renderer/renderer_opacity.cpp): the depth where the fur begins seen
+//   from the light, and the fur's optical depth summed up to four depths below it.
+//   The light left is exp(-self_shadow x the optical depth above the point).
+// Not here: which lights are shadowed (lighting.glsl: the key alone).
 #ifndef FURLAB_SHADOW_GLSL
 #define FURLAB_SHADOW_GLSL
+
+#include "blocks.glsl"  // u_self_shadow, u_opacity_bounds
+
+#if (defined(FURLAB_SHADOWS) && FURLAB_SHADOWS) || (defined(FURLAB_SELF_SHADOW) && FURLAB_SELF_SHADOW)
+#define FURLAB_KEY_SHADOWED 1
+#else
+#define FURLAB_KEY_SHADOWED 0
+#endif
 
 #if defined(FURLAB_SHADOWS) && FURLAB_SHADOWS
 uniform sampler2DShadow u_shadow_map;
@@ -13,6 +27,40 @@ uniform sampler2DShadow u_shadow_map;
 float fur_shadow_at(vec3 coord) {
     // A little towards the light: a root on the lit skin is not behind the skin.
     return texture(u_shadow_map, vec3(coord.xy, coord.z - 0.002));
+}
+#endif
+
+#if defined(FURLAB_SELF_SHADOW) && FURLAB_SELF_SHADOW
+uniform sampler2D u_opacity_front;  // the depth where the fur begins (1: none there)
+uniform sampler2D u_opacity_map;    // optical depth of the fur down to u_opacity_bounds
+
+// The fur's optical depth between the light and a point `depth` below the front, read
+// from the four sums `tau` at the depths `b`: straight lines between them, from 0 at
+// the front, and the deepest sum past the last (the whole coat the light crossed).
+float fur_optical_depth(vec4 tau, vec4 b, float depth) {
+    if (depth <= b.x) return tau.x * max(depth, 0.0) / b.x;
+    if (depth <= b.y) return mix(tau.x, tau.y, (depth - b.x) / (b.y - b.x));
+    if (depth <= b.z) return mix(tau.y, tau.z, (depth - b.y) / (b.z - b.y));
+    return mix(tau.z, tau.w, min((depth - b.z) / (b.w - b.z), 1.0));
+}
+
+float fur_self_shadow_at(vec3 coord) {
+    float front = texture(u_opacity_front, coord.xy).r;
+    return exp(-u_self_shadow * fur_optical_depth(texture(u_opacity_map, coord.xy), u_opacity_bounds, coord.z - front));
+}
+#endif
+
+#if FURLAB_KEY_SHADOWED
+// Both, as the look has them: 1 lit, 0 in shadow.
+float fur_key_light_at(vec3 coord) {
+    float light = 1.0;
+#if defined(FURLAB_SHADOWS) && FURLAB_SHADOWS
+    light *= fur_shadow_at(coord);
+#endif
+#if defined(FURLAB_SELF_SHADOW) && FURLAB_SELF_SHADOW
+    light *= fur_self_shadow_at(coord);
+#endif
+    return light;
 }
 #endif
 

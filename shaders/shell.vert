@@ -19,7 +19,7 @@ uniform int u_first_layer;   // layer of instance 0
 out vec2 v_uv;
 out vec3 v_light;   // (N.L, T.L, B.L)
 out vec3 v_half;    // (N.H, T.H, B.H)
-#if FURLAB_SHADOWS
+#if FURLAB_KEY_SHADOWED
 out vec3 v_shadow_coord;
 #endif
 #if FURLAB_ENV
@@ -34,14 +34,20 @@ flat out float v_layer;
 flat out float v_threshold;     // of this layer, see fur_threshold()
 out float v_subpixel_alpha;     // see fur_subpixel_alpha()
 
+#if defined(FURLAB_OPACITY_PASS) && FURLAB_OPACITY_PASS
+uniform int u_layer_stride;  // the opacity pass draws every this many layers
+#else
+const int u_layer_stride = 1;
+#endif
+
 void main() {
-    float layer = u_pass == 0 ? 0.0 : float(u_first_layer + gl_InstanceID);
+    float layer = u_pass == 0 ? 0.0 : float(u_first_layer + gl_InstanceID * u_layer_stride);
     float h = layer / float(max(u_shells, 1));
 
     FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, h);
     v_light = f.light;
     v_half = f.halfway;
-#if FURLAB_SHADOWS
+#if FURLAB_KEY_SHADOWED
     v_shadow_coord = f.shadow_coord;
 #endif
 #if FURLAB_ENV
@@ -54,7 +60,11 @@ void main() {
 #endif
     v_threshold = fur_threshold(layer, float(max(u_shells, 1)));
     float facing = dot(f.dir, normalize(u_eye_pos - f.world));
+#if defined(FURLAB_OPACITY_PASS) && FURLAB_OPACITY_PASS
+    v_subpixel_alpha = fur_light_alpha(layer, facing);  // `facing` the light
+#else
     v_subpixel_alpha = fur_subpixel_alpha(layer, float(max(u_shells, 1)), facing);
+#endif
     v_uv = a_uv;
     v_layer = layer;
     gl_Position = u_view_proj * vec4(f.world, 1.0);

@@ -96,6 +96,7 @@ add_executable(furlab_gltests
   gl/rig_gltest.cpp
   gl/environment_gltest.cpp
   gl/shadow_gltest.cpp
+  gl/self_shadow_gltest.cpp
 )
 target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 

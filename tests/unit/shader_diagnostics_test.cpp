@@ -145,27 +145,25 @@ TEST(ShaderDiagnostics, ExpansionReadsThroughTheGivenReader) {
 
 TEST(ShaderVariants, EveryCombinationOfTheSwitchesAndEachWithEveryCombinationOfTheLightOnes) {
     const std::vector<std::string> names = variant_define_names();
-    // FURLAB_NOISE, FURLAB_WIND, FURLAB_MAPS, FURLAB_RIG, FURLAB_ENV, one per `variant` field of the table
+    // FURLAB_NOISE, FURLAB_WIND, FURLAB_MAPS, FURLAB_RIG, FURLAB_ENV, FURLAB_SELF_SHADOW, one per `variant` field of the table
     // (FURLAB_SHADOWS among them) and
     // FURLAB_STRAND_NEAR4.
     size_t variant_fields = 0;
     for (const FieldInfo& f : fields()) variant_fields += f.variant ? 1 : 0;
-    EXPECT_EQ(names.size(), 6 + variant_fields);
+    EXPECT_EQ(names.size(), 7 + variant_fields);
     const std::vector<std::string> all = all_variant_defines();
-    const char* spread[] = {"FURLAB_RIG", "FURLAB_ENV", "FURLAB_SHADOWS"};
-    const size_t others = size_t{1} << (names.size() - 3);
-    // The spread switches off, then again where the others' count sets any of them.
-    size_t again = 0;
-    for (unsigned bits = 0; bits < others; ++bits) again += std::popcount(bits) % 8 != 0;
-    EXPECT_EQ(all.size(), others + again);
+    const char* spread[] = {"FURLAB_RIG", "FURLAB_ENV", "FURLAB_SHADOWS", "FURLAB_SELF_SHADOW"};
+    const size_t others = size_t{1} << (names.size() - 4);
+    // The spread switches off, then every combination again with some of them on.
+    EXPECT_EQ(all.size(), 2 * others);
     EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), all.size()) << "all distinct";
     // Each value of each other switch meets each combination of the spread ones.
     for (const std::string& n : names) {
         if (std::find(std::begin(spread), std::end(spread), n) != std::end(spread)) continue;
         for (int v = 0; v < 2; ++v)
-            for (int set = 0; set < 8; ++set) {
+            for (int set = 0; set < 16; ++set) {
                 std::vector<std::string> want{"#define " + n + " " + std::to_string(v) + "\n"};
-                for (int s = 0; s < 3; ++s) want.push_back("#define " + std::string(spread[s]) + " " + std::to_string((set >> s) & 1) + "\n");
+                for (int s = 0; s < 4; ++s) want.push_back("#define " + std::string(spread[s]) + " " + std::to_string((set >> s) & 1) + "\n");
                 EXPECT_TRUE(std::any_of(all.begin(), all.end(), [&](const std::string& d) {
                     return std::all_of(want.begin(), want.end(), [&](const std::string& w) { return d.find(w) != std::string::npos; });
                 })) << want[0] << " with spread " << set;
