@@ -231,7 +231,11 @@ const std::vector<FieldInfo> kFields = with_scopes({
      {"none", "filmic"}, false},
 
     {"background", "Background", "scene", FieldType::Color, &Scene::background, 0, 1,
-     "Clear colour behind the model.", {}, false},
+     "Clear colour behind the model (with backdrop=color).", {}, false},
+    {"backdrop", "Backdrop", "scene", FieldType::Enum, &Scene::backdrop, 0, 2,
+     "What is behind the model: color (the background colour), or the environment as the camera sees it, sharp "
+     "or blurred, exposed and tone mapped as the fur is (linear lighting only).",
+     {"color", "environment", "environment_blurred"}, false},
     {"model", "Model", "scene", FieldType::Enum, &Scene::model, 0, 1,
      "Which surface grows the fur: a built-in model or the path of a mesh file (OBJ, glTF, FBX, PLY, STL, "
      "Collada).", {"sphere", "teapot"}, false, false, &Scene::model_path},

@@ -44,6 +44,9 @@ enum class Tonemap : int { none = 0, filmic = 1 };
 // The light around the model (assets/environment.hpp): none (the constant ambient),
 // a generated studio or sky, or a Radiance .hdr file (Scene::environment_path).
 enum class Environment : int { none = 0, studio = 1, sky = 2, file = 3 };
+// What is behind the model: the background colour, or the environment itself, sharp
+// or blurred (renderer_post.cpp; linear lighting only).
+enum class Backdrop : int { color = 0, environment = 1, environment_blurred = 2 };
 
 // A look is its scene, a stack of 1..kMaxCoats coats (params/coats.hpp), its motion
 // and its view (docs/parameters.md says which setting is whose, and why). Each struct
@@ -108,6 +111,9 @@ struct Scene {
     UpAxis up_axis = UpAxis::from_file;
     glm::vec3 model_rotation{0.0f};
     glm::vec3 background{0.10f, 0.10f, 0.12f};
+    // Behind the model: `background`, or the environment as the camera sees it (its
+    // key stays `background` for the colour, so saved looks and --set keep it).
+    Backdrop backdrop = Backdrop::color;
     glm::vec3 light_dir{0.45f, 0.65f, 0.8f};  // towards the key light, world space
     // The rig (shaders/lighting.glsl): the key light along light_dir, and a fill and a
     // rim light, each a colour (sRGB, as picked) times an intensity; 0 is off. A white
@@ -218,7 +224,8 @@ const char* scope_name(Scope scope);
 template <class S>
 using MemberPtr = std::variant<int S::*, float S::*, bool S::*, glm::vec3 S::*, std::string S::*, Model S::*,
                                NormalTiltMode S::*, Silhouette S::*, Blur S::*, Pattern S::*, Lighting S::*,
-                               Method S::*, UpAxis S::*, LightingSpace S::*, Tonemap S::*, Environment S::*>;
+                               Method S::*, UpAxis S::*, LightingSpace S::*, Tonemap S::*, Environment S::*,
+                               Backdrop S::*>;
 // A row's member, of whichever struct: the alternatives in the order of Scope, so a
 // row's scope is the index of its alternative (set by the table, never by hand).
 using FieldMember = std::variant<MemberPtr<Scene>, MemberPtr<Coat>, MemberPtr<Motion>, MemberPtr<View>>;

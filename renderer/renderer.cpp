@@ -393,7 +393,7 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
         const PixelRect box = projected_box(model.box.min - reach, model.box.max + reach, view_proj * model_matrix, w, h);
         const glm::vec3 center_view = glm::vec3(view * model_matrix * glm::vec4(model.box.center(), 1.0f));
         const PixelRect ball = projected_ball(center_view, model.radius + fur_reach(params), projection, w, h);
-        post_process(params, scene, target, intersect(box, ball));
+        post_process(params, scene, target, intersect(box, ball), view_proj);
     }
 }
 

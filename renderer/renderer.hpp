@@ -219,8 +219,9 @@ private:
     // Sizes the post passes' two targets like `target`; false with `error` when one
     // cannot be made (then neither is drawn into until a later call succeeds).
     bool prepare_post_targets(const RenderTarget& target, ColorDepth depth, std::string& error);
+    // `view_proj`: the camera's, for the environment behind the model (backdrop).
     void post_process(const Look& params, const RenderTarget& scene, const RenderTarget& out,
-                      const PixelRect& model_rect);
+                      const PixelRect& model_rect, const glm::mat4& view_proj);
 
     std::filesystem::path shader_dir_;
     std::map<unsigned, ProgramSet> variants_;

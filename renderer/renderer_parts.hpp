@@ -31,7 +31,7 @@ inline constexpr int kShadowMapSize = 1024;
 // side: the fur's shadow is soft, and each of its shells is a pass over the map.
 inline constexpr GLint kOpacityFrontUnit = 14;
 inline constexpr GLint kOpacityUnit = 15;
-inline constexpr int kOpacityMapSize = 256;
+inline constexpr int kOpacityMapSize = 128;
 
 // A row of the program table built from `dir` with `defines`, its blocks checked and
 // bound, its samplers set (renderer_programs.cpp); empty with diagnostics on failure.

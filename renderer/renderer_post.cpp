@@ -2,11 +2,15 @@
 // coverage in alpha, filtered into the target by a separable Gaussian (blur.frag),
 // over the whole frame or along the contour only (the contour filter of
 // `antialias`), and in linear lighting graded to sRGB over the background
-// (grade.glsl), scissored to the rectangle the model can cover. Also owns the two
-// offscreen targets, made before the scene is drawn so a failure is known up front.
+// (grade.glsl), scissored to the rectangle the model can cover (the whole frame when
+// the environment is the backdrop). Also owns the two offscreen targets, made before
+// the scene is drawn so a failure is known up front.
 #include "renderer/renderer_parts.hpp"
 
 #include "params/color_space.hpp"
+
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
 
@@ -32,12 +36,23 @@ bool Renderer::prepare_post_targets(const RenderTarget& target, ColorDepth depth
 }
 
 void Renderer::post_process(const Look& params, const RenderTarget& scene, const RenderTarget& out,
-                            const PixelRect& model_rect) {
+                            const PixelRect& model_drawn, const glm::mat4& view_proj) {
     const bool full = params.view.blur == Blur::full;
     const float sigma = params.view.blur == Blur::none ? kContourSigma : params.view.blur_radius;
     // Linear light without blur or contour filter: only the grade runs.
     const bool filter = params.view.blur != Blur::none || params.view.antialias;
     const bool linear = params.view.lighting_space == LightingSpace::linear;
+    // The environment behind the model: light, so exposed and curved as the fur is, and
+    // every pixel of the frame is graded.
+    int backdrop = 0;
+    if (params.scene.backdrop != Backdrop::color) {
+        const std::string asked = format_value(*find_field("backdrop"), params);
+        if (!linear) notes_.push_back("backdrop=" + asked + " needs lighting_space=linear; showing the background colour");
+        else if (params.scene.environment == Environment::none)
+            notes_.push_back("backdrop=" + asked + " without an environment; showing the background colour");
+        else backdrop = params.scene.backdrop == Backdrop::environment ? 1 : 2;
+    }
+    const PixelRect model_rect = backdrop ? PixelRect{0, 0, out.width(), out.height()} : model_drawn;
     // Outside the model's rectangle the scene is background, and so is its blur: a
     // clear writes it. The filter runs where its kernel (blur.frag's tap count, and a
     // pixel of bilinear reach) can see the model; the horizontal pass also covers
@@ -68,6 +83,16 @@ void Renderer::post_process(const Look& params, const RenderTarget& scene, const
     glUniform1i(blur.uniform("u_tone_curve"), params.view.tonemap == Tonemap::filmic ? 1 : 0);
     const glm::vec3 background = srgb_to_linear(params.scene.background);
     glUniform3f(blur.uniform("u_background_light"), background.r, background.g, background.b);
+    glUniform1i(blur.uniform("u_backdrop"), backdrop);
+    if (backdrop) {
+        const glm::mat4 inv = glm::inverse(view_proj);
+        glUniformMatrix4fv(blur.uniform("u_inv_view_proj"), 1, GL_FALSE, glm::value_ptr(inv));
+        glUniform1i(blur.uniform("u_backdrop_map"), kEnvironmentUnit);
+        glUniform1f(blur.uniform("u_backdrop_rotation"), params.scene.environment_rotation);
+        glUniform1f(blur.uniform("u_backdrop_intensity"), params.scene.environment_intensity);
+        // Blurred: the mip level of 1/16 of the panorama's width (about 22 degrees).
+        glUniform1f(blur.uniform("u_backdrop_lod"), backdrop == 2 ? 4.0f : 0.0f);
+    }
     glBindVertexArray(empty_vao_.get());
     // Horizontal pass into the intermediate target.
     glActiveTexture(GL_TEXTURE0);

@@ -24,7 +24,7 @@ void main() {
     int taps = int(ceil(2.5 * sigma));
     vec4 center = texture(u_source, v_texcoord);
     if (u_filter == 0) {
-        frag_color = vec4(graded(texture(u_sharp, v_texcoord)), 1.0);
+        frag_color = vec4(graded(texture(u_sharp, v_texcoord), v_texcoord), 1.0);
         return;
     }
     if (u_edges_only != 0) {
@@ -34,7 +34,7 @@ void main() {
         float a1 = texture(u_source, v_texcoord + float(taps) * u_direction).a;
         bool flat_alpha = (center.a < 0.001 || center.a > 0.999) && abs(a0 - center.a) < 0.001 && abs(a1 - center.a) < 0.001;
         if (flat_alpha) {
-            frag_color = u_final == 0 ? center : vec4(graded(texture(u_sharp, v_texcoord)), 1.0);
+            frag_color = u_final == 0 ? center : vec4(graded(texture(u_sharp, v_texcoord), v_texcoord), 1.0);
             return;
         }
     }
@@ -60,5 +60,5 @@ void main() {
         mask = clamp(4.0 * c * (1.0 - c) * 1.5, 0.0, 1.0);
         if (max(sharp.a, c) > 0.999 && min(sharp.a, c) > 0.999) mask = 0.0;
     }
-    frag_color = vec4(graded(mix(sharp, blurred, mask)), 1.0);
+    frag_color = vec4(graded(mix(sharp, blurred, mask), v_texcoord), 1.0);
 }

@@ -26,7 +26,7 @@ struct FurPoint {
     vec3 rig_half[2];
 #endif
 #if FURLAB_KEY_SHADOWED
-    vec3 shadow_coord;  // shadow.glsl's, of `world`
+    vec4 shadow_coord;  // shadow.glsl's, of `world`; w: the key's light the fur lets through
 #endif
 #if FURLAB_ENV
     vec3 env_diffuse;   // environment.glsl's, for the skin's normal
@@ -73,7 +73,12 @@ FurPoint fur_displace(vec3 position, vec3 normal, vec4 tangent, vec2 uv, float h
     }
 #endif
 #if FURLAB_KEY_SHADOWED
-    f.shadow_coord = (u_shadow_matrix * vec4(f.world, 1.0)).xyz;
+    f.shadow_coord = vec4((u_shadow_matrix * vec4(f.world, 1.0)).xyz, 1.0);
+#if FURLAB_SELF_SHADOW && !(defined(FURLAB_OPACITY_PASS) && FURLAB_OPACITY_PASS)
+    // Once a vertex: the opacity map is soft (a texel holds many strands), and looked
+    // up once a fragment it cost the shells 1.33x the frame, once a vertex 1.1x.
+    f.shadow_coord.w = fur_self_shadow_at(f.shadow_coord.xyz, fur_open_depth(length(cross(f.dir, l))));
+#endif
 #endif
 #if FURLAB_ENV
     // From the skin's normal, as the march takes it once a ray (the environment's

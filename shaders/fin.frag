@@ -15,7 +15,7 @@ in float v_height;
 in vec3 v_light;
 in vec3 v_half;
 #if FURLAB_KEY_SHADOWED
-in vec3 v_shadow_coord;
+in vec4 v_shadow_coord;
 #endif
 #if FURLAB_ENV
 in vec3 v_env_diffuse;
@@ -34,7 +34,7 @@ out vec4 frag_color;
 
 void main() {
 #if FURLAB_KEY_SHADOWED
-    fur_key_shadow = fur_key_light_at(v_shadow_coord);
+    fur_key_shadow = fur_key_light_with(v_shadow_coord);
 #endif
 #if FURLAB_ENV
     fur_env_diffuse = v_env_diffuse;

@@ -17,7 +17,7 @@ out float v_height;
 out vec3 v_light;
 out vec3 v_half;
 #if FURLAB_KEY_SHADOWED
-out vec3 v_shadow_coord;
+out vec4 v_shadow_coord;  // shadow.glsl's coordinate, w the fur's light there
 #endif
 #if FURLAB_ENV
 out vec3 v_env_diffuse;   // environment.glsl's, evaluated at the vertex

@@ -39,13 +39,16 @@ float fur_subpixel_alpha(float layer, float shells, float facing) {
 }
 
 // How much of the light crossing a layer its strands stop, for the key light's opacity
-// map (the strand's cosine to the light = `facing`): the layer's mean coverage, as
-// much as the light crosses the strands (their length seen from the light, sin): a
-// light along the strands runs between them and lights their sides, a light across
-// them meets each layer's strands side-on.
+// map (the strand's cosine to the light = `facing`). The coat is strands standing in
+// the layer, not a sheet: a light at angle a to them runs tan a across them in the
+// layer's height, so it meets tan a times the layer's optical depth (-log(1 - its mean
+// coverage)). A light along the strands meets none, a grazing one many (tan capped at
+// 8, 83 degrees). shadow.glsl leaves out the layers just above a point, its own
+// strand's column.
 float fur_light_alpha(float layer, float facing) {
     int k = clamp(int(layer + 0.5) - 1, 0, 255);
-    return u_subpixel_mean[k] * sqrt(max(1.0 - facing * facing, 0.0));
+    float c = clamp(abs(facing), 0.124, 1.0);
+    return 1.0 - pow(1.0 - min(u_subpixel_mean[k], 0.995), sqrt(1.0 - c * c) / c);
 }
 
 #endif

@@ -156,17 +156,16 @@ void main() {
 #endif
     fur_key_shadow = model_light;
 #if FURLAB_SELF_SHADOW
-    // The opacity map read once a ray, where it enters the coat (the ray crosses a few
-    // of its texels at most); the depth below the fur's front is taken at each layer,
-    // so the depths darken. The light reaches a point `dep` under the hull having
-    // crossed dep / (n.l) of the coat, the map's depth for a unit of its path
-    // (u_shadow_matrix's third row) times that; plus, for a hull point whose front lies
-    // elsewhere (the far side, lit through the model), its own depth below the front.
-    float self_front = texture(u_opacity_front, hull_light.xy).r;
-    vec4 self_tau = texture(u_opacity_map, hull_light.xy);
-    float self_below = max(hull_light.z - self_front, 0.0);
-    float self_per_dep = length(vec3(u_shadow_matrix[0][2], u_shadow_matrix[1][2], u_shadow_matrix[2][2])) /
-                         max(dot(n, l), 0.05);
+    // The opacity map read twice a ray, where it enters the coat and at its root depth,
+    // and between the two at each layer, by its distance along the ray (the ray crosses
+    // a few of the map's texels); the layer's own position in the map is exact (the
+    // map is orthographic: it moves by self_step a unit of the ray).
+    vec3 self_step = mat3(u_shadow_matrix) * d;
+    vec3 root_light = hull_light + self_step * t_root;
+    vec2 self_front = vec2(texture(u_opacity_front, hull_light.xy).r, texture(u_opacity_front, root_light.xy).r);
+    vec4 self_tau = texture(u_opacity_map, hull_light.xy), self_tau_root = texture(u_opacity_map, root_light.xy);
+    float self_inv_t = 1.0 / max(t_root, 1e-6);
+    float self_open = fur_open_depth(length(cross(n, l)));
 #endif
 #endif
 #if FURLAB_ENV
@@ -274,8 +273,10 @@ void main() {
         vec2 duv_dx = uv_dx + ray_offset(rays[0], dep) - offset, duv_dy = uv_dy + ray_offset(rays[1], dep) - offset;
         float subpixel_alpha = fur_subpixel_alpha(float(layer), shells, dot(dir, -d));
 #if FURLAB_SELF_SHADOW
-        fur_key_shadow = model_light * exp(-u_self_shadow * fur_optical_depth(self_tau, u_opacity_bounds,
-                                                                              self_below + dep * self_per_dep));
+        float self_f = min(t * self_inv_t, 1.0);
+        float self_depth = hull_light.z + self_step.z * t - mix(self_front.x, self_front.y, self_f) - self_open;
+        fur_key_shadow = model_light * exp(-u_self_shadow * fur_optical_depth(mix(self_tau, self_tau_root, self_f),
+                                                                              u_opacity_bounds, self_depth));
 #endif
         vec4 coat = coat_layer_sampled(uv, s, float(layer), threshold, subpixel_alpha, frame_light, frame_half, true,
                                        duv_dx, duv_dy);

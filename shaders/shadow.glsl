@@ -44,21 +44,47 @@ float fur_optical_depth(vec4 tau, vec4 b, float depth) {
     return mix(tau.z, tau.w, min((depth - b.z) / (b.w - b.z), 1.0));
 }
 
-float fur_self_shadow_at(vec3 coord) {
+// How far (in the map's depth) the light runs down to a point on a strand before it
+// meets another strand: a light at angle a to the strands moves across them by sin a
+// for a unit of its run, and meets the next strand after the distance between their
+// centres, about 1.6 pi^2 / f model units (two strands to each period cell of
+// 2 pi^2 / f square put the nearest sqrt(2) pi^2 / f away; the 1.6 is set by the side
+// light's measurement, tests/gl/self_shadow_gltest.cpp; the strands pattern has as
+// many strands). The layers that near above the point are the strand's own column,
+// which lights its side: a light along the strands (a 0) reaches the roots, a grazing
+// one meets the next strand soon.
+float fur_open_depth(float sin_a) {
+    float per_unit = length(vec3(u_shadow_matrix[0][2], u_shadow_matrix[1][2], u_shadow_matrix[2][2]));
+    return 15.791367 / u_frequency * per_unit / max(sin_a, 0.05);
+}
+
+// The light the fur lets through to `coord`, `open` as fur_open_depth() gives it.
+float fur_self_shadow_at(vec3 coord, float open) {
     float front = texture(u_opacity_front, coord.xy).r;
-    return exp(-u_self_shadow * fur_optical_depth(texture(u_opacity_map, coord.xy), u_opacity_bounds, coord.z - front));
+    float depth = coord.z - front - open;
+    return exp(-u_self_shadow * fur_optical_depth(texture(u_opacity_map, coord.xy), u_opacity_bounds, depth));
 }
 #endif
 
 #if FURLAB_KEY_SHADOWED
-// Both, as the look has them: 1 lit, 0 in shadow.
+// The model's shadow at `coord.xyz` times `coord.w`, the fur's light there (the
+// vertex stages look it up): 1 lit, 0 in shadow.
+float fur_key_light_with(vec4 coord) {
+    float light = coord.w;
+#if defined(FURLAB_SHADOWS) && FURLAB_SHADOWS
+    light *= fur_shadow_at(coord.xyz);
+#endif
+    return light;
+}
+
+// Both, as the look has them, for a point under all the fur (the ground): 1 lit, 0 in shadow.
 float fur_key_light_at(vec3 coord) {
     float light = 1.0;
 #if defined(FURLAB_SHADOWS) && FURLAB_SHADOWS
     light *= fur_shadow_at(coord);
 #endif
 #if defined(FURLAB_SELF_SHADOW) && FURLAB_SELF_SHADOW
-    light *= fur_self_shadow_at(coord);
+    light *= fur_self_shadow_at(coord, 0.0);
 #endif
     return light;
 }

@@ -19,7 +19,7 @@ in vec2 v_uv;
 in vec3 v_light;
 in vec3 v_half;
 #if FURLAB_KEY_SHADOWED
-in vec3 v_shadow_coord;
+in vec4 v_shadow_coord;
 #endif
 #if FURLAB_ENV
 in vec3 v_env_diffuse;
@@ -61,7 +61,7 @@ void main() {
 #else
 void main() {
 #if FURLAB_KEY_SHADOWED
-    fur_key_shadow = fur_key_light_at(v_shadow_coord);
+    fur_key_shadow = fur_key_light_with(v_shadow_coord);
 #endif
 #if FURLAB_ENV
     fur_env_diffuse = v_env_diffuse;

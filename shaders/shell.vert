@@ -20,7 +20,7 @@ out vec2 v_uv;
 out vec3 v_light;   // (N.L, T.L, B.L)
 out vec3 v_half;    // (N.H, T.H, B.H)
 #if FURLAB_KEY_SHADOWED
-out vec3 v_shadow_coord;
+out vec4 v_shadow_coord;  // shadow.glsl's coordinate, w the fur's light there
 #endif
 #if FURLAB_ENV
 out vec3 v_env_diffuse;   // environment.glsl's, evaluated at the vertex

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -111,4 +112,41 @@ TEST(Environment, AFileThatIsNoHdrIsAnErrorAndTheFrameDrawsWithoutIt) {
                               (test::once_dir("environment-gl") / "out.png").string()});
     EXPECT_EQ(r.rc, 1);
     EXPECT_NE(r.err.find("junk.hdr"), std::string::npos) << r.err;
+}
+
+// backdrop=environment: behind the model the camera sees the panorama (its left red,
+// its right blue), brighter for more exposure, blurred softer; in display space, or
+// without an environment, the background colour with a note.
+TEST(Environment, TheBackdropIsThePanoramaTheCameraSees) {
+    Look p = lit_by(red_left_blue_right());
+    p.scene.backdrop = Backdrop::environment;
+    const Image img = render(p);
+    const double left = redness(img, 0, kW / 10), right = redness(img, kW - kW / 10, kW);
+    std::printf("[ figures  ] backdrop red/blue: left edge %.2f, right edge %.2f\n", left, right);
+    EXPECT_GT(left, 4.0);
+    EXPECT_LT(right, 0.25);
+    p.view.exposure = -2.0f;
+    const Image darker = render(p);
+    EXPECT_LT(darker.at(2, kH / 2)[0] + 20, img.at(2, kH / 2)[0]) << "the backdrop is exposed as the fur is";
+    p.view.exposure = 0.0f;
+    p.scene.backdrop = Backdrop::environment_blurred;
+    const Image blurred = render(p);
+    // At the panorama's seam between red and blue (straight ahead or behind), the blur
+    // mixes the two over more pixels: fewer pure red or pure blue pixels in the top row.
+    auto pure = [](const Image& im) {
+        int n = 0;
+        for (int x = 0; x < kW; ++x) n += im.at(x, 2)[0] < 8 || im.at(x, 2)[2] < 8;
+        return n;
+    };
+    EXPECT_LT(pure(blurred), pure(img));
+    for (bool display : {true, false}) {
+        Look q = p;
+        q.scene.backdrop = Backdrop::environment;
+        q.scene.background = glm::vec3(0.0f, 1.0f, 0.0f);
+        if (display) q.view.lighting_space = LightingSpace::display;
+        else q.scene.environment = Environment::none;
+        const Image plain = render(q);
+        EXPECT_EQ(plain.at(1, 1)[1], 255) << "the background colour, " << (display ? "display" : "no environment");
+        EXPECT_EQ(plain.at(1, 1)[0], 0);
+    }
 }

@@ -1,10 +1,9 @@
 // self_shadow_gltest.cpp: the fur's shadow on itself (self_shadow, the deep opacity
-// map) and the shadow-catching ground. With the key light from the side, both halves
-// of the coat's lit side darken (the far half, where the light grazes the coat, and
-// the half facing the light), in both methods and both patterns; self_shadow 0 is
-// the look without it, byte for byte. With the ground, the ground under the model is
-// darker than the ground away from it. (#27 asks for the far half -30% and the lit
-// half at most -10%: the figures printed are what this opacity model gives.)
+// map) and the shadow-catching ground. With the key light from the side, the half of
+// the coat's lit side where the light grazes it loses at least 30% of the key's light
+// and the half facing the light at most 10%, in both methods and both patterns;
+// self_shadow 0 is the look without it, byte for byte. With the ground, the ground
+// under the model is darker than the ground away from it.
 #include "tests/gl/gl_environment.hpp"
 #include "tests/gl/gl_images.hpp"
 
@@ -83,17 +82,34 @@ std::pair<Halves, Halves> halves(Look p) {
 
 }  // namespace
 
-TEST(SelfShadow, AKeyFromTheSideDarkensTheCoatsLitSide) {
+TEST(SelfShadow, AKeyFromTheSideDarkensTheFarHalfAndSparesTheLitHalf) {
     for (Method m : {Method::shells, Method::march})
         for (Pattern pattern : {Pattern::seed, Pattern::strands}) {
             const auto [off, on] = halves(from_the_side(m, pattern));
             const double far = on.far / off.far, lit = on.lit / off.lit;
-            std::printf("[ figures  ] method %d, pattern %d: far half %.1f -> %.1f (%.2f), lit half %.1f -> %.1f "
-                        "(%.2f)\n", int(m), int(pattern), off.far, on.far, far, off.lit, on.lit, lit);
-            EXPECT_LE(far, 0.80) << "method " << int(m) << ", pattern " << int(pattern);
-            EXPECT_LE(lit, 0.80) << "method " << int(m) << ", pattern " << int(pattern);
-            EXPECT_GE(lit, 0.45) << "the lit side keeps most of its light";
+            std::printf("[ figures  ] method %d, pattern %d: far half %.1f -> %.1f (%.3f), lit half %.1f -> %.1f "
+                        "(%.3f)\n", int(m), int(pattern), off.far, on.far, far, off.lit, on.lit, lit);
+            EXPECT_LE(far, 0.70) << "method " << int(m) << ", pattern " << int(pattern);
+            EXPECT_GE(lit, 0.90) << "method " << int(m) << ", pattern " << int(pattern);
         }
+}
+
+TEST(SelfShadow, TwoCoatsShadowEachOther) {
+    // An undercoat under strand guard hairs: both coats' layers in the one map.
+    for (Method m : {Method::shells, Method::march}) {
+        Look p = from_the_side(m, Pattern::seed);
+        p.coats[0].length = 0.07f;
+        Coat guard = p.coats[0];
+        guard.length = 0.12f;
+        guard.pattern = Pattern::strands;
+        guard.lighting = Lighting::kajiya_kay;
+        ASSERT_TRUE(insert_coat(p, 1, guard));
+        const auto [off, on] = halves(p);
+        const double far = on.far / off.far, lit = on.lit / off.lit;
+        std::printf("[ figures  ] two coats, method %d: far half %.3f, lit half %.3f\n", int(m), far, lit);
+        EXPECT_LE(far, 0.70) << "method " << int(m);
+        EXPECT_GE(lit, 0.90) << "method " << int(m);
+    }
 }
 
 TEST(SelfShadow, ZeroIsTheLookWithout) {
