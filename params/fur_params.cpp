@@ -155,6 +155,10 @@ const std::vector<FieldInfo> kFields = with_scopes({
      "Turns the environment about the up axis, in degrees. Shift+right drag in the view turns it."},
     {"environment_intensity", "Intensity", "environment", FieldType::Float, &Scene::environment_intensity, 0, 8,
      "Scales the environment's light (its diffuse light and its highlights)."},
+    {"backdrop", "Backdrop", "environment", FieldType::Enum, &Scene::backdrop, 0, 2,
+     "What is behind the model: color (the background colour), or the environment as the camera sees it, sharp "
+     "or blurred, exposed and tone mapped as the fur is (linear lighting only).",
+     {"color", "environment", "environment_blurred"}, false},
     {"shadows", "Shadows", "light", FieldType::Bool, &Scene::shadows, 0, 1,
      "The model casts the key light's shadow onto its own fur and skin (the teapot's spout onto its body); "
      "the fill, the rim and the environment are not shadowed.", {}, false, true},
@@ -232,10 +236,6 @@ const std::vector<FieldInfo> kFields = with_scopes({
 
     {"background", "Background", "scene", FieldType::Color, &Scene::background, 0, 1,
      "Clear colour behind the model (with backdrop=color).", {}, false},
-    {"backdrop", "Backdrop", "scene", FieldType::Enum, &Scene::backdrop, 0, 2,
-     "What is behind the model: color (the background colour), or the environment as the camera sees it, sharp "
-     "or blurred, exposed and tone mapped as the fur is (linear lighting only).",
-     {"color", "environment", "environment_blurred"}, false},
     {"model", "Model", "scene", FieldType::Enum, &Scene::model, 0, 1,
      "Which surface grows the fur: a built-in model or the path of a mesh file (OBJ, glTF, FBX, PLY, STL, "
      "Collada).", {"sphere", "teapot"}, false, false, &Scene::model_path},

@@ -129,20 +129,20 @@ struct Scene {
     // The environment: diffuse light (spherical harmonics, in place of the constant
     // ambient) and highlights (a mip chain by gloss) from the light around the model,
     // turned about +y by environment_rotation degrees.
-    // None by default for now (docs/lighting.md: the defaults); presets from before
-    // version 3 load with none whatever the default becomes.
-    Environment environment = Environment::none;
+    // The studio by default (docs/lighting.md: the defaults); presets from before
+    // version 4 load with none where they say nothing.
+    Environment environment = Environment::studio;
     std::string environment_path;  // the .hdr file when environment is Environment::file
     float environment_rotation = 0.0f;
     float environment_intensity = 1.0f;
     // The key light's shadow (renderer_shadow.cpp): the model's depth seen from the key
     // light, which darkens the key's light on the fur and skin behind it (the spout's
     // shadow on the teapot's body). FURLAB_SHADOWS compiles it in.
-    bool shadows = false;
+    bool shadows = true;
     // The fur's shadow on itself (renderer_opacity.cpp, deep opacity maps): the key's
     // light on a point of the coat falls with the fur between it and the light, this
     // much (0 off, 1 the fur's own opacity). FURLAB_SELF_SHADOW compiles it in.
-    float self_shadow = 0.0f;
+    float self_shadow = 1.0f;
     // A shadow-catching ground under the model: invisible but for the key light's
     // shadow of the model and its fur (renderer_ground.cpp).
     bool ground = false;

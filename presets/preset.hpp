@@ -19,7 +19,7 @@ namespace furlab {
 
 // 2: the look's settings in /scene, /view and /motion, the coats' in /coats (1 holds
 // one coat, every setting in /params; it still loads, as that one coat).
-constexpr int kPresetVersion = 3;
+constexpr int kPresetVersion = 4;
 // The document type migrations edit (key order kept as in the file).
 using nlohmann_json_document = nlohmann::ordered_json;
 constexpr size_t kPresetMaxBytes = 1024 * 1024;

@@ -66,8 +66,23 @@ void version_2_lit_as_displayed(nlohmann_json_document& doc) {
     if (doc[scene].is_object() && !doc[scene].contains("environment")) doc[scene]["environment"] = "none";
 }
 
+// 3 -> 4: version 4 opens on the studio with the key's shadows and the fur's own
+// shadow on by default. A look saved before had neither (nor, by default, the
+// studio): it says so where it says nothing, and loads as it looked.
+void version_3_unshadowed(nlohmann_json_document& doc) {
+    const bool v1 = doc.contains("version") && doc["version"] == 1;
+    const char* scene = v1 ? "params" : "scene";
+    if (!doc.contains(scene)) doc[scene] = nlohmann_json_document::object();
+    nlohmann_json_document& settings = doc[scene];
+    if (!settings.is_object()) return;
+    if (!settings.contains("environment")) settings["environment"] = "none";
+    if (!settings.contains("shadows")) settings["shadows"] = false;
+    if (!settings.contains("self_shadow")) settings["self_shadow"] = 0;
+}
+
 const std::vector<PresetMigration>& migrations() {
-    static const std::vector<PresetMigration> list = {version_1_is_read_as_one_coat, version_2_lit_as_displayed};
+    static const std::vector<PresetMigration> list = {version_1_is_read_as_one_coat, version_2_lit_as_displayed,
+                                                      version_3_unshadowed};
     return list;
 }
 

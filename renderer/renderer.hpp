@@ -169,6 +169,7 @@ private:
     // self_shadow (renderer_opacity.cpp): the fur's deep opacity map from the key light,
     // bound to kOpacityFrontUnit and kOpacityUnit. False (with a note) when it cannot be made.
     bool make_opacity_targets();
+    void clear_opacity_map();  // no fur in it: nothing shadowed
     bool draw_opacity_map(Model& model, const Look& params, const glm::mat4& model_matrix, double time);
     // The opacity map's four depths below the fur's front (shadow.glsl's u_opacity_bounds).
     glm::vec4 opacity_bounds(const Look& params) const;

@@ -75,6 +75,21 @@ glm::vec4 Renderer::opacity_bounds(const Look& params) const {
     return glm::vec4(0.25f, 0.5f, 1.0f, 2.0f) * reach;
 }
 
+void Renderer::clear_opacity_map() {
+    glBindFramebuffer(GL_FRAMEBUFFER, opacity_front_fbo_.get());
+    glDepthMask(GL_TRUE);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, opacity_fbo_.get());
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glActiveTexture(GL_TEXTURE0 + kOpacityFrontUnit);
+    glBindTexture(GL_TEXTURE_2D, opacity_front_.get());
+    glActiveTexture(GL_TEXTURE0 + kOpacityUnit);
+    glBindTexture(GL_TEXTURE_2D, opacity_map_.get());
+    glActiveTexture(GL_TEXTURE0);
+}
+
 bool Renderer::draw_opacity_map(Model& model, const Look& params, const glm::mat4& model_matrix, double time) {
     if (!make_opacity_targets()) return false;
     // One coat, or each coat of several as its own look (its program and layers).
@@ -89,9 +104,14 @@ bool Renderer::draw_opacity_map(Model& model, const Look& params, const glm::mat
         coats.push_back({params, progs});
     }
     // The shell program's layout serves every coat's block (blocks_agree checks it).
-    const ShaderProgram& first = program(*coats.front().programs, ProgramId::opacity);
-    if (!first) return false;
-    upload_frame_block(first, params, light_.view_proj, light_.from, model_matrix);
+    // No coat drawn (all hidden, or none built): the maps are cleared, nothing shadows
+    // (the last frame's fur would otherwise still shadow the skin).
+    const ShaderProgram* first = coats.empty() ? nullptr : &program(*coats.front().programs, ProgramId::opacity);
+    if (!first || !*first) {
+        clear_opacity_map();
+        return false;
+    }
+    upload_frame_block(*first, params, light_.view_proj, light_.from, model_matrix);
     for (const CoatPass& c : coats) add_coat_block(program(*c.programs, ProgramId::opacity), c.params);
     blocks_.upload_coats();
 

@@ -83,7 +83,7 @@ void Renderer::post_process(const Look& params, const RenderTarget& scene, const
     glUniform1i(blur.uniform("u_tone_curve"), params.view.tonemap == Tonemap::filmic ? 1 : 0);
     const glm::vec3 background = srgb_to_linear(params.scene.background);
     glUniform3f(blur.uniform("u_background_light"), background.r, background.g, background.b);
-    glUniform1i(blur.uniform("u_backdrop"), backdrop);
+    glUniform1i(blur.uniform("u_backdrop_mode"), backdrop);
     if (backdrop) {
         const glm::mat4 inv = glm::inverse(view_proj);
         glUniformMatrix4fv(blur.uniform("u_inv_view_proj"), 1, GL_FALSE, glm::value_ptr(inv));

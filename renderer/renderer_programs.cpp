@@ -86,10 +86,16 @@ Renderer::ProgramSet Renderer::build_variant(const Look& params,
                                              std::vector<ShaderDiagnostic>& diagnostics) const {
     const std::string defines = variant_defines(params);
     ProgramSet p;
-    // Every variant program is built even after one fails: the artist sees all errors.
+    // Every variant program is built even after one fails: the artist sees all errors,
+    // each once (the opacity program reads the shell program's files).
+    std::vector<ShaderDiagnostic> all;
     for (const ProgramInfo& info : kProgramTable)
         if (info.variants && in_variant(info, params))
-            p[index_of(info.id)] = build_program(info, shader_dir_, defines, diagnostics);
+            p[index_of(info.id)] = build_program(info, shader_dir_, defines, all);
+    for (ShaderDiagnostic& d : all)
+        if (std::none_of(diagnostics.begin(), diagnostics.end(),
+                         [&](const ShaderDiagnostic& o) { return o.to_string() == d.to_string(); }))
+            diagnostics.push_back(std::move(d));
     return p;
 }
 

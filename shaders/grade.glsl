@@ -6,7 +6,7 @@
 // background after the curve, as light (a contour pixel half covered shows the mean
 // of the two lights, as a supersampled frame does), so the background is exactly the
 // colour chosen, whatever the exposure or curve. With the environment as the backdrop
-// (u_backdrop 1 sharp, 2 blurred) the background is the panorama seen along the
+// (u_backdrop_mode 1 sharp, 2 blurred) the background is the panorama seen along the
 // pixel's view ray instead: light, so exposed and curved as the fur is.
 // Not here: blurring (blur.frag), the display lighting space (no grade at all).
 #ifndef FURLAB_GRADE_GLSL
@@ -16,7 +16,7 @@ uniform int u_grade;              // 1: linear light in, graded out; 0: as it is
 uniform float u_exposure_scale;   // 2^exposure
 uniform int u_tone_curve;            // 0: none (clip), 1: filmic
 uniform vec3 u_background_light;  // the panel's background colour, decoded to light
-uniform int u_backdrop;           // 0: the colour; 1, 2: the environment, sharp or blurred
+uniform int u_backdrop_mode;         // 0: the colour; 1, 2: the environment, sharp or blurred
 uniform mat4 u_inv_view_proj;     // the camera's clip space to the world
 uniform sampler2D u_backdrop_map; // the environment's panorama (environment.glsl's u_env_map)
 uniform float u_backdrop_rotation;   // degrees about +y
@@ -39,7 +39,7 @@ vec3 grade_tonemap(vec3 x) {
 
 // What is behind the model at the frame's point `uv` (0..1), as light after the curve.
 vec3 grade_backdrop(vec2 uv) {
-    if (u_backdrop == 0) return u_background_light;
+    if (u_backdrop_mode == 0) return u_background_light;
     vec4 near = u_inv_view_proj * vec4(uv * 2.0 - 1.0, -1.0, 1.0);
     vec4 far = u_inv_view_proj * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
     vec3 d = normalize(far.xyz / far.w - near.xyz / near.w);

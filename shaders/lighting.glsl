@@ -22,14 +22,14 @@
 #if FURLAB_KEY_SHADOWED
 // How much of the key light reaches this fragment past the model and the fur (the
 // stage sets it).
-float fur_key_shadow;
+float fur_key_shadow = 1.0;
 #endif
 
 #if defined(FURLAB_ENV) && FURLAB_ENV
 // The environment at this fragment (the stage sets them): its diffuse light, in place
 // of the constant ambient's 1, and the light its highlight mirrors.
-vec3 fur_env_diffuse;
-vec3 fur_env_radiance;
+vec3 fur_env_diffuse = vec3(1.0);
+vec3 fur_env_radiance = vec3(0.0);
 #endif
 // Declared by the shader, not by the field table: the panel shows them from these
 // annotations and presets keep them under "shader_params" (params/shader_params.hpp).
@@ -104,8 +104,8 @@ vec3 fur_shade_one(float h, vec2 lean, vec2 lateral, vec3 frame_light, vec3 fram
 
 #if defined(FURLAB_RIG) && FURLAB_RIG
 // The fill's [0] and the rim's [1] frame vectors at this fragment, as the key's.
-vec3 fur_rig_light[2];
-vec3 fur_rig_half[2];
+vec3 fur_rig_light[2] = vec3[2](vec3(0.0), vec3(0.0));
+vec3 fur_rig_half[2] = vec3[2](vec3(0.0), vec3(0.0));
 #endif
 
 #if defined(FURLAB_ENV) && FURLAB_ENV

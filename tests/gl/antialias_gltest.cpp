@@ -74,7 +74,7 @@ TEST(Antialias, HalvesTheErrorAtTheDefaultLook) {
 }
 
 TEST(Antialias, HalvesTheErrorWithSubPixelStrands) {
-    Look p;
+    Look p = test::seed_lit();
     p.coats[0].frequency *= 4.0f;
     AaFigures f = measure(p);
     EXPECT_LE(f.antialiased, 0.5 * f.plain);
@@ -83,14 +83,14 @@ TEST(Antialias, HalvesTheErrorWithSubPixelStrands) {
 // The strands pattern's band-limiting (strands.glsl: the disc edge filtered over the
 // pixel footprint, fading to the mean coverage), measured the same way.
 TEST(Antialias, HalvesTheErrorOfStrandsAtTheDefaultLook) {
-    Look p;
+    Look p = test::seed_lit();
     p.coats[0].pattern = Pattern::strands;
     AaFigures f = measure(p);
     EXPECT_LE(f.antialiased, 0.5 * f.plain);
 }
 
 TEST(Antialias, HalvesTheErrorOfSubPixelStrands) {
-    Look p;
+    Look p = test::seed_lit();
     p.coats[0].pattern = Pattern::strands;
     p.coats[0].frequency *= 4.0f;
     AaFigures f = measure(p);
@@ -105,7 +105,7 @@ TEST(Antialias, HalvesTheErrorOfSubPixelStrands) {
 // In the display lighting space, as measured before linear light (the stack's
 // arithmetic is the same in both; TwoCoatsInLinearLight measures the default space).
 static Look two_coats(LightingSpace space) {
-    Look p;
+    Look p = test::seed_lit();
     p.view.lighting_space = space;
     p.motion.wind_strength = p.motion.gravity = 0.0f;
     p.coats[0].length = 0.07f;

@@ -29,7 +29,7 @@ namespace {
 constexpr int kSize = 320;
 
 Look combed(glm::vec3 direction, float strength) {
-    Look p;
+    Look p = test::seed_lit();
     p.motion.wind_strength = 0.0f;  // the comb alone
     p.motion.gravity = 0.0f;
     p.scene.comb_direction = direction;

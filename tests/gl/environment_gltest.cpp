@@ -52,7 +52,7 @@ double redness(const Image& img, int x0, int x1) {
 }
 
 Look lit_by(const fs::path& hdr) {
-    Look p;
+    Look p = test::seed_lit();
     p.motion.wind_strength = p.motion.gravity = 0.0f;
     p.scene.environment = Environment::file;
     p.scene.environment_path = hdr.string();
@@ -78,7 +78,7 @@ TEST(Environment, FurFacingARedLeftIsRedderAndTurningItHalfwaySwapsTheSides) {
 }
 
 TEST(Environment, TheStudioAndTheSkyLightTheCoat) {
-    Look none;
+    Look none = test::seed_lit();
     none.motion.wind_strength = none.motion.gravity = 0.0f;
     const Image plain = render(none);
     for (Environment e : {Environment::studio, Environment::sky})

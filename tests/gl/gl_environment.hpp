@@ -13,4 +13,14 @@ Renderer& renderer();
 // every other renderer a test makes): prepare() it before a frame of a look with files.
 AssetCache& assets();
 
+// `p` under the one key light the measurements before version 4's defaults were made
+// in (no environment, no shadows): for a test of the fur, its methods and its passes,
+// whose figures the room's light and the shadows would move.
+inline Look seed_lit(Look p = Look{}) {
+    p.scene.environment = Environment::none;
+    p.scene.shadows = false;
+    p.scene.self_shadow = 0.0f;
+    return p;
+}
+
 }  // namespace furlab::test

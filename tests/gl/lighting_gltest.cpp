@@ -21,7 +21,7 @@ Image render(const Look& p, int w, int h) { return test::render_image(p, test::d
 using test::mean_abs_diff;
 
 Look calm(Lighting lighting) {
-    Look p;
+    Look p = test::seed_lit();
     p.motion.wind_strength = 0;
     p.motion.gravity = 0;
     p.coats[0].lighting = lighting;

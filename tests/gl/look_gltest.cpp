@@ -63,7 +63,7 @@ Split diff(const Image& a, const Image& b, double radius) {
 }
 
 Look calm() {
-    Look p;
+    Look p = test::seed_lit();
     p.motion.wind_strength = 0;
     p.motion.gravity = 0;
     return p;
@@ -79,7 +79,7 @@ TEST(Wind, StrandsBendWithoutStretching) {
     for (float strength : {0.0f, 0.3f, 1.0f})
         for (float gravity : {0.0f, 0.6f})
             for (double time : {0.0, 0.7, 3.1}) {
-                Look p;
+                Look p = test::seed_lit();
                 p.motion.wind_strength = strength;
                 p.motion.gravity = gravity;
                 p.motion.wind_turbulence = 1.0f;
@@ -204,7 +204,7 @@ TEST(Noise, TextureFollowsFrequencyAndSize) {
 TEST(Look, TabbyStripesBandTheCoatAndAtZeroChangeNothing) {
     const int w = 160, h = 120;
     for (const char* method : {"shells", "march"}) {
-        Look plain;
+        Look plain = test::seed_lit();
         plain.motion.wind_strength = 0;
         plain.motion.gravity = 0;
         plain.view.method = std::string(method) == "march" ? Method::march : Method::shells;

@@ -29,7 +29,7 @@ namespace {
 
 constexpr int kW = 320, kH = 240;
 
-Look marched(Look p = {}) {
+Look marched(Look p = test::seed_lit()) {
     p.view.method = Method::march;
     return p;
 }
@@ -105,7 +105,7 @@ TEST(March, SameCoatAsTheShellsOnTheSphere) {
 // normal and each light alike.
 TEST(March, SameCoatAsTheShellsInTheStudioWithARig) {
     for (const char* model : {"sphere", "teapot"}) {
-        Look p;
+        Look p = test::seed_lit();
         p.scene.model = std::string(model) == "teapot" ? Model::teapot : Model::sphere;
         p.scene.environment = Environment::studio;
         p.scene.fill_intensity = 0.5f;
@@ -115,13 +115,13 @@ TEST(March, SameCoatAsTheShellsInTheStudioWithARig) {
 }
 
 TEST(March, SameCoatAsTheShellsOnTheTeapot) {
-    Look p;
+    Look p = test::seed_lit();
     p.scene.model = Model::teapot;
     EXPECT_LT(fur_region_difference(p, "teapot"), 16.0);
 }
 
 TEST(March, SameCoatWithTheStrandsPatternAndKajiyaKay) {
-    Look p;
+    Look p = test::seed_lit();
     p.coats[0].pattern = Pattern::strands;
     p.coats[0].lighting = Lighting::kajiya_kay;
     EXPECT_LT(fur_region_difference(p, "strands-kk"), 14.0);
@@ -155,7 +155,7 @@ TEST(March, SameCoatOnAnImportedMesh) {
                 base += (n + 1) * (n + 1);
             }
     }
-    Look p;
+    Look p = test::seed_lit();
     p.scene.model = Model::file;
     p.scene.model_path = obj.string();
     EXPECT_LT(fur_region_difference(p, "cube"), 16.0);
@@ -271,7 +271,7 @@ TEST(March, AShaderEditChangesBothMethods) {
                         "    vec3 base_color = vec3(0.0, 1.0, 0.0) * mix(u_root_color, u_tip_color, h);");
     ASSERT_TRUE(edited);
     const Camera cam = camera_for(Look{});
-    for (const Look& p : {Look{}, marched()}) {
+    for (const Look& p : {test::seed_lit(), marched()}) {
         Image before = render(p, cam), after = render(p, cam, kW, kH, edited.get());
         // Red and blue gone from the coat: the centre pixel is green only.
         const uint8_t* px = after.at(kW / 2, kH / 2);

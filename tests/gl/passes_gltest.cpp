@@ -45,7 +45,7 @@ std::vector<PassTime> timed_frame(const Look& p, double& wall_ms) {
 }  // namespace
 
 TEST(Passes, EachPassOfTheFrameIsTimedInItsOrder) {
-    Look p;
+    Look p = test::seed_lit();
     double wall = 0;
     std::vector<PassTime> t = timed_frame(p, wall);
     EXPECT_EQ(names(t), (std::vector<std::string>{"base", "shells", "fins", "post"}));
@@ -74,7 +74,7 @@ TEST(Passes, EachPassOfTheFrameIsTimedInItsOrder) {
 TEST(Passes, OffTimesNothing) {
     Renderer& r = test::renderer();
     r.set_pass_timing(true);
-    Look p;
+    Look p = test::seed_lit();
     double wall = 0;
     ASSERT_FALSE(timed_frame(p, wall).empty());
     // A frame drawn with timing off leaves the last timed frame's times as they were.

@@ -97,7 +97,7 @@ TEST(ShaderReload, ProgramsWhoseFilesDidNotChangeAreKept) {
     Renderer* r = copy.renderer.get();
     ASSERT_NE(r, nullptr);
     std::vector<ShaderDiagnostic> diags;
-    Look p;
+    Look p = test::seed_lit();  // the shells' variant, without the opacity program
     draw(*r, p);
     ASSERT_TRUE(r->reload_shaders(p, diags));
     EXPECT_EQ(r->programs_kept_by_last_reload(), 5) << "nothing changed: nothing rebuilt";

@@ -25,7 +25,7 @@ Image render(const Look& p) { return test::render_image(p, test::default_camera(
 double luminance(const uint8_t* px) { return 0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2]; }
 
 Look from_the_side(Method m, Pattern pattern) {
-    Look p;
+    Look p = test::seed_lit();
     p.view.method = m;
     p.coats[0].pattern = pattern;
     if (pattern == Pattern::strands) p.coats[0].lighting = Lighting::kajiya_kay;
@@ -124,7 +124,7 @@ TEST(SelfShadow, ZeroIsTheLookWithout) {
 
 TEST(Ground, TheGroundUnderTheModelIsDarkerThanAwayFromIt) {
     for (bool self_shadow : {false, true}) {
-        Look p;
+        Look p = test::seed_lit();
         p.motion.wind_strength = p.motion.gravity = 0.0f;
         p.scene.background = glm::vec3(0.5f);
         p.scene.light_dir = {0.2f, 1.0f, 0.2f};  // from above: the shadow falls under the sphere

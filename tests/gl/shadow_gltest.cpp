@@ -21,7 +21,7 @@ Image render(const Look& p) { return test::render_image(p, test::default_camera(
 double luminance(const uint8_t* px) { return 0.2126 * px[0] + 0.7152 * px[1] + 0.0722 * px[2]; }
 
 Look teapot(Method m, glm::vec3 light) {
-    Look p;
+    Look p = test::seed_lit();
     p.scene.model = Model::teapot;
     p.view.method = m;
     p.motion.wind_strength = p.motion.gravity = 0.0f;

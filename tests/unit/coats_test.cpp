@@ -110,13 +110,13 @@ TEST(Coats, ComparisonsSeeEveryCoat) {
     EXPECT_FALSE(same_look(a, b));
 }
 
-TEST(Coats, AVersion3PresetHoldsTheCoatsAndReadsBackTheSame) {
+TEST(Coats, AVersion4PresetHoldsTheCoatsAndReadsBackTheSame) {
     Preset preset;
     preset.name = "two";
     preset.params = two_coats();
     preset.params.coats[1].visible = false;
     const std::string text = preset_to_json(preset);
-    EXPECT_NE(text.find("\"version\": 3"), std::string::npos);
+    EXPECT_NE(text.find("\"version\": 4"), std::string::npos);
     EXPECT_NE(text.find("\"coats\": [\n    {\n      \"name\": \"undercoat\",\n      \"visible\": true,\n      \"length\": 0.06,"),
               std::string::npos) << text;
     EXPECT_NE(text.find("\"view\": {\n    \"shells\": 30,"), std::string::npos) << text;
@@ -124,7 +124,7 @@ TEST(Coats, AVersion3PresetHoldsTheCoatsAndReadsBackTheSame) {
     PresetLoad r = parse_preset(text);
     ASSERT_TRUE(r.ok) << r.errors[0];
     EXPECT_TRUE(r.warnings.empty()) << r.warnings[0];
-    EXPECT_EQ(r.version, 3);
+    EXPECT_EQ(r.version, 4);
     EXPECT_TRUE(exactly_equal(r.preset.params, preset.params));
     EXPECT_EQ(preset_to_json(r.preset), text);
 }

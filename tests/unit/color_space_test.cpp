@@ -75,7 +75,15 @@ TEST(ColorSpace, OlderPresetsLoadLitAsDisplayedAndNewOnesAsTheySay) {
     ASSERT_TRUE(now.ok);
     EXPECT_EQ(now.preset.params.view.lighting_space, LightingSpace::linear);
     EXPECT_EQ(now.preset.params.view.tonemap, Tonemap::filmic);
-    EXPECT_EQ(now.preset.params.scene.environment, default_params().scene.environment);
+    EXPECT_EQ(now.preset.params.scene.environment, Environment::none) << "version 3 had no studio by default";
+    EXPECT_FALSE(now.preset.params.scene.shadows) << "nor shadows";
+    EXPECT_EQ(now.preset.params.scene.self_shadow, 0.0f);
+    // Version 4 says nothing: the defaults, the studio and both shadows.
+    PresetLoad v4 = parse_preset(R"({"format": "furlab-preset", "version": 4, "view": {"shells": 12}})");
+    ASSERT_TRUE(v4.ok);
+    EXPECT_EQ(v4.preset.params.scene.environment, default_params().scene.environment);
+    EXPECT_EQ(v4.preset.params.scene.shadows, default_params().scene.shadows);
+    EXPECT_EQ(v4.preset.params.scene.self_shadow, default_params().scene.self_shadow);
     // A /view that is not an object is the reader's error, not the upgrade's crash.
     PresetLoad bad = parse_preset(R"({"format": "furlab-preset", "version": 2, "view": [1]})");
     ASSERT_FALSE(bad.ok);

@@ -50,10 +50,10 @@ TEST(PresetHostile, DuplicateKeysWarnWithTheirPathAndTheLastWins) {
 TEST(PresetHostile, HugeVersionIsReportedAsWritten) {
     PresetLoad r = parse_preset("{\"format\": \"furlab-preset\", \"version\": 18446744073709551615}");
     ASSERT_EQ(r.errors.size(), 1u);
-    EXPECT_EQ(r.errors[0], "/version: 18446744073709551615 is newer than this furlab reads (up to 3); update furlab");
+    EXPECT_EQ(r.errors[0], "/version: 18446744073709551615 is newer than this furlab reads (up to 4); update furlab");
     r = parse_preset("{\"format\": \"furlab-preset\", \"version\": 9223372036854775807}");
     ASSERT_EQ(r.errors.size(), 1u);
-    EXPECT_EQ(r.errors[0], "/version: 9223372036854775807 is newer than this furlab reads (up to 3); update furlab");
+    EXPECT_EQ(r.errors[0], "/version: 9223372036854775807 is newer than this furlab reads (up to 4); update furlab");
     r = parse_preset("{\"format\": \"furlab-preset\", \"version\": -9223372036854775808}");
     ASSERT_EQ(r.errors.size(), 1u);
     EXPECT_EQ(r.errors[0], "/version: expected 1 or later, got -9223372036854775808");

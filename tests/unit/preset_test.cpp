@@ -83,8 +83,8 @@ TEST(Preset, DocumentErrors) {
     EXPECT_EQ(only_error(parse_preset("{\"format\": \"gimp\", \"version\": 1}")),
               "/format: expected \"furlab-preset\", got the string \"gimp\"");
     EXPECT_EQ(only_error(parse_preset("{\"format\": \"furlab-preset\"}")), "/version: missing; expected an integer");
-    EXPECT_EQ(only_error(parse_preset("{\"format\": \"furlab-preset\", \"version\": 4}")),
-              "/version: 4 is newer than this furlab reads (up to 3); update furlab");
+    EXPECT_EQ(only_error(parse_preset("{\"format\": \"furlab-preset\", \"version\": 5}")),
+              "/version: 5 is newer than this furlab reads (up to 4); update furlab");
     EXPECT_EQ(only_error(parse_preset("{\"format\": \"furlab-preset\", \"version\": 0}")),
               "/version: expected 1 or later, got 0");
     EXPECT_EQ(only_error(parse_preset("{\"format\": \"furlab-preset\", \"version\": 1, \"params\": []}")),

@@ -172,6 +172,9 @@ TEST(ShaderVariants, EveryCombinationOfTheSwitchesAndEachWithEveryCombinationOfT
     // What the renderer compiles without the rig or an environment is among them,
     // whatever the other switches.
     Look p;
+    p.scene.environment = Environment::none;
+    p.scene.shadows = false;
+    p.scene.self_shadow = 0.0f;
     for (bool on : {false, true}) {
         p.view.antialias = on;
         p.view.noise_in_shader = !on;

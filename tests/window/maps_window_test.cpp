@@ -18,7 +18,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kArgs = "--size 1280x800 --set wind_strength=0 --set gravity=0";
+// Under the one key light (the studio's white highlights would dilute the map's red).
+const std::string kArgs = "--size 1280x800 --set wind_strength=0 --set gravity=0 --set environment=none "
+                          "--set shadows=false --set self_shadow=0";
 
 void write_image(const fs::path& file, int w, int h, uint8_t r, uint8_t g, uint8_t b) {
     Image img;
