@@ -46,6 +46,16 @@ bool fits_float(double v) {
 // where version 2 has /scene, /view, /motion and /coats.
 void version_1_is_read_as_one_coat(nlohmann_json_document&) {}
 
+// The object of a scope a migration writes into: `scope` of version 2 on, /params for
+// a version 1 file (which keeps everything there), made if absent; nullptr when the
+// document holds something else there (left to the reader's message about it).
+nlohmann_json_document* settings_of(nlohmann_json_document& doc, const char* scope) {
+    const bool v1 = doc.contains("version") && doc["version"] == 1;
+    const char* key = v1 ? "params" : scope;
+    if (!doc.contains(key)) doc[key] = nlohmann_json_document::object();
+    return doc[key].is_object() ? &doc[key] : nullptr;
+}
+
 // 2 -> 3: version 3 lights a look in linear light, in the generated studio, and
 // grades it through the filmic curve by default. A look saved before knew only the
 // seed's lighting on the colours as shown, one light and no environment, so it says
@@ -53,31 +63,23 @@ void version_1_is_read_as_one_coat(nlohmann_json_document&) {}
 // A version 1 file says it in /params, where it keeps everything. A document whose
 // /params or /view is not an object is left to the reader's message about it.
 void version_2_lit_as_displayed(nlohmann_json_document& doc) {
-    const bool v1 = doc.contains("version") && doc["version"] == 1;
-    const char* scope = v1 ? "params" : "view";
-    if (!doc.contains(scope)) doc[scope] = nlohmann_json_document::object();
-    nlohmann_json_document& settings = doc[scope];
-    if (!settings.is_object()) return;
-    if (!settings.contains("lighting_space")) settings["lighting_space"] = "display";
-    if (!settings.contains("tonemap")) settings["tonemap"] = "none";
-    // The environment is the scene's; version 1 keeps it in /params too.
-    const char* scene = v1 ? "params" : "scene";
-    if (!doc.contains(scene)) doc[scene] = nlohmann_json_document::object();
-    if (doc[scene].is_object() && !doc[scene].contains("environment")) doc[scene]["environment"] = "none";
+    nlohmann_json_document* view = settings_of(doc, "view");
+    if (!view) return;
+    if (!view->contains("lighting_space")) (*view)["lighting_space"] = "display";
+    if (!view->contains("tonemap")) (*view)["tonemap"] = "none";
+    if (nlohmann_json_document* scene = settings_of(doc, "scene"); scene && !scene->contains("environment"))
+        (*scene)["environment"] = "none";
 }
 
 // 3 -> 4: version 4 opens on the studio with the key's shadows and the fur's own
 // shadow on by default. A look saved before had neither (nor, by default, the
 // studio): it says so where it says nothing, and loads as it looked.
 void version_3_unshadowed(nlohmann_json_document& doc) {
-    const bool v1 = doc.contains("version") && doc["version"] == 1;
-    const char* scene = v1 ? "params" : "scene";
-    if (!doc.contains(scene)) doc[scene] = nlohmann_json_document::object();
-    nlohmann_json_document& settings = doc[scene];
-    if (!settings.is_object()) return;
-    if (!settings.contains("environment")) settings["environment"] = "none";
-    if (!settings.contains("shadows")) settings["shadows"] = false;
-    if (!settings.contains("self_shadow")) settings["self_shadow"] = 0;
+    nlohmann_json_document* scene = settings_of(doc, "scene");
+    if (!scene) return;
+    if (!scene->contains("environment")) (*scene)["environment"] = "none";
+    if (!scene->contains("shadows")) (*scene)["shadows"] = false;
+    if (!scene->contains("self_shadow")) (*scene)["self_shadow"] = 0;
 }
 
 const std::vector<PresetMigration>& migrations() {

@@ -128,14 +128,7 @@ bool Renderer::draw_opacity_map(Model& model, const Look& params, const glm::mat
     const GLsizei indices = model.gpu.full_index_count();
 
     // 1. The front: each coat's outermost shell, the nearest kept.
-    glBindFramebuffer(GL_FRAMEBUFFER, opacity_front_fbo_.get());
-    glDepthMask(GL_TRUE);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_BLEND);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    begin_depth_pass(opacity_front_fbo_.get());
     for (size_t c = 0; c < coats.size(); ++c) {
         const ShaderProgram& prog = program(*coats[c].programs, ProgramId::opacity);
         use(prog, stacked ? 1 + c : 0, coats[c].params, time);

@@ -33,6 +33,19 @@ inline constexpr GLint kOpacityFrontUnit = 14;
 inline constexpr GLint kOpacityUnit = 15;
 inline constexpr int kOpacityMapSize = 128;
 
+// Binds `fbo` and starts a depth-only pass into it, cleared to far, nearest kept, no
+// blending or colour (the shadow map's and the opacity map's front).
+inline void begin_depth_pass(GLuint fbo) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glDepthMask(GL_TRUE);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_BLEND);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+}
+
 // A row of the program table built from `dir` with `defines`, its blocks checked and
 // bound, its samplers set (renderer_programs.cpp); empty with diagnostics on failure.
 ShaderProgram build_program(const ProgramInfo& info, const std::filesystem::path& dir, const std::string& defines,

@@ -77,17 +77,10 @@ bool Renderer::draw_shadow_map(Model& model, const Look& params, const glm::mat4
     use(shell, 0, params, time);
     glUniform1i(shell.uniform("u_pass"), 0);
     glUniform1i(shell.uniform("u_first_layer"), 0);
-    glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_.get());
     glViewport(0, 0, kShadowMapSize, kShadowMapSize);
     glDisable(GL_SCISSOR_TEST);
-    glDepthMask(GL_TRUE);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_BLEND);
+    begin_depth_pass(shadow_fbo_.get());
     glDisable(GL_CULL_FACE);  // open meshes (the teapot's lid) cast from both sides
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     // Pushed away by its slope, so the skin does not shadow itself (acne).
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2.0f, 4.0f);
