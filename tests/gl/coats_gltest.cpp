@@ -35,12 +35,13 @@ bool identical(const Image& a, const Image& b) { return a.width == b.width && a.
 }  // namespace
 
 TEST(Coats, EveryLibraryLookDrawsTheSameFromItsSavedText) {
-    int count = 0, version_1 = 0;
+    int count = 0, version_1 = 0, current = 0;
     for (const auto& e : fs::directory_iterator(kLibrary)) {
         if (e.path().extension() != ".json") continue;
         PresetLoad file = load_preset_file(e.path().string());
         ASSERT_TRUE(file.ok) << e.path();
         version_1 += file.version == 1;
+        current += file.version == kPresetVersion;
         PresetLoad again = parse_preset(preset_to_json(file.preset));
         ASSERT_TRUE(again.ok) << e.path();
         EXPECT_EQ(again.version, kPresetVersion);
@@ -48,7 +49,8 @@ TEST(Coats, EveryLibraryLookDrawsTheSameFromItsSavedText) {
         ++count;
     }
     EXPECT_GE(count, 19);
-    EXPECT_GE(version_1, 15);  // the looks from before coats are read as version 1 files
+    EXPECT_GE(version_1, 2);  // the seed looks stay version 1 files: the old reader meets real files
+    EXPECT_GE(current, 20);   // the others were retuned into the current lighting
 }
 
 TEST(Coats, AHiddenCoatDrawsNothing) {
