@@ -24,6 +24,7 @@ add_library(furlab_app STATIC
   editor/editor_input.cpp
   editor/editor_light.cpp
   editor/editor_motion.cpp
+  editor/editor_timeline.cpp
   editor/editor_coats.cpp
   editor/editor_model.cpp
   editor/map_browser.cpp

@@ -12,6 +12,9 @@ add_library(furlab_geometry STATIC
   mesh_worker.cpp
   mesh_worker_main.cpp
   mesh_prep.cpp
+  skeleton.cpp
+  skeleton_import.cpp
+  skeleton_wire.cpp
   noise.cpp
   sphere.cpp
   teapot.cpp

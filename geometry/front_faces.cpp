@@ -11,6 +11,13 @@ FrontFaces::FrontFaces(const Mesh& mesh) : indices_(mesh.indices) {
     center_ = std::move(f.center);
 }
 
+void FrontFaces::pose(const std::vector<Vertex>& vertices) {
+    FaceFrames f{std::move(normal_), std::move(center_)};
+    face_frames(indices_, vertices, f);
+    normal_ = std::move(f.normal);
+    center_ = std::move(f.center);
+}
+
 void FrontFaces::select(const glm::vec3& eye, float margin, std::vector<uint32_t>& out) const {
     out.clear();
     const float margin2 = margin * margin;

@@ -18,6 +18,8 @@ public:
     // face the eye, plus those just past edge-on, which a shell's offset along the
     // vertex normals can still turn towards it.
     void select(const glm::vec3& eye, float margin, std::vector<uint32_t>& out) const;
+    // The faces as they stand over `vertices` (the mesh's, posed: a skinned frame).
+    void pose(const std::vector<Vertex>& vertices);
 
 private:
     const std::vector<uint32_t>& indices_;

@@ -24,18 +24,23 @@ Bounds Mesh::bounds() const {
 
 FaceFrames face_frames(const Mesh& mesh) {
     FaceFrames f;
-    f.normal.reserve(mesh.triangle_count());
-    f.center.reserve(mesh.triangle_count());
-    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-        const glm::vec3& a = mesh.vertices[mesh.indices[3 * t]].position;
-        const glm::vec3& b = mesh.vertices[mesh.indices[3 * t + 1]].position;
-        const glm::vec3& c = mesh.vertices[mesh.indices[3 * t + 2]].position;
+    face_frames(mesh.indices, mesh.vertices, f);
+    return f;
+}
+
+void face_frames(const std::vector<uint32_t>& indices, const std::vector<Vertex>& vertices, FaceFrames& f) {
+    const size_t count = indices.size() / 3;
+    f.normal.resize(count);
+    f.center.resize(count);
+    for (size_t t = 0; t < count; ++t) {
+        const glm::vec3& a = vertices[indices[3 * t]].position;
+        const glm::vec3& b = vertices[indices[3 * t + 1]].position;
+        const glm::vec3& c = vertices[indices[3 * t + 2]].position;
         glm::vec3 n = glm::cross(b - a, c - a);
         float len = glm::length(n);
-        f.normal.push_back(len > 0 ? n / len : glm::vec3(0));
-        f.center.push_back((a + b + c) / 3.0f);
+        f.normal[t] = len > 0 ? n / len : glm::vec3(0);
+        f.center[t] = (a + b + c) / 3.0f;
     }
-    return f;
 }
 
 namespace {

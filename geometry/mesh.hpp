@@ -3,6 +3,8 @@
 // generators for the built-in models. No GL here; gpu_mesh uploads a Mesh.
 #pragma once
 
+#include "geometry/skeleton.hpp"
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -40,6 +42,10 @@ struct Mesh {
     // The up axis the file states ("y" or "z"; FBX's UpAxis, glTF's and Collada's Y
     // after assimp), "" where it says nothing: what up_axis "file" follows.
     std::string up_axis;
+    // How it moves, where the file has joints or clips (skeleton.hpp): a skin entry a
+    // vertex, or none; the vertices are then the bind pose.
+    std::vector<VertexSkin> skin;
+    Skeleton skeleton;
 
     size_t triangle_count() const { return indices.size() / 3; }
     Bounds bounds() const;
@@ -62,6 +68,8 @@ struct FaceFrames {
     std::vector<glm::vec3> normal, center;
 };
 FaceFrames face_frames(const Mesh& mesh);
+// The same for the mesh's triangles over other vertices (a pose), into `f`.
+void face_frames(const std::vector<uint32_t>& indices, const std::vector<Vertex>& vertices, FaceFrames& f);
 
 // Welding by position: for each vertex, the index of the first vertex at the same
 // point (its own where it is the first), so two vertices are one point exactly when

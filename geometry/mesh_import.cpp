@@ -9,6 +9,7 @@
 #include "io/file_read.hpp"
 #include "geometry/mesh_formats.hpp"
 #include "geometry/model_folder_io.hpp"
+#include "geometry/skeleton_import.hpp"
 
 #include <assimp/BaseImporter.h>
 #include <assimp/IOSystem.hpp>
@@ -33,6 +34,10 @@ std::string readable(std::string msg) {
     }
     while (!msg.empty() && (msg.back() == '\n' || msg.back() == '.' || msg.back() == ' ')) msg.pop_back();
     if (msg.empty()) return "cannot be read as a mesh";
+    // assimp's check of a clip: a key after the clip's end is a key out of order (the
+    // clip ends at its last key).
+    if (msg.find("Keys[") != std::string::npos && msg.find("mDuration") != std::string::npos)
+        return "has a clip whose keys are out of order or past its end (" + msg + ")";
     return "cannot be read as a mesh: " + msg;
 }
 
@@ -136,6 +141,18 @@ void find_color_texture(const aiScene& scene, const std::filesystem::path& file,
     }
 }
 
+// What every import ends with: the name, the side files' problems, the texture and
+// the up axis.
+std::optional<Mesh> finish(const aiScene& scene, const std::filesystem::path& given, const std::string& extension,
+                           ImportReport& rep, Mesh mesh) {
+    mesh.name = given.filename().string();
+    // Side files that were refused or missing but did not stop the import.
+    for (const std::string& p : rep.files.problems()) rep.warnings.push_back(given.string() + ": " + p + ": not read");
+    find_color_texture(scene, given, mesh, rep.warnings);
+    mesh.up_axis = stated_up_axis(scene, extension);
+    return mesh;
+}
+
 }  // namespace
 
 std::optional<Mesh> import_mesh_here(const std::filesystem::path& given, std::string& error,
@@ -178,12 +195,14 @@ std::optional<Mesh> import_mesh_here(const std::filesystem::path& given, std::st
     // file system: read once, capped, and never from outside the model's folder.
     importer.SetIOHandler(make_model_folder_io(path, std::move(*bytes), kMaxMeshBytes, &rep.files));
     if (progress) importer.SetProgressHandler(new Progress(progress, cancelled));  // owned by it too
-    // Points and lines are dropped by SortByPType's removal; every mesh is merged
-    // through its node transforms by PreTransformVertices.
+    // Points and lines are dropped by SortByPType's removal. A still scene's meshes
+    // are then merged through their node transforms by PreTransformVertices; one that
+    // moves keeps its nodes for its skeleton (skeleton_import.cpp).
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const unsigned flags = aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_SortByPType |
-                           aiProcess_ValidateDataStructure;
+    const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
     const aiScene* scene = importer.ReadFile(path.string(), flags);
+    const bool moves = scene && scene_moves(*scene);
+    if (scene && !moves) scene = importer.ApplyPostProcessing(aiProcess_PreTransformVertices);
     if (stop_at(0.8f)) return std::nullopt;
     if (!scene) {
         std::string msg = importer.GetErrorString();
@@ -199,6 +218,17 @@ std::optional<Mesh> import_mesh_here(const std::filesystem::path& given, std::st
         else
             error = name + ": " + readable(msg);
         return std::nullopt;
+    }
+    if (moves) {
+        std::optional<Mesh> mesh = import_skeletal(*scene, error, rep.warnings);
+        if (stop_at(1.0f)) return std::nullopt;
+        if (!mesh) {
+            error = name + ": " + error;
+            return std::nullopt;
+        }
+        for (std::string& w : rep.warnings)
+            if (w.rfind(name, 0) != 0) w = name + ": " + w;
+        return finish(*scene, given, format->extension, rep, std::move(*mesh));
     }
     RawMesh raw;
     bool all_normals = true, all_uvs = true;
@@ -217,12 +247,7 @@ std::optional<Mesh> import_mesh_here(const std::filesystem::path& given, std::st
         error = name + ": " + error;
         return std::nullopt;
     }
-    mesh->name = given.filename().string();
-    // Side files that were refused or missing but did not stop the import.
-    for (const std::string& p : rep.files.problems()) rep.warnings.push_back(name + ": " + p + ": not read");
-    find_color_texture(*scene, given, *mesh, rep.warnings);
-    mesh->up_axis = stated_up_axis(*scene, format->extension);
-    return mesh;
+    return finish(*scene, given, format->extension, rep, std::move(*mesh));
 }
 
 }  // namespace furlab

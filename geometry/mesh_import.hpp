@@ -56,7 +56,15 @@ struct RawMesh {
 // Turns a raw mesh into a Mesh fit for fur (see the file's opening); nullopt with
 // `error` (no "FILE: " prefix) when nothing fit remains: "no faces", "no surface to
 // grow fur on", coordinates that are not finite, indices out of range.
-std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error);
+// With `placed`, also says where each vertex of the Mesh came from (its index in
+// `raw`: a mesh without UVs splits vertices by chart) and the centring and scaling
+// applied, unit = (file - centre) / radius, so a skeleton can follow (skeleton_import.cpp).
+struct Placement {
+    std::vector<uint32_t> source;
+    glm::dvec3 centre{0.0};
+    double radius = 1.0;
+};
+std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error, Placement* placed = nullptr);
 
 // Whether a mesh's texture coordinates can carry the fur function: present, finite
 // and covering some area (scans and CAD exports often have none, or all zero).

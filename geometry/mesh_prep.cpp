@@ -42,7 +42,7 @@ bool has_usable_uvs(const RawMesh& raw) {
     return area > 1e-8;
 }
 
-std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error) {
+std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error, Placement* placed) {
     const size_t nv = raw.positions.size();
     if (raw.indices.empty()) {
         error = nv ? "has vertices but no faces (points or lines only): no surface to grow fur on"
@@ -76,6 +76,11 @@ std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error) {
         return std::nullopt;
     }
     for (glm::vec3& p : raw.positions) p = glm::vec3((glm::dvec3(p) - centre) / radius);
+    if (placed) {
+        placed->centre = centre;
+        placed->radius = radius;
+        placed->source.clear();
+    }
 
     // Weld by position, exactly (mesh.hpp says why): for smooth normals across seams.
     const std::vector<uint32_t> weld = weld_positions(raw.positions, 0.0f);
@@ -119,6 +124,8 @@ std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error) {
     if (has_usable_uvs(raw)) {
         m.vertices.resize(nv);
         for (size_t i = 0; i < nv; ++i) m.vertices[i] = {raw.positions[i], normals[i], glm::vec4(0), raw.uvs[i]};
+        if (placed)
+            for (uint32_t i = 0; i < nv; ++i) placed->source.push_back(i);
         m.indices = tris;
     } else {
         // Automatic UVs: each triangle projected along the axis its normal points
@@ -138,6 +145,7 @@ std::optional<Mesh> prepare_mesh(RawMesh raw, std::string& error) {
                     // Mirror on the negative side, so s runs the same way round the chart's outside.
                     if ((axis == 0) == (chart % 2 == 0)) st.x = -st.x;
                     m.vertices.push_back({p, normals[i], glm::vec4(0), st * glm::vec2(kSPerUnit, kTPerUnit) + 0.5f});
+                    if (placed) placed->source.push_back(i);
                 }
                 m.indices.push_back(it->second);
             }

@@ -2,6 +2,8 @@
 // are the same executable on the same machine, so numbers travel in native order.
 #include "geometry/mesh_wire.hpp"
 
+#include "geometry/skeleton_wire.hpp"
+
 #include <cmath>
 #include <cstring>
 #include <sys/mman.h>
@@ -82,6 +84,7 @@ MeshParts mesh_record(const Mesh& mesh) {
     put_string(parts.tail, mesh.name);
     put_string(parts.tail, mesh.color_texture);
     put_string(parts.tail, mesh.up_axis);
+    put_string(parts.tail, skeleton_bytes(mesh));
     put_string(parts.tail, mesh.color_texture_bytes);
     parts.vertices = {reinterpret_cast<const char*>(mesh.vertices.data()), mesh.vertices.size() * sizeof(Vertex)};
     parts.indices = {reinterpret_cast<const char*>(mesh.indices.data()), mesh.indices.size() * sizeof(uint32_t)};
@@ -181,14 +184,16 @@ bool Reader::finish_part() {
         return true;
     case Part::tail: {
         std::string_view rest = tail_;
+        std::string skeleton;
         if (!take_string(rest, building_.name, kMaxName) || !take_string(rest, building_.color_texture, kMaxName) ||
-            !take_string(rest, building_.up_axis, 1) ||
+            !take_string(rest, building_.up_axis, 1) || !take_string(rest, skeleton, rest.size()) ||
             !take_string(rest, building_.color_texture_bytes, rest.size()) || !rest.empty())
             return fail("a mesh whose names do not fit their bytes");
         if (!building_.up_axis.empty() && building_.up_axis != "y" && building_.up_axis != "z")
             return fail("a mesh with an up axis that is neither y nor z");
         std::string why;
         if (!validate_mesh(building_, why)) return fail("a damaged mesh (" + why + ")");
+        if (!read_skeleton(skeleton, building_, why)) return fail(why);
         mesh = std::move(building_);
         building_ = Mesh{};
         tail_.clear();

@@ -22,7 +22,7 @@
 
 namespace furlab::wire {
 
-inline constexpr uint32_t kVersion = 2;  // 2: the mesh's stated up axis
+inline constexpr uint32_t kVersion = 3;  // 2: the mesh's stated up axis; 3: its skeleton
 inline constexpr std::string_view kHello = "furlab-import-worker";
 
 enum class Record : uint8_t { hello = 'H', progress = 'P', warning = 'W', error = 'E', timing = 'T', mesh = 'M' };

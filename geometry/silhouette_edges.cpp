@@ -10,7 +10,7 @@ namespace furlab {
 SilhouetteEdges::SilhouetteEdges(const Mesh& mesh) : SilhouetteEdges(mesh, adjacency(mesh)) {}
 
 SilhouetteEdges::SilhouetteEdges(const Mesh& mesh, Adjacency&& built)
-    : mesh_(mesh), edges_(std::move(built.edges)), face_normal_(std::move(built.face_normal)),
+    : mesh_(mesh), vertices_(&mesh.vertices), edges_(std::move(built.edges)), face_normal_(std::move(built.face_normal)),
       face_center_(std::move(built.face_center)) {}
 
 SilhouetteEdges::Adjacency SilhouetteEdges::adjacency(const Mesh& mesh) {
@@ -36,6 +36,15 @@ SilhouetteEdges::Adjacency SilhouetteEdges::adjacency(const Mesh& mesh) {
     return adj;
 }
 
+void SilhouetteEdges::pose(const std::vector<Vertex>* vertices, const std::vector<glm::vec3>* lags) {
+    vertices_ = vertices ? vertices : &mesh_.vertices;
+    lags_ = vertices ? lags : nullptr;
+    FaceFrames f{std::move(face_normal_), std::move(face_center_)};
+    face_frames(mesh_.indices, *vertices_, f);
+    face_normal_ = std::move(f.normal);
+    face_center_ = std::move(f.center);
+}
+
 size_t SilhouetteEdges::build_fins(const glm::vec3& eye, std::vector<FinVertex>& out) const {
     out.clear();
     auto faces_eye = [&](int32_t f) {
@@ -47,9 +56,10 @@ size_t SilhouetteEdges::build_fins(const glm::vec3& eye, std::vector<FinVertex>&
         bool silhouette = e.face1 < 0 ? f0 : f0 != faces_eye(e.face1);
         if (!silhouette) continue;
         ++used;
-        const Vertex& a = mesh_.vertices[e.a];
-        const Vertex& b = mesh_.vertices[e.b];
-        FinVertex ra{a, 0.0f}, rb{b, 0.0f}, ta{a, 1.0f}, tb{b, 1.0f};
+        const Vertex& a = (*vertices_)[e.a];
+        const Vertex& b = (*vertices_)[e.b];
+        const glm::vec3 la = lags_ ? (*lags_)[e.a] : glm::vec3(0.0f), lb = lags_ ? (*lags_)[e.b] : glm::vec3(0.0f);
+        FinVertex ra{a, 0.0f, la}, rb{b, 0.0f, lb}, ta{a, 1.0f, la}, tb{b, 1.0f, lb};
         out.insert(out.end(), {ra, rb, tb, ra, tb, ta});
     }
     return used;

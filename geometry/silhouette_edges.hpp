@@ -14,6 +14,7 @@ namespace furlab {
 struct FinVertex {
     Vertex vertex;   // the root on the surface (position, normal, frame, uv)
     float height;    // 0 at the root, 1 at the fur tip
+    glm::vec3 lag{0.0f};  // the root's drag on a moving skin (renderer_skin.cpp)
 };
 
 class SilhouetteEdges {
@@ -39,8 +40,15 @@ public:
 
     size_t edge_count() const { return edges_.size(); }
 
+    // The fins from here on stand on `vertices` (the mesh's, posed: a skinned frame;
+    // kept by reference) with each root's drag `lags`, or on the mesh's own again with
+    // nullptr (no drag). The adjacency stays.
+    void pose(const std::vector<Vertex>* vertices, const std::vector<glm::vec3>* lags);
+
 private:
     const Mesh& mesh_;
+    const std::vector<Vertex>* vertices_;
+    const std::vector<glm::vec3>* lags_ = nullptr;
     std::vector<Edge> edges_;
     std::vector<glm::vec3> face_normal_, face_center_;
 };

@@ -174,7 +174,8 @@ bool equal_as_saved(const Look& a, const Look& b) {
 }
 
 bool is_scene_field(const FieldInfo& field) {
-    return field.key == "model" || field.key == "up_axis" || field.key == "model_rotation";
+    return field.key == "model" || field.key == "up_axis" || field.key == "model_rotation" ||
+           field.key == "animation" || field.key == "animation_time" || field.key == "animation_speed";
 }
 
 bool same_look(const Look& a, const Look& b) {
@@ -189,6 +190,9 @@ Look keeping_scene(Look preset, const Look& current) {
     preset.scene.model_path = current.scene.model_path;
     preset.scene.up_axis = current.scene.up_axis;
     preset.scene.model_rotation = current.scene.model_rotation;
+    preset.scene.animation = current.scene.animation;  // the model's clip, with the model
+    preset.scene.animation_time = current.scene.animation_time;
+    preset.scene.animation_speed = current.scene.animation_speed;
     return preset;
 }
 

@@ -21,6 +21,7 @@ const std::pair<std::string_view, std::string_view> kUnits[] = {
     {"shells", "layers"}, {"length", "units"}, {"thickness", "cells"}, {"clump_size", "cells"},
     {"curl", "turns"}, {"curl_radius", "cells"}, {"noise_distortion", "periods"}, {"noise_size", "texels"},
     {"wind_speed", "Hz"}, {"stiffness", "1/s^2"}, {"damping", "1/s"}, {"blur_radius", "px"}, {"groom_map_size", "texels"},
+    {"animation_time", "s"}, {"animation_speed", "x"},
     {"exposure", "EV"}, {"environment_rotation", "deg"},
 };
 
@@ -204,6 +205,18 @@ const std::vector<FieldInfo> kFields = with_scopes({
     {"stiffness", "Stiffness", "motion", FieldType::Float, &Motion::stiffness, 1, 400,
      "How fast lagging strands return to the model, 1/s^2 (a steady turn lags by damping/stiffness "
      "times its speed).", {}, false},
+    {"animation", "Clip", "motion", FieldType::Int, &Scene::animation, -1, 255,
+     "Which of the model's clips plays (its skin and its nodes' keys; furlab model FILE lists them, from 0). "
+     "-1: none, the model in its bind pose. A model without clips ignores it.",
+     {}, false},
+    {"animation_time", "Clip time", "motion", FieldType::Float, &Scene::animation_time, 0, 3600,
+     "Where in the clip the frame is, in seconds, when the clock is at 0; the clip plays on from here as "
+     "time runs (the editor, render --frames) and loops.",
+     {}, false},
+    {"animation_speed", "Clip speed", "motion", FieldType::Float, &Scene::animation_speed, 0, 8,
+     "How fast the clip plays: 1 as it was made, 0.5 at half speed, 0 holds it at the clip time (the fur "
+     "then hangs still: its lag comes from the clip's motion).",
+     {}, false},
     {"damping", "Damping", "motion", FieldType::Float, &Motion::damping, 0.5, 40,
      "How fast the strands stop swinging once the model stops, 1/s (the swing decays at about half "
      "of it per second).", {}, false},

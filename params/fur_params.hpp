@@ -158,6 +158,12 @@ struct Scene {
     float comb_strength = 0.5f;
     std::string comb_map;  // a flow map over the UVs: R, G along +s, +t; 128 = none
     int groom_map_size = 1024;  // the side of the maps a groom paints anew, texels
+    // Which of the model's clips plays (geometry/rig.hpp; -1: none, the bind pose), and
+    // where: the clip's time, in seconds, when the frame's clock is 0. A clip plays on
+    // with the clock (the editor, render --frames) and loops.
+    int animation = -1;
+    float animation_time = 0.0f;
+    float animation_speed = 1.0f;  // the clip's seconds per second of the clock; 0 holds it
 };
 
 // What moves every coat alike: wind, gravity and the lag of inertia.

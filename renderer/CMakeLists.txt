@@ -29,6 +29,7 @@ add_library(furlab_renderer STATIC
   renderer_shadow.cpp
   renderer_opacity.cpp
   renderer_ground.cpp
+  renderer_skin.cpp
   renderer_march.cpp
   renderer_coats.cpp
 )

@@ -16,6 +16,13 @@
 
 namespace furlab {
 
+// A vertex as the skinning pass writes it: the posed vertex, and how far its root
+// was behind a moment ago (the fur's drag, shaders' a_skin_lag, attribute 7).
+struct PosedVertex {
+    Vertex vertex;
+    glm::vec3 lag;
+};
+
 class GpuMesh {
 public:
     explicit GpuMesh(const Mesh& mesh);
@@ -37,12 +44,28 @@ public:
     void bind_full() const;
     void bind_front() const;
 
+    // A skinned mesh (Mesh::skin): the vertex array the skinning pass reads (the bind
+    // pose and the skin, attributes 0-3, 5 and 6), and the buffer it writes, of
+    // PosedVertex. show_pose() points every draw at that buffer (true: attributes 0-3
+    // and the drag, 7) or at the bind pose again (false: no drag).
+    bool skinned() const { return skin_vao_.get() != 0; }
+    GLuint skin_input() const { return skin_vao_.get(); }
+    GLuint posed_buffer() const { return posed_vbo_.get(); }
+    void show_pose(bool posed);
+    bool showing_pose() const { return showing_pose_; }
+    // The front faces and the fins follow the pose's triangles (FrontFaces::pose).
+    void pose_faces(const std::vector<Vertex>& vertices) { front_.pose(vertices); }
+    void rest_faces() { front_.pose(mesh_->vertices); }
+
 private:
     std::shared_ptr<const Mesh> mesh_;
     FrontFaces front_;
     std::vector<uint32_t> scratch_;
     gl::VertexArray vao_;
     gl::Buffer vbo_, ebo_full_, ebo_front_;
+    gl::VertexArray skin_vao_;
+    gl::Buffer skin_vbo_, posed_vbo_;
+    bool showing_pose_ = false;
 };
 
 }  // namespace furlab

@@ -17,7 +17,7 @@
 namespace furlab {
 
 // Index of a program in the table (and in the renderer's program sets).
-enum class ProgramId : size_t { shell, fin, background_polygon, blur, march, opacity, ground };
+enum class ProgramId : size_t { shell, fin, background_polygon, blur, march, opacity, ground, skin };
 
 struct ProgramInfo {
     ProgramId id;
@@ -38,7 +38,12 @@ struct ProgramInfo {
     bool reads_coat = true;
 };
 
-inline constexpr std::array<ProgramInfo, 7> kProgramTable{{
+// What the skinning pass captures: a posed Vertex and its root's drag (gpu_mesh.hpp's
+// PosedVertex).
+inline constexpr std::array<std::string_view, 5> kSkinFeedback{"o_position", "o_normal", "o_tangent", "o_uv",
+                                                               "o_lag"};
+
+inline constexpr std::array<ProgramInfo, 8> kProgramTable{{
     {ProgramId::shell, "shell", "shell.vert", "shell.frag", true},
     {ProgramId::fin, "fin", "fin.vert", "fin.frag", true},
     {ProgramId::background_polygon, "background_polygon", "background_polygon.vert", "background_polygon.frag", false},
@@ -49,6 +54,8 @@ inline constexpr std::array<ProgramInfo, 7> kProgramTable{{
      true},
     // The shadow-catching ground (renderer_ground.cpp): the frame block only.
     {ProgramId::ground, "ground", "ground.vert", "ground.frag", false, {}, std::nullopt, {}, false, false},
+    // A skinned model posed once a frame by transform feedback (renderer_skin.cpp).
+    {ProgramId::skin, "skin", "skin.vert", "skin.frag", false, kSkinFeedback, std::nullopt, {}, false, false},
 }};
 inline constexpr size_t kProgramCount = kProgramTable.size();
 

@@ -4,7 +4,6 @@
 // (program_table.hpp), not this file's.
 #include "renderer/renderer_parts.hpp"
 #include "geometry/orientation.hpp"
-
 #include "assets/image_io.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
@@ -170,9 +169,10 @@ void Renderer::draw(const Look& asked, const Camera& asked_camera, double time, 
                          std::to_string(target.height()) + ")");
         return;
     }
-    // The model first: its colour texture can stand in for color_map, which selects
-    // the variant.
+    // The model first (posed, if it moves): its colour texture can stand in for
+    // color_map, which selects the variant.
     Model& model = model_for(asked);
+    pose_model(model, asked, time);
     // The look's own orientation (up axis, rotation) first, then the caller's turn.
     const glm::mat4 model_matrix = turn * orientation(asked);
     const Camera camera = with_clip_planes(asked_camera, glm::vec3(model_matrix * glm::vec4(model.box.center(), 1.0f)),

@@ -132,6 +132,12 @@ public:
     // the sphere, with a note, when the cache has none (not loaded, or failed), and
     // the sphere without one while the file is being imported (AssetCache::defer_model).
     GpuMesh& mesh_for(const Look& params);
+    // A skinned model's vertices as `params`' clip poses them at `time` (the draw's
+    // clock), as the GPU skinned them and read back, and with `drags` each root's drag
+    // (renderer_skin.cpp); nullptr when the model is drawn in its bind pose (no
+    // skeleton, no clip). For tests.
+    const std::vector<Vertex>* posed_vertices(const Look& params, double time,
+                                              const std::vector<glm::vec3>** drags = nullptr);
     const std::filesystem::path& shader_dir() const { return shader_dir_; }
 
     // Side of the noise texture in use (after the auto rule), for tests and stats.
@@ -150,6 +156,9 @@ private:
     // A table row's program: from `variant` if it takes the defines, else fixed_.
     const ShaderProgram& program(const ProgramSet& variant, ProgramId id) const;
     Model& model_for(const Look& params);
+    // Poses a skinned model for `params`' clip at `time` (renderer_skin.cpp); the bind
+    // pose again when no clip plays.
+    void pose_model(Model& model, const Look& params, double time);
     // `params` with color_map set to the model's colour texture when it is empty and
     // the model has one (nullopt when nothing changes): what a frame draws with.
     std::optional<Look> with_model_maps(const Look& params, Model& model) const;

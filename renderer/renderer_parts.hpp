@@ -32,6 +32,9 @@ inline constexpr int kShadowMapSize = 1024;
 inline constexpr GLint kOpacityFrontUnit = 14;
 inline constexpr GLint kOpacityUnit = 15;
 inline constexpr int kOpacityMapSize = 128;
+// The skinning pass's joint matrices (skin.vert's u_joint_matrices): past every unit
+// the fur's programs use, so posing disturbs none of their bindings.
+inline constexpr GLint kJointUnit = 16;
 
 // Binds `fbo` and starts a depth-only pass into it, cleared to far, nearest kept, no
 // blending or colour (the shadow map's and the opacity map's front).
@@ -72,9 +75,15 @@ struct Renderer::Model {
         attr(2, 4, offsetof(FinVertex, vertex) + offsetof(Vertex, tangent));
         attr(3, 2, offsetof(FinVertex, vertex) + offsetof(Vertex, uv));
         attr(4, 1, offsetof(FinVertex, height));
+        attr(7, 3, offsetof(FinVertex, lag));
         glBindVertexArray(0);
         box = m.bounds();
         for (const Vertex& v : m.vertices) radius = std::max(radius, glm::length(v.position - box.center()));
+        // A model that moves stays in the unit ball over its clips (skeleton_import.cpp).
+        if (!m.skeleton.empty()) {
+            box = {glm::vec3(-1.0f), glm::vec3(1.0f)};
+            radius = 1.0f;
+        }
     }
     GpuMesh gpu;
     SilhouetteEdges edges;
@@ -84,6 +93,15 @@ struct Renderer::Model {
     // The mesh's box and a ball round it, for the post passes' scissor.
     Bounds box;
     float radius = 0.0f;  // of the ball round the box's centre
+    // A skinned model's pose (renderer_skin.cpp): the joints' matrices, the posed
+    // vertices read back for the fins and the front faces, and which pose they are.
+    gl::Texture joint_matrices;
+    gl::Framebuffer skin_fbo;  // the pass's 1x1 framebuffer (renderer_skin.cpp says why)
+    gl::Renderbuffer skin_pixel;
+    std::vector<Vertex> posed;
+    std::vector<glm::vec3> posed_lag;  // each root's drag
+    int posed_clip = -1;
+    double posed_time = 0.0, posed_behind = 0.0;
 };
 
 }  // namespace furlab

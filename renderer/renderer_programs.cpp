@@ -186,6 +186,7 @@ void Renderer::add_coat_block(const ShaderProgram& prog, const Look& p) {
     const float lag_scale = p.motion.inertia > 0 ? p.motion.inertia / std::max(c.length, 1e-3f) : 0.0f;
     v.lag_rotation = lag_scale > 0 ? lag_.rotation * lag_scale : glm::vec3(0.0f);
     v.lag_offset = lag_scale > 0 ? lag_.offset * lag_scale : glm::vec3(0.0f);
+    v.skin_lag = lag_scale;  // each root's own drag, from the skinning pass (renderer_skin.cpp)
     // The tables depend on these parameters only: rebuilt when one of them changes, not
     // every frame.
     const StrandGrid grid = strand_grid(p);

@@ -119,6 +119,7 @@ std::vector<Named> coat_values(const Look& p, const CoatValues& v) {
             {"u_strand_reach", grid.reach},
             {"u_lag_rotation", v.lag_rotation},
             {"u_lag_offset", v.lag_offset},
+            {"u_skin_lag", v.skin_lag},
             {"u_subpixel_alpha", alpha},
             {"u_subpixel_mean", mean},
             {"u_tilt_spread", spread}};

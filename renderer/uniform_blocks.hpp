@@ -53,6 +53,7 @@ struct FrameValues {
 // What a coat's block holds beyond its settings (`coat.view.shells` is its layer count).
 struct CoatValues {
     glm::vec3 lag_rotation{0.0f}, lag_offset{0.0f};  // already scaled by inertia / length
+    float skin_lag = 0.0f;  // inertia / length: what a skinned clip's drag (a_skin_lag) is scaled by
     const SubpixelTables* subpixel = nullptr;        // nullptr: tables of zeros
 };
 

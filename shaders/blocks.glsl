@@ -82,6 +82,7 @@ layout(std140) uniform FurCoat {
     float u_primary_strength;
     float u_secondary_strength;
     float u_comb_follow;
+    float u_skin_lag;         // inertia / length: what a moving skin's drag is scaled by (wind.glsl)
     // Alpha of shell k (index k-1) for a pixel holding many sub-pixel strands, such
     // that the blended stack shows the pattern's average, and each layer's mean
     // coverage alone, for oblique views (geometry/coverage.cpp).

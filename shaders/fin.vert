@@ -10,6 +10,7 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_tangent;
 layout(location = 3) in vec2 a_uv;
 layout(location = 4) in float a_height;
+layout(location = 7) in vec3 a_skin_lag;  // a moving skin's drag here, model space (renderer_skin.cpp)
 
 
 out vec2 v_uv;
@@ -32,6 +33,7 @@ out float v_threshold;
 out float v_subpixel_alpha;
 
 void main() {
+    fur_skin_drag = mat3(u_model_matrix) * a_skin_lag;
     FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, a_height);
     v_light = f.light;
     v_half = f.halfway;

@@ -13,6 +13,7 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_tangent;   // xyz tangent along +s, w handedness
 layout(location = 3) in vec2 a_uv;
+layout(location = 7) in vec3 a_skin_lag;  // a moving skin's drag here, model space (renderer_skin.cpp)
 
 
 out vec3 v_hull;     // the hull point, world space
@@ -24,6 +25,7 @@ out vec2 v_uv;
 
 void main() {
     mat3 rot = mat3(u_model_matrix);  // rotations only, as in displace.glsl
+    fur_skin_drag = rot * a_skin_lag;
     vec3 root = (u_model_matrix * vec4(a_position, 1.0)).xyz;
     v_normal = normalize(rot * a_normal);
     v_tangent = vec4(normalize(rot * a_tangent.xyz), a_tangent.w);

@@ -12,6 +12,7 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_tangent;   // xyz tangent along +s, w handedness
 layout(location = 3) in vec2 a_uv;
+layout(location = 7) in vec3 a_skin_lag;  // a moving skin's drag here, model space (renderer_skin.cpp)
 
 uniform int u_pass;          // 0: base surface, 1: shells
 uniform int u_first_layer;   // layer of instance 0
@@ -44,6 +45,7 @@ void main() {
     float layer = u_pass == 0 ? 0.0 : float(u_first_layer + gl_InstanceID * u_layer_stride);
     float h = layer / float(max(u_shells, 1));
 
+    fur_skin_drag = mat3(u_model_matrix) * a_skin_lag;
     FurPoint f = fur_displace(a_position, a_normal, a_tangent, a_uv, h);
     v_light = f.light;
     v_half = f.halfway;

@@ -12,6 +12,11 @@ uniform float u_time;
 
 const float kHalfPi = 1.57079633;
 
+// A moving skin's drag at this root (world space, in model units), which the vertex
+// stage sets from its a_skin_lag before bending (renderer/renderer_skin.cpp: where
+// the clip had the root a moment ago less where it is); zero on a still model.
+vec3 fur_skin_drag = vec3(0.0);
+
 // The bend of the strand rooted at `root` (world space) with normal `n`, leaned by the
 // comb `comb` (comb.glsl: along the skin, its length the root's lean): the strand is
 // one arc in the plane of n and the unit `bend_dir` (perpendicular to n), leaving the
@@ -32,7 +37,7 @@ void fur_bend(vec3 root, vec3 n, vec3 fallback_dir, vec3 comb, out vec3 bend_dir
     vec3 force = wind_dir * u_wind_strength * sway * (1.0 + u_wind_turbulence * gust) +
                  vec3(0.0, -1.0, 0.0) * u_gravity;
     // Inertia: tips trail where the frame lags, more the further from the turn's axis.
-    force += cross(u_lag_rotation, root - u_lag_center) + u_lag_offset;
+    force += cross(u_lag_rotation, root - u_lag_center) + u_lag_offset + fur_skin_drag * u_skin_lag;
     vec3 across = force - n * dot(force, n);  // only the part across the strand bends it
     float m = length(across);
     if (dot(comb, comb) == 0.0) {  // uncombed: the wind's arc alone, as before the comb

@@ -17,6 +17,7 @@ add_executable(furlab_tests
   unit/mesh_test.cpp
   unit/mesh_import_test.cpp
   unit/mesh_hostile_test.cpp
+  unit/skeleton_test.cpp
   unit/uv_layout_test.cpp
   unit/uv_seams_test.cpp
   unit/mesh_fbx_test.cpp
@@ -74,6 +75,7 @@ add_executable(furlab_gltests
   gl/blocks_gltest.cpp
   gl/shader_build_gltest.cpp
   gl/cli_render_gltest.cpp
+  gl/cli_animation_gltest.cpp
   gl/antialias_gltest.cpp
   gl/strands_gltest.cpp
   gl/look_gltest.cpp
@@ -94,6 +96,7 @@ add_executable(furlab_gltests
   gl/painted_map_gltest.cpp
   gl/color_gltest.cpp
   gl/rig_gltest.cpp
+  gl/skin_gltest.cpp
   gl/environment_gltest.cpp
   gl/shadow_gltest.cpp
   gl/self_shadow_gltest.cpp
@@ -102,7 +105,7 @@ target_link_libraries(furlab_gltests PRIVATE furlab_app GTest::gtest)
 
 # The editor in a real window under Xvfb (installed by scripts/install-deps).
 add_executable(furlab_window_tests window/editor_window_test.cpp window/editor_ux_window_test.cpp
-  window/editor_help_window_test.cpp window/motion_window_test.cpp window/model_window_test.cpp
+  window/editor_help_window_test.cpp window/motion_window_test.cpp window/timeline_window_test.cpp window/model_window_test.cpp
   window/export_window_test.cpp window/hostile_window_test.cpp window/untrusted_files_window_test.cpp
   window/scene_window_test.cpp window/shader_folder_window_test.cpp
   window/maps_window_test.cpp window/coats_window_test.cpp window/property_grid_window_test.cpp

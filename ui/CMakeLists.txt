@@ -21,6 +21,7 @@ add_library(furlab_ui STATIC
   shortcuts.cpp
   help_overlay.cpp
   motion_panel.cpp
+  timeline.cpp
   file_browser.cpp
   export_dialog.cpp
   groom_panel.cpp

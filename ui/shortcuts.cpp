@@ -13,6 +13,7 @@ constexpr Shortcut kKeys[] = {
     {"F1", "show or hide this help"},
     {"F", "frame the model (after a change of model or fur length)"},
     {"F2", "show or hide the Stats window"},
+    {"Space", "play or pause the model's clip (the timeline, for a model with clips)"},
     {"F3", "show or hide the shader editor"},
     {"Ctrl+S", "in the shader editor: save the shader and rebuild"},
     {"Ctrl+F", "search the parameters"},

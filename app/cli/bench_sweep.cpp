@@ -93,9 +93,11 @@ int cmd_bench_sweep(const std::string& spec, const Options& opts, std::ostream& 
     // with the caller's context current again, their names would delete the caller's
     // own objects (the GL tests' shared renderer lost textures so).
     Headless h;
-    std::optional<std::vector<SweepPoint>> points = parse_sweep(spec, opts, err);
+    Options opened = opts;  // with --animation resolved to the model's clip
+    if (!parse_sweep(spec, opts, err)) return kBadInput;  // said before the shaders build
+    if (int rc = open_headless(opened, "bench", h, err); rc != kOk) return rc;
+    std::optional<std::vector<SweepPoint>> points = parse_sweep(spec, opened, err);
     if (!points) return kBadInput;
-    if (int rc = open_headless(opts, "bench", h, err); rc != kOk) return rc;
     for (SweepPoint& p : *points) {
         std::string error;
         if (error = h.assets.prepare(p.params); !error.empty() || !p.target.create(p.width, p.height, error)) {

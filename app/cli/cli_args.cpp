@@ -140,6 +140,12 @@ int parse_options(const std::vector<std::string>& args, const std::set<std::stri
             }
             o.width = w;
             o.height = h;
+        } else if (a == "--animation") {
+            if (value.empty()) {
+                err << prefix << "--animation: expected a clip's name or number (furlab model FILE lists them)\n";
+                return kBadInput;
+            }
+            o.animation = value;
         } else if (a == "--time") {
             double t = 0;
             auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), t);

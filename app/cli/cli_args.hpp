@@ -36,6 +36,9 @@ struct Options {
     bool reload = false;  // bench --reload
     bool help = false;
     std::string preset;  // --preset FILE, loaded into params before any --set
+    // --animation NAME|INDEX: the model's clip to play (render, bench), resolved to
+    // params.scene.animation once the model is read (open_headless).
+    std::string animation;
     // The files the preset named (model, maps; resolved), by key: a failure to load one
     // that no --model or --set replaced says whose it is.
     std::map<std::string, std::string> preset_files;

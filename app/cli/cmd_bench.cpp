@@ -18,13 +18,15 @@ namespace furlab::cli {
 namespace {
 const char* kHelp =
     "usage: furlab bench [--model sphere|teapot|FILE] [--size WxH] [--frames N] [--preset FILE] [--coats N]\n"
-    "                    [--set key=value ...]\n"
+    "                    [--set key=value ...] [--animation NAME|INDEX]\n"
     "                    [--shaders DIR] [--reload | --sweep KEY=V1,V2,...] [--json] [--no-passes]\n"
     "Renders N frames headless (after a warm-up), each ended with glFinish, and prints\n"
     "the median and 95th-percentile frame time and the fps; then, in up to 10 frames of\n"
     "their own, the median time of each pass of the frame (base, shells or march, fins,\n"
     "post), each finished before the next, and what GL timer queries say of them.\n"
     "  --frames N   frames to time (default 30; with --reload, reloads, default 10)\n"
+    "  --animation NAME|INDEX  play the model's clip over the frames (at 60 a second);\n"
+    "               --sweep animation=-1,0 times the model still against clip 0\n"
     "  --reload     time hot reloads instead: a rename-save of lighting.glsl in a copy of\n"
     "               the shader folder to the first frame drawn with it, split into parts\n"
     "  --sweep KEY=V1,V2,...  time each value of one setting, in interleaved rounds, and\n"
@@ -53,7 +55,7 @@ int cmd_bench(const std::vector<std::string>& args, std::ostream& out, std::ostr
             return kUsage;
         } else rest.push_back(args[i]);
     }
-    int rc = parse_options(rest, {"--model", "--size", "--frames", "--set", "--coats", "--preset", "--shaders", "--reload", "--json"},
+    int rc = parse_options(rest, {"--model", "--size", "--frames", "--set", "--coats", "--preset", "--shaders", "--reload", "--json", "--animation"},
                            "bench", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {

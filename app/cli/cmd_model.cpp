@@ -26,7 +26,8 @@ namespace {
 const char* kHelp =
     "usage: furlab model FILE|sphere|teapot [--preset FILE] [--set frequency=F]\n"
     "                    [--out LAYOUT.png [--size WxH]]\n"
-    "Imports a mesh as the fur does and says how its UV seams show in the fur:\n"
+    "Imports a mesh as the fur does, lists its joints and clips (render --animation\n"
+    "plays one), and says how its UV seams show in the fur:\n"
     "  seams     shared edges whose two faces have different texture coordinates\n"
     "  pattern   how much the strand pattern breaks across them: 0 runs on, 1 as\n"
     "            unrelated as two random places (at the preset's or --set frequency)\n"
@@ -68,6 +69,28 @@ int write_layout(const Mesh& mesh, const std::string& name, const Options& opts,
     }
     out << "wrote " << opts.out << " (" << w << "x" << h << ", " << from << "): the UV layout of " << name << "\n";
     return kOk;
+}
+
+// The joints and the clips of a mesh that moves (geometry/skeleton.hpp).
+void describe_skeleton(const Mesh& mesh, std::ostream& out) {
+    const Skeleton& skeleton = mesh.skeleton;
+    if (skeleton.empty()) {
+        out << "  joints: none (it does not move)\n";
+        return;
+    }
+    out << "  joints: " << skeleton.joints.size() << " (";
+    for (size_t j = 0; j < skeleton.joints.size(); ++j) {
+        if (j == 12) {
+            out << ", and " << skeleton.joints.size() - j << " more";
+            break;
+        }
+        out << (j ? ", " : "") << skeleton.joints[j].name;
+    }
+    out << ")\n";
+    out << "  clips: " << skeleton.clips.size() << (skeleton.clips.empty() ? " (the skin holds its bind pose)" : "") << "\n";
+    for (size_t c = 0; c < skeleton.clips.size(); ++c)
+        out << "    " << c << ": \"" << skeleton.clips[c].name << "\", " << fixed(skeleton.clips[c].duration, 2) << " s, "
+            << skeleton.clips[c].channels.size() << " channels\n";
 }
 
 }  // namespace
@@ -125,6 +148,7 @@ int cmd_model(const std::vector<std::string>& args, std::ostream& out, std::ostr
         out << ", " << texels.overlapping() << " texels twice (overlapping or mirrored UVs: a groom's stroke there "
             << "paints two places)";
     out << "\n";
+    describe_skeleton(*mesh, out);
     if (!opts.out.empty()) return write_layout(*mesh, name, opts, std::find(rest.begin(), rest.end(), "--size") != rest.end(),
                                                out, err);
     return kOk;

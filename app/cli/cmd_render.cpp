@@ -16,8 +16,8 @@ namespace furlab::cli {
 namespace {
 const char* kHelp =
     "usage: furlab render [--model sphere|teapot|FILE] [--size WxH] [--time SECONDS]\n"
-    "                     [--preset FILE] [--coats N] [--set key=value ...] [--shaders DIR]\n"
-    "                     [--view YAW,PITCH[,DISTANCE]] [--target X,Y,Z] --out FILE.png\n"
+    "                     [--preset FILE] [--animation NAME|INDEX] [--coats N] [--set key=value ...]\n"
+    "                     [--shaders DIR] [--view YAW,PITCH[,DISTANCE]] [--target X,Y,Z] --out FILE.png\n"
     "       furlab render --frames N [--fps F] [--turntable DEGREES] --out PATTERN [options above]\n"
     "Renders one frame of fur headless (EGL, no window) and writes it as PNG; with\n"
     "--frames, N frames: a turntable or a clip.\n"
@@ -25,6 +25,9 @@ const char* kHelp =
     "                   Collada); same as --set model=M\n"
     "  --size WxH       image size in pixels (default 640x480)\n"
     "  --time SECONDS   the moment of the animation to render (default 0)\n"
+    "  --animation NAME|INDEX\n"
+    "                   play the model's clip (furlab model FILE lists them), from\n"
+    "                   --time, or over --frames at --fps; same as --set animation=N\n"
     "  --preset FILE    start from a preset (presets/library/*.json)\n"
     "  --set key=value  set a parameter, on top of the preset; 'furlab params' lists them;\n"
     "                   a coat's setting sets every coat's, coats.N.key only coat N's\n"
@@ -48,7 +51,7 @@ const char* kHelp =
 int cmd_render(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Options opts;
     int rc = parse_options(args, {"--model", "--size", "--time", "--set", "--coats", "--preset", "--shaders", "--view", "--target", "--out",
-                                  "--frames", "--fps", "--turntable"}, "render", opts, err);
+                                  "--frames", "--fps", "--turntable", "--animation"}, "render", opts, err);
     if (rc != kOk) return rc;
     if (opts.help) {
         out << kHelp;

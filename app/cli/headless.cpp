@@ -6,7 +6,7 @@
 
 namespace furlab::cli {
 
-int open_headless(const Options& opts, const std::string& command, Headless& h, std::ostream& err) {
+int open_headless(Options& opts, const std::string& command, Headless& h, std::ostream& err) {
     const std::string prefix = "furlab " + command + ": ";
     std::string error;
     auto dir = find_shader_dir(opts.shader_dir, error);
@@ -43,6 +43,21 @@ int open_headless(const Options& opts, const std::string& command, Headless& h, 
         if (from_preset(key)) err << " (the " << key << " of preset " << printable(opts.preset) << ")";
         err << "\n";
         return kBadInput;
+    }
+    if (!opts.animation.empty()) {
+        // The clip by its name or number, among the model's own (skeleton.hpp).
+        const Skeleton& skeleton = h.renderer->cpu_mesh_for(opts.params).skeleton;
+        const int clip = skeleton.find_clip(opts.animation);
+        if (clip < 0) {
+            err << prefix << "--animation " << printable(opts.animation) << ": ";
+            if (skeleton.clips.empty()) err << "the model has no clips";
+            else err << "the model's clips are";
+            for (size_t c = 0; c < skeleton.clips.size(); ++c)
+                err << (c ? ", " : " ") << c << " \"" << printable(skeleton.clips[c].name) << "\"";
+            err << "\n";
+            return kBadInput;
+        }
+        opts.params.scene.animation = clip;
     }
     if (!h.target.create(opts.width, opts.height, error)) {
         err << prefix << error << "\n";

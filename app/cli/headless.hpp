@@ -22,6 +22,6 @@ struct Headless {
 
 // kOk, or kBadInput after writing the reason (shader diagnostics one per line) to `err`.
 // The look's model and maps are loaded into `h.assets` (their import's warnings said).
-int open_headless(const Options& opts, const std::string& command, Headless& h, std::ostream& err);
+int open_headless(Options& opts, const std::string& command, Headless& h, std::ostream& err);
 
 }  // namespace furlab::cli

@@ -122,10 +122,10 @@ bool Editor::frame() {
     const float scale = update_preview_scale();
     draw_stats(scale);
     draw_help();
-    draw_motion();
+    const double now = glfwGetTime();
+    draw_motion(now);
     update_quit_dialog();
     update_export();
-    const double now = glfwGetTime();
     update_motion(now);
     update_session(now);
     update_shaders(now);

@@ -24,6 +24,7 @@
 #include "ui/file_browser.hpp"
 #include "ui/export_dialog.hpp"
 #include "ui/motion_panel.hpp"
+#include "ui/timeline.hpp"
 #include "ui/coat_tabs.hpp"
 #include "ui/preset_panel.hpp"
 #include "ui/quit_dialog.hpp"
@@ -77,8 +78,7 @@ private:
     // One frame; false when the loop ends.
     bool frame();
 
-    // editor_input.cpp: GLFW callbacks (reaching the Editor through the window's user
-    // pointer), the queue into ImGui, this frame's shortcuts and the orbit camera.
+    // editor_input.cpp: GLFW callbacks (via the window's user pointer), ImGui's queue, shortcuts, orbit.
     static void on_key(GLFWwindow* w, int key, int scancode, int action, int mods);
     static void on_char(GLFWwindow* w, unsigned int codepoint);
     static void on_drop(GLFWwindow* w, int count, const char** paths);
@@ -92,14 +92,12 @@ private:
     void draw_help();
     void update_quit_dialog();
 
-    // editor_layout.cpp: where windows start (and go back to on View > Reset layout),
-    // every window kept inside the viewport, Escape for popups, the status line.
+    // editor_layout.cpp: where windows start (and Reset layout), kept in view, Escape, the status line.
     void place_next_window(const char* name);
     void update_popups();
     void fit_windows();
     void say(const std::string& text, const std::string& detail = {}, double seconds = 4.0);
-    // A warning shown ahead of whatever say() says next, until it is due (else a preset's
-    // warning is covered at once by "loading fox.obj...", its model's import).
+    // Shown ahead of say()'s next lines until due (a preset's warning outlasts its model's import).
     void say_warning(const std::string& text, double seconds = 15.0);
     void draw_status(double now);
     void tell_layout();
@@ -163,9 +161,11 @@ private:
     void place_light(float mouse_x, float mouse_y);
     void finish_light_drag();
     void draw_light_handle();
-    // editor_motion.cpp: the turntable, and the fur's lag behind the model's motion.
+    // editor_motion.cpp: the turntable, and the fur's lag behind the model's motion;
+    // editor_timeline.cpp: the model's clips played, and a look drawn at the clip's time.
     void update_motion(double now);
-    void draw_motion();
+    void draw_motion(double now);
+    Look at_clip_time(Look shown, double clock) const;
     // editor_groom.cpp: the Groom mode: painting on the model, the brush's circle, the
     // painted maps drawn, undone, saved and autosaved.
     void set_groom_mode(bool on);
@@ -247,7 +247,7 @@ private:
     struct Requests {                   // what this frame's keys asked for
         bool screenshot_preview = false, screenshot_ui = false, save_shortcut = false;
         bool reframe = false, keys = false, escape = false, find = false;  // Escape; Ctrl+F (to the search box)
-        bool export_dialog = false;         // Ctrl+E, View > Export turntable...
+        bool export_dialog = false, play = false;  // Ctrl+E, View > Export turntable...; Space
     } asked_;
 
     // The look and its presets.
@@ -326,10 +326,10 @@ private:
         float scale_now = 1.0f;
     } preview_;
 
-    // The model's motion: the turntable, and the inertia simulation that follows the
-    // model (Shift+drag, turntable) with its cost per frame.
+    // The turntable, the inertia simulation following the model (with its cost), the clips' timeline.
     struct Motion {
         MotionPanelState panel;
+        TimelineState timeline;
         FurDynamics dynamics;
         MotionCost cost;
         double last_time = -1;  // of the previous update_motion

@@ -39,6 +39,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 // scene's up axis) folded into model_rotation, so the clip's pose is the view's.
 Look Editor::export_look() const {
     Look look = params_;
+    look.scene.animation_time = static_cast<float>(motion_.timeline.position);  // the clip plays on from here
     const glm::mat4 turned = view_.model * model_orientation(UpAxis::y, "", params_.scene.model_rotation);
     if (view_.model != glm::mat4(1.0f)) look.scene.model_rotation = rotation_degrees(turned);
     return look;

@@ -112,6 +112,7 @@ void Editor::update_input() {
             apply_undo_shortcut(k.key == GLFW_KEY_Z ? 'Z' : 'Y', ctrl, shift, params_, panel_, history_);
         if (io.WantTextInput || ctrl) continue;
         if (k.key == GLFW_KEY_F) asked_.reframe = true;
+        if (k.key == GLFW_KEY_SPACE) asked_.play = true;  // the timeline (editor_timeline.cpp)
         if (k.key == GLFW_KEY_F2) show_stats_ = !show_stats_;
         groom_key(k.key);  // G, [ ], 1..8 (editor_groom.cpp)
     }

@@ -35,6 +35,9 @@ void Editor::place_next_window(const char* name) {
         const float w = std::clamp(d.x - 430.0f - 20.0f - 300.0f, 380.0f, 560.0f);
         ImGui::SetNextWindowPos(ImVec2(20.0f, 40.0f), cond);
         ImGui::SetNextWindowSize(ImVec2(w, std::min(600.0f, h - 50.0f)), cond);
+    } else if (n == "Timeline") {
+        // Under the preview, by the panel: the model stays framed above it.
+        ImGui::SetNextWindowPos(ImVec2(d.x - 430.0f, h - 10.0f), cond, ImVec2(1.0f, 1.0f));
     } else if (n == "Stats (F2)") {
         // The bottom left corner: the model is framed in the middle of the free part.
         ImGui::SetNextWindowPos(ImVec2(10.0f, h - 10.0f), cond, ImVec2(0.0f, 1.0f));

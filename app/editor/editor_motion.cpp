@@ -16,6 +16,10 @@ void Editor::update_motion(double now) {
     Motion& m = motion_;
     const double dt = m.last_time < 0 ? 0.0 : now - m.last_time;
     m.last_time = now;
+    // The clip plays on with the clock (editor_timeline.cpp draws the strip).
+    const Skeleton& skeleton = renderer_->cpu_mesh_for(params_).skeleton;
+    if (params_.scene.animation >= 0 && params_.scene.animation < static_cast<int>(skeleton.clips.size()))
+        advance_timeline(m.timeline, skeleton.clips[static_cast<size_t>(params_.scene.animation)].duration, dt);
     if (m.panel.turntable && dt > 0) {
         const float turn = glm::radians(m.panel.degrees_per_second) * static_cast<float>(dt);
         view_.model = glm::rotate(glm::mat4(1.0f), turn, glm::vec3(0.0f, 1.0f, 0.0f)) * view_.model;
@@ -43,8 +47,5 @@ void Editor::update_motion(double now) {
     }
 }
 
-void Editor::draw_motion() {
-    if (show_stats_) draw_motion_section(motion_.panel, motion_.cost, params_.motion.inertia > 0);
-}
 
 }  // namespace furlab::cli

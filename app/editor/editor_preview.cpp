@@ -202,12 +202,15 @@ void Editor::draw_preview(double now, float scale) {
     // that moves with it. A still look then costs one frame, and the panel answers at
     // ImGui's speed.
     const MotionLag lag = motion_.dynamics.lag();
-    const Look shown = groom_look(shown_look(params_, coats_));  // a soloed coat alone; the painted maps
-    if (!p.drawn.valid || p.drawn.groom != groom_.doc.revision() || renderer_->animated(shown) || !exactly_equal(shown, p.drawn.params) ||
+    Look shown = groom_look(shown_look(params_, coats_));  // a soloed coat alone; the painted maps
+    shown.scene.animation_time = static_cast<float>(motion_.timeline.position);  // the strip's, playing or not
+    shown.scene.animation_speed = motion_.timeline.playing ? motion_.timeline.speed : 0.0f;
+    if (!p.drawn.valid || p.drawn.groom != groom_.doc.revision() || renderer_->animated(shown) || motion_.timeline.playing ||
+        !exactly_equal(shown, p.drawn.params) ||
         !(view_.camera == p.drawn.camera) || view_.model != p.drawn.model || !(lag == p.drawn.lag) ||
         map_saved(now)) {
         assets_.prepare(shown, nullptr, nullptr, false);  // its maps, again if saved since; never the model
-        renderer_->draw(shown, view_.camera, now - t_start_, p.target, view_.model, lag);
+        renderer_->draw(at_clip_time(shown, now - t_start_), view_.camera, now - t_start_, p.target, view_.model, lag);
         p.drawn = {shown, view_.camera, view_.model, lag, groom_.doc.revision(), true};
         ++p.draws;
         p.drew_full = scale >= 1.0f;
@@ -252,7 +255,8 @@ void Editor::take_preview_screenshot(double now) {
     if (ok) {
         const Look shown = groom_look(shown_look(params_, coats_));
         assets_.prepare(shown, nullptr, nullptr, false);
-        renderer_->draw(shown, centred, now - t_start_, full, view_.model, motion_.dynamics.lag());
+        renderer_->draw(at_clip_time(shown, now - t_start_), centred, now - t_start_, full, view_.model,
+                        motion_.dynamics.lag());
         ok = write_png(name, full.read_pixels(), e);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

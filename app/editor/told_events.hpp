@@ -22,7 +22,7 @@ struct ToldEvents {
     std::string copied, field_menu;    // the panel's last copy; a row menu's items
     std::string export_widgets;    // the export dialog's widgets
     std::string status_cut;        // the status message last said to be cut
-    bool motion_lagging = false;
+    bool motion_lagging = false, timeline_shown = false;
     float brush_shown = -1;
     std::string restore_button;    // where the restore dialog's button was last said to be        // the brush circle's radius last said   // "motion lagging" / "motion settled"
     // Model loads: how many started, and the one uploaded whose first frame is not

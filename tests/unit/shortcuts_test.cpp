@@ -29,7 +29,7 @@ TEST(Shortcuts, EveryKeyTheEditorReadsIsInTheTable) {
     std::set<std::string> keys;
     for (std::sregex_iterator it(input.begin(), input.end(), key), end; it != end; ++it) keys.insert((*it)[1]);
     ASSERT_GE(keys.size(), 10u) << "the key reading moved out of editor_input.cpp?";
-    for (const std::string& k : keys) EXPECT_TRUE(listed(k == "ESCAPE" ? "Escape" : k)) << "no row for " << k;
+    for (const std::string& k : keys) EXPECT_TRUE(listed(k == "ESCAPE" ? "Escape" : k == "SPACE" ? "Space" : k)) << "no row for " << k;
 }
 
 TEST(Shortcuts, TheEditorsHelpPrintsEveryRow) {

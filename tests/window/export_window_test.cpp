@@ -11,6 +11,7 @@
 #include "renderer/webp_animation.hpp"
 #include "tests/mesh_files.hpp"
 #include "tests/test_files.hpp"
+#include "tests/skinned_gltf.hpp"
 #include "tests/window/editor_session.hpp"
 
 #include <gtest/gtest.h>
@@ -94,6 +95,33 @@ wait_count 'furlab-event: saved furlab-' 2 || exit 1
     const auto before = read_png((dir / shots[0]).string(), err), after = read_png((dir / shots[1]).string(), err);
     ASSERT_TRUE(before && after) << err;
     EXPECT_TRUE(before->rgba == after->rgba) << "the export changed the editor's view";
+    fs::remove_all(dir);
+}
+
+// A skinned model's clip in the export: 60 frames of it into one WebP, and the command
+// line the dialog gives plays the same clip.
+TEST(EditorWindow, TheExportPlaysTheModelsClip) {
+    const fs::path dir = fresh_dir("editor-export-clip");
+    test::write_bytes(dir / "cylinder.gltf", test::bending_cylinder_gltf());
+    ASSERT_EQ(session(dir, "clip", "--size 640x480 --set shells=8 --set animation=0 --model " + (dir / "cylinder.gltf").string(),
+                      R"(
+wait_for 'furlab-event: timeline shown 1 clips' || exit 1
+open_dialog || exit 1
+set_field frames 60 || exit 1
+set_field width 48 || exit 1
+set_field height 36 || exit 1
+set_field path "$DIR/clip.webp" || exit 1
+click start
+wait_for 'furlab-event: export done' || exit 1
+)"),
+              0)
+        << read_all(dir / "clip.out");
+    const std::string log = read_all(dir / "clip.log");
+    int frames = 0, w = 0, h = 0, loops = -1;
+    std::string err;
+    ASSERT_TRUE(webp_animation_info((dir / "clip.webp").string(), frames, w, h, loops, err)) << err;
+    EXPECT_EQ(frames, 60);
+    EXPECT_NE(log.find("animation=0"), std::string::npos) << "the export's command line plays the clip: " << log;
     fs::remove_all(dir);
 }
 
