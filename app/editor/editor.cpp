@@ -122,8 +122,8 @@ bool Editor::frame() {
     const float scale = update_preview_scale();
     draw_stats(scale);
     draw_help();
+    draw_motion();
     const double now = glfwGetTime();
-    draw_motion(now);
     update_quit_dialog();
     update_export();
     update_motion(now);

@@ -164,7 +164,7 @@ private:
     // editor_motion.cpp: the turntable, and the fur's lag behind the model's motion;
     // editor_timeline.cpp: the model's clips played, and a look drawn at the clip's time.
     void update_motion(double now);
-    void draw_motion(double now);
+    void draw_motion();
     Look at_clip_time(Look shown, double clock) const;
     // editor_groom.cpp: the Groom mode: painting on the model, the brush's circle, the
     // painted maps drawn, undone, saved and autosaved.

@@ -13,8 +13,7 @@
 
 namespace furlab::cli {
 
-void Editor::draw_motion(double now) {
-    (void)now;
+void Editor::draw_motion() {
     if (show_stats_) draw_motion_section(motion_.panel, motion_.cost, params_.motion.inertia > 0);
     const Skeleton& skeleton = renderer_->cpu_mesh_for(params_).skeleton;
     TimelineState& tl = motion_.timeline;

@@ -9,10 +9,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <sys/wait.h>
 #include <system_error>
 #include <unistd.h>
+#include <vector>
 
 namespace furlab::test {
 
@@ -126,6 +128,14 @@ inline int editor_session(const fs::path& dir, const std::string& name, const st
                           << "\"\nDIR=\"" << dir.string() << "\"\n"
                           << session_script(log, args, actions);
     return run_under_xvfb(config.empty() ? dir : config, "bash " + script.string(), dir / (name + ".out"));
+}
+
+// The screenshots (F12, Shift+F12) a session's log says it saved, in order.
+inline std::vector<std::string> screenshots(const std::string& log) {
+    std::vector<std::string> shots;
+    const std::regex saved(R"(furlab-event: saved (furlab-\d{8}-\d{6}(?:-\d+)?\.png))");
+    for (std::sregex_iterator it(log.begin(), log.end(), saved), end; it != end; ++it) shots.push_back((*it)[1]);
+    return shots;
 }
 
 }  // namespace furlab::test

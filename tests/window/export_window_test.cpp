@@ -51,13 +51,6 @@ int session(const fs::path& dir, const std::string& name, const std::string& arg
     return test::editor_session(dir, name, args, kDialogHelpers + actions);
 }
 
-std::vector<std::string> screenshots(const std::string& log) {
-    std::vector<std::string> shots;
-    const std::regex saved(R"(furlab-event: saved (furlab-\d{8}-\d{6}(?:-\d+)?\.png))");
-    for (std::sregex_iterator it(log.begin(), log.end(), saved), end; it != end; ++it) shots.push_back((*it)[1]);
-    return shots;
-}
-
 }  // namespace
 
 TEST(EditorWindow, TheExportDialogWritesAnAnimatedWebPAndLeavesTheViewAsItWas) {
@@ -90,7 +83,7 @@ wait_count 'furlab-event: saved furlab-' 2 || exit 1
     EXPECT_EQ(w, 80);
     EXPECT_EQ(h, 60);
     EXPECT_EQ(loops, 0);
-    const auto shots = screenshots(log);
+    const auto shots = test::screenshots(log);
     ASSERT_EQ(shots.size(), 2u) << log;
     const auto before = read_png((dir / shots[0]).string(), err), after = read_png((dir / shots[1]).string(), err);
     ASSERT_TRUE(before && after) << err;

@@ -42,9 +42,7 @@ wait_count 'furlab-event: saved furlab-' 2 || exit 1
     const double paused = std::stod(m[1]);
     EXPECT_GT(paused, 0.3) << "the clip played for 0.6 s of the editor's clock";
     EXPECT_LT(paused, 1.9);
-    std::vector<std::string> shots;
-    const std::regex saved(R"(furlab-event: saved (furlab-\d{8}-\d{6}(?:-\d+)?\.png))");
-    for (std::sregex_iterator it(log.begin(), log.end(), saved), end; it != end; ++it) shots.push_back((*it)[1]);
+    const std::vector<std::string> shots = test::screenshots(log);
     ASSERT_EQ(shots.size(), 2u) << log;
     std::string err;
     const auto start = read_png((dir / shots[0]).string(), err), bent = read_png((dir / shots[1]).string(), err);
