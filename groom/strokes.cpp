@@ -5,15 +5,19 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace furlab {
 namespace {
 using json = nlohmann::json;
 
+// A number that is finite as a float: a double past a float's range (1e39) would
+// become inf, which the file written back says as null (fuzz-strokes found it in a
+// fill's "from", the one point with no range check of its own).
 bool number(const json& v, float& out) {
     if (!v.is_number()) return false;
     const double d = v.get<double>();
-    if (!std::isfinite(d)) return false;
+    if (!std::isfinite(d) || std::fabs(d) > static_cast<double>(std::numeric_limits<float>::max())) return false;
     out = static_cast<float>(d);
     return true;
 }
@@ -109,9 +113,11 @@ bool parse_strokes(std::string_view text, const std::string& file, std::vector<S
                 error = file + ": " + at + error;
                 return false;
             }
-            s.coat = j.contains("coat") && j["coat"].is_number_integer() ? static_cast<int>(j["coat"].get<int64_t>()) : -1;
-            if (j.contains("coat") && (!j["coat"].is_number_integer() || s.coat < 0 || s.coat > 3))
+            // Range-checked before the narrowing (4294967297 is not coat 1).
+            if (j.contains("coat") &&
+                (!j["coat"].is_number_integer() || j["coat"].get<int64_t>() < 0 || j["coat"].get<int64_t>() > 3))
                 return fail(at + "/coat", "expected a coat's index, 0..3");
+            s.coat = j.contains("coat") ? static_cast<int>(j["coat"].get<int64_t>()) : -1;
             out.push_back(std::move(s));
             continue;
         }

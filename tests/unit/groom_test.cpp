@@ -189,6 +189,13 @@ TEST(Groom, StrokesFilesSayWhatIsWrongByPath) {
     EXPECT_EQ(error.rfind("s.json: not JSON: parse error at line 2, column 3", 0), 0u) << error;
     EXPECT_FALSE(parse_strokes("[1e400]", "s.json", out, error));  // past a double's range
     EXPECT_EQ(error.rfind("s.json: not JSON: ", 0), 0u) << error;
+    // Past a float's range (found by fuzz-strokes: it read as inf and wrote back as null).
+    EXPECT_FALSE(parse_strokes(R"([{"fill": "distance", "from": [0, 1, 1e39]}])", "s.json", out, error));
+    EXPECT_EQ(error, "s.json: /0/from: expected [x, y, z]");
+    EXPECT_FALSE(parse_strokes(R"([{"brush": "comb", "points": [[0, 0, 1]], "radius": 1e300}])", "s.json", out, error));
+    EXPECT_EQ(error, "s.json: /0/radius: expected a number in (0, 2] (model units; the model's radius is 1)");
+    EXPECT_FALSE(parse_strokes(R"([{"fill": "height", "coat": 4294967297}])", "s.json", out, error));
+    EXPECT_EQ(error, "s.json: /0/coat: expected a coat's index, 0..3");
     const std::string text = R"([{"brush": "color", "radius": 0.1, "strength": 0.5, "points": [[0,0,1],[0,0.1,1]],
                                   "color": [1, 0, 0], "mirror_x": true, "coat": 1}])";
     ASSERT_TRUE(parse_strokes(text, "s.json", out, error)) << error;
