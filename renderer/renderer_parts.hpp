@@ -102,6 +102,12 @@ struct Renderer::Model {
     std::vector<glm::vec3> posed_lag;  // each root's drag
     int posed_clip = -1;
     double posed_time = 0.0, posed_behind = 0.0;
+    // Tells this model from one made later at the same address (the shadow map's key).
+    const int serial = next_serial();
+    static int next_serial() {
+        static int count = 0;
+        return ++count;
+    }
 };
 
 }  // namespace furlab

@@ -158,6 +158,7 @@ bool Renderer::reload_shaders(const Look& asked, std::vector<ShaderDiagnostic>& 
         last_reload_kept_ += slot.keep ? 1 : 0;
     }
     scan_shader_params(fresh);
+    shadow_drawn_.reset();
     variants_.clear();
     variants_.emplace(variant_key(current), std::move(fresh));
     return true;

@@ -57,6 +57,7 @@ bool Renderer::draw_shadow_map(Model& model, const Look& params, const glm::mat4
         if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
             shadow_map_.reset();
             shadow_fbo_.reset();
+            shadow_drawn_.reset();
             glActiveTexture(GL_TEXTURE0);
             notes_.push_back("shadows: cannot make the shadow map's framebuffer; drawing without shadows");
             return false;
@@ -71,6 +72,15 @@ bool Renderer::draw_shadow_map(Model& model, const Look& params, const glm::mat4
     glBindTexture(GL_TEXTURE_2D, 0);
     glActiveTexture(GL_TEXTURE0);
     const ShaderProgram& shell = program(*progs, ProgramId::shell);
+    const ShadowDrawn drawn{light_.view_proj, model_matrix, model.serial, model.posed_clip,
+                            model.posed_time, shell.id()};
+    if (shadow_drawn_ == drawn) {
+        glActiveTexture(GL_TEXTURE0 + kShadowUnit);
+        glBindTexture(GL_TEXTURE_2D, shadow_map_.get());
+        glActiveTexture(GL_TEXTURE0);
+        return true;
+    }
+    shadow_drawn_ = drawn;
     upload_frame_block(shell, params, light_.view_proj, light_.from, model_matrix);
     add_coat_block(shell, params);
     blocks_.upload_coats();

@@ -183,6 +183,24 @@ void main() {
     // The strand's direction is at tilt + angle * h from n (wind.glsl's arc): from the
     // tip down, one rotation by angle / shells a layer.
     vec2 step_turn = vec2(cos(angle / shells), sin(angle / shells));
+    // The shading frame of a layer, (shade, tt, bb), turns with the strand in the plane
+    // of n and bend_dir: shade = u n + v bend_dir, tt = t0 less its part along shade,
+    // normalised, bb = w shade x tt. Its dot products with a light's vectors are then
+    // linear in (u, v) over five numbers a light, taken here once a ray (the loop
+    // normalised, crossed and dotted three vectors a layer a light: docs/speed.md).
+    float bend_facing = -dot(bend_dir, d);
+    float nb = dot(n, bend_dir), t0n = dot(t0, n), t0b = dot(t0, bend_dir);
+    vec3 n_t0 = cross(n, t0), b_t0 = cross(bend_dir, t0);
+    // Per light: (n.X, bend_dir.X, t0.X) and w (n x t0 . X, bend_dir x t0 . X).
+#define FRAME_OF(X, a, b) vec3 a = vec3(dot(n, X), dot(bend_dir, X), dot(t0, X)); vec2 b = v_tangent.w * vec2(dot(n_t0, X), dot(b_t0, X))
+    FRAME_OF(l, key_a, key_c);
+    FRAME_OF(hv, half_a, half_c);
+#if FURLAB_RIG
+    FRAME_OF(rig_l[0], fill_a, fill_c);
+    FRAME_OF(rig_h[0], fill_half_a, fill_half_c);
+    FRAME_OF(rig_l[1], rim_a, rim_c);
+    FRAME_OF(rig_h[1], rim_half_a, rim_half_c);
+#endif
     // (The parentheses keep the whole coat's first turn exactly angle: top / shells is 1.)
     float angle_top = tilt + angle * (float(u_march_top) / shells);
     vec2 turn = vec2(cos(angle_top), sin(angle_top));
@@ -251,27 +269,35 @@ void main() {
             }
         }
 #endif
-        vec3 dir = turn.x * n + turn.y * bend_dir;
         // The frame turned with the strand, as fur_displace() turns it (Blinn-Phong's
         // without the comb's lean: turned back by tilt).
 #if FURLAB_LIGHTING
-        vec3 shade = dir;
+        vec2 uv_shade = turn;
 #else
-        vec3 shade = (turn.x * ct + turn.y * st) * n + (turn.y * ct - turn.x * st) * bend_dir;
+        vec2 uv_shade = vec2(turn.x * ct + turn.y * st, turn.y * ct - turn.x * st);
 #endif
+        float facing = turn.x * c + turn.y * bend_facing;  // the strand's direction . (-d)
         turn = vec2(turn.x * step_turn.x + turn.y * step_turn.y, turn.y * step_turn.x - turn.x * step_turn.y);
-        vec3 tt = normalize(t0 - shade * dot(t0, shade));
-        vec3 bb = v_tangent.w * cross(shade, tt);
-        vec3 frame_light = vec3(dot(shade, l), dot(tt, l), dot(bb, l));
-        vec3 frame_half = vec3(dot(shade, hv), dot(tt, hv), dot(bb, hv));
+        // tt = (t0 - q shade) / |t0 - q shade|, q = t0 . shade; bb = w shade x t0 / |...|.
+        float q = uv_shade.x * t0n + uv_shade.y * t0b;
+        float shade_sq = dot(uv_shade, uv_shade) + 2.0 * uv_shade.x * uv_shade.y * nb;
+        float inv_tt = inversesqrt(max(1.0 - 2.0 * q * q + q * q * shade_sq, 1e-8));
+#define FRAME_AT(a, b) vec3(dot(uv_shade, a.xy), (a.z - q * dot(uv_shade, a.xy)) * inv_tt, dot(uv_shade, b) * inv_tt)
+        vec3 frame_light = FRAME_AT(key_a, key_c), frame_half = FRAME_AT(half_a, half_c);
 #if FURLAB_RIG
-        for (int i = 0; i < 2; ++i) {
-            fur_rig_light[i] = vec3(dot(shade, rig_l[i]), dot(tt, rig_l[i]), dot(bb, rig_l[i]));
-            fur_rig_half[i] = vec3(dot(shade, rig_h[i]), dot(tt, rig_h[i]), dot(bb, rig_h[i]));
-        }
+        fur_rig_light[0] = FRAME_AT(fill_a, fill_c);
+        fur_rig_half[0] = FRAME_AT(fill_half_a, fill_half_c);
+        fur_rig_light[1] = FRAME_AT(rim_a, rim_c);
+        fur_rig_half[1] = FRAME_AT(rim_half_a, rim_half_c);
 #endif
         vec2 duv_dx = uv_dx + ray_offset(rays[0], dep) - offset, duv_dy = uv_dy + ray_offset(rays[1], dep) - offset;
-        float subpixel_alpha = fur_subpixel_alpha(float(layer), shells, dot(dir, -d));
+#if !FURLAB_PATTERN && !FURLAB_MAPS
+        // Read only past a footprint of 6 (fur_alpha_with): where this ray's (a margin below
+        // it) stays under, not looked up (its two table reads were 5% of the march).
+        float subpixel_alpha = footprint_max > 4.5 ? fur_subpixel_alpha(float(layer), shells, facing) : 0.0;
+#else
+        float subpixel_alpha = fur_subpixel_alpha(float(layer), shells, facing);
+#endif
 #if FURLAB_SELF_SHADOW
         float self_f = min(t * self_inv_t, 1.0);
         float self_depth = hull_light.z + self_step.z * t - mix(self_front.x, self_front.y, self_f) - self_open;

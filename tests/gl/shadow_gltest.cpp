@@ -74,3 +74,23 @@ TEST(Shadows, AKeyFromTheSideShadowsTheCoatBehindTheModel) {
         EXPECT_LT(c.brightest, 2.0) << "a shadow never lights";
     }
 }
+
+// The shadow map is drawn again only when the light, the model, its placement or its
+// pose changed (renderer_shadow.cpp): each frame here, after another look's, is the
+// frame drawn once the renderer has forgotten its map (a shader reload forgets it).
+TEST(Shadows, AKeptShadowMapIsTheOneAFreshRendererDraws) {
+    Look side = teapot(Method::shells, {1.0f, 0.15f, -0.35f});
+    side.scene.shadows = true;
+    Look front = side;
+    front.scene.light_dir = {0.0f, 0.1f, 1.0f};
+    Look turned = side;
+    turned.scene.model_rotation = {0.0f, 40.0f, 0.0f};
+    const Camera cam = test::default_camera(side, kW, kH);
+    for (const Look* p : {&side, &front, &side, &turned, &side}) {
+        const Image kept = test::render_image(*p, cam, kW, kH);
+        std::vector<ShaderDiagnostic> diags;
+        ASSERT_TRUE(test::renderer().reload_shaders(*p, diags));
+        const Image drawn = test::render_image(*p, cam, kW, kH);
+        EXPECT_EQ(test::mean_abs_diff(kept, drawn), 0.0);
+    }
+}
