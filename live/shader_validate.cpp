@@ -162,7 +162,7 @@ bool validate_shader_dir(const std::filesystem::path& dir, const std::vector<std
             }
         }
         // The blur is no fur program: it reads no blocks.
-        if (all_ok && program.id != ProgramId::blur) {
+        if (all_ok && !is_post(program.id)) {
             const size_t before = diagnostics.size();
             check_blocks(program, dir,
                          (program.variants && !variants.empty() ? variants.front() : "") + std::string(program.defines),

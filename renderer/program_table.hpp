@@ -17,7 +17,7 @@
 namespace furlab {
 
 // Index of a program in the table (and in the renderer's program sets).
-enum class ProgramId : size_t { shell, fin, background_polygon, blur, march, opacity, ground, skin };
+enum class ProgramId : size_t { shell, fin, background_polygon, blur, march, opacity, ground, skin, blur_backdrop };
 
 struct ProgramInfo {
     ProgramId id;
@@ -43,7 +43,7 @@ struct ProgramInfo {
 inline constexpr std::array<std::string_view, 5> kSkinFeedback{"o_position", "o_normal", "o_tangent", "o_uv",
                                                                "o_lag"};
 
-inline constexpr std::array<ProgramInfo, 8> kProgramTable{{
+inline constexpr std::array<ProgramInfo, 9> kProgramTable{{
     {ProgramId::shell, "shell", "shell.vert", "shell.frag", true},
     {ProgramId::fin, "fin", "fin.vert", "fin.frag", true},
     {ProgramId::background_polygon, "background_polygon", "background_polygon.vert", "background_polygon.frag", false},
@@ -56,7 +56,15 @@ inline constexpr std::array<ProgramInfo, 8> kProgramTable{{
     {ProgramId::ground, "ground", "ground.vert", "ground.frag", false, {}, std::nullopt, {}, false, false},
     // A skinned model posed once a frame by transform feedback (renderer_skin.cpp).
     {ProgramId::skin, "skin", "skin.vert", "skin.frag", false, kSkinFeedback, std::nullopt, {}, false, false},
+    // The post pass with the environment as the backdrop (grade.glsl): its own program,
+    // because llvmpipe runs a branch's body even where a uniform skips it (the backdrop's
+    // ray and panorama read were 10 ms of the blur's 24 at 640x480).
+    {ProgramId::blur_backdrop, "blur_backdrop", "post.vert", "blur.frag", false, {}, std::nullopt,
+     "#define FURLAB_BACKDROP 1\n"},
 }};
+
+// The post pass's programs: no fur programs, they read no blocks.
+constexpr bool is_post(ProgramId id) { return id == ProgramId::blur || id == ProgramId::blur_backdrop; }
 inline constexpr size_t kProgramCount = kProgramTable.size();
 
 constexpr size_t index_of(ProgramId id) { return static_cast<size_t>(id); }

@@ -69,7 +69,7 @@ void Renderer::post_process(const Look& params, const RenderTarget& scene, const
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
-    const ShaderProgram& blur = fixed_[index_of(ProgramId::blur)];
+    const ShaderProgram& blur = fixed_[index_of(backdrop ? ProgramId::blur_backdrop : ProgramId::blur)];
     glUseProgram(blur.id());
     glUniform1f(blur.uniform("u_blur_radius"), sigma);
     glUniform1i(blur.uniform("u_edges_only"), full ? 0 : 1);

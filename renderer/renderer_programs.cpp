@@ -29,7 +29,7 @@ ShaderProgram build_program(const ProgramInfo& info, const std::filesystem::path
     // error, naming the member, so the last good programs keep drawing.
     // (The blur is no fur program: it reads its own uniforms, set by the post pass.)
     const std::vector<std::string> problems =
-        info.id == ProgramId::blur ? std::vector<std::string>{} : block_problems(prog, info.reads_coat);
+        is_post(info.id) ? std::vector<std::string>{} : block_problems(prog, info.reads_coat);
     for (const std::string& p : problems)
         diagnostics.push_back(make_diagnostic((dir / "blocks.glsl").string(), 0, "error",
                                               std::string(info.name) + ": " + p));

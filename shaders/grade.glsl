@@ -39,6 +39,9 @@ vec3 grade_tonemap(vec3 x) {
 
 // What is behind the model at the frame's point `uv` (0..1), as light after the curve.
 vec3 grade_backdrop(vec2 uv) {
+#if !defined(FURLAB_BACKDROP) || !FURLAB_BACKDROP
+    return u_background_light;  // a program of its own for the panorama (program_table.hpp says why)
+#else
     if (u_backdrop_mode == 0) return u_background_light;
     vec4 near = u_inv_view_proj * vec4(uv * 2.0 - 1.0, -1.0, 1.0);
     vec4 far = u_inv_view_proj * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
@@ -49,6 +52,7 @@ vec3 grade_backdrop(vec2 uv) {
     vec2 st = vec2(atan(d.x, -d.z) / 6.2831853 + 0.5, acos(clamp(d.y, -1.0, 1.0)) / 3.1415927);
     vec3 light = textureLod(u_backdrop_map, st, u_backdrop_lod).rgb * u_backdrop_intensity;
     return grade_tonemap(light * u_exposure_scale);
+#endif
 }
 
 // The pixel shown at the frame's point `uv` for the scene's `c` (premultiplied,

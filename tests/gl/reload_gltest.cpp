@@ -100,18 +100,18 @@ TEST(ShaderReload, ProgramsWhoseFilesDidNotChangeAreKept) {
     Look p = test::seed_lit();  // the shells' variant, without the opacity program
     draw(*r, p);
     ASSERT_TRUE(r->reload_shaders(p, diags));
-    EXPECT_EQ(r->programs_kept_by_last_reload(), 5) << "nothing changed: nothing rebuilt";
+    EXPECT_EQ(r->programs_kept_by_last_reload(), 6) << "nothing changed: nothing rebuilt";
     // shell.frag is the shells' alone.
     replace_in(copy.dir / "shell.frag", "    frag_color = vec4(color, alpha);", "    frag_color = vec4(color, alpha * 0.5);");
     ASSERT_TRUE(r->reload_shaders(p, diags));
-    EXPECT_EQ(r->programs_kept_by_last_reload(), 4) << "the fins, the polygon, the blur and the ground are kept";
+    EXPECT_EQ(r->programs_kept_by_last_reload(), 5) << "the fins, the polygon, the two blurs and the ground are kept";
     Image half = draw(*r, p);
     // lighting.glsl is included by the shells, the fins and the background polygon (the
     // ground reads shadow.glsl alone).
     replace_in(copy.dir / "lighting.glsl", "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h);",
                "    vec3 base_color = u_tint * mix(u_root_color, u_tip_color, h) * 0.5;");
     ASSERT_TRUE(r->reload_shaders(p, diags));
-    EXPECT_EQ(r->programs_kept_by_last_reload(), 2) << "only the blur and the ground are kept";
+    EXPECT_EQ(r->programs_kept_by_last_reload(), 3) << "only the two blurs and the ground are kept";
     EXPECT_NE(draw(*r, p).rgba, half.rgba) << "the rebuilt programs draw";
 }
 
