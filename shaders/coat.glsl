@@ -25,8 +25,8 @@
 // Colour and alpha of layer `layer` (0 the skin, 1..shells) at texture point `uv` (the
 // strand's root). `threshold` and `subpixel_alpha` as fur_threshold() and
 // fur_subpixel_alpha() give them; `frame_light`/`frame_half` as fur_displace(). For a
-// shell layer (`is_shell`) alpha below 1/255 returns 0 at once: the caller drops the
-// fragment, and no lighting is spent on it. The skin is opaque. `duv_dx`/`duv_dy`: the
+// shell layer (`is_shell`) alpha below 1/255 gives 0 and no lighting is spent on it:
+// the caller drops the fragment. The skin is opaque. `duv_dx`/`duv_dy`: the
 // derivatives of `uv` across the pixel, read only with FURLAB_MARCH_PASS.
 // coat_layer_sampled: the same with the seed's fur_sample(uv) already taken (`s`,
 // read only by the seed's pattern): the march takes it once for its bare-layer test
@@ -36,17 +36,24 @@ vec4 coat_layer_sampled(vec2 uv, FurSample s, float layer, float threshold, floa
     float shells = float(max(u_shells, 1));
     vec3 map_color = coat_markings(uv);
     float map_density = 1.0;
+    // Whether the fragment holds strand (`live`), and the lighting in a block that only
+    // such fragments enter rather than after an early return: llvmpipe runs whatever
+    // follows a return for every pixel of its group, masked, but skips a block none of
+    // them enters (docs/speed.md), and most fragments of the upper shells are empty.
+    // The screen derivatives are taken before the block (in uniform control flow).
+    bool live = true;
 #if FURLAB_MAPS
     FurMaps maps = fur_maps(uv);
     map_color *= maps.color;
     map_density = maps.density;
     if (is_shell) {
-        if (layer > maps.cut * shells) return vec4(0.0);
+        live = layer <= maps.cut * shells;
         threshold = fur_mapped_threshold(threshold, layer, shells, maps.density);
         // The sub-pixel coverage tables are for the panel's density: scaled with it.
         subpixel_alpha *= maps.density;
     }
 #endif
+    vec4 result = vec4(0.0);
 
 #if FURLAB_PATTERN
     // Strands: the layer's height is the fraction along the strand.
@@ -62,7 +69,7 @@ vec4 coat_layer_sampled(vec2 uv, FurSample s, float layer, float threshold, floa
     float alpha = 1.0;
     if (is_shell) {
         alpha = strand_kept(st, map_density) ? strand_alpha(st, subpixel_alpha) : 0.0;
-        if (alpha < 1.0 / 255.0) return vec4(0.0);
+        live = live && alpha >= 1.0 / 255.0;
     }
     // Screen mode: the derivatives of the continuous margin, as the seed's of value.
 #if FURLAB_MARCH_PASS
@@ -72,12 +79,16 @@ vec4 coat_layer_sampled(vec2 uv, FurSample s, float layer, float threshold, floa
 #else
     vec2 screen_lean = vec2(dFdx(st.margin), dFdy(st.margin));
 #endif
-    vec2 lean = u_normal_tilt_mode == 1 ? screen_lean : st.lean;
-    float subpixel = strand_subpixel(footprint);
-    vec3 tint = strand_tint(st);
-    // The curl's run along the surface per unit of height: cells are pi / cells_t model
-    // units wide (params/strand_grid.hpp), the strand rises `length` per unit of h.
-    vec2 lateral = st.slope * (kPi / (u_strand_cells.y * max(u_length, 1e-6)));
+    if (live) {
+        vec2 lean = u_normal_tilt_mode == 1 ? screen_lean : st.lean;
+        float subpixel = strand_subpixel(footprint);
+        vec3 tint = strand_tint(st);
+        // The curl's run along the surface per unit of height: cells are pi / cells_t model
+        // units wide (params/strand_grid.hpp), the strand rises `length` per unit of h.
+        vec2 lateral = st.slope * (kPi / (u_strand_cells.y * max(u_length, 1e-6)));
+        result = vec4(tint * fur_shade_strand(layer / shells, lean, lateral, frame_light, frame_half, subpixel,
+                                              map_color), alpha);
+    }
 #else
     float alpha = 1.0, footprint = 0.0;
 #if FURLAB_MARCH_PASS
@@ -91,30 +102,32 @@ vec4 coat_layer_sampled(vec2 uv, FurSample s, float layer, float threshold, floa
 #else
         alpha = fur_alpha(s, threshold, subpixel_alpha, footprint);
 #endif
-        // Transparent fragments cost blending for nothing.
-        if (alpha < 1.0 / 255.0) return vec4(0.0);
+        // Transparent fragments cost blending for nothing (the caller drops them).
+        live = live && alpha >= 1.0 / 255.0;
     }
-
-    vec2 lean;
-    if (u_normal_tilt_mode == 1) {
-        // The seed: screen-space derivatives of the continuous function (not of alpha,
-        // whose steps would make every strand's rim glow).
+#if !FURLAB_MARCH_PASS
+    // The seed's screen mode: the screen derivatives of the continuous function (not
+    // of alpha, whose steps would make every strand's rim glow).
+    vec2 screen_lean = vec2(dFdx(abs(s.sum)), dFdy(abs(s.sum)));
+#endif
+    if (live) {
+        vec2 lean;
+        if (u_normal_tilt_mode == 1) {
 #if FURLAB_MARCH_PASS
-        float sign_g = s.sum >= 0.0 ? 1.0 : -1.0;
-        vec2 slope = sign_g * cos(s.phase);
-        lean = vec2(dot(slope, phase_dx), dot(slope, phase_dy));
+            float sign_g = s.sum >= 0.0 ? 1.0 : -1.0;
+            vec2 slope = sign_g * cos(s.phase);
+            lean = vec2(dot(slope, phase_dx), dot(slope, phase_dy));
 #else
-        lean = vec2(dFdx(abs(s.sum)), dFdy(abs(s.sum)));
+            lean = screen_lean;
 #endif
-    } else {
-        lean = fur_lean(s);
+        } else {
+            lean = fur_lean(s);
+        }
+        result = vec4(fur_shade_strand(layer / shells, lean, vec2(0.0), frame_light, frame_half, fur_subpixel(footprint),
+                                       map_color), alpha);
     }
-    float subpixel = fur_subpixel(footprint);
-    vec3 tint = vec3(1.0);
-    vec2 lateral = vec2(0.0);
 #endif
-    vec3 color = tint * fur_shade_strand(layer / shells, lean, lateral, frame_light, frame_half, subpixel, map_color);
-    return vec4(color, alpha);
+    return result;
 }
 
 // The sample coat_layer_sampled() reads: the seed's at `uv`; nothing for the strands.

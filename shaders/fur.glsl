@@ -154,16 +154,20 @@ float fur_alpha_with(FurSample s, float threshold, float subpixel_alpha, vec2 dx
     footprint = 0.0;
 #if FURLAB_ANTIALIAS
     footprint = max(abs(dx.x) + abs(dy.x), abs(dx.y) + abs(dy.y));
+    bool closed_form = false;
 #if FURLAB_MARCH_PASS
-    if (footprint > 0.25 && footprint < kMarchTapsFrom && threshold > 0.0)
-        return mix(alpha, fur_layer_alpha_filtered(s, threshold, dx, dy), smoothstep(0.25, 0.75, footprint));
+    // Either filter in a block of its own, not the taps after a return (llvmpipe would
+    // run them masked for every pixel: coat.glsl says why).
+    closed_form = footprint > 0.25 && footprint < kMarchTapsFrom && threshold > 0.0;
+    if (closed_form)
+        alpha = mix(alpha, fur_layer_alpha_filtered(s, threshold, dx, dy), smoothstep(0.25, 0.75, footprint));
 #endif
     // The taps lie within 0.375 of a pixel of the centre, so the sum moves by at most
     // 0.75 footprint across them: far below the rim (most fragments of the upper
     // layers) they would all give 0, far above it all 1, and they are skipped.
     float scaled = abs(s.sum) / sqrt(u_frequency), reach = 0.75 * footprint / sqrt(u_frequency);
     bool rim = scaled + reach > threshold && scaled - reach < u_sharpness * threshold;
-    if (footprint > 0.25 && threshold > 0.0 && (rim || footprint > 6.0)) {
+    if (!closed_form && footprint > 0.25 && threshold > 0.0 && (rim || footprint > 6.0)) {
         const vec2 taps[4] = vec2[4](vec2(0.125, 0.375), vec2(0.375, -0.125), vec2(-0.125, -0.375), vec2(-0.375, 0.125));
         float sum = 0.0;
         for (int i = 0; i < 4; ++i) {
