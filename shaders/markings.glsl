@@ -16,13 +16,16 @@ uniform float u_stripe_waviness; // @param min=0 max=1 default=0.4 label="Stripe
 // The factor on the coat's colour at texture point `uv`: exactly 1 without stripes,
 // so a look that does not use them draws what it drew before.
 vec3 coat_markings(vec2 uv) {
-    if (u_stripes <= 0.0) return vec3(1.0);
+    // No early return for u_stripes 0, and fur.glsl's parabolic sine (within 1.1e-3, a
+    // band within half an 8-bit step): llvmpipe runs what follows a return for every
+    // fragment, stripes or not, and three exact sines were 11% of the default look's
+    // shells (docs/speed.md). Without stripes the factor is still exactly 1 (mix by 0).
     const float two_pi = 6.28318531;
     // Whole waves along t, so the bands close where t wraps round as s does.
-    float wave = 0.06 * sin(two_pi * 2.0 * uv.t) + 0.035 * sin(two_pi * (5.0 * uv.t + 3.0 * uv.s));
+    float wave = 0.06 * fur_fast_sin(two_pi * 2.0 * uv.t) + 0.035 * fur_fast_sin(two_pi * (5.0 * uv.t + 3.0 * uv.s));
     float phase = u_stripe_count * uv.s + u_stripe_waviness * u_stripe_count * wave;
     // Narrower dark bands than light ones, with soft edges.
-    float band = smoothstep(0.25, 0.75, 0.5 + 0.5 * sin(two_pi * phase));
+    float band = smoothstep(0.25, 0.75, 0.5 + 0.5 * fur_fast_sin(two_pi * phase));
     // Darker and a little warmer in the bands, as a tabby's are.
     vec3 dark = vec3(0.22, 0.2, 0.18);
     return mix(vec3(1.0), dark, u_stripes * band);
