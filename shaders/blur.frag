@@ -5,9 +5,8 @@
 // the mask comes from the object's coverage in alpha, so only the contour is filtered
 // and the interior keeps its detail. Its last pass also grades a frame lit in linear
 // light (grade.glsl); with u_filter 0 it only grades.
-// Written with blocks, not early returns: llvmpipe runs the code after a return for
-// every pixel of its group, masked (the kernel and the grade in the first pass, 3 ms of
-// 13 at 640x480), and skips a block that none of them enters.
+// Written with blocks, not early returns: llvmpipe ran the code after a return for
+// every pixel of its group, masked; this form measured 10 ms against 13 at 640x480.
 
 #include "grade.glsl"
 

@@ -37,10 +37,10 @@ vec4 coat_layer_sampled(vec2 uv, FurSample s, float layer, float threshold, floa
     vec3 map_color = coat_markings(uv);
     float map_density = 1.0;
     // Whether the fragment holds strand (`live`), and the lighting in a block that only
-    // such fragments enter rather than after an early return: llvmpipe runs whatever
-    // follows a return for every pixel of its group, masked, but skips a block none of
-    // them enters (docs/speed.md), and most fragments of the upper shells are empty.
-    // The screen derivatives are taken before the block (in uniform control flow).
+    // such fragments enter rather than after an early return: llvmpipe ran whatever
+    // followed a return for every pixel of its group, masked (this form measured 3.5%
+    // faster on the default shells, docs/speed.md). The screen derivatives are taken
+    // before the block, in uniform control flow.
     bool live = true;
 #if FURLAB_MAPS
     FurMaps maps = fur_maps(uv);
