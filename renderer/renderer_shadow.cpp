@@ -67,38 +67,34 @@ bool Renderer::draw_shadow_map(Model& model, const Look& params, const glm::mat4
     const ProgramSet* progs = programs_for(params, diags);
     if (!progs) return false;
 
-    // Not bound while drawn into (a feedback loop): FURLAB_SHADOWS programs sample it.
-    glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glActiveTexture(GL_TEXTURE0);
     const ShaderProgram& shell = program(*progs, ProgramId::shell);
     const ShadowDrawn drawn{light_.view_proj, model_matrix, model.serial, model.posed_clip,
                             model.posed_time, shell.id()};
-    if (shadow_drawn_ == drawn) {
+    if (shadow_drawn_ != drawn) {
+        shadow_drawn_ = drawn;
+        // Not bound while drawn into (a feedback loop): FURLAB_SHADOWS programs sample it.
         glActiveTexture(GL_TEXTURE0 + kShadowUnit);
-        glBindTexture(GL_TEXTURE_2D, shadow_map_.get());
+        glBindTexture(GL_TEXTURE_2D, 0);
         glActiveTexture(GL_TEXTURE0);
-        return true;
+        upload_frame_block(shell, params, light_.view_proj, light_.from, model_matrix);
+        add_coat_block(shell, params);
+        blocks_.upload_coats();
+        use(shell, 0, params, time);
+        glUniform1i(shell.uniform("u_pass"), 0);
+        glUniform1i(shell.uniform("u_first_layer"), 0);
+        glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+        glDisable(GL_SCISSOR_TEST);
+        begin_depth_pass(shadow_fbo_.get());
+        glDisable(GL_CULL_FACE);  // open meshes (the teapot's lid) cast from both sides
+        // Pushed away by its slope, so the skin does not shadow itself (acne).
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(2.0f, 4.0f);
+        model.gpu.bind_full();
+        glDrawElements(GL_TRIANGLES, model.gpu.full_index_count(), GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(0);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     }
-    shadow_drawn_ = drawn;
-    upload_frame_block(shell, params, light_.view_proj, light_.from, model_matrix);
-    add_coat_block(shell, params);
-    blocks_.upload_coats();
-    use(shell, 0, params, time);
-    glUniform1i(shell.uniform("u_pass"), 0);
-    glUniform1i(shell.uniform("u_first_layer"), 0);
-    glViewport(0, 0, kShadowMapSize, kShadowMapSize);
-    glDisable(GL_SCISSOR_TEST);
-    begin_depth_pass(shadow_fbo_.get());
-    glDisable(GL_CULL_FACE);  // open meshes (the teapot's lid) cast from both sides
-    // Pushed away by its slope, so the skin does not shadow itself (acne).
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(2.0f, 4.0f);
-    model.gpu.bind_full();
-    glDrawElements(GL_TRIANGLES, model.gpu.full_index_count(), GL_UNSIGNED_INT, nullptr);
-    glBindVertexArray(0);
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glActiveTexture(GL_TEXTURE0 + kShadowUnit);
     glBindTexture(GL_TEXTURE_2D, shadow_map_.get());
     glActiveTexture(GL_TEXTURE0);
